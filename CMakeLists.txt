@@ -1,0 +1,22 @@
+cmake_minimum_required(VERSION 3.16)
+project(kingen VERSION 0.1.0 DESCRIPTION "Symbolic code generator for kinematic chains" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(KINGEN_BUILD_TESTS "Build the test suite" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(runtime)
+add_subdirectory(generator)
+
+if(KINGEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,54 @@
+// Constant description of a kinematic tree for numeric evaluation (the runtime's "Model").
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace kingen::rt {
+
+// amount = constant + sum_k coefficient_k * q[joint_k]: how joints enter one elementary motion.
+struct Affine {
+    double constant = 0.0;
+    std::vector<std::pair<int, double>> terms;  // (joint index, coefficient)
+
+    double operator()(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+};
+
+// One elementary motion, applied about/along the current (moving) axes.
+struct Motion {
+    enum class Kind { rotation, translation };
+    Kind kind = Kind::rotation;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit vector in the frame before the motion
+    Affine amount;                                    // angle [rad] or distance
+};
+
+// A frame: its pose is the parent's pose times the product of its motions, left to right.
+struct Frame {
+    std::string name;
+    int parent = -1;  // index into Model::frames; -1 only for the root "world"
+    std::vector<Motion> motions;
+};
+
+// A point fixed in a frame, in that frame's coordinates.
+struct Point {
+    std::string name;
+    int frame = 0;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+struct Model {
+    std::vector<std::string> joint_names;  // generalized coordinates, in order
+    std::vector<Frame> frames;             // frames[0] is "world"; every parent precedes its children
+    std::vector<Point> points;
+
+    int dof() const { return static_cast<int>(joint_names.size()); }
+    // Index of the named frame / point, or -1.
+    int frame_index(std::string_view name) const;
+    int point_index(std::string_view name) const;
+};
+
+}  // namespace kingen::rt
