@@ -1,0 +1,32 @@
+#include "kingen/cli/commands.hpp"
+
+#include "kingen/model/build.hpp"
+
+#include <fmt/format.h>
+
+#include <ostream>
+
+namespace kingen::cli {
+
+int check(const std::string& spec, std::ostream& out) {
+    const model::Model m = model::load(spec);
+    int leaves = 0;
+    for (std::size_t f = 1; f < m.frames.size(); ++f) {
+        bool leaf = true;
+        for (const model::Frame& g : m.frames) leaf = leaf && g.parent != static_cast<int>(f);
+        leaves += leaf;
+    }
+    out << fmt::format("{}: ok\n", spec);
+    out << fmt::format("chain '{}'{}\n", m.name, m.description.empty() ? "" : ": " + m.description);
+    std::string joints;
+    for (const model::Joint& j : m.joints)
+        joints += fmt::format("{}{} ({})", joints.empty() ? "" : ", ", j.name,
+                              j.type == model::Joint::Type::revolute ? "revolute" : "prismatic");
+    out << fmt::format("dof: {}{}\n", m.dof(), joints.empty() ? "" : " — " + joints);
+    out << fmt::format("frames: {} besides world ({} leaf)\n", m.frames.size() - 1, leaves);
+    out << fmt::format("points: {}\n", m.points.size());
+    out << fmt::format("parameters: {}\n", m.parameters.size());
+    return 0;
+}
+
+}  // namespace kingen::cli

@@ -1,0 +1,24 @@
+#include "kingen/cli/commands.hpp"
+
+#include "kingen/derive/kernel.hpp"
+#include "kingen/emit/cpp_header.hpp"
+#include "kingen/emit/write_files.hpp"
+#include "kingen/model/build.hpp"
+#include "kingen/opt/dead_code.hpp"
+
+#include <filesystem>
+#include <ostream>
+
+namespace kingen::cli {
+
+int generate(const GenerateOptions& o, std::ostream& out) {
+    const model::Model m = model::load(o.spec);
+    std::vector<derive::Kernel> kernels;
+    for (derive::Kernel& k : derive::all_kernels(m)) kernels.push_back(opt::remove_dead_code(std::move(k)));
+    const std::string path = (std::filesystem::path(o.output_dir) / (m.name + ".hpp")).string();
+    emit::write_files({{path, emit::cpp_header(m, kernels)}});
+    out << "wrote " << path << " (" << kernels.size() << " functions)\n";
+    return 0;
+}
+
+}  // namespace kingen::cli

@@ -1,0 +1,44 @@
+#include "kingen/derive/program.hpp"
+
+#include "kingen/derive/constant.hpp"
+#include "kingen/derive/trig.hpp"
+
+namespace kingen::derive {
+
+bool is_operand(const GiNaC::ex& v) {
+    if (GiNaC::is_a<GiNaC::symbol>(v)) return true;
+    if (GiNaC::is_a<GiNaC::mul>(v) && v.nops() == 2 && v.op(1).is_equal(-1)) return GiNaC::is_a<GiNaC::symbol>(v.op(0));
+    if (GiNaC::is_a<GiNaC::mul>(v) && v.nops() == 2 && v.op(0).is_equal(-1)) return GiNaC::is_a<GiNaC::symbol>(v.op(1));
+    return is_constant(v);
+}
+
+GiNaC::symbol Program::fresh(const std::string& prefix) {
+    return GiNaC::symbol(prefix + std::to_string(count_++));
+}
+
+GiNaC::ex Program::bind(const GiNaC::ex& value) {
+    const GiNaC::ex v = value.expand();
+    if (is_operand(v)) return v;
+    if (const auto known = values_.find(v); known != values_.end()) return known->second;
+    if (const auto negated = values_.find((-v).expand()); negated != values_.end()) return -negated->second;
+    const GiNaC::symbol t = fresh("t");
+    steps_.push_back({t, v});
+    values_.emplace(v, t);
+    return t;
+}
+
+std::pair<GiNaC::ex, GiNaC::ex> Program::cos_sin(const GiNaC::ex& angle) {
+    const SplitAngle split = split_angle(angle, joints_);
+    if (is_constant(split.base)) return rotate(split, GiNaC::cos(split.base), GiNaC::sin(split.base));
+    auto known = trig_.find(split.base);
+    if (known == trig_.end()) {
+        const int index = count_++;
+        const GiNaC::symbol c("c" + std::to_string(index)), s("s" + std::to_string(index));
+        steps_.push_back({c, GiNaC::cos(split.base)});
+        steps_.push_back({s, GiNaC::sin(split.base)});
+        known = trig_.emplace(split.base, std::make_pair(GiNaC::ex(c), GiNaC::ex(s))).first;
+    }
+    return rotate(split, known->second.first, known->second.second);
+}
+
+}  // namespace kingen::derive

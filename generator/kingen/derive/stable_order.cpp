@@ -1,0 +1,67 @@
+#include "kingen/derive/stable_order.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace kingen::derive {
+namespace {
+
+int rank(const GiNaC::ex& e) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) return 0;
+    if (GiNaC::is_a<GiNaC::power>(e)) return 1;
+    if (GiNaC::is_a<GiNaC::function>(e)) return 2;
+    if (GiNaC::is_a<GiNaC::mul>(e)) return 3;
+    if (GiNaC::is_a<GiNaC::add>(e)) return 4;
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return 5;
+    if (GiNaC::is_a<GiNaC::constant>(e)) return 6;
+    return 7;
+}
+
+int compare_strings(const std::string& a, const std::string& b) { return a < b ? -1 : (b < a ? 1 : 0); }
+
+int compare_lists(const std::vector<GiNaC::ex>& a, const std::vector<GiNaC::ex>& b) {
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+        if (const int c = stable_compare(a[i], b[i])) return c;
+    return a.size() < b.size() ? -1 : (b.size() < a.size() ? 1 : 0);
+}
+
+std::vector<GiNaC::ex> operands(const GiNaC::ex& e) {
+    std::vector<GiNaC::ex> out;
+    for (std::size_t i = 0; i < e.nops(); ++i) out.push_back(e.op(i));
+    return out;
+}
+
+}  // namespace
+
+std::vector<GiNaC::ex> sorted_operands(const GiNaC::ex& e) {
+    if (!GiNaC::is_a<GiNaC::add>(e) && !GiNaC::is_a<GiNaC::mul>(e)) return {e};
+    std::vector<GiNaC::ex> out = operands(e);
+    std::sort(out.begin(), out.end(), StableLess{});
+    return out;
+}
+
+int stable_compare(const GiNaC::ex& a, const GiNaC::ex& b) {
+    if (const int r = rank(a) - rank(b)) return r < 0 ? -1 : 1;
+    if (GiNaC::is_a<GiNaC::symbol>(a))
+        return compare_strings(GiNaC::ex_to<GiNaC::symbol>(a).get_name(), GiNaC::ex_to<GiNaC::symbol>(b).get_name());
+    if (GiNaC::is_a<GiNaC::numeric>(a)) {
+        const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(a);
+        const GiNaC::numeric& y = GiNaC::ex_to<GiNaC::numeric>(b);
+        return x.is_equal(y) ? 0 : (x < y ? -1 : 1);
+    }
+    if (GiNaC::is_a<GiNaC::function>(a)) {
+        const std::string fa = GiNaC::ex_to<GiNaC::function>(a).get_name();
+        const std::string fb = GiNaC::ex_to<GiNaC::function>(b).get_name();
+        if (const int c = compare_strings(fa, fb)) return c;
+        return compare_lists(operands(a), operands(b));
+    }
+    if (GiNaC::is_a<GiNaC::add>(a) || GiNaC::is_a<GiNaC::mul>(a)) return compare_lists(sorted_operands(a), sorted_operands(b));
+    if (GiNaC::is_a<GiNaC::power>(a)) return compare_lists(operands(a), operands(b));
+    // Constants (Pi) and anything else: by their printed form, which has no term order to vary.
+    std::ostringstream sa, sb;
+    sa << a;
+    sb << b;
+    return compare_strings(sa.str(), sb.str());
+}
+
+}  // namespace kingen::derive

@@ -1,0 +1,43 @@
+// GiNaC print contexts for kingen's three output formats. Sums and products print their operands in a
+// stable order (GiNaC's own order follows hashes that change between runs), numbers print exactly or
+// as the shortest decimal that reads back to the same double.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+
+namespace kingen::emit {
+
+// Plain text in the lecture's notation: l1*cos(phi1) + l2*cos(phi1 + phi2).
+class print_text : public GiNaC::print_dflt {
+    GINAC_DECLARE_PRINT_CONTEXT(print_text, GiNaC::print_dflt)
+public:
+    explicit print_text(std::ostream& os);
+};
+
+// LaTeX: l_{1} \cos(\varphi_{1}) + ...
+class print_tex : public GiNaC::print_latex {
+    GINAC_DECLARE_PRINT_CONTEXT(print_tex, GiNaC::print_latex)
+public:
+    explicit print_tex(std::ostream& os);
+};
+
+// C++ for a scalar type S: constants as S(literal), symbols by the names given (q[0], S(p.h), t3).
+class print_cpp : public GiNaC::print_csrc_double {
+    GINAC_DECLARE_PRINT_CONTEXT(print_cpp, GiNaC::print_csrc_double)
+public:
+    using Names = std::map<GiNaC::ex, std::string, GiNaC::ex_is_less>;
+    print_cpp(std::ostream& os, const Names& names);
+    const Names* names = nullptr;
+};
+
+std::string to_text(const GiNaC::ex& e);
+std::string to_tex(const GiNaC::ex& e);
+std::string to_cpp(const GiNaC::ex& e, const print_cpp::Names& names);
+
+// The shortest decimal that reads back as the same double ("0.425", "2", "1e-05").
+std::string shortest(double value);
+
+}  // namespace kingen::emit

@@ -1,0 +1,267 @@
+#include "kingen/model/build.hpp"
+
+#include "kingen/model/affine.hpp"
+#include "kingen/model/expression.hpp"
+#include "kingen/model/names.hpp"
+#include "kingen/model/transform.hpp"
+#include "kingen/spec/load.hpp"
+
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace kingen::model {
+namespace {
+
+std::string text(const GiNaC::ex& e) {
+    std::ostringstream out;
+    out << e;
+    return out.str();
+}
+
+// A frame before its parent is resolved.
+struct PendingFrame {
+    spec::Text name, parent;
+    std::vector<Motion> motions;
+    Location where;
+};
+
+// GiNaC's TeX form of a name: greek letters as such, trailing digits as a subscript (phi1 -> \varphi_{1}).
+std::string tex_name(const std::string& name) {
+    static const std::set<std::string> greek = {"alpha", "beta",  "gamma", "delta", "epsilon", "zeta", "eta",
+                                                "theta", "iota",  "kappa", "lambda", "mu",     "nu",   "xi",
+                                                "pi",    "rho",   "sigma", "tau",   "upsilon", "phi",  "chi",
+                                                "psi",   "omega", "Gamma", "Delta", "Theta",   "Lambda", "Xi",
+                                                "Pi",    "Sigma", "Upsilon", "Phi", "Psi",     "Omega"};
+    std::size_t split = name.size();
+    while (split > 0 && std::isdigit(static_cast<unsigned char>(name[split - 1]))) --split;
+    std::string base = name.substr(0, split);
+    const std::string index = name.substr(split);
+    if (base == "phi") base = "varphi";
+    if (greek.count(base) || base == "varphi") base = "\\" + base;
+    else if (base.size() > 1) base = "\\mathrm{" + base + "}";
+    return index.empty() || base.empty() ? (base.empty() ? index : base) : base + "_{" + index + "}";
+}
+
+class Builder {
+public:
+    explicit Builder(const spec::Spec& s) : spec_(s) {}
+
+    Model build() {
+        model_.name = checked_name(spec_.name, "the chain name");
+        model_.description = spec_.description;
+        model_.source = spec_.file;
+        parameters();
+        joints();
+        frames();
+        points();
+        joint_usage();
+        return std::move(model_);
+    }
+
+private:
+    std::string checked_name(const spec::Text& name, const std::string& what) const {
+        if (!is_valid_name(name.value))
+            throw Error(name.where, what + " '" + name.value + "' is not a valid C++ identifier" +
+                                        (is_cpp_keyword(name.value) ? " (it is a C++ keyword)" : ""));
+        return name.value;
+    }
+
+    // Parameters and joints share one namespace: both are names inside expressions.
+    void declare_symbol(const spec::Text& name, const std::string& what) {
+        checked_name(name, what);
+        if (is_expression_builtin(name.value))
+            throw Error(name.where, what + " '" + name.value + "' is a reserved name in expressions");
+        if (!symbols_.emplace(name.value, name.where).second)
+            throw Error(name.where, "duplicate name '" + name.value + "' (already declared at line " +
+                                        std::to_string(symbols_.at(name.value).line) + ")");
+    }
+
+    void parameters() {
+        const ExpressionParser constants({});
+        for (const spec::Parameter& p : spec_.parameters) {
+            declare_symbol(p.name, "parameter");
+            Parameter param{p.name.value, GiNaC::symbol(p.name.value, tex_name(p.name.value)), constants.parse(p.value)};
+            if (!GiNaC::is_a<GiNaC::numeric>(param.value.evalf()))
+                throw Error(p.value.where, "the value of parameter '" + p.name.value + "' must be a real constant");
+            table_[param.name] = param.symbol;
+            model_.parameters.push_back(param);
+        }
+    }
+
+    void joints() {
+        const ExpressionParser with_parameters(table_);
+        for (const spec::Joint& j : spec_.joints) {
+            declare_symbol(j.name, "joint");
+            Joint joint;
+            joint.name = j.name.value;
+            joint.symbol = GiNaC::symbol(joint.name, tex_name(joint.name));
+            if (j.type.value == "revolute") joint.type = Joint::Type::revolute;
+            else if (j.type.value == "prismatic") joint.type = Joint::Type::prismatic;
+            else throw Error(j.type.where, "joint type must be 'revolute' or 'prismatic', not '" + j.type.value + "'");
+            if (j.lower) {
+                joint.limits = {with_parameters.parse(*j.lower), with_parameters.parse(*j.upper)};
+                if ((joint.limits->first - joint.limits->second).evalf().subs(defaults()) > 0)
+                    throw Error(j.lower->where, "the lower limit of joint '" + joint.name + "' exceeds its upper limit");
+            }
+            model_.joints.push_back(joint);
+        }
+        for (const Joint& j : model_.joints) table_[j.name] = j.symbol;
+    }
+
+    GiNaC::exmap defaults() const {
+        GiNaC::exmap m;
+        for (const Parameter& p : model_.parameters) m[p.symbol] = p.value;
+        return m;
+    }
+
+    const Joint* joint_named(const spec::Text& name) const {
+        for (const Joint& j : model_.joints)
+            if (j.name == name.value) return &j;
+        throw Error(name.where, "joint '" + name.value + "' is not declared in 'joints'");
+    }
+
+    // A DH row's value, or `fallback` where the row leaves it out.
+    GiNaC::ex value(const std::optional<spec::Text>& text, const ExpressionParser& parser, GiNaC::ex fallback = 0) const {
+        return text ? parser.parse(*text) : fallback;
+    }
+
+    void dh_table(const spec::DhTable& t, std::vector<PendingFrame>& out) const {
+        const ExpressionParser parser(table_);
+        spec::Text parent = t.parent;
+        for (std::size_t i = 0; i < t.rows.size(); ++i) {
+            const spec::DhRow& r = t.rows[i];
+            PendingFrame f;
+            f.name = r.frame ? *r.frame : spec::Text{"link" + std::to_string(i + 1), r.where};
+            f.parent = parent;
+            f.where = r.where;
+            GiNaC::ex theta = value(r.theta, parser), d = value(r.d, parser);
+            if (r.joint) {
+                const Joint* j = joint_named(*r.joint);
+                const bool prismatic = j->type == Joint::Type::prismatic;
+                if (r.type && r.type->value != (prismatic ? "prismatic" : "revolute"))
+                    throw Error(r.type->where, "row type '" + r.type->value + "' contradicts joint '" + j->name +
+                                                   "', declared " + (prismatic ? "prismatic" : "revolute"));
+                const std::optional<spec::Text>& driven = prismatic ? r.d : r.theta;
+                if (driven)
+                    throw Error(driven->where, std::string("a ") + (prismatic ? "prismatic row's d" : "revolute row's theta") +
+                                                   " is its joint plus 'offset'; remove '" + (prismatic ? "d" : "theta") + "'");
+                (prismatic ? d : theta) = j->symbol + value(r.offset, parser);
+            } else if (r.offset) {
+                throw Error(r.offset->where, "'offset' needs a 'joint' in the same row");
+            } else if (r.type) {
+                throw Error(r.type->where, "'type' needs a 'joint' in the same row");
+            }
+            const GiNaC::ex a = value(r.a, parser), alpha = value(r.alpha, parser);
+            f.motions = t.convention.value == "standard" ? dh(theta, d, a, alpha, r.where) : mdh(alpha, a, theta, d, r.where);
+            parent = f.name;
+            out.push_back(f);
+        }
+        if (t.tool) {
+            PendingFrame f{t.tool->name, parent, parse_transform(t.tool->transform, parser), t.tool->where};
+            out.push_back(f);
+        }
+    }
+
+    void frames() {
+        std::vector<PendingFrame> pending;
+        for (const spec::DhTable& t : spec_.dh) dh_table(t, pending);
+        const ExpressionParser parser(table_);
+        for (const spec::Frame& f : spec_.frames) {
+            if (f.parent.value.empty()) throw Error(f.where, "frame '" + f.name.value + "' needs 'parent'");
+            pending.push_back({f.name, f.parent, parse_transform(f.transform, parser), f.where});
+        }
+        std::map<std::string, Location> declared;
+        for (const PendingFrame& f : pending) {
+            checked_name(f.name, "frame name");
+            if (f.name.value == "world") throw Error(f.name.where, "'world' is the implicit root frame; choose another name");
+            if (!declared.emplace(f.name.value, f.name.where).second)
+                throw Error(f.name.where, "duplicate frame name '" + f.name.value + "' (already declared at line " +
+                                              std::to_string(declared.at(f.name.value).line) + ")");
+        }
+        for (const PendingFrame& f : pending)
+            if (f.parent.value != "world" && !declared.count(f.parent.value))
+                throw Error(f.parent.where, "unknown parent frame '" + f.parent.value + "' of frame '" + f.name.value + "'");
+
+        // Parents before children, otherwise in declaration order; what cannot be placed lies on a cycle.
+        model_.frames.push_back({"world", -1, {}, {spec_.file, 0, 0}});
+        std::vector<bool> placed(pending.size(), false);
+        for (bool progress = true; progress;) {
+            progress = false;
+            for (std::size_t i = 0; i < pending.size(); ++i) {
+                const int parent = model_.frame_index(pending[i].parent.value);
+                if (placed[i] || parent < 0) continue;
+                model_.frames.push_back({pending[i].name.value, parent, pending[i].motions, pending[i].where});
+                placed[i] = progress = true;
+            }
+        }
+        for (std::size_t i = 0; i < pending.size(); ++i)
+            if (!placed[i])
+                throw Error(pending[i].parent.where, "frame '" + pending[i].name.value +
+                                                         "' is on a cycle of parents and never reaches 'world'");
+    }
+
+    void points() {
+        std::map<std::string, Location> declared;
+        const ExpressionParser parser(table_);
+        for (const spec::Point& p : spec_.points) {
+            checked_name(p.name, "point name");
+            if (!declared.emplace(p.name.value, p.name.where).second)
+                throw Error(p.name.where, "duplicate point name '" + p.name.value + "' (already declared at line " +
+                                              std::to_string(declared.at(p.name.value).line) + ")");
+            Point point{p.name.value, model_.frame_index(p.frame.value), {}};
+            if (point.frame < 0)
+                throw Error(p.frame.where, "point '" + p.name.value + "' is in unknown frame '" + p.frame.value + "'");
+            for (int k = 0; k < 3; ++k) {
+                point.at[k] = parser.parse(p.at[k]);
+                for (const Joint& j : model_.joints)
+                    if (point.at[k].has(j.symbol))
+                        throw Error(p.at[k].where, "a point's coordinates may not depend on joint '" + j.name +
+                                                       "'; move the point with a frame instead");
+            }
+            model_.points.push_back(point);
+        }
+    }
+
+    // Every joint drives at least one motion of its kind, and only affinely.
+    void joint_usage() const {
+        std::vector<bool> used(model_.joints.size(), false);
+        for (const Frame& f : model_.frames)
+            for (const Motion& m : f.motions) {
+                for (int k = 0; k < 3; ++k)
+                    for (const Joint& j : model_.joints)
+                        if (m.axis[k].has(j.symbol))
+                            throw Error(m.where, "joint '" + j.name + "' may not appear in a rotation axis");
+                const AffineForm form = affine_form(m.amount, model_.joints);
+                if (form.nonaffine_joint >= 0)
+                    throw Error(m.where, "joint '" + model_.joints[form.nonaffine_joint].name +
+                                             "' enters non-affinely in frame '" + f.name + "' (as " + text(m.amount) +
+                                             "); a joint may only appear as k*q + c");
+                for (const auto& [index, coefficient] : form.terms) {
+                    const Joint& j = model_.joints[index];
+                    const bool rotation = m.kind == Motion::Kind::rotation;
+                    if (rotation != (j.type == Joint::Type::revolute))
+                        throw Error(m.where, std::string(rotation ? "prismatic" : "revolute") + " joint '" + j.name +
+                                                 "' is used in a " + (rotation ? "rotation" : "translation") +
+                                                 " of frame '" + f.name + "'");
+                    used[index] = true;
+                }
+            }
+        for (std::size_t i = 0; i < used.size(); ++i)
+            if (!used[i])
+                throw Error(spec_.joints[i].name.where, "joint '" + model_.joints[i].name + "' is declared but never used");
+    }
+
+    const spec::Spec& spec_;
+    Model model_;
+    std::map<std::string, Location> symbols_;
+    GiNaC::symtab table_;
+};
+
+}  // namespace
+
+Model build(const spec::Spec& s) { return Builder(s).build(); }
+
+Model load(const std::string& path) { return build(spec::load(path)); }
+
+}  // namespace kingen::model

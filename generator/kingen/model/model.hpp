@@ -1,0 +1,71 @@
+// The model IR: a tree of frames whose edges are products of elementary motions with exact symbolic arguments.
+#pragma once
+
+#include "kingen/error.hpp"
+
+#include <ginac/ginac.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace kingen::model {
+
+using Vec3 = std::array<GiNaC::ex, 3>;
+
+// A rotation about, or a translation along, a unit axis of the current (moving) frame.
+struct Motion {
+    enum class Kind { rotation, translation };
+    Kind kind = Kind::rotation;
+    Vec3 axis;           // exact unit vector, e.g. {0, 0, 1} for Rz / Tz
+    GiNaC::ex amount;    // angle or distance: affine in the joints, any expression in parameters
+    Location where;      // the transform text it came from
+};
+
+struct Joint {
+    enum class Type { revolute, prismatic };
+    std::string name;
+    Type type = Type::revolute;
+    GiNaC::symbol symbol;
+    std::optional<std::pair<GiNaC::ex, GiNaC::ex>> limits;
+};
+
+struct Parameter {
+    std::string name;
+    GiNaC::symbol symbol;
+    GiNaC::ex value;  // exact default, e.g. 12.0 or pi/2
+};
+
+struct Frame {
+    std::string name;
+    int parent = -1;               // -1 only for frames[0], "world"
+    std::vector<Motion> motions;   // H_parent^this = product of motions, left to right
+    Location where;
+};
+
+struct Point {
+    std::string name;
+    int frame = 0;
+    Vec3 at;  // coordinates in `frame`
+};
+
+struct Model {
+    std::string name;         // C++ identifier: namespace and file name of generated code
+    std::string description;
+    std::string source;       // spec file it was built from
+    std::vector<Parameter> parameters;
+    std::vector<Joint> joints;
+    std::vector<Frame> frames;  // frames[0] is "world"; each parent precedes its children
+    std::vector<Point> points;
+
+    int dof() const { return static_cast<int>(joints.size()); }
+    int frame_index(const std::string& name) const;  // -1 when unknown
+    int point_index(const std::string& name) const;
+    // Frames from the root to `frame` (world excluded, `frame` included).
+    std::vector<int> path_from_root(int frame) const;
+    // Index of the joint whose symbol is `s`, or -1.
+    int joint_index(const GiNaC::symbol& s) const;
+};
+
+}  // namespace kingen::model

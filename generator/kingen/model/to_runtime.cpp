@@ -1,0 +1,58 @@
+#include "kingen/model/to_runtime.hpp"
+
+#include "kingen/model/affine.hpp"
+
+namespace kingen::model {
+namespace {
+
+double number(const GiNaC::ex& e, const GiNaC::exmap& parameters) {
+    const GiNaC::ex value = e.subs(parameters).evalf();
+    if (!GiNaC::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_real())
+        throw Error("a spec expression does not evaluate to a real number");
+    return GiNaC::ex_to<GiNaC::numeric>(value).to_double();
+}
+
+}  // namespace
+
+GiNaC::exmap parameter_values(const Model& model, const std::map<std::string, double>& overrides) {
+    GiNaC::exmap values;
+    for (const Parameter& p : model.parameters) values[p.symbol] = p.value;
+    for (const auto& [name, value] : overrides) {
+        bool found = false;
+        for (const Parameter& p : model.parameters)
+            if (p.name == name) {
+                values[p.symbol] = value;
+                found = true;
+            }
+        if (!found) throw Error("unknown parameter '" + name + "'");
+    }
+    return values;
+}
+
+rt::Model to_runtime(const Model& model, const GiNaC::exmap& parameters) {
+    rt::Model out;
+    for (const Joint& j : model.joints) out.joint_names.push_back(j.name);
+    for (const Frame& f : model.frames) {
+        rt::Frame frame{f.name, f.parent, {}};
+        for (const Motion& m : f.motions) {
+            rt::Motion motion;
+            motion.kind = m.kind == Motion::Kind::rotation ? rt::Motion::Kind::rotation : rt::Motion::Kind::translation;
+            for (int k = 0; k < 3; ++k) motion.axis[k] = number(m.axis[k], parameters);
+            motion.axis.normalize();
+            const AffineForm form = affine_form(m.amount, model.joints);
+            motion.amount.constant = number(form.constant, parameters);
+            for (const auto& [joint, coefficient] : form.terms)
+                motion.amount.terms.emplace_back(joint, number(coefficient, parameters));
+            frame.motions.push_back(motion);
+        }
+        out.frames.push_back(frame);
+    }
+    for (const Point& p : model.points) {
+        rt::Point point{p.name, p.frame, {}};
+        for (int k = 0; k < 3; ++k) point.position[k] = number(p.at[k], parameters);
+        out.points.push_back(point);
+    }
+    return out;
+}
+
+}  // namespace kingen::model

@@ -1,0 +1,229 @@
+#include "kingen/spec/load.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+namespace kingen::spec {
+namespace {
+
+// Walks the YAML tree; every diagnostic it raises points at the offending node.
+class Reader {
+public:
+    Reader(std::string file, const std::string& text) : file_(std::move(file)) {
+        std::istringstream lines(text);
+        for (std::string line; std::getline(lines, line);) lines_.push_back(line);
+    }
+
+    Location at(const YAML::Node& node) const {
+        const YAML::Mark mark = node.Mark();
+        if (mark.line < 0) return {file_, 0, 0};
+        return {file_, mark.line + 1, mark.column + 1};
+    }
+
+    [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
+        throw Error(at(node), message);
+    }
+
+    // A scalar's text and where its first character is (inside the quotes, for quoted scalars).
+    Text text(const YAML::Node& node, const std::string& what) const {
+        if (!node.IsScalar()) fail(node, what + " must be a single value");
+        Location where = at(node);
+        if (where.line >= 1 && where.line <= static_cast<int>(lines_.size())) {
+            const std::string& line = lines_[where.line - 1];
+            const auto col = static_cast<std::size_t>(where.column - 1);
+            if (col < line.size() && (line[col] == '"' || line[col] == '\'')) ++where.column;
+        }
+        return {node.Scalar(), where};
+    }
+
+    void require_map(const YAML::Node& node, const std::string& what) const {
+        if (!node.IsMap()) fail(node, what + " must be a mapping of keys to values");
+    }
+
+    void require_sequence(const YAML::Node& node, const std::string& what) const {
+        if (!node.IsSequence()) fail(node, what + " must be a list");
+    }
+
+    // Rejects keys outside `allowed`, so that typos do not pass silently.
+    void check_keys(const YAML::Node& map, const std::string& what,
+                    std::initializer_list<const char*> allowed) const {
+        for (const auto& entry : map) {
+            const std::string key = entry.first.Scalar();
+            bool known = false;
+            for (const char* a : allowed) known = known || key == a;
+            if (known) continue;
+            std::string list;
+            for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+            fail(entry.first, "unknown key '" + key + "' in " + what + " (expected one of: " + list + ")");
+        }
+    }
+
+    Text required(const YAML::Node& map, const char* key, const std::string& what) const {
+        const YAML::Node value = map[key];
+        if (!value) fail(map, what + " needs '" + key + "'");
+        return text(value, "'" + std::string(key) + "' of " + what);
+    }
+
+    std::optional<Text> optional(const YAML::Node& map, const char* key, const std::string& what) const {
+        const YAML::Node value = map[key];
+        if (!value) return std::nullopt;
+        return text(value, "'" + std::string(key) + "' of " + what);
+    }
+
+    Spec spec(const YAML::Node& root) const {
+        if (!root || root.IsNull()) throw Error({file_, 1, 1}, "the spec is empty");
+        require_map(root, "the spec");
+        check_keys(root, "the spec",
+                   {"kingen", "name", "description", "parameters", "joints", "frames", "dh", "points"});
+        Spec out;
+        out.file = file_;
+        const Text version = required(root, "kingen", "the spec");
+        if (version.value != "1")
+            throw Error(version.where, "unsupported spec format 'kingen: " + version.value +
+                                           "' (this kingen reads format 1)");
+        out.name = required(root, "name", "the spec");
+        if (const auto d = optional(root, "description", "the spec")) out.description = d->value;
+        if (const YAML::Node node = root["parameters"]) parameters(node, out);
+        if (const YAML::Node node = root["joints"]) joints(node, out);
+        if (const YAML::Node node = root["frames"]) {
+            require_sequence(node, "'frames'");
+            for (const auto& f : node) out.frames.push_back(frame(f, "a frame"));
+        }
+        if (const YAML::Node node = root["dh"]) {
+            // One table, or a list of tables (several arms on one base).
+            if (node.IsSequence())
+                for (const auto& t : node) out.dh.push_back(dh_table(t));
+            else
+                out.dh.push_back(dh_table(node));
+        }
+        if (const YAML::Node node = root["points"]) points(node, out);
+        return out;
+    }
+
+private:
+    void parameters(const YAML::Node& node, Spec& out) const {
+        if (node.IsNull()) return;
+        require_map(node, "'parameters'");
+        for (const auto& entry : node)
+            out.parameters.push_back({text(entry.first, "a parameter name"),
+                                      text(entry.second, "the value of parameter '" + entry.first.Scalar() + "'")});
+    }
+
+    void joints(const YAML::Node& node, Spec& out) const {
+        if (node.IsNull()) return;
+        require_sequence(node, "'joints'");
+        for (const auto& j : node) {
+            require_map(j, "a joint");
+            check_keys(j, "a joint", {"name", "type", "limits"});
+            Joint joint;
+            joint.where = at(j);
+            joint.name = required(j, "name", "a joint");
+            joint.type = required(j, "type", "joint '" + joint.name.value + "'");
+            if (const YAML::Node limits = j["limits"]) {
+                if (!limits.IsSequence() || limits.size() != 2)
+                    fail(limits, "'limits' of joint '" + joint.name.value + "' must be a list [lower, upper]");
+                joint.lower = text(limits[0], "a joint limit");
+                joint.upper = text(limits[1], "a joint limit");
+            }
+            out.joints.push_back(joint);
+        }
+    }
+
+    Frame frame(const YAML::Node& f, const std::string& what) const {
+        require_map(f, what);
+        check_keys(f, what, {"name", "parent", "transform"});
+        Frame frame;
+        frame.where = at(f);
+        frame.name = required(f, "name", what);
+        const std::string named = "frame '" + frame.name.value + "'";
+        if (f["parent"]) frame.parent = required(f, "parent", named);
+        if (const auto t = optional(f, "transform", named)) frame.transform = *t;
+        else frame.transform.where = frame.where;
+        return frame;
+    }
+
+    DhTable dh_table(const YAML::Node& node) const {
+        require_map(node, "'dh'");
+        check_keys(node, "'dh'", {"convention", "parent", "rows", "tool"});
+        DhTable table;
+        table.where = at(node);
+        table.convention = required(node, "convention", "'dh'");
+        if (table.convention.value != "standard" && table.convention.value != "modified")
+            throw Error(table.convention.where, "DH convention must be 'standard' or 'modified', not '" +
+                                                    table.convention.value + "'");
+        if (const auto p = optional(node, "parent", "'dh'")) table.parent = *p;
+        else table.parent = {"world", table.where};
+        const YAML::Node rows = node["rows"];
+        if (!rows) fail(node, "'dh' needs 'rows'");
+        require_sequence(rows, "'rows' of 'dh'");
+        for (const auto& r : rows) {
+            require_map(r, "a DH row");
+            check_keys(r, "a DH row", {"joint", "type", "frame", "theta", "d", "a", "alpha", "offset"});
+            DhRow row;
+            row.where = at(r);
+            row.joint = optional(r, "joint", "a DH row");
+            row.type = optional(r, "type", "a DH row");
+            row.frame = optional(r, "frame", "a DH row");
+            row.theta = optional(r, "theta", "a DH row");
+            row.d = optional(r, "d", "a DH row");
+            row.a = optional(r, "a", "a DH row");
+            row.alpha = optional(r, "alpha", "a DH row");
+            row.offset = optional(r, "offset", "a DH row");
+            table.rows.push_back(row);
+        }
+        if (const YAML::Node tool = node["tool"]) {
+            Frame f = frame(tool, "the DH tool");
+            if (f.parent.value.size()) throw Error(f.parent.where, "the DH tool's parent is the last row's frame; remove 'parent'");
+            table.tool = f;
+        }
+        return table;
+    }
+
+    void points(const YAML::Node& node, Spec& out) const {
+        if (node.IsNull()) return;
+        require_sequence(node, "'points'");
+        for (const auto& p : node) {
+            require_map(p, "a point");
+            check_keys(p, "a point", {"name", "frame", "at"});
+            Point point;
+            point.where = at(p);
+            point.name = required(p, "name", "a point");
+            const std::string named = "point '" + point.name.value + "'";
+            point.frame = required(p, "frame", named);
+            const YAML::Node xyz = p["at"];
+            if (!xyz) fail(p, named + " needs 'at'");
+            if (!xyz.IsSequence() || xyz.size() != 3) fail(xyz, "'at' of " + named + " must be a list [x, y, z]");
+            for (int i = 0; i < 3; ++i) point.at[i] = text(xyz[i], "a coordinate of " + named);
+            out.points.push_back(point);
+        }
+    }
+
+    std::string file_;
+    std::vector<std::string> lines_;
+};
+
+}  // namespace
+
+Spec parse(const std::string& text, const std::string& file) {
+    const Reader reader(file, text);
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw Error({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+    }
+    return reader.spec(root);
+}
+
+Spec load(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error({path, 0, 0}, "cannot open the spec file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse(text.str(), path);
+}
+
+}  // namespace kingen::spec
