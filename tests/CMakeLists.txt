@@ -7,3 +7,9 @@ target_link_libraries(kingen_catch_main PUBLIC Catch2::Catch2)
 
 add_subdirectory(runtime)
 add_subdirectory(generator)
+add_subdirectory(kernels)
+
+add_test(NAME generated_is_fresh
+         COMMAND ${CMAKE_COMMAND} -DKINGEN=$<TARGET_FILE:kingen> -DSPECS=${PROJECT_SOURCE_DIR}/specs
+                 -DGENERATED=${PROJECT_SOURCE_DIR}/generated -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fresh
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)

@@ -56,6 +56,24 @@ std::string function(const model::Model& model, const derive::Kernel& k, const p
     return out;
 }
 
+// A table of the kernels of one kind by name, for callers that choose the frame or point at run time.
+std::string registry(const std::vector<derive::Kernel>& kernels, derive::Kernel::Kind kind) {
+    const bool pose = kind == derive::Kernel::Kind::pose;
+    const std::string type = pose ? "PoseKernel" : "PositionKernel";
+    std::string entries;
+    int count = 0;
+    for (const derive::Kernel& k : kernels)
+        if (k.kind == kind) entries += fmt::format("{}{{\"{}\", &{}<S>}}", count++ ? ",\n    " : "\n    ", k.target, k.function_name());
+    std::string out = fmt::format("\n// Every {} kernel by {} name.\ntemplate <class S = double>\nstruct {} {{\n", pose ? "pose" : "position",
+                                  pose ? "frame" : "point", type);
+    out += fmt::format("    std::string_view {};\n", pose ? "frame" : "point");
+    out += fmt::format("    Eigen::Matrix<S, {}> (*function)(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;\n}};\n",
+                       pose ? "4, 4" : "3, 1");
+    out += fmt::format("template <class S = double>\ninline constexpr std::array<{}<S>, {}> {} = {{{{{}}}}};\n", type, count,
+                       pose ? "pose_kernels" : "position_kernels", entries.empty() ? "" : entries + "\n");
+    return out;
+}
+
 }  // namespace
 
 std::string cpp_header(const model::Model& model, const std::vector<derive::Kernel>& kernels) {
@@ -73,6 +91,7 @@ std::string cpp_header(const model::Model& model, const std::vector<derive::Kern
     out += "};\n";
     const print_cpp::Names names = operand_names(model);
     for (const derive::Kernel& k : kernels) out += "\n" + function(model, k, names);
+    out += registry(kernels, derive::Kernel::Kind::pose) + registry(kernels, derive::Kernel::Kind::position);
     out += fmt::format("\n}}  // namespace {}\n", model.name);
     return out;
 }

@@ -1,0 +1,9 @@
+kingen: 1
+name: euler_zyz
+description: Euler angles z-y'-z'' as a product of elementary rotations (lecture, eq. 2.17)
+joints:
+  - { name: phi,   type: revolute }
+  - { name: theta, type: revolute }
+  - { name: psi,   type: revolute }
+frames:
+  - { name: body, parent: world, transform: "Rz(phi) Ry(theta) Rz(psi)" }

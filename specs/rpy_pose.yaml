@@ -1,0 +1,6 @@
+kingen: 1
+name: rpy_pose
+description: Pose from the description vector (-7, 0, 8, 0 deg, 90 deg, 90 deg), roll-pitch-yaw (Raumkinematik slides)
+joints: []
+frames:
+  - { name: object, parent: world, transform: "T(-7, 0, 8) RPY(0, deg(90), deg(90))" }

@@ -1,0 +1,1 @@
+# kernel tests: generated code against the runtime and KDL
