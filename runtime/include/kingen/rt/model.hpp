@@ -49,6 +49,9 @@ struct Model {
     // Index of the named frame / point, or -1.
     int frame_index(std::string_view name) const;
     int point_index(std::string_view name) const;
+    // Throws std::invalid_argument naming the first violation of the invariants stated above
+    // (evaluation only asserts them).
+    void validate() const;
 };
 
 }  // namespace kingen::rt

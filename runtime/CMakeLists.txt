@@ -1,0 +1,16 @@
+# kingen::runtime: numeric evaluation of a kinematic tree (Eigen only), for controllers and as the
+# reference that tests hold generated code against.
+add_library(kingen_runtime STATIC
+  src/model.cpp
+)
+add_library(kingen::runtime ALIAS kingen_runtime)
+
+target_include_directories(kingen_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>
+)
+target_link_libraries(kingen_runtime PUBLIC Eigen3::Eigen)
+target_compile_features(kingen_runtime PUBLIC cxx_std_17)
+target_compile_options(kingen_runtime PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra>)
+# Controllers are often shared-library plugins, which can only link position-independent code.
+set_target_properties(kingen_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
