@@ -1,6 +1,8 @@
 # kingen::runtime: numeric evaluation of a kinematic tree (Eigen only), for controllers and as the
 # reference that tests hold generated code against.
 add_library(kingen_runtime STATIC
+  src/data.cpp
+  src/forward_kinematics.cpp
   src/model.cpp
 )
 add_library(kingen::runtime ALIAS kingen_runtime)
