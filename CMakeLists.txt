@@ -13,6 +13,9 @@ option(KINGEN_BUILD_TESTS "Build the test suite" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(KingenGenerate)
+
 add_subdirectory(runtime)
 add_subdirectory(generator)
 
@@ -20,3 +23,4 @@ if(KINGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(examples)

@@ -134,8 +134,6 @@ Eigen::Matrix<S, 3, 1> position_hook([[maybe_unused]] const Eigen::Matrix<S, dof
     const S s3 = sin(q[2]);
     const S t4 = -s0*s3;
     const S t5 = c0*s3;
-    const S t6 = -c3*s0;
-    const S t7 = c0*c3;
     const S c8 = cos(q[3]);
     const S s8 = sin(q[3]);
     const S t9 = -c0*s8 + c8*t4;
@@ -144,9 +142,9 @@ Eigen::Matrix<S, 3, 1> position_hook([[maybe_unused]] const Eigen::Matrix<S, dof
     const S t12 = t1 + q[4]*t9;
     const S t13 = t2 + q[4]*t10;
     const S t14 = S(p.h) + q[4]*t11;
-    const S t15 = t12 - S(0.5)*t6;
-    const S t16 = t13 - S(0.5)*t7;
-    const S t17 = t14 - S(0.5)*s3;
+    const S t15 = t12 + S(0.5)*t9;
+    const S t16 = t13 + S(0.5)*t10;
+    const S t17 = t14 + S(0.5)*t11;
     Eigen::Matrix<S, 3, 1> result;
     result << t15,
              t16,

@@ -15,4 +15,4 @@ frames:
   - { name: rope,    parent: trolley, transform: "Rx(phi2 - pi/2) Rz(phi3)" }
   - { name: load,    parent: rope,    transform: "Ty(l2)" }
 points:
-  - { name: hook, frame: load, at: [0, 0, -0.5] }
+  - { name: hook, frame: load, at: [0, 0.5, 0] }   # 0.5 m further down the rope (the y axis of load)

@@ -17,7 +17,7 @@ int generate(const GenerateOptions& o, std::ostream& out) {
     for (derive::Kernel& k : derive::all_kernels(m)) kernels.push_back(opt::remove_dead_code(std::move(k)));
     const std::string path = (std::filesystem::path(o.output_dir) / (m.name + ".hpp")).string();
     emit::write_files({{path, emit::cpp_header(m, kernels)}});
-    out << "wrote " << path << " (" << kernels.size() << " functions)\n";
+    out << "wrote " << path << " (" << kernels.size() << (kernels.size() == 1 ? " function)\n" : " functions)\n");
     return 0;
 }
 
