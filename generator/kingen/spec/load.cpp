@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <initializer_list>
+#include <set>
 #include <sstream>
 
 namespace kingen::spec {
@@ -47,11 +48,13 @@ public:
         if (!node.IsSequence()) fail(node, what + " must be a list");
     }
 
-    // Rejects keys outside `allowed`, so that typos do not pass silently.
+    // Rejects keys outside `allowed`, and repeated keys, so that typos do not pass silently.
     void check_keys(const YAML::Node& map, const std::string& what,
                     std::initializer_list<const char*> allowed) const {
+        std::set<std::string> seen;
         for (const auto& entry : map) {
             const std::string key = entry.first.Scalar();
+            if (!seen.insert(key).second) fail(entry.first, "duplicate key '" + key + "' in " + what);
             bool known = false;
             for (const char* a : allowed) known = known || key == a;
             if (known) continue;
