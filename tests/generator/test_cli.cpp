@@ -1,0 +1,547 @@
+// The kingen command line end to end: the real binary's output, JSON shape, numbers, diagnostics and written files.
+#include "cli_runner.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using kingen::test::read_file;
+using kingen::test::Run;
+using kingen::test::run_kingen;
+using kingen::test::TempDir;
+using kingen::test::write_file;
+
+const std::string specs = KINGEN_SPECS_DIR;
+const std::string tower_crane = specs + "/tower_crane.yaml";
+const std::string two_link_arm = specs + "/two_link_arm.yaml";
+const std::string chained_pose = specs + "/chained_pose.yaml";
+
+constexpr double pi = 3.141592653589793238462643383279502884;
+constexpr double tolerance = 1e-12;
+
+// Within 1e-12 absolutely; Approx's default relative epsilon (about 1e-5) is switched off.
+Approx near(double expected) { return Approx(expected).epsilon(0).margin(tolerance); }
+
+// ---- A strict reader for the little JSON that `kingen eval --json` prints ----
+
+struct Json {
+    enum class Type { null, boolean, number, string, array, object };
+    Type type = Type::null;
+    bool boolean = false;
+    double number = 0;
+    std::string string;
+    std::vector<Json> array;
+    std::vector<std::pair<std::string, Json>> object;  // in document order
+
+    const Json& at(const std::string& key) const {
+        for (const auto& [k, v] : object)
+            if (k == key) return v;
+        throw std::runtime_error("no key '" + key + "'");
+    }
+    std::vector<std::string> keys() const {
+        std::vector<std::string> out;
+        for (const auto& entry : object) out.push_back(entry.first);
+        return out;
+    }
+};
+
+class JsonReader {
+public:
+    explicit JsonReader(const std::string& text) : t_(text) {}
+
+    Json document() {
+        Json v = value();
+        skip();
+        if (i_ != t_.size()) fail("text after the value");
+        return v;
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& what) const {
+        throw std::runtime_error("invalid JSON at offset " + std::to_string(i_) + ": " + what);
+    }
+    void skip() {
+        while (i_ < t_.size() && std::isspace(static_cast<unsigned char>(t_[i_]))) ++i_;
+    }
+    bool eat(char c) {
+        skip();
+        if (i_ < t_.size() && t_[i_] == c) return ++i_, true;
+        return false;
+    }
+    void expect(char c) {
+        if (!eat(c)) fail(std::string("expected '") + c + "'");
+    }
+    bool digits() {
+        const std::size_t start = i_;
+        while (i_ < t_.size() && std::isdigit(static_cast<unsigned char>(t_[i_]))) ++i_;
+        return i_ > start;
+    }
+
+    std::string string() {
+        expect('"');
+        std::string out;
+        while (true) {
+            if (i_ == t_.size()) fail("unterminated string");
+            const char c = t_[i_++];
+            if (c == '"') return out;
+            if (static_cast<unsigned char>(c) < 0x20) fail("control character in a string");
+            if (c != '\\') { out += c; continue; }
+            if (i_ == t_.size()) fail("unterminated escape");
+            const char e = t_[i_++];
+            if (e == 'n') out += '\n';
+            else if (e == 't') out += '\t';
+            else if (e == '"' || e == '\\' || e == '/') out += e;
+            else fail("unsupported escape");
+        }
+    }
+
+    // JSON's grammar exactly: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?  (no nan, inf or leading '+')
+    double number() {
+        const std::size_t start = i_;
+        if (t_[i_] == '-') ++i_;
+        if (i_ < t_.size() && t_[i_] == '0') ++i_;
+        else if (!digits()) fail("expected a value");
+        if (i_ < t_.size() && t_[i_] == '.' && (++i_, !digits())) fail("expected digits after '.'");
+        if (i_ < t_.size() && (t_[i_] == 'e' || t_[i_] == 'E')) {
+            ++i_;
+            if (i_ < t_.size() && (t_[i_] == '+' || t_[i_] == '-')) ++i_;
+            if (!digits()) fail("expected an exponent");
+        }
+        return std::stod(t_.substr(start, i_ - start));
+    }
+
+    Json value() {
+        skip();
+        if (i_ == t_.size()) fail("unexpected end");
+        Json v;
+        const char c = t_[i_];
+        if (c == '{') {
+            ++i_;
+            v.type = Json::Type::object;
+            if (!eat('}')) {
+                do {
+                    skip();
+                    std::string key = string();
+                    expect(':');
+                    v.object.emplace_back(std::move(key), value());
+                } while (eat(','));
+                expect('}');
+            }
+        } else if (c == '[') {
+            ++i_;
+            v.type = Json::Type::array;
+            if (!eat(']')) {
+                do v.array.push_back(value());
+                while (eat(','));
+                expect(']');
+            }
+        } else if (c == '"') {
+            v.type = Json::Type::string;
+            v.string = string();
+        } else if (t_.compare(i_, 4, "true") == 0 || t_.compare(i_, 5, "false") == 0) {
+            v.type = Json::Type::boolean;
+            v.boolean = t_[i_] == 't';
+            i_ += v.boolean ? 4 : 5;
+        } else if (t_.compare(i_, 4, "null") == 0) {
+            i_ += 4;
+        } else {
+            v.type = Json::Type::number;
+            v.number = number();
+        }
+        return v;
+    }
+
+    const std::string& t_;
+    std::size_t i_ = 0;
+};
+
+std::vector<double> numbers(const Json& array, std::size_t size) {
+    REQUIRE(array.type == Json::Type::array);
+    REQUIRE(array.array.size() == size);
+    std::vector<double> out;
+    for (const Json& x : array.array) {
+        REQUIRE(x.type == Json::Type::number);
+        out.push_back(x.number);
+    }
+    return out;
+}
+
+// ---- The tower crane in closed form (lecture, Aufgabe 2.6), independent of kingen ----
+
+using Mat3 = std::array<std::array<double, 3>, 3>;
+using Vec3 = std::array<double, 3>;
+
+Mat3 operator*(const Mat3& a, const Mat3& b) {
+    Mat3 c{};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 3; ++k) c[i][j] += a[i][k] * b[k][j];
+    return c;
+}
+Mat3 rot_x(double a) { return {{{1, 0, 0}, {0, std::cos(a), -std::sin(a)}, {0, std::sin(a), std::cos(a)}}}; }
+Mat3 rot_z(double a) { return {{{std::cos(a), -std::sin(a), 0}, {std::sin(a), std::cos(a), 0}, {0, 0, 1}}}; }
+
+struct Crane {
+    double phi1, l1, phi2, phi3, l2;
+    double h = 12.0;
+
+    std::string q() const {
+        char text[160];
+        std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g,%.17g,%.17g", phi1, l1, phi2, phi3, l2);
+        return text;
+    }
+    // p_load = [-s1(l1 + c3 l2 s2) - c1 l2 s3,  c1(l1 + c3 l2 s2) - l2 s1 s3,  h - c2 c3 l2]
+    Vec3 load_position() const {
+        const double s1 = std::sin(phi1), c1 = std::cos(phi1), s2 = std::sin(phi2), c2 = std::cos(phi2);
+        const double s3 = std::sin(phi3), c3 = std::cos(phi3);
+        return {-s1 * (l1 + c3 * l2 * s2) - c1 * l2 * s3, c1 * (l1 + c3 * l2 * s2) - l2 * s1 * s3, h - c2 * c3 * l2};
+    }
+    Mat3 load_rotation() const { return rot_z(phi1) * rot_x(phi2 - pi / 2) * rot_z(phi3); }
+    // The hook hangs 0.5 further down the rope (at: [0, 0.5, 0] in 'load', whose y axis is the rope).
+    Vec3 hook_position() const {
+        Crane longer = *this;
+        longer.l2 += 0.5;
+        return longer.load_position();
+    }
+};
+
+const Crane crane_poses[] = {
+    {0, 0, 0, 0, 0},
+    {0.1, 2, 0.3, 0.4, 5},
+    {-2.5, 7.25, 1.2, -0.7, 3},
+    {4.0, 29.5, -3.0, 2.2, 0.125},
+};
+
+// ---- Small helpers over the runs ----
+
+// A run that must succeed and print nothing on stderr.
+Run ok(const std::vector<std::string>& arguments) {
+    const Run run = run_kingen(arguments);
+    INFO("stderr: " << run.err);
+    REQUIRE(run.exit_code == 0);
+    CHECK(run.err.empty());
+    return run;
+}
+
+Json json(const Run& run) {
+    INFO("stdout: " << run.out);
+    try {
+        return JsonReader(run.out).document();
+    } catch (const std::exception& e) {
+        FAIL(e.what());
+    }
+    return {};
+}
+
+std::set<std::string> listing(const std::filesystem::path& dir) {
+    std::set<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) names.insert(entry.path().filename().string());
+    return names;
+}
+
+// The rows "[ a  b  c ]" of a matrix printed as text, as numbers.
+std::vector<std::vector<double>> text_matrix(const std::string& out) {
+    std::vector<std::vector<double>> rows;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);) {
+        const std::size_t open = line.find('['), close = line.rfind(']');
+        if (open == std::string::npos || close == std::string::npos) continue;
+        std::istringstream cells(line.substr(open + 1, close - open - 1));
+        std::vector<double> row;
+        for (std::string cell; cells >> cell;) row.push_back(std::stod(cell));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+bool has_line(const std::string& text, const std::string& wanted) {
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        const std::size_t first = line.find_first_not_of(' ');
+        if (first != std::string::npos && line.substr(first) == wanted) return true;
+    }
+    return false;
+}
+
+// A spec with an error at a known place: 'h' is not declared (line 6, column 50, inside the quotes).
+const std::string broken_crane = R"yaml(kingen: 1
+name: tower_crane
+joints:
+  - { name: phi1, type: revolute }
+frames:
+  - { name: tower, parent: world, transform: "Tz(h) Rz(phi1)" }
+)yaml";
+
+}  // namespace
+
+TEST_CASE("check summarises the tower crane", "[cli]") {
+    const Run run = ok({"check", tower_crane});
+    CHECK_THAT(run.out, Catch::StartsWith(tower_crane + ": ok\n"));
+    CHECK_THAT(run.out, Catch::Contains("chain 'tower_crane'"));
+    CHECK_THAT(run.out, Catch::Contains("dof: 5 — phi1 (revolute), l1 (prismatic), phi2 (revolute), phi3 (revolute), "
+                                        "l2 (prismatic)\n"));
+    CHECK_THAT(run.out, Catch::Contains("frames: 4 besides world (1 leaf)\n"));
+    CHECK_THAT(run.out, Catch::Contains("points: 1\n"));
+    CHECK_THAT(run.out, Catch::Contains("parameters: 1\n"));
+}
+
+TEST_CASE("eval --frame --json: the tower crane's load pose equals the closed form", "[cli][eval]") {
+    for (const Crane& c : crane_poses)
+        DYNAMIC_SECTION("q = " << c.q()) {
+            const Json doc = json(ok({"eval", tower_crane, "--frame", "load", "--q", c.q(), "--json"}));
+            REQUIRE(doc.type == Json::Type::object);
+            CHECK(doc.keys() == std::vector<std::string>{"frame", "pose"});
+            REQUIRE(doc.at("frame").type == Json::Type::string);
+            CHECK(doc.at("frame").string == "load");
+            const Json& pose = doc.at("pose");
+            REQUIRE(pose.type == Json::Type::array);
+            REQUIRE(pose.array.size() == 4);
+            std::vector<std::vector<double>> H;
+            for (const Json& row : pose.array) H.push_back(numbers(row, 4));
+
+            const Vec3 p = c.load_position();
+            const Mat3 R = c.load_rotation();
+            for (int i = 0; i < 3; ++i) {
+                CHECK(H[i][3] == near(p[i]));
+                for (int j = 0; j < 3; ++j) CHECK(H[i][j] == near(R[i][j]));
+            }
+            CHECK(H[3] == std::vector<double>{0, 0, 0, 1});
+        }
+}
+
+TEST_CASE("eval --point --json: the hook's position, and --param h=20 raises it by 8", "[cli][eval]") {
+    for (const Crane& c : crane_poses)
+        DYNAMIC_SECTION("q = " << c.q()) {
+            const Json doc = json(ok({"eval", tower_crane, "--point", "hook", "--q", c.q(), "--json"}));
+            REQUIRE(doc.type == Json::Type::object);
+            CHECK(doc.keys() == std::vector<std::string>{"point", "position"});
+            REQUIRE(doc.at("point").type == Json::Type::string);
+            CHECK(doc.at("point").string == "hook");
+            const std::vector<double> x = numbers(doc.at("position"), 3);
+            const Vec3 expected = c.hook_position();
+            for (int i = 0; i < 3; ++i) CHECK(x[i] == near(expected[i]));
+
+            const Json raised =
+                json(ok({"eval", tower_crane, "--point", "hook", "--q", c.q(), "--param", "h=20", "--json"}));
+            Crane higher = c;
+            higher.h = 20;
+            const std::vector<double> y = numbers(raised.at("position"), 3);
+            const Vec3 expected_higher = higher.hook_position();
+            for (int i = 0; i < 3; ++i) CHECK(y[i] == near(expected_higher[i]));
+            CHECK(y[0] == x[0]);
+            CHECK(y[1] == x[1]);
+            CHECK(y[2] - x[2] == near(8));
+        }
+}
+
+TEST_CASE("eval without --q for a chain without joints", "[cli][eval]") {
+    // H_0^2 = T(3, 3, 0) Rz(90°) T(-5, -5, 0) Rz(-180°) = Rz(-90°) with origin (8, -2, 0).
+    const Json doc = json(ok({"eval", chained_pose, "--frame", "H2", "--json"}));
+    CHECK(doc.at("frame").string == "H2");
+    REQUIRE(doc.at("pose").array.size() == 4);
+    const double expected[4][4] = {{0, 1, 0, 8}, {-1, 0, 0, -2}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+    for (int i = 0; i < 4; ++i) {
+        const std::vector<double> row = numbers(doc.at("pose").array[i], 4);
+        for (int j = 0; j < 4; ++j) CHECK(row[j] == near(expected[i][j]));
+    }
+
+    const Run text = ok({"eval", chained_pose, "--frame", "H1"});
+    CHECK_THAT(text.out, Catch::StartsWith("H_world^H1 =\n"));
+}
+
+TEST_CASE("command-line mistakes fail with exit code 1 and a clear message", "[cli][errors]") {
+    const std::string q = "0,0,0,0,0";
+    struct Case {
+        const char* what;
+        std::vector<std::string> arguments;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {"unknown frame", {"eval", tower_crane, "--frame", "hand", "--q", q}, "error: unknown frame 'hand' in chain 'tower_crane'"},
+        {"unknown point", {"eval", tower_crane, "--point", "tip", "--q", q}, "error: unknown point 'tip' in chain 'tower_crane'"},
+        {"too few joint values", {"eval", tower_crane, "--frame", "load", "--q", "1,2"},
+         "error: chain 'tower_crane' has 5 joints, --q gave 2 values"},
+        {"too many joint values", {"eval", tower_crane, "--frame", "load", "--q", "0,0,0,0,0,0"},
+         "error: chain 'tower_crane' has 5 joints, --q gave 6 values"},
+        {"--q missing", {"eval", tower_crane, "--frame", "load"}, "error: chain 'tower_crane' has 5 joints, --q gave 0 values"},
+        {"non-numeric joint value", {"eval", tower_crane, "--frame", "load", "--q", "0,x,0,0,0"},
+         "error: joint value 'x' is not a number"},
+        {"an empty joint value", {"eval", tower_crane, "--frame", "load", "--q", "0,0,,0,0"},
+         "error: joint value '' is not a number"},
+        {"unknown parameter", {"eval", tower_crane, "--frame", "load", "--q", q, "--param", "height=3"},
+         "error: unknown parameter 'height'"},
+        {"non-numeric parameter", {"eval", tower_crane, "--frame", "load", "--q", q, "--param", "h=tall"},
+         "error: parameter value 'tall' is not a number"},
+        {"parameter without '='", {"eval", tower_crane, "--frame", "load", "--q", q, "--param", "h"},
+         "error: --param takes name=value, not 'h'"},
+        {"both --frame and --point", {"eval", tower_crane, "--frame", "load", "--point", "hook", "--q", q},
+         "error: give exactly one of --frame and --point"},
+        {"print: unknown frame", {"print", two_link_arm, "--frame", "hand"}, "error: unknown frame 'hand' in chain 'two_link_arm'"},
+        {"print: unknown --from", {"print", chained_pose, "--from", "H9", "--frame", "H2"},
+         "error: unknown frame 'H9' in chain 'chained_pose'"},
+        {"a spec file that does not exist", {"check", specs + "/no_such_spec.yaml"},
+         specs + "/no_such_spec.yaml: error: cannot open the spec file"},
+    };
+    for (const Case& c : cases)
+        DYNAMIC_SECTION(c.what) {
+            const Run run = run_kingen(c.arguments);
+            INFO("stderr: " << run.err);
+            CHECK(run.exit_code == 1);
+            CHECK(run.out.empty());
+            CHECK_THAT(run.err, Catch::StartsWith("kingen: ") && Catch::EndsWith("\n"));
+            CHECK_THAT(run.err, Catch::Contains(c.message));
+        }
+}
+
+TEST_CASE("a spec with an error is reported as file:line:column by every subcommand", "[cli][errors]") {
+    const TempDir dir;
+    const std::string spec = dir / "broken.yaml";
+    write_file(spec, broken_crane);
+    const std::string expected = "kingen: " + spec + ":6:50: error: undefined symbol 'h'\n";
+    const std::string out = dir / "out";
+    const std::vector<std::vector<std::string>> commands = {
+        {"check", spec}, {"print", spec}, {"generate", spec, "-o", out}, {"eval", spec, "--frame", "tower", "--q", "0"}};
+    for (const std::vector<std::string>& command : commands)
+        DYNAMIC_SECTION(command[0]) {
+            const Run run = run_kingen(command);
+            CHECK(run.exit_code == 1);
+            CHECK(run.out.empty());
+            CHECK(run.err == expected);
+        }
+    CHECK(!std::filesystem::exists(out));
+}
+
+TEST_CASE("usage errors from the option parser exit non-zero", "[cli][errors]") {
+    const Run bad_format = run_kingen({"print", two_link_arm, "--format", "html"});
+    CHECK(bad_format.exit_code != 0);
+    CHECK(bad_format.out.empty());
+    CHECK_THAT(bad_format.err, Catch::Contains("html"));
+
+    const Run no_subcommand = run_kingen({});
+    CHECK(no_subcommand.exit_code != 0);
+    CHECK_THAT(no_subcommand.err, Catch::Contains("subcommand"));
+}
+
+TEST_CASE("print: compact trigonometry for the two-link arm", "[cli][print]") {
+    const Run run = ok({"print", two_link_arm});
+    CHECK_THAT(run.out, Catch::Contains("H_world^tip"));
+    CHECK_THAT(run.out, Catch::Contains("cos(phi1 + phi2)"));
+    CHECK_THAT(run.out, Catch::Contains("sin(phi1 + phi2)"));
+    CHECK_THAT(run.out, Catch::Contains("l1*cos(phi1) + l2*cos(phi1 + phi2)"));
+    CHECK_THAT(run.out, Catch::Contains("l1*sin(phi1) + lc2*sin(phi1 + phi2)"));
+    for (const char* expanded : {"cos(phi1)*cos(phi2)", "sin(phi1)*sin(phi2)", "cos(phi2)*cos(phi1)",
+                                 "cos(phi1)*sin(phi2)", "sin(phi1)*cos(phi2)"})
+        CHECK_THAT(run.out, !Catch::Contains(expanded));
+}
+
+TEST_CASE("print --abbrev: c_phi12 and its legend", "[cli][print]") {
+    const Run run = ok({"print", two_link_arm, "--abbrev"});
+    CHECK_THAT(run.out, Catch::Contains("c_phi12"));
+    CHECK_THAT(run.out, Catch::Contains("s_phi12"));
+    CHECK(has_line(run.out, "where"));
+    CHECK(has_line(run.out, "c_phi12 = cos(phi1 + phi2)"));
+    CHECK(has_line(run.out, "s_phi12 = sin(phi1 + phi2)"));
+    CHECK(has_line(run.out, "c_phi1 = cos(phi1)"));
+    // Above the legend, only abbreviations.
+    const std::string matrices = run.out.substr(0, run.out.find("\nwhere\n"));
+    CHECK_THAT(matrices, !Catch::Contains("cos("));
+    CHECK_THAT(matrices, !Catch::Contains("sin("));
+}
+
+TEST_CASE("print --format latex", "[cli][print]") {
+    const Run run = ok({"print", two_link_arm, "--format", "latex"});
+    CHECK_THAT(run.out, Catch::Contains("\\begin{bmatrix}"));
+    CHECK_THAT(run.out, Catch::Contains("\\end{bmatrix}"));
+    CHECK_THAT(run.out, Catch::Contains("\\varphi_{1}"));
+    CHECK_THAT(run.out, Catch::Contains("\\cos(\\varphi_{1} + \\varphi_{2})"));
+    CHECK_THAT(run.out, !Catch::Contains("phi1"));
+}
+
+TEST_CASE("print --from H1 --frame H2: H_1^2 of the chained pose", "[cli][print]") {
+    // H_1^2 = T(-5, -5, 0) Rz(-180°), exactly.
+    const Run run = ok({"print", chained_pose, "--from", "H1", "--frame", "H2"});
+    CHECK_THAT(run.out, Catch::StartsWith("H_H1^H2 =\n"));
+    const std::vector<std::vector<double>> expected = {{-1, 0, 0, -5}, {0, -1, 0, -5}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+    CHECK(text_matrix(run.out) == expected);
+}
+
+TEST_CASE("generate writes <name>.hpp and nothing else", "[cli][generate]") {
+    const TempDir dir;
+    const Run run = ok({"generate", tower_crane, "-o", dir.path().string()});
+    CHECK_THAT(run.out, Catch::Contains("wrote " + (dir / "tower_crane.hpp")));
+    CHECK(listing(dir.path()) == std::set<std::string>{"tower_crane.hpp"});
+    const std::string header = read_file(dir / "tower_crane.hpp");
+    CHECK_THAT(header, Catch::Contains("#pragma once"));
+    CHECK_THAT(header, Catch::Contains("namespace tower_crane"));
+}
+
+TEST_CASE("generate creates a missing output directory", "[cli][generate]") {
+    const TempDir dir;
+    ok({"generate", two_link_arm, "-o", dir / "a/b"});
+    CHECK(listing(dir / "a/b") == std::set<std::string>{"two_link_arm.hpp"});
+}
+
+TEST_CASE("generate is deterministic: twice gives byte-identical files", "[cli][generate]") {
+    for (const char* name : {"tower_crane", "two_link_arm", "chained_pose", "ur5", "panda"})
+        DYNAMIC_SECTION(name) {
+            const TempDir first, second;
+            const std::string spec = specs + "/" + name + ".yaml", file = std::string(name) + ".hpp";
+            ok({"generate", spec, "-o", first.path().string()});
+            const std::string once = read_file(first / file);
+            REQUIRE(!once.empty());
+            ok({"generate", spec, "-o", first.path().string()});  // over the existing file
+            ok({"generate", spec, "-o", second.path().string()});
+            CHECK(read_file(first / file) == once);
+            CHECK(read_file(second / file) == once);
+            CHECK(listing(first.path()) == std::set<std::string>{file});
+        }
+}
+
+TEST_CASE("generate with a bad spec leaves the output directory untouched", "[cli][generate][errors]") {
+    const TempDir dir, sources;
+    ok({"generate", tower_crane, "-o", dir.path().string()});
+    write_file(dir / "notes.txt", "keep me\n");
+    const std::string before = read_file(dir / "tower_crane.hpp");
+
+    const std::string spec = sources / "tower_crane.yaml";  // same chain name, so the same target file
+    write_file(spec, broken_crane);
+    const Run run = run_kingen({"generate", spec, "-o", dir.path().string()});
+    CHECK(run.exit_code == 1);
+    CHECK(run.out.empty());
+    CHECK(run.err == "kingen: " + spec + ":6:50: error: undefined symbol 'h'\n");
+    CHECK(listing(dir.path()) == std::set<std::string>{"notes.txt", "tower_crane.hpp"});
+    CHECK(read_file(dir / "tower_crane.hpp") == before);
+    CHECK(read_file(dir / "notes.txt") == "keep me\n");
+}
+
+TEST_CASE("generate that cannot write its file leaves no temporary behind", "[cli][generate][errors]") {
+    SECTION("the target path is a directory") {
+        const TempDir dir;
+        std::filesystem::create_directory(dir / "tower_crane.hpp");
+        const Run run = run_kingen({"generate", tower_crane, "-o", dir.path().string()});
+        INFO("stderr: " << run.err);
+        CHECK(run.exit_code == 1);
+        CHECK_THAT(run.err, Catch::StartsWith("kingen: ") && Catch::Contains("error: cannot write output"));
+        CHECK(listing(dir.path()) == std::set<std::string>{"tower_crane.hpp"});
+        CHECK(std::filesystem::is_empty(dir / "tower_crane.hpp"));
+    }
+    SECTION("the output directory is below a regular file") {
+        const TempDir dir;
+        write_file(dir / "plain", "x");
+        const Run run = run_kingen({"generate", tower_crane, "-o", dir / "plain/out"});
+        CHECK(run.exit_code == 1);
+        CHECK_THAT(run.err, Catch::Contains("error: cannot write output"));
+        CHECK(listing(dir.path()) == std::set<std::string>{"plain"});
+    }
+}
