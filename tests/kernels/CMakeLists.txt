@@ -1,1 +1,35 @@
-# kernel tests: generated code against the runtime and KDL
+# kernel tests: freshly generated code for every spec against the runtime (double, float, AutoDiff),
+# and the UR5 and Panda against KDL chains built from the makers' DH tables.
+set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(GLOB specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.yaml)
+set(spec_tests "")
+set(spec_kinematics "")
+foreach(spec IN LISTS specs)
+  # Header and namespace are named after the spec's `name:` line, as in kingen_add_kinematics.
+  file(STRINGS ${spec} name_line REGEX "^name:")
+  string(REGEX REPLACE "^name:[ \t]*([A-Za-z_][A-Za-z0-9_]*).*$" "\\1" NAME "${name_line}")
+  set(SPEC ${spec})
+  kingen_add_kinematics(kernels_${NAME} SPEC ${spec} OUTPUT_DIR ${generated_dir})
+  configure_file(kernel_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/kernel_test_${NAME}.cpp @ONLY)
+  list(APPEND spec_tests ${CMAKE_CURRENT_BINARY_DIR}/kernel_test_${NAME}.cpp)
+  list(APPEND spec_kinematics kernels_${NAME})
+endforeach()
+
+add_executable(kernel_tests ${spec_tests})
+target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kernel_tests PRIVATE ${spec_kinematics} kingen_generator kingen_catch_main)
+target_compile_options(kernel_tests PRIVATE -Wall -Wextra)
+catch_discover_tests(kernel_tests)
+
+find_package(orocos_kdl REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+add_executable(kernel_kdl_tests test_kdl.cpp)
+target_include_directories(kernel_kdl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(kernel_kdl_tests PRIVATE kernels_ur5 kernels_panda kingen_generator kingen_catch_main
+                                               ${orocos_kdl_LIBRARIES} PkgConfig::URDFDOM)
+# shared/ (robot descriptions) sits beside the clone, locally and in CI.
+target_compile_definitions(kernel_kdl_tests PRIVATE KINGEN_SPECS_DIR="${PROJECT_SOURCE_DIR}/specs"
+                                                    KINGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_compile_options(kernel_kdl_tests PRIVATE -Wall -Wextra)
+catch_discover_tests(kernel_kdl_tests)

@@ -1,0 +1,138 @@
+// UR5 and Panda pose kernels against KDL chains built here from the makers' published DH tables (not from
+// kingen's specs), and the Panda against its URDF from example-robot-data (../shared/robots/panda.urdf).
+#include "panda.hpp"
+#include "ur5.hpp"
+
+#include "test_support.hpp"
+
+#include "kingen/model/build.hpp"
+
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jntarray.hpp>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace kt = kingen::kernel_tests;
+
+namespace {
+
+constexpr double pi = EIGEN_PI;
+
+// UR5, standard DH (Universal Robots): each segment is Rz(q) Tz(d) Tx(a) Rx(alpha).
+KDL::Chain ur5_dh_chain() {
+    const double a[] = {0, -0.425, -0.39225, 0, 0, 0};
+    const double d[] = {0.089159, 0, 0, 0.10915, 0.09465, 0.0823};
+    const double alpha[] = {pi / 2, 0, 0, pi / 2, -pi / 2, 0};
+    KDL::Chain chain;
+    for (int i = 0; i < 6; ++i)
+        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(a[i], alpha[i], d[i], 0)));
+    return chain;
+}
+
+// Panda, modified (Craig) DH (Franka): Rx(alpha) Tx(a) Rz(q) Tz(d) per joint. KDL segments start with their
+// joint, so Rx(alpha) Tx(a) is a fixed segment before a RotZ segment ending in Tz(d); then the flange Tz(0.107).
+KDL::Chain panda_dh_chain() {
+    const double a[] = {0, 0, 0, 0.0825, -0.0825, 0, 0.088};
+    const double d[] = {0.333, 0, 0.316, 0, 0.384, 0, 0};
+    const double alpha[] = {0, -pi / 2, pi / 2, pi / 2, -pi / 2, pi / 2, pi / 2};
+    KDL::Chain chain;
+    for (int i = 0; i < 7; ++i) {
+        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), KDL::Frame::DH_Craig1989(a[i], alpha[i], 0, 0)));
+        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(0, 0, d[i]))));
+    }
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), KDL::Frame(KDL::Vector(0, 0, 0.107))));
+    return chain;
+}
+
+// The URDF's joints from `root` to `tip`: each joint's origin as a fixed segment, then its rotation.
+KDL::Chain urdf_chain(const std::string& path, const std::string& root, const std::string& tip) {
+    INFO("URDF file " << path << " (CI keeps shared/ beside the clone)");
+    REQUIRE(std::filesystem::exists(path));
+    const urdf::ModelInterfaceSharedPtr robot = urdf::parseURDFFile(path);
+    REQUIRE(robot);
+    std::vector<urdf::JointConstSharedPtr> joints;  // tip to root
+    for (urdf::LinkConstSharedPtr link = robot->getLink(tip); link && link->name != root; link = link->getParent()) {
+        REQUIRE(link->parent_joint);
+        joints.push_back(link->parent_joint);
+    }
+    KDL::Chain chain;
+    for (auto joint = joints.rbegin(); joint != joints.rend(); ++joint) {
+        const urdf::Pose& o = (*joint)->parent_to_joint_origin_transform;
+        const KDL::Rotation rotation = KDL::Rotation::Quaternion(o.rotation.x, o.rotation.y, o.rotation.z, o.rotation.w);
+        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed),
+                                      KDL::Frame(rotation, KDL::Vector(o.position.x, o.position.y, o.position.z))));
+        if ((*joint)->type == urdf::Joint::FIXED) continue;
+        REQUIRE((*joint)->type == urdf::Joint::REVOLUTE);
+        const urdf::Vector3& axis = (*joint)->axis;
+        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Vector::Zero(), KDL::Vector(axis.x, axis.y, axis.z), KDL::Joint::RotAxis)));
+    }
+    return chain;
+}
+
+Eigen::Matrix<double, 3, 4> top_rows(const KDL::Frame& f) {
+    Eigen::Matrix<double, 3, 4> m;
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) m(r, c) = f.M(r, c);
+        m(r, 3) = f.p(r);
+    }
+    return m;
+}
+
+// The named pose kernels against KDL's pose after the given number of segments, on all 12 non-constant
+// entries, at random configurations within the spec's joint limits (the spec supplies only the limits).
+template <class PoseKernels>
+void check_against_kdl(const KDL::Chain& chain, const PoseKernels& kernels,
+                       const std::vector<std::pair<std::string, unsigned>>& frames_at_segment, const std::string& spec) {
+    const kingen::model::Model m = kingen::model::load(spec);
+    REQUIRE(chain.getNrOfJoints() == static_cast<unsigned>(m.dof()));
+    std::vector<decltype(kernels[0].function)> functions;
+    for (const auto& [frame, segment] : frames_at_segment) {
+        const auto k = std::find_if(kernels.begin(), kernels.end(), [&](const auto& k) { return k.frame == frame; });
+        INFO("frame " << frame);
+        REQUIRE(k != kernels.end());
+        REQUIRE(segment <= chain.getNrOfSegments());
+        functions.push_back(k->function);
+    }
+    KDL::ChainFkSolverPos_recursive solver(chain);
+    KDL::JntArray joints(chain.getNrOfJoints());
+    KDL::Frame pose;
+    kt::ConfigurationSampler sample(m);
+    kt::Worst worst;
+    for (int n = 0; n < kt::configurations; ++n) {
+        const Eigen::VectorXd q = sample();
+        joints.data = q;
+        for (std::size_t i = 0; i < functions.size(); ++i) {
+            REQUIRE(solver.JntToCart(joints, pose, static_cast<int>(frames_at_segment[i].second)) >= 0);
+            worst.update(kt::deviation(functions[i](q, {}).template topRows<3>(), top_rows(pose)),
+                         "pose_" + frames_at_segment[i].first, q);
+        }
+    }
+    kt::report("pose kernels vs KDL", worst, 1e-12);
+}
+
+const std::string specs = KINGEN_SPECS_DIR;
+
+}  // namespace
+
+TEST_CASE("ur5: pose kernels of tool0 and every intermediate frame equal KDL's standard DH chain", "[kernels][kdl]") {
+    check_against_kdl(ur5_dh_chain(), ur5::pose_kernels<double>,
+                      {{"shoulder", 1}, {"upper_arm", 2}, {"forearm", 3}, {"wrist_1", 4}, {"wrist_2", 5}, {"tool0", 6}},
+                      specs + "/ur5.yaml");
+}
+
+TEST_CASE("panda: flange pose kernel equals KDL's modified DH chain", "[kernels][kdl]") {
+    const KDL::Chain chain = panda_dh_chain();
+    check_against_kdl(chain, panda::pose_kernels<double>, {{"flange", chain.getNrOfSegments()}}, specs + "/panda.yaml");
+}
+
+TEST_CASE("panda: flange pose kernel equals KDL's chain from the URDF's panda_link8", "[kernels][kdl][urdf]") {
+    const KDL::Chain chain = urdf_chain(KINGEN_SHARED_DIR "/robots/panda.urdf", "panda_link0", "panda_link8");
+    check_against_kdl(chain, panda::pose_kernels<double>, {{"flange", chain.getNrOfSegments()}}, specs + "/panda.yaml");
+}
