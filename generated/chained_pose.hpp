@@ -18,35 +18,35 @@ inline constexpr std::array<std::string_view, dof> joint_names = {};
 struct Params {
 };
 
-// H_world^H1: pose of frame 'H1' in world coordinates (world -> H1).
+// H_world^H1: the pose of frame 'H1' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_H1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                [[maybe_unused]] const Params& p = {}) noexcept {
     using std::cos;
     using std::sin;
-    Eigen::Matrix<S, 4, 4> result;
-    result << S(0), S(-1), S(0), S(3),
-             S(1), S(0), S(0), S(3),
-             S(0), S(0), S(1), S(0),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << S(0), S(-1), S(0), S(3),
+         S(1), S(0), S(0), S(3),
+         S(0), S(0), S(1), S(0),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^H2: pose of frame 'H2' in world coordinates (world -> H1 -> H2).
+// H_world^H2: the pose of frame 'H2' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_H2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                [[maybe_unused]] const Params& p = {}) noexcept {
     using std::cos;
     using std::sin;
-    Eigen::Matrix<S, 4, 4> result;
-    result << S(0), S(1), S(0), S(8),
-             S(-1), S(0), S(0), S(-2),
-             S(0), S(0), S(1), S(0),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << S(0), S(1), S(0), S(8),
+         S(-1), S(0), S(0), S(-2),
+         S(0), S(0), S(1), S(0),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// Every pose kernel by frame name.
+// Every kernel of a kind by frame or point name.
 template <class S = double>
 struct PoseKernel {
     std::string_view frame;
@@ -58,7 +58,6 @@ inline constexpr std::array<PoseKernel<S>, 2> pose_kernels = {{
     {"H2", &pose_H2<S>}
 }};
 
-// Every position kernel by point name.
 template <class S = double>
 struct PositionKernel {
     std::string_view point;

@@ -18,7 +18,7 @@ inline constexpr std::array<std::string_view, dof> joint_names = {"phi", "theta"
 struct Params {
 };
 
-// H_world^body: pose of frame 'body' in world coordinates (world -> body).
+// H_world^body: the pose of frame 'body' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
@@ -40,15 +40,141 @@ Eigen::Matrix<S, 4, 4> pose_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
     const S t10 = -c6*s0 - s6*t2;
     const S t11 = c0*c6 - s6*t3;
     const S t12 = s1*s6;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t7, t10, t4, S(0),
-             t8, t11, t5, S(0),
-             t9, t12, c1, S(0),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t7, t10, t4, S(0),
+         t8, t11, t5, S(0),
+         t9, t12, c1, S(0),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// Every pose kernel by frame name.
+// the geometric Jacobian [J_v; J_w] of the origin of frame 'body', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                       [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t4 = c0*s1;
+    const S t5 = s0*s1;
+    Eigen::Matrix<S, 6, dof> J;
+    J << S(0), S(0), S(0),
+         S(0), S(0), S(0),
+         S(0), S(0), S(0),
+         S(0), -s0, t4,
+         S(0), c0, t5,
+         S(1), S(0), c1;
+    return J;
+}
+
+// the geometric Jacobian of frame 'body' in its own coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> body_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                            [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = c0*s1;
+    const S t5 = s0*s1;
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S t7 = c6*t2 - s0*s6;
+    const S t8 = c0*s6 + c6*t3;
+    const S t9 = -c6*s1;
+    const S t10 = -c6*s0 - s6*t2;
+    const S t11 = c0*c6 - s6*t3;
+    const S t12 = s1*s6;
+    const S t13 = c0*t8 - s0*t7;
+    const S t14 = c0*t11 - s0*t10;
+    const S t15 = c0*t5 - s0*t4;
+    const S t16 = c1*t9 + t4*t7 + t5*t8;
+    const S t17 = c1*t12 + t10*t4 + t11*t5;
+    const S t18 = (c1*c1) + (t4*t4) + (t5*t5);
+    Eigen::Matrix<S, 6, dof> J;
+    J << S(0), S(0), S(0),
+         S(0), S(0), S(0),
+         S(0), S(0), S(0),
+         t9, t13, t16,
+         t12, t14, t17,
+         c1, t15, t18;
+    return J;
+}
+
+// J̇(q, q̇)·q̇ of the origin of frame 'body', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t4 = c0*s1;
+    const S t5 = s0*s1;
+    const S t6 = -c0*qd[0]*qd[1];
+    const S t7 = -qd[0]*s0*qd[1];
+    const S t8 = -s0*qd[1];
+    const S t9 = c0*qd[1];
+    const S t10 = t6 + c1*qd[2]*t9 - qd[0]*qd[2]*t5;
+    const S t11 = t7 - c1*qd[2]*t8 + qd[0]*qd[2]*t4;
+    const S t12 = -qd[2]*t4*t9 + qd[2]*t5*t8;
+    Eigen::Matrix<S, 6, 1> a;
+    a << S(0),
+         S(0),
+         S(0),
+         t10,
+         t11,
+         t12;
+    return a;
+}
+
+// the pose H and the Jacobian J of the origin of frame 'body', sharing all work.
+template <class S = double>
+void pose_and_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                            Eigen::Matrix<S, 4, 4>& H,
+                            Eigen::Matrix<S, 6, dof>& J,
+                            [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = c0*s1;
+    const S t5 = s0*s1;
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S t7 = c6*t2 - s0*s6;
+    const S t8 = c0*s6 + c6*t3;
+    const S t9 = -c6*s1;
+    const S t10 = -c6*s0 - s6*t2;
+    const S t11 = c0*c6 - s6*t3;
+    const S t12 = s1*s6;
+    H << t7, t10, t4, S(0),
+         t8, t11, t5, S(0),
+         t9, t12, c1, S(0),
+         S(0), S(0), S(0), S(1);
+    J << S(0), S(0), S(0),
+         S(0), S(0), S(0),
+         S(0), S(0), S(0),
+         S(0), -s0, t4,
+         S(0), c0, t5,
+         S(1), S(0), c1;
+}
+
+// Every kernel of a kind by frame or point name.
 template <class S = double>
 struct PoseKernel {
     std::string_view frame;
@@ -59,7 +185,6 @@ inline constexpr std::array<PoseKernel<S>, 1> pose_kernels = {{
     {"body", &pose_body<S>}
 }};
 
-// Every position kernel by point name.
 template <class S = double>
 struct PositionKernel {
     std::string_view point;
@@ -67,5 +192,25 @@ struct PositionKernel {
 };
 template <class S = double>
 inline constexpr std::array<PositionKernel<S>, 0> position_kernels = {{}};
+
+template <class S = double>
+struct JacobianKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, dof> (*function)(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianKernel<S>, 1> jacobian_kernels = {{
+    {"body", &jacobian_body<S>}
+}};
+
+template <class S = double>
+struct JacobianDotKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, 1> (*function)(const Eigen::Matrix<S, dof, 1>&, const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianDotKernel<S>, 1> jacobian_dot_qdot_kernels = {{
+    {"body", &jacobian_dot_qdot_body<S>}
+}};
 
 }  // namespace euler_zyz

@@ -18,7 +18,7 @@ inline constexpr std::array<std::string_view, dof> joint_names = {"joint1", "joi
 struct Params {
 };
 
-// H_world^link1: pose of frame 'link1' in world coordinates (world -> link1).
+// H_world^link1: the pose of frame 'link1' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -26,15 +26,15 @@ Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     using std::sin;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    Eigen::Matrix<S, 4, 4> result;
-    result << c0, -s0, S(0), S(0),
-             s0, c0, S(0), S(0),
-             S(0), S(0), S(1), S(0.333),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << c0, -s0, S(0), S(0),
+         s0, c0, S(0), S(0),
+         S(0), S(0), S(1), S(0.333),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^link2: pose of frame 'link2' in world coordinates (world -> link1 -> link2).
+// H_world^link2: the pose of frame 'link2' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -48,15 +48,15 @@ Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t2, t4, -s0, S(0),
-             t3, t5, c0, S(0),
-             -s1, -c1, S(0), S(0.333),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t2, t4, -s0, S(0),
+         t3, t5, c0, S(0),
+         -s1, -c1, S(0), S(0.333),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^link3: pose of frame 'link3' in world coordinates (world -> link1 -> link2 -> link3).
+// H_world^link3: the pose of frame 'link3' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link3([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -74,22 +74,23 @@ Eigen::Matrix<S, 4, 4> pose_link3([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
-    const S t9 = S(0.316)*c1 + S(0.333);
-    const S t10 = c6*t2 - s0*s6;
-    const S t11 = c0*s6 + c6*t3;
-    const S t12 = -c6*s1;
-    const S t13 = -c6*s0 - s6*t2;
-    const S t14 = c0*c6 - s6*t3;
-    const S t15 = s1*s6;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t10, t13, -t4, t7,
-             t11, t14, -t5, t8,
-             t12, t15, c1, t9,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t9 = S(0.316)*c1;
+    const S t10 = t9 + S(0.333);
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t11, t14, -t4, t7,
+         t12, t15, -t5, t8,
+         t13, t16, c1, t10,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^link4: pose of frame 'link4' in world coordinates (world -> link1 -> link2 -> link3 -> link4).
+// H_world^link4: the pose of frame 'link4' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -107,33 +108,37 @@ Eigen::Matrix<S, 4, 4> pose_link4([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
-    const S t9 = S(0.316)*c1 + S(0.333);
-    const S t10 = c6*t2 - s0*s6;
-    const S t11 = c0*s6 + c6*t3;
-    const S t12 = -c6*s1;
-    const S t13 = -c6*s0 - s6*t2;
-    const S t14 = c0*c6 - s6*t3;
-    const S t15 = s1*s6;
-    const S t16 = t7 + S(0.0825)*t10;
-    const S t17 = t8 + S(0.0825)*t11;
-    const S t18 = t9 + S(0.0825)*t12;
-    const S c19 = cos(q[3]);
-    const S s19 = sin(q[3]);
-    const S t20 = c19*t10 - s19*t4;
-    const S t21 = c19*t11 - s19*t5;
-    const S t22 = c1*s19 + c19*t12;
-    const S t23 = -c19*t4 - s19*t10;
-    const S t24 = -c19*t5 - s19*t11;
-    const S t25 = c1*c19 - s19*t12;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t20, t23, -t13, t16,
-             t21, t24, -t14, t17,
-             t22, t25, -t15, t18,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t9 = S(0.316)*c1;
+    const S t10 = t9 + S(0.333);
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S t17 = S(0.0825)*t11;
+    const S t18 = t17 + t7;
+    const S t19 = S(0.0825)*t12;
+    const S t20 = t19 + t8;
+    const S t21 = S(0.0825)*t13;
+    const S t22 = t10 + t21;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t24, t27, -t14, t18,
+         t25, t28, -t15, t20,
+         t26, t29, -t16, t22,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^link5: pose of frame 'link5' in world coordinates (world -> link1 -> link2 -> link3 -> link4 -> link5).
+// H_world^link5: the pose of frame 'link5' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link5([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -151,47 +156,57 @@ Eigen::Matrix<S, 4, 4> pose_link5([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
-    const S t9 = S(0.316)*c1 + S(0.333);
-    const S t10 = c6*t2 - s0*s6;
-    const S t11 = c0*s6 + c6*t3;
-    const S t12 = -c6*s1;
-    const S t13 = -c6*s0 - s6*t2;
-    const S t14 = c0*c6 - s6*t3;
-    const S t15 = s1*s6;
-    const S t16 = t7 + S(0.0825)*t10;
-    const S t17 = t8 + S(0.0825)*t11;
-    const S t18 = t9 + S(0.0825)*t12;
-    const S c19 = cos(q[3]);
-    const S s19 = sin(q[3]);
-    const S t20 = c19*t10 - s19*t4;
-    const S t21 = c19*t11 - s19*t5;
-    const S t22 = c1*s19 + c19*t12;
-    const S t23 = -c19*t4 - s19*t10;
-    const S t24 = -c19*t5 - s19*t11;
-    const S t25 = c1*c19 - s19*t12;
-    const S t26 = t16 - S(0.0825)*t20;
-    const S t27 = t17 - S(0.0825)*t21;
-    const S t28 = t18 - S(0.0825)*t22;
-    const S c29 = cos(q[4]);
-    const S s29 = sin(q[4]);
-    const S t30 = t26 + S(0.384)*t23;
-    const S t31 = t27 + S(0.384)*t24;
-    const S t32 = t28 + S(0.384)*t25;
-    const S t33 = c29*t20 + s29*t13;
-    const S t34 = c29*t21 + s29*t14;
-    const S t35 = c29*t22 + s29*t15;
-    const S t36 = c29*t13 - s29*t20;
-    const S t37 = c29*t14 - s29*t21;
-    const S t38 = c29*t15 - s29*t22;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t33, t36, t23, t30,
-             t34, t37, t24, t31,
-             t35, t38, t25, t32,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t9 = S(0.316)*c1;
+    const S t10 = t9 + S(0.333);
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S t17 = S(0.0825)*t11;
+    const S t18 = t17 + t7;
+    const S t19 = S(0.0825)*t12;
+    const S t20 = t19 + t8;
+    const S t21 = S(0.0825)*t13;
+    const S t22 = t10 + t21;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    const S t30 = -S(0.0825)*t24;
+    const S t31 = t18 + t30;
+    const S t32 = -S(0.0825)*t25;
+    const S t33 = t20 + t32;
+    const S t34 = -S(0.0825)*t26;
+    const S t35 = t22 + t34;
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S t37 = S(0.384)*t27;
+    const S t38 = t31 + t37;
+    const S t39 = S(0.384)*t28;
+    const S t40 = t33 + t39;
+    const S t41 = S(0.384)*t29;
+    const S t42 = t35 + t41;
+    const S t43 = c36*t24 + s36*t14;
+    const S t44 = c36*t25 + s36*t15;
+    const S t45 = c36*t26 + s36*t16;
+    const S t46 = c36*t14 - s36*t24;
+    const S t47 = c36*t15 - s36*t25;
+    const S t48 = c36*t16 - s36*t26;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t43, t46, t27, t38,
+         t44, t47, t28, t40,
+         t45, t48, t29, t42,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^link6: pose of frame 'link6' in world coordinates (world -> link1 -> link2 -> link3 -> link4 -> link5 -> link6).
+// H_world^link6: the pose of frame 'link6' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link6([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -209,55 +224,65 @@ Eigen::Matrix<S, 4, 4> pose_link6([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
-    const S t9 = S(0.316)*c1 + S(0.333);
-    const S t10 = c6*t2 - s0*s6;
-    const S t11 = c0*s6 + c6*t3;
-    const S t12 = -c6*s1;
-    const S t13 = -c6*s0 - s6*t2;
-    const S t14 = c0*c6 - s6*t3;
-    const S t15 = s1*s6;
-    const S t16 = t7 + S(0.0825)*t10;
-    const S t17 = t8 + S(0.0825)*t11;
-    const S t18 = t9 + S(0.0825)*t12;
-    const S c19 = cos(q[3]);
-    const S s19 = sin(q[3]);
-    const S t20 = c19*t10 - s19*t4;
-    const S t21 = c19*t11 - s19*t5;
-    const S t22 = c1*s19 + c19*t12;
-    const S t23 = -c19*t4 - s19*t10;
-    const S t24 = -c19*t5 - s19*t11;
-    const S t25 = c1*c19 - s19*t12;
-    const S t26 = t16 - S(0.0825)*t20;
-    const S t27 = t17 - S(0.0825)*t21;
-    const S t28 = t18 - S(0.0825)*t22;
-    const S c29 = cos(q[4]);
-    const S s29 = sin(q[4]);
-    const S t30 = t26 + S(0.384)*t23;
-    const S t31 = t27 + S(0.384)*t24;
-    const S t32 = t28 + S(0.384)*t25;
-    const S t33 = c29*t20 + s29*t13;
-    const S t34 = c29*t21 + s29*t14;
-    const S t35 = c29*t22 + s29*t15;
-    const S t36 = c29*t13 - s29*t20;
-    const S t37 = c29*t14 - s29*t21;
-    const S t38 = c29*t15 - s29*t22;
-    const S c39 = cos(q[5]);
-    const S s39 = sin(q[5]);
-    const S t40 = c39*t33 + s39*t23;
-    const S t41 = c39*t34 + s39*t24;
-    const S t42 = c39*t35 + s39*t25;
-    const S t43 = c39*t23 - s39*t33;
-    const S t44 = c39*t24 - s39*t34;
-    const S t45 = c39*t25 - s39*t35;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t40, t43, -t36, t30,
-             t41, t44, -t37, t31,
-             t42, t45, -t38, t32,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t9 = S(0.316)*c1;
+    const S t10 = t9 + S(0.333);
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S t17 = S(0.0825)*t11;
+    const S t18 = t17 + t7;
+    const S t19 = S(0.0825)*t12;
+    const S t20 = t19 + t8;
+    const S t21 = S(0.0825)*t13;
+    const S t22 = t10 + t21;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    const S t30 = -S(0.0825)*t24;
+    const S t31 = t18 + t30;
+    const S t32 = -S(0.0825)*t25;
+    const S t33 = t20 + t32;
+    const S t34 = -S(0.0825)*t26;
+    const S t35 = t22 + t34;
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S t37 = S(0.384)*t27;
+    const S t38 = t31 + t37;
+    const S t39 = S(0.384)*t28;
+    const S t40 = t33 + t39;
+    const S t41 = S(0.384)*t29;
+    const S t42 = t35 + t41;
+    const S t43 = c36*t24 + s36*t14;
+    const S t44 = c36*t25 + s36*t15;
+    const S t45 = c36*t26 + s36*t16;
+    const S t46 = c36*t14 - s36*t24;
+    const S t47 = c36*t15 - s36*t25;
+    const S t48 = c36*t16 - s36*t26;
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S t50 = c49*t43 + s49*t27;
+    const S t51 = c49*t44 + s49*t28;
+    const S t52 = c49*t45 + s49*t29;
+    const S t53 = c49*t27 - s49*t43;
+    const S t54 = c49*t28 - s49*t44;
+    const S t55 = c49*t29 - s49*t45;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t50, t53, -t46, t38,
+         t51, t54, -t47, t40,
+         t52, t55, -t48, t42,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^link7: pose of frame 'link7' in world coordinates (world -> link1 -> link2 -> link3 -> link4 -> link5 -> link6 -> link7).
+// H_world^link7: the pose of frame 'link7' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -275,66 +300,79 @@ Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
-    const S t9 = S(0.316)*c1 + S(0.333);
-    const S t10 = c6*t2 - s0*s6;
-    const S t11 = c0*s6 + c6*t3;
-    const S t12 = -c6*s1;
-    const S t13 = -c6*s0 - s6*t2;
-    const S t14 = c0*c6 - s6*t3;
-    const S t15 = s1*s6;
-    const S t16 = t7 + S(0.0825)*t10;
-    const S t17 = t8 + S(0.0825)*t11;
-    const S t18 = t9 + S(0.0825)*t12;
-    const S c19 = cos(q[3]);
-    const S s19 = sin(q[3]);
-    const S t20 = c19*t10 - s19*t4;
-    const S t21 = c19*t11 - s19*t5;
-    const S t22 = c1*s19 + c19*t12;
-    const S t23 = -c19*t4 - s19*t10;
-    const S t24 = -c19*t5 - s19*t11;
-    const S t25 = c1*c19 - s19*t12;
-    const S t26 = t16 - S(0.0825)*t20;
-    const S t27 = t17 - S(0.0825)*t21;
-    const S t28 = t18 - S(0.0825)*t22;
-    const S c29 = cos(q[4]);
-    const S s29 = sin(q[4]);
-    const S t30 = t26 + S(0.384)*t23;
-    const S t31 = t27 + S(0.384)*t24;
-    const S t32 = t28 + S(0.384)*t25;
-    const S t33 = c29*t20 + s29*t13;
-    const S t34 = c29*t21 + s29*t14;
-    const S t35 = c29*t22 + s29*t15;
-    const S t36 = c29*t13 - s29*t20;
-    const S t37 = c29*t14 - s29*t21;
-    const S t38 = c29*t15 - s29*t22;
-    const S c39 = cos(q[5]);
-    const S s39 = sin(q[5]);
-    const S t40 = c39*t33 + s39*t23;
-    const S t41 = c39*t34 + s39*t24;
-    const S t42 = c39*t35 + s39*t25;
-    const S t43 = c39*t23 - s39*t33;
-    const S t44 = c39*t24 - s39*t34;
-    const S t45 = c39*t25 - s39*t35;
-    const S t46 = t30 + S(0.088)*t40;
-    const S t47 = t31 + S(0.088)*t41;
-    const S t48 = t32 + S(0.088)*t42;
-    const S c49 = cos(q[6]);
-    const S s49 = sin(q[6]);
-    const S t50 = c49*t40 - s49*t36;
-    const S t51 = c49*t41 - s49*t37;
-    const S t52 = c49*t42 - s49*t38;
-    const S t53 = -c49*t36 - s49*t40;
-    const S t54 = -c49*t37 - s49*t41;
-    const S t55 = -c49*t38 - s49*t42;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t50, t53, -t43, t46,
-             t51, t54, -t44, t47,
-             t52, t55, -t45, t48,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t9 = S(0.316)*c1;
+    const S t10 = t9 + S(0.333);
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S t17 = S(0.0825)*t11;
+    const S t18 = t17 + t7;
+    const S t19 = S(0.0825)*t12;
+    const S t20 = t19 + t8;
+    const S t21 = S(0.0825)*t13;
+    const S t22 = t10 + t21;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    const S t30 = -S(0.0825)*t24;
+    const S t31 = t18 + t30;
+    const S t32 = -S(0.0825)*t25;
+    const S t33 = t20 + t32;
+    const S t34 = -S(0.0825)*t26;
+    const S t35 = t22 + t34;
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S t37 = S(0.384)*t27;
+    const S t38 = t31 + t37;
+    const S t39 = S(0.384)*t28;
+    const S t40 = t33 + t39;
+    const S t41 = S(0.384)*t29;
+    const S t42 = t35 + t41;
+    const S t43 = c36*t24 + s36*t14;
+    const S t44 = c36*t25 + s36*t15;
+    const S t45 = c36*t26 + s36*t16;
+    const S t46 = c36*t14 - s36*t24;
+    const S t47 = c36*t15 - s36*t25;
+    const S t48 = c36*t16 - s36*t26;
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S t50 = c49*t43 + s49*t27;
+    const S t51 = c49*t44 + s49*t28;
+    const S t52 = c49*t45 + s49*t29;
+    const S t53 = c49*t27 - s49*t43;
+    const S t54 = c49*t28 - s49*t44;
+    const S t55 = c49*t29 - s49*t45;
+    const S t56 = S(0.088)*t50;
+    const S t57 = t38 + t56;
+    const S t58 = S(0.088)*t51;
+    const S t59 = t40 + t58;
+    const S t60 = S(0.088)*t52;
+    const S t61 = t42 + t60;
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
+    const S t63 = c62*t50 - s62*t46;
+    const S t64 = c62*t51 - s62*t47;
+    const S t65 = c62*t52 - s62*t48;
+    const S t66 = -c62*t46 - s62*t50;
+    const S t67 = -c62*t47 - s62*t51;
+    const S t68 = -c62*t48 - s62*t52;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t63, t66, -t53, t57,
+         t64, t67, -t54, t59,
+         t65, t68, -t55, t61,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^flange: pose of frame 'flange' in world coordinates (world -> link1 -> link2 -> link3 -> link4 -> link5 -> link6 -> link7 -> flange).
+// H_world^flange: the pose of frame 'flange' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                    [[maybe_unused]] const Params& p = {}) noexcept {
@@ -352,69 +390,611 @@ Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 
     const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
-    const S t9 = S(0.316)*c1 + S(0.333);
-    const S t10 = c6*t2 - s0*s6;
-    const S t11 = c0*s6 + c6*t3;
-    const S t12 = -c6*s1;
-    const S t13 = -c6*s0 - s6*t2;
-    const S t14 = c0*c6 - s6*t3;
-    const S t15 = s1*s6;
-    const S t16 = t7 + S(0.0825)*t10;
-    const S t17 = t8 + S(0.0825)*t11;
-    const S t18 = t9 + S(0.0825)*t12;
-    const S c19 = cos(q[3]);
-    const S s19 = sin(q[3]);
-    const S t20 = c19*t10 - s19*t4;
-    const S t21 = c19*t11 - s19*t5;
-    const S t22 = c1*s19 + c19*t12;
-    const S t23 = -c19*t4 - s19*t10;
-    const S t24 = -c19*t5 - s19*t11;
-    const S t25 = c1*c19 - s19*t12;
-    const S t26 = t16 - S(0.0825)*t20;
-    const S t27 = t17 - S(0.0825)*t21;
-    const S t28 = t18 - S(0.0825)*t22;
-    const S c29 = cos(q[4]);
-    const S s29 = sin(q[4]);
-    const S t30 = t26 + S(0.384)*t23;
-    const S t31 = t27 + S(0.384)*t24;
-    const S t32 = t28 + S(0.384)*t25;
-    const S t33 = c29*t20 + s29*t13;
-    const S t34 = c29*t21 + s29*t14;
-    const S t35 = c29*t22 + s29*t15;
-    const S t36 = c29*t13 - s29*t20;
-    const S t37 = c29*t14 - s29*t21;
-    const S t38 = c29*t15 - s29*t22;
-    const S c39 = cos(q[5]);
-    const S s39 = sin(q[5]);
-    const S t40 = c39*t33 + s39*t23;
-    const S t41 = c39*t34 + s39*t24;
-    const S t42 = c39*t35 + s39*t25;
-    const S t43 = c39*t23 - s39*t33;
-    const S t44 = c39*t24 - s39*t34;
-    const S t45 = c39*t25 - s39*t35;
-    const S t46 = t30 + S(0.088)*t40;
-    const S t47 = t31 + S(0.088)*t41;
-    const S t48 = t32 + S(0.088)*t42;
-    const S c49 = cos(q[6]);
-    const S s49 = sin(q[6]);
-    const S t50 = t46 - S(0.107)*t43;
-    const S t51 = t47 - S(0.107)*t44;
-    const S t52 = t48 - S(0.107)*t45;
-    const S t53 = c49*t40 - s49*t36;
-    const S t54 = c49*t41 - s49*t37;
-    const S t55 = c49*t42 - s49*t38;
-    const S t56 = -c49*t36 - s49*t40;
-    const S t57 = -c49*t37 - s49*t41;
-    const S t58 = -c49*t38 - s49*t42;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t53, t56, -t43, t50,
-             t54, t57, -t44, t51,
-             t55, t58, -t45, t52,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t9 = S(0.316)*c1;
+    const S t10 = t9 + S(0.333);
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S t17 = S(0.0825)*t11;
+    const S t18 = t17 + t7;
+    const S t19 = S(0.0825)*t12;
+    const S t20 = t19 + t8;
+    const S t21 = S(0.0825)*t13;
+    const S t22 = t10 + t21;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    const S t30 = -S(0.0825)*t24;
+    const S t31 = t18 + t30;
+    const S t32 = -S(0.0825)*t25;
+    const S t33 = t20 + t32;
+    const S t34 = -S(0.0825)*t26;
+    const S t35 = t22 + t34;
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S t37 = S(0.384)*t27;
+    const S t38 = t31 + t37;
+    const S t39 = S(0.384)*t28;
+    const S t40 = t33 + t39;
+    const S t41 = S(0.384)*t29;
+    const S t42 = t35 + t41;
+    const S t43 = c36*t24 + s36*t14;
+    const S t44 = c36*t25 + s36*t15;
+    const S t45 = c36*t26 + s36*t16;
+    const S t46 = c36*t14 - s36*t24;
+    const S t47 = c36*t15 - s36*t25;
+    const S t48 = c36*t16 - s36*t26;
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S t50 = c49*t43 + s49*t27;
+    const S t51 = c49*t44 + s49*t28;
+    const S t52 = c49*t45 + s49*t29;
+    const S t53 = c49*t27 - s49*t43;
+    const S t54 = c49*t28 - s49*t44;
+    const S t55 = c49*t29 - s49*t45;
+    const S t56 = S(0.088)*t50;
+    const S t57 = t38 + t56;
+    const S t58 = S(0.088)*t51;
+    const S t59 = t40 + t58;
+    const S t60 = S(0.088)*t52;
+    const S t61 = t42 + t60;
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
+    const S t63 = -S(0.107)*t53;
+    const S t64 = t57 + t63;
+    const S t65 = -S(0.107)*t54;
+    const S t66 = t59 + t65;
+    const S t67 = -S(0.107)*t55;
+    const S t68 = t61 + t67;
+    const S t69 = c62*t50 - s62*t46;
+    const S t70 = c62*t51 - s62*t47;
+    const S t71 = c62*t52 - s62*t48;
+    const S t72 = -c62*t46 - s62*t50;
+    const S t73 = -c62*t47 - s62*t51;
+    const S t74 = -c62*t48 - s62*t52;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t69, t72, -t53, t64,
+         t70, t73, -t54, t66,
+         t71, t74, -t55, t68,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// Every pose kernel by frame name.
+// the geometric Jacobian [J_v; J_w] of the origin of frame 'flange', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                         [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = -c0*s1;
+    const S t5 = -s0*s1;
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S t7 = -S(0.316)*t4;
+    const S t8 = -S(0.316)*t5;
+    const S t9 = S(0.316)*c1;
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S t17 = S(0.0825)*t11;
+    const S t19 = S(0.0825)*t12;
+    const S t21 = S(0.0825)*t13;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    const S t30 = -S(0.0825)*t24;
+    const S t32 = -S(0.0825)*t25;
+    const S t34 = -S(0.0825)*t26;
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S t37 = S(0.384)*t27;
+    const S t39 = S(0.384)*t28;
+    const S t41 = S(0.384)*t29;
+    const S t43 = c36*t24 + s36*t14;
+    const S t44 = c36*t25 + s36*t15;
+    const S t45 = c36*t26 + s36*t16;
+    const S t46 = c36*t14 - s36*t24;
+    const S t47 = c36*t15 - s36*t25;
+    const S t48 = c36*t16 - s36*t26;
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S t50 = c49*t43 + s49*t27;
+    const S t51 = c49*t44 + s49*t28;
+    const S t52 = c49*t45 + s49*t29;
+    const S t53 = c49*t27 - s49*t43;
+    const S t54 = c49*t28 - s49*t44;
+    const S t55 = c49*t29 - s49*t45;
+    const S t56 = S(0.088)*t50;
+    const S t58 = S(0.088)*t51;
+    const S t60 = S(0.088)*t52;
+    const S t63 = -S(0.107)*t53;
+    const S t65 = -S(0.107)*t54;
+    const S t67 = -S(0.107)*t55;
+    const S t69 = -t54*t67 + t55*t65;
+    const S t70 = t53*t67 - t55*t63;
+    const S t71 = -t53*t65 + t54*t63;
+    const S t72 = t56 + t63;
+    const S t73 = t58 + t65;
+    const S t74 = t60 + t67;
+    const S t75 = -t47*t74 + t48*t73;
+    const S t76 = t46*t74 - t48*t72;
+    const S t77 = -t46*t73 + t47*t72;
+    const S t78 = t37 + t72;
+    const S t79 = t39 + t73;
+    const S t80 = t41 + t74;
+    const S t81 = t28*t80 - t29*t79;
+    const S t82 = -t27*t80 + t29*t78;
+    const S t83 = t27*t79 - t28*t78;
+    const S t84 = t30 + t78;
+    const S t85 = t32 + t79;
+    const S t86 = t34 + t80;
+    const S t87 = -t15*t86 + t16*t85;
+    const S t88 = t14*t86 - t16*t84;
+    const S t89 = -t14*t85 + t15*t84;
+    const S t90 = t17 + t84;
+    const S t91 = t19 + t85;
+    const S t92 = t21 + t86;
+    const S t93 = t7 + t90;
+    const S t94 = t8 + t91;
+    const S t95 = t9 + t92;
+    const S t96 = -c1*t94 - t5*t95;
+    const S t97 = c1*t93 + t4*t95;
+    const S t98 = -t4*t94 + t5*t93;
+    const S t99 = c0*t95;
+    const S t100 = s0*t95;
+    const S t101 = -c0*t93 - s0*t94;
+    Eigen::Matrix<S, 6, dof> J;
+    J << -t94, t99, t96, t87, t81, t75, t69,
+         t93, t100, t97, t88, t82, t76, t70,
+         S(0), t101, t98, t89, t83, t77, t71,
+         S(0), -s0, -t4, -t14, t27, -t46, -t53,
+         S(0), c0, -t5, -t15, t28, -t47, -t54,
+         S(1), S(0), c1, -t16, t29, -t48, -t55;
+    return J;
+}
+
+// the geometric Jacobian of frame 'flange' in its own coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = -c0*s1;
+    const S t5 = -s0*s1;
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S t7 = -S(0.316)*t4;
+    const S t8 = -S(0.316)*t5;
+    const S t9 = S(0.316)*c1;
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S t17 = S(0.0825)*t11;
+    const S t19 = S(0.0825)*t12;
+    const S t21 = S(0.0825)*t13;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    const S t30 = -S(0.0825)*t24;
+    const S t32 = -S(0.0825)*t25;
+    const S t34 = -S(0.0825)*t26;
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S t37 = S(0.384)*t27;
+    const S t39 = S(0.384)*t28;
+    const S t41 = S(0.384)*t29;
+    const S t43 = c36*t24 + s36*t14;
+    const S t44 = c36*t25 + s36*t15;
+    const S t45 = c36*t26 + s36*t16;
+    const S t46 = c36*t14 - s36*t24;
+    const S t47 = c36*t15 - s36*t25;
+    const S t48 = c36*t16 - s36*t26;
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S t50 = c49*t43 + s49*t27;
+    const S t51 = c49*t44 + s49*t28;
+    const S t52 = c49*t45 + s49*t29;
+    const S t53 = c49*t27 - s49*t43;
+    const S t54 = c49*t28 - s49*t44;
+    const S t55 = c49*t29 - s49*t45;
+    const S t56 = S(0.088)*t50;
+    const S t58 = S(0.088)*t51;
+    const S t60 = S(0.088)*t52;
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
+    const S t63 = -S(0.107)*t53;
+    const S t65 = -S(0.107)*t54;
+    const S t67 = -S(0.107)*t55;
+    const S t69 = -t54*t67 + t55*t65;
+    const S t70 = t53*t67 - t55*t63;
+    const S t71 = -t53*t65 + t54*t63;
+    const S t72 = t56 + t63;
+    const S t73 = t58 + t65;
+    const S t74 = t60 + t67;
+    const S t75 = -t47*t74 + t48*t73;
+    const S t76 = t46*t74 - t48*t72;
+    const S t77 = -t46*t73 + t47*t72;
+    const S t78 = t37 + t72;
+    const S t79 = t39 + t73;
+    const S t80 = t41 + t74;
+    const S t81 = t28*t80 - t29*t79;
+    const S t82 = -t27*t80 + t29*t78;
+    const S t83 = t27*t79 - t28*t78;
+    const S t84 = t30 + t78;
+    const S t85 = t32 + t79;
+    const S t86 = t34 + t80;
+    const S t87 = -t15*t86 + t16*t85;
+    const S t88 = t14*t86 - t16*t84;
+    const S t89 = -t14*t85 + t15*t84;
+    const S t90 = t17 + t84;
+    const S t91 = t19 + t85;
+    const S t92 = t21 + t86;
+    const S t93 = t7 + t90;
+    const S t94 = t8 + t91;
+    const S t95 = t9 + t92;
+    const S t96 = -c1*t94 - t5*t95;
+    const S t97 = c1*t93 + t4*t95;
+    const S t98 = -t4*t94 + t5*t93;
+    const S t99 = c0*t95;
+    const S t100 = s0*t95;
+    const S t101 = -c0*t93 - s0*t94;
+    const S t103 = c62*t50 - s62*t46;
+    const S t104 = c62*t51 - s62*t47;
+    const S t105 = c62*t52 - s62*t48;
+    const S t106 = -c62*t46 - s62*t50;
+    const S t107 = -c62*t47 - s62*t51;
+    const S t108 = -c62*t48 - s62*t52;
+    const S t109 = -t103*t94 + t104*t93;
+    const S t110 = -t106*t94 + t107*t93;
+    const S t111 = t53*t94 - t54*t93;
+    const S t112 = t100*t104 + t101*t105 + t103*t99;
+    const S t113 = c0*t104 - s0*t103;
+    const S t114 = t100*t107 + t101*t108 + t106*t99;
+    const S t115 = c0*t107 - s0*t106;
+    const S t116 = -t100*t54 - t101*t55 - t53*t99;
+    const S t117 = -c0*t54 + s0*t53;
+    const S t118 = t103*t96 + t104*t97 + t105*t98;
+    const S t119 = c1*t105 - t103*t4 - t104*t5;
+    const S t120 = t106*t96 + t107*t97 + t108*t98;
+    const S t121 = c1*t108 - t106*t4 - t107*t5;
+    const S t122 = -t53*t96 - t54*t97 - t55*t98;
+    const S t123 = -c1*t55 + t4*t53 + t5*t54;
+    const S t124 = t103*t87 + t104*t88 + t105*t89;
+    const S t125 = -t103*t14 - t104*t15 - t105*t16;
+    const S t126 = t106*t87 + t107*t88 + t108*t89;
+    const S t127 = -t106*t14 - t107*t15 - t108*t16;
+    const S t128 = -t53*t87 - t54*t88 - t55*t89;
+    const S t129 = t14*t53 + t15*t54 + t16*t55;
+    const S t130 = t103*t81 + t104*t82 + t105*t83;
+    const S t131 = t103*t27 + t104*t28 + t105*t29;
+    const S t132 = t106*t81 + t107*t82 + t108*t83;
+    const S t133 = t106*t27 + t107*t28 + t108*t29;
+    const S t134 = -t53*t81 - t54*t82 - t55*t83;
+    const S t135 = -t27*t53 - t28*t54 - t29*t55;
+    const S t136 = t103*t75 + t104*t76 + t105*t77;
+    const S t137 = -t103*t46 - t104*t47 - t105*t48;
+    const S t138 = t106*t75 + t107*t76 + t108*t77;
+    const S t139 = -t106*t46 - t107*t47 - t108*t48;
+    const S t140 = -t53*t75 - t54*t76 - t55*t77;
+    const S t141 = t46*t53 + t47*t54 + t48*t55;
+    const S t142 = t103*t69 + t104*t70 + t105*t71;
+    const S t143 = -t103*t53 - t104*t54 - t105*t55;
+    const S t144 = t106*t69 + t107*t70 + t108*t71;
+    const S t145 = -t106*t53 - t107*t54 - t108*t55;
+    const S t146 = -t53*t69 - t54*t70 - t55*t71;
+    const S t147 = (t53*t53) + (t54*t54) + (t55*t55);
+    Eigen::Matrix<S, 6, dof> J;
+    J << t109, t112, t118, t124, t130, t136, t142,
+         t110, t114, t120, t126, t132, t138, t144,
+         t111, t116, t122, t128, t134, t140, t146,
+         t105, t113, t119, t125, t131, t137, t143,
+         t108, t115, t121, t127, t133, t139, t145,
+         -t55, t117, t123, t129, t135, t141, t147;
+    return J;
+}
+
+// J̇(q, q̇)·q̇ of the origin of frame 'flange', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                                const Eigen::Matrix<S, dof, 1>& qd,
+                                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = -c0*s1;
+    const S t5 = -s0*s1;
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S t7 = -S(0.316)*t4;
+    const S t8 = -S(0.316)*t5;
+    const S t9 = S(0.316)*c1;
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S t17 = S(0.0825)*t11;
+    const S t19 = S(0.0825)*t12;
+    const S t21 = S(0.0825)*t13;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    const S t30 = -S(0.0825)*t24;
+    const S t32 = -S(0.0825)*t25;
+    const S t34 = -S(0.0825)*t26;
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S t37 = S(0.384)*t27;
+    const S t39 = S(0.384)*t28;
+    const S t41 = S(0.384)*t29;
+    const S t43 = c36*t24 + s36*t14;
+    const S t44 = c36*t25 + s36*t15;
+    const S t45 = c36*t26 + s36*t16;
+    const S t46 = c36*t14 - s36*t24;
+    const S t47 = c36*t15 - s36*t25;
+    const S t48 = c36*t16 - s36*t26;
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S t50 = c49*t43 + s49*t27;
+    const S t51 = c49*t44 + s49*t28;
+    const S t52 = c49*t45 + s49*t29;
+    const S t53 = c49*t27 - s49*t43;
+    const S t54 = c49*t28 - s49*t44;
+    const S t55 = c49*t29 - s49*t45;
+    const S t56 = S(0.088)*t50;
+    const S t58 = S(0.088)*t51;
+    const S t60 = S(0.088)*t52;
+    const S t63 = -S(0.107)*t53;
+    const S t65 = -S(0.107)*t54;
+    const S t67 = -S(0.107)*t55;
+    const S t69 = -c0*qd[0]*qd[1];
+    const S t70 = -qd[0]*qd[1]*s0;
+    const S t71 = -qd[1]*s0;
+    const S t72 = c0*qd[1];
+    const S t73 = t69 + c1*qd[2]*t72 + qd[0]*qd[2]*t5;
+    const S t74 = t70 - c1*qd[2]*t71 - qd[0]*qd[2]*t4;
+    const S t75 = qd[2]*t4*t72 - qd[2]*t5*t71;
+    const S t76 = t71 - qd[2]*t4;
+    const S t77 = t72 - qd[2]*t5;
+    const S t78 = qd[0] + c1*qd[2];
+    const S t79 = t77*t9 - t78*t8;
+    const S t80 = t7*t78 - t76*t9;
+    const S t81 = -t7*t77 + t76*t8;
+    const S t82 = t74*t9 - t75*t8 + t77*t81 - t78*t80;
+    const S t83 = t7*t75 - t73*t9 - t76*t81 + t78*t79;
+    const S t84 = -t7*t74 + t73*t8 + t76*t80 - t77*t79;
+    const S t85 = -t19*t78 + t21*t77;
+    const S t86 = t17*t78 - t21*t76;
+    const S t87 = -t17*t77 + t19*t76;
+    const S t88 = t82 - t19*t75 + t21*t74 + t77*t87 - t78*t86;
+    const S t89 = t83 + t17*t75 - t21*t73 - t76*t87 + t78*t85;
+    const S t90 = t84 - t17*t74 + t19*t73 + t76*t86 - t77*t85;
+    const S t91 = t73 + qd[3]*t15*t78 - qd[3]*t16*t77;
+    const S t92 = t74 - qd[3]*t14*t78 + qd[3]*t16*t76;
+    const S t93 = t75 + qd[3]*t14*t77 - qd[3]*t15*t76;
+    const S t94 = t76 - qd[3]*t14;
+    const S t95 = t77 - qd[3]*t15;
+    const S t96 = t78 - qd[3]*t16;
+    const S t97 = -t32*t96 + t34*t95;
+    const S t98 = t30*t96 - t34*t94;
+    const S t99 = -t30*t95 + t32*t94;
+    const S t100 = t88 - t32*t93 + t34*t92 + t95*t99 - t96*t98;
+    const S t101 = t89 + t30*t93 - t34*t91 - t94*t99 + t96*t97;
+    const S t102 = t90 - t30*t92 + t32*t91 + t94*t98 - t95*t97;
+    const S t103 = t91 - qd[4]*t28*t96 + qd[4]*t29*t95;
+    const S t104 = t92 + qd[4]*t27*t96 - qd[4]*t29*t94;
+    const S t105 = t93 - qd[4]*t27*t95 + qd[4]*t28*t94;
+    const S t106 = t94 + qd[4]*t27;
+    const S t107 = t95 + qd[4]*t28;
+    const S t108 = t96 + qd[4]*t29;
+    const S t109 = t107*t41 - t108*t39;
+    const S t110 = -t106*t41 + t108*t37;
+    const S t111 = t106*t39 - t107*t37;
+    const S t112 = t100 + t104*t41 - t105*t39 + t107*t111 - t108*t110;
+    const S t113 = t101 - t103*t41 + t105*t37 - t106*t111 + t108*t109;
+    const S t114 = t102 + t103*t39 - t104*t37 + t106*t110 - t107*t109;
+    const S t115 = t103 - qd[5]*t107*t48 + qd[5]*t108*t47;
+    const S t116 = t104 + qd[5]*t106*t48 - qd[5]*t108*t46;
+    const S t117 = t105 - qd[5]*t106*t47 + qd[5]*t107*t46;
+    const S t118 = t106 - qd[5]*t46;
+    const S t119 = t107 - qd[5]*t47;
+    const S t120 = t108 - qd[5]*t48;
+    const S t121 = t119*t60 - t120*t58;
+    const S t122 = -t118*t60 + t120*t56;
+    const S t123 = t118*t58 - t119*t56;
+    const S t124 = t112 + t116*t60 - t117*t58 + t119*t123 - t120*t122;
+    const S t125 = t113 - t115*t60 + t117*t56 - t118*t123 + t120*t121;
+    const S t126 = t114 + t115*t58 - t116*t56 + t118*t122 - t119*t121;
+    const S t127 = t115 - qd[6]*t119*t55 + qd[6]*t120*t54;
+    const S t128 = t116 + qd[6]*t118*t55 - qd[6]*t120*t53;
+    const S t129 = t117 - qd[6]*t118*t54 + qd[6]*t119*t53;
+    const S t130 = t118 - qd[6]*t53;
+    const S t131 = t119 - qd[6]*t54;
+    const S t132 = t120 - qd[6]*t55;
+    const S t133 = t131*t67 - t132*t65;
+    const S t134 = -t130*t67 + t132*t63;
+    const S t135 = t130*t65 - t131*t63;
+    const S t136 = t124 + t128*t67 - t129*t65 + t131*t135 - t132*t134;
+    const S t137 = t125 - t127*t67 + t129*t63 - t130*t135 + t132*t133;
+    const S t138 = t126 + t127*t65 - t128*t63 + t130*t134 - t131*t133;
+    Eigen::Matrix<S, 6, 1> a;
+    a << t136,
+         t137,
+         t138,
+         t127,
+         t128,
+         t129;
+    return a;
+}
+
+// the pose H and the Jacobian J of the origin of frame 'flange', sharing all work.
+template <class S = double>
+void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                              Eigen::Matrix<S, 4, 4>& H,
+                              Eigen::Matrix<S, 6, dof>& J,
+                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = -c0*s1;
+    const S t5 = -s0*s1;
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S t7 = -S(0.316)*t4;
+    const S t8 = -S(0.316)*t5;
+    const S t9 = S(0.316)*c1;
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S t17 = S(0.0825)*t11;
+    const S t19 = S(0.0825)*t12;
+    const S t21 = S(0.0825)*t13;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    const S t30 = -S(0.0825)*t24;
+    const S t32 = -S(0.0825)*t25;
+    const S t34 = -S(0.0825)*t26;
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S t37 = S(0.384)*t27;
+    const S t39 = S(0.384)*t28;
+    const S t41 = S(0.384)*t29;
+    const S t43 = c36*t24 + s36*t14;
+    const S t44 = c36*t25 + s36*t15;
+    const S t45 = c36*t26 + s36*t16;
+    const S t46 = c36*t14 - s36*t24;
+    const S t47 = c36*t15 - s36*t25;
+    const S t48 = c36*t16 - s36*t26;
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S t50 = c49*t43 + s49*t27;
+    const S t51 = c49*t44 + s49*t28;
+    const S t52 = c49*t45 + s49*t29;
+    const S t53 = c49*t27 - s49*t43;
+    const S t54 = c49*t28 - s49*t44;
+    const S t55 = c49*t29 - s49*t45;
+    const S t56 = S(0.088)*t50;
+    const S t58 = S(0.088)*t51;
+    const S t60 = S(0.088)*t52;
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
+    const S t63 = -S(0.107)*t53;
+    const S t65 = -S(0.107)*t54;
+    const S t67 = -S(0.107)*t55;
+    const S t69 = -t54*t67 + t55*t65;
+    const S t70 = t53*t67 - t55*t63;
+    const S t71 = -t53*t65 + t54*t63;
+    const S t72 = t56 + t63;
+    const S t73 = t58 + t65;
+    const S t74 = t60 + t67;
+    const S t75 = -t47*t74 + t48*t73;
+    const S t76 = t46*t74 - t48*t72;
+    const S t77 = -t46*t73 + t47*t72;
+    const S t78 = t37 + t72;
+    const S t79 = t39 + t73;
+    const S t80 = t41 + t74;
+    const S t81 = t28*t80 - t29*t79;
+    const S t82 = -t27*t80 + t29*t78;
+    const S t83 = t27*t79 - t28*t78;
+    const S t84 = t30 + t78;
+    const S t85 = t32 + t79;
+    const S t86 = t34 + t80;
+    const S t87 = -t15*t86 + t16*t85;
+    const S t88 = t14*t86 - t16*t84;
+    const S t89 = -t14*t85 + t15*t84;
+    const S t90 = t17 + t84;
+    const S t91 = t19 + t85;
+    const S t92 = t21 + t86;
+    const S t93 = t7 + t90;
+    const S t94 = t8 + t91;
+    const S t95 = t9 + t92;
+    const S t96 = -c1*t94 - t5*t95;
+    const S t97 = c1*t93 + t4*t95;
+    const S t98 = -t4*t94 + t5*t93;
+    const S t99 = c0*t95;
+    const S t100 = s0*t95;
+    const S t101 = -c0*t93 - s0*t94;
+    const S t102 = t95 + S(0.333);
+    const S t103 = c62*t50 - s62*t46;
+    const S t104 = c62*t51 - s62*t47;
+    const S t105 = c62*t52 - s62*t48;
+    const S t106 = -c62*t46 - s62*t50;
+    const S t107 = -c62*t47 - s62*t51;
+    const S t108 = -c62*t48 - s62*t52;
+    H << t103, t106, -t53, t93,
+         t104, t107, -t54, t94,
+         t105, t108, -t55, t102,
+         S(0), S(0), S(0), S(1);
+    J << -t94, t99, t96, t87, t81, t75, t69,
+         t93, t100, t97, t88, t82, t76, t70,
+         S(0), t101, t98, t89, t83, t77, t71,
+         S(0), -s0, -t4, -t14, t27, -t46, -t53,
+         S(0), c0, -t5, -t15, t28, -t47, -t54,
+         S(1), S(0), c1, -t16, t29, -t48, -t55;
+}
+
+// Every kernel of a kind by frame or point name.
 template <class S = double>
 struct PoseKernel {
     std::string_view frame;
@@ -432,7 +1012,6 @@ inline constexpr std::array<PoseKernel<S>, 8> pose_kernels = {{
     {"flange", &pose_flange<S>}
 }};
 
-// Every position kernel by point name.
 template <class S = double>
 struct PositionKernel {
     std::string_view point;
@@ -440,5 +1019,25 @@ struct PositionKernel {
 };
 template <class S = double>
 inline constexpr std::array<PositionKernel<S>, 0> position_kernels = {{}};
+
+template <class S = double>
+struct JacobianKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, dof> (*function)(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianKernel<S>, 1> jacobian_kernels = {{
+    {"flange", &jacobian_flange<S>}
+}};
+
+template <class S = double>
+struct JacobianDotKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, 1> (*function)(const Eigen::Matrix<S, dof, 1>&, const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianDotKernel<S>, 1> jacobian_dot_qdot_kernels = {{
+    {"flange", &jacobian_dot_qdot_flange<S>}
+}};
 
 }  // namespace panda

@@ -18,7 +18,7 @@ inline constexpr std::array<std::string_view, dof> joint_names = {"alpha", "beta
 struct Params {
 };
 
-// H_world^x_then_y: pose of frame 'x_then_y' in world coordinates (world -> x_then_y).
+// H_world^x_then_y: the pose of frame 'x_then_y' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -32,15 +32,15 @@ Eigen::Matrix<S, 4, 4> pose_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof
     const S t3 = -c0*s1;
     const S t4 = -c1*s0;
     const S t5 = c0*c1;
-    Eigen::Matrix<S, 4, 4> result;
-    result << c1, S(0), s1, S(0),
-             t2, c0, t4, S(0),
-             t3, s0, t5, S(0),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << c1, S(0), s1, S(0),
+         t2, c0, t4, S(0),
+         t3, s0, t5, S(0),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^y_then_x: pose of frame 'y_then_x' in world coordinates (world -> y_then_x).
+// H_world^y_then_x: the pose of frame 'y_then_x' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -54,15 +54,203 @@ Eigen::Matrix<S, 4, 4> pose_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof
     const S t3 = c0*s1;
     const S t4 = c1*s0;
     const S t5 = c0*c1;
-    Eigen::Matrix<S, 4, 4> result;
-    result << c0, t2, t4, S(0),
-             S(0), c1, -s1, S(0),
-             -s0, t3, t5, S(0),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << c0, t2, t4, S(0),
+         S(0), c1, -s1, S(0),
+         -s0, t3, t5, S(0),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// Every pose kernel by frame name.
+// the geometric Jacobian [J_v; J_w] of the origin of frame 'x_then_y', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                           [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    Eigen::Matrix<S, 6, dof> J;
+    J << S(0), S(0),
+         S(0), S(0),
+         S(0), S(0),
+         S(1), S(0),
+         S(0), c0,
+         S(0), s0;
+    return J;
+}
+
+// the geometric Jacobian of frame 'x_then_y' in its own coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> body_jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = s0*s1;
+    const S t3 = -c0*s1;
+    const S t4 = -c1*s0;
+    const S t5 = c0*c1;
+    const S t6 = c0*t2 + s0*t3;
+    const S t7 = (c0*c0) + (s0*s0);
+    const S t8 = c0*t4 + s0*t5;
+    Eigen::Matrix<S, 6, dof> J;
+    J << S(0), S(0),
+         S(0), S(0),
+         S(0), S(0),
+         c1, t6,
+         S(0), t7,
+         s1, t8;
+    return J;
+}
+
+// J̇(q, q̇)·q̇ of the origin of frame 'x_then_y', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                                  const Eigen::Matrix<S, dof, 1>& qd,
+                                                  [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = -qd[0]*qd[1]*s0;
+    const S t2 = qd[0]*qd[1]*c0;
+    Eigen::Matrix<S, 6, 1> a;
+    a << S(0),
+         S(0),
+         S(0),
+         S(0),
+         t1,
+         t2;
+    return a;
+}
+
+// the pose H and the Jacobian J of the origin of frame 'x_then_y', sharing all work.
+template <class S = double>
+void pose_and_jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                Eigen::Matrix<S, 4, 4>& H,
+                                Eigen::Matrix<S, 6, dof>& J,
+                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = s0*s1;
+    const S t3 = -c0*s1;
+    const S t4 = -c1*s0;
+    const S t5 = c0*c1;
+    H << c1, S(0), s1, S(0),
+         t2, c0, t4, S(0),
+         t3, s0, t5, S(0),
+         S(0), S(0), S(0), S(1);
+    J << S(0), S(0),
+         S(0), S(0),
+         S(0), S(0),
+         S(1), S(0),
+         S(0), c0,
+         S(0), s0;
+}
+
+// the geometric Jacobian [J_v; J_w] of the origin of frame 'y_then_x', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                           [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[1]);
+    const S s0 = sin(q[1]);
+    Eigen::Matrix<S, 6, dof> J;
+    J << S(0), S(0),
+         S(0), S(0),
+         S(0), S(0),
+         c0, S(0),
+         S(0), S(1),
+         -s0, S(0);
+    return J;
+}
+
+// the geometric Jacobian of frame 'y_then_x' in its own coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> body_jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[1]);
+    const S s0 = sin(q[1]);
+    const S c1 = cos(q[0]);
+    const S s1 = sin(q[0]);
+    const S t2 = s0*s1;
+    const S t3 = c0*s1;
+    const S t4 = c1*s0;
+    const S t5 = c0*c1;
+    const S t6 = (c0*c0) + (s0*s0);
+    const S t7 = c0*t2 - s0*t3;
+    const S t8 = c0*t4 - s0*t5;
+    Eigen::Matrix<S, 6, dof> J;
+    J << S(0), S(0),
+         S(0), S(0),
+         S(0), S(0),
+         t6, S(0),
+         t7, c1,
+         t8, -s1;
+    return J;
+}
+
+// J̇(q, q̇)·q̇ of the origin of frame 'y_then_x', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                                  const Eigen::Matrix<S, dof, 1>& qd,
+                                                  [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[1]);
+    const S s0 = sin(q[1]);
+    const S t1 = -qd[0]*qd[1]*s0;
+    const S t2 = -qd[0]*qd[1]*c0;
+    Eigen::Matrix<S, 6, 1> a;
+    a << S(0),
+         S(0),
+         S(0),
+         t1,
+         S(0),
+         t2;
+    return a;
+}
+
+// the pose H and the Jacobian J of the origin of frame 'y_then_x', sharing all work.
+template <class S = double>
+void pose_and_jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                Eigen::Matrix<S, 4, 4>& H,
+                                Eigen::Matrix<S, 6, dof>& J,
+                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[1]);
+    const S s0 = sin(q[1]);
+    const S c1 = cos(q[0]);
+    const S s1 = sin(q[0]);
+    const S t2 = s0*s1;
+    const S t3 = c0*s1;
+    const S t4 = c1*s0;
+    const S t5 = c0*c1;
+    H << c0, t2, t4, S(0),
+         S(0), c1, -s1, S(0),
+         -s0, t3, t5, S(0),
+         S(0), S(0), S(0), S(1);
+    J << S(0), S(0),
+         S(0), S(0),
+         S(0), S(0),
+         c0, S(0),
+         S(0), S(1),
+         -s0, S(0);
+}
+
+// Every kernel of a kind by frame or point name.
 template <class S = double>
 struct PoseKernel {
     std::string_view frame;
@@ -74,7 +262,6 @@ inline constexpr std::array<PoseKernel<S>, 2> pose_kernels = {{
     {"y_then_x", &pose_y_then_x<S>}
 }};
 
-// Every position kernel by point name.
 template <class S = double>
 struct PositionKernel {
     std::string_view point;
@@ -82,5 +269,27 @@ struct PositionKernel {
 };
 template <class S = double>
 inline constexpr std::array<PositionKernel<S>, 0> position_kernels = {{}};
+
+template <class S = double>
+struct JacobianKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, dof> (*function)(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianKernel<S>, 2> jacobian_kernels = {{
+    {"x_then_y", &jacobian_x_then_y<S>},
+    {"y_then_x", &jacobian_y_then_x<S>}
+}};
+
+template <class S = double>
+struct JacobianDotKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, 1> (*function)(const Eigen::Matrix<S, dof, 1>&, const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianDotKernel<S>, 2> jacobian_dot_qdot_kernels = {{
+    {"x_then_y", &jacobian_dot_qdot_x_then_y<S>},
+    {"y_then_x", &jacobian_dot_qdot_y_then_x<S>}
+}};
 
 }  // namespace rotation_order

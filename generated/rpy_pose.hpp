@@ -18,21 +18,21 @@ inline constexpr std::array<std::string_view, dof> joint_names = {};
 struct Params {
 };
 
-// H_world^object: pose of frame 'object' in world coordinates (world -> object).
+// H_world^object: the pose of frame 'object' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_object([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                    [[maybe_unused]] const Params& p = {}) noexcept {
     using std::cos;
     using std::sin;
-    Eigen::Matrix<S, 4, 4> result;
-    result << S(0), S(-1), S(0), S(-7),
-             S(0), S(0), S(1), S(0),
-             S(-1), S(0), S(0), S(8),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << S(0), S(-1), S(0), S(-7),
+         S(0), S(0), S(1), S(0),
+         S(-1), S(0), S(0), S(8),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// Every pose kernel by frame name.
+// Every kernel of a kind by frame or point name.
 template <class S = double>
 struct PoseKernel {
     std::string_view frame;
@@ -43,7 +43,6 @@ inline constexpr std::array<PoseKernel<S>, 1> pose_kernels = {{
     {"object", &pose_object<S>}
 }};
 
-// Every position kernel by point name.
 template <class S = double>
 struct PositionKernel {
     std::string_view point;

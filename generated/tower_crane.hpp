@@ -19,7 +19,7 @@ struct Params {
     double h = 12.0;
 };
 
-// H_world^tower: pose of frame 'tower' in world coordinates (world -> tower).
+// H_world^tower: the pose of frame 'tower' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tower([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -27,15 +27,15 @@ Eigen::Matrix<S, 4, 4> pose_tower([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     using std::sin;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    Eigen::Matrix<S, 4, 4> result;
-    result << c0, -s0, S(0), S(0),
-             s0, c0, S(0), S(0),
-             S(0), S(0), S(1), S(p.h),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << c0, -s0, S(0), S(0),
+         s0, c0, S(0), S(0),
+         S(0), S(0), S(1), S(p.h),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^trolley: pose of frame 'trolley' in world coordinates (world -> tower -> trolley).
+// H_world^trolley: the pose of frame 'trolley' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_trolley([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -45,15 +45,15 @@ Eigen::Matrix<S, 4, 4> pose_trolley([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
     const S t2 = c0*q[1];
-    Eigen::Matrix<S, 4, 4> result;
-    result << c0, -s0, S(0), t1,
-             s0, c0, S(0), t2,
-             S(0), S(0), S(1), S(p.h),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << c0, -s0, S(0), t1,
+         s0, c0, S(0), t2,
+         S(0), S(0), S(1), S(p.h),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^rope: pose of frame 'rope' in world coordinates (world -> tower -> trolley -> rope).
+// H_world^rope: the pose of frame 'rope' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_rope([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
@@ -77,15 +77,15 @@ Eigen::Matrix<S, 4, 4> pose_rope([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
     const S t12 = -c0*s8 + c8*t4;
     const S t13 = c8*t5 - s0*s8;
     const S t14 = -c3*c8;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t9, t12, t6, t1,
-             t10, t13, t7, t2,
-             t11, t14, s3, S(p.h),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t9, t12, t6, t1,
+         t10, t13, t7, t2,
+         t11, t14, s3, S(p.h),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^load: pose of frame 'load' in world coordinates (world -> tower -> trolley -> rope -> load).
+// H_world^load: the pose of frame 'load' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
@@ -106,21 +106,24 @@ Eigen::Matrix<S, 4, 4> pose_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
     const S t9 = -c0*s8 + c8*t4;
     const S t10 = c8*t5 - s0*s8;
     const S t11 = -c3*c8;
-    const S t12 = t1 + q[4]*t9;
-    const S t13 = t2 + q[4]*t10;
-    const S t14 = S(p.h) + q[4]*t11;
-    const S t15 = c0*c8 + s8*t4;
-    const S t16 = c8*s0 + s8*t5;
-    const S t17 = -c3*s8;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t15, t9, t6, t12,
-             t16, t10, t7, t13,
-             t17, t11, s3, t14,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t12 = q[4]*t9;
+    const S t13 = t1 + t12;
+    const S t14 = q[4]*t10;
+    const S t15 = t14 + t2;
+    const S t16 = q[4]*t11;
+    const S t17 = S(p.h) + t16;
+    const S t18 = c0*c8 + s8*t4;
+    const S t19 = c8*s0 + s8*t5;
+    const S t20 = -c3*s8;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t18, t9, t6, t13,
+         t19, t10, t7, t15,
+         t20, t11, s3, t17,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// Position of point 'hook' (fixed in frame 'load') in world coordinates.
+// the world position of point 'hook'.
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -139,20 +142,402 @@ Eigen::Matrix<S, 3, 1> position_hook([[maybe_unused]] const Eigen::Matrix<S, dof
     const S t9 = -c0*s8 + c8*t4;
     const S t10 = c8*t5 - s0*s8;
     const S t11 = -c3*c8;
-    const S t12 = t1 + q[4]*t9;
-    const S t13 = t2 + q[4]*t10;
-    const S t14 = S(p.h) + q[4]*t11;
-    const S t15 = t12 + S(0.5)*t9;
-    const S t16 = t13 + S(0.5)*t10;
-    const S t17 = t14 + S(0.5)*t11;
-    Eigen::Matrix<S, 3, 1> result;
-    result << t15,
-             t16,
-             t17;
-    return result;
+    const S t12 = q[4]*t9;
+    const S t13 = t1 + t12;
+    const S t14 = q[4]*t10;
+    const S t15 = t14 + t2;
+    const S t16 = q[4]*t11;
+    const S t17 = S(p.h) + t16;
+    const S t18 = S(0.5)*t9;
+    const S t19 = t13 + t18;
+    const S t20 = S(0.5)*t10;
+    const S t21 = t15 + t20;
+    const S t22 = S(0.5)*t11;
+    const S t23 = t17 + t22;
+    Eigen::Matrix<S, 3, 1> x;
+    x << t19,
+         t21,
+         t23;
+    return x;
 }
 
-// Every pose kernel by frame name.
+// the geometric Jacobian [J_v; J_w] of the origin of frame 'load', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                       [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = -q[1]*s0;
+    const S t2 = c0*q[1];
+    const S c3 = cos(q[2]);
+    const S s3 = sin(q[2]);
+    const S t4 = -s0*s3;
+    const S t5 = c0*s3;
+    const S t6 = -c3*s0;
+    const S t7 = c0*c3;
+    const S c8 = cos(q[3]);
+    const S s8 = sin(q[3]);
+    const S t9 = -c0*s8 + c8*t4;
+    const S t10 = c8*t5 - s0*s8;
+    const S t11 = -c3*c8;
+    const S t12 = q[4]*t9;
+    const S t13 = t1 + t12;
+    const S t14 = q[4]*t10;
+    const S t15 = t14 + t2;
+    const S t16 = q[4]*t11;
+    const S t18 = -s3*t14 + t16*t7;
+    const S t19 = s3*t12 - t16*t6;
+    const S t20 = -t12*t7 + t14*t6;
+    const S t21 = s0*t16;
+    const S t22 = -c0*t16;
+    const S t23 = c0*t14 - s0*t12;
+    Eigen::Matrix<S, 6, dof> J;
+    J << -t15, -s0, t21, t18, t9,
+         t13, c0, t22, t19, t10,
+         S(0), S(0), t23, t20, t11,
+         S(0), S(0), c0, t6, S(0),
+         S(0), S(0), s0, t7, S(0),
+         S(1), S(0), S(0), s3, S(0);
+    return J;
+}
+
+// the geometric Jacobian of frame 'load' in its own coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> body_jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                            [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = -q[1]*s0;
+    const S t2 = c0*q[1];
+    const S c3 = cos(q[2]);
+    const S s3 = sin(q[2]);
+    const S t4 = -s0*s3;
+    const S t5 = c0*s3;
+    const S t6 = -c3*s0;
+    const S t7 = c0*c3;
+    const S c8 = cos(q[3]);
+    const S s8 = sin(q[3]);
+    const S t9 = -c0*s8 + c8*t4;
+    const S t10 = c8*t5 - s0*s8;
+    const S t11 = -c3*c8;
+    const S t12 = q[4]*t9;
+    const S t13 = t1 + t12;
+    const S t14 = q[4]*t10;
+    const S t15 = t14 + t2;
+    const S t16 = q[4]*t11;
+    const S t18 = -s3*t14 + t16*t7;
+    const S t19 = s3*t12 - t16*t6;
+    const S t20 = -t12*t7 + t14*t6;
+    const S t21 = s0*t16;
+    const S t22 = -c0*t16;
+    const S t23 = c0*t14 - s0*t12;
+    const S t24 = c0*c8 + s8*t4;
+    const S t25 = c8*s0 + s8*t5;
+    const S t26 = -c3*s8;
+    const S t27 = t13*t25 - t15*t24;
+    const S t28 = t10*t13 - t15*t9;
+    const S t29 = t13*t7 - t15*t6;
+    const S t30 = c0*t25 - s0*t24;
+    const S t31 = c0*t10 - s0*t9;
+    const S t32 = c0*t7 - s0*t6;
+    const S t33 = t21*t24 + t22*t25 + t23*t26;
+    const S t34 = c0*t24 + s0*t25;
+    const S t35 = t10*t22 + t11*t23 + t21*t9;
+    const S t36 = c0*t9 + s0*t10;
+    const S t37 = s3*t23 + t21*t6 + t22*t7;
+    const S t38 = c0*t6 + s0*t7;
+    const S t39 = t18*t24 + t19*t25 + t20*t26;
+    const S t40 = s3*t26 + t24*t6 + t25*t7;
+    const S t41 = t10*t19 + t11*t20 + t18*t9;
+    const S t42 = s3*t11 + t10*t7 + t6*t9;
+    const S t43 = s3*t20 + t18*t6 + t19*t7;
+    const S t44 = (s3*s3) + (t6*t6) + (t7*t7);
+    const S t45 = t10*t25 + t11*t26 + t24*t9;
+    const S t46 = (t10*t10) + (t11*t11) + (t9*t9);
+    Eigen::Matrix<S, 6, dof> J;
+    J << t27, t30, t33, t39, t45,
+         t28, t31, t35, t41, t46,
+         t29, t32, t37, t43, t42,
+         t26, S(0), t34, t40, S(0),
+         t11, S(0), t36, t42, S(0),
+         s3, S(0), t38, t44, S(0);
+    return J;
+}
+
+// J̇(q, q̇)·q̇ of the origin of frame 'load', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = -q[1]*s0;
+    const S t2 = c0*q[1];
+    const S c3 = cos(q[2]);
+    const S s3 = sin(q[2]);
+    const S t4 = -s0*s3;
+    const S t5 = c0*s3;
+    const S t6 = -c3*s0;
+    const S t7 = c0*c3;
+    const S c8 = cos(q[3]);
+    const S s8 = sin(q[3]);
+    const S t9 = -c0*s8 + c8*t4;
+    const S t10 = c8*t5 - s0*s8;
+    const S t11 = -c3*c8;
+    const S t12 = q[4]*t9;
+    const S t14 = q[4]*t10;
+    const S t16 = q[4]*t11;
+    const S t18 = -qd[0]*t2;
+    const S t19 = qd[0]*t1;
+    const S t20 = -S(2)*c0*qd[1]*qd[0] - qd[0]*t19;
+    const S t21 = -S(2)*qd[1]*qd[0]*s0 + qd[0]*t18;
+    const S t22 = -qd[0]*qd[2]*s0;
+    const S t23 = c0*qd[0]*qd[2];
+    const S t24 = c0*qd[2];
+    const S t25 = qd[2]*s0;
+    const S t26 = t22 - qd[0]*qd[3]*t7 + qd[3]*s3*t25;
+    const S t27 = t23 + qd[0]*qd[3]*t6 - qd[3]*s3*t24;
+    const S t28 = qd[3]*t24*t7 - qd[3]*t25*t6;
+    const S t29 = t24 + qd[3]*t6;
+    const S t30 = t25 + qd[3]*t7;
+    const S t31 = qd[0] + qd[3]*s3;
+    const S t32 = -t14*t31 + t16*t30;
+    const S t33 = t12*t31 - t16*t29;
+    const S t34 = -t12*t30 + t14*t29;
+    const S t35 = t20 - S(2)*qd[4]*t10*t31 + S(2)*qd[4]*t11*t30 - t14*t28 + t16*t27 + t30*t34 - t31*t33;
+    const S t36 = t21 - S(2)*qd[4]*t11*t29 + S(2)*qd[4]*t31*t9 + t12*t28 - t16*t26 - t29*t34 + t31*t32;
+    const S t37 = S(2)*qd[4]*t10*t29 - S(2)*qd[4]*t30*t9 - t12*t27 + t14*t26 + t29*t33 - t30*t32;
+    Eigen::Matrix<S, 6, 1> a;
+    a << t35,
+         t36,
+         t37,
+         t26,
+         t27,
+         t28;
+    return a;
+}
+
+// the pose H and the Jacobian J of the origin of frame 'load', sharing all work.
+template <class S = double>
+void pose_and_jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                            Eigen::Matrix<S, 4, 4>& H,
+                            Eigen::Matrix<S, 6, dof>& J,
+                            [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = -q[1]*s0;
+    const S t2 = c0*q[1];
+    const S c3 = cos(q[2]);
+    const S s3 = sin(q[2]);
+    const S t4 = -s0*s3;
+    const S t5 = c0*s3;
+    const S t6 = -c3*s0;
+    const S t7 = c0*c3;
+    const S c8 = cos(q[3]);
+    const S s8 = sin(q[3]);
+    const S t9 = -c0*s8 + c8*t4;
+    const S t10 = c8*t5 - s0*s8;
+    const S t11 = -c3*c8;
+    const S t12 = q[4]*t9;
+    const S t13 = t1 + t12;
+    const S t14 = q[4]*t10;
+    const S t15 = t14 + t2;
+    const S t16 = q[4]*t11;
+    const S t17 = S(p.h) + t16;
+    const S t18 = -s3*t14 + t16*t7;
+    const S t19 = s3*t12 - t16*t6;
+    const S t20 = -t12*t7 + t14*t6;
+    const S t21 = s0*t16;
+    const S t22 = -c0*t16;
+    const S t23 = c0*t14 - s0*t12;
+    const S t24 = c0*c8 + s8*t4;
+    const S t25 = c8*s0 + s8*t5;
+    const S t26 = -c3*s8;
+    H << t24, t9, t6, t13,
+         t25, t10, t7, t15,
+         t26, t11, s3, t17,
+         S(0), S(0), S(0), S(1);
+    J << -t15, -s0, t21, t18, t9,
+         t13, c0, t22, t19, t10,
+         S(0), S(0), t23, t20, t11,
+         S(0), S(0), c0, t6, S(0),
+         S(0), S(0), s0, t7, S(0),
+         S(1), S(0), S(0), s3, S(0);
+}
+
+// the geometric Jacobian [J_v; J_w] of point 'hook', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> jacobian_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                       [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = -q[1]*s0;
+    const S t2 = c0*q[1];
+    const S c3 = cos(q[2]);
+    const S s3 = sin(q[2]);
+    const S t4 = -s0*s3;
+    const S t5 = c0*s3;
+    const S t6 = -c3*s0;
+    const S t7 = c0*c3;
+    const S c8 = cos(q[3]);
+    const S s8 = sin(q[3]);
+    const S t9 = -c0*s8 + c8*t4;
+    const S t10 = c8*t5 - s0*s8;
+    const S t11 = -c3*c8;
+    const S t12 = q[4]*t9;
+    const S t14 = q[4]*t10;
+    const S t16 = q[4]*t11;
+    const S t18 = S(0.5)*t9;
+    const S t20 = S(0.5)*t10;
+    const S t22 = S(0.5)*t11;
+    const S t24 = t12 + t18;
+    const S t25 = t14 + t20;
+    const S t26 = t16 + t22;
+    const S t27 = -s3*t25 + t26*t7;
+    const S t28 = s3*t24 - t26*t6;
+    const S t29 = -t24*t7 + t25*t6;
+    const S t30 = s0*t26;
+    const S t31 = -c0*t26;
+    const S t32 = c0*t25 - s0*t24;
+    const S t33 = t1 + t24;
+    const S t34 = t2 + t25;
+    Eigen::Matrix<S, 6, dof> J;
+    J << -t34, -s0, t30, t27, t9,
+         t33, c0, t31, t28, t10,
+         S(0), S(0), t32, t29, t11,
+         S(0), S(0), c0, t6, S(0),
+         S(0), S(0), s0, t7, S(0),
+         S(1), S(0), S(0), s3, S(0);
+    return J;
+}
+
+// J̇(q, q̇)·q̇ of point 'hook', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = -q[1]*s0;
+    const S t2 = c0*q[1];
+    const S c3 = cos(q[2]);
+    const S s3 = sin(q[2]);
+    const S t4 = -s0*s3;
+    const S t5 = c0*s3;
+    const S t6 = -c3*s0;
+    const S t7 = c0*c3;
+    const S c8 = cos(q[3]);
+    const S s8 = sin(q[3]);
+    const S t9 = -c0*s8 + c8*t4;
+    const S t10 = c8*t5 - s0*s8;
+    const S t11 = -c3*c8;
+    const S t12 = q[4]*t9;
+    const S t14 = q[4]*t10;
+    const S t16 = q[4]*t11;
+    const S t18 = S(0.5)*t9;
+    const S t20 = S(0.5)*t10;
+    const S t22 = S(0.5)*t11;
+    const S t24 = -qd[0]*t2;
+    const S t25 = qd[0]*t1;
+    const S t26 = -S(2)*c0*qd[1]*qd[0] - qd[0]*t25;
+    const S t27 = -S(2)*qd[1]*qd[0]*s0 + qd[0]*t24;
+    const S t28 = -qd[0]*qd[2]*s0;
+    const S t29 = c0*qd[0]*qd[2];
+    const S t30 = c0*qd[2];
+    const S t31 = qd[2]*s0;
+    const S t32 = t28 - qd[0]*qd[3]*t7 + qd[3]*s3*t31;
+    const S t33 = t29 + qd[0]*qd[3]*t6 - qd[3]*s3*t30;
+    const S t34 = qd[3]*t30*t7 - qd[3]*t31*t6;
+    const S t35 = t30 + qd[3]*t6;
+    const S t36 = t31 + qd[3]*t7;
+    const S t37 = qd[0] + qd[3]*s3;
+    const S t38 = -t14*t37 + t16*t36;
+    const S t39 = t12*t37 - t16*t35;
+    const S t40 = -t12*t36 + t14*t35;
+    const S t41 = t26 - S(2)*qd[4]*t10*t37 + S(2)*qd[4]*t11*t36 - t14*t34 + t16*t33 + t36*t40 - t37*t39;
+    const S t42 = t27 - S(2)*qd[4]*t11*t35 + S(2)*qd[4]*t37*t9 + t12*t34 - t16*t32 - t35*t40 + t37*t38;
+    const S t43 = S(2)*qd[4]*t10*t35 - S(2)*qd[4]*t36*t9 - t12*t33 + t14*t32 + t35*t39 - t36*t38;
+    const S t44 = -t20*t37 + t22*t36;
+    const S t45 = t18*t37 - t22*t35;
+    const S t46 = -t18*t36 + t20*t35;
+    const S t47 = t41 - t20*t34 + t22*t33 + t36*t46 - t37*t45;
+    const S t48 = t42 + t18*t34 - t22*t32 - t35*t46 + t37*t44;
+    const S t49 = t43 - t18*t33 + t20*t32 + t35*t45 - t36*t44;
+    Eigen::Matrix<S, 6, 1> a;
+    a << t47,
+         t48,
+         t49,
+         t32,
+         t33,
+         t34;
+    return a;
+}
+
+// the position x and the Jacobian J of point 'hook', sharing all work.
+template <class S = double>
+void position_and_jacobian_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                Eigen::Matrix<S, 3, 1>& x,
+                                Eigen::Matrix<S, 6, dof>& J,
+                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = -q[1]*s0;
+    const S t2 = c0*q[1];
+    const S c3 = cos(q[2]);
+    const S s3 = sin(q[2]);
+    const S t4 = -s0*s3;
+    const S t5 = c0*s3;
+    const S t6 = -c3*s0;
+    const S t7 = c0*c3;
+    const S c8 = cos(q[3]);
+    const S s8 = sin(q[3]);
+    const S t9 = -c0*s8 + c8*t4;
+    const S t10 = c8*t5 - s0*s8;
+    const S t11 = -c3*c8;
+    const S t12 = q[4]*t9;
+    const S t14 = q[4]*t10;
+    const S t16 = q[4]*t11;
+    const S t18 = S(0.5)*t9;
+    const S t20 = S(0.5)*t10;
+    const S t22 = S(0.5)*t11;
+    const S t24 = t12 + t18;
+    const S t25 = t14 + t20;
+    const S t26 = t16 + t22;
+    const S t27 = -s3*t25 + t26*t7;
+    const S t28 = s3*t24 - t26*t6;
+    const S t29 = -t24*t7 + t25*t6;
+    const S t30 = s0*t26;
+    const S t31 = -c0*t26;
+    const S t32 = c0*t25 - s0*t24;
+    const S t33 = t1 + t24;
+    const S t34 = t2 + t25;
+    const S t35 = S(p.h) + t26;
+    x << t33,
+         t34,
+         t35;
+    J << -t34, -s0, t30, t27, t9,
+         t33, c0, t31, t28, t10,
+         S(0), S(0), t32, t29, t11,
+         S(0), S(0), c0, t6, S(0),
+         S(0), S(0), s0, t7, S(0),
+         S(1), S(0), S(0), s3, S(0);
+}
+
+// Every kernel of a kind by frame or point name.
 template <class S = double>
 struct PoseKernel {
     std::string_view frame;
@@ -166,7 +551,6 @@ inline constexpr std::array<PoseKernel<S>, 4> pose_kernels = {{
     {"load", &pose_load<S>}
 }};
 
-// Every position kernel by point name.
 template <class S = double>
 struct PositionKernel {
     std::string_view point;
@@ -175,6 +559,28 @@ struct PositionKernel {
 template <class S = double>
 inline constexpr std::array<PositionKernel<S>, 1> position_kernels = {{
     {"hook", &position_hook<S>}
+}};
+
+template <class S = double>
+struct JacobianKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, dof> (*function)(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianKernel<S>, 2> jacobian_kernels = {{
+    {"load", &jacobian_load<S>},
+    {"hook", &jacobian_hook<S>}
+}};
+
+template <class S = double>
+struct JacobianDotKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, 1> (*function)(const Eigen::Matrix<S, dof, 1>&, const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianDotKernel<S>, 2> jacobian_dot_qdot_kernels = {{
+    {"load", &jacobian_dot_qdot_load<S>},
+    {"hook", &jacobian_dot_qdot_hook<S>}
 }};
 
 }  // namespace tower_crane

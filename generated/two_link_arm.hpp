@@ -22,7 +22,7 @@ struct Params {
     double lc2 = 0.4;
 };
 
-// H_world^link1: pose of frame 'link1' in world coordinates (world -> link1).
+// H_world^link1: the pose of frame 'link1' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -30,15 +30,15 @@ Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     using std::sin;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    Eigen::Matrix<S, 4, 4> result;
-    result << S(1), S(0), S(0), S(0),
-             S(0), c0, -s0, S(0),
-             S(0), s0, c0, S(0),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << S(1), S(0), S(0), S(0),
+         S(0), c0, -s0, S(0),
+         S(0), s0, c0, S(0),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^link2: pose of frame 'link2' in world coordinates (world -> link1 -> link2).
+// H_world^link2: the pose of frame 'link2' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -50,15 +50,15 @@ Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t2 = S(p.l1)*s0;
     const S c3 = cos(q[0] + q[1]);
     const S s3 = sin(q[0] + q[1]);
-    Eigen::Matrix<S, 4, 4> result;
-    result << S(1), S(0), S(0), S(0),
-             S(0), c3, -s3, t1,
-             S(0), s3, c3, t2,
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << S(1), S(0), S(0), S(0),
+         S(0), c3, -s3, t1,
+         S(0), s3, c3, t2,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^tip: pose of frame 'tip' in world coordinates (world -> link1 -> link2 -> tip).
+// H_world^tip: the pose of frame 'tip' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                 [[maybe_unused]] const Params& p = {}) noexcept {
@@ -70,17 +70,19 @@ Eigen::Matrix<S, 4, 4> pose_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
     const S t2 = S(p.l1)*s0;
     const S c3 = cos(q[0] + q[1]);
     const S s3 = sin(q[0] + q[1]);
-    const S t4 = t1 + c3*S(p.l2);
-    const S t5 = t2 + S(p.l2)*s3;
-    Eigen::Matrix<S, 4, 4> result;
-    result << S(1), S(0), S(0), S(0),
-             S(0), c3, -s3, t4,
-             S(0), s3, c3, t5,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t4 = c3*S(p.l2);
+    const S t5 = t1 + t4;
+    const S t6 = S(p.l2)*s3;
+    const S t7 = t2 + t6;
+    Eigen::Matrix<S, 4, 4> H;
+    H << S(1), S(0), S(0), S(0),
+         S(0), c3, -s3, t5,
+         S(0), s3, c3, t7,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// Position of point 'com1' (fixed in frame 'link1') in world coordinates.
+// the world position of point 'com1'.
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -90,14 +92,14 @@ Eigen::Matrix<S, 3, 1> position_com1([[maybe_unused]] const Eigen::Matrix<S, dof
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.lc1);
     const S t2 = S(p.lc1)*s0;
-    Eigen::Matrix<S, 3, 1> result;
-    result << S(0),
-             t1,
-             t2;
-    return result;
+    Eigen::Matrix<S, 3, 1> x;
+    x << S(0),
+         t1,
+         t2;
+    return x;
 }
 
-// Position of point 'com2' (fixed in frame 'link2') in world coordinates.
+// the world position of point 'com2'.
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -109,16 +111,295 @@ Eigen::Matrix<S, 3, 1> position_com2([[maybe_unused]] const Eigen::Matrix<S, dof
     const S t2 = S(p.l1)*s0;
     const S c3 = cos(q[0] + q[1]);
     const S s3 = sin(q[0] + q[1]);
-    const S t4 = t1 + c3*S(p.lc2);
-    const S t5 = t2 + S(p.lc2)*s3;
-    Eigen::Matrix<S, 3, 1> result;
-    result << S(0),
-             t4,
-             t5;
-    return result;
+    const S t4 = c3*S(p.lc2);
+    const S t5 = t1 + t4;
+    const S t6 = S(p.lc2)*s3;
+    const S t7 = t2 + t6;
+    Eigen::Matrix<S, 3, 1> x;
+    x << S(0),
+         t5,
+         t7;
+    return x;
 }
 
-// Every pose kernel by frame name.
+// the geometric Jacobian [J_v; J_w] of the origin of frame 'tip', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                      [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
+    const S c3 = cos(q[0] + q[1]);
+    const S s3 = sin(q[0] + q[1]);
+    const S t4 = c3*S(p.l2);
+    const S t5 = t1 + t4;
+    const S t6 = S(p.l2)*s3;
+    const S t7 = t2 + t6;
+    Eigen::Matrix<S, 6, dof> J;
+    J << S(0), S(0),
+         -t7, -t6,
+         t5, t4,
+         S(1), S(1),
+         S(0), S(0),
+         S(0), S(0);
+    return J;
+}
+
+// the geometric Jacobian of frame 'tip' in its own coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> body_jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                           [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
+    const S c3 = cos(q[0] + q[1]);
+    const S s3 = sin(q[0] + q[1]);
+    const S t4 = c3*S(p.l2);
+    const S t5 = t1 + t4;
+    const S t6 = S(p.l2)*s3;
+    const S t7 = t2 + t6;
+    const S t8 = -c3*t7 + s3*t5;
+    const S t9 = c3*t5 + s3*t7;
+    const S t10 = -c3*t6 + s3*t4;
+    const S t11 = c3*t4 + s3*t6;
+    Eigen::Matrix<S, 6, dof> J;
+    J << S(0), S(0),
+         t8, t10,
+         t9, t11,
+         S(1), S(1),
+         S(0), S(0),
+         S(0), S(0);
+    return J;
+}
+
+// J̇(q, q̇)·q̇ of the origin of frame 'tip', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                             const Eigen::Matrix<S, dof, 1>& qd,
+                                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
+    const S c3 = cos(q[0] + q[1]);
+    const S s3 = sin(q[0] + q[1]);
+    const S t4 = c3*S(p.l2);
+    const S t6 = S(p.l2)*s3;
+    const S t8 = -qd[0]*t2;
+    const S t9 = qd[0]*t1;
+    const S t10 = -qd[0]*t9;
+    const S t11 = qd[0]*t8;
+    const S t12 = qd[0] + qd[1];
+    const S t13 = -t12*t6;
+    const S t14 = t12*t4;
+    const S t15 = t10 - t12*t14;
+    const S t16 = t11 + t12*t13;
+    Eigen::Matrix<S, 6, 1> a;
+    a << S(0),
+         t15,
+         t16,
+         S(0),
+         S(0),
+         S(0);
+    return a;
+}
+
+// the pose H and the Jacobian J of the origin of frame 'tip', sharing all work.
+template <class S = double>
+void pose_and_jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                           Eigen::Matrix<S, 4, 4>& H,
+                           Eigen::Matrix<S, 6, dof>& J,
+                           [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
+    const S c3 = cos(q[0] + q[1]);
+    const S s3 = sin(q[0] + q[1]);
+    const S t4 = c3*S(p.l2);
+    const S t5 = t1 + t4;
+    const S t6 = S(p.l2)*s3;
+    const S t7 = t2 + t6;
+    H << S(1), S(0), S(0), S(0),
+         S(0), c3, -s3, t5,
+         S(0), s3, c3, t7,
+         S(0), S(0), S(0), S(1);
+    J << S(0), S(0),
+         -t7, -t6,
+         t5, t4,
+         S(1), S(1),
+         S(0), S(0),
+         S(0), S(0);
+}
+
+// the geometric Jacobian [J_v; J_w] of point 'com1', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> jacobian_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                       [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = c0*S(p.lc1);
+    const S t2 = S(p.lc1)*s0;
+    Eigen::Matrix<S, 6, dof> J;
+    J << S(0), S(0),
+         -t2, S(0),
+         t1, S(0),
+         S(1), S(0),
+         S(0), S(0),
+         S(0), S(0);
+    return J;
+}
+
+// J̇(q, q̇)·q̇ of point 'com1', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = c0*S(p.lc1);
+    const S t2 = S(p.lc1)*s0;
+    const S t3 = -qd[0]*t2;
+    const S t4 = qd[0]*t1;
+    const S t5 = -qd[0]*t4;
+    const S t6 = qd[0]*t3;
+    Eigen::Matrix<S, 6, 1> a;
+    a << S(0),
+         t5,
+         t6,
+         S(0),
+         S(0),
+         S(0);
+    return a;
+}
+
+// the position x and the Jacobian J of point 'com1', sharing all work.
+template <class S = double>
+void position_and_jacobian_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                Eigen::Matrix<S, 3, 1>& x,
+                                Eigen::Matrix<S, 6, dof>& J,
+                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = c0*S(p.lc1);
+    const S t2 = S(p.lc1)*s0;
+    x << S(0),
+         t1,
+         t2;
+    J << S(0), S(0),
+         -t2, S(0),
+         t1, S(0),
+         S(1), S(0),
+         S(0), S(0),
+         S(0), S(0);
+}
+
+// the geometric Jacobian [J_v; J_w] of point 'com2', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> jacobian_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                       [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
+    const S c3 = cos(q[0] + q[1]);
+    const S s3 = sin(q[0] + q[1]);
+    const S t4 = c3*S(p.lc2);
+    const S t5 = t1 + t4;
+    const S t6 = S(p.lc2)*s3;
+    const S t7 = t2 + t6;
+    Eigen::Matrix<S, 6, dof> J;
+    J << S(0), S(0),
+         -t7, -t6,
+         t5, t4,
+         S(1), S(1),
+         S(0), S(0),
+         S(0), S(0);
+    return J;
+}
+
+// J̇(q, q̇)·q̇ of point 'com2', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
+    const S c3 = cos(q[0] + q[1]);
+    const S s3 = sin(q[0] + q[1]);
+    const S t4 = c3*S(p.lc2);
+    const S t6 = S(p.lc2)*s3;
+    const S t8 = -qd[0]*t2;
+    const S t9 = qd[0]*t1;
+    const S t10 = -qd[0]*t9;
+    const S t11 = qd[0]*t8;
+    const S t12 = qd[0] + qd[1];
+    const S t13 = -t12*t6;
+    const S t14 = t12*t4;
+    const S t15 = t10 - t12*t14;
+    const S t16 = t11 + t12*t13;
+    Eigen::Matrix<S, 6, 1> a;
+    a << S(0),
+         t15,
+         t16,
+         S(0),
+         S(0),
+         S(0);
+    return a;
+}
+
+// the position x and the Jacobian J of point 'com2', sharing all work.
+template <class S = double>
+void position_and_jacobian_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                Eigen::Matrix<S, 3, 1>& x,
+                                Eigen::Matrix<S, 6, dof>& J,
+                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
+    const S c3 = cos(q[0] + q[1]);
+    const S s3 = sin(q[0] + q[1]);
+    const S t4 = c3*S(p.lc2);
+    const S t5 = t1 + t4;
+    const S t6 = S(p.lc2)*s3;
+    const S t7 = t2 + t6;
+    x << S(0),
+         t5,
+         t7;
+    J << S(0), S(0),
+         -t7, -t6,
+         t5, t4,
+         S(1), S(1),
+         S(0), S(0),
+         S(0), S(0);
+}
+
+// Every kernel of a kind by frame or point name.
 template <class S = double>
 struct PoseKernel {
     std::string_view frame;
@@ -131,7 +412,6 @@ inline constexpr std::array<PoseKernel<S>, 3> pose_kernels = {{
     {"tip", &pose_tip<S>}
 }};
 
-// Every position kernel by point name.
 template <class S = double>
 struct PositionKernel {
     std::string_view point;
@@ -141,6 +421,30 @@ template <class S = double>
 inline constexpr std::array<PositionKernel<S>, 2> position_kernels = {{
     {"com1", &position_com1<S>},
     {"com2", &position_com2<S>}
+}};
+
+template <class S = double>
+struct JacobianKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, dof> (*function)(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianKernel<S>, 3> jacobian_kernels = {{
+    {"tip", &jacobian_tip<S>},
+    {"com1", &jacobian_com1<S>},
+    {"com2", &jacobian_com2<S>}
+}};
+
+template <class S = double>
+struct JacobianDotKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, 1> (*function)(const Eigen::Matrix<S, dof, 1>&, const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianDotKernel<S>, 3> jacobian_dot_qdot_kernels = {{
+    {"tip", &jacobian_dot_qdot_tip<S>},
+    {"com1", &jacobian_dot_qdot_com1<S>},
+    {"com2", &jacobian_dot_qdot_com2<S>}
 }};
 
 }  // namespace two_link_arm

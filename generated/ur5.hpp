@@ -18,7 +18,7 @@ inline constexpr std::array<std::string_view, dof> joint_names = {"q1", "q2", "q
 struct Params {
 };
 
-// H_world^shoulder: pose of frame 'shoulder' in world coordinates (world -> shoulder).
+// H_world^shoulder: the pose of frame 'shoulder' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_shoulder([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -26,15 +26,15 @@ Eigen::Matrix<S, 4, 4> pose_shoulder([[maybe_unused]] const Eigen::Matrix<S, dof
     using std::sin;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    Eigen::Matrix<S, 4, 4> result;
-    result << c0, S(0), s0, S(0),
-             s0, S(0), -c0, S(0),
-             S(0), S(1), S(0), S(0.089159),
-             S(0), S(0), S(0), S(1);
-    return result;
+    Eigen::Matrix<S, 4, 4> H;
+    H << c0, S(0), s0, S(0),
+         s0, S(0), -c0, S(0),
+         S(0), S(1), S(0), S(0.089159),
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^upper_arm: pose of frame 'upper_arm' in world coordinates (world -> shoulder -> upper_arm).
+// H_world^upper_arm: the pose of frame 'upper_arm' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_upper_arm([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                       [[maybe_unused]] const Params& p = {}) noexcept {
@@ -48,18 +48,19 @@ Eigen::Matrix<S, 4, 4> pose_upper_arm([[maybe_unused]] const Eigen::Matrix<S, do
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
-    const S t6 = -S(0.425)*s1 + S(0.089159);
-    const S t7 = -c0*s1;
-    const S t8 = -s0*s1;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t2, t7, s0, t4,
-             t3, t8, -c0, t5,
-             s1, c1, S(0), t6,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t6 = -S(0.425)*s1;
+    const S t7 = t6 + S(0.089159);
+    const S t8 = -c0*s1;
+    const S t9 = -s0*s1;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t2, t8, s0, t4,
+         t3, t9, -c0, t5,
+         s1, c1, S(0), t7,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^forearm: pose of frame 'forearm' in world coordinates (world -> shoulder -> upper_arm -> forearm).
+// H_world^forearm: the pose of frame 'forearm' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_forearm([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -73,25 +74,29 @@ Eigen::Matrix<S, 4, 4> pose_forearm([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
-    const S t6 = -S(0.425)*s1 + S(0.089159);
-    const S c7 = cos(q[1] + q[2]);
-    const S s7 = sin(q[1] + q[2]);
-    const S t8 = c0*c7;
-    const S t9 = c7*s0;
-    const S t10 = t4 - S(0.39225)*t8;
-    const S t11 = t5 - S(0.39225)*t9;
-    const S t12 = t6 - S(0.39225)*s7;
-    const S t13 = -c0*s7;
-    const S t14 = -s0*s7;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t8, t13, s0, t10,
-             t9, t14, -c0, t11,
-             s7, c7, S(0), t12,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t6 = -S(0.425)*s1;
+    const S t7 = t6 + S(0.089159);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S t9 = c0*c8;
+    const S t10 = c8*s0;
+    const S t11 = -S(0.39225)*t9;
+    const S t12 = t11 + t4;
+    const S t13 = -S(0.39225)*t10;
+    const S t14 = t13 + t5;
+    const S t15 = -S(0.39225)*s8;
+    const S t16 = t15 + t7;
+    const S t17 = -c0*s8;
+    const S t18 = -s0*s8;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t9, t17, s0, t12,
+         t10, t18, -c0, t14,
+         s8, c8, S(0), t16,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^wrist_1: pose of frame 'wrist_1' in world coordinates (world -> shoulder -> upper_arm -> forearm -> wrist_1).
+// H_world^wrist_1: the pose of frame 'wrist_1' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -105,31 +110,37 @@ Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
-    const S t6 = -S(0.425)*s1 + S(0.089159);
-    const S c7 = cos(q[1] + q[2]);
-    const S s7 = sin(q[1] + q[2]);
-    const S t8 = c0*c7;
-    const S t9 = c7*s0;
-    const S t10 = t4 - S(0.39225)*t8;
-    const S t11 = t5 - S(0.39225)*t9;
-    const S t12 = t6 - S(0.39225)*s7;
-    const S c13 = cos(q[1] + q[2] + q[3]);
-    const S s13 = sin(q[1] + q[2] + q[3]);
-    const S t14 = t10 + S(0.10915)*s0;
-    const S t15 = t11 - S(0.10915)*c0;
-    const S t16 = c0*c13;
-    const S t17 = c13*s0;
-    const S t18 = -c0*s13;
-    const S t19 = -s0*s13;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t16, s0, -t18, t14,
-             t17, -c0, -t19, t15,
-             s13, S(0), -c13, t12,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t6 = -S(0.425)*s1;
+    const S t7 = t6 + S(0.089159);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S t9 = c0*c8;
+    const S t10 = c8*s0;
+    const S t11 = -S(0.39225)*t9;
+    const S t12 = t11 + t4;
+    const S t13 = -S(0.39225)*t10;
+    const S t14 = t13 + t5;
+    const S t15 = -S(0.39225)*s8;
+    const S t16 = t15 + t7;
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S t18 = S(0.10915)*s0;
+    const S t19 = t12 + t18;
+    const S t20 = -S(0.10915)*c0;
+    const S t21 = t14 + t20;
+    const S t22 = c0*c17;
+    const S t23 = c17*s0;
+    const S t24 = -c0*s17;
+    const S t25 = -s0*s17;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t22, s0, -t24, t19,
+         t23, -c0, -t25, t21,
+         s17, S(0), -c17, t16,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^wrist_2: pose of frame 'wrist_2' in world coordinates (world -> shoulder -> upper_arm -> forearm -> wrist_1 -> wrist_2).
+// H_world^wrist_2: the pose of frame 'wrist_2' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -143,42 +154,51 @@ Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
-    const S t6 = -S(0.425)*s1 + S(0.089159);
-    const S c7 = cos(q[1] + q[2]);
-    const S s7 = sin(q[1] + q[2]);
-    const S t8 = c0*c7;
-    const S t9 = c7*s0;
-    const S t10 = t4 - S(0.39225)*t8;
-    const S t11 = t5 - S(0.39225)*t9;
-    const S t12 = t6 - S(0.39225)*s7;
-    const S c13 = cos(q[1] + q[2] + q[3]);
-    const S s13 = sin(q[1] + q[2] + q[3]);
-    const S t14 = t10 + S(0.10915)*s0;
-    const S t15 = t11 - S(0.10915)*c0;
-    const S t16 = c0*c13;
-    const S t17 = c13*s0;
-    const S t18 = -c0*s13;
-    const S t19 = -s0*s13;
-    const S c20 = cos(q[4]);
-    const S s20 = sin(q[4]);
-    const S t21 = t14 - S(0.09465)*t18;
-    const S t22 = t15 - S(0.09465)*t19;
-    const S t23 = t12 - S(0.09465)*c13;
-    const S t24 = c20*t16 + s0*s20;
-    const S t25 = -c0*s20 + c20*t17;
-    const S t26 = c20*s13;
-    const S t27 = c20*s0 - s20*t16;
-    const S t28 = -c0*c20 - s20*t17;
-    const S t29 = -s13*s20;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t24, t18, t27, t21,
-             t25, t19, t28, t22,
-             t26, c13, t29, t23,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t6 = -S(0.425)*s1;
+    const S t7 = t6 + S(0.089159);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S t9 = c0*c8;
+    const S t10 = c8*s0;
+    const S t11 = -S(0.39225)*t9;
+    const S t12 = t11 + t4;
+    const S t13 = -S(0.39225)*t10;
+    const S t14 = t13 + t5;
+    const S t15 = -S(0.39225)*s8;
+    const S t16 = t15 + t7;
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S t18 = S(0.10915)*s0;
+    const S t19 = t12 + t18;
+    const S t20 = -S(0.10915)*c0;
+    const S t21 = t14 + t20;
+    const S t22 = c0*c17;
+    const S t23 = c17*s0;
+    const S t24 = -c0*s17;
+    const S t25 = -s0*s17;
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S t27 = -S(0.09465)*t24;
+    const S t28 = t19 + t27;
+    const S t29 = -S(0.09465)*t25;
+    const S t30 = t21 + t29;
+    const S t31 = -S(0.09465)*c17;
+    const S t32 = t16 + t31;
+    const S t33 = c26*t22 + s0*s26;
+    const S t34 = -c0*s26 + c26*t23;
+    const S t35 = c26*s17;
+    const S t36 = c26*s0 - s26*t22;
+    const S t37 = -c0*c26 - s26*t23;
+    const S t38 = -s17*s26;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t33, t24, t36, t28,
+         t34, t25, t37, t30,
+         t35, c17, t38, t32,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// H_world^tool0: pose of frame 'tool0' in world coordinates (world -> shoulder -> upper_arm -> forearm -> wrist_1 -> wrist_2 -> tool0).
+// H_world^tool0: the pose of frame 'tool0' in world coordinates.
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -192,53 +212,458 @@ Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
-    const S t6 = -S(0.425)*s1 + S(0.089159);
-    const S c7 = cos(q[1] + q[2]);
-    const S s7 = sin(q[1] + q[2]);
-    const S t8 = c0*c7;
-    const S t9 = c7*s0;
-    const S t10 = t4 - S(0.39225)*t8;
-    const S t11 = t5 - S(0.39225)*t9;
-    const S t12 = t6 - S(0.39225)*s7;
-    const S c13 = cos(q[1] + q[2] + q[3]);
-    const S s13 = sin(q[1] + q[2] + q[3]);
-    const S t14 = t10 + S(0.10915)*s0;
-    const S t15 = t11 - S(0.10915)*c0;
-    const S t16 = c0*c13;
-    const S t17 = c13*s0;
-    const S t18 = -c0*s13;
-    const S t19 = -s0*s13;
-    const S c20 = cos(q[4]);
-    const S s20 = sin(q[4]);
-    const S t21 = t14 - S(0.09465)*t18;
-    const S t22 = t15 - S(0.09465)*t19;
-    const S t23 = t12 - S(0.09465)*c13;
-    const S t24 = c20*t16 + s0*s20;
-    const S t25 = -c0*s20 + c20*t17;
-    const S t26 = c20*s13;
-    const S t27 = c20*s0 - s20*t16;
-    const S t28 = -c0*c20 - s20*t17;
-    const S t29 = -s13*s20;
-    const S c30 = cos(q[5]);
-    const S s30 = sin(q[5]);
-    const S t31 = t21 + S(0.0823)*t27;
-    const S t32 = t22 + S(0.0823)*t28;
-    const S t33 = t23 + S(0.0823)*t29;
-    const S t34 = c30*t24 + s30*t18;
-    const S t35 = c30*t25 + s30*t19;
-    const S t36 = c13*s30 + c30*t26;
-    const S t37 = c30*t18 - s30*t24;
-    const S t38 = c30*t19 - s30*t25;
-    const S t39 = c13*c30 - s30*t26;
-    Eigen::Matrix<S, 4, 4> result;
-    result << t34, t37, t27, t31,
-             t35, t38, t28, t32,
-             t36, t39, t29, t33,
-             S(0), S(0), S(0), S(1);
-    return result;
+    const S t6 = -S(0.425)*s1;
+    const S t7 = t6 + S(0.089159);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S t9 = c0*c8;
+    const S t10 = c8*s0;
+    const S t11 = -S(0.39225)*t9;
+    const S t12 = t11 + t4;
+    const S t13 = -S(0.39225)*t10;
+    const S t14 = t13 + t5;
+    const S t15 = -S(0.39225)*s8;
+    const S t16 = t15 + t7;
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S t18 = S(0.10915)*s0;
+    const S t19 = t12 + t18;
+    const S t20 = -S(0.10915)*c0;
+    const S t21 = t14 + t20;
+    const S t22 = c0*c17;
+    const S t23 = c17*s0;
+    const S t24 = -c0*s17;
+    const S t25 = -s0*s17;
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S t27 = -S(0.09465)*t24;
+    const S t28 = t19 + t27;
+    const S t29 = -S(0.09465)*t25;
+    const S t30 = t21 + t29;
+    const S t31 = -S(0.09465)*c17;
+    const S t32 = t16 + t31;
+    const S t33 = c26*t22 + s0*s26;
+    const S t34 = -c0*s26 + c26*t23;
+    const S t35 = c26*s17;
+    const S t36 = c26*s0 - s26*t22;
+    const S t37 = -c0*c26 - s26*t23;
+    const S t38 = -s17*s26;
+    const S c39 = cos(q[5]);
+    const S s39 = sin(q[5]);
+    const S t40 = S(0.0823)*t36;
+    const S t41 = t28 + t40;
+    const S t42 = S(0.0823)*t37;
+    const S t43 = t30 + t42;
+    const S t44 = S(0.0823)*t38;
+    const S t45 = t32 + t44;
+    const S t46 = c39*t33 + s39*t24;
+    const S t47 = c39*t34 + s39*t25;
+    const S t48 = c17*s39 + c39*t35;
+    const S t49 = c39*t24 - s39*t33;
+    const S t50 = c39*t25 - s39*t34;
+    const S t51 = c17*c39 - s39*t35;
+    Eigen::Matrix<S, 4, 4> H;
+    H << t46, t49, t36, t41,
+         t47, t50, t37, t43,
+         t48, t51, t38, t45,
+         S(0), S(0), S(0), S(1);
+    return H;
 }
 
-// Every pose kernel by frame name.
+// the geometric Jacobian [J_v; J_w] of the origin of frame 'tool0', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                        [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = -S(0.425)*t2;
+    const S t5 = -S(0.425)*t3;
+    const S t6 = -S(0.425)*s1;
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S t9 = c0*c8;
+    const S t10 = c8*s0;
+    const S t11 = -S(0.39225)*t9;
+    const S t13 = -S(0.39225)*t10;
+    const S t15 = -S(0.39225)*s8;
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S t18 = S(0.10915)*s0;
+    const S t20 = -S(0.10915)*c0;
+    const S t22 = c0*c17;
+    const S t23 = c17*s0;
+    const S t24 = -c0*s17;
+    const S t25 = -s0*s17;
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S t27 = -S(0.09465)*t24;
+    const S t29 = -S(0.09465)*t25;
+    const S t31 = -S(0.09465)*c17;
+    const S t36 = c26*s0 - s26*t22;
+    const S t37 = -c0*c26 - s26*t23;
+    const S t38 = -s17*s26;
+    const S t40 = S(0.0823)*t36;
+    const S t42 = S(0.0823)*t37;
+    const S t44 = S(0.0823)*t38;
+    const S t46 = t37*t44 - t38*t42;
+    const S t47 = -t36*t44 + t38*t40;
+    const S t48 = t36*t42 - t37*t40;
+    const S t49 = t27 + t40;
+    const S t50 = t29 + t42;
+    const S t51 = t31 + t44;
+    const S t52 = c17*t50 - t25*t51;
+    const S t53 = -c17*t49 + t24*t51;
+    const S t54 = -t24*t50 + t25*t49;
+    const S t55 = t18 + t49;
+    const S t56 = t20 + t50;
+    const S t57 = -c0*t51;
+    const S t58 = -s0*t51;
+    const S t59 = c0*t55 + s0*t56;
+    const S t60 = t11 + t55;
+    const S t61 = t13 + t56;
+    const S t62 = t15 + t51;
+    const S t63 = -c0*t62;
+    const S t64 = -s0*t62;
+    const S t65 = c0*t60 + s0*t61;
+    const S t66 = t4 + t60;
+    const S t67 = t5 + t61;
+    const S t68 = t6 + t62;
+    const S t69 = -c0*t68;
+    const S t70 = -s0*t68;
+    const S t71 = c0*t66 + s0*t67;
+    Eigen::Matrix<S, 6, dof> J;
+    J << -t67, t69, t63, t57, t52, t46,
+         t66, t70, t64, t58, t53, t47,
+         S(0), t71, t65, t59, t54, t48,
+         S(0), s0, s0, s0, -t24, t36,
+         S(0), -c0, -c0, -c0, -t25, t37,
+         S(1), S(0), S(0), S(0), -c17, t38;
+    return J;
+}
+
+// the geometric Jacobian of frame 'tool0' in its own coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = -S(0.425)*t2;
+    const S t5 = -S(0.425)*t3;
+    const S t6 = -S(0.425)*s1;
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S t9 = c0*c8;
+    const S t10 = c8*s0;
+    const S t11 = -S(0.39225)*t9;
+    const S t13 = -S(0.39225)*t10;
+    const S t15 = -S(0.39225)*s8;
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S t18 = S(0.10915)*s0;
+    const S t20 = -S(0.10915)*c0;
+    const S t22 = c0*c17;
+    const S t23 = c17*s0;
+    const S t24 = -c0*s17;
+    const S t25 = -s0*s17;
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S t27 = -S(0.09465)*t24;
+    const S t29 = -S(0.09465)*t25;
+    const S t31 = -S(0.09465)*c17;
+    const S t33 = c26*t22 + s0*s26;
+    const S t34 = -c0*s26 + c26*t23;
+    const S t35 = c26*s17;
+    const S t36 = c26*s0 - s26*t22;
+    const S t37 = -c0*c26 - s26*t23;
+    const S t38 = -s17*s26;
+    const S c39 = cos(q[5]);
+    const S s39 = sin(q[5]);
+    const S t40 = S(0.0823)*t36;
+    const S t42 = S(0.0823)*t37;
+    const S t44 = S(0.0823)*t38;
+    const S t46 = t37*t44 - t38*t42;
+    const S t47 = -t36*t44 + t38*t40;
+    const S t48 = t36*t42 - t37*t40;
+    const S t49 = t27 + t40;
+    const S t50 = t29 + t42;
+    const S t51 = t31 + t44;
+    const S t52 = c17*t50 - t25*t51;
+    const S t53 = -c17*t49 + t24*t51;
+    const S t54 = -t24*t50 + t25*t49;
+    const S t55 = t18 + t49;
+    const S t56 = t20 + t50;
+    const S t57 = -c0*t51;
+    const S t58 = -s0*t51;
+    const S t59 = c0*t55 + s0*t56;
+    const S t60 = t11 + t55;
+    const S t61 = t13 + t56;
+    const S t62 = t15 + t51;
+    const S t63 = -c0*t62;
+    const S t64 = -s0*t62;
+    const S t65 = c0*t60 + s0*t61;
+    const S t66 = t4 + t60;
+    const S t67 = t5 + t61;
+    const S t68 = t6 + t62;
+    const S t69 = -c0*t68;
+    const S t70 = -s0*t68;
+    const S t71 = c0*t66 + s0*t67;
+    const S t73 = c39*t33 + s39*t24;
+    const S t74 = c39*t34 + s39*t25;
+    const S t75 = c17*s39 + c39*t35;
+    const S t76 = c39*t24 - s39*t33;
+    const S t77 = c39*t25 - s39*t34;
+    const S t78 = c17*c39 - s39*t35;
+    const S t79 = t66*t74 - t67*t73;
+    const S t80 = t66*t77 - t67*t76;
+    const S t81 = -t36*t67 + t37*t66;
+    const S t82 = t69*t73 + t70*t74 + t71*t75;
+    const S t83 = -c0*t74 + s0*t73;
+    const S t84 = t69*t76 + t70*t77 + t71*t78;
+    const S t85 = -c0*t77 + s0*t76;
+    const S t86 = t36*t69 + t37*t70 + t38*t71;
+    const S t87 = -c0*t37 + s0*t36;
+    const S t88 = t63*t73 + t64*t74 + t65*t75;
+    const S t89 = t63*t76 + t64*t77 + t65*t78;
+    const S t90 = t36*t63 + t37*t64 + t38*t65;
+    const S t91 = t57*t73 + t58*t74 + t59*t75;
+    const S t92 = t57*t76 + t58*t77 + t59*t78;
+    const S t93 = t36*t57 + t37*t58 + t38*t59;
+    const S t94 = t52*t73 + t53*t74 + t54*t75;
+    const S t95 = -c17*t75 - t24*t73 - t25*t74;
+    const S t96 = t52*t76 + t53*t77 + t54*t78;
+    const S t97 = -c17*t78 - t24*t76 - t25*t77;
+    const S t98 = t36*t52 + t37*t53 + t38*t54;
+    const S t99 = -c17*t38 - t24*t36 - t25*t37;
+    const S t100 = t46*t73 + t47*t74 + t48*t75;
+    const S t101 = t36*t73 + t37*t74 + t38*t75;
+    const S t102 = t46*t76 + t47*t77 + t48*t78;
+    const S t103 = t36*t76 + t37*t77 + t38*t78;
+    const S t104 = t36*t46 + t37*t47 + t38*t48;
+    const S t105 = (t36*t36) + (t37*t37) + (t38*t38);
+    Eigen::Matrix<S, 6, dof> J;
+    J << t79, t82, t88, t91, t94, t100,
+         t80, t84, t89, t92, t96, t102,
+         t81, t86, t90, t93, t98, t104,
+         t75, t83, t83, t83, t95, t101,
+         t78, t85, t85, t85, t97, t103,
+         t38, t87, t87, t87, t99, t105;
+    return J;
+}
+
+// J̇(q, q̇)·q̇ of the origin of frame 'tool0', world coordinates.
+template <class S = double>
+Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                               const Eigen::Matrix<S, dof, 1>& qd,
+                                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = -S(0.425)*t2;
+    const S t5 = -S(0.425)*t3;
+    const S t6 = -S(0.425)*s1;
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S t9 = c0*c8;
+    const S t10 = c8*s0;
+    const S t11 = -S(0.39225)*t9;
+    const S t13 = -S(0.39225)*t10;
+    const S t15 = -S(0.39225)*s8;
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S t18 = S(0.10915)*s0;
+    const S t20 = -S(0.10915)*c0;
+    const S t22 = c0*c17;
+    const S t23 = c17*s0;
+    const S t24 = -c0*s17;
+    const S t25 = -s0*s17;
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S t27 = -S(0.09465)*t24;
+    const S t29 = -S(0.09465)*t25;
+    const S t31 = -S(0.09465)*c17;
+    const S t36 = c26*s0 - s26*t22;
+    const S t37 = -c0*c26 - s26*t23;
+    const S t38 = -s17*s26;
+    const S t40 = S(0.0823)*t36;
+    const S t42 = S(0.0823)*t37;
+    const S t44 = S(0.0823)*t38;
+    const S t46 = c0*qd[0]*qd[1];
+    const S t47 = qd[0]*qd[1]*s0;
+    const S t48 = qd[1]*s0;
+    const S t49 = -c0*qd[1];
+    const S t50 = -qd[0]*t5 + t49*t6;
+    const S t51 = qd[0]*t4 - t48*t6;
+    const S t52 = -t4*t49 + t48*t5;
+    const S t53 = -qd[0]*t51 + t47*t6 + t49*t52;
+    const S t54 = qd[0]*t50 - t46*t6 - t48*t52;
+    const S t55 = -t4*t47 + t46*t5 + t48*t51 - t49*t50;
+    const S t56 = t46 + c0*qd[0]*qd[2];
+    const S t57 = t47 + qd[0]*qd[2]*s0;
+    const S t58 = -c0*qd[2]*t48 - qd[2]*s0*t49;
+    const S t59 = t48 + qd[2]*s0;
+    const S t60 = t49 - c0*qd[2];
+    const S t61 = -qd[0]*t13 + t15*t60;
+    const S t62 = qd[0]*t11 - t15*t59;
+    const S t63 = -t11*t60 + t13*t59;
+    const S t64 = t53 - qd[0]*t62 - t13*t58 + t15*t57 + t60*t63;
+    const S t65 = t54 + qd[0]*t61 + t11*t58 - t15*t56 - t59*t63;
+    const S t66 = t55 - t11*t57 + t13*t56 + t59*t62 - t60*t61;
+    const S t67 = t56 + c0*qd[0]*qd[3];
+    const S t68 = t57 + qd[0]*qd[3]*s0;
+    const S t69 = t58 - c0*qd[3]*t59 - qd[3]*s0*t60;
+    const S t70 = t59 + qd[3]*s0;
+    const S t71 = t60 - c0*qd[3];
+    const S t72 = -qd[0]*t20;
+    const S t73 = qd[0]*t18;
+    const S t74 = -t18*t71 + t20*t70;
+    const S t75 = t64 - qd[0]*t73 - t20*t69 + t71*t74;
+    const S t76 = t65 + qd[0]*t72 + t18*t69 - t70*t74;
+    const S t77 = t66 - t18*t68 + t20*t67 + t70*t73 - t71*t72;
+    const S t78 = t67 - c17*qd[4]*t71 + qd[0]*qd[4]*t25;
+    const S t79 = t68 + c17*qd[4]*t70 - qd[0]*qd[4]*t24;
+    const S t80 = t69 + qd[4]*t24*t71 - qd[4]*t25*t70;
+    const S t81 = t70 - qd[4]*t24;
+    const S t82 = t71 - qd[4]*t25;
+    const S t83 = qd[0] - c17*qd[4];
+    const S t84 = -t29*t83 + t31*t82;
+    const S t85 = t27*t83 - t31*t81;
+    const S t86 = -t27*t82 + t29*t81;
+    const S t87 = t75 - t29*t80 + t31*t79 + t82*t86 - t83*t85;
+    const S t88 = t76 + t27*t80 - t31*t78 - t81*t86 + t83*t84;
+    const S t89 = t77 - t27*t79 + t29*t78 + t81*t85 - t82*t84;
+    const S t90 = t78 - qd[5]*t37*t83 + qd[5]*t38*t82;
+    const S t91 = t79 + qd[5]*t36*t83 - qd[5]*t38*t81;
+    const S t92 = t80 - qd[5]*t36*t82 + qd[5]*t37*t81;
+    const S t93 = t81 + qd[5]*t36;
+    const S t94 = t82 + qd[5]*t37;
+    const S t95 = t83 + qd[5]*t38;
+    const S t96 = -t42*t95 + t44*t94;
+    const S t97 = t40*t95 - t44*t93;
+    const S t98 = -t40*t94 + t42*t93;
+    const S t99 = t87 - t42*t92 + t44*t91 + t94*t98 - t95*t97;
+    const S t100 = t88 + t40*t92 - t44*t90 - t93*t98 + t95*t96;
+    const S t101 = t89 - t40*t91 + t42*t90 + t93*t97 - t94*t96;
+    Eigen::Matrix<S, 6, 1> a;
+    a << t99,
+         t100,
+         t101,
+         t90,
+         t91,
+         t92;
+    return a;
+}
+
+// the pose H and the Jacobian J of the origin of frame 'tool0', sharing all work.
+template <class S = double>
+void pose_and_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                             Eigen::Matrix<S, 4, 4>& H,
+                             Eigen::Matrix<S, 6, dof>& J,
+                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = -S(0.425)*t2;
+    const S t5 = -S(0.425)*t3;
+    const S t6 = -S(0.425)*s1;
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S t9 = c0*c8;
+    const S t10 = c8*s0;
+    const S t11 = -S(0.39225)*t9;
+    const S t13 = -S(0.39225)*t10;
+    const S t15 = -S(0.39225)*s8;
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S t18 = S(0.10915)*s0;
+    const S t20 = -S(0.10915)*c0;
+    const S t22 = c0*c17;
+    const S t23 = c17*s0;
+    const S t24 = -c0*s17;
+    const S t25 = -s0*s17;
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S t27 = -S(0.09465)*t24;
+    const S t29 = -S(0.09465)*t25;
+    const S t31 = -S(0.09465)*c17;
+    const S t33 = c26*t22 + s0*s26;
+    const S t34 = -c0*s26 + c26*t23;
+    const S t35 = c26*s17;
+    const S t36 = c26*s0 - s26*t22;
+    const S t37 = -c0*c26 - s26*t23;
+    const S t38 = -s17*s26;
+    const S c39 = cos(q[5]);
+    const S s39 = sin(q[5]);
+    const S t40 = S(0.0823)*t36;
+    const S t42 = S(0.0823)*t37;
+    const S t44 = S(0.0823)*t38;
+    const S t46 = t37*t44 - t38*t42;
+    const S t47 = -t36*t44 + t38*t40;
+    const S t48 = t36*t42 - t37*t40;
+    const S t49 = t27 + t40;
+    const S t50 = t29 + t42;
+    const S t51 = t31 + t44;
+    const S t52 = c17*t50 - t25*t51;
+    const S t53 = -c17*t49 + t24*t51;
+    const S t54 = -t24*t50 + t25*t49;
+    const S t55 = t18 + t49;
+    const S t56 = t20 + t50;
+    const S t57 = -c0*t51;
+    const S t58 = -s0*t51;
+    const S t59 = c0*t55 + s0*t56;
+    const S t60 = t11 + t55;
+    const S t61 = t13 + t56;
+    const S t62 = t15 + t51;
+    const S t63 = -c0*t62;
+    const S t64 = -s0*t62;
+    const S t65 = c0*t60 + s0*t61;
+    const S t66 = t4 + t60;
+    const S t67 = t5 + t61;
+    const S t68 = t6 + t62;
+    const S t69 = -c0*t68;
+    const S t70 = -s0*t68;
+    const S t71 = c0*t66 + s0*t67;
+    const S t72 = t68 + S(0.089159);
+    const S t73 = c39*t33 + s39*t24;
+    const S t74 = c39*t34 + s39*t25;
+    const S t75 = c17*s39 + c39*t35;
+    const S t76 = c39*t24 - s39*t33;
+    const S t77 = c39*t25 - s39*t34;
+    const S t78 = c17*c39 - s39*t35;
+    H << t73, t76, t36, t66,
+         t74, t77, t37, t67,
+         t75, t78, t38, t72,
+         S(0), S(0), S(0), S(1);
+    J << -t67, t69, t63, t57, t52, t46,
+         t66, t70, t64, t58, t53, t47,
+         S(0), t71, t65, t59, t54, t48,
+         S(0), s0, s0, s0, -t24, t36,
+         S(0), -c0, -c0, -c0, -t25, t37,
+         S(1), S(0), S(0), S(0), -c17, t38;
+}
+
+// Every kernel of a kind by frame or point name.
 template <class S = double>
 struct PoseKernel {
     std::string_view frame;
@@ -254,7 +679,6 @@ inline constexpr std::array<PoseKernel<S>, 6> pose_kernels = {{
     {"tool0", &pose_tool0<S>}
 }};
 
-// Every position kernel by point name.
 template <class S = double>
 struct PositionKernel {
     std::string_view point;
@@ -262,5 +686,25 @@ struct PositionKernel {
 };
 template <class S = double>
 inline constexpr std::array<PositionKernel<S>, 0> position_kernels = {{}};
+
+template <class S = double>
+struct JacobianKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, dof> (*function)(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianKernel<S>, 1> jacobian_kernels = {{
+    {"tool0", &jacobian_tool0<S>}
+}};
+
+template <class S = double>
+struct JacobianDotKernel {
+    std::string_view target;
+    Eigen::Matrix<S, 6, 1> (*function)(const Eigen::Matrix<S, dof, 1>&, const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+};
+template <class S = double>
+inline constexpr std::array<JacobianDotKernel<S>, 1> jacobian_dot_qdot_kernels = {{
+    {"tool0", &jacobian_dot_qdot_tool0<S>}
+}};
 
 }  // namespace ur5

@@ -11,8 +11,11 @@ struct Location {
     std::string file;
     int line = 0;
     int column = 0;
+    // The text it locates stands verbatim on the line from `column` on (not a multi-line or escaped
+    // scalar), so that positions inside it are columns too.
+    bool verbatim = true;
 
-    Location shifted(int columns) const { return {file, line, column + columns}; }
+    Location shifted(int columns) const { return verbatim ? Location{file, line, column + columns, true} : *this; }
 };
 
 // Formats as "file:line:column: error: message", the form compilers and editors understand.

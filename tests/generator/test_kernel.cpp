@@ -19,8 +19,8 @@ TEST_CASE("constant frames fold to numbers: no step at all", "[kernel]") {
     const auto m = kingen::test::spec_model("rpy_pose.yaml");
     const auto k = kingen::derive::pose_kernel(m, m.frame_index("object"));
     CHECK(k.steps.empty());
-    CHECK(k.outputs[1].is_equal(-1));
-    CHECK(k.outputs[3].is_equal(-7));
+    CHECK(k.outputs[0].entries[1].is_equal(-1));
+    CHECK(k.outputs[0].entries[3].is_equal(-7));
 }
 
 TEST_CASE("UR5 tool pose: one sin/cos pair per joint and a handful of steps per joint", "[kernel]") {
@@ -42,7 +42,7 @@ TEST_CASE("dead code removal keeps exactly what the outputs need", "[kernel]") {
     const auto full = kingen::derive::position_kernel(m, m.point_index("com2"));
     const auto pruned = kingen::opt::remove_dead_code(full);
     CHECK(pruned.steps.size() <= full.steps.size());
-    for (const auto& out : pruned.outputs)
+    for (const auto& out : pruned.outputs[0].entries)
         for (const auto& s : full.steps)
             if (out.has(s.lhs)) {
                 bool kept = false;

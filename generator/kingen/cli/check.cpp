@@ -11,11 +11,7 @@ namespace kingen::cli {
 int check(const std::string& spec, std::ostream& out) {
     const model::Model m = model::load(spec);
     int leaves = 0;
-    for (std::size_t f = 1; f < m.frames.size(); ++f) {
-        bool leaf = true;
-        for (const model::Frame& g : m.frames) leaf = leaf && g.parent != static_cast<int>(f);
-        leaves += leaf;
-    }
+    for (int f = 1; f < static_cast<int>(m.frames.size()); ++f) leaves += m.is_leaf(f);
     out << fmt::format("{}: ok\n", spec);
     out << fmt::format("chain '{}'{}\n", m.name, m.description.empty() ? "" : ": " + m.description);
     std::string joints;

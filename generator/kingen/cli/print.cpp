@@ -1,8 +1,10 @@
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/derive/closed_form.hpp"
+#include "kingen/derive/kernel.hpp"
 #include "kingen/emit/abbreviations.hpp"
 #include "kingen/emit/matrix_format.hpp"
+#include "kingen/emit/print_contexts.hpp"
 #include "kingen/model/build.hpp"
 
 #include <ostream>
@@ -16,14 +18,48 @@ int frame_or_throw(const model::Model& m, const std::string& name) {
     return f;
 }
 
-std::string title(const std::string& symbol, const std::string& lower, const std::string& upper, emit::Format format) {
-    if (format == emit::Format::latex) return symbol + "_{\\mathrm{" + lower + "}}^{\\mathrm{" + upper + "}}";
-    return symbol + "_" + lower + "^" + upper;
+model::Target target_or_throw(const model::Model& m, const std::string& name) {
+    const std::optional<model::Target> t = m.find_target(name);
+    if (!t) throw Error("'" + name + "' is neither a moving frame nor a point of chain '" + m.name + "'");
+    if (m.dof() == 0) throw Error("chain '" + m.name + "' has no joints, so no Jacobian");
+    return *t;
 }
 
-std::string escape_tex(std::string s) {
+// A name as a LaTeX subscript or superscript: \mathrm{tool\_0}.
+std::string tex_name(std::string s) {
     for (std::size_t i = 0; (i = s.find('_', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\_");
-    return s;
+    return "\\mathrm{" + s + "}";
+}
+
+class Titles {
+public:
+    explicit Titles(emit::Format f) : latex_(f == emit::Format::latex) {}
+    std::string operator()(const std::string& symbol, const std::string& lower, const std::string& upper) const {
+        if (latex_) return symbol + "_{" + tex_name(lower) + "}^{" + tex_name(upper) + "}";
+        return symbol + "_" + lower + "^" + upper;
+    }
+
+private:
+    bool latex_;
+};
+
+using Items = std::vector<std::pair<std::string, GiNaC::matrix>>;
+
+Items poses(const model::Model& m, const PrintOptions& o, const Titles& title) {
+    const int from = frame_or_throw(m, o.from);
+    std::vector<int> frames;
+    for (const std::string& name : o.frames) frames.push_back(frame_or_throw(m, name));
+    const bool all = frames.empty();
+    if (all)
+        for (int f = 1; f < static_cast<int>(m.frames.size()); ++f) frames.push_back(f);
+    Items items;
+    for (int f : frames)
+        items.emplace_back(title("H", o.from, m.frames[f].name),
+                           from == 0 ? derive::closed_form_pose(m, f) : derive::closed_form_pose(m, from, f));
+    if (all && from == 0)
+        for (int p = 0; p < static_cast<int>(m.points.size()); ++p)
+            items.emplace_back(title("p", "world", m.points[p].name), derive::closed_form_position(m, p));
+    return items;
 }
 
 }  // namespace
@@ -31,24 +67,22 @@ std::string escape_tex(std::string s) {
 int print(const PrintOptions& o, std::ostream& out) {
     if (o.format != "text" && o.format != "latex") throw Error("--format must be 'text' or 'latex', not '" + o.format + "'");
     const emit::Format format = o.format == "latex" ? emit::Format::latex : emit::Format::text;
+    const Titles title(format);
     const model::Model m = model::load(o.spec);
-    const int from = frame_or_throw(m, o.from);
 
-    std::vector<int> frames;
-    for (const std::string& name : o.frames) frames.push_back(frame_or_throw(m, name));
-    const bool all = frames.empty();
-    if (all)
-        for (int f = 1; f < static_cast<int>(m.frames.size()); ++f) frames.push_back(f);
-
-    // Titles and matrices first: abbreviations are named over everything that is printed.
-    std::vector<std::pair<std::string, GiNaC::matrix>> items;
-    const auto tex = [&](const std::string& s) { return format == emit::Format::latex ? escape_tex(s) : s; };
-    for (int f : frames)
-        items.emplace_back(title("H", tex(o.from), tex(m.frames[f].name), format),
-                           from == 0 ? derive::closed_form_pose(m, f) : derive::closed_form_pose(m, from, f));
-    if (all && from == 0)
-        for (int p = 0; p < static_cast<int>(m.points.size()); ++p)
-            items.emplace_back(title("p", "world", tex(m.points[p].name), format), derive::closed_form_position(m, p));
+    Items items;
+    if (!o.determinant.empty()) {
+        const model::Target t = target_or_throw(m, o.determinant);
+        const GiNaC::ex det = derive::closed_form_determinant(derive::closed_form_jacobian(m, t, false), derive::joint_symbols(m));
+        items.emplace_back(title("det J", "world", o.determinant), GiNaC::matrix(1, 1, GiNaC::lst{det}));
+    } else if (!o.jacobian.empty()) {
+        const model::Target t = target_or_throw(m, o.jacobian);
+        if (o.in != "world" && o.in != o.jacobian)
+            throw Error("--in takes 'world' or the Jacobian's own frame '" + o.jacobian + "', not '" + o.in + "'");
+        items.emplace_back(title("J", o.in, o.jacobian), derive::closed_form_jacobian(m, t, o.in != "world"));
+    } else {
+        items = poses(m, o, title);
+    }
 
     emit::Abbreviations abbreviations;
     if (o.abbreviate) {
@@ -58,8 +92,15 @@ int print(const PrintOptions& o, std::ostream& out) {
         abbreviations = emit::abbreviate(entries);
         for (auto& [name, matrix] : items) matrix = GiNaC::ex_to<GiNaC::matrix>(matrix.subs(abbreviations.symbols));
     }
-    for (std::size_t i = 0; i < items.size(); ++i)
-        out << (i ? "\n" : "") << emit::format_matrix(items[i].first, items[i].second, format);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const GiNaC::matrix& matrix = items[i].second;
+        out << (i ? "\n" : "");
+        if (matrix.rows() == 1 && matrix.cols() == 1)  // a scalar
+            out << items[i].first << " = "
+                << (format == emit::Format::latex ? emit::to_tex(matrix(0, 0)) : emit::to_text(matrix(0, 0))) << "\n";
+        else
+            out << emit::format_matrix(items[i].first, matrix, format);
+    }
     if (o.abbreviate && !abbreviations.functions.empty()) {
         const bool tex = format == emit::Format::latex;
         out << (tex ? "\nwhere\n\\begin{aligned}\n" : "\nwhere\n");

@@ -9,7 +9,7 @@ bool same(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-ChainWalker::ChainWalker(Sink& sink) : sink_(sink) {
+ChainWalker::ChainWalker(Sink& sink, std::vector<GiNaC::symbol> joints) : sink_(sink), joints_(std::move(joints)) {
     for (int i = 0; i < 3; ++i) {
         p_[i] = 0;
         for (int j = 0; j < 3; ++j) base_[i][j] = i == j ? 1 : 0;
@@ -18,33 +18,61 @@ ChainWalker::ChainWalker(Sink& sink) : sink_(sink) {
 
 void ChainWalker::apply(const model::Motion& m) {
     if (m.amount.is_zero()) return;
-    if (m.kind == model::Motion::Kind::rotation) rotate(m.axis, m.amount);
-    else translate(m.axis, m.amount);
+    if (m.kind == model::Motion::Kind::rotation) rotate(m);
+    else translate(m);
 }
 
 void ChainWalker::apply_all(const std::vector<model::Motion>& motions) {
     for (const model::Motion& m : motions) apply(m);
 }
 
-void ChainWalker::rotate(const Vec3& axis, const GiNaC::ex& angle) {
-    if (run_axis_ && same(*run_axis_, axis)) {
-        run_angle_ = (run_angle_ + angle).expand();
-    } else {
-        if (run_axis_) base_ = pose().R;
-        run_axis_ = axis;
-        run_angle_ = angle;
-    }
-    columns_ = {};
+std::vector<std::pair<int, GiNaC::ex>> ChainWalker::rates(const GiNaC::ex& amount) const {
+    std::vector<std::pair<int, GiNaC::ex>> out;
+    const GiNaC::ex e = amount.expand();
+    for (std::size_t i = 0; i < joints_.size(); ++i)
+        if (const GiNaC::ex k = e.coeff(joints_[i], 1); !k.is_zero()) out.emplace_back(static_cast<int>(i), k);
+    return out;
 }
 
-void ChainWalker::translate(const Vec3& axis, const GiNaC::ex& distance) {
-    Vec3 step{0, 0, 0};
+Vec3 ChainWalker::in_world(const Vec3& local) {
+    Vec3 sum{0, 0, 0};
     for (int k = 0; k < 3; ++k) {
-        if (axis[k].is_zero()) continue;
-        const Vec3 column = this->axis(k);
-        for (int i = 0; i < 3; ++i) step[i] += axis[k] * distance * column[i];
+        if (local[k].is_zero()) continue;
+        const Vec3 column = axis(k);
+        for (int i = 0; i < 3; ++i) sum[i] += local[k] * column[i];
     }
-    for (int i = 0; i < 3; ++i) p_[i] = sink_.bind(p_[i] + step[i]);
+    for (int i = 0; i < 3; ++i) sum[i] = sink_.bind(sum[i]);
+    return sum;
+}
+
+void ChainWalker::rotate(const model::Motion& m) {
+    if (run_axis_ && same(*run_axis_, m.axis)) {
+        run_angle_ = (run_angle_ + m.amount).expand();
+    } else {
+        if (run_axis_) base_ = pose().R;
+        run_axis_ = m.axis;
+        run_angle_ = m.amount;
+    }
+    columns_ = {};
+    auto r = rates(m.amount);
+    if (r.empty()) return;
+    // The run turns about m.axis, which it leaves fixed: the world axis is base_ · axis.
+    Vec3 world{0, 0, 0};
+    for (int i = 0; i < 3; ++i) {
+        for (int k = 0; k < 3; ++k) world[i] += base_[i][k] * m.axis[k];
+        world[i] = sink_.bind(world[i]);
+    }
+    events_.push_back({m.kind, world, m.amount, {0, 0, 0}, std::move(r)});
+}
+
+void ChainWalker::translate(const model::Motion& m) {
+    const Vec3 direction = in_world(m.axis);
+    Vec3 increment;
+    for (int i = 0; i < 3; ++i) {
+        increment[i] = sink_.bind(m.amount * direction[i]);
+        p_[i] = sink_.bind(p_[i] + increment[i]);
+    }
+    events_.push_back({m.kind, direction, m.amount, increment, rates(m.amount)});
 }
 
 Vec3 ChainWalker::axis(int k) {

@@ -1,5 +1,6 @@
 // Walks a chain of elementary motions and keeps the pose so far, one bound expression per matrix entry.
 // Consecutive rotations about one axis are merged before cos/sin are taken (the lecture's c12 forms).
+// It also records each motion in world coordinates, which is all that Jacobians need.
 #pragma once
 
 #include "kingen/derive/sink.hpp"
@@ -7,6 +8,8 @@
 
 #include <array>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace kingen::derive {
 
@@ -18,9 +21,20 @@ struct Pose {
     Vec3 p;
 };
 
+// One motion as seen from the world: a rotation about `axis` through the current origin, or a
+// translation by `increment` = amount·axis.
+struct Event {
+    model::Motion::Kind kind;
+    Vec3 axis;                                    // world direction of the motion's axis
+    GiNaC::ex amount;                             // angle or distance
+    Vec3 increment;                               // translations: the change of the origin
+    std::vector<std::pair<int, GiNaC::ex>> rates; // (joint, coefficient): d amount / dt = Σ coefficient·q̇
+};
+
 class ChainWalker {
 public:
-    explicit ChainWalker(Sink& sink);
+    // `joints` in spec order: event rates refer to joints by index into it.
+    ChainWalker(Sink& sink, std::vector<GiNaC::symbol> joints);
 
     void apply(const model::Motion& motion);
     void apply_all(const std::vector<model::Motion>& motions);
@@ -30,17 +44,23 @@ public:
     const Vec3& position() const { return p_; }
     // Column k of the current rotation (the current frame's k-th axis).
     Vec3 axis(int k);
+    // Every translation, and every rotation driven by a joint, in chain order.
+    const std::vector<Event>& events() const { return events_; }
 
 private:
-    void rotate(const Vec3& axis, const GiNaC::ex& angle);
-    void translate(const Vec3& axis, const GiNaC::ex& distance);
+    void rotate(const model::Motion& m);
+    void translate(const model::Motion& m);
+    std::vector<std::pair<int, GiNaC::ex>> rates(const GiNaC::ex& amount) const;
+    Vec3 in_world(const Vec3& local);  // current rotation × local vector
 
     Sink& sink_;
+    std::vector<GiNaC::symbol> joints_;
     Mat3 base_;                       // rotation before the current run
     std::optional<Vec3> run_axis_;    // axis of the run of parallel rotations, if one is open
     GiNaC::ex run_angle_;
     std::array<std::optional<Vec3>, 3> columns_;  // cached columns of base_ · R(run)
     Vec3 p_;
+    std::vector<Event> events_;
 };
 
 }  // namespace kingen::derive

@@ -2,6 +2,7 @@
 
 #include "kingen/derive/chain_walker.hpp"
 #include "kingen/derive/contract_trig.hpp"
+#include "kingen/derive/jacobian.hpp"
 #include "kingen/derive/kernel.hpp"
 #include "kingen/derive/trig.hpp"
 
@@ -12,7 +13,7 @@ namespace {
 class ClosedForm : public Sink {
 public:
     explicit ClosedForm(std::vector<GiNaC::symbol> joints) : joints_(std::move(joints)) {}
-    GiNaC::ex bind(const GiNaC::ex& value) override { return contract_trig(value, joints_); }
+    GiNaC::ex bind(const GiNaC::ex& value) override { return simplify_trig(value, joints_); }
     std::pair<GiNaC::ex, GiNaC::ex> cos_sin(const GiNaC::ex& angle) override { return derive::cos_sin(angle, joints_); }
 
 private:
@@ -31,7 +32,7 @@ GiNaC::matrix homogeneous(const Pose& pose) {
 
 GiNaC::matrix walk(const model::Model& model, const std::vector<model::Motion>& motions) {
     ClosedForm sink(joint_symbols(model));
-    ChainWalker walker(sink);
+    ChainWalker walker(sink, joint_symbols(model));
     walker.apply_all(motions);
     return homogeneous(walker.pose());
 }
@@ -56,6 +57,59 @@ int common_ancestor(const model::Model& model, int a, int b) {
 
 }  // namespace
 
+GiNaC::matrix closed_form_jacobian(const model::Model& model, const model::Target& target, bool in_own_frame) {
+    const std::vector<GiNaC::symbol> joints = joint_symbols(model);
+    ClosedForm sink(joints);
+    ChainWalker walker(sink, joints);
+    walker.apply_all(motions_to(model, target));
+    const Jacobian j = geometric_jacobian(sink, walker.events(), model.dof());
+    const Mat3 R = walker.pose().R;
+    GiNaC::matrix J(6, model.dof());
+    for (int c = 0; c < model.dof(); ++c)
+        for (int i = 0; i < 3; ++i) {
+            if (!in_own_frame) {
+                J(i, c) = j.linear[c][i];
+                J(i + 3, c) = j.angular[c][i];
+                continue;
+            }
+            GiNaC::ex v = 0, w = 0;
+            for (int k = 0; k < 3; ++k) {
+                v += R[k][i] * j.linear[c][k];
+                w += R[k][i] * j.angular[c][k];
+            }
+            J(i, c) = sink.bind(v);
+            J(i + 3, c) = sink.bind(w);
+        }
+    return J;
+}
+
+GiNaC::ex closed_form_determinant(const GiNaC::matrix& J, const std::vector<GiNaC::symbol>& joints) {
+    const unsigned n = J.cols();
+    const auto nonzero_rows = [&](unsigned first, unsigned last) {
+        std::vector<unsigned> rows;
+        for (unsigned i = first; i < last; ++i)
+            for (unsigned c = 0; c < n; ++c)
+                if (!J(i, c).is_zero()) {
+                    rows.push_back(i);
+                    break;
+                }
+        return rows;
+    };
+    std::vector<unsigned> rows;
+    if (J.rows() == n) {
+        for (unsigned i = 0; i < n; ++i) rows.push_back(i);
+    } else if (rows = nonzero_rows(0, 3); rows.size() != n) {
+        rows = nonzero_rows(0, J.rows());
+    }
+    if (rows.size() != n)
+        throw Error("the Jacobian has no square part to take a determinant of (" + std::to_string(rows.size()) +
+                    " rows not identically zero, " + std::to_string(n) + " joints); use the rank criterion instead");
+    GiNaC::matrix square(n, n);
+    for (unsigned i = 0; i < n; ++i)
+        for (unsigned c = 0; c < n; ++c) square(i, c) = J(rows[i], c);
+    return simplify_trig(square.determinant(GiNaC::determinant_algo::laplace), joints);
+}
+
 GiNaC::matrix closed_form_pose(const model::Model& model, int frame) {
     return walk(model, motions_to_frame(model, frame));
 }
@@ -73,7 +127,7 @@ GiNaC::matrix inverse_pose(const GiNaC::matrix& H, const std::vector<GiNaC::symb
             inv(i, j) = H(j, i);
             d -= H(j, i) * H(j, 3);
         }
-        inv(i, 3) = contract_trig(d, joints);
+        inv(i, 3) = simplify_trig(d, joints);
     }
     inv(3, 3) = 1;
     return inv;
@@ -87,7 +141,7 @@ GiNaC::matrix closed_form_pose(const model::Model& model, int from, int to) {
                                       .mul(walk(model, motions_between(model, root, to)));
     GiNaC::matrix H(4, 4);
     for (unsigned i = 0; i < 4; ++i)
-        for (unsigned j = 0; j < 4; ++j) H(i, j) = contract_trig(product(i, j), joints);
+        for (unsigned j = 0; j < 4; ++j) H(i, j) = simplify_trig(product(i, j), joints);
     return H;
 }
 

@@ -74,4 +74,18 @@ GiNaC::ex contract_trig(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& jo
     return sum;
 }
 
+GiNaC::ex simplify_trig(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& joints) {
+    const GiNaC::ex contracted = contract_trig(e, joints);
+    const GiNaC::ex w = GiNaC::wild(0);
+    GiNaC::ex reduced = e.expand();
+    for (GiNaC::ex previous; !reduced.is_equal(previous);) {
+        previous = reduced;
+        reduced = reduced.subs(GiNaC::pow(GiNaC::sin(w), 2) == 1 - GiNaC::pow(GiNaC::cos(w), 2), GiNaC::subs_options::algebraic)
+                      .expand();
+    }
+    reduced = contract_trig(reduced, joints);
+    const auto terms = [](const GiNaC::ex& x) { return GiNaC::is_a<GiNaC::add>(x) ? x.nops() : 1; };
+    return terms(reduced) < terms(contracted) ? reduced : contracted;
+}
+
 }  // namespace kingen::derive

@@ -1,13 +1,56 @@
 #include "kingen/derive/kernel.hpp"
 
 #include "kingen/derive/chain_walker.hpp"
+#include "kingen/derive/jacobian.hpp"
 #include "kingen/model/transform.hpp"
 
 namespace kingen::derive {
+namespace {
+
+// A program walked along the chain to a target, with the walker's results at hand.
+struct Walk {
+    Program program;
+    ChainWalker walker;
+
+    Walk(const model::Model& model, const std::vector<model::Motion>& motions)
+        : program(joint_symbols(model)), walker(program, joint_symbols(model)) {
+        walker.apply_all(motions);
+    }
+};
+
+Output pose_output(const Pose& pose) {
+    Output out{"H", 4, 4, {}};
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) out.entries.push_back(pose.R[i][j]);
+        out.entries.push_back(pose.p[i]);
+    }
+    for (int j = 0; j < 4; ++j) out.entries.push_back(j == 3 ? 1 : 0);
+    return out;
+}
+
+Output jacobian_output(const Jacobian& j, int dof) {
+    Output out{"J", 6, dof, {}, true};
+    for (int row = 0; row < 6; ++row)
+        for (int col = 0; col < dof; ++col) out.entries.push_back(row < 3 ? j.linear[col][row] : j.angular[col][row - 3]);
+    return out;
+}
+
+std::string describe(const model::Model& model, const model::Target& t) {
+    return t.kind == model::Target::Kind::frame ? "the origin of frame '" + model.frames[t.index].name + "'"
+                                                : "point '" + model.points[t.index].name + "'";
+}
+
+}  // namespace
 
 std::vector<GiNaC::symbol> joint_symbols(const model::Model& model) {
     std::vector<GiNaC::symbol> out;
     for (const model::Joint& j : model.joints) out.push_back(j.symbol);
+    return out;
+}
+
+std::vector<GiNaC::symbol> velocity_symbols(const model::Model& model) {
+    std::vector<GiNaC::symbol> out;
+    for (const model::Joint& j : model.joints) out.push_back(j.velocity);
     return out;
 }
 
@@ -25,33 +68,87 @@ std::vector<model::Motion> motions_to_point(const model::Model& model, int point
     return motions;
 }
 
+std::vector<model::Motion> motions_to(const model::Model& model, const model::Target& t) {
+    return t.kind == model::Target::Kind::frame ? motions_to_frame(model, t.index) : motions_to_point(model, t.index);
+}
+
 Kernel pose_kernel(const model::Model& model, int frame) {
-    Program program(joint_symbols(model));
-    ChainWalker walker(program);
-    walker.apply_all(motions_to_frame(model, frame));
-    const Pose pose = walker.pose();
-    Kernel k{Kernel::Kind::pose, model.frames[frame].name, 4, 4, {}, {}};
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) k.outputs.push_back(pose.R[i][j]);
-        k.outputs.push_back(pose.p[i]);
-    }
-    for (int j = 0; j < 4; ++j) k.outputs.push_back(j == 3 ? 1 : 0);
-    k.steps = program.steps();
-    return k;
+    Walk w(model, motions_to_frame(model, frame));
+    const Output H = pose_output(w.walker.pose());
+    return {"pose_" + model.frames[frame].name, "H_world^" + model.frames[frame].name + ": the pose of frame '" +
+            model.frames[frame].name + "' in world coordinates", false, w.program.steps(), {H}};
 }
 
 Kernel position_kernel(const model::Model& model, int point) {
-    Program program(joint_symbols(model));
-    ChainWalker walker(program);
-    walker.apply_all(motions_to_point(model, point));
-    const Vec3& p = walker.position();
-    return {Kernel::Kind::position, model.points[point].name, 3, 1, program.steps(), {p[0], p[1], p[2]}};
+    Walk w(model, motions_to_point(model, point));
+    const Vec3& p = w.walker.position();
+    const std::string& name = model.points[point].name;
+    return {"position_" + name, "the world position of point '" + name + "'", false, w.program.steps(),
+            {{"x", 3, 1, {p[0], p[1], p[2]}}}};
+}
+
+Kernel jacobian_kernel(const model::Model& model, const model::Target& t) {
+    Walk w(model, motions_to(model, t));
+    const Jacobian j = geometric_jacobian(w.program, w.walker.events(), model.dof());
+    return {"jacobian_" + model.name_of(t), "the geometric Jacobian [J_v; J_w] of " + describe(model, t) +
+            ", world coordinates", false, w.program.steps(), {jacobian_output(j, model.dof())}};
+}
+
+Kernel body_jacobian_kernel(const model::Model& model, int frame) {
+    Walk w(model, motions_to_frame(model, frame));
+    const Jacobian j = geometric_jacobian(w.program, w.walker.events(), model.dof());
+    const Mat3 R = w.walker.pose().R;
+    // [R^T J_v; R^T J_w]: each column expressed in the frame's own axes.
+    Jacobian body{j.position, {}, {}};
+    for (int c = 0; c < model.dof(); ++c) {
+        Vec3 v, a;
+        for (int i = 0; i < 3; ++i) {
+            v[i] = w.program.bind(R[0][i] * j.linear[c][0] + R[1][i] * j.linear[c][1] + R[2][i] * j.linear[c][2]);
+            a[i] = w.program.bind(R[0][i] * j.angular[c][0] + R[1][i] * j.angular[c][1] + R[2][i] * j.angular[c][2]);
+        }
+        body.linear.push_back(v);
+        body.angular.push_back(a);
+    }
+    const std::string& name = model.frames[frame].name;
+    return {"body_jacobian_" + name, "the geometric Jacobian of frame '" + name + "' in its own coordinates", false,
+            w.program.steps(), {jacobian_output(body, model.dof())}};
+}
+
+Kernel jacobian_dot_qdot_kernel(const model::Model& model, const model::Target& t) {
+    Walk w(model, motions_to(model, t));
+    const auto a = jacobian_dot_qdot(w.program, w.walker.events(), velocity_symbols(model));
+    return {"jacobian_dot_qdot_" + model.name_of(t), "J̇(q, q̇)·q̇ of " + describe(model, t) + ", world coordinates",
+            true, w.program.steps(), {{"a", 6, 1, {a.begin(), a.end()}}}};
+}
+
+Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Target& t) {
+    Walk w(model, motions_to(model, t));
+    const Jacobian j = geometric_jacobian(w.program, w.walker.events(), model.dof());
+    const bool frame = t.kind == model::Target::Kind::frame;
+    Output first;
+    if (frame) {
+        Pose pose = w.walker.pose();
+        pose.p = j.position;  // the Jacobian's suffix sums already add up to the position
+        first = pose_output(pose);
+    } else {
+        first = {"x", 3, 1, {j.position[0], j.position[1], j.position[2]}};
+    }
+    return {(frame ? "pose_and_jacobian_" : "position_and_jacobian_") + model.name_of(t),
+            (frame ? "the pose H and the Jacobian J of " : "the position x and the Jacobian J of ") + describe(model, t) +
+                ", sharing all work",
+            false, w.program.steps(), {first, jacobian_output(j, model.dof())}};
 }
 
 std::vector<Kernel> all_kernels(const model::Model& model) {
     std::vector<Kernel> out;
     for (int f = 1; f < static_cast<int>(model.frames.size()); ++f) out.push_back(pose_kernel(model, f));
     for (int p = 0; p < static_cast<int>(model.points.size()); ++p) out.push_back(position_kernel(model, p));
+    for (const model::Target& t : model.jacobians) {
+        out.push_back(jacobian_kernel(model, t));
+        if (t.kind == model::Target::Kind::frame) out.push_back(body_jacobian_kernel(model, t.index));
+        out.push_back(jacobian_dot_qdot_kernel(model, t));
+        out.push_back(pose_and_jacobian_kernel(model, t));
+    }
     return out;
 }
 

@@ -19,58 +19,75 @@ std::string double_literal(const GiNaC::ex& value) {
 
 print_cpp::Names operand_names(const model::Model& model) {
     print_cpp::Names names;
-    for (int i = 0; i < model.dof(); ++i) names[model.joints[i].symbol] = fmt::format("q[{}]", i);
+    for (int i = 0; i < model.dof(); ++i) {
+        names[model.joints[i].symbol] = fmt::format("q[{}]", i);
+        names[model.joints[i].velocity] = fmt::format("qd[{}]", i);
+    }
     for (const model::Parameter& p : model.parameters) names[p.symbol] = "S(p." + p.name + ")";
     return names;
 }
 
-std::string path_text(const model::Model& model, int frame) {
-    std::string out = "world";
-    for (int f : model.path_from_root(frame)) out += " -> " + model.frames[f].name;
-    return out;
+std::string matrix_type(const derive::Output& o) {
+    return fmt::format("Eigen::Matrix<S, {}, {}>", o.rows, o.per_joint ? "dof" : std::to_string(o.cols));
 }
 
-std::string documentation(const model::Model& model, const derive::Kernel& k) {
-    if (k.kind == derive::Kernel::Kind::pose)
-        return fmt::format("// H_world^{0}: pose of frame '{0}' in world coordinates ({1}).\n", k.target,
-                           path_text(model, model.frame_index(k.target)));
-    const model::Point& p = model.points[model.point_index(k.target)];
-    return fmt::format("// Position of point '{}' (fixed in frame '{}') in world coordinates.\n", p.name,
-                       model.frames[p.frame].name);
-}
-
-std::string function(const model::Model& model, const derive::Kernel& k, const print_cpp::Names& names) {
-    const std::string type = fmt::format("Eigen::Matrix<S, {}, {}>", k.rows, k.cols);
-    std::string out = documentation(model, k);
-    out += "template <class S = double>\n";
-    out += fmt::format("{} {}([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,\n", type, k.function_name());
-    out += fmt::format("{:>{}}[[maybe_unused]] const Params& p = {{}}) noexcept {{\n", "", type.size() + k.function_name().size() + 2);
-    out += "    using std::cos;\n    using std::sin;\n";
+std::string function(const derive::Kernel& k, const print_cpp::Names& names) {
+    const bool returns = k.outputs.size() == 1;
+    const auto type = [](const derive::Output& o) { return matrix_type(o); };
+    std::vector<std::string> arguments{"[[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q"};
+    if (k.takes_velocity) arguments.push_back("const Eigen::Matrix<S, dof, 1>& qd");
+    if (!returns)
+        for (const derive::Output& o : k.outputs) arguments.push_back(type(o) + "& " + o.name);
+    arguments.push_back("[[maybe_unused]] const Params& p = {}");
+    const std::string head = (returns ? type(k.outputs[0]) : "void") + " " + k.name + "(";
+    std::string out = "// " + k.summary + ".\ntemplate <class S = double>\n" + head;
+    for (std::size_t i = 0; i < arguments.size(); ++i)
+        out += (i ? fmt::format(",\n{:{}}", "", head.size()) : "") + arguments[i];
+    out += ") noexcept {\n    using std::cos;\n    using std::sin;\n";
     for (const derive::Step& s : k.steps) out += fmt::format("    const S {} = {};\n", s.lhs.get_name(), to_cpp(s.rhs, names));
-    out += fmt::format("    {} result;\n    result <<", type);
-    for (int i = 0; i < k.rows; ++i) {
-        out += i == 0 ? " " : ",\n             ";
-        for (int j = 0; j < k.cols; ++j) out += (j ? ", " : "") + to_cpp(k.outputs[i * k.cols + j], names);
+    for (const derive::Output& o : k.outputs) {
+        if (returns) out += fmt::format("    {} {};\n", type(o), o.name);
+        const std::string lead = fmt::format("    {} << ", o.name);
+        out += lead;
+        for (int i = 0; i < o.rows; ++i) {
+            if (i) out += fmt::format(",\n{:{}}", "", lead.size());
+            for (int j = 0; j < o.cols; ++j) out += (j ? ", " : "") + to_cpp(o.entries[i * o.cols + j], names);
+        }
+        out += ";\n";
     }
-    out += ";\n    return result;\n}\n";
-    return out;
+    if (returns) out += "    return " + k.outputs[0].name + ";\n";
+    return out + "}\n";
 }
 
-// A table of the kernels of one kind by name, for callers that choose the frame or point at run time.
-std::string registry(const std::vector<derive::Kernel>& kernels, derive::Kernel::Kind kind) {
-    const bool pose = kind == derive::Kernel::Kind::pose;
-    const std::string type = pose ? "PoseKernel" : "PositionKernel";
-    std::string entries;
-    int count = 0;
-    for (const derive::Kernel& k : kernels)
-        if (k.kind == kind) entries += fmt::format("{}{{\"{}\", &{}<S>}}", count++ ? ",\n    " : "\n    ", k.target, k.function_name());
-    std::string out = fmt::format("\n// Every {} kernel by {} name.\ntemplate <class S = double>\nstruct {} {{\n", pose ? "pose" : "position",
-                                  pose ? "frame" : "point", type);
-    out += fmt::format("    std::string_view {};\n", pose ? "frame" : "point");
-    out += fmt::format("    Eigen::Matrix<S, {}> (*function)(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;\n}};\n",
-                       pose ? "4, 4" : "3, 1");
-    out += fmt::format("template <class S = double>\ninline constexpr std::array<{}<S>, {}> {} = {{{{{}}}}};\n", type, count,
-                       pose ? "pose_kernels" : "position_kernels", entries.empty() ? "" : entries + "\n");
+// A table of kernels by frame or point name, for callers that choose what to evaluate at run time.
+std::string registry(const std::string& table, const std::string& type, const std::string& key,
+                     const std::string& signature, const std::vector<std::pair<std::string, std::string>>& entries) {
+    std::string out = fmt::format("\ntemplate <class S = double>\nstruct {} {{\n    std::string_view {};\n    {};\n}};\n",
+                                  type, key, signature);
+    out += fmt::format("template <class S = double>\ninline constexpr std::array<{}<S>, {}> {} = {{{{", type, entries.size(), table);
+    for (std::size_t i = 0; i < entries.size(); ++i)
+        out += fmt::format("{}\n    {{\"{}\", &{}<S>}}", i ? "," : "", entries[i].first, entries[i].second);
+    return out + (entries.empty() ? "}};\n" : "\n}};\n");
+}
+
+std::string registries(const model::Model& model) {
+    std::vector<std::pair<std::string, std::string>> poses, positions, jacobians, accelerations;
+    for (std::size_t f = 1; f < model.frames.size(); ++f) poses.emplace_back(model.frames[f].name, "pose_" + model.frames[f].name);
+    for (const model::Point& p : model.points) positions.emplace_back(p.name, "position_" + p.name);
+    for (const model::Target& t : model.jacobians) {
+        jacobians.emplace_back(model.name_of(t), "jacobian_" + model.name_of(t));
+        accelerations.emplace_back(model.name_of(t), "jacobian_dot_qdot_" + model.name_of(t));
+    }
+    const std::string q = "const Eigen::Matrix<S, dof, 1>&";
+    std::string out = "\n// Every kernel of a kind by frame or point name.";
+    out += registry("pose_kernels", "PoseKernel", "frame", "Eigen::Matrix<S, 4, 4> (*function)(" + q + ", const Params&) noexcept", poses);
+    out += registry("position_kernels", "PositionKernel", "point", "Eigen::Matrix<S, 3, 1> (*function)(" + q + ", const Params&) noexcept",
+                    positions);
+    if (model.dof() == 0) return out;
+    out += registry("jacobian_kernels", "JacobianKernel", "target", "Eigen::Matrix<S, 6, dof> (*function)(" + q + ", const Params&) noexcept",
+                    jacobians);
+    out += registry("jacobian_dot_qdot_kernels", "JacobianDotKernel", "target",
+                    "Eigen::Matrix<S, 6, 1> (*function)(" + q + ", " + q + ", const Params&) noexcept", accelerations);
     return out;
 }
 
@@ -90,8 +107,8 @@ std::string cpp_header(const model::Model& model, const std::vector<derive::Kern
     for (const model::Parameter& p : model.parameters) out += fmt::format("    double {} = {};\n", p.name, double_literal(p.value));
     out += "};\n";
     const print_cpp::Names names = operand_names(model);
-    for (const derive::Kernel& k : kernels) out += "\n" + function(model, k, names);
-    out += registry(kernels, derive::Kernel::Kind::pose) + registry(kernels, derive::Kernel::Kind::position);
+    for (const derive::Kernel& k : kernels) out += "\n" + function(k, names);
+    out += registries(model);
     out += fmt::format("\n}}  // namespace {}\n", model.name);
     return out;
 }

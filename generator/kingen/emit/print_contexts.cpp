@@ -48,6 +48,25 @@ bool negative(const GiNaC::ex& term) {
     return k.is_real() && k.is_negative();
 }
 
+// 89159/1000000 -> "0.089159": a rational with a factor 5 in a denominator that divides a power of ten came
+// from a decimal the user wrote; print it so. Halves and quarters stay fractions (pi/2).
+std::string finite_decimal(const GiNaC::numeric& n) {
+    if (!n.is_rational() || n.is_integer()) return "";
+    GiNaC::numeric d = n.denom();
+    int twos = 0, fives = 0;
+    while (GiNaC::irem(d, 2).is_zero()) { d = d / 2; ++twos; }
+    while (GiNaC::irem(d, 5).is_zero()) { d = d / 5; ++fives; }
+    if (!d.is_equal(1) || fives == 0) return "";
+    const int places = std::max(twos, fives);
+    const GiNaC::numeric scaled = abs(n) * GiNaC::numeric(10).power(places);
+    std::ostringstream digits;
+    digits << scaled;  // an integer now
+    std::string s = digits.str();
+    if (static_cast<int>(s.size()) <= places) s.insert(0, static_cast<std::size_t>(places) + 1 - s.size(), '0');
+    s.insert(s.size() - static_cast<std::size_t>(places), ".");
+    return (n.is_negative() ? "-" : "") + s;
+}
+
 template <class C>
 void print_number(const GiNaC::numeric& n, const C& c, unsigned level) {
     const bool parenthesise = n.is_negative() && level > sum_level && style(c) != Style::cpp;
@@ -56,6 +75,8 @@ void print_number(const GiNaC::numeric& n, const C& c, unsigned level) {
         c.s << "S(" << shortest(n.to_double()) << ')';
     } else if (n.is_integer()) {
         c.s << n.to_long();
+    } else if (const std::string decimal = finite_decimal(n); !decimal.empty()) {
+        c.s << decimal;
     } else if (n.is_rational()) {
         if (style(c) == Style::tex) c.s << (n.is_negative() ? "-" : "") << "\\frac{" << abs(n.numer()).to_long() << "}{" << n.denom().to_long() << '}';
         else c.s << n.numer().to_long() << '/' << n.denom().to_long();
@@ -106,7 +127,7 @@ void print_product(const GiNaC::mul& m, const C& c, unsigned level) {
         c.s << '-';
         k = -k;
     }
-    if (style(c) != Style::cpp && k.is_rational() && !k.is_integer()) {
+    if (style(c) != Style::cpp && k.is_rational() && !k.is_integer() && finite_decimal(k).empty()) {
         if (!k.denom().is_equal(1)) denominator.insert(denominator.begin(), GiNaC::ex(k.denom()));
         k = k.numer();
     }

@@ -26,7 +26,11 @@ void write_files(const std::vector<OutputFile>& files) {
             out.close();
             if (!out) throw Error({f.path, 0, 0}, "cannot write the output file");
         }
-        for (std::size_t i = 0; i < files.size(); ++i) fs::rename(temporaries[i], files[i].path);
+        for (std::size_t i = 0; i < files.size(); ++i) {
+            std::error_code failed;
+            fs::rename(temporaries[i], files[i].path, failed);
+            if (failed) throw Error({files[i].path, 0, 0}, "cannot write the output file: " + failed.message());
+        }
     } catch (const fs::filesystem_error& e) {
         discard();
         throw Error({e.path1().string(), 0, 0}, std::string("cannot write output: ") + e.code().message());

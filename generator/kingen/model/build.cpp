@@ -56,6 +56,7 @@ public:
         frames();
         points();
         joint_usage();
+        outputs();
         return std::move(model_);
     }
 
@@ -82,7 +83,8 @@ private:
         for (const spec::Parameter& p : spec_.parameters) {
             declare_symbol(p.name, "parameter");
             Parameter param{p.name.value, GiNaC::symbol(p.name.value, tex_name(p.name.value)), constants.parse(p.value)};
-            if (!GiNaC::is_a<GiNaC::numeric>(param.value.evalf()))
+            const GiNaC::ex number = param.value.evalf();
+            if (!GiNaC::is_a<GiNaC::numeric>(number) || !number.info(GiNaC::info_flags::real))
                 throw Error(p.value.where, "the value of parameter '" + p.name.value + "' must be a real constant");
             table_[param.name] = param.symbol;
             model_.parameters.push_back(param);
@@ -96,6 +98,7 @@ private:
             Joint joint;
             joint.name = j.name.value;
             joint.symbol = GiNaC::symbol(joint.name, tex_name(joint.name));
+            joint.velocity = GiNaC::symbol(joint.name + "_dot", "\\dot{" + tex_name(joint.name) + "}");
             if (j.type.value == "revolute") joint.type = Joint::Type::revolute;
             else if (j.type.value == "prismatic") joint.type = Joint::Type::prismatic;
             else throw Error(j.type.where, "joint type must be 'revolute' or 'prismatic', not '" + j.type.value + "'");
@@ -223,6 +226,40 @@ private:
         }
     }
 
+    void outputs() {
+        if (!spec_.outputs) {
+            if (model_.dof() == 0) return;
+            for (int f = 1; f < static_cast<int>(model_.frames.size()); ++f)
+                if (model_.is_leaf(f)) model_.jacobians.push_back({Target::Kind::frame, f});
+            for (int p = 0; p < static_cast<int>(model_.points.size()); ++p)
+                model_.jacobians.push_back({Target::Kind::point, p});
+            return;
+        }
+        for (const spec::Output& o : *spec_.outputs) {
+            const spec::Text& name = *o.jacobian;
+            if (model_.dof() == 0) throw Error(name.where, "a Jacobian needs joints; this chain has none");
+            if (name.value == "world") throw Error(name.where, "the Jacobian of 'world' is zero; name a moving frame");
+            if (model_.frame_index(name.value) > 0 && model_.point_index(name.value) >= 0)
+                throw Error(name.where, "'" + name.value + "' names both a frame and a point; rename one");
+            const std::optional<Target> target = model_.find_target(name.value);
+            if (!target) throw Error(name.where, "Jacobian of unknown frame or point '" + name.value + "'");
+            model_.jacobians.push_back(*target);
+        }
+    }
+
+    // A parameter-dependent axis was normalised symbolically; at the parameters' values it must exist.
+    bool finite_axis(const Vec3& axis) const {
+        try {
+            for (const GiNaC::ex& a : axis) {
+                const GiNaC::ex v = a.subs(defaults()).evalf();
+                if (!GiNaC::is_a<GiNaC::numeric>(v) || !v.info(GiNaC::info_flags::real)) return false;
+            }
+            return true;
+        } catch (const std::exception&) {  // GiNaC throws on 1/sqrt(0)
+            return false;
+        }
+    }
+
     // Every joint drives at least one motion of its kind, and only affinely.
     void joint_usage() const {
         std::vector<bool> used(model_.joints.size(), false);
@@ -232,6 +269,8 @@ private:
                     for (const Joint& j : model_.joints)
                         if (m.axis[k].has(j.symbol))
                             throw Error(m.where, "joint '" + j.name + "' may not appear in a rotation axis");
+                if (!finite_axis(m.axis))
+                    throw Error(m.where, "the axis of Rot is zero at the parameters' values in frame '" + f.name + "'");
                 const AffineForm form = affine_form(m.amount, model_.joints);
                 if (form.nonaffine_joint >= 0)
                     throw Error(m.where, "joint '" + model_.joints[form.nonaffine_joint].name +

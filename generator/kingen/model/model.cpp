@@ -16,6 +16,10 @@ int Model::point_index(const std::string& n) const {
     return -1;
 }
 
+bool Model::is_leaf(int frame) const {
+    return std::none_of(frames.begin(), frames.end(), [&](const Frame& f) { return f.parent == frame; });
+}
+
 std::vector<int> Model::path_from_root(int frame) const {
     std::vector<int> path;
     for (int f = frame; f > 0; f = frames[f].parent) path.push_back(f);
@@ -27,6 +31,16 @@ int Model::joint_index(const GiNaC::symbol& s) const {
     for (std::size_t i = 0; i < joints.size(); ++i)
         if (joints[i].symbol.is_equal(s)) return static_cast<int>(i);
     return -1;
+}
+
+const std::string& Model::name_of(const Target& t) const {
+    return t.kind == Target::Kind::frame ? frames[t.index].name : points[t.index].name;
+}
+
+std::optional<Target> Model::find_target(const std::string& name) const {
+    if (const int f = frame_index(name); f > 0) return Target{Target::Kind::frame, f};
+    if (const int p = point_index(name); p >= 0) return Target{Target::Kind::point, p};
+    return std::nullopt;
 }
 
 }  // namespace kingen::model

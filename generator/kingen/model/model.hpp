@@ -28,6 +28,7 @@ struct Joint {
     std::string name;
     Type type = Type::revolute;
     GiNaC::symbol symbol;
+    GiNaC::symbol velocity;  // q̇, in kernels that take joint velocities
     std::optional<std::pair<GiNaC::ex, GiNaC::ex>> limits;
 };
 
@@ -50,6 +51,13 @@ struct Point {
     Vec3 at;  // coordinates in `frame`
 };
 
+// A frame origin or a point: what a Jacobian is taken of.
+struct Target {
+    enum class Kind { frame, point };
+    Kind kind = Kind::frame;
+    int index = 0;  // into Model::frames or Model::points
+};
+
 struct Model {
     std::string name;         // C++ identifier: namespace and file name of generated code
     std::string description;
@@ -58,14 +66,21 @@ struct Model {
     std::vector<Joint> joints;
     std::vector<Frame> frames;  // frames[0] is "world"; each parent precedes its children
     std::vector<Point> points;
+    std::vector<Target> jacobians;  // from `outputs:`, or every leaf frame and point; none without joints
 
     int dof() const { return static_cast<int>(joints.size()); }
     int frame_index(const std::string& name) const;  // -1 when unknown
     int point_index(const std::string& name) const;
+    bool is_leaf(int frame) const;  // no frame has it as parent
     // Frames from the root to `frame` (world excluded, `frame` included).
     std::vector<int> path_from_root(int frame) const;
     // Index of the joint whose symbol is `s`, or -1.
     int joint_index(const GiNaC::symbol& s) const;
+    const std::string& name_of(const Target& t) const;
+    // The moving frame or the point called `name` (frames first), if there is one.
+    std::optional<Target> find_target(const std::string& name) const;
+    // The frame whose motion carries `t`: the frame itself, or the point's frame.
+    int frame_of(const Target& t) const { return t.kind == Target::Kind::frame ? t.index : points[t.index].frame; }
 };
 
 }  // namespace kingen::model

@@ -29,7 +29,7 @@ std::vector<Factor> split_factors(const spec::Text& text) {
     const std::string& s = text.value;
     std::vector<Factor> factors;
     std::size_t i = 0;
-    const auto at = [&](std::size_t column) { return text.where.shifted(static_cast<int>(column)); };
+    const auto at = [&](std::size_t offset) { return text.at(offset); };
     while (true) {
         while (i < s.size() && (blank(s[i]) || s[i] == '*')) ++i;
         if (i == s.size()) break;

@@ -16,7 +16,8 @@ void collect_symbols(const GiNaC::ex& e, SymbolSet& out) {
 
 derive::Kernel remove_dead_code(derive::Kernel kernel) {
     SymbolSet live;
-    for (const GiNaC::ex& e : kernel.outputs) collect_symbols(e, live);
+    for (const derive::Output& o : kernel.outputs)
+        for (const GiNaC::ex& e : o.entries) collect_symbols(e, live);
     std::vector<derive::Step> kept;
     for (auto it = kernel.steps.rbegin(); it != kernel.steps.rend(); ++it) {
         if (!live.count(it->lhs)) continue;

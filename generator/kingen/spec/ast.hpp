@@ -5,6 +5,8 @@
 
 #include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace kingen::spec {
@@ -12,7 +14,18 @@ namespace kingen::spec {
 // A scalar from the spec file. Expressions stay text here; the model builder parses them.
 struct Text {
     std::string value;
-    Location where;
+    Location where;  // of value[0]
+    // Block scalars continue on later lines: (offset into value, location of that character).
+    std::vector<std::pair<std::size_t, Location>> continuations;
+
+    // The location of value[offset].
+    Location at(std::size_t offset) const {
+        Location line = where;
+        std::size_t start = 0;
+        for (const auto& [begin, location] : continuations)
+            if (begin <= offset) std::tie(start, line) = std::pair<std::size_t, Location>(begin, location);
+        return line.shifted(static_cast<int>(offset - start));
+    }
 };
 
 struct Parameter {
@@ -54,6 +67,12 @@ struct DhTable {
     Location where;
 };
 
+// An entry of `outputs:`, naming something to generate beyond poses.
+struct Output {
+    std::optional<Text> jacobian;  // a frame or point
+    Location where;
+};
+
 struct Spec {
     std::string file;
     Text name;
@@ -63,6 +82,7 @@ struct Spec {
     std::vector<Frame> frames;
     std::vector<DhTable> dh;
     std::vector<Point> points;
+    std::optional<std::vector<Output>> outputs;  // absent: a Jacobian for every leaf frame and point
 };
 
 }  // namespace kingen::spec

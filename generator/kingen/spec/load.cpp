@@ -28,16 +28,45 @@ public:
         throw Error(at(node), message);
     }
 
-    // A scalar's text and where its first character is (inside the quotes, for quoted scalars).
+    // A scalar's text and where its first character is (inside the quotes, for quoted scalars). Block and
+    // multi-line or escaped scalars differ from their source text: their location stays at the scalar's start.
     Text text(const YAML::Node& node, const std::string& what) const {
         if (!node.IsScalar()) fail(node, what + " must be a single value");
         Location where = at(node);
+        where.verbatim = false;
         if (where.line >= 1 && where.line <= static_cast<int>(lines_.size())) {
             const std::string& line = lines_[where.line - 1];
-            const auto col = static_cast<std::size_t>(where.column - 1);
-            if (col < line.size() && (line[col] == '"' || line[col] == '\'')) ++where.column;
+            auto col = static_cast<std::size_t>(where.column - 1);
+            if (col < line.size() && (line[col] == '|' || line[col] == '>')) return block(node, where);
+            const bool quoted = col < line.size() && (line[col] == '"' || line[col] == '\'');
+            if (quoted) ++col;
+            if (line.compare(col, node.Scalar().size(), node.Scalar()) == 0) {
+                where.column = static_cast<int>(col) + 1;
+                where.verbatim = true;
+            }
         }
         return {node.Scalar(), where};
+    }
+
+    // A literal or folded block scalar: its lines follow the indicator, each stripped of the indentation,
+    // joined by one character (a newline, or the space that folding puts there).
+    Text block(const YAML::Node& node, Location indicator) const {
+        Text out{node.Scalar(), indicator, {}};
+        std::size_t offset = 0, indent = std::string::npos;
+        for (int n = indicator.line; n < static_cast<int>(lines_.size()) && offset < out.value.size(); ++n) {
+            const std::string& line = lines_[n];
+            const std::size_t first = line.find_first_not_of(' ');
+            if (first == std::string::npos) continue;
+            if (indent == std::string::npos) indent = first;
+            if (first < indent) break;
+            const std::string content = line.substr(indent);
+            if (out.value.compare(offset, content.size(), content) != 0) return out;  // not what it seemed: keep the indicator
+            const Location at{file_, n + 1, static_cast<int>(indent) + 1, true};
+            if (offset == 0) out.where = at;
+            else out.continuations.emplace_back(offset, at);
+            offset += content.size() + 1;
+        }
+        return out;
     }
 
     void require_map(const YAML::Node& node, const std::string& what) const {
@@ -80,7 +109,7 @@ public:
         if (!root || root.IsNull()) throw Error({file_, 1, 1}, "the spec is empty");
         require_map(root, "the spec");
         check_keys(root, "the spec",
-                   {"kingen", "name", "description", "parameters", "joints", "frames", "dh", "points"});
+                   {"kingen", "name", "description", "parameters", "joints", "frames", "dh", "points", "outputs"});
         Spec out;
         out.file = file_;
         const Text version = required(root, "kingen", "the spec");
@@ -103,6 +132,7 @@ public:
                 out.dh.push_back(dh_table(node));
         }
         if (const YAML::Node node = root["points"]) points(node, out);
+        if (const YAML::Node node = root["outputs"]) outputs(node, out);
         return out;
     }
 
@@ -201,6 +231,21 @@ private:
             if (!xyz.IsSequence() || xyz.size() != 3) fail(xyz, "'at' of " + named + " must be a list [x, y, z]");
             for (int i = 0; i < 3; ++i) point.at[i] = text(xyz[i], "a coordinate of " + named);
             out.points.push_back(point);
+        }
+    }
+
+    void outputs(const YAML::Node& node, Spec& out) const {
+        out.outputs.emplace();
+        if (node.IsNull()) return;
+        require_sequence(node, "'outputs'");
+        for (const auto& o : node) {
+            require_map(o, "an output");
+            check_keys(o, "an output", {"jacobian"});
+            Output output;
+            output.where = at(o);
+            output.jacobian = optional(o, "jacobian", "an output");
+            if (!output.jacobian) fail(o, "an output needs 'jacobian'");
+            out.outputs->push_back(output);
         }
     }
 
