@@ -376,13 +376,13 @@ TEST_CASE("command-line mistakes fail with exit code 1 and a clear message", "[c
          "error: chain 'tower_crane' has 5 joints, --q gave 6 values"},
         {"--q missing", {"eval", tower_crane, "--frame", "load"}, "error: chain 'tower_crane' has 5 joints, --q gave 0 values"},
         {"non-numeric joint value", {"eval", tower_crane, "--frame", "load", "--q", "0,x,0,0,0"},
-         "error: joint value 'x' is not a number"},
+         "error: joint value 'x' is not a finite number"},
         {"an empty joint value", {"eval", tower_crane, "--frame", "load", "--q", "0,0,,0,0"},
-         "error: joint value '' is not a number"},
+         "error: joint value '' is not a finite number"},
         {"unknown parameter", {"eval", tower_crane, "--frame", "load", "--q", q, "--param", "height=3"},
          "error: unknown parameter 'height'"},
         {"non-numeric parameter", {"eval", tower_crane, "--frame", "load", "--q", q, "--param", "h=tall"},
-         "error: parameter value 'tall' is not a number"},
+         "error: parameter value 'tall' is not a finite number"},
         {"parameter without '='", {"eval", tower_crane, "--frame", "load", "--q", q, "--param", "h"},
          "error: --param takes name=value, not 'h'"},
         {"both --frame and --point", {"eval", tower_crane, "--frame", "load", "--point", "hook", "--q", q},
@@ -532,7 +532,7 @@ TEST_CASE("generate that cannot write its file leaves no temporary behind", "[cl
         const Run run = run_kingen({"generate", tower_crane, "-o", dir.path().string()});
         INFO("stderr: " << run.err);
         CHECK(run.exit_code == 1);
-        CHECK_THAT(run.err, Catch::StartsWith("kingen: ") && Catch::Contains("error: cannot write output"));
+        CHECK_THAT(run.err, Catch::StartsWith("kingen: ") && Catch::Contains("tower_crane.hpp: error: cannot write the output file"));
         CHECK(listing(dir.path()) == std::set<std::string>{"tower_crane.hpp"});
         CHECK(std::filesystem::is_empty(dir / "tower_crane.hpp"));
     }
@@ -541,7 +541,7 @@ TEST_CASE("generate that cannot write its file leaves no temporary behind", "[cl
         write_file(dir / "plain", "x");
         const Run run = run_kingen({"generate", tower_crane, "-o", dir / "plain/out"});
         CHECK(run.exit_code == 1);
-        CHECK_THAT(run.err, Catch::Contains("error: cannot write output"));
+        CHECK_THAT(run.err, Catch::Contains("plain/out: error: cannot write output: Not a directory"));
         CHECK(listing(dir.path()) == std::set<std::string>{"plain"});
     }
 }

@@ -374,7 +374,7 @@ name: arm
 parameters:
   a: sin    # <-
 joints: []
-)yaml", 4, 6, "undefined symbol 'sin'"},
+)yaml", 4, 6, "'sin' is a function; write sin(x)"},
         {"a limit naming a joint", R"yaml(
 kingen: 1
 name: arm
@@ -696,9 +696,8 @@ frames:
     });
 }
 
-// Known gaps, reported rather than fixed here: both specs pass `kingen check` and fail only in `kingen eval`,
-// without a location. [!shouldfail] keeps the suite green while the gap exists; drop the tag once it is closed.
-TEST_CASE("known gap: a parameter with a complex value is accepted", "[spec][errors][!shouldfail]") {
+// Values that only go wrong when evaluated: caught by `kingen check`, with their location.
+TEST_CASE("a parameter with a complex value is rejected", "[spec][errors]") {
     expect_error(R"yaml(
 kingen: 1
 name: arm
@@ -711,7 +710,7 @@ frames:
 )yaml", 4, 6, "the value of parameter 'a' must be a real constant");
 }
 
-TEST_CASE("known gap: a Rot axis that is zero at the parameter defaults is accepted", "[spec][errors][!shouldfail]") {
+TEST_CASE("a Rot axis that is zero at the parameter defaults is rejected", "[spec][errors]") {
     expect_error(R"yaml(
 kingen: 1
 name: arm
@@ -721,12 +720,12 @@ joints:
   - { name: q, type: revolute }
 frames:
   - { name: link, parent: world, transform: "Tz(1) Rot(len - 0.5, 0, 0, q)" }    # <-
-)yaml", 8, 52, "the axis of Rot must not be zero");
+)yaml", 8, 52, "the axis of Rot is zero at the parameters' values");
 }
 
-// The column arithmetic assumes that a scalar's text starts at its mark and stays on one line.
-TEST_CASE("known gap: a transform written as a YAML block scalar is located at its indicator",
-          "[spec][errors][!shouldfail]") {
+// A block scalar's text starts on the line after its indicator.
+TEST_CASE("an error inside a YAML block scalar is located on its own line",
+          "[spec][errors]") {
     expect_error(R"yaml(
 kingen: 1
 name: arm
