@@ -1,5 +1,6 @@
 // The symbolic poses of the lecture's worked examples equal the matrices printed in the lecture.
 #include "kingen/derive/closed_form.hpp"
+#include "kingen/derive/kernel.hpp"
 #include "symbolic_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -134,4 +135,72 @@ TEST_CASE("UR5: parallel joints 2, 3, 4 merge into sums of angles", "[closed_for
     // The z axis of joints 2..4 is shared, so their angles appear summed, and no product of their cosines remains.
     CHECK(H.has(cos(var(m, "q2") + var(m, "q3") + var(m, "q4"))));
     CHECK_FALSE(H.has(cos(var(m, "q2")) * cos(var(m, "q3"))));
+}
+
+namespace {
+
+kingen::model::Target target(const kingen::model::Model& m, const std::string& name) { return *m.find_target(name); }
+
+}  // namespace
+
+TEST_CASE("Two-link arm: Jacobian and determinant det J_v = l1 l2 sin(phi2) in closed form", "[closed_form][jacobian][lecture]") {
+    const auto m = spec_model("two_link_arm.yaml");
+    const ex phi1 = var(m, "phi1"), phi2 = var(m, "phi2"), l1 = var(m, "l1"), l2 = var(m, "l2");
+    const matrix J = kingen::derive::closed_form_jacobian(m, target(m, "tip"), false);
+    const matrix lecture(6, 2, lst{0, 0,
+                                   -l1 * sin(phi1) - l2 * sin(phi1 + phi2), -l2 * sin(phi1 + phi2),
+                                   l1 * cos(phi1) + l2 * cos(phi1 + phi2), l2 * cos(phi1 + phi2),
+                                   1, 1,
+                                   0, 0,
+                                   0, 0});
+    CHECK(J.sub(lecture).evalm() == matrix(6, 2));  // literally the compact form
+    const ex det = kingen::derive::closed_form_determinant(J, {ex_to<symbol>(phi1), ex_to<symbol>(phi2)});
+    CHECK((det - l1 * l2 * sin(phi2)).expand().is_zero());
+}
+
+TEST_CASE("J_v is the derivative of the position (GiNaC's diff, on chains small enough for it)", "[closed_form][jacobian]") {
+    for (const auto& [spec, name] : {std::pair<const char*, const char*>{"two_link_arm.yaml", "com2"},
+                                     {"tower_crane.yaml", "hook"}, {"scara.yaml", "tcp"}, {"belt_arm.yaml", "hand"}}) {
+        DYNAMIC_SECTION(spec) {
+            const auto m = spec_model(spec);
+            const auto t = target(m, name);
+            const matrix J = kingen::derive::closed_form_jacobian(m, t, false);
+            const matrix p = t.kind == kingen::model::Target::Kind::point
+                                 ? kingen::derive::closed_form_position(m, t.index)
+                                 : position_of(kingen::derive::closed_form_pose(m, t.index));
+            for (int j = 0; j < m.dof(); ++j)
+                for (unsigned i = 0; i < 3; ++i) CHECK(trig_equal(J(i, j), p(i, 0).diff(m.joints[j].symbol)));
+        }
+    }
+}
+
+TEST_CASE("Body Jacobian = diag(R^T, R^T) J", "[closed_form][jacobian]") {
+    const auto m = spec_model("tower_crane.yaml");
+    const auto t = target(m, "load");
+    const matrix J = kingen::derive::closed_form_jacobian(m, t, false);
+    const matrix R = rotation_of(pose(m, "load"));
+    const matrix body = kingen::derive::closed_form_jacobian(m, t, true);
+    for (int c = 0; c < m.dof(); ++c)
+        for (unsigned i = 0; i < 3; ++i) {
+            ex v = 0, w = 0;
+            for (unsigned k = 0; k < 3; ++k) {
+                v += R(k, i) * J(k, c);
+                w += R(k, i) * J(k + 3, c);
+            }
+            CHECK(trig_equal(body(i, c), v));
+            CHECK(trig_equal(body(i + 3, c), w));
+        }
+}
+
+TEST_CASE("UR5: det J factors through sin(q3) sin(q5), the elbow and wrist singularities", "[closed_form][jacobian]") {
+    const auto m = spec_model("ur5.yaml");
+    const ex det = kingen::derive::closed_form_determinant(kingen::derive::closed_form_jacobian(m, target(m, "tool0"), false),
+                                                           kingen::derive::joint_symbols(m));
+    CHECK_FALSE(det.has(var(m, "q1")));  // the base rotation cannot matter
+    CHECK_FALSE(det.has(var(m, "q6")));
+    CHECK(det.subs(var(m, "q3") == 0).is_zero());
+    CHECK(det.subs(var(m, "q5") == 0).is_zero());
+    CHECK_FALSE(det.subs(lst{var(m, "q2") == Pi / 3, var(m, "q3") == Pi / 4, var(m, "q4") == Pi / 5, var(m, "q5") == Pi / 6})
+                    .evalf()
+                    .is_zero());
 }
