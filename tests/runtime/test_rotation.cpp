@@ -30,7 +30,7 @@ TEST_CASE("elementary rotations are (2.6)-(2.8) and lie in SO(3)", "[rotation]")
         CHECK_THAT(rotation_z(a), IsNear(matrix({c, -s, 0, s, c, 0, 0, 0, 1})));
         for (const Eigen::Matrix3d& R : {rotation_x(a), rotation_y(a), rotation_z(a)}) {
             CHECK_THAT(R * R.transpose(), IsNear(Eigen::Matrix3d::Identity()));
-            CHECK(R.determinant() == Approx(1.0).margin(1e-14));
+            CHECK(R.determinant() == Approx(1.0).epsilon(0).margin(1e-14));
         }
         // Formula collection: R_{-a} = R_a^T.
         CHECK_THAT(rotation_x(-a), IsNear(rotation_x(a).transpose()));
@@ -103,7 +103,7 @@ TEST_CASE("rotation_about a general unit axis is a rotation that keeps its axis"
         // Eigen's AngleAxis is an independent implementation of the same map.
         CHECK_THAT(R, IsNear(Eigen::AngleAxisd(a, u).toRotationMatrix()));
         CHECK_THAT(R * R.transpose(), IsNear(Eigen::Matrix3d::Identity()));
-        CHECK(R.determinant() == Approx(1.0).margin(1e-14));
+        CHECK(R.determinant() == Approx(1.0).epsilon(0).margin(1e-14));
         CHECK_THAT(R * u, IsNear(u));
         CHECK_THAT(rotation_about(u, a) * rotation_about(u, b), IsNear(rotation_about(u, a + b)));
         CHECK_THAT(rotation_about(Eigen::Vector3d(-u), a), IsNear(rotation_about(u, -a)));
