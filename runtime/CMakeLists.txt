@@ -1,6 +1,7 @@
 # kingen::runtime: numeric evaluation of a kinematic tree (Eigen only), for controllers and as the
 # reference that tests hold generated code against.
 add_library(kingen_runtime STATIC
+  src/checks.cpp
   src/data.cpp
   src/forward_kinematics.cpp
   src/model.cpp

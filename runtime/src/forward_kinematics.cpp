@@ -1,6 +1,7 @@
 // Forward kinematics by multiplying the elementary transforms numerically in order, as KDL does.
 #include "kingen/rt/forward_kinematics.hpp"
 
+#include "checks.hpp"
 #include "kingen/rt/homogeneous.hpp"
 #include "kingen/rt/rotation.hpp"
 
@@ -45,31 +46,19 @@ void forward_kinematics_checked(const Model& model, Data& data, const Eigen::Ref
                                     " poses and " + std::to_string(data.positions.size()) +
                                     " positions, but the model has " + std::to_string(model.frames.size()) +
                                     " frames and " + std::to_string(model.points.size()) + " points");
-    if (q.size() != model.dof())
-        throw std::invalid_argument("forward_kinematics: q has " + std::to_string(q.size()) +
-                                    " entries, but the model has " + std::to_string(model.dof()) + " joints");
+    detail::check_joint_vector("forward_kinematics", "q", q.size(), model);
     forward_kinematics(model, data, q);
 }
 
-namespace {
-
-void check_index(int index, std::size_t count, const char* what) {
-    if (index < 0 || static_cast<std::size_t>(index) >= count)
-        throw std::invalid_argument(std::string(what) + " index " + std::to_string(index) + " is outside [0, " +
-                                    std::to_string(count) + ")");
-}
-
-}  // namespace
-
 Eigen::Matrix4d pose(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, int frame) {
-    check_index(frame, model.frames.size(), "pose: frame");
+    detail::check_frame("pose", frame, model);
     Data data(model);
     forward_kinematics_checked(model, data, q);
     return data.poses[frame];
 }
 
 Eigen::Vector3d position(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, int point) {
-    check_index(point, model.points.size(), "position: point");
+    detail::check_point("position", point, model);
     Data data(model);
     forward_kinematics_checked(model, data, q);
     return data.positions[point];

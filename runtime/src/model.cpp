@@ -1,4 +1,4 @@
-// Model's member functions: affine joint amounts, name lookup and validation for the front end.
+// Model's member functions: affine joint amounts and rates, name lookup and validation for the front end.
 #include "kingen/rt/model.hpp"
 
 #include <algorithm>
@@ -10,16 +10,17 @@
 
 namespace kingen::rt {
 
-double Affine::operator()(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-    double value = constant;
-    for (const auto& [joint, coefficient] : terms) {
-        assert(joint >= 0 && joint < q.size());
-        value += coefficient * q[joint];
-    }
-    return value;
-}
-
 namespace {
+
+// start + sum_k coefficient_k * v[joint_k], accumulated left to right.
+double accumulate(double start, const std::vector<std::pair<int, double>>& terms,
+                  const Eigen::Ref<const Eigen::VectorXd>& v) {
+    for (const auto& [joint, coefficient] : terms) {
+        assert(joint >= 0 && joint < v.size());
+        start += coefficient * v[joint];
+    }
+    return start;
+}
 
 template <typename Named>
 int index_of(const std::vector<Named>& items, std::string_view name) {
@@ -41,6 +42,9 @@ std::string describe(const Frame& frame, std::size_t index) {
 }
 
 }  // namespace
+
+double Affine::operator()(const Eigen::Ref<const Eigen::VectorXd>& q) const { return accumulate(constant, terms, q); }
+double Affine::rate(const Eigen::Ref<const Eigen::VectorXd>& qdot) const { return accumulate(0.0, terms, qdot); }
 
 int Model::frame_index(std::string_view name) const { return index_of(frames, name); }
 int Model::point_index(std::string_view name) const { return index_of(points, name); }

@@ -19,6 +19,13 @@ TEST_CASE("Affine evaluates constant + sum of coefficient * q[joint]", "[model]"
     CHECK(Affine{0.0, {{1, 1.0}, {1, 3.0}}}(q) == -8.0);
 }
 
+TEST_CASE("Affine::rate is sum of coefficient * qdot[joint]: the constant drops out", "[model]") {
+    const Eigen::Vector3d qdot(0.5, -2.0, 7.0);
+    CHECK(Affine{1.5, {}}.rate(qdot) == 0.0);
+    CHECK(Affine{1.5, {{0, 2.0}, {2, -0.25}}}.rate(qdot) == 2.0 * 0.5 - 0.25 * 7.0);
+    CHECK(Affine{0.0, {{1, 1.0}, {1, 3.0}}}.rate(qdot) == -8.0);
+}
+
 TEST_CASE("frame_index and point_index find names or return -1", "[model]") {
     const Model model = TwoLinkArm{}.model();
     CHECK(model.frame_index("world") == 0);

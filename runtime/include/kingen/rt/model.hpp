@@ -16,6 +16,8 @@ struct Affine {
     std::vector<std::pair<int, double>> terms;  // (joint index, coefficient)
 
     double operator()(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+    // d amount / dt = sum_k coefficient_k * qdot[joint_k]: the constant drops out.
+    double rate(const Eigen::Ref<const Eigen::VectorXd>& qdot) const;
 };
 
 // One elementary motion, applied about/along the current (moving) axes.
