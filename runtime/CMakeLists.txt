@@ -4,6 +4,7 @@ add_library(kingen_runtime STATIC
   src/checks.cpp
   src/data.cpp
   src/forward_kinematics.cpp
+  src/jacobian.cpp
   src/model.cpp
 )
 add_library(kingen::runtime ALIAS kingen_runtime)

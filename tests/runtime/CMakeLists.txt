@@ -4,6 +4,7 @@ add_executable(runtime_tests
   test_data.cpp
   test_forward_kinematics.cpp
   test_homogeneous.cpp
+  test_jacobian.cpp
   test_model.cpp
   test_rotation.cpp
 )

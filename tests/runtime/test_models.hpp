@@ -55,4 +55,40 @@ struct TowerCrane {
     }
 };
 
+// Coupled joints and a branch; q = (q0, q1, q2). q1 turns "upper" by q1 and "lower" by 0.25 - 2 q1;
+// q2 both slides "slider" and turns "side", which branches off "base"; q0 enters a translation too.
+struct CoupledArm {
+    Model model() const {
+        const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+        Model m;
+        m.joint_names = {"q0", "q1", "q2"};
+        m.frames = {{"world", -1, {}},
+                    {"base", 0, {rotation(z, joint(0))}},
+                    {"upper", 1, {translation(y, constant(0.8)), rotation(x, joint(1))}},
+                    {"lower", 2, {translation(y, constant(0.6)), rotation(x, Affine{0.25, {{1, -2.0}}})}},
+                    {"slider", 3, {translation(z, Affine{0.1, {{2, 0.5}, {0, -0.3}}})}},
+                    {"side", 1, {translation(x, constant(0.2)), rotation(y, joint(2))}}};
+        m.points = {{"tip", 4, {0, 0.4, 0.05}}, {"flag", 5, {0.1, 0, 0.3}}};
+        return m;
+    }
+};
+
+// Rotations and a translation about/along general axes, a frame with two rotations and one joint
+// (q1) in two frames; q = (q0, q1, q2, q3).
+struct SkewChain {
+    Model model() const {
+        const auto unit = [](double x, double y, double z) { return Eigen::Vector3d(x, y, z).normalized(); };
+        Model m;
+        m.joint_names = {"q0", "q1", "q2", "q3"};
+        m.frames = {{"world", -1, {}},
+                    {"a", 0, {rotation(unit(0.3, -0.5, 0.8), joint(0)), translation(unit(1, 2, -0.5), constant(0.5))}},
+                    {"b", 1, {rotation(unit(-0.7, 0.2, 0.4), Affine{0.3, {{1, 1.5}}}),
+                              translation(unit(0.2, 0.9, 0.3), joint(2))}},
+                    {"c", 2, {rotation(unit(0.6, 0.6, -0.1), joint(3)), rotation(unit(0.1, -0.3, 1), joint(1, -1.0)),
+                              translation(unit(-0.4, 0.1, 0.9), constant(0.7))}}};
+        m.points = {{"p", 3, {0.2, -0.3, 0.4}}};
+        return m;
+    }
+};
+
 }  // namespace kingen::rt::test
