@@ -5,6 +5,7 @@ add_library(kingen_runtime STATIC
   src/data.cpp
   src/forward_kinematics.cpp
   src/jacobian.cpp
+  src/jacobian_derivative.cpp
   src/model.cpp
 )
 add_library(kingen::runtime ALIAS kingen_runtime)

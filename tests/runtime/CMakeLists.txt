@@ -5,6 +5,7 @@ add_executable(runtime_tests
   test_forward_kinematics.cpp
   test_homogeneous.cpp
   test_jacobian.cpp
+  test_jacobian_derivative.cpp
   test_model.cpp
   test_rotation.cpp
 )
