@@ -8,6 +8,7 @@ add_executable(runtime_tests
   test_jacobian_derivative.cpp
   test_model.cpp
   test_rotation.cpp
+  test_velocity.cpp
 )
 target_link_libraries(runtime_tests PRIVATE kingen::runtime kingen_catch_main)
 target_compile_options(runtime_tests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra>)
