@@ -7,6 +7,7 @@ add_library(kingen_runtime STATIC
   src/jacobian.cpp
   src/jacobian_derivative.cpp
   src/model.cpp
+  src/singularity.cpp
   src/velocity.cpp
 )
 add_library(kingen::runtime ALIAS kingen_runtime)

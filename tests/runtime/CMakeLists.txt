@@ -8,6 +8,7 @@ add_executable(runtime_tests
   test_jacobian_derivative.cpp
   test_model.cpp
   test_rotation.cpp
+  test_singularity.cpp
   test_twist_transform.cpp
   test_velocity.cpp
 )
