@@ -24,8 +24,10 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_upper([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     Eigen::Matrix<S, 4, 4> H;
@@ -40,8 +42,10 @@ Eigen::Matrix<S, 4, 4> pose_upper([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_fore([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -60,8 +64,10 @@ Eigen::Matrix<S, 4, 4> pose_fore([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -90,8 +96,10 @@ Eigen::Matrix<S, 4, 4> pose_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -118,8 +126,10 @@ Eigen::Matrix<S, 6, dof> jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, d
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -159,8 +169,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -193,8 +205,10 @@ void pose_and_jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                             Eigen::Matrix<S, 4, 4>& H,
                             Eigen::Matrix<S, 6, dof>& J,
                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);

@@ -22,8 +22,10 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_H1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     Eigen::Matrix<S, 4, 4> H;
     H << S(0), S(-1), S(0), S(3),
          S(1), S(0), S(0), S(3),
@@ -36,8 +38,10 @@ Eigen::Matrix<S, 4, 4> pose_H1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& 
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_H2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     Eigen::Matrix<S, 4, 4> H;
     H << S(0), S(1), S(0), S(8),
          S(-1), S(0), S(0), S(-2),

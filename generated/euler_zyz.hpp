@@ -22,8 +22,10 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -52,8 +54,10 @@ Eigen::Matrix<S, 4, 4> pose_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -74,8 +78,10 @@ Eigen::Matrix<S, 6, dof> jacobian_body([[maybe_unused]] const Eigen::Matrix<S, d
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -113,8 +119,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -144,8 +152,10 @@ void pose_and_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                             Eigen::Matrix<S, 4, 4>& H,
                             Eigen::Matrix<S, 6, dof>& J,
                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -172,6 +182,41 @@ void pose_and_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
          S(0), -s0, t4,
          S(0), c0, t5,
          S(1), S(0), c1;
+}
+
+// the orientation of frame 'body' as zyz (phi, theta, psi).
+template <class S = double>
+Eigen::Matrix<S, 3, 1> orientation_body_zyz([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                            [[maybe_unused]] const Params& p = {},
+                                            bool* singular = nullptr) noexcept {
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = c0*s1;
+    const S t5 = s0*s1;
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S t9 = -c6*s1;
+    const S t10 = -c6*s0 - s6*t2;
+    const S t11 = c0*c6 - s6*t3;
+    const S t12 = s1*s6;
+    const S t13 = sqrt((t12*t12) + (t9*t9));
+    const S t14 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? atan2(-t10,t11) : atan2(t5,t4));
+    const S t15 = atan2(t13,c1);
+    const S t16 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : atan2(t12,-t9));
+    Eigen::Matrix<S, 3, 1> angles;
+    angles << t14,
+              t15,
+              t16;
+    if (singular) *singular = (t13 < Eigen::NumTraits<S>::dummy_precision());
+    return angles;
 }
 
 // Every kernel of a kind by frame or point name.

@@ -22,8 +22,10 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     Eigen::Matrix<S, 4, 4> H;
@@ -38,8 +40,10 @@ Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -60,8 +64,10 @@ Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link3([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -94,8 +100,10 @@ Eigen::Matrix<S, 4, 4> pose_link3([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -142,8 +150,10 @@ Eigen::Matrix<S, 4, 4> pose_link4([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link5([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -210,8 +220,10 @@ Eigen::Matrix<S, 4, 4> pose_link5([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link6([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -286,8 +298,10 @@ Eigen::Matrix<S, 4, 4> pose_link6([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -376,8 +390,10 @@ Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                    [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -472,8 +488,10 @@ Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                          [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -579,8 +597,10 @@ Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S,
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -734,8 +754,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                 const Eigen::Matrix<S, dof, 1>& qd,
                                                 [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -880,8 +902,10 @@ void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q
                               Eigen::Matrix<S, 4, 4>& H,
                               Eigen::Matrix<S, 6, dof>& J,
                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -992,6 +1016,144 @@ void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q
          S(0), -s0, -t4, -t14, t27, -t46, -t53,
          S(0), c0, -t5, -t15, t28, -t47, -t54,
          S(1), S(0), c1, -t16, t29, -t48, -t55;
+}
+
+// the orientation of frame 'flange' as axis_angle (x, y, z, angle).
+template <class S = double>
+Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                                     [[maybe_unused]] const Params& p = {},
+                                                     bool* singular = nullptr) noexcept {
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = -c0*s1;
+    const S t5 = -s0*s1;
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S t43 = c36*t24 + s36*t14;
+    const S t44 = c36*t25 + s36*t15;
+    const S t45 = c36*t26 + s36*t16;
+    const S t46 = c36*t14 - s36*t24;
+    const S t47 = c36*t15 - s36*t25;
+    const S t48 = c36*t16 - s36*t26;
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S t50 = c49*t43 + s49*t27;
+    const S t51 = c49*t44 + s49*t28;
+    const S t52 = c49*t45 + s49*t29;
+    const S t53 = c49*t27 - s49*t43;
+    const S t54 = c49*t28 - s49*t44;
+    const S t55 = c49*t29 - s49*t45;
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
+    const S t69 = c62*t50 - s62*t46;
+    const S t70 = c62*t51 - s62*t47;
+    const S t71 = c62*t52 - s62*t48;
+    const S t72 = -c62*t46 - s62*t50;
+    const S t73 = -c62*t47 - s62*t51;
+    const S t74 = -c62*t48 - s62*t52;
+    const S t75 = sqrt(((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))))) + ((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))))) + ((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))))));
+    const S t76 = ((t75 < Eigen::NumTraits<S>::dummy_precision()) ? S(1) : (((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))))/sqrt(((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))))) + ((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))))) + ((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1)))))))));
+    const S t77 = ((t75 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : (((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))))/sqrt(((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))))) + ((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))))) + ((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1)))))))));
+    const S t78 = ((t75 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : (((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))))/sqrt(((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t74 - t54)/sqrt(-t55 - t69 - t73 + S(1))))))) + ((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t71 - t53)/sqrt(-t55 - t69 - t73 + S(1))))))) + ((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t72 - t70)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t71 - t53)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t74 - t54)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1)))))))));
+    const S t79 = ((t75 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : S(2)*atan2(t75,(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t72 - t70)/sqrt(-t55 - t69 - t73 + S(1))))))));
+    Eigen::Matrix<S, 4, 1> angles;
+    angles << t76,
+              t77,
+              t78,
+              t79;
+    if (singular) *singular = (t75 < Eigen::NumTraits<S>::dummy_precision());
+    return angles;
+}
+
+// the orientation of frame 'flange' as zyx (phi, theta, psi).
+template <class S = double>
+Eigen::Matrix<S, 3, 1> orientation_flange_zyx([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                              [[maybe_unused]] const Params& p = {},
+                                              bool* singular = nullptr) noexcept {
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = -c0*s1;
+    const S t5 = -s0*s1;
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S t11 = c6*t2 - s0*s6;
+    const S t12 = c0*s6 + c6*t3;
+    const S t13 = -c6*s1;
+    const S t14 = -c6*s0 - s6*t2;
+    const S t15 = c0*c6 - s6*t3;
+    const S t16 = s1*s6;
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S t24 = c23*t11 - s23*t4;
+    const S t25 = c23*t12 - s23*t5;
+    const S t26 = c1*s23 + c23*t13;
+    const S t27 = -c23*t4 - s23*t11;
+    const S t28 = -c23*t5 - s23*t12;
+    const S t29 = c1*c23 - s23*t13;
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S t43 = c36*t24 + s36*t14;
+    const S t44 = c36*t25 + s36*t15;
+    const S t45 = c36*t26 + s36*t16;
+    const S t46 = c36*t14 - s36*t24;
+    const S t47 = c36*t15 - s36*t25;
+    const S t48 = c36*t16 - s36*t26;
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S t50 = c49*t43 + s49*t27;
+    const S t51 = c49*t44 + s49*t28;
+    const S t52 = c49*t45 + s49*t29;
+    const S t55 = c49*t29 - s49*t45;
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
+    const S t69 = c62*t50 - s62*t46;
+    const S t70 = c62*t51 - s62*t47;
+    const S t71 = c62*t52 - s62*t48;
+    const S t72 = -c62*t46 - s62*t50;
+    const S t73 = -c62*t47 - s62*t51;
+    const S t74 = -c62*t48 - s62*t52;
+    const S t75 = sqrt((t55*t55) + (t74*t74));
+    const S t76 = ((t75 < Eigen::NumTraits<S>::dummy_precision()) ? atan2(-t72,t73) : atan2(t70,t69));
+    const S t77 = atan2(-t71,t75);
+    const S t78 = ((t75 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : atan2(t74,-t55));
+    Eigen::Matrix<S, 3, 1> angles;
+    angles << t76,
+              t77,
+              t78;
+    if (singular) *singular = (t75 < Eigen::NumTraits<S>::dummy_precision());
+    return angles;
 }
 
 // Every kernel of a kind by frame or point name.

@@ -22,8 +22,10 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -44,8 +46,10 @@ Eigen::Matrix<S, 4, 4> pose_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
     const S c1 = cos(q[0]);
@@ -66,8 +70,10 @@ Eigen::Matrix<S, 4, 4> pose_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                            [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     Eigen::Matrix<S, 6, dof> J;
@@ -84,8 +90,10 @@ Eigen::Matrix<S, 6, dof> jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                 [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -112,8 +120,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                   const Eigen::Matrix<S, dof, 1>& qd,
                                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -qd[0]*qd[1]*s0;
@@ -134,8 +144,10 @@ void pose_and_jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
                                 Eigen::Matrix<S, 4, 4>& H,
                                 Eigen::Matrix<S, 6, dof>& J,
                                 [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -160,8 +172,10 @@ void pose_and_jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                            [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
     Eigen::Matrix<S, 6, dof> J;
@@ -178,8 +192,10 @@ Eigen::Matrix<S, 6, dof> jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                 [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
     const S c1 = cos(q[0]);
@@ -206,8 +222,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                   const Eigen::Matrix<S, dof, 1>& qd,
                                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
     const S t1 = -qd[0]*qd[1]*s0;
@@ -228,8 +246,10 @@ void pose_and_jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
                                 Eigen::Matrix<S, 4, 4>& H,
                                 Eigen::Matrix<S, 6, dof>& J,
                                 [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
     const S c1 = cos(q[0]);

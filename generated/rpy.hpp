@@ -22,8 +22,10 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -52,8 +54,10 @@ Eigen::Matrix<S, 4, 4> pose_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -74,8 +78,10 @@ Eigen::Matrix<S, 6, dof> jacobian_body([[maybe_unused]] const Eigen::Matrix<S, d
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -113,8 +119,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -144,8 +152,10 @@ void pose_and_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                             Eigen::Matrix<S, 4, 4>& H,
                             Eigen::Matrix<S, 6, dof>& J,
                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -172,6 +182,41 @@ void pose_and_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
          S(0), -s0, t2,
          S(0), c0, t3,
          S(1), S(0), -s1;
+}
+
+// the orientation of frame 'body' as rpy (roll, pitch, yaw).
+template <class S = double>
+Eigen::Matrix<S, 3, 1> orientation_body_rpy([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                            [[maybe_unused]] const Params& p = {},
+                                            bool* singular = nullptr) noexcept {
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c1 = cos(q[1]);
+    const S s1 = sin(q[1]);
+    const S t2 = c0*c1;
+    const S t3 = c1*s0;
+    const S t4 = c0*s1;
+    const S t5 = s0*s1;
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S t7 = -c6*s0 + s6*t4;
+    const S t8 = c0*c6 + s6*t5;
+    const S t9 = c1*s6;
+    const S t12 = c1*c6;
+    const S t13 = sqrt((t12*t12) + (t9*t9));
+    const S t14 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : atan2(t9,t12));
+    const S t15 = atan2(s1,t13);
+    const S t16 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? atan2(-t7,t8) : atan2(t3,t2));
+    Eigen::Matrix<S, 3, 1> angles;
+    angles << t14,
+              t15,
+              t16;
+    if (singular) *singular = (t13 < Eigen::NumTraits<S>::dummy_precision());
+    return angles;
 }
 
 // Every kernel of a kind by frame or point name.

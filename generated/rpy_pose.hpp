@@ -22,14 +22,34 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_object([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                    [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     Eigen::Matrix<S, 4, 4> H;
     H << S(0), S(-1), S(0), S(-7),
          S(0), S(0), S(1), S(0),
          S(-1), S(0), S(0), S(8),
          S(0), S(0), S(0), S(1);
     return H;
+}
+
+// the orientation of frame 'object' as rpy (roll, pitch, yaw).
+template <class S = double>
+Eigen::Matrix<S, 3, 1> orientation_object_rpy([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                              [[maybe_unused]] const Params& p = {},
+                                              bool* singular = nullptr) noexcept {
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const S t0 = ((S(0) < Eigen::NumTraits<S>::dummy_precision()) ? S(1.5707963267948966) : S(0));
+    Eigen::Matrix<S, 3, 1> angles;
+    angles << S(0),
+              S(1.5707963267948966),
+              t0;
+    if (singular) *singular = (S(0) < Eigen::NumTraits<S>::dummy_precision());
+    return angles;
 }
 
 // Every kernel of a kind by frame or point name.

@@ -25,8 +25,10 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_inner([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     Eigen::Matrix<S, 4, 4> H;
@@ -41,8 +43,10 @@ Eigen::Matrix<S, 4, 4> pose_inner([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_outer([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;
@@ -61,8 +65,10 @@ Eigen::Matrix<S, 4, 4> pose_outer([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_quill([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;
@@ -86,8 +92,10 @@ Eigen::Matrix<S, 4, 4> pose_quill([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;
@@ -114,8 +122,10 @@ Eigen::Matrix<S, 4, 4> pose_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_tcp([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;
@@ -146,8 +156,10 @@ Eigen::Matrix<S, 3, 1> position_tcp([[maybe_unused]] const Eigen::Matrix<S, dof,
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;
@@ -172,8 +184,10 @@ Eigen::Matrix<S, 6, dof> jacobian_tool([[maybe_unused]] const Eigen::Matrix<S, d
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;
@@ -205,8 +219,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;
@@ -240,8 +256,10 @@ void pose_and_jacobian_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                             Eigen::Matrix<S, 4, 4>& H,
                             Eigen::Matrix<S, 6, dof>& J,
                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;
@@ -272,8 +290,10 @@ void pose_and_jacobian_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tcp([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                       [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;
@@ -305,8 +325,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tcp([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                              const Eigen::Matrix<S, dof, 1>& qd,
                                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;
@@ -349,8 +371,10 @@ void position_and_jacobian_tcp([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& 
                                Eigen::Matrix<S, 3, 1>& x,
                                Eigen::Matrix<S, 6, dof>& J,
                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = S(p.a1)*c0;

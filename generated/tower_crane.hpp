@@ -23,8 +23,10 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tower([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     Eigen::Matrix<S, 4, 4> H;
@@ -39,8 +41,10 @@ Eigen::Matrix<S, 4, 4> pose_tower([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_trolley([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
@@ -57,8 +61,10 @@ Eigen::Matrix<S, 4, 4> pose_trolley([[maybe_unused]] const Eigen::Matrix<S, dof,
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_rope([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
@@ -89,8 +95,10 @@ Eigen::Matrix<S, 4, 4> pose_rope([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
@@ -127,8 +135,10 @@ Eigen::Matrix<S, 4, 4> pose_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
@@ -165,8 +175,10 @@ Eigen::Matrix<S, 3, 1> position_hook([[maybe_unused]] const Eigen::Matrix<S, dof
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
@@ -207,8 +219,10 @@ Eigen::Matrix<S, 6, dof> jacobian_load([[maybe_unused]] const Eigen::Matrix<S, d
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
@@ -273,8 +287,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
@@ -329,8 +345,10 @@ void pose_and_jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                             Eigen::Matrix<S, 4, 4>& H,
                             Eigen::Matrix<S, 6, dof>& J,
                             [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
@@ -377,8 +395,10 @@ void pose_and_jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
@@ -426,8 +446,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;
@@ -491,8 +513,10 @@ void position_and_jacobian_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
                                 Eigen::Matrix<S, 3, 1>& x,
                                 Eigen::Matrix<S, 6, dof>& J,
                                 [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = -q[1]*s0;

@@ -26,8 +26,10 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     Eigen::Matrix<S, 4, 4> H;
@@ -42,8 +44,10 @@ Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -62,8 +66,10 @@ Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                 [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -86,8 +92,10 @@ Eigen::Matrix<S, 4, 4> pose_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.lc1);
@@ -103,8 +111,10 @@ Eigen::Matrix<S, 3, 1> position_com1([[maybe_unused]] const Eigen::Matrix<S, dof
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -126,8 +136,10 @@ Eigen::Matrix<S, 3, 1> position_com2([[maybe_unused]] const Eigen::Matrix<S, dof
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                       [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -152,8 +164,10 @@ Eigen::Matrix<S, 6, dof> jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, do
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                            [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -183,8 +197,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                              const Eigen::Matrix<S, dof, 1>& qd,
                                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -218,8 +234,10 @@ void pose_and_jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                            Eigen::Matrix<S, 4, 4>& H,
                            Eigen::Matrix<S, 6, dof>& J,
                            [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -246,8 +264,10 @@ void pose_and_jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.lc1);
@@ -267,8 +287,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.lc1);
@@ -293,8 +315,10 @@ void position_and_jacobian_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
                                 Eigen::Matrix<S, 3, 1>& x,
                                 Eigen::Matrix<S, 6, dof>& J,
                                 [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.lc1);
@@ -314,8 +338,10 @@ void position_and_jacobian_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -341,8 +367,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);
@@ -376,8 +404,10 @@ void position_and_jacobian_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
                                 Eigen::Matrix<S, 3, 1>& x,
                                 Eigen::Matrix<S, 6, dof>& J,
                                 [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S t1 = c0*S(p.l1);

@@ -22,8 +22,10 @@ struct Params {
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_shoulder([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     Eigen::Matrix<S, 4, 4> H;
@@ -38,8 +40,10 @@ Eigen::Matrix<S, 4, 4> pose_shoulder([[maybe_unused]] const Eigen::Matrix<S, dof
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_upper_arm([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                       [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -64,8 +68,10 @@ Eigen::Matrix<S, 4, 4> pose_upper_arm([[maybe_unused]] const Eigen::Matrix<S, do
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_forearm([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -100,8 +106,10 @@ Eigen::Matrix<S, 4, 4> pose_forearm([[maybe_unused]] const Eigen::Matrix<S, dof,
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -144,8 +152,10 @@ Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof,
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -202,8 +212,10 @@ Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof,
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -274,8 +286,10 @@ Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                         [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -351,8 +365,10 @@ Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, 
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -467,8 +483,10 @@ template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                const Eigen::Matrix<S, dof, 1>& qd,
                                                [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -576,8 +594,10 @@ void pose_and_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                              Eigen::Matrix<S, 4, 4>& H,
                              Eigen::Matrix<S, 6, dof>& J,
                              [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
     using std::cos;
     using std::sin;
+    using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
@@ -661,6 +681,93 @@ void pose_and_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
          S(0), s0, s0, s0, -t24, t36,
          S(0), -c0, -c0, -c0, -t25, t37,
          S(1), S(0), S(0), S(0), -c17, t38;
+}
+
+// the orientation of frame 'tool0' as quaternion (w, x, y, z).
+template <class S = double>
+Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                                    [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S t22 = c0*c17;
+    const S t23 = c17*s0;
+    const S t24 = -c0*s17;
+    const S t25 = -s0*s17;
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S t33 = c26*t22 + s0*s26;
+    const S t34 = -c0*s26 + c26*t23;
+    const S t35 = c26*s17;
+    const S t36 = c26*s0 - s26*t22;
+    const S t37 = -c0*c26 - s26*t23;
+    const S t38 = -s17*s26;
+    const S c39 = cos(q[5]);
+    const S s39 = sin(q[5]);
+    const S t46 = c39*t33 + s39*t24;
+    const S t47 = c39*t34 + s39*t25;
+    const S t48 = c17*s39 + c39*t35;
+    const S t49 = c39*t24 - s39*t33;
+    const S t50 = c39*t25 - s39*t34;
+    const S t51 = c17*c39 - s39*t35;
+    const S t52 = (((((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))) < S(0)) ? -(((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))) : (((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))));
+    const S t53 = (((((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))) < S(0)) ? -(((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t51 - t37)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t47 + t49)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t36 + t48)/sqrt(t38 - t46 - t50 + S(1))))) : (((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t51 - t37)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t47 + t49)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t36 + t48)/sqrt(t38 - t46 - t50 + S(1))))));
+    const S t54 = (((((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))) < S(0)) ? -(((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t36 - t48)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t47 + t49)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t37 + t51)/sqrt(t38 - t46 - t50 + S(1))))) : (((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t36 - t48)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t47 + t49)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t37 + t51)/sqrt(t38 - t46 - t50 + S(1))))));
+    const S t55 = (((((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))) < S(0)) ? -(((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t47 - t49)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t36 + t48)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t37 + t51)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*sqrt(t38 - t46 - t50 + S(1))))) : (((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t47 - t49)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t36 + t48)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t37 + t51)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*sqrt(t38 - t46 - t50 + S(1))))));
+    Eigen::Matrix<S, 4, 1> angles;
+    angles << t52,
+              t53,
+              t54,
+              t55;
+    return angles;
+}
+
+// the orientation of frame 'tool0' as xyz (phi, theta, psi).
+template <class S = double>
+Eigen::Matrix<S, 3, 1> orientation_tool0_xyz([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
+                                             [[maybe_unused]] const Params& p = {},
+                                             bool* singular = nullptr) noexcept {
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const S c0 = cos(q[0]);
+    const S s0 = sin(q[0]);
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S t22 = c0*c17;
+    const S t23 = c17*s0;
+    const S t24 = -c0*s17;
+    const S t25 = -s0*s17;
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S t33 = c26*t22 + s0*s26;
+    const S t34 = -c0*s26 + c26*t23;
+    const S t35 = c26*s17;
+    const S t36 = c26*s0 - s26*t22;
+    const S t37 = -c0*c26 - s26*t23;
+    const S t38 = -s17*s26;
+    const S c39 = cos(q[5]);
+    const S s39 = sin(q[5]);
+    const S t46 = c39*t33 + s39*t24;
+    const S t49 = c39*t24 - s39*t33;
+    const S t50 = c39*t25 - s39*t34;
+    const S t51 = c17*c39 - s39*t35;
+    const S t52 = sqrt((t46*t46) + (t49*t49));
+    const S t53 = ((t52 < Eigen::NumTraits<S>::dummy_precision()) ? atan2(t51,t50) : atan2(-t37,t38));
+    const S t54 = atan2(t36,t52);
+    const S t55 = ((t52 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : atan2(-t49,t46));
+    Eigen::Matrix<S, 3, 1> angles;
+    angles << t53,
+              t54,
+              t55;
+    if (singular) *singular = (t52 < Eigen::NumTraits<S>::dummy_precision());
+    return angles;
 }
 
 // Every kernel of a kind by frame or point name.

@@ -24,6 +24,11 @@ int main(int argc, char** argv) {
     print_cmd->add_option("--from", print.from, "reference frame G: print H_G^F (default: world)");
     print_cmd->add_option("--format", print.format, "text or latex")->check(CLI::IsMember({"text", "latex"}));
     print_cmd->add_flag("--abbrev", print.abbreviate, "write c_phi1, s_phi12, ... with a legend");
+    print_cmd->add_option("--jacobian", print.jacobian, "print the geometric Jacobian of frame or point F instead");
+    print_cmd->add_option("--in", print.in, "with --jacobian: 'world' (default) or F itself (body coordinates)");
+    print_cmd->add_option("--det", print.determinant, "print the determinant deciding singularity of F's Jacobian");
+    print_cmd->add_option("--rotation", print.rotation, "print frame F's rotation in a parametrisation and its inverse");
+    print_cmd->add_option("--as", print.as, "with --rotation: an Euler sequence (zyz, xyz, ...), rpy, quaternion, axis_angle");
 
     cli::GenerateOptions generate;
     CLI::App* generate_cmd = app.add_subcommand("generate", "write the C++ kernels <name>.hpp");
@@ -37,9 +42,16 @@ int main(int argc, char** argv) {
     eval_cmd->add_option("--point", eval.point, "point P: print its world position");
     eval_cmd->add_option("--q", eval.q, "joint values v1,v2,... in spec order");
     eval_cmd->add_option("--param", eval.params, "override a parameter: name=value (repeatable)");
+    eval_cmd->add_flag("--jacobian", eval.jacobian, "print the geometric Jacobian (world coordinates) instead");
     eval_cmd->add_flag("--json", eval.json, "print JSON");
 
-    CLI11_PARSE(app, argc, argv);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+        std::cerr << "kingen: error: " << e.what() << "\n" << "run 'kingen --help' for usage\n";
+        return 1;
+    }
     try {
         if (check->parsed()) return cli::check(check_spec, std::cout);
         if (print_cmd->parsed()) return cli::print(print, std::cout);

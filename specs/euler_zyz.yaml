@@ -7,3 +7,6 @@ joints:
   - { name: psi,   type: revolute }
 frames:
   - { name: body, parent: world, transform: "Rz(phi) Ry(theta) Rz(psi)" }
+outputs:
+  - { jacobian: body }
+  - { orientation: body, as: zyz }          # Loesung 2.2: the angles back from R

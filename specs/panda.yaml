@@ -21,3 +21,7 @@ dh:
     - { joint: joint6, frame: link6, alpha: pi/2,  a: 0,       d: 0 }
     - { joint: joint7, frame: link7, alpha: pi/2,  a: 0.088,   d: 0 }
   tool: { name: flange, transform: "Tz(0.107)" }
+outputs:
+  - { jacobian: flange }
+  - { orientation: flange, as: axis_angle }
+  - { orientation: flange, as: zyx }

@@ -8,3 +8,6 @@ joints:
 frames:
   # RPY(r, p, y) = Rz(y) Ry(p) Rx(r): the lecture's R = Rz(phi) Ry(theta) Rx(psi)
   - { name: body, parent: world, transform: "RPY(psi, theta, phi)" }
+outputs:
+  - { jacobian: body }
+  - { orientation: body, as: rpy }          # Loesung 2.3, as (about x, about y, about z)

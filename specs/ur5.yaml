@@ -18,3 +18,7 @@ dh:
     - { joint: q4, frame: wrist_1,   d: 0.10915,  a: 0,        alpha: pi/2 }
     - { joint: q5, frame: wrist_2,   d: 0.09465,  a: 0,        alpha: -pi/2 }
     - { joint: q6, frame: tool0,     d: 0.0823,   a: 0,        alpha: 0 }
+outputs:
+  - { jacobian: tool0 }
+  - { orientation: tool0, as: quaternion }
+  - { orientation: tool0, as: xyz }

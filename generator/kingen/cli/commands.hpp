@@ -13,6 +13,11 @@ struct PrintOptions {
     std::string from = "world";
     std::string format = "text";      // text | latex
     bool abbreviate = false;
+    std::string jacobian;             // print the Jacobian of this frame or point instead of poses
+    std::string in = "world";         // ... expressed in world or in the target's own frame
+    std::string determinant;          // print the singularity determinant of this frame's or point's Jacobian
+    std::string rotation;             // print this frame's rotation as a product of elementary rotations, and back
+    std::string as = "zyz";           // ... in this parametrisation
 };
 
 struct GenerateOptions {
@@ -23,6 +28,7 @@ struct GenerateOptions {
 struct EvalOptions {
     std::string spec;
     std::string frame, point;          // exactly one of them
+    bool jacobian = false;             // the Jacobian of the frame or point instead of its pose
     std::string q;                     // "v1,v2,..."
     std::vector<std::string> params;   // "name=value"
     bool json = false;

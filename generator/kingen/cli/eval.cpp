@@ -5,9 +5,11 @@
 #include "kingen/model/to_runtime.hpp"
 
 #include <kingen/rt/forward_kinematics.hpp>
+#include <kingen/rt/jacobian.hpp>
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <ostream>
 
@@ -17,7 +19,8 @@ namespace {
 double parse_number(const std::string& text, const std::string& what) {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size()) throw Error(what + " '" + text + "' is not a number");
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+        throw Error(what + " '" + text + "' is not a finite number");
     return v;
 }
 
@@ -38,11 +41,25 @@ std::string row(const double* values, int n) {
     return s + "]";
 }
 
+// Rows of a row-major matrix as JSON arrays, or as indented text lines.
+std::string rows(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& m, bool json) {
+    std::string s;
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        const std::string r = row(m.data() + i * m.cols(), static_cast<int>(m.cols()));
+        s += json ? (i ? ", " : "") + r : "  " + r + "\n";
+    }
+    return json ? "[" + s + "]" : s;
+}
+
 }  // namespace
 
 int eval(const EvalOptions& o, std::ostream& out) {
     const model::Model m = model::load(o.spec);
     if (o.frame.empty() == o.point.empty()) throw Error("give exactly one of --frame and --point");
+    const int frame = o.frame.empty() ? -1 : m.frame_index(o.frame);
+    const int point = o.point.empty() ? -1 : m.point_index(o.point);
+    if (!o.frame.empty() && frame < 0) throw Error("unknown frame '" + o.frame + "' in chain '" + m.name + "'");
+    if (!o.point.empty() && point < 0) throw Error("unknown point '" + o.point + "' in chain '" + m.name + "'");
     std::map<std::string, double> overrides;
     for (const std::string& p : o.params) {
         const std::size_t eq = p.find('=');
@@ -54,26 +71,25 @@ int eval(const EvalOptions& o, std::ostream& out) {
     if (static_cast<int>(values.size()) != m.dof())
         throw Error(fmt::format("chain '{}' has {} joints, --q gave {} values", m.name, m.dof(), values.size()));
     const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+    const std::string& name = frame >= 0 ? o.frame : o.point;
+    const std::string key = frame >= 0 ? "frame" : "point";
 
-    if (!o.frame.empty()) {
-        const int f = m.frame_index(o.frame);
-        if (f < 0) throw Error("unknown frame '" + o.frame + "' in chain '" + m.name + "'");
-        const Eigen::Matrix<double, 4, 4, Eigen::RowMajor> H = rt::pose(runtime, q, f);
-        if (o.json) {
-            out << fmt::format("{{\"frame\": \"{}\", \"pose\": [", o.frame);
-            for (int i = 0; i < 4; ++i) out << (i ? ", " : "") << row(H.data() + 4 * i, 4);
-            out << "]}\n";
-        } else {
-            out << fmt::format("H_world^{} =\n", o.frame);
-            for (int i = 0; i < 4; ++i) out << "  " << row(H.data() + 4 * i, 4) << "\n";
-        }
+    if (o.jacobian) {
+        if (m.dof() == 0) throw Error("chain '" + m.name + "' has no joints, so no Jacobian");
+        const rt::Jacobian J = frame >= 0 ? rt::jacobian(runtime, q, frame) : rt::point_jacobian(runtime, q, point);
+        if (o.json) out << fmt::format("{{\"{}\": \"{}\", \"jacobian\": {}}}\n", key, name, rows(J, true));
+        else out << fmt::format("J_world^{} =\n{}", name, rows(J, false));
         return 0;
     }
-    const int p = m.point_index(o.point);
-    if (p < 0) throw Error("unknown point '" + o.point + "' in chain '" + m.name + "'");
-    const Eigen::Vector3d x = rt::position(runtime, q, p);
-    if (o.json) out << fmt::format("{{\"point\": \"{}\", \"position\": {}}}\n", o.point, row(x.data(), 3));
-    else out << fmt::format("p_world^{} = {}\n", o.point, row(x.data(), 3));
+    if (frame >= 0) {
+        const Eigen::Matrix4d H = rt::pose(runtime, q, frame);
+        if (o.json) out << fmt::format("{{\"frame\": \"{}\", \"pose\": {}}}\n", name, rows(H, true));
+        else out << fmt::format("H_world^{} =\n{}", name, rows(H, false));
+        return 0;
+    }
+    const Eigen::Vector3d x = rt::position(runtime, q, point);
+    if (o.json) out << fmt::format("{{\"point\": \"{}\", \"position\": {}}}\n", name, row(x.data(), 3));
+    else out << fmt::format("p_world^{} = {}\n", name, row(x.data(), 3));
     return 0;
 }
 

@@ -2,10 +2,12 @@
 
 #include "kingen/derive/closed_form.hpp"
 #include "kingen/derive/kernel.hpp"
+#include "kingen/derive/orientation.hpp"
 #include "kingen/emit/abbreviations.hpp"
 #include "kingen/emit/matrix_format.hpp"
 #include "kingen/emit/print_contexts.hpp"
 #include "kingen/model/build.hpp"
+#include "kingen/model/orientations.hpp"
 
 #include <ostream>
 
@@ -62,6 +64,41 @@ Items poses(const model::Model& m, const PrintOptions& o, const Titles& title) {
     return items;
 }
 
+std::string show(const GiNaC::ex& e, emit::Format format) {
+    return format == emit::Format::latex ? emit::to_tex(e) : emit::to_text(e);
+}
+
+// The parametrisation's product (2.17, 2.19), its inverse by atan2 (Loesung 2.2, 2.3) with the singular set,
+// and the frame's rotation in closed form.
+void rotation(const model::Model& m, const PrintOptions& o, const Titles& title, emit::Format format, std::ostream& out) {
+    const int frame = frame_or_throw(m, o.rotation);
+    if (!model::is_orientation(o.as)) throw Error("--as: unknown orientation '" + o.as + "'");
+    const std::vector<std::string> names = derive::components(o.as);
+    GiNaC::matrix R(3, 3);
+    for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < 3; ++j)
+            R(i, j) = GiNaC::symbol("R" + std::to_string(i + 1) + std::to_string(j + 1),
+                                    "R_{" + std::to_string(i + 1) + std::to_string(j + 1) + "}");
+    const auto line = [&](const std::string& name, const GiNaC::ex& e) { out << "  " << name << " = " << show(e, format) << "\n"; };
+    const derive::Inverse inv = derive::inverse(o.as, R);
+    if (o.as != "quaternion" && o.as != "axis_angle") {
+        std::vector<GiNaC::ex> angles;
+        for (const std::string& n : names) angles.push_back(GiNaC::symbol(n, n == "phi" ? "\\varphi" : (n == "theta" || n == "psi" ? "\\" + n : n)));
+        out << emit::format_matrix("R = " + derive::product_text(o.as), derive::orientation_product(o.as, angles), format) << "\n";
+    }
+    out << "inverse, with R = [R11 R12 R13; R21 R22 R23; R31 R32 R33]:\n";
+    for (std::size_t n = 0; n < names.size(); ++n) line(names[n], inv.regular[n]);
+    if (!inv.singular.empty()) {
+        out << "singular where " << inv.singular_set << ":\n";
+        for (std::size_t n = 0; n < names.size(); ++n) line(names[n], inv.singular[n]);
+    }
+    const GiNaC::matrix H = derive::closed_form_pose(m, frame);
+    GiNaC::matrix Rf(3, 3);
+    for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < 3; ++j) Rf(i, j) = H(i, j);
+    out << "\n" << emit::format_matrix(title("R", "world", o.rotation), Rf, format);
+}
+
 }  // namespace
 
 int print(const PrintOptions& o, std::ostream& out) {
@@ -70,6 +107,10 @@ int print(const PrintOptions& o, std::ostream& out) {
     const Titles title(format);
     const model::Model m = model::load(o.spec);
 
+    if (!o.rotation.empty()) {
+        rotation(m, o, title, format, out);
+        return 0;
+    }
     Items items;
     if (!o.determinant.empty()) {
         const model::Target t = target_or_throw(m, o.determinant);

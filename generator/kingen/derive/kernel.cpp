@@ -2,6 +2,8 @@
 
 #include "kingen/derive/chain_walker.hpp"
 #include "kingen/derive/jacobian.hpp"
+#include "kingen/derive/orientation.hpp"
+#include "kingen/derive/select.hpp"
 #include "kingen/model/transform.hpp"
 
 namespace kingen::derive {
@@ -139,6 +141,36 @@ Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Target& 
             false, w.program.steps(), {first, jacobian_output(j, model.dof())}};
 }
 
+const GiNaC::symbol& precision() {
+    static const GiNaC::symbol eps("eps");
+    return eps;
+}
+
+Kernel orientation_kernel(const model::Model& model, const model::OrientationOutput& o) {
+    Walk w(model, motions_to_frame(model, o.frame));
+    const Pose pose = w.walker.pose();
+    GiNaC::matrix R(3, 3);
+    for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < 3; ++j) R(i, j) = pose.R[i][j];
+    const Inverse inv = inverse(o.as, R);
+    // Where there is a singular set, select its convention when the distance to it is below precision.
+    const GiNaC::ex distance = w.program.bind(inv.distance);
+    const GiNaC::ex singular = inv.singular.empty() ? GiNaC::ex() : GiNaC::ex(distance < precision());
+    Output angles{"angles", static_cast<int>(inv.regular.size()), 1, {}};
+    for (std::size_t n = 0; n < inv.regular.size(); ++n) {
+        const GiNaC::ex regular = inv.regular[n].subs(inv.distance == distance);
+        const bool same = singular.is_zero() || inv.singular[n].is_equal(inv.regular[n]);
+        angles.entries.push_back(w.program.bind(same ? regular : select(singular, inv.singular[n].subs(inv.distance == distance), regular)));
+    }
+    const std::string& name = model.frames[o.frame].name;
+    std::string list;
+    for (const std::string& c : components(o.as)) list += (list.empty() ? "" : ", ") + c;
+    Kernel k{"orientation_" + name + "_" + o.as, "the orientation of frame '" + name + "' as " + o.as + " (" + list + ")",
+             false, w.program.steps(), {angles}, {}};
+    k.flag = singular;
+    return k;
+}
+
 std::vector<Kernel> all_kernels(const model::Model& model) {
     std::vector<Kernel> out;
     for (int f = 1; f < static_cast<int>(model.frames.size()); ++f) out.push_back(pose_kernel(model, f));
@@ -149,6 +181,7 @@ std::vector<Kernel> all_kernels(const model::Model& model) {
         out.push_back(jacobian_dot_qdot_kernel(model, t));
         out.push_back(pose_and_jacobian_kernel(model, t));
     }
+    for (const model::OrientationOutput& o : model.orientations) out.push_back(orientation_kernel(model, o));
     return out;
 }
 

@@ -23,7 +23,11 @@ struct Kernel {
     bool takes_velocity = false;   // a second argument qd (joint velocities)
     std::vector<Step> steps;
     std::vector<Output> outputs;   // one: returned; several: written to reference arguments in this order
+    GiNaC::ex flag;                // a relational reported through `bool* singular` (orientations), or empty
 };
+
+// The symbol for the working precision of the scalar type in guarded formulas (Eigen's dummy_precision).
+const GiNaC::symbol& precision();
 
 std::vector<GiNaC::symbol> joint_symbols(const model::Model& model);
 // Symbols standing for the joint velocities in kernels that take them.
@@ -35,8 +39,10 @@ Kernel jacobian_kernel(const model::Model& model, const model::Target& target); 
 Kernel body_jacobian_kernel(const model::Model& model, int frame);                      // 6 × dof, frame coordinates
 Kernel jacobian_dot_qdot_kernel(const model::Model& model, const model::Target& target);  // J̇·q̇, 6 × 1
 Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Target& target);  // H (or x) and J, shared work
+Kernel orientation_kernel(const model::Model& model, const model::OrientationOutput& output);  // angles, quaternion, ...
 
-// Poses of all frames but world and positions of all points; then, per Jacobian target, its kernels.
+// Poses of all frames but world and positions of all points; then, per Jacobian target, its kernels;
+// then the orientations asked for.
 std::vector<Kernel> all_kernels(const model::Model& model);
 
 // The motions from the root to a frame, or on to a point.

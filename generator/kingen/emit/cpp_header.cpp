@@ -24,6 +24,7 @@ print_cpp::Names operand_names(const model::Model& model) {
         names[model.joints[i].velocity] = fmt::format("qd[{}]", i);
     }
     for (const model::Parameter& p : model.parameters) names[p.symbol] = "S(p." + p.name + ")";
+    names[derive::precision()] = "Eigen::NumTraits<S>::dummy_precision()";
     return names;
 }
 
@@ -39,11 +40,12 @@ std::string function(const derive::Kernel& k, const print_cpp::Names& names) {
     if (!returns)
         for (const derive::Output& o : k.outputs) arguments.push_back(type(o) + "& " + o.name);
     arguments.push_back("[[maybe_unused]] const Params& p = {}");
+    if (!k.flag.is_zero()) arguments.push_back("bool* singular = nullptr");
     const std::string head = (returns ? type(k.outputs[0]) : "void") + " " + k.name + "(";
     std::string out = "// " + k.summary + ".\ntemplate <class S = double>\n" + head;
     for (std::size_t i = 0; i < arguments.size(); ++i)
         out += (i ? fmt::format(",\n{:{}}", "", head.size()) : "") + arguments[i];
-    out += ") noexcept {\n    using std::cos;\n    using std::sin;\n";
+    out += ") noexcept {\n    using std::atan2;\n    using std::cos;\n    using std::sin;\n    using std::sqrt;\n";
     for (const derive::Step& s : k.steps) out += fmt::format("    const S {} = {};\n", s.lhs.get_name(), to_cpp(s.rhs, names));
     for (const derive::Output& o : k.outputs) {
         if (returns) out += fmt::format("    {} {};\n", type(o), o.name);
@@ -55,6 +57,7 @@ std::string function(const derive::Kernel& k, const print_cpp::Names& names) {
         }
         out += ";\n";
     }
+    if (!k.flag.is_zero()) out += "    if (singular) *singular = " + to_cpp(k.flag, names) + ";\n";
     if (returns) out += "    return " + k.outputs[0].name + ";\n";
     return out + "}\n";
 }

@@ -202,6 +202,24 @@ void print_constant(const GiNaC::constant& k, const C& c, unsigned level) {
     else print_number(GiNaC::ex_to<GiNaC::numeric>(GiNaC::ex(k).evalf()), c, level);
 }
 
+// A relational's operator in C++ spelling (GiNaC exposes it only through info flags).
+const char* relation(const GiNaC::relational& r) {
+    if (r.info(GiNaC::info_flags::relation_less)) return " < ";
+    if (r.info(GiNaC::info_flags::relation_less_or_equal)) return " <= ";
+    if (r.info(GiNaC::info_flags::relation_greater)) return " > ";
+    if (r.info(GiNaC::info_flags::relation_greater_or_equal)) return " >= ";
+    if (r.info(GiNaC::info_flags::relation_not_equal)) return " != ";
+    return " == ";
+}
+
+void print_cpp_relational(const GiNaC::relational& r, const print_cpp& c, unsigned) {
+    c.s << '(';
+    r.lhs().print(c, sum_level);
+    c.s << relation(r);
+    r.rhs().print(c, sum_level);
+    c.s << ')';
+}
+
 template <class C>
 void register_for() {
     GiNaC::set_print_func<GiNaC::add, C>(print_sum<C>);
@@ -218,6 +236,7 @@ const bool registered = [] {
     GiNaC::set_print_func<GiNaC::constant, print_text>(print_constant<print_text>);
     GiNaC::set_print_func<GiNaC::constant, print_tex>(print_constant<print_tex>);
     GiNaC::set_print_func<GiNaC::symbol, print_cpp>(print_cpp_symbol);
+    GiNaC::set_print_func<GiNaC::relational, print_cpp>(print_cpp_relational);
     return true;
 }();
 

@@ -3,6 +3,7 @@
 #include "kingen/model/affine.hpp"
 #include "kingen/model/expression.hpp"
 #include "kingen/model/names.hpp"
+#include "kingen/model/orientations.hpp"
 #include "kingen/model/transform.hpp"
 #include "kingen/spec/load.hpp"
 
@@ -236,6 +237,18 @@ private:
             return;
         }
         for (const spec::Output& o : *spec_.outputs) {
+            if (o.orientation) {
+                const int frame = model_.frame_index(o.orientation->value);
+                if (frame <= 0)
+                    throw Error(o.orientation->where, "orientation of unknown or fixed frame '" + o.orientation->value + "'");
+                if (!is_orientation(o.as->value)) {
+                    std::string list;
+                    for (const std::string& n : orientation_names()) list += (list.empty() ? "" : ", ") + n;
+                    throw Error(o.as->where, "unknown orientation '" + o.as->value + "' (expected one of: " + list + ")");
+                }
+                model_.orientations.push_back({frame, o.as->value});
+                continue;
+            }
             const spec::Text& name = *o.jacobian;
             if (model_.dof() == 0) throw Error(name.where, "a Jacobian needs joints; this chain has none");
             if (name.value == "world") throw Error(name.where, "the Jacobian of 'world' is zero; name a moving frame");

@@ -58,6 +58,12 @@ struct Target {
     int index = 0;  // into Model::frames or Model::points
 };
 
+// An orientation of a frame, in one parametrisation (see derive/orientation.hpp).
+struct OrientationOutput {
+    int frame = 0;
+    std::string as;  // "zyz", "rpy", "quaternion", ...
+};
+
 struct Model {
     std::string name;         // C++ identifier: namespace and file name of generated code
     std::string description;
@@ -67,6 +73,7 @@ struct Model {
     std::vector<Frame> frames;  // frames[0] is "world"; each parent precedes its children
     std::vector<Point> points;
     std::vector<Target> jacobians;  // from `outputs:`, or every leaf frame and point; none without joints
+    std::vector<OrientationOutput> orientations;  // from `outputs:`
 
     int dof() const { return static_cast<int>(joints.size()); }
     int frame_index(const std::string& name) const;  // -1 when unknown

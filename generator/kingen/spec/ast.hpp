@@ -69,7 +69,9 @@ struct DhTable {
 
 // An entry of `outputs:`, naming something to generate beyond poses.
 struct Output {
-    std::optional<Text> jacobian;  // a frame or point
+    std::optional<Text> jacobian;     // a frame or point
+    std::optional<Text> orientation;  // a frame, with
+    std::optional<Text> as;           // its parametrisation: an Euler sequence, rpy, quaternion, axis_angle
     Location where;
 };
 

@@ -240,11 +240,16 @@ private:
         require_sequence(node, "'outputs'");
         for (const auto& o : node) {
             require_map(o, "an output");
-            check_keys(o, "an output", {"jacobian"});
+            check_keys(o, "an output", {"jacobian", "orientation", "as"});
             Output output;
             output.where = at(o);
             output.jacobian = optional(o, "jacobian", "an output");
-            if (!output.jacobian) fail(o, "an output needs 'jacobian'");
+            output.orientation = optional(o, "orientation", "an output");
+            output.as = optional(o, "as", "an output");
+            if (output.jacobian.has_value() == output.orientation.has_value())
+                fail(o, "an output names either 'jacobian: F' or 'orientation: F' (with 'as:')");
+            if (output.orientation && !output.as) fail(o, "an orientation output needs 'as' (e.g. as: zyz)");
+            if (output.jacobian && output.as) throw Error(output.as->where, "'as' belongs to orientation outputs");
             out.outputs->push_back(output);
         }
     }

@@ -1,0 +1,143 @@
+#include "kingen/derive/orientation.hpp"
+
+#include "kingen/derive/select.hpp"
+
+#include <stdexcept>
+
+namespace kingen::derive {
+namespace {
+
+using GiNaC::atan2;
+using GiNaC::ex;
+using GiNaC::sqrt;
+
+const char axis_letter[] = {'x', 'y', 'z'};
+
+struct Sequence {
+    int i, j, k;  // axes of the first, second and third rotation
+};
+
+bool euler(const std::string& as) {
+    if (as.size() != 3) return false;
+    for (char c : as)
+        if (c < 'x' || c > 'z') return false;
+    return as[0] != as[1] && as[1] != as[2];
+}
+
+// RPY is the moving-axes sequence zyx with its angles listed in reverse: (roll, pitch, yaw) = (c, b, a).
+Sequence sequence(const std::string& as) {
+    const std::string s = as == "rpy" ? "zyx" : as;
+    return {s[0] - 'x', s[1] - 'x', s[2] - 'x'};
+}
+
+// +1 where (i, j, 3 − i − j) is a cyclic permutation of (x, y, z), i.e. e_i × e_j = +e_m.
+int parity(int i, int j) { return (j - i + 3) % 3 == 1 ? 1 : -1; }
+
+GiNaC::matrix elementary(int axis, const ex& angle) {
+    GiNaC::matrix R = GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(3));
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    R(u, u) = cos(angle);
+    R(u, v) = -sin(angle);
+    R(v, u) = sin(angle);
+    R(v, v) = cos(angle);
+    return R;
+}
+
+// Shepperd's method: the largest of w, x, y, z is taken from the diagonal, the rest from off-diagonal sums,
+// so that no division is by a small number; w ≥ 0.
+std::vector<ex> quaternion(const GiNaC::matrix& R) {
+    const ex t = R(0, 0) + R(1, 1) + R(2, 2);
+    const std::vector<ex> candidates[4] = {
+        [&] { const ex w = sqrt(1 + t) / 2; return std::vector<ex>{w, (R(2, 1) - R(1, 2)) / (4 * w), (R(0, 2) - R(2, 0)) / (4 * w), (R(1, 0) - R(0, 1)) / (4 * w)}; }(),
+        [&] { const ex x = sqrt(1 + R(0, 0) - R(1, 1) - R(2, 2)) / 2; return std::vector<ex>{(R(2, 1) - R(1, 2)) / (4 * x), x, (R(0, 1) + R(1, 0)) / (4 * x), (R(0, 2) + R(2, 0)) / (4 * x)}; }(),
+        [&] { const ex y = sqrt(1 - R(0, 0) + R(1, 1) - R(2, 2)) / 2; return std::vector<ex>{(R(0, 2) - R(2, 0)) / (4 * y), (R(0, 1) + R(1, 0)) / (4 * y), y, (R(1, 2) + R(2, 1)) / (4 * y)}; }(),
+        [&] { const ex z = sqrt(1 - R(0, 0) - R(1, 1) + R(2, 2)) / 2; return std::vector<ex>{(R(1, 0) - R(0, 1)) / (4 * z), (R(0, 2) + R(2, 0)) / (4 * z), (R(1, 2) + R(2, 1)) / (4 * z), z}; }(),
+    };
+    const ex largest_yz = select(R(1, 1) > R(2, 2), R(1, 1), R(2, 2));
+    const ex largest = select(R(0, 0) > largest_yz, R(0, 0), largest_yz);
+    std::vector<ex> q;
+    for (int n = 0; n < 4; ++n)
+        q.push_back(select(t >= largest, candidates[0][n],
+                           select(R(0, 0) >= largest_yz, candidates[1][n], select(R(1, 1) >= R(2, 2), candidates[2][n], candidates[3][n]))));
+    // Only the first candidate has w ≥ 0 by construction.
+    const ex negative = q[0] < 0;
+    for (ex& component : q) component = select(negative, -component, component);
+    return q;
+}
+
+}  // namespace
+
+std::vector<std::string> components(const std::string& as) {
+    if (as == "rpy") return {"roll", "pitch", "yaw"};
+    if (as == "quaternion") return {"w", "x", "y", "z"};
+    if (as == "axis_angle") return {"x", "y", "z", "angle"};
+    return {"phi", "theta", "psi"};
+}
+
+GiNaC::matrix orientation_product(const std::string& as, const std::vector<ex>& angles) {
+    if (!euler(as) && as != "rpy") throw std::invalid_argument("no elementary product for " + as);
+    const Sequence s = sequence(as);
+    const bool rpy = as == "rpy";
+    const ex a = rpy ? angles[2] : angles[0], b = angles[1], c = rpy ? angles[0] : angles[2];
+    return elementary(s.i, a).mul(elementary(s.j, b)).mul(elementary(s.k, c));
+}
+
+std::string product_text(const std::string& as) {
+    const Sequence s = sequence(as);
+    const std::vector<std::string> n = components(as);
+    const bool rpy = as == "rpy";
+    const auto factor = [&](int axis, const std::string& angle) { return std::string("R") + axis_letter[axis] + "(" + angle + ")"; };
+    return factor(s.i, rpy ? n[2] : n[0]) + " " + factor(s.j, n[1]) + " " + factor(s.k, rpy ? n[0] : n[2]);
+}
+
+Inverse inverse(const std::string& as, const GiNaC::matrix& R) {
+    Inverse out;
+    if (as == "quaternion") {
+        out.regular = quaternion(R);
+        out.distance = 1;
+        return out;
+    }
+    if (as == "axis_angle") {
+        const std::vector<ex> q = quaternion(R);
+        const ex n = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        out.regular = {q[1] / n, q[2] / n, q[3] / n, 2 * atan2(n, q[0])};
+        out.singular = {1, 0, 0, 0};
+        out.distance = n;
+        out.singular_set = "angle = 0: the axis is not determined (x axis chosen)";
+        return out;
+    }
+    const Sequence s = sequence(as);
+    const int i = s.i, j = s.j, m = 3 - s.i - s.j;
+    const int p = parity(i, j);
+    ex a, b, c;
+    const std::vector<std::string> n = components(as);
+    const std::string first = as == "rpy" ? n[2] : n[0], middle = n[1], last = as == "rpy" ? n[0] : n[2];
+    if (s.k == i) {  // proper Euler angles: the middle angle's sine vanishes on the singular set
+        out.distance = sqrt(R(i, j) * R(i, j) + R(i, m) * R(i, m));
+        b = atan2(out.distance, R(i, i));
+        a = atan2(R(j, i), -p * R(m, i));
+        c = atan2(R(i, j), p * R(i, m));
+        out.singular_set = "sin(" + middle + ") = 0: only " + first + " + " + last + " (" + middle + " = 0) or " + first +
+                           " - " + last + " (" + middle + " = pi) is determined";
+    } else {  // Tait-Bryan angles: the middle angle's cosine vanishes
+        out.distance = sqrt(R(i, i) * R(i, i) + R(i, j) * R(i, j));
+        b = atan2(p * R(i, m), out.distance);
+        a = atan2(-p * R(j, m), R(m, m));
+        c = atan2(-p * R(i, j), R(i, i));
+        out.singular_set = "cos(" + middle + ") = 0: only " + first + " - " + last + " (" + middle + " = pi/2) or " + first +
+                           " + " + last + " (" + middle + " = -pi/2) is determined";
+    }
+    out.singular_set += "; " + last + " = 0 is chosen";
+    // With the last angle 0, R = R_i(a) R_j(b), whose j-th column is R_i(a) e_j = cos(a) e_j + p sin(a) e_m.
+    const ex a_singular = atan2(p * R(m, j), R(j, j));
+    if (as == "rpy") {
+        out.regular = {c, b, a};
+        out.singular = {0, b, a_singular};
+    } else {
+        out.regular = {a, b, c};
+        out.singular = {a_singular, b, 0};
+    }
+    return out;
+}
+
+}  // namespace kingen::derive
