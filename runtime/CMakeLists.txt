@@ -1,15 +1,8 @@
 # kingen::runtime: numeric evaluation of a kinematic tree (Eigen only), for controllers and as the
 # reference that tests hold generated code against.
-add_library(kingen_runtime STATIC
-  src/checks.cpp
-  src/data.cpp
-  src/forward_kinematics.cpp
-  src/jacobian.cpp
-  src/jacobian_derivative.cpp
-  src/model.cpp
-  src/singularity.cpp
-  src/velocity.cpp
-)
+# One source per concept; new files join by being there.
+file(GLOB kingen_runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(kingen_runtime STATIC ${kingen_runtime_sources})
 add_library(kingen::runtime ALIAS kingen_runtime)
 
 target_include_directories(kingen_runtime PUBLIC
