@@ -1,6 +1,7 @@
 // Kernels are straight-line programs: exact zeros and ones fold, sin/cos are shared, nothing is expanded.
 #include "kingen/derive/kernel.hpp"
 #include "kingen/opt/dead_code.hpp"
+#include "kingen/spec/load.hpp"
 #include "symbolic_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -49,4 +50,29 @@ TEST_CASE("dead code removal keeps exactly what the outputs need", "[kernel]") {
                 for (const auto& p : pruned.steps) kept = kept || p.lhs.is_equal(s.lhs);
                 CHECK(kept);
             }
+}
+
+TEST_CASE("fixed parameters fold into the code; the others stay run-time symbols", "[kernel][parameters]") {
+    const auto m = kingen::model::build(kingen::spec::parse(R"yaml(
+kingen: 1
+name: folded
+parameters:
+  twist: { value: pi/2, fixed: true }
+  length: 0.3
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Rx(twist) Tx(length)" }
+)yaml", "folded.yaml"));
+    CHECK(m.parameters[0].fixed);
+    CHECK_FALSE(m.parameters[1].fixed);
+    const auto k = kingen::derive::pose_kernel(m, m.frame_index("link"));
+    // Rx(pi/2) is a permutation once folded: only the sin/cos of q and the two products with `length` remain.
+    CHECK(trig_calls(k) == 2);
+    bool uses_length = false;
+    for (const auto& s : k.steps) {
+        CHECK_FALSE(s.rhs.has(m.parameters[0].symbol));
+        uses_length = uses_length || s.rhs.has(m.parameters[1].symbol);
+    }
+    CHECK(uses_length);
 }

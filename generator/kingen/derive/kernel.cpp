@@ -9,6 +9,20 @@
 namespace kingen::derive {
 namespace {
 
+// Parameter folding: fixed parameters become their exact values before anything is derived, so that
+// cos(alpha) with alpha = pi/2 folds to 0 like any literal.
+std::vector<model::Motion> fold_fixed(const model::Model& model, std::vector<model::Motion> motions) {
+    GiNaC::exmap values;
+    for (const model::Parameter& p : model.parameters)
+        if (p.fixed) values[p.symbol] = p.value;
+    if (values.empty()) return motions;
+    for (model::Motion& m : motions) {
+        m.amount = m.amount.subs(values);
+        for (GiNaC::ex& a : m.axis) a = a.subs(values);
+    }
+    return motions;
+}
+
 // A program walked along the chain to a target, with the walker's results at hand.
 struct Walk {
     Program program;
@@ -16,7 +30,7 @@ struct Walk {
 
     Walk(const model::Model& model, const std::vector<model::Motion>& motions)
         : program(joint_symbols(model)), walker(program, joint_symbols(model)) {
-        walker.apply_all(motions);
+        walker.apply_all(fold_fixed(model, motions));
     }
 };
 

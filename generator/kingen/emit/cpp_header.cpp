@@ -126,8 +126,13 @@ std::string cpp_header(const model::Model& model, const std::vector<derive::Kern
     out += "inline constexpr std::array<double, dof> lower_limits = {" + limits(false) + "};\n";
     out += "inline constexpr std::array<double, dof> upper_limits = {" + limits(true) + "};\n";
     out += "\n// The spec's parameters, defaulting to the spec's values.\nstruct Params {\n";
-    for (const model::Parameter& p : model.parameters) out += fmt::format("    double {} = {};\n", p.name, double_literal(p.value));
+    std::string fixed;
+    for (const model::Parameter& p : model.parameters) {
+        if (p.fixed) fixed += fmt::format("{}{} = {}", fixed.empty() ? "" : ", ", p.name, double_literal(p.value));
+        else out += fmt::format("    double {} = {};\n", p.name, double_literal(p.value));
+    }
     out += "};\n";
+    if (!fixed.empty()) out += "// Fixed in the spec, and folded into the code: " + fixed + ".\n";
     const print_cpp::Names names = operand_names(model);
     for (const derive::Kernel& k : kernels) out += "\n" + function(k, names);
     out += registries(model);

@@ -83,7 +83,7 @@ private:
         const ExpressionParser constants({});
         for (const spec::Parameter& p : spec_.parameters) {
             declare_symbol(p.name, "parameter");
-            Parameter param{p.name.value, GiNaC::symbol(p.name.value, tex_name(p.name.value)), constants.parse(p.value)};
+            Parameter param{p.name.value, GiNaC::symbol(p.name.value, tex_name(p.name.value)), constants.parse(p.value), p.fixed};
             const GiNaC::ex number = param.value.evalf();
             if (!GiNaC::is_a<GiNaC::numeric>(number) || !number.info(GiNaC::info_flags::real))
                 throw Error(p.value.where, "the value of parameter '" + p.name.value + "' must be a real constant");

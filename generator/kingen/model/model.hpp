@@ -35,7 +35,8 @@ struct Joint {
 struct Parameter {
     std::string name;
     GiNaC::symbol symbol;
-    GiNaC::ex value;  // exact default, e.g. 12.0 or pi/2
+    GiNaC::ex value;     // exact default, e.g. 12.0 or pi/2
+    bool fixed = false;  // folded into generated code; otherwise a run-time member of Params
 };
 
 struct Frame {

@@ -30,7 +30,8 @@ struct Text {
 
 struct Parameter {
     Text name;
-    Text value;  // an expression without joints
+    Text value;          // an expression without joints
+    bool fixed = false;  // `{value: v, fixed: true}`: folded into generated code instead of a run-time Params member
 };
 
 struct Joint {

@@ -140,9 +140,22 @@ private:
     void parameters(const YAML::Node& node, Spec& out) const {
         if (node.IsNull()) return;
         require_map(node, "'parameters'");
-        for (const auto& entry : node)
-            out.parameters.push_back({text(entry.first, "a parameter name"),
-                                      text(entry.second, "the value of parameter '" + entry.first.Scalar() + "'")});
+        for (const auto& entry : node) {
+            const std::string what = "parameter '" + entry.first.Scalar() + "'";
+            Parameter p{text(entry.first, "a parameter name"), {}, false};
+            if (entry.second.IsMap()) {  // { value: 0.425, fixed: true }
+                check_keys(entry.second, what, {"value", "fixed"});
+                p.value = required(entry.second, "value", what);
+                if (const auto fixed = optional(entry.second, "fixed", what)) {
+                    if (fixed->value != "true" && fixed->value != "false")
+                        throw Error(fixed->where, "'fixed' of " + what + " must be true or false");
+                    p.fixed = fixed->value == "true";
+                }
+            } else {
+                p.value = text(entry.second, "the value of " + what);
+            }
+            out.parameters.push_back(p);
+        }
     }
 
     void joints(const YAML::Node& node, Spec& out) const {
