@@ -216,13 +216,16 @@ Eigen::Matrix<S, 3, 1> orientation_body_zyz([[maybe_unused]] const Eigen::Matrix
     const S t11 = c0*c6 - s6*t3;
     const S t12 = s1*s6;
     const S t13 = sqrt((t12*t12) + (t9*t9));
-    const S t14 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? atan2(-t10,t11) : atan2(t5,t4));
-    const S t15 = atan2(t13,c1);
-    const S t16 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : atan2(t12,-t9));
+    const S t14 = atan2(t5,t4);
+    const S t15 = atan2(-t10,t11);
+    const S t16 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? t15 : t14);
+    const S t17 = atan2(t13,c1);
+    const S t18 = atan2(t12,-t9);
+    const S t19 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t18);
     Eigen::Matrix<S, 3, 1> angles;
-    angles << t14,
-              t15,
-              t16;
+    angles << t16,
+              t17,
+              t19;
     if (singular) *singular = (t13 < Eigen::NumTraits<S>::dummy_precision());
     return angles;
 }

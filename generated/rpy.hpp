@@ -216,13 +216,16 @@ Eigen::Matrix<S, 3, 1> orientation_body_rpy([[maybe_unused]] const Eigen::Matrix
     const S t9 = c1*s6;
     const S t12 = c1*c6;
     const S t13 = sqrt((t12*t12) + (t9*t9));
-    const S t14 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : atan2(t9,t12));
-    const S t15 = atan2(s1,t13);
-    const S t16 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? atan2(-t7,t8) : atan2(t3,t2));
+    const S t14 = atan2(t9,t12);
+    const S t15 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t14);
+    const S t16 = atan2(s1,t13);
+    const S t17 = atan2(t3,t2);
+    const S t18 = atan2(-t7,t8);
+    const S t19 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? t18 : t17);
     Eigen::Matrix<S, 3, 1> angles;
-    angles << t14,
-              t15,
-              t16;
+    angles << t15,
+              t16,
+              t19;
     if (singular) *singular = (t13 < Eigen::NumTraits<S>::dummy_precision());
     return angles;
 }

@@ -723,15 +723,46 @@ Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion([[maybe_unused]] const Eigen
     const S t49 = c39*t24 - s39*t33;
     const S t50 = c39*t25 - s39*t34;
     const S t51 = c17*c39 - s39*t35;
-    const S t52 = (((((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))) < S(0)) ? -(((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))) : (((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))));
-    const S t53 = (((((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))) < S(0)) ? -(((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t51 - t37)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t47 + t49)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t36 + t48)/sqrt(t38 - t46 - t50 + S(1))))) : (((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t51 - t37)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t47 + t49)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t36 + t48)/sqrt(t38 - t46 - t50 + S(1))))));
-    const S t54 = (((((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))) < S(0)) ? -(((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t36 - t48)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t47 + t49)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t37 + t51)/sqrt(t38 - t46 - t50 + S(1))))) : (((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t36 - t48)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t47 + t49)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t37 + t51)/sqrt(t38 - t46 - t50 + S(1))))));
-    const S t55 = (((((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t51 - t37)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t36 - t48)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*(t47 - t49)/sqrt(t38 - t46 - t50 + S(1))))) < S(0)) ? -(((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t47 - t49)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t36 + t48)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t37 + t51)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*sqrt(t38 - t46 - t50 + S(1))))) : (((t38 + t46 + t50) >= ((t46 > ((t50 > t38) ? t50 : t38)) ? t46 : ((t50 > t38) ? t50 : t38))) ? S(0.5)*(t47 - t49)/sqrt(t38 + t46 + t50 + S(1)) : ((t46 >= ((t50 > t38) ? t50 : t38)) ? S(0.5)*(t36 + t48)/sqrt(t46 - t38 - t50 + S(1)) : ((t50 >= t38) ? S(0.5)*(t37 + t51)/sqrt(t50 - t38 - t46 + S(1)) : S(0.5)*sqrt(t38 - t46 - t50 + S(1))))));
+    const S t52 = S(0.5)*t47/sqrt(t38 - t46 - t50 + S(1)) - S(0.5)*t49/sqrt(t38 - t46 - t50 + S(1));
+    const S t53 = S(0.5)*t36/sqrt(t50 - t38 - t46 + S(1)) - S(0.5)*t48/sqrt(t50 - t38 - t46 + S(1));
+    const S t54 = ((t50 >= t38) ? t53 : t52);
+    const S t55 = -S(0.5)*t37/sqrt(t46 - t38 - t50 + S(1)) + S(0.5)*t51/sqrt(t46 - t38 - t50 + S(1));
+    const S t56 = ((t50 > t38) ? t50 : t38);
+    const S t57 = ((t46 >= t56) ? t55 : t54);
+    const S t58 = S(0.5)*sqrt(t38 + t46 + t50 + S(1));
+    const S t59 = t38 + t46 + t50;
+    const S t60 = ((t46 > t56) ? t46 : t56);
+    const S t61 = ((t59 >= t60) ? t58 : t57);
+    const S t62 = ((t61 < S(0)) ? -t61 : t61);
+    const S t63 = S(0.5)*t36/sqrt(t38 - t46 - t50 + S(1)) + S(0.5)*t48/sqrt(t38 - t46 - t50 + S(1));
+    const S t64 = S(0.5)*t47/sqrt(t50 - t38 - t46 + S(1)) + S(0.5)*t49/sqrt(t50 - t38 - t46 + S(1));
+    const S t65 = ((t50 >= t38) ? t64 : t63);
+    const S t66 = S(0.5)*sqrt(t46 - t38 - t50 + S(1));
+    const S t67 = ((t46 >= t56) ? t66 : t65);
+    const S t68 = -S(0.5)*t37/sqrt(t38 + t46 + t50 + S(1)) + S(0.5)*t51/sqrt(t38 + t46 + t50 + S(1));
+    const S t69 = ((t59 >= t60) ? t68 : t67);
+    const S t70 = ((t61 < S(0)) ? -t69 : t69);
+    const S t71 = S(0.5)*t37/sqrt(t38 - t46 - t50 + S(1)) + S(0.5)*t51/sqrt(t38 - t46 - t50 + S(1));
+    const S t72 = S(0.5)*sqrt(t50 - t38 - t46 + S(1));
+    const S t73 = ((t50 >= t38) ? t72 : t71);
+    const S t74 = S(0.5)*t47/sqrt(t46 - t38 - t50 + S(1)) + S(0.5)*t49/sqrt(t46 - t38 - t50 + S(1));
+    const S t75 = ((t46 >= t56) ? t74 : t73);
+    const S t76 = S(0.5)*t36/sqrt(t38 + t46 + t50 + S(1)) - S(0.5)*t48/sqrt(t38 + t46 + t50 + S(1));
+    const S t77 = ((t59 >= t60) ? t76 : t75);
+    const S t78 = ((t61 < S(0)) ? -t77 : t77);
+    const S t79 = S(0.5)*sqrt(t38 - t46 - t50 + S(1));
+    const S t80 = S(0.5)*t37/sqrt(t50 - t38 - t46 + S(1)) + S(0.5)*t51/sqrt(t50 - t38 - t46 + S(1));
+    const S t81 = ((t50 >= t38) ? t80 : t79);
+    const S t82 = S(0.5)*t36/sqrt(t46 - t38 - t50 + S(1)) + S(0.5)*t48/sqrt(t46 - t38 - t50 + S(1));
+    const S t83 = ((t46 >= t56) ? t82 : t81);
+    const S t84 = S(0.5)*t47/sqrt(t38 + t46 + t50 + S(1)) - S(0.5)*t49/sqrt(t38 + t46 + t50 + S(1));
+    const S t85 = ((t59 >= t60) ? t84 : t83);
+    const S t86 = ((t61 < S(0)) ? -t85 : t85);
     Eigen::Matrix<S, 4, 1> angles;
-    angles << t52,
-              t53,
-              t54,
-              t55;
+    angles << t62,
+              t70,
+              t78,
+              t86;
     return angles;
 }
 
@@ -767,13 +798,16 @@ Eigen::Matrix<S, 3, 1> orientation_tool0_xyz([[maybe_unused]] const Eigen::Matri
     const S t50 = c39*t25 - s39*t34;
     const S t51 = c17*c39 - s39*t35;
     const S t52 = sqrt((t46*t46) + (t49*t49));
-    const S t53 = ((t52 < Eigen::NumTraits<S>::dummy_precision()) ? atan2(t51,t50) : atan2(-t37,t38));
-    const S t54 = atan2(t36,t52);
-    const S t55 = ((t52 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : atan2(-t49,t46));
+    const S t53 = atan2(-t37,t38);
+    const S t54 = atan2(t51,t50);
+    const S t55 = ((t52 < Eigen::NumTraits<S>::dummy_precision()) ? t54 : t53);
+    const S t56 = atan2(t36,t52);
+    const S t57 = atan2(-t49,t46);
+    const S t58 = ((t52 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t57);
     Eigen::Matrix<S, 3, 1> angles;
-    angles << t53,
-              t54,
-              t55;
+    angles << t55,
+              t56,
+              t58;
     if (singular) *singular = (t52 < Eigen::NumTraits<S>::dummy_precision());
     return angles;
 }

@@ -155,6 +155,19 @@ Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Target& 
             false, w.program.steps(), {first, jacobian_output(j, model.dof())}};
 }
 
+// Binds the branches and condition operands of every select before the select itself, so that nested
+// selects (Shepperd's case analysis) share their candidates instead of repeating them.
+struct BindBranches : GiNaC::map_function {
+    Program& program;
+    explicit BindBranches(Program& p) : program(p) {}
+    GiNaC::ex operator()(const GiNaC::ex& e) override {
+        if (GiNaC::is_a<GiNaC::relational>(e)) return e.map(*this);
+        if (is_ex_the_function(e, select)) return program.bind(select(e.op(0).map(*this), (*this)(e.op(1)), (*this)(e.op(2))));
+        const GiNaC::ex any = GiNaC::wild(0);
+        return program.bind(e.has(select(any, GiNaC::wild(1), GiNaC::wild(2))) ? e.map(*this) : e);
+    }
+};
+
 const GiNaC::symbol& precision() {
     static const GiNaC::symbol eps("eps");
     return eps;
@@ -174,7 +187,8 @@ Kernel orientation_kernel(const model::Model& model, const model::OrientationOut
     for (std::size_t n = 0; n < inv.regular.size(); ++n) {
         const GiNaC::ex regular = inv.regular[n].subs(inv.distance == distance);
         const bool same = singular.is_zero() || inv.singular[n].is_equal(inv.regular[n]);
-        angles.entries.push_back(w.program.bind(same ? regular : select(singular, inv.singular[n].subs(inv.distance == distance), regular)));
+        BindBranches bind(w.program);
+        angles.entries.push_back(bind(same ? regular : select(singular, inv.singular[n].subs(inv.distance == distance), regular)));
     }
     const std::string& name = model.frames[o.frame].name;
     std::string list;

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace kingen::emit {
@@ -35,7 +36,15 @@ Style style(const print_text&) { return Style::text; }
 Style style(const print_tex&) { return Style::tex; }
 Style style(const print_cpp&) { return Style::cpp; }
 
-GiNaC::numeric coefficient(const GiNaC::ex& term) {
+// A product as coefficient × factors, with the sign of every sum factor (to an integer power) chosen so that its
+// first term in stable order is positive. GiNaC makes that choice by hashes, which change between runs:
+// (a − b)/2 may come out as −(b − a)/2.
+struct Product {
+    GiNaC::numeric coefficient = 1;
+    std::vector<GiNaC::ex> factors;  // in stable order, numbers excluded
+};
+
+GiNaC::numeric term_coefficient(const GiNaC::ex& term) {
     if (GiNaC::is_a<GiNaC::numeric>(term)) return GiNaC::ex_to<GiNaC::numeric>(term);
     if (GiNaC::is_a<GiNaC::mul>(term))
         for (std::size_t i = 0; i < term.nops(); ++i)
@@ -43,8 +52,50 @@ GiNaC::numeric coefficient(const GiNaC::ex& term) {
     return 1;
 }
 
+// Whether the sum's sign should be flipped: decided by the term that comes first once signs are ignored,
+// so that a sum and its negation decide alike.
+bool leads_negative(const GiNaC::ex& sum) {
+    GiNaC::ex first_unsigned;
+    bool first_negative = false;
+    for (const GiNaC::ex& term : derive::sorted_operands(sum)) {
+        const GiNaC::numeric k = term_coefficient(term);
+        const bool negative = k.is_real() && k.is_negative();
+        const GiNaC::ex unsigned_term = negative ? (-term).expand() : term;
+        if (first_unsigned.is_zero() || derive::stable_compare(unsigned_term, first_unsigned) < 0) {
+            first_unsigned = unsigned_term;
+            first_negative = negative;
+        }
+    }
+    return first_negative;
+}
+
+Product product(const GiNaC::ex& term) {
+    Product p;
+    if (GiNaC::is_a<GiNaC::numeric>(term)) {
+        p.coefficient = GiNaC::ex_to<GiNaC::numeric>(term);
+        return p;
+    }
+    for (const GiNaC::ex& f : GiNaC::is_a<GiNaC::mul>(term) ? derive::sorted_operands(term) : std::vector<GiNaC::ex>{term}) {
+        if (GiNaC::is_a<GiNaC::numeric>(f)) {
+            p.coefficient *= GiNaC::ex_to<GiNaC::numeric>(f);
+            continue;
+        }
+        const bool power = GiNaC::is_a<GiNaC::power>(f) && f.op(1).info(GiNaC::info_flags::integer);
+        const GiNaC::ex base = power ? f.op(0) : f;
+        if (GiNaC::is_a<GiNaC::add>(base) && leads_negative(base)) {
+            const long n = power ? GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long() : 1;
+            p.factors.push_back(power ? GiNaC::pow((-base).expand(), f.op(1)) : (-base).expand());
+            if (n % 2 != 0) p.coefficient = -p.coefficient;
+        } else {
+            p.factors.push_back(f);
+        }
+    }
+    std::sort(p.factors.begin(), p.factors.end(), derive::StableLess{});
+    return p;
+}
+
 bool negative(const GiNaC::ex& term) {
-    const GiNaC::numeric k = coefficient(term);
+    const GiNaC::numeric k = product(term).coefficient;
     return k.is_real() && k.is_negative();
 }
 
@@ -112,11 +163,11 @@ void print_factors(const std::vector<GiNaC::ex>& factors, const C& c) {
 }
 
 template <class C>
-void print_product(const GiNaC::mul& m, const C& c, unsigned level) {
-    GiNaC::numeric k = coefficient(m);
+void print_term(const GiNaC::ex& m, const C& c, unsigned level) {
+    const Product canonical = product(m);
+    GiNaC::numeric k = canonical.coefficient;
     std::vector<GiNaC::ex> numerator, denominator;
-    for (const GiNaC::ex& f : derive::sorted_operands(m)) {
-        if (GiNaC::is_a<GiNaC::numeric>(f)) continue;
+    for (const GiNaC::ex& f : canonical.factors) {
         if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) && GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative())
             denominator.push_back(GiNaC::pow(f.op(0), -f.op(1)));
         else
@@ -152,12 +203,15 @@ void print_product(const GiNaC::mul& m, const C& c, unsigned level) {
 }
 
 template <class C>
+void print_product(const GiNaC::mul& m, const C& c, unsigned level) { print_term(m, c, level); }
+
+template <class C>
 void print_power(const GiNaC::power& p, const C& c, unsigned level) {
     const GiNaC::ex base = p.op(0), exponent = p.op(1);
     const bool is_number = GiNaC::is_a<GiNaC::numeric>(exponent);
     const GiNaC::numeric e = is_number ? GiNaC::ex_to<GiNaC::numeric>(exponent) : GiNaC::numeric(0);
     if (is_number && e.is_negative()) {  // a lone reciprocal
-        print_product(GiNaC::ex_to<GiNaC::mul>(GiNaC::mul(GiNaC::ex(1), p)), c, level);
+        print_term(p, c, level);
         return;
     }
     if (is_number && e.is_equal(GiNaC::numeric(1, 2))) {
