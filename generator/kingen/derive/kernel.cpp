@@ -4,6 +4,7 @@
 #include "kingen/derive/jacobian.hpp"
 #include "kingen/derive/orientation.hpp"
 #include "kingen/derive/select.hpp"
+#include "kingen/derive/stable_order.hpp"
 #include "kingen/model/transform.hpp"
 
 namespace kingen::derive {
@@ -163,8 +164,13 @@ struct BindBranches : GiNaC::map_function {
     GiNaC::ex operator()(const GiNaC::ex& e) override {
         if (GiNaC::is_a<GiNaC::relational>(e)) return e.map(*this);
         if (is_ex_the_function(e, select)) return program.bind(select(e.op(0).map(*this), (*this)(e.op(1)), (*this)(e.op(2))));
-        const GiNaC::ex any = GiNaC::wild(0);
-        return program.bind(e.has(select(any, GiNaC::wild(1), GiNaC::wild(2))) ? e.map(*this) : e);
+        if (!e.has(select(GiNaC::wild(0), GiNaC::wild(1), GiNaC::wild(2)))) return program.bind(e);
+        if (!GiNaC::is_a<GiNaC::add>(e) && !GiNaC::is_a<GiNaC::mul>(e)) return program.bind(e.map(*this));
+        // Temporaries are numbered in creation order: visit operands in stable order, not GiNaC's.
+        GiNaC::ex combined = GiNaC::is_a<GiNaC::add>(e) ? 0 : 1;
+        for (const GiNaC::ex& operand : sorted_operands(e))
+            combined = GiNaC::is_a<GiNaC::add>(e) ? combined + (*this)(operand) : combined * (*this)(operand);
+        return program.bind(combined);
     }
 };
 
