@@ -42,10 +42,28 @@ struct Point {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
 };
 
+// A closure constraint of a closed kinematic loop: Φ = 0 when the loop is closed. Its position rows are
+// R_in^T (p_a − p_b), the difference of two points (a frame origin or a Model point each) expressed in frame
+// `expressed_in` (0: world). Its orientation rows (frame to frame only) are the vector part of the quaternion
+// of R_b^T R_a with w ≥ 0, that is sin(θ/2)·u: zero exactly when the frames are aligned, Jacobian ½·I there.
+struct Loop {
+    enum class End { frame, point };
+    struct Endpoint {
+        End kind = End::frame;
+        int index = 0;  // into Model::frames or Model::points
+    };
+    std::string name;
+    Endpoint a, b;
+    int expressed_in = 0;
+    std::vector<int> components;  // 0, 1, 2 = x, y, z position rows; 3, 4, 5 = rx, ry, rz orientation rows
+};
+
 struct Model {
     std::vector<std::string> joint_names;  // generalized coordinates, in order
     std::vector<Frame> frames;             // frames[0] is "world"; every parent precedes its children
     std::vector<Point> points;
+    std::vector<Loop> loops;        // closure constraints; Φ stacks their rows in order
+    std::vector<int> independent;   // joints chosen as independent (actuated), or empty
 
     int dof() const { return static_cast<int>(joint_names.size()); }
     // Index of the named frame / point, or -1.
