@@ -15,3 +15,9 @@ add_executable(kingen main.cpp)
 target_link_libraries(kingen PRIVATE kingen_generator CLI11::CLI11)
 target_compile_options(kingen PRIVATE -Wall -Wextra)
 add_executable(kingen::kingen ALIAS kingen)
+
+# Installed as kingen::kingen (see cmake/KingenPackage.cmake), an imported executable for
+# kingen_add_kinematics; the generator library stays in the build.
+if(KINGEN_INSTALL)
+  install(TARGETS kingen EXPORT kingenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     print_cmd->add_option("--jacobian", print.jacobian, "print the geometric Jacobian of frame or point F instead");
     print_cmd->add_option("--in", print.in, "with --jacobian: 'world' (default) or F itself (body coordinates)");
     print_cmd->add_option("--det", print.determinant, "print the determinant deciding singularity of F's Jacobian");
+    print_cmd->add_flag("--loops", print.loops, "print the closure constraints Phi of the loops and Phi_q");
     print_cmd->add_option("--rotation", print.rotation, "print frame F's rotation in a parametrisation and its inverse");
     print_cmd->add_option("--as", print.as, "with --rotation: an Euler sequence (zyz, xyz, ...), rpy, quaternion, axis_angle");
 

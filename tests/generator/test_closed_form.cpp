@@ -204,3 +204,19 @@ TEST_CASE("UR5: det J factors through sin(q3) sin(q5), the elbow and wrist singu
                     .evalf()
                     .is_zero());
 }
+
+TEST_CASE("Parallelogram arm (Aufgabe 2.5): the closure constraints are the lecture's two equations", "[closed_form][loops][lecture]") {
+    const auto m = spec_model("parallelogram.yaml");
+    const ex p1 = var(m, "phi1"), p2 = var(m, "phi2"), p3 = var(m, "phi3"), p4 = var(m, "phi4");
+    const ex l1 = var(m, "l1"), l2 = var(m, "l2");
+    const matrix lecture(2, 1, lst{l1 * (cos(p1) + cos(p1 + p2 + p3)) + l2 * (cos(p1 + p2) + cos(p1 + p2 + p3 + p4)),
+                                   l1 * (sin(p1) + sin(p1 + p2 + p3)) + l2 * (sin(p1 + p2) + sin(p1 + p2 + p3 + p4))});
+    const matrix phi = kingen::derive::closed_form_constraints(m);
+    CHECK(phi.sub(lecture).evalm() == matrix(2, 1));
+    // Closed on the family phi2 = phi4 = pi - phi3, for any phi1 and phi3.
+    const matrix on_family = ex_to<matrix>(phi.subs(lst{p2 == Pi - p3, p4 == Pi - p3}));
+    CHECK(trig_equal(on_family, matrix(2, 1)));
+    const matrix J = kingen::derive::closed_form_constraint_jacobian(m, phi);
+    for (int j = 0; j < 4; ++j)
+        for (unsigned i = 0; i < 2; ++i) CHECK(trig_equal(J(i, j), phi(i, 0).diff(m.joints[j].symbol)));
+}

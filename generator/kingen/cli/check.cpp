@@ -1,12 +1,45 @@
 #include "kingen/cli/commands.hpp"
 
+#include "kingen/derive/evaluate.hpp"
+#include "kingen/derive/kernel.hpp"
 #include "kingen/model/build.hpp"
+
+#include <kingen/rt/singularity.hpp>
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <ostream>
 
 namespace kingen::cli {
+
+namespace {
+
+// Mobility dof − rank Φ_q at a seeded pseudo-random (hence regular) configuration; the rank there is the generic one.
+void mobility(const model::Model& m, std::ostream& out) {
+    GiNaC::exmap at;
+    for (const model::Parameter& p : m.parameters) at[p.symbol] = p.value;
+    for (int j = 0; j < m.dof(); ++j) at[m.joints[j].symbol] = 0.3 + 0.7 * std::sin(1.0 + 2.3 * j);
+    const std::vector<double> entries = derive::evaluate(derive::constraint_jacobian_kernel(m), at);
+    const int rows = m.constraint_count();
+    const Eigen::MatrixXd J = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+        entries.data(), rows, m.dof());
+    const int rank = rt::rank(J);
+    out << fmt::format("loops: {} with {} constraints; mobility {} (dof {} - rank {} of Phi_q)\n", m.loops.size(), rows,
+                       m.dof() - rank, m.dof(), rank);
+    if (m.independent.empty()) return;
+    Eigen::MatrixXd dependent(rows, m.dof() - static_cast<int>(m.independent.size()));
+    for (int j = 0, c = 0; j < m.dof(); ++j)
+        if (std::find(m.independent.begin(), m.independent.end(), j) == m.independent.end()) dependent.col(c++) = J.col(j);
+    if (dependent.cols() != rows)
+        out << fmt::format("warning: {} independent joints leave {} dependent ones for {} constraints; no square partition\n",
+                           m.independent.size(), dependent.cols(), rows);
+    else if (rt::rank(dependent) < rows)
+        out << "warning: the independent joints make Phi_q of the dependent ones singular at a regular configuration\n";
+}
+
+}  // namespace
 
 int check(const std::string& spec, std::ostream& out) {
     const model::Model m = model::load(spec);
@@ -22,6 +55,7 @@ int check(const std::string& spec, std::ostream& out) {
     out << fmt::format("frames: {} besides world ({} leaf)\n", m.frames.size() - 1, leaves);
     out << fmt::format("points: {}\n", m.points.size());
     out << fmt::format("parameters: {}\n", m.parameters.size());
+    if (!m.loops.empty()) mobility(m, out);
     return 0;
 }
 

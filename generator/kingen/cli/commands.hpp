@@ -18,6 +18,7 @@ struct PrintOptions {
     std::string determinant;          // print the singularity determinant of this frame's or point's Jacobian
     std::string rotation;             // print this frame's rotation as a product of elementary rotations, and back
     std::string as = "zyz";           // ... in this parametrisation
+    bool loops = false;               // print the closure constraints Φ and Φ_q
 };
 
 struct GenerateOptions {

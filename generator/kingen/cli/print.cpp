@@ -112,7 +112,12 @@ int print(const PrintOptions& o, std::ostream& out) {
         return 0;
     }
     Items items;
-    if (!o.determinant.empty()) {
+    if (o.loops) {
+        if (m.loops.empty()) throw Error("chain '" + m.name + "' has no loops");
+        const GiNaC::matrix phi = derive::closed_form_constraints(m);
+        items.emplace_back(format == emit::Format::latex ? "\\Phi" : "Phi", phi);
+        items.emplace_back(format == emit::Format::latex ? "\\Phi_{q}" : "Phi_q", derive::closed_form_constraint_jacobian(m, phi));
+    } else if (!o.determinant.empty()) {
         const model::Target t = target_or_throw(m, o.determinant);
         const GiNaC::ex det = derive::closed_form_determinant(derive::closed_form_jacobian(m, t, false), derive::joint_symbols(m));
         items.emplace_back(title("det J", "world", o.determinant), GiNaC::matrix(1, 1, GiNaC::lst{det}));

@@ -1,6 +1,7 @@
 #include "kingen/derive/closed_form.hpp"
 
 #include "kingen/derive/chain_walker.hpp"
+#include "kingen/derive/closure.hpp"
 #include "kingen/derive/contract_trig.hpp"
 #include "kingen/derive/jacobian.hpp"
 #include "kingen/derive/kernel.hpp"
@@ -108,6 +109,23 @@ GiNaC::ex closed_form_determinant(const GiNaC::matrix& J, const std::vector<GiNa
     for (unsigned i = 0; i < n; ++i)
         for (unsigned c = 0; c < n; ++c) square(i, c) = J(rows[i], c);
     return simplify_trig(square.determinant(GiNaC::determinant_algo::laplace), joints);
+}
+
+GiNaC::matrix closed_form_constraints(const model::Model& model) {
+    ClosedForm sink(joint_symbols(model));
+    const std::vector<GiNaC::ex> rows = closures(sink, model);
+    GiNaC::matrix phi(static_cast<unsigned>(rows.size()), 1);
+    for (unsigned i = 0; i < rows.size(); ++i) phi(i, 0) = rows[i];
+    return phi;
+}
+
+GiNaC::matrix closed_form_constraint_jacobian(const model::Model& model, const GiNaC::matrix& phi) {
+    // Closed forms are flat sums of trigonometric products, on which GiNaC's diff is cheap.
+    const std::vector<GiNaC::symbol> joints = joint_symbols(model);
+    GiNaC::matrix J(phi.rows(), model.dof());
+    for (unsigned i = 0; i < phi.rows(); ++i)
+        for (int j = 0; j < model.dof(); ++j) J(i, j) = simplify_trig(phi(i, 0).diff(joints[j]), joints);
+    return J;
 }
 
 GiNaC::matrix closed_form_pose(const model::Model& model, int frame) {

@@ -18,6 +18,10 @@ GiNaC::matrix closed_form_jacobian(const model::Model& model, const model::Targe
 // not identically zero when they form a square block (a planar arm's J_v). Throws kingen::Error otherwise.
 GiNaC::ex closed_form_determinant(const GiNaC::matrix& jacobian, const std::vector<GiNaC::symbol>& joints);
 
+// Φ (m × 1) of every loop and Φ_q (m × dof) in closed form.
+GiNaC::matrix closed_form_constraints(const model::Model& model);
+GiNaC::matrix closed_form_constraint_jacobian(const model::Model& model, const GiNaC::matrix& phi);
+
 // The homogeneous inverse (2.30): [R^T, −R^T d; 0, 1], entries simplified as above.
 GiNaC::matrix inverse_pose(const GiNaC::matrix& H, const std::vector<GiNaC::symbol>& joints);
 

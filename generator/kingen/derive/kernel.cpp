@@ -1,6 +1,8 @@
 #include "kingen/derive/kernel.hpp"
 
 #include "kingen/derive/chain_walker.hpp"
+#include "kingen/derive/closure.hpp"
+#include "kingen/derive/differentiate.hpp"
 #include "kingen/derive/jacobian.hpp"
 #include "kingen/derive/orientation.hpp"
 #include "kingen/derive/select.hpp"
@@ -12,11 +14,15 @@ namespace {
 
 // Parameter folding: fixed parameters become their exact values before anything is derived, so that
 // cos(alpha) with alpha = pi/2 folds to 0 like any literal.
-std::vector<model::Motion> fold_fixed(const model::Model& model, std::vector<model::Motion> motions) {
+GiNaC::exmap fixed_values(const model::Model& model) {
     GiNaC::exmap values;
     for (const model::Parameter& p : model.parameters)
         if (p.fixed) values[p.symbol] = p.value;
-    if (values.empty()) return motions;
+    return values;
+}
+
+std::vector<model::Motion> fold_fixed(const model::Model& model, std::vector<model::Motion> motions) {
+    const GiNaC::exmap values = fixed_values(model);
     for (model::Motion& m : motions) {
         m.amount = m.amount.subs(values);
         for (GiNaC::ex& a : m.axis) a = a.subs(values);
@@ -205,6 +211,65 @@ Kernel orientation_kernel(const model::Model& model, const model::OrientationOut
     return k;
 }
 
+namespace {
+
+// Φ and its Jacobian in one program: column j is the derivative along q_j.
+struct Constraints {
+    Program program;
+    std::vector<GiNaC::ex> phi;
+    std::vector<std::vector<GiNaC::ex>> columns;
+
+    explicit Constraints(const model::Model& model) : program(joint_symbols(model)) {
+        model::Model folded = model;  // loops fold fixed parameters like every other kernel
+        for (model::Frame& f : folded.frames) f.motions = fold_fixed(model, f.motions);
+        for (model::Point& p : folded.points)
+            for (GiNaC::ex& x : p.at) x = x.subs(fixed_values(model));
+        phi = closures(program, folded);
+    }
+
+    void differentiate(const model::Model& model) {
+        for (const model::Joint& j : model.joints) columns.push_back(directional_derivative(program, phi, {{j.symbol, 1}}));
+    }
+
+    Output jacobian(int dof) const {
+        Output out{"Phi_q", static_cast<int>(phi.size()), dof, {}, true};
+        for (std::size_t i = 0; i < phi.size(); ++i)
+            for (int j = 0; j < dof; ++j) out.entries.push_back(columns[j][i]);
+        return out;
+    }
+};
+
+}  // namespace
+
+Kernel constraints_kernel(const model::Model& model) {
+    Constraints c(model);
+    return {"constraints", "Phi(q): the closure constraints of every loop, zero when the loops are closed", false,
+            c.program.steps(), {{"Phi", static_cast<int>(c.phi.size()), 1, c.phi}}};
+}
+
+Kernel constraint_jacobian_kernel(const model::Model& model) {
+    Constraints c(model);
+    c.differentiate(model);
+    return {"constraint_jacobian", "Phi_q(q) = dPhi/dq", false, c.program.steps(), {c.jacobian(model.dof())}};
+}
+
+Kernel constraint_bias_kernel(const model::Model& model) {
+    Constraints c(model);
+    c.differentiate(model);
+    // d/dt (Phi_q q̇) with q̈ = 0: the directional derivative of Phi_q·q̇ along q̇.
+    std::vector<GiNaC::ex> product;
+    for (std::size_t i = 0; i < c.phi.size(); ++i) {
+        GiNaC::ex sum = 0;
+        for (int j = 0; j < model.dof(); ++j) sum += c.columns[j][i] * model.joints[j].velocity;
+        product.push_back(c.program.bind(sum));
+    }
+    GiNaC::exmap along;
+    for (const model::Joint& j : model.joints) along[j.symbol] = j.velocity;
+    const std::vector<GiNaC::ex> bias = directional_derivative(c.program, product, along);
+    return {"constraint_bias", "Phi_q_dot(q, q̇)·q̇, the velocity-product term of the constraint accelerations", true,
+            c.program.steps(), {{"bias", static_cast<int>(bias.size()), 1, bias}}};
+}
+
 std::vector<Kernel> all_kernels(const model::Model& model) {
     std::vector<Kernel> out;
     for (int f = 1; f < static_cast<int>(model.frames.size()); ++f) out.push_back(pose_kernel(model, f));
@@ -216,6 +281,11 @@ std::vector<Kernel> all_kernels(const model::Model& model) {
         out.push_back(pose_and_jacobian_kernel(model, t));
     }
     for (const model::OrientationOutput& o : model.orientations) out.push_back(orientation_kernel(model, o));
+    if (!model.loops.empty()) {
+        out.push_back(constraints_kernel(model));
+        out.push_back(constraint_jacobian_kernel(model));
+        out.push_back(constraint_bias_kernel(model));
+    }
     return out;
 }
 

@@ -40,6 +40,9 @@ Kernel body_jacobian_kernel(const model::Model& model, int frame);              
 Kernel jacobian_dot_qdot_kernel(const model::Model& model, const model::Target& target);  // J̇·q̇, 6 × 1
 Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Target& target);  // H (or x) and J, shared work
 Kernel orientation_kernel(const model::Model& model, const model::OrientationOutput& output);  // angles, quaternion, ...
+Kernel constraints_kernel(const model::Model& model);           // Φ(q), m × 1
+Kernel constraint_jacobian_kernel(const model::Model& model);   // Φ_q, m × dof
+Kernel constraint_bias_kernel(const model::Model& model);       // Φ̇_q·q̇, m × 1
 
 // Poses of all frames but world and positions of all points; then, per Jacobian target, its kernels;
 // then the orientations asked for.

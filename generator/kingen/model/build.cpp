@@ -7,6 +7,7 @@
 #include "kingen/model/transform.hpp"
 #include "kingen/spec/load.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
@@ -58,6 +59,7 @@ public:
         points();
         joint_usage();
         outputs();
+        loops();
         return std::move(model_);
     }
 
@@ -258,6 +260,51 @@ private:
             if (!target) throw Error(name.where, "Jacobian of unknown frame or point '" + name.value + "'");
             model_.jacobians.push_back(*target);
         }
+    }
+
+    Target endpoint(const spec::Text& name, bool point, const std::string& loop) const {
+        if (point) {
+            const int p = model_.point_index(name.value);
+            if (p < 0) throw Error(name.where, "loop '" + loop + "' names unknown point '" + name.value + "'");
+            return {Target::Kind::point, p};
+        }
+        const int f = model_.frame_index(name.value);
+        if (f < 0) throw Error(name.where, "loop '" + loop + "' names unknown frame '" + name.value + "'");
+        return {Target::Kind::frame, f};
+    }
+
+    void loops() {
+        static const char* const names[] = {"x", "y", "z", "rx", "ry", "rz"};
+        std::set<std::string> declared;
+        for (const spec::Loop& l : spec_.loops) {
+            checked_name(l.name, "loop name");
+            if (!declared.insert(l.name.value).second) throw Error(l.name.where, "duplicate loop name '" + l.name.value + "'");
+            Loop loop{l.name.value, endpoint(l.frame ? *l.frame : *l.point, l.point.has_value(), l.name.value),
+                      endpoint(l.to ? *l.to : *l.to_point, l.to_point.has_value(), l.name.value), 0, {}};
+            if (l.to) loop.expressed_in = loop.b.index;
+            for (const spec::Text& c : l.constrain) {
+                int k = 0;
+                while (k < 6 && c.value != names[k]) ++k;
+                if (k == 6) throw Error(c.where, "unknown component '" + c.value + "' (expected x, y, z, rx, ry or rz)");
+                if (k >= 3 && (!l.frame || !l.to))
+                    throw Error(c.where, "orientation components need a frame on both ends (frame: and to:)");
+                if (std::find(loop.components.begin(), loop.components.end(), k) != loop.components.end())
+                    throw Error(c.where, "component '" + c.value + "' is constrained twice");
+                loop.components.push_back(k);
+            }
+            if (loop.components.empty()) throw Error(l.where, "loop '" + l.name.value + "' constrains nothing");
+            model_.loops.push_back(loop);
+        }
+        for (const spec::Text& name : spec_.independent) {
+            int j = 0;
+            while (j < model_.dof() && model_.joints[j].name != name.value) ++j;
+            if (j == model_.dof()) throw Error(name.where, "'independent' names unknown joint '" + name.value + "'");
+            if (std::find(model_.independent.begin(), model_.independent.end(), j) != model_.independent.end())
+                throw Error(name.where, "joint '" + name.value + "' is listed twice in 'independent'");
+            model_.independent.push_back(j);
+        }
+        if (!spec_.independent.empty() && model_.loops.empty())
+            throw Error(spec_.independent.front().where, "'independent' needs 'loops': without them every joint is independent");
     }
 
     // A parameter-dependent axis was normalised symbolically; at the parameters' values it must exist.

@@ -43,4 +43,10 @@ std::optional<Target> Model::find_target(const std::string& name) const {
     return std::nullopt;
 }
 
+int Model::constraint_count() const {
+    int m = 0;
+    for (const Loop& l : loops) m += static_cast<int>(l.components.size());
+    return m;
+}
+
 }  // namespace kingen::model

@@ -65,6 +65,14 @@ struct OrientationOutput {
     std::string as;  // "zyz", "rpy", "quaternion", ...
 };
 
+// A closure constraint Φ = 0 (see rt::Loop for the definition of its rows).
+struct Loop {
+    std::string name;
+    Target a, b;                  // b may be the frame world (index 0)
+    int expressed_in = 0;         // the `to` frame, or world
+    std::vector<int> components;  // 0..5 = x y z rx ry rz, in spec order
+};
+
 struct Model {
     std::string name;         // C++ identifier: namespace and file name of generated code
     std::string description;
@@ -75,6 +83,10 @@ struct Model {
     std::vector<Point> points;
     std::vector<Target> jacobians;  // from `outputs:`, or every leaf frame and point; none without joints
     std::vector<OrientationOutput> orientations;  // from `outputs:`
+    std::vector<Loop> loops;
+    std::vector<int> independent;  // joint indices from `independent:`, in spec order
+
+    int constraint_count() const;
 
     int dof() const { return static_cast<int>(joints.size()); }
     int frame_index(const std::string& name) const;  // -1 when unknown

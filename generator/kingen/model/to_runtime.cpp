@@ -47,6 +47,11 @@ rt::Model to_runtime(const Model& model, const GiNaC::exmap& parameters) {
         }
         out.frames.push_back(frame);
     }
+    const auto endpoint = [](const Target& t) {
+        return rt::Loop::Endpoint{t.kind == Target::Kind::frame ? rt::Loop::End::frame : rt::Loop::End::point, t.index};
+    };
+    for (const Loop& l : model.loops) out.loops.push_back({l.name, endpoint(l.a), endpoint(l.b), l.expressed_in, l.components});
+    out.independent = model.independent;
     for (const Point& p : model.points) {
         rt::Point point{p.name, p.frame, {}};
         for (int k = 0; k < 3; ++k) point.position[k] = number(p.at[k], parameters);

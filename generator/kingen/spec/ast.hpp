@@ -76,6 +76,14 @@ struct Output {
     Location where;
 };
 
+// A closure constraint: `frame` or `point` meets `to` (a frame) or `to_point` in the components `constrain`.
+struct Loop {
+    Text name;
+    std::optional<Text> frame, point, to, to_point;
+    std::vector<Text> constrain;  // x y z rx ry rz
+    Location where;
+};
+
 struct Spec {
     std::string file;
     Text name;
@@ -86,6 +94,8 @@ struct Spec {
     std::vector<DhTable> dh;
     std::vector<Point> points;
     std::optional<std::vector<Output>> outputs;  // absent: a Jacobian for every leaf frame and point
+    std::vector<Loop> loops;
+    std::vector<Text> independent;  // joint names
 };
 
 }  // namespace kingen::spec

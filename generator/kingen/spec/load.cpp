@@ -109,7 +109,8 @@ public:
         if (!root || root.IsNull()) throw Error({file_, 1, 1}, "the spec is empty");
         require_map(root, "the spec");
         check_keys(root, "the spec",
-                   {"kingen", "name", "description", "parameters", "joints", "frames", "dh", "points", "outputs"});
+                   {"kingen", "name", "description", "parameters", "joints", "frames", "dh", "points", "outputs",
+                    "loops", "independent"});
         Spec out;
         out.file = file_;
         const Text version = required(root, "kingen", "the spec");
@@ -133,6 +134,8 @@ public:
         }
         if (const YAML::Node node = root["points"]) points(node, out);
         if (const YAML::Node node = root["outputs"]) outputs(node, out);
+        if (const YAML::Node node = root["loops"]) loops(node, out);
+        if (const YAML::Node node = root["independent"]) out.independent = texts(node, "'independent'", "a joint name");
         return out;
     }
 
@@ -264,6 +267,36 @@ private:
             if (output.orientation && !output.as) fail(o, "an orientation output needs 'as' (e.g. as: zyz)");
             if (output.jacobian && output.as) throw Error(output.as->where, "'as' belongs to orientation outputs");
             out.outputs->push_back(output);
+        }
+    }
+
+    std::vector<Text> texts(const YAML::Node& node, const std::string& what, const std::string& each) const {
+        require_sequence(node, what);
+        std::vector<Text> out;
+        for (const auto& item : node) out.push_back(text(item, each));
+        return out;
+    }
+
+    void loops(const YAML::Node& node, Spec& out) const {
+        if (node.IsNull()) return;
+        require_sequence(node, "'loops'");
+        for (const auto& l : node) {
+            require_map(l, "a loop");
+            check_keys(l, "a loop", {"name", "frame", "point", "to", "to_point", "constrain"});
+            Loop loop;
+            loop.where = at(l);
+            loop.name = required(l, "name", "a loop");
+            const std::string what = "loop '" + loop.name.value + "'";
+            loop.frame = optional(l, "frame", what);
+            loop.point = optional(l, "point", what);
+            loop.to = optional(l, "to", what);
+            loop.to_point = optional(l, "to_point", what);
+            if (loop.frame.has_value() == loop.point.has_value()) fail(l, what + " needs exactly one of 'frame' and 'point'");
+            if (loop.to.has_value() == loop.to_point.has_value()) fail(l, what + " needs exactly one of 'to' and 'to_point'");
+            const YAML::Node constrain = l["constrain"];
+            if (!constrain) fail(l, what + " needs 'constrain' (a list of x, y, z, rx, ry, rz)");
+            loop.constrain = texts(constrain, "'constrain' of " + what, "a constrained component");
+            out.loops.push_back(loop);
         }
     }
 
