@@ -214,7 +214,7 @@ TEST_CASE("Parallelogram arm (Aufgabe 2.5): the closure constraints are the lect
     const matrix phi = kingen::derive::closed_form_constraints(m);
     CHECK(phi.sub(lecture).evalm() == matrix(2, 1));
     // Closed on the family phi2 = phi4 = pi - phi3, for any phi1 and phi3.
-    const matrix on_family = ex_to<matrix>(phi.subs(lst{p2 == Pi - p3, p4 == Pi - p3}));
+    const matrix on_family = ex_to<matrix>(ex(phi).subs(lst{p2 == Pi - p3, p4 == Pi - p3}));
     CHECK(trig_equal(on_family, matrix(2, 1)));
     const matrix J = kingen::derive::closed_form_constraint_jacobian(m, phi);
     for (int j = 0; j < 4; ++j)
