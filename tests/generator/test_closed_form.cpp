@@ -212,7 +212,7 @@ TEST_CASE("Parallelogram arm (Aufgabe 2.5): the closure constraints are the lect
     const matrix lecture(2, 1, lst{l1 * (cos(p1) + cos(p1 + p2 + p3)) + l2 * (cos(p1 + p2) + cos(p1 + p2 + p3 + p4)),
                                    l1 * (sin(p1) + sin(p1 + p2 + p3)) + l2 * (sin(p1 + p2) + sin(p1 + p2 + p3 + p4))});
     const matrix phi = kingen::derive::closed_form_constraints(m);
-    CHECK(phi.sub(lecture).evalm() == matrix(2, 1));
+    for (unsigned i = 0; i < 2; ++i) CHECK((phi(i, 0) - lecture(i, 0)).expand().is_zero());  // literally the lecture's form
     // Closed on the family phi2 = phi4 = pi - phi3, for any phi1 and phi3.
     const matrix on_family = ex_to<matrix>(ex(phi).subs(lst{p2 == Pi - p3, p4 == Pi - p3}));
     CHECK(trig_equal(on_family, matrix(2, 1)));
