@@ -211,6 +211,8 @@ Eigen::Matrix<S, 3, 1> orientation_body_zyz([[maybe_unused]] const Eigen::Matrix
     const S t5 = s0*s1;
     const S c6 = cos(q[2]);
     const S s6 = sin(q[2]);
+    const S t7 = c6*t2 - s0*s6;
+    const S t8 = c0*s6 + c6*t3;
     const S t9 = -c6*s1;
     const S t10 = -c6*s0 - s6*t2;
     const S t11 = c0*c6 - s6*t3;
@@ -220,7 +222,7 @@ Eigen::Matrix<S, 3, 1> orientation_body_zyz([[maybe_unused]] const Eigen::Matrix
     const S t15 = atan2(-t10,t11);
     const S t16 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? t15 : t14);
     const S t17 = atan2(t13,c1);
-    const S t18 = atan2(t12,-t9);
+    const S t18 = atan2(t4*t8 - t5*t7,-t10*t5 + t11*t4);
     const S t19 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t18);
     Eigen::Matrix<S, 3, 1> angles;
     angles << t16,

@@ -1188,6 +1188,8 @@ Eigen::Matrix<S, 3, 1> orientation_flange_zyx([[maybe_unused]] const Eigen::Matr
     const S t50 = c49*t43 + s49*t27;
     const S t51 = c49*t44 + s49*t28;
     const S t52 = c49*t45 + s49*t29;
+    const S t53 = c49*t27 - s49*t43;
+    const S t54 = c49*t28 - s49*t44;
     const S t55 = c49*t29 - s49*t45;
     const S c62 = cos(q[6]);
     const S s62 = sin(q[6]);
@@ -1202,7 +1204,7 @@ Eigen::Matrix<S, 3, 1> orientation_flange_zyx([[maybe_unused]] const Eigen::Matr
     const S t77 = atan2(-t72,t73);
     const S t78 = ((t75 < Eigen::NumTraits<S>::dummy_precision()) ? t77 : t76);
     const S t79 = atan2(-t71,t75);
-    const S t80 = atan2(t74,-t55);
+    const S t80 = atan2(-t53*t70 + t54*t69,t69*t73 - t70*t72);
     const S t81 = ((t75 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t80);
     Eigen::Matrix<S, 3, 1> angles;
     angles << t78,

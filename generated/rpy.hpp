@@ -214,9 +214,11 @@ Eigen::Matrix<S, 3, 1> orientation_body_rpy([[maybe_unused]] const Eigen::Matrix
     const S t7 = -c6*s0 + s6*t4;
     const S t8 = c0*c6 + s6*t5;
     const S t9 = c1*s6;
+    const S t10 = c6*t4 + s0*s6;
+    const S t11 = -c0*s6 + c6*t5;
     const S t12 = c1*c6;
     const S t13 = sqrt((t12*t12) + (t9*t9));
-    const S t14 = atan2(t9,t12);
+    const S t14 = atan2(t10*t3 - t11*t2,t2*t8 - t3*t7);
     const S t15 = ((t13 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t14);
     const S t16 = atan2(s1,t13);
     const S t17 = atan2(t3,t2);

@@ -794,6 +794,8 @@ Eigen::Matrix<S, 3, 1> orientation_tool0_xyz([[maybe_unused]] const Eigen::Matri
     const S c39 = cos(q[5]);
     const S s39 = sin(q[5]);
     const S t46 = c39*t33 + s39*t24;
+    const S t47 = c39*t34 + s39*t25;
+    const S t48 = c17*s39 + c39*t35;
     const S t49 = c39*t24 - s39*t33;
     const S t50 = c39*t25 - s39*t34;
     const S t51 = c17*c39 - s39*t35;
@@ -802,7 +804,7 @@ Eigen::Matrix<S, 3, 1> orientation_tool0_xyz([[maybe_unused]] const Eigen::Matri
     const S t54 = atan2(t51,t50);
     const S t55 = ((t52 < Eigen::NumTraits<S>::dummy_precision()) ? t54 : t53);
     const S t56 = atan2(t36,t52);
-    const S t57 = atan2(-t49,t46);
+    const S t57 = atan2(-t37*t48 + t38*t47,-t37*t51 + t38*t50);
     const S t58 = ((t52 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t57);
     Eigen::Matrix<S, 3, 1> angles;
     angles << t55,

@@ -121,3 +121,22 @@ TEST_CASE("quaternion (Shepperd, w >= 0) and axis-angle reproduce R", "[orientat
         CHECK(std::abs(std::cos(theta / 2) - w) < 1e-12);
     }
 }
+
+TEST_CASE("the robust last angle equals the textbook one, and stays exact 1e-9 from the singular set", "[orientation]") {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> angle(-3.1, 3.1);
+    for (const std::string& as : kingen::model::orientation_names()) {
+        if (!is_angles(as)) continue;
+        const bool proper = as[0] == as[2];
+        DYNAMIC_SECTION(as) {
+            for (int trial = 0; trial < 20; ++trial) {
+                const double middle = trial % 2 ? angle(rng) : (proper ? 1e-9 : M_PI / 2 - 1e-9);
+                const matrix R = numeric_matrix(orientation_product(as, {angle(rng), middle, angle(rng)}));
+                const auto inv = inverse(as, R);
+                const matrix robust = numeric_matrix(orientation_product(as, numbers(inv.robust)));
+                CHECK(distance(R, robust) < 1e-14);
+                if (trial % 2) CHECK(distance(R, numeric_matrix(orientation_product(as, numbers(inv.regular)))) < 1e-12);
+            }
+        }
+    }
+}

@@ -195,10 +195,10 @@ Kernel orientation_kernel(const model::Model& model, const model::OrientationOut
     // Where there is a singular set, select its convention when the distance to it is below precision.
     const GiNaC::ex distance = w.program.bind(inv.distance);
     const GiNaC::ex singular = inv.singular.empty() ? GiNaC::ex() : GiNaC::ex(distance < precision());
-    Output angles{"angles", static_cast<int>(inv.regular.size()), 1, {}};
-    for (std::size_t n = 0; n < inv.regular.size(); ++n) {
-        const GiNaC::ex regular = inv.regular[n].subs(inv.distance == distance);
-        const bool same = singular.is_zero() || inv.singular[n].is_equal(inv.regular[n]);
+    Output angles{"angles", static_cast<int>(inv.robust.size()), 1, {}};
+    for (std::size_t n = 0; n < inv.robust.size(); ++n) {
+        const GiNaC::ex regular = inv.robust[n].subs(inv.distance == distance);
+        const bool same = singular.is_zero() || inv.singular[n].is_equal(inv.robust[n]);
         BindBranches bind(w.program);
         angles.entries.push_back(bind(same ? regular : select(singular, inv.singular[n].subs(inv.distance == distance), regular)));
     }

@@ -93,14 +93,14 @@ std::string product_text(const std::string& as) {
 Inverse inverse(const std::string& as, const GiNaC::matrix& R) {
     Inverse out;
     if (as == "quaternion") {
-        out.regular = quaternion(R);
+        out.regular = out.robust = quaternion(R);
         out.distance = 1;
         return out;
     }
     if (as == "axis_angle") {
         const std::vector<ex> q = quaternion(R);
         const ex n = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-        out.regular = {q[1] / n, q[2] / n, q[3] / n, 2 * atan2(n, q[0])};
+        out.regular = out.robust = {q[1] / n, q[2] / n, q[3] / n, 2 * atan2(n, q[0])};
         out.singular = {1, 0, 0, 0};
         out.distance = n;
         out.singular_set = "angle = 0: the axis is not determined (x axis chosen)";
@@ -130,11 +130,18 @@ Inverse inverse(const std::string& as, const GiNaC::matrix& R) {
     out.singular_set += "; " + last + " = 0 is chosen";
     // With the last angle 0, R = R_i(a) R_j(b), whose j-th column is R_i(a) e_j = cos(a) e_j + p sin(a) e_m.
     const ex a_singular = atan2(p * R(m, j), R(j, j));
+    // Row j of X = R_i(a)^T R is a row of R_k(c) alone; with a = atan2(y, x) it is (x R[j] + p y R[m]) / r, and
+    // atan2 ignores the common factor 1/r. Near the singular set a is inaccurate, and this c makes up for it.
+    const ex y = (s.k == i) ? R(j, i) : -p * R(j, m), x = (s.k == i) ? -p * R(m, i) : R(m, m);
+    const auto X = [&](int col) { return x * R(j, col) + p * y * R(m, col); };
+    const ex c_robust = (s.k == i) ? atan2(-p * X(m), X(j)) : atan2(p * X(i), X(j));
     if (as == "rpy") {
         out.regular = {c, b, a};
+        out.robust = {c_robust, b, a};
         out.singular = {0, b, a_singular};
     } else {
         out.regular = {a, b, c};
+        out.robust = {a, b, c_robust};
         out.singular = {a_singular, b, 0};
     }
     return out;
