@@ -99,7 +99,7 @@ Kernel pose_kernel(const model::Model& model, int frame) {
     Walk w(model, motions_to_frame(model, frame));
     const Output H = pose_output(w.walker.pose());
     return {"pose_" + model.frames[frame].name, "H_world^" + model.frames[frame].name + ": the pose of frame '" +
-            model.frames[frame].name + "' in world coordinates", false, w.program.steps(), {H}};
+            model.frames[frame].name + "' in world coordinates", false, w.program.steps(), {H}, {}};
 }
 
 Kernel position_kernel(const model::Model& model, int point) {
@@ -107,14 +107,14 @@ Kernel position_kernel(const model::Model& model, int point) {
     const Vec3& p = w.walker.position();
     const std::string& name = model.points[point].name;
     return {"position_" + name, "the world position of point '" + name + "'", false, w.program.steps(),
-            {{"x", 3, 1, {p[0], p[1], p[2]}}}};
+            {{"x", 3, 1, {p[0], p[1], p[2]}}}, {}};
 }
 
 Kernel jacobian_kernel(const model::Model& model, const model::Target& t) {
     Walk w(model, motions_to(model, t));
     const Jacobian j = geometric_jacobian(w.program, w.walker.events(), model.dof());
     return {"jacobian_" + model.name_of(t), "the geometric Jacobian [J_v; J_w] of " + describe(model, t) +
-            ", world coordinates", false, w.program.steps(), {jacobian_output(j, model.dof())}};
+            ", world coordinates", false, w.program.steps(), {jacobian_output(j, model.dof())}, {}};
 }
 
 Kernel body_jacobian_kernel(const model::Model& model, int frame) {
@@ -134,14 +134,14 @@ Kernel body_jacobian_kernel(const model::Model& model, int frame) {
     }
     const std::string& name = model.frames[frame].name;
     return {"body_jacobian_" + name, "the geometric Jacobian of frame '" + name + "' in its own coordinates", false,
-            w.program.steps(), {jacobian_output(body, model.dof())}};
+            w.program.steps(), {jacobian_output(body, model.dof())}, {}};
 }
 
 Kernel jacobian_dot_qdot_kernel(const model::Model& model, const model::Target& t) {
     Walk w(model, motions_to(model, t));
     const auto a = jacobian_dot_qdot(w.program, w.walker.events(), velocity_symbols(model));
     return {"jacobian_dot_qdot_" + model.name_of(t), "J̇(q, q̇)·q̇ of " + describe(model, t) + ", world coordinates",
-            true, w.program.steps(), {{"a", 6, 1, {a.begin(), a.end()}}}};
+            true, w.program.steps(), {{"a", 6, 1, {a.begin(), a.end()}}}, {}};
 }
 
 Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Target& t) {
@@ -159,7 +159,7 @@ Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Target& 
     return {(frame ? "pose_and_jacobian_" : "position_and_jacobian_") + model.name_of(t),
             (frame ? "the pose H and the Jacobian J of " : "the position x and the Jacobian J of ") + describe(model, t) +
                 ", sharing all work",
-            false, w.program.steps(), {first, jacobian_output(j, model.dof())}};
+            false, w.program.steps(), {first, jacobian_output(j, model.dof())}, {}};
 }
 
 // Binds the branches and condition operands of every select before the select itself, so that nested
@@ -244,13 +244,13 @@ struct Constraints {
 Kernel constraints_kernel(const model::Model& model) {
     Constraints c(model);
     return {"constraints", "Phi(q): the closure constraints of every loop, zero when the loops are closed", false,
-            c.program.steps(), {{"Phi", static_cast<int>(c.phi.size()), 1, c.phi}}};
+            c.program.steps(), {{"Phi", static_cast<int>(c.phi.size()), 1, c.phi}}, {}};
 }
 
 Kernel constraint_jacobian_kernel(const model::Model& model) {
     Constraints c(model);
     c.differentiate(model);
-    return {"constraint_jacobian", "Phi_q(q) = dPhi/dq", false, c.program.steps(), {c.jacobian(model.dof())}};
+    return {"constraint_jacobian", "Phi_q(q) = dPhi/dq", false, c.program.steps(), {c.jacobian(model.dof())}, {}};
 }
 
 Kernel constraint_bias_kernel(const model::Model& model) {
@@ -267,7 +267,7 @@ Kernel constraint_bias_kernel(const model::Model& model) {
     for (const model::Joint& j : model.joints) along[j.symbol] = j.velocity;
     const std::vector<GiNaC::ex> bias = directional_derivative(c.program, product, along);
     return {"constraint_bias", "Phi_q_dot(q, q̇)·q̇, the velocity-product term of the constraint accelerations", true,
-            c.program.steps(), {{"bias", static_cast<int>(bias.size()), 1, bias}}};
+            c.program.steps(), {{"bias", static_cast<int>(bias.size()), 1, bias}}, {}};
 }
 
 std::vector<Kernel> all_kernels(const model::Model& model) {

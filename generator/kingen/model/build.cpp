@@ -138,7 +138,7 @@ private:
         for (std::size_t i = 0; i < t.rows.size(); ++i) {
             const spec::DhRow& r = t.rows[i];
             PendingFrame f;
-            f.name = r.frame ? *r.frame : spec::Text{"link" + std::to_string(i + 1), r.where};
+            f.name = r.frame ? *r.frame : spec::Text{"link" + std::to_string(i + 1), r.where, {}};
             f.parent = parent;
             f.where = r.where;
             GiNaC::ex theta = value(r.theta, parser), d = value(r.d, parser);
