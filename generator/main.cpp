@@ -1,4 +1,4 @@
-// The kingen command line: check, print, generate and eval a chain spec.
+// The kingen command line: check, print, generate, stats and eval a chain spec.
 #include "kingen/cli/commands.hpp"
 #include "kingen/error.hpp"
 #include "kingen/version.hpp"
@@ -36,6 +36,11 @@ int main(int argc, char** argv) {
     generate_cmd->add_option("spec", generate.spec, "the spec file (YAML)")->required();
     generate_cmd->add_option("-o,--output", generate.output_dir, "output directory")->required();
 
+    cli::StatsOptions stats;
+    CLI::App* stats_cmd = app.add_subcommand("stats", "count the operations of every generated kernel");
+    stats_cmd->add_option("spec", stats.spec, "the spec file (YAML)")->required();
+    stats_cmd->add_flag("--unoptimised", stats.unoptimised, "count the kernels as derived, before the opt passes");
+
     cli::EvalOptions eval;
     CLI::App* eval_cmd = app.add_subcommand("eval", "evaluate numerically with the runtime (not generated code)");
     eval_cmd->add_option("spec", eval.spec, "the spec file (YAML)")->required();
@@ -57,6 +62,7 @@ int main(int argc, char** argv) {
         if (check->parsed()) return cli::check(check_spec, std::cout);
         if (print_cmd->parsed()) return cli::print(print, std::cout);
         if (generate_cmd->parsed()) return cli::generate(generate, std::cout);
+        if (stats_cmd->parsed()) return cli::stats(stats, std::cout);
         return cli::eval(eval, std::cout);
     } catch (const Error& e) {
         std::cerr << "kingen: " << e.what() << "\n";

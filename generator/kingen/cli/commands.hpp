@@ -26,6 +26,11 @@ struct GenerateOptions {
     std::string output_dir;
 };
 
+struct StatsOptions {
+    std::string spec;
+    bool unoptimised = false;          // the kernels as derived, before the opt passes
+};
+
 struct EvalOptions {
     std::string spec;
     std::string frame, point;          // exactly one of them
@@ -39,5 +44,6 @@ int check(const std::string& spec, std::ostream& out);
 int print(const PrintOptions& options, std::ostream& out);
 int generate(const GenerateOptions& options, std::ostream& out);
 int eval(const EvalOptions& options, std::ostream& out);
+int stats(const StatsOptions& options, std::ostream& out);
 
 }  // namespace kingen::cli

@@ -1,0 +1,36 @@
+#include "kingen/cli/commands.hpp"
+
+#include "kingen/derive/kernel.hpp"
+#include "kingen/model/build.hpp"
+#include "kingen/opt/dead_code.hpp"
+#include "kingen/opt/op_count.hpp"
+#include "kingen/opt/passes.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <ostream>
+
+namespace kingen::cli {
+
+// One row per kernel that `generate` writes, in the header's order, counted as the header's comments count.
+int stats(const StatsOptions& o, std::ostream& out) {
+    const model::Model m = model::load(o.spec);
+    std::vector<std::pair<std::string, opt::OpCount>> rows;
+    std::size_t width = 6;
+    for (derive::Kernel& k : derive::all_kernels(m)) {
+        // Unoptimised still drops dead steps: they would never reach the compiler's output either.
+        const derive::Kernel final = o.unoptimised ? opt::remove_dead_code(std::move(k)) : opt::optimise(std::move(k));
+        rows.emplace_back(final.name, opt::count_ops(final));
+        width = std::max(width, final.name.size());
+    }
+    out << fmt::format("{}: {} kernels{}\n", m.name, rows.size(), o.unoptimised ? " (unoptimised)" : "");
+    out << fmt::format("{:<{}} {:>5} {:>5} {:>4} {:>6} {:>4} {:>4} {:>4} {:>5} {:>6} {:>5}\n", "kernel", width, "add", "mul",
+                       "div", "sincos", "sin", "cos", "sqrt", "atan2", "select", "temps");
+    for (const auto& [name, n] : rows)
+        out << fmt::format("{:<{}} {:>5} {:>5} {:>4} {:>6} {:>4} {:>4} {:>4} {:>5} {:>6} {:>5}\n", name, width, n.add, n.mul,
+                           n.div, n.sincos, n.sin, n.cos, n.sqrt, n.atan2, n.select, n.temporaries);
+    return 0;
+}
+
+}  // namespace kingen::cli

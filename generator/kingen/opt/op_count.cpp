@@ -1,0 +1,117 @@
+#include "kingen/opt/op_count.hpp"
+
+#include "kingen/derive/select.hpp"
+
+#include <fmt/format.h>
+
+#include <vector>
+
+namespace kingen::opt {
+namespace {
+
+bool is_trig(const GiNaC::ex& e, const char* name) {
+    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
+}
+
+// Operations of one expression tree; symbols and numbers are free.
+void count(const GiNaC::ex& e, OpCount& n) {
+    if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) return;
+    if (GiNaC::is_a<GiNaC::add>(e)) {
+        n.add += static_cast<int>(e.nops()) - 1;
+        for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), n);
+        return;
+    }
+    if (GiNaC::is_a<GiNaC::mul>(e)) {
+        int factors = 0, divisors = 0;
+        for (std::size_t i = 0; i < e.nops(); ++i) {
+            const GiNaC::ex& f = e.op(i);
+            if (f.is_equal(-1)) continue;  // a negation
+            if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+                GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
+                ++divisors;
+                count(GiNaC::pow(f.op(0), -f.op(1)), n);  // the divisor's own work
+            } else {
+                ++factors;
+                count(f, n);
+            }
+        }
+        if (factors == 0) factors = 1;  // 1/x: the division alone
+        n.mul += factors - 1;
+        n.div += divisors;
+        // Several divisors: a/(x*y) is computed as a/x/y here, one division each.
+        return;
+    }
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+        const GiNaC::ex& base = e.op(0);
+        count(base, n);
+        if (!GiNaC::is_a<GiNaC::numeric>(e.op(1))) {  // a symbolic exponent: pow(), counted as a call
+            ++n.mul;
+            count(e.op(1), n);
+            return;
+        }
+        GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+        if (k.is_negative()) {
+            ++n.div;
+            k = -k;
+        }
+        if (k.denom() == 2) {
+            ++n.sqrt;
+            k = (k - GiNaC::numeric(1, 2));  // x^(m + 1/2) = x^m · sqrt(x)
+            if (!k.is_zero()) ++n.mul;
+        }
+        if (k.is_integer() && k.to_int() > 1) n.mul += k.to_int() - 1;
+        return;
+    }
+    if (GiNaC::is_a<GiNaC::function>(e)) {
+        const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+        if (name == "sin") ++n.sin;
+        else if (name == "cos") ++n.cos;
+        else if (name == "atan2") ++n.atan2;
+        else if (name == "select") ++n.select;
+        for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), n);
+        return;
+    }
+    if (GiNaC::is_a<GiNaC::relational>(e)) {
+        count(e.op(0), n);
+        count(e.op(1), n);
+        return;
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), n);
+}
+
+}  // namespace
+
+OpCount count_ops(const derive::Kernel& k) {
+    OpCount n;
+    n.temporaries = static_cast<int>(k.steps.size());
+    // cos(a) and sin(a) anywhere in the program are one sincos, and their argument is computed once.
+    std::vector<bool> paired(k.steps.size(), false);
+    for (std::size_t i = 0; i < k.steps.size(); ++i) {
+        if (!is_trig(k.steps[i].rhs, "cos")) continue;
+        for (std::size_t j = 0; j < k.steps.size(); ++j)
+            if (!paired[j] && is_trig(k.steps[j].rhs, "sin") && k.steps[j].rhs.op(0).is_equal(k.steps[i].rhs.op(0))) {
+                paired[i] = paired[j] = true;
+                ++n.sincos;
+                count(k.steps[i].rhs.op(0), n);
+                break;
+            }
+    }
+    for (std::size_t i = 0; i < k.steps.size(); ++i)
+        if (!paired[i]) count(k.steps[i].rhs, n);
+    if (!k.flag.is_zero()) count(k.flag, n);
+    for (const derive::Output& o : k.outputs)
+        for (const GiNaC::ex& e : o.entries) count(e, n);  // operands: free, unless a pass left more
+    return n;
+}
+
+std::string ops_summary(const OpCount& n) {
+    std::string s = fmt::format("ops: {} mul, {} add, {} div, {} sincos", n.mul, n.add, n.div, n.sincos);
+    if (n.sin) s += fmt::format(", {} sin", n.sin);
+    if (n.cos) s += fmt::format(", {} cos", n.cos);
+    if (n.sqrt) s += fmt::format(", {} sqrt", n.sqrt);
+    if (n.atan2) s += fmt::format(", {} atan2", n.atan2);
+    if (n.select) s += fmt::format(", {} select", n.select);
+    return s + fmt::format(", {} temporaries", n.temporaries);
+}
+
+}  // namespace kingen::opt

@@ -1,0 +1,17 @@
+#include "kingen/opt/passes.hpp"
+
+#include "kingen/opt/cse.hpp"
+#include "kingen/opt/dead_code.hpp"
+#include "kingen/opt/fold_constants.hpp"
+
+namespace kingen::opt {
+
+derive::Kernel optimise(derive::Kernel kernel) {
+    kernel = fold_constants(std::move(kernel));
+    kernel = remove_dead_code(std::move(kernel));  // first too: CSE then sees only live steps
+    kernel = eliminate_common_subexpressions(std::move(kernel));
+    kernel = fold_constants(std::move(kernel));
+    return remove_dead_code(std::move(kernel));
+}
+
+}  // namespace kingen::opt

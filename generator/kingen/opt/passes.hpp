@@ -1,0 +1,12 @@
+// The optimisation pipeline that `kingen generate` runs on every kernel, in a fixed order.
+#pragma once
+
+#include "kingen/derive/kernel.hpp"
+
+namespace kingen::opt {
+
+// fold_constants, remove_dead_code (so that CSE counts only live uses), eliminate_common_subexpressions,
+// fold_constants again, and remove_dead_code last.
+derive::Kernel optimise(derive::Kernel kernel);
+
+}  // namespace kingen::opt

@@ -1,0 +1,105 @@
+// The opt passes change how kernels compute, never what: every optimised kernel of every spec equals its
+// unoptimised self at seeded random configurations, and the passes never add work.
+#include "kingen/derive/evaluate.hpp"
+#include "kingen/derive/kernel.hpp"
+#include "kingen/derive/select.hpp"
+#include "kingen/model/build.hpp"
+#include "kingen/opt/cse.hpp"
+#include "kingen/opt/dead_code.hpp"
+#include "kingen/opt/fold_constants.hpp"
+#include "kingen/opt/op_count.hpp"
+#include "kingen/opt/passes.hpp"
+#include "symbolic_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+namespace {
+
+std::vector<std::string> spec_files() {
+    std::vector<std::string> out;
+    for (const auto& entry : std::filesystem::directory_iterator(KINGEN_SPECS_DIR))
+        if (entry.path().extension() == ".yaml") out.push_back(entry.path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+GiNaC::exmap random_inputs(const kingen::model::Model& m, std::mt19937& rng) {
+    std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-2.0, 2.0);
+    GiNaC::exmap in;
+    for (const auto& p : m.parameters) in[p.symbol] = p.value;
+    for (const auto& j : m.joints) {
+        in[j.symbol] = angle(rng);
+        in[j.velocity] = rate(rng);
+    }
+    return in;
+}
+
+}  // namespace
+
+TEST_CASE("optimised kernels equal the unoptimised ones at random configurations, every spec", "[opt]") {
+    std::mt19937 rng(20261213);
+    for (const std::string& spec : spec_files()) {
+        const kingen::model::Model m = kingen::model::load(spec);
+        for (const kingen::derive::Kernel& k : kingen::derive::all_kernels(m)) {
+            const kingen::derive::Kernel o = kingen::opt::optimise(k);
+            INFO(spec << ": " << k.name);
+            for (int n = 0; n < 3; ++n) {
+                const GiNaC::exmap in = random_inputs(m, rng);
+                const std::vector<double> a = kingen::derive::evaluate(k, in), b = kingen::derive::evaluate(o, in);
+                REQUIRE(a.size() == b.size());
+                for (std::size_t i = 0; i < a.size(); ++i) {
+                    INFO("entry " << i << ": " << a[i] << " vs " << b[i]);
+                    if (std::isnan(a[i])) CHECK(std::isnan(b[i]));
+                    else CHECK(std::abs(a[i] - b[i]) <= 1e-13 * std::max(1.0, std::abs(a[i])));
+                }
+            }
+            // No pass adds arithmetic or calls; outputs stay operands.
+            const kingen::opt::OpCount before = kingen::opt::count_ops(kingen::opt::remove_dead_code(k)),
+                                       after = kingen::opt::count_ops(o);
+            CHECK(after.calls() <= before.calls());
+            CHECK(after.add + after.div <= before.add + before.div);
+            for (const auto& out : o.outputs)
+                for (const auto& e : out.entries) CHECK(kingen::derive::is_operand(e));
+        }
+    }
+}
+
+TEST_CASE("CSE gives a repeated radicand one sqrt and a repeated reciprocal one division", "[opt]") {
+    const auto m = kingen::test::spec_model("ur5.yaml");
+    const auto k = kingen::derive::orientation_kernel(m, m.orientations[0]);  // quaternion
+    REQUIRE(k.name == "orientation_tool0_quaternion");
+    const auto before = kingen::opt::count_ops(kingen::opt::remove_dead_code(k));
+    const auto after = kingen::opt::count_ops(kingen::opt::optimise(k));
+    CHECK(before.sqrt > 4);
+    CHECK(after.sqrt == 4);  // Shepperd: one radicand per case
+    CHECK(after.div == 4);
+}
+
+TEST_CASE("the passes are deterministic and idempotent", "[opt]") {
+    const auto m = kingen::test::spec_model("panda.yaml");
+    for (const auto& k : kingen::derive::all_kernels(m)) {
+        const auto once = kingen::opt::optimise(k);
+        const auto twice = kingen::opt::optimise(once);
+        INFO(k.name);
+        CHECK(kingen::opt::ops_summary(kingen::opt::count_ops(once)) == kingen::opt::ops_summary(kingen::opt::count_ops(twice)));
+    }
+}
+
+TEST_CASE("constant folding resolves selects decided by numbers and drops operand steps", "[opt]") {
+    using namespace kingen;
+    const GiNaC::symbol x("x"), t0("t0"), t1("t1"), t2("t2");
+    derive::Kernel k;
+    k.name = "folded";
+    k.steps = {{t0, -x}, {t1, derive::select(GiNaC::ex(2) > GiNaC::ex(1), t0 * x, x)}, {t2, derive::select(x > 0, t1, t1) + x}};
+    k.outputs = {{"y", 2, 1, {t0, t2}, false}};
+    const derive::Kernel f = opt::fold_constants(k);
+    REQUIRE(f.steps.size() == 2);
+    CHECK(f.steps[0].rhs.is_equal(-x * x));
+    CHECK(f.steps[1].rhs.is_equal(f.steps[0].lhs + x));
+    CHECK(f.outputs[0].entries[0].is_equal(-x));
+}
