@@ -29,6 +29,7 @@ struct Params {
 };
 
 // H_world^upper: the pose of frame 'upper' in world coordinates.
+// ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_upper([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -47,6 +48,7 @@ Eigen::Matrix<S, 4, 4> pose_upper([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^fore: the pose of frame 'fore' in world coordinates.
+// ops: 2 mul, 0 add, 0 div, 2 sincos, 6 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_fore([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
@@ -69,6 +71,7 @@ Eigen::Matrix<S, 4, 4> pose_fore([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 }
 
 // H_world^hand: the pose of frame 'hand' in world coordinates.
+// ops: 24 mul, 16 add, 0 div, 2 sincos, 10 sqrt, 24 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
@@ -86,12 +89,20 @@ Eigen::Matrix<S, 4, 4> pose_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
     const S t5 = t1 + t4;
     const S t6 = S(p.l2)*s3;
     const S t7 = t2 + t6;
-    const S t8 = S(0.9330127018922193)*c3 - S(0.06698729810778067)*s3;
-    const S t9 = S(0.06698729810778067)*c3 + S(0.9330127018922193)*s3;
-    const S t10 = S(0.06698729810778067)*c3 - S(0.9330127018922193)*s3;
-    const S t11 = S(0.9330127018922193)*c3 + S(0.06698729810778067)*s3;
-    const S t12 = S(0.3535533905932738)*c3 + S(0.3535533905932738)*s3;
-    const S t13 = -S(0.3535533905932738)*c3 + S(0.3535533905932738)*s3;
+    const S u0 = S(0.4330127018922193)*c3;
+    const S u1 = S(0.5)*c3;
+    const S u2 = S(0.4330127018922193)*s3;
+    const S u3 = -S(0.5)*s3;
+    const S t8 = u0 + u1 + u2 + u3;
+    const S u4 = -S(0.4330127018922193)*c3;
+    const S u5 = S(0.5)*s3;
+    const S t9 = u1 + u2 + u4 + u5;
+    const S u6 = -S(0.4330127018922193)*s3;
+    const S t10 = u1 + u3 + u4 + u6;
+    const S t11 = u0 + u1 + u5 + u6;
+    const S u7 = S(0.3535533905932738)*s3;
+    const S t12 = u7 + S(0.3535533905932738)*c3;
+    const S t13 = u7 - S(0.3535533905932738)*c3;
     Eigen::Matrix<S, 4, 4> H;
     H << t8, t10, t12, t5,
          t9, t11, t13, t7,
@@ -101,6 +112,7 @@ Eigen::Matrix<S, 4, 4> pose_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'hand', world coordinates.
+// ops: 4 mul, 4 add, 0 div, 2 sincos, 12 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
@@ -131,6 +143,7 @@ Eigen::Matrix<S, 6, dof> jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, d
 }
 
 // the geometric Jacobian of frame 'hand' in its own coordinates.
+// ops: 36 mul, 24 add, 0 div, 2 sincos, 10 sqrt, 32 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             [[maybe_unused]] const Params& p = {}) noexcept {
@@ -150,12 +163,20 @@ Eigen::Matrix<S, 6, dof> body_jacobian_hand([[maybe_unused]] const Eigen::Matrix
     const S t7 = t2 + t6;
     const S t8 = t6 - t7;
     const S t9 = t5 - t4;
-    const S t10 = S(0.9330127018922193)*c3 - S(0.06698729810778067)*s3;
-    const S t11 = S(0.06698729810778067)*c3 + S(0.9330127018922193)*s3;
-    const S t12 = S(0.06698729810778067)*c3 - S(0.9330127018922193)*s3;
-    const S t13 = S(0.9330127018922193)*c3 + S(0.06698729810778067)*s3;
-    const S t14 = S(0.3535533905932738)*c3 + S(0.3535533905932738)*s3;
-    const S t15 = -S(0.3535533905932738)*c3 + S(0.3535533905932738)*s3;
+    const S u0 = S(0.4330127018922193)*c3;
+    const S u1 = S(0.5)*c3;
+    const S u2 = S(0.4330127018922193)*s3;
+    const S u3 = -S(0.5)*s3;
+    const S t10 = u0 + u1 + u2 + u3;
+    const S u4 = -S(0.4330127018922193)*c3;
+    const S u5 = S(0.5)*s3;
+    const S t11 = u1 + u2 + u4 + u5;
+    const S u6 = -S(0.4330127018922193)*s3;
+    const S t12 = u1 + u3 + u4 + u6;
+    const S t13 = u0 + u1 + u5 + u6;
+    const S u7 = S(0.3535533905932738)*s3;
+    const S t14 = u7 + S(0.3535533905932738)*c3;
+    const S t15 = u7 - S(0.3535533905932738)*c3;
     const S t16 = t10*t8 + t11*t9;
     const S t17 = t12*t8 + t13*t9;
     const S t18 = t14*t8 + t15*t9;
@@ -173,6 +194,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_hand([[maybe_unused]] const Eigen::Matrix
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'hand', world coordinates.
+// ops: 12 mul, 2 add, 0 div, 2 sincos, 16 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
@@ -208,6 +230,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hand([[maybe_unused]] const Eigen::Matr
 }
 
 // the pose H and the Jacobian J of the origin of frame 'hand', sharing all work.
+// ops: 24 mul, 18 add, 0 div, 2 sincos, 10 sqrt, 26 temporaries
 template <class S = double>
 void pose_and_jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                             Eigen::Matrix<S, 4, 4>& H,
@@ -229,12 +252,20 @@ void pose_and_jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
     const S t7 = t2 + t6;
     const S t8 = t6 - t7;
     const S t9 = t5 - t4;
-    const S t10 = S(0.9330127018922193)*c3 - S(0.06698729810778067)*s3;
-    const S t11 = S(0.06698729810778067)*c3 + S(0.9330127018922193)*s3;
-    const S t12 = S(0.06698729810778067)*c3 - S(0.9330127018922193)*s3;
-    const S t13 = S(0.9330127018922193)*c3 + S(0.06698729810778067)*s3;
-    const S t14 = S(0.3535533905932738)*c3 + S(0.3535533905932738)*s3;
-    const S t15 = -S(0.3535533905932738)*c3 + S(0.3535533905932738)*s3;
+    const S u0 = S(0.4330127018922193)*c3;
+    const S u1 = S(0.5)*c3;
+    const S u2 = S(0.4330127018922193)*s3;
+    const S u3 = -S(0.5)*s3;
+    const S t10 = u0 + u1 + u2 + u3;
+    const S u4 = -S(0.4330127018922193)*c3;
+    const S u5 = S(0.5)*s3;
+    const S t11 = u1 + u2 + u4 + u5;
+    const S u6 = -S(0.4330127018922193)*s3;
+    const S t12 = u1 + u3 + u4 + u6;
+    const S t13 = u0 + u1 + u5 + u6;
+    const S u7 = S(0.3535533905932738)*s3;
+    const S t14 = u7 + S(0.3535533905932738)*c3;
+    const S t15 = u7 - S(0.3535533905932738)*c3;
     H << t10, t12, t14, t5,
          t11, t13, t15, t7,
          S(-0.3535533905932738), S(0.3535533905932738), S(0.8660254037844386), S(0),

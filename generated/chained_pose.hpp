@@ -27,6 +27,7 @@ struct Params {
 };
 
 // H_world^H1: the pose of frame 'H1' in world coordinates.
+// ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_H1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                [[maybe_unused]] const Params& p = {}) noexcept {
@@ -43,6 +44,7 @@ Eigen::Matrix<S, 4, 4> pose_H1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& 
 }
 
 // H_world^H2: the pose of frame 'H2' in world coordinates.
+// ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_H2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                [[maybe_unused]] const Params& p = {}) noexcept {

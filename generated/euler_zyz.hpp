@@ -27,6 +27,7 @@ struct Params {
 };
 
 // H_world^body: the pose of frame 'body' in world coordinates.
+// ops: 14 mul, 4 add, 0 div, 3 sincos, 16 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
@@ -59,6 +60,7 @@ Eigen::Matrix<S, 4, 4> pose_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'body', world coordinates.
+// ops: 2 mul, 0 add, 0 div, 2 sincos, 6 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
@@ -83,6 +85,7 @@ Eigen::Matrix<S, 6, dof> jacobian_body([[maybe_unused]] const Eigen::Matrix<S, d
 }
 
 // the geometric Jacobian of frame 'body' in its own coordinates.
+// ops: 29 mul, 13 add, 0 div, 3 sincos, 22 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             [[maybe_unused]] const Params& p = {}) noexcept {
@@ -123,6 +126,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_body([[maybe_unused]] const Eigen::Matrix
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'body', world coordinates.
+// ops: 20 mul, 5 add, 0 div, 2 sincos, 13 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
@@ -155,6 +159,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_body([[maybe_unused]] const Eigen::Matr
 }
 
 // the pose H and the Jacobian J of the origin of frame 'body', sharing all work.
+// ops: 14 mul, 4 add, 0 div, 3 sincos, 16 temporaries
 template <class S = double>
 void pose_and_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                             Eigen::Matrix<S, 4, 4>& H,
@@ -193,6 +198,7 @@ void pose_and_jacobian_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
 }
 
 // the orientation of frame 'body' as zyz (phi, theta, psi).
+// ops: 20 mul, 7 add, 0 div, 3 sincos, 1 sqrt, 4 atan2, 2 select, 23 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> orientation_body_zyz([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             [[maybe_unused]] const Params& p = {},

@@ -27,6 +27,7 @@ struct Params {
 };
 
 // H_world^link1: the pose of frame 'link1' in world coordinates.
+// ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -45,6 +46,7 @@ Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^link2: the pose of frame 'link2' in world coordinates.
+// ops: 4 mul, 0 add, 0 div, 2 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -69,6 +71,7 @@ Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^link3: the pose of frame 'link3' in world coordinates.
+// ops: 17 mul, 5 add, 0 div, 3 sincos, 20 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link3([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -105,6 +108,7 @@ Eigen::Matrix<S, 4, 4> pose_link3([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^link4: the pose of frame 'link4' in world coordinates.
+// ops: 32 mul, 14 add, 0 div, 4 sincos, 34 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -155,6 +159,7 @@ Eigen::Matrix<S, 4, 4> pose_link4([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^link5: the pose of frame 'link5' in world coordinates.
+// ops: 50 mul, 26 add, 0 div, 5 sincos, 54 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link5([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -225,6 +230,7 @@ Eigen::Matrix<S, 4, 4> pose_link5([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^link6: the pose of frame 'link6' in world coordinates.
+// ops: 62 mul, 32 add, 0 div, 6 sincos, 62 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link6([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -303,6 +309,7 @@ Eigen::Matrix<S, 4, 4> pose_link6([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^link7: the pose of frame 'link7' in world coordinates.
+// ops: 77 mul, 41 add, 0 div, 7 sincos, 76 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -395,6 +402,7 @@ Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^flange: the pose of frame 'flange' in world coordinates.
+// ops: 80 mul, 44 add, 0 div, 7 sincos, 82 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                    [[maybe_unused]] const Params& p = {}) noexcept {
@@ -493,6 +501,7 @@ Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'flange', world coordinates.
+// ops: 102 mul, 53 add, 0 div, 6 sincos, 91 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                          [[maybe_unused]] const Params& p = {}) noexcept {
@@ -602,6 +611,7 @@ Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S,
 }
 
 // the geometric Jacobian of frame 'flange' in its own coordinates.
+// ops: 225 mul, 131 add, 0 div, 7 sincos, 138 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
@@ -758,6 +768,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matr
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'flange', world coordinates.
+// ops: 257 mul, 153 add, 0 div, 6 sincos, 128 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                 const Eigen::Matrix<S, dof, 1>& qd,
@@ -905,6 +916,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange([[maybe_unused]] const Eigen::Ma
 }
 
 // the pose H and the Jacobian J of the origin of frame 'flange', sharing all work.
+// ops: 114 mul, 60 add, 0 div, 7 sincos, 100 temporaries
 template <class S = double>
 void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                               Eigen::Matrix<S, 4, 4>& H,
@@ -1027,6 +1039,7 @@ void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q
 }
 
 // the orientation of frame 'flange' as axis_angle (x, y, z, angle).
+// ops: 148 mul, 64 add, 5 div, 7 sincos, 6 sqrt, 1 atan2, 37 select, 116 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                      [[maybe_unused]] const Params& p = {},
@@ -1083,42 +1096,60 @@ Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle([[maybe_unused]] const Eige
     const S t72 = -c62*t46 - s62*t50;
     const S t73 = -c62*t47 - s62*t51;
     const S t74 = -c62*t48 - s62*t52;
-    const S t75 = sqrt(((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t70 - t72)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t54 - t74)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t54 - t74)/sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t70 - t72)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t54 - t74)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? -S(0.5)*(t53 + t71)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t70 + t72)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t54 - t74)/sqrt(-t55 - t69 - t73 + S(1))))))) + ((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t70 - t72)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t53 - t71)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t53 - t71)/sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t70 - t72)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t53 - t71)/sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t54 + t74)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? S(0.5)*(t70 + t72)/sqrt(t55 + t73 - t69 + S(1)) : -S(0.5)*(t53 - t71)/sqrt(-t55 - t69 - t73 + S(1))))))) + ((((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t70 - t72)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t70 - t72)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? -S(0.5)*(t53 - t71)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t54 - t74)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t70 - t72)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? -S(0.5)*(t53 - t71)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t54 - t74)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))))*(((((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? S(0.5)*(t54 + t74)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t53 + t71)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*(t70 - t72)/sqrt(-t55 - t69 - t73 + S(1))))) < S(0)) ? -(((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t70 - t72)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? -S(0.5)*(t53 - t71)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t54 - t74)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))) : (((t69 + t73 - t55) >= ((t69 > ((t73 > -t55) ? t73 : -t55)) ? t69 : ((t73 > -t55) ? t73 : -t55))) ? S(0.5)*(t70 - t72)/sqrt(t69 + t73 - t55 + S(1)) : ((t69 >= ((t73 > -t55) ? t73 : -t55)) ? -S(0.5)*(t53 - t71)/sqrt(t55 + t69 - t73 + S(1)) : ((t73 >= -t55) ? -S(0.5)*(t54 - t74)/sqrt(t55 + t73 - t69 + S(1)) : S(0.5)*sqrt(-t55 - t69 - t73 + S(1))))))));
-    const S t76 = -S(0.5)*t54/sqrt(-t55 - t69 - t73 + S(1)) + S(0.5)*t74/sqrt(-t55 - t69 - t73 + S(1));
-    const S t77 = S(0.5)*sqrt(t55 + t73 - t69 + S(1));
-    const S t78 = ((t73 >= -t55) ? t77 : t76);
-    const S t79 = S(0.5)*t70/sqrt(t55 + t69 - t73 + S(1)) + S(0.5)*t72/sqrt(t55 + t69 - t73 + S(1));
-    const S t80 = ((t73 > -t55) ? t73 : -t55);
-    const S t81 = ((t69 >= t80) ? t79 : t78);
-    const S t82 = -S(0.5)*t53/sqrt(t69 + t73 - t55 + S(1)) - S(0.5)*t71/sqrt(t69 + t73 - t55 + S(1));
-    const S t83 = t69 + t73 - t55;
-    const S t84 = ((t69 > t80) ? t69 : t80);
-    const S t85 = ((t83 >= t84) ? t82 : t81);
-    const S t86 = S(0.5)*t70/sqrt(-t55 - t69 - t73 + S(1)) - S(0.5)*t72/sqrt(-t55 - t69 - t73 + S(1));
-    const S t87 = -S(0.5)*t53/sqrt(t55 + t73 - t69 + S(1)) - S(0.5)*t71/sqrt(t55 + t73 - t69 + S(1));
+    const S u0 = sqrt(t69 + t73 - t55 + S(1));
+    const S u1 = sqrt(t55 + t69 - t73 + S(1));
+    const S u2 = sqrt(t55 + t73 - t69 + S(1));
+    const S u3 = sqrt(-t55 - t69 - t73 + S(1));
+    const S u4 = t55 - t69 - t73;
+    const S u5 = ((t73 > -t55) ? t73 : -t55);
+    const S u6 = ((t69 > u5) ? t69 : u5);
+    const S u7 = S(0.5)*u0;
+    const S u8 = S(1)/u1;
+    const S u9 = t54 + t74;
+    const S u10 = S(1)/u2;
+    const S u11 = t53 + t71;
+    const S u12 = S(1)/u3;
+    const S u13 = t70 - t72;
+    const S u14 = ((-u4 >= u6) ? u7 : ((t69 >= u5) ? S(0.5)*u8*u9 : ((t73 >= -t55) ? -S(0.5)*u10*u11 : S(0.5)*u12*u13)));
+    const S u15 = S(1)/u0;
+    const S u16 = t70 + t72;
+    const S u17 = S(0.5)*u2;
+    const S u18 = t54 - t74;
+    const S u19 = ((-u4 >= u6) ? -S(0.5)*u11*u15 : ((t69 >= u5) ? S(0.5)*u16*u8 : ((t73 >= -t55) ? u17 : -S(0.5)*u12*u18)));
+    const S u20 = S(0.5)*u1;
+    const S u21 = t53 - t71;
+    const S u22 = ((-u4 >= u6) ? S(0.5)*u15*u9 : ((t69 >= u5) ? u20 : ((t73 >= -t55) ? S(0.5)*u10*u16 : -S(0.5)*u12*u21)));
+    const S u23 = S(0.5)*u3;
+    const S u24 = ((-u4 >= u6) ? S(0.5)*u13*u15 : ((t69 >= u5) ? -S(0.5)*u21*u8 : ((t73 >= -t55) ? -S(0.5)*u10*u18 : u23)));
+    const S t75 = sqrt((((u14 < S(0)) ? -u19 : u19)*((u14 < S(0)) ? -u19 : u19)) + (((u14 < S(0)) ? -u22 : u22)*((u14 < S(0)) ? -u22 : u22)) + (((u14 < S(0)) ? -u24 : u24)*((u14 < S(0)) ? -u24 : u24)));
+    const S t76 = -S(0.5)*t54*u12 + S(0.5)*t74*u12;
+    const S t78 = ((t73 >= -t55) ? u17 : t76);
+    const S t79 = S(0.5)*t70*u8 + S(0.5)*t72*u8;
+    const S t81 = ((t69 >= u5) ? t79 : t78);
+    const S t82 = -S(0.5)*t53*u15 - S(0.5)*t71*u15;
+    const S t85 = ((-u4 >= u6) ? t82 : t81);
+    const S t86 = S(0.5)*t70*u12 - S(0.5)*t72*u12;
+    const S t87 = -S(0.5)*t53*u10 - S(0.5)*t71*u10;
     const S t88 = ((t73 >= -t55) ? t87 : t86);
-    const S t89 = S(0.5)*t54/sqrt(t55 + t69 - t73 + S(1)) + S(0.5)*t74/sqrt(t55 + t69 - t73 + S(1));
-    const S t90 = ((t69 >= t80) ? t89 : t88);
-    const S t91 = S(0.5)*sqrt(t69 + t73 - t55 + S(1));
-    const S t92 = ((t83 >= t84) ? t91 : t90);
+    const S t89 = S(0.5)*t54*u8 + S(0.5)*t74*u8;
+    const S t90 = ((t69 >= u5) ? t89 : t88);
+    const S t92 = ((-u4 >= u6) ? u7 : t90);
     const S t93 = ((t92 < S(0)) ? -t85 : t85);
     const S t94 = (t93*t93);
-    const S t95 = -S(0.5)*t53/sqrt(-t55 - t69 - t73 + S(1)) + S(0.5)*t71/sqrt(-t55 - t69 - t73 + S(1));
-    const S t96 = S(0.5)*t70/sqrt(t55 + t73 - t69 + S(1)) + S(0.5)*t72/sqrt(t55 + t73 - t69 + S(1));
+    const S t95 = -S(0.5)*t53*u12 + S(0.5)*t71*u12;
+    const S t96 = S(0.5)*t70*u10 + S(0.5)*t72*u10;
     const S t97 = ((t73 >= -t55) ? t96 : t95);
-    const S t98 = S(0.5)*sqrt(t55 + t69 - t73 + S(1));
-    const S t99 = ((t69 >= t80) ? t98 : t97);
-    const S t100 = S(0.5)*t54/sqrt(t69 + t73 - t55 + S(1)) + S(0.5)*t74/sqrt(t69 + t73 - t55 + S(1));
-    const S t101 = ((t83 >= t84) ? t100 : t99);
+    const S t99 = ((t69 >= u5) ? u20 : t97);
+    const S t100 = S(0.5)*t54*u15 + S(0.5)*t74*u15;
+    const S t101 = ((-u4 >= u6) ? t100 : t99);
     const S t102 = ((t92 < S(0)) ? -t101 : t101);
     const S t103 = (t102*t102);
-    const S t104 = S(0.5)*sqrt(-t55 - t69 - t73 + S(1));
-    const S t105 = -S(0.5)*t54/sqrt(t55 + t73 - t69 + S(1)) + S(0.5)*t74/sqrt(t55 + t73 - t69 + S(1));
-    const S t106 = ((t73 >= -t55) ? t105 : t104);
-    const S t107 = -S(0.5)*t53/sqrt(t55 + t69 - t73 + S(1)) + S(0.5)*t71/sqrt(t55 + t69 - t73 + S(1));
-    const S t108 = ((t69 >= t80) ? t107 : t106);
-    const S t109 = S(0.5)*t70/sqrt(t69 + t73 - t55 + S(1)) - S(0.5)*t72/sqrt(t69 + t73 - t55 + S(1));
-    const S t110 = ((t83 >= t84) ? t109 : t108);
+    const S t105 = -S(0.5)*t54*u10 + S(0.5)*t74*u10;
+    const S t106 = ((t73 >= -t55) ? t105 : u23);
+    const S t107 = -S(0.5)*t53*u8 + S(0.5)*t71*u8;
+    const S t108 = ((t69 >= u5) ? t107 : t106);
+    const S t109 = S(0.5)*t70*u15 - S(0.5)*t72*u15;
+    const S t110 = ((-u4 >= u6) ? t109 : t108);
     const S t111 = ((t92 < S(0)) ? -t110 : t110);
     const S t112 = (t111*t111);
     const S t113 = t103 + t112 + t94;
@@ -1143,6 +1174,7 @@ Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle([[maybe_unused]] const Eige
 }
 
 // the orientation of frame 'flange' as zyx (phi, theta, psi).
+// ops: 68 mul, 31 add, 0 div, 7 sincos, 1 sqrt, 4 atan2, 2 select, 55 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> orientation_flange_zyx([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               [[maybe_unused]] const Params& p = {},

@@ -37,6 +37,7 @@ inline constexpr std::array<int, independent_count> independent_joints = {0, 2};
 inline constexpr std::array<int, dof - independent_count> dependent_joints = {1, 3};
 
 // H_world^G1: the pose of frame 'G1' in world coordinates.
+// ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_G1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                [[maybe_unused]] const Params& p = {}) noexcept {
@@ -57,6 +58,7 @@ Eigen::Matrix<S, 4, 4> pose_G1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& 
 }
 
 // H_world^G2: the pose of frame 'G2' in world coordinates.
+// ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_G2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                [[maybe_unused]] const Params& p = {}) noexcept {
@@ -83,6 +85,7 @@ Eigen::Matrix<S, 4, 4> pose_G2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& 
 }
 
 // H_world^G3: the pose of frame 'G3' in world coordinates.
+// ops: 6 mul, 7 add, 0 div, 3 sincos, 16 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_G3([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                [[maybe_unused]] const Params& p = {}) noexcept {
@@ -115,6 +118,7 @@ Eigen::Matrix<S, 4, 4> pose_G3([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& 
 }
 
 // H_world^G4: the pose of frame 'G4' in world coordinates.
+// ops: 8 mul, 12 add, 0 div, 4 sincos, 22 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_G4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                [[maybe_unused]] const Params& p = {}) noexcept {
@@ -153,6 +157,7 @@ Eigen::Matrix<S, 4, 4> pose_G4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& 
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'G4', world coordinates.
+// ops: 8 mul, 12 add, 0 div, 4 sincos, 22 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_G4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -193,6 +198,7 @@ Eigen::Matrix<S, 6, dof> jacobian_G4([[maybe_unused]] const Eigen::Matrix<S, dof
 }
 
 // the geometric Jacobian of frame 'G4' in its own coordinates.
+// ops: 24 mul, 20 add, 0 div, 4 sincos, 30 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_G4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                           [[maybe_unused]] const Params& p = {}) noexcept {
@@ -241,6 +247,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_G4([[maybe_unused]] const Eigen::Matrix<S
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'G4', world coordinates.
+// ops: 24 mul, 15 add, 0 div, 4 sincos, 35 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_G4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             const Eigen::Matrix<S, dof, 1>& qd,
@@ -295,6 +302,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_G4([[maybe_unused]] const Eigen::Matrix
 }
 
 // the pose H and the Jacobian J of the origin of frame 'G4', sharing all work.
+// ops: 8 mul, 12 add, 0 div, 4 sincos, 22 temporaries
 template <class S = double>
 void pose_and_jacobian_G4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                           Eigen::Matrix<S, 4, 4>& H,
@@ -339,6 +347,7 @@ void pose_and_jacobian_G4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
 }
 
 // Phi(q): the closure constraints of every loop, zero when the loops are closed.
+// ops: 8 mul, 12 add, 0 div, 4 sincos, 22 temporaries
 template <class S = double>
 Eigen::Matrix<S, 2, 1> constraints([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                    [[maybe_unused]] const Params& p = {}) noexcept {
@@ -375,6 +384,7 @@ Eigen::Matrix<S, 2, 1> constraints([[maybe_unused]] const Eigen::Matrix<S, dof, 
 }
 
 // Phi_q(q) = dPhi/dq.
+// ops: 8 mul, 18 add, 0 div, 4 sincos, 28 temporaries
 template <class S = double>
 Eigen::Matrix<S, 2, dof> constraint_jacobian([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                              [[maybe_unused]] const Params& p = {}) noexcept {
@@ -417,6 +427,7 @@ Eigen::Matrix<S, 2, dof> constraint_jacobian([[maybe_unused]] const Eigen::Matri
 }
 
 // Phi_q_dot(q, q̇)·q̇, the velocity-product term of the constraint accelerations.
+// ops: 36 mul, 36 add, 0 div, 4 sincos, 38 temporaries
 template <class S = double>
 Eigen::Matrix<S, 2, 1> constraint_bias([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        const Eigen::Matrix<S, dof, 1>& qd,

@@ -27,6 +27,7 @@ struct Params {
 };
 
 // H_world^x_then_y: the pose of frame 'x_then_y' in world coordinates.
+// ops: 4 mul, 0 add, 0 div, 2 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -51,6 +52,7 @@ Eigen::Matrix<S, 4, 4> pose_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof
 }
 
 // H_world^y_then_x: the pose of frame 'y_then_x' in world coordinates.
+// ops: 4 mul, 0 add, 0 div, 2 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -75,6 +77,7 @@ Eigen::Matrix<S, 4, 4> pose_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'x_then_y', world coordinates.
+// ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                            [[maybe_unused]] const Params& p = {}) noexcept {
@@ -95,6 +98,7 @@ Eigen::Matrix<S, 6, dof> jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<
 }
 
 // the geometric Jacobian of frame 'x_then_y' in its own coordinates.
+// ops: 10 mul, 3 add, 0 div, 2 sincos, 11 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                 [[maybe_unused]] const Params& p = {}) noexcept {
@@ -124,6 +128,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_x_then_y([[maybe_unused]] const Eigen::Ma
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'x_then_y', world coordinates.
+// ops: 4 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                   const Eigen::Matrix<S, dof, 1>& qd,
@@ -147,6 +152,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_x_then_y([[maybe_unused]] const Eigen::
 }
 
 // the pose H and the Jacobian J of the origin of frame 'x_then_y', sharing all work.
+// ops: 4 mul, 0 add, 0 div, 2 sincos, 8 temporaries
 template <class S = double>
 void pose_and_jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                 Eigen::Matrix<S, 4, 4>& H,
@@ -177,6 +183,7 @@ void pose_and_jacobian_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'y_then_x', world coordinates.
+// ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                            [[maybe_unused]] const Params& p = {}) noexcept {
@@ -197,6 +204,7 @@ Eigen::Matrix<S, 6, dof> jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<
 }
 
 // the geometric Jacobian of frame 'y_then_x' in its own coordinates.
+// ops: 10 mul, 3 add, 0 div, 2 sincos, 11 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                 [[maybe_unused]] const Params& p = {}) noexcept {
@@ -226,6 +234,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_y_then_x([[maybe_unused]] const Eigen::Ma
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'y_then_x', world coordinates.
+// ops: 4 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                   const Eigen::Matrix<S, dof, 1>& qd,
@@ -249,6 +258,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_y_then_x([[maybe_unused]] const Eigen::
 }
 
 // the pose H and the Jacobian J of the origin of frame 'y_then_x', sharing all work.
+// ops: 4 mul, 0 add, 0 div, 2 sincos, 8 temporaries
 template <class S = double>
 void pose_and_jacobian_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                 Eigen::Matrix<S, 4, 4>& H,

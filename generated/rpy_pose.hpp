@@ -27,6 +27,7 @@ struct Params {
 };
 
 // H_world^object: the pose of frame 'object' in world coordinates.
+// ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_object([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                    [[maybe_unused]] const Params& p = {}) noexcept {
@@ -43,6 +44,7 @@ Eigen::Matrix<S, 4, 4> pose_object([[maybe_unused]] const Eigen::Matrix<S, dof, 
 }
 
 // the orientation of frame 'object' as rpy (roll, pitch, yaw).
+// ops: 2 mul, 0 add, 0 div, 0 sincos, 1 select, 1 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> orientation_object_rpy([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               [[maybe_unused]] const Params& p = {},

@@ -30,6 +30,7 @@ struct Params {
 };
 
 // H_world^inner: the pose of frame 'inner' in world coordinates.
+// ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_inner([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -48,6 +49,7 @@ Eigen::Matrix<S, 4, 4> pose_inner([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^outer: the pose of frame 'outer' in world coordinates.
+// ops: 2 mul, 1 add, 0 div, 2 sincos, 6 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_outer([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -70,6 +72,7 @@ Eigen::Matrix<S, 4, 4> pose_outer([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^quill: the pose of frame 'quill' in world coordinates.
+// ops: 4 mul, 4 add, 0 div, 2 sincos, 11 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_quill([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -97,6 +100,7 @@ Eigen::Matrix<S, 4, 4> pose_quill([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^tool: the pose of frame 'tool' in world coordinates.
+// ops: 4 mul, 7 add, 0 div, 3 sincos, 14 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
@@ -127,6 +131,7 @@ Eigen::Matrix<S, 4, 4> pose_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 }
 
 // the world position of point 'tcp'.
+// ops: 6 mul, 10 add, 0 div, 3 sincos, 19 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_tcp([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -161,6 +166,7 @@ Eigen::Matrix<S, 3, 1> position_tcp([[maybe_unused]] const Eigen::Matrix<S, dof,
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'tool', world coordinates.
+// ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
@@ -189,6 +195,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tool([[maybe_unused]] const Eigen::Matrix<S, d
 }
 
 // the geometric Jacobian of frame 'tool' in its own coordinates.
+// ops: 12 mul, 9 add, 0 div, 3 sincos, 16 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             [[maybe_unused]] const Params& p = {}) noexcept {
@@ -223,6 +230,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tool([[maybe_unused]] const Eigen::Matrix
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'tool', world coordinates.
+// ops: 12 mul, 4 add, 0 div, 2 sincos, 17 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
@@ -259,6 +267,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool([[maybe_unused]] const Eigen::Matr
 }
 
 // the pose H and the Jacobian J of the origin of frame 'tool', sharing all work.
+// ops: 4 mul, 7 add, 0 div, 3 sincos, 14 temporaries
 template <class S = double>
 void pose_and_jacobian_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                             Eigen::Matrix<S, 4, 4>& H,
@@ -295,6 +304,7 @@ void pose_and_jacobian_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
 }
 
 // the geometric Jacobian [J_v; J_w] of point 'tcp', world coordinates.
+// ops: 6 mul, 7 add, 0 div, 3 sincos, 16 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tcp([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                       [[maybe_unused]] const Params& p = {}) noexcept {
@@ -329,6 +339,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tcp([[maybe_unused]] const Eigen::Matrix<S, do
 }
 
 // J̇(q, q̇)·q̇ of point 'tcp', world coordinates.
+// ops: 18 mul, 9 add, 0 div, 3 sincos, 26 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tcp([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                              const Eigen::Matrix<S, dof, 1>& qd,
@@ -374,6 +385,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tcp([[maybe_unused]] const Eigen::Matri
 }
 
 // the position x and the Jacobian J of point 'tcp', sharing all work.
+// ops: 6 mul, 9 add, 0 div, 3 sincos, 18 temporaries
 template <class S = double>
 void position_and_jacobian_tcp([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                Eigen::Matrix<S, 3, 1>& x,

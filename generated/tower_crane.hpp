@@ -28,6 +28,7 @@ struct Params {
 };
 
 // H_world^tower: the pose of frame 'tower' in world coordinates.
+// ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tower([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -46,6 +47,7 @@ Eigen::Matrix<S, 4, 4> pose_tower([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^trolley: the pose of frame 'trolley' in world coordinates.
+// ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_trolley([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -66,6 +68,7 @@ Eigen::Matrix<S, 4, 4> pose_trolley([[maybe_unused]] const Eigen::Matrix<S, dof,
 }
 
 // H_world^rope: the pose of frame 'rope' in world coordinates.
+// ops: 16 mul, 4 add, 0 div, 3 sincos, 18 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_rope([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
@@ -100,6 +103,7 @@ Eigen::Matrix<S, 4, 4> pose_rope([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 }
 
 // H_world^load: the pose of frame 'load' in world coordinates.
+// ops: 19 mul, 7 add, 0 div, 3 sincos, 24 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                  [[maybe_unused]] const Params& p = {}) noexcept {
@@ -140,6 +144,7 @@ Eigen::Matrix<S, 4, 4> pose_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
 }
 
 // the world position of point 'hook'.
+// ops: 15 mul, 8 add, 0 div, 3 sincos, 25 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -180,6 +185,7 @@ Eigen::Matrix<S, 3, 1> position_hook([[maybe_unused]] const Eigen::Matrix<S, dof
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'load', world coordinates.
+// ops: 24 mul, 8 add, 0 div, 3 sincos, 26 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
@@ -224,6 +230,7 @@ Eigen::Matrix<S, 6, dof> jacobian_load([[maybe_unused]] const Eigen::Matrix<S, d
 }
 
 // the geometric Jacobian of frame 'load' in its own coordinates.
+// ops: 80 mul, 41 add, 0 div, 3 sincos, 49 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                             [[maybe_unused]] const Params& p = {}) noexcept {
@@ -291,6 +298,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_load([[maybe_unused]] const Eigen::Matrix
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'load', world coordinates.
+// ops: 81 mul, 32 add, 0 div, 3 sincos, 38 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
@@ -348,6 +356,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_load([[maybe_unused]] const Eigen::Matr
 }
 
 // the pose H and the Jacobian J of the origin of frame 'load', sharing all work.
+// ops: 29 mul, 11 add, 0 div, 3 sincos, 30 temporaries
 template <class S = double>
 void pose_and_jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                             Eigen::Matrix<S, 4, 4>& H,
@@ -400,6 +409,7 @@ void pose_and_jacobian_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
 }
 
 // the geometric Jacobian [J_v; J_w] of point 'hook', world coordinates.
+// ops: 27 mul, 11 add, 0 div, 3 sincos, 32 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
@@ -450,6 +460,7 @@ Eigen::Matrix<S, 6, dof> jacobian_hook([[maybe_unused]] const Eigen::Matrix<S, d
 }
 
 // J̇(q, q̇)·q̇ of point 'hook', world coordinates.
+// ops: 102 mul, 47 add, 0 div, 3 sincos, 47 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
@@ -516,6 +527,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hook([[maybe_unused]] const Eigen::Matr
 }
 
 // the position x and the Jacobian J of point 'hook', sharing all work.
+// ops: 27 mul, 12 add, 0 div, 3 sincos, 33 temporaries
 template <class S = double>
 void position_and_jacobian_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                 Eigen::Matrix<S, 3, 1>& x,

@@ -31,6 +31,7 @@ struct Params {
 };
 
 // H_world^link1: the pose of frame 'link1' in world coordinates.
+// ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -49,6 +50,7 @@ Eigen::Matrix<S, 4, 4> pose_link1([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^link2: the pose of frame 'link2' in world coordinates.
+// ops: 2 mul, 1 add, 0 div, 2 sincos, 6 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -71,6 +73,7 @@ Eigen::Matrix<S, 4, 4> pose_link2([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // H_world^tip: the pose of frame 'tip' in world coordinates.
+// ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                 [[maybe_unused]] const Params& p = {}) noexcept {
@@ -97,6 +100,7 @@ Eigen::Matrix<S, 4, 4> pose_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
 }
 
 // the world position of point 'com1'.
+// ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -116,6 +120,7 @@ Eigen::Matrix<S, 3, 1> position_com1([[maybe_unused]] const Eigen::Matrix<S, dof
 }
 
 // the world position of point 'com2'.
+// ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -141,6 +146,7 @@ Eigen::Matrix<S, 3, 1> position_com2([[maybe_unused]] const Eigen::Matrix<S, dof
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'tip', world coordinates.
+// ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                       [[maybe_unused]] const Params& p = {}) noexcept {
@@ -169,6 +175,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, do
 }
 
 // the geometric Jacobian of frame 'tip' in its own coordinates.
+// ops: 12 mul, 7 add, 0 div, 2 sincos, 14 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                            [[maybe_unused]] const Params& p = {}) noexcept {
@@ -201,6 +208,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tip([[maybe_unused]] const Eigen::Matrix<
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'tip', world coordinates.
+// ops: 12 mul, 4 add, 0 div, 2 sincos, 17 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                              const Eigen::Matrix<S, dof, 1>& qd,
@@ -237,6 +245,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip([[maybe_unused]] const Eigen::Matri
 }
 
 // the pose H and the Jacobian J of the origin of frame 'tip', sharing all work.
+// ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 void pose_and_jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                            Eigen::Matrix<S, 4, 4>& H,
@@ -269,6 +278,7 @@ void pose_and_jacobian_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
 }
 
 // the geometric Jacobian [J_v; J_w] of point 'com1', world coordinates.
+// ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
@@ -291,6 +301,7 @@ Eigen::Matrix<S, 6, dof> jacobian_com1([[maybe_unused]] const Eigen::Matrix<S, d
 }
 
 // J̇(q, q̇)·q̇ of point 'com1', world coordinates.
+// ops: 6 mul, 0 add, 0 div, 1 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
@@ -318,6 +329,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com1([[maybe_unused]] const Eigen::Matr
 }
 
 // the position x and the Jacobian J of point 'com1', sharing all work.
+// ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 void position_and_jacobian_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                 Eigen::Matrix<S, 3, 1>& x,
@@ -343,6 +355,7 @@ void position_and_jacobian_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>&
 }
 
 // the geometric Jacobian [J_v; J_w] of point 'com2', world coordinates.
+// ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
@@ -371,6 +384,7 @@ Eigen::Matrix<S, 6, dof> jacobian_com2([[maybe_unused]] const Eigen::Matrix<S, d
 }
 
 // J̇(q, q̇)·q̇ of point 'com2', world coordinates.
+// ops: 12 mul, 4 add, 0 div, 2 sincos, 17 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               const Eigen::Matrix<S, dof, 1>& qd,
@@ -407,6 +421,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com2([[maybe_unused]] const Eigen::Matr
 }
 
 // the position x and the Jacobian J of point 'com2', sharing all work.
+// ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 void position_and_jacobian_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                 Eigen::Matrix<S, 3, 1>& x,

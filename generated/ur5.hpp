@@ -27,6 +27,7 @@ struct Params {
 };
 
 // H_world^shoulder: the pose of frame 'shoulder' in world coordinates.
+// ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_shoulder([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                      [[maybe_unused]] const Params& p = {}) noexcept {
@@ -45,6 +46,7 @@ Eigen::Matrix<S, 4, 4> pose_shoulder([[maybe_unused]] const Eigen::Matrix<S, dof
 }
 
 // H_world^upper_arm: the pose of frame 'upper_arm' in world coordinates.
+// ops: 7 mul, 1 add, 0 div, 2 sincos, 12 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_upper_arm([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                       [[maybe_unused]] const Params& p = {}) noexcept {
@@ -73,6 +75,7 @@ Eigen::Matrix<S, 4, 4> pose_upper_arm([[maybe_unused]] const Eigen::Matrix<S, do
 }
 
 // H_world^forearm: the pose of frame 'forearm' in world coordinates.
+// ops: 12 mul, 5 add, 0 div, 3 sincos, 22 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_forearm([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -111,6 +114,7 @@ Eigen::Matrix<S, 4, 4> pose_forearm([[maybe_unused]] const Eigen::Matrix<S, dof,
 }
 
 // H_world^wrist_1: the pose of frame 'wrist_1' in world coordinates.
+// ops: 16 mul, 9 add, 0 div, 4 sincos, 30 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -157,6 +161,7 @@ Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof,
 }
 
 // H_world^wrist_2: the pose of frame 'wrist_2' in world coordinates.
+// ops: 29 mul, 16 add, 0 div, 5 sincos, 44 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -217,6 +222,7 @@ Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof,
 }
 
 // H_world^tool0: the pose of frame 'tool0' in world coordinates.
+// ops: 44 mul, 25 add, 0 div, 6 sincos, 58 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -291,6 +297,7 @@ Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'tool0', world coordinates.
+// ops: 51 mul, 25 add, 0 div, 5 sincos, 61 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                         [[maybe_unused]] const Params& p = {}) noexcept {
@@ -370,6 +377,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, 
 }
 
 // the geometric Jacobian of frame 'tool0' in its own coordinates.
+// ops: 143 mul, 81 add, 0 div, 6 sincos, 99 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                              [[maybe_unused]] const Params& p = {}) noexcept {
@@ -487,6 +495,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matri
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'tool0', world coordinates.
+// ops: 167 mul, 100 add, 0 div, 5 sincos, 91 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                const Eigen::Matrix<S, dof, 1>& qd,
@@ -597,6 +606,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0([[maybe_unused]] const Eigen::Mat
 }
 
 // the pose H and the Jacobian J of the origin of frame 'tool0', sharing all work.
+// ops: 68 mul, 34 add, 0 div, 6 sincos, 73 temporaries
 template <class S = double>
 void pose_and_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                              Eigen::Matrix<S, 4, 4>& H,
@@ -692,6 +702,7 @@ void pose_and_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
 }
 
 // the orientation of frame 'tool0' as quaternion (w, x, y, z).
+// ops: 78 mul, 38 add, 4 div, 4 sincos, 4 sqrt, 18 select, 67 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -723,39 +734,47 @@ Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion([[maybe_unused]] const Eigen
     const S t49 = c39*t24 - s39*t33;
     const S t50 = c39*t25 - s39*t34;
     const S t51 = c17*c39 - s39*t35;
-    const S t52 = S(0.5)*t47/sqrt(t38 - t46 - t50 + S(1)) - S(0.5)*t49/sqrt(t38 - t46 - t50 + S(1));
-    const S t53 = S(0.5)*t36/sqrt(t50 - t38 - t46 + S(1)) - S(0.5)*t48/sqrt(t50 - t38 - t46 + S(1));
+    const S u0 = sqrt(t38 - t46 - t50 + S(1));
+    const S u4 = S(1)/u0;
+    const S t52 = S(0.5)*t47*u4 - S(0.5)*t49*u4;
+    const S u1 = sqrt(t50 - t38 - t46 + S(1));
+    const S u5 = S(1)/u1;
+    const S t53 = S(0.5)*t36*u5 - S(0.5)*t48*u5;
     const S t54 = ((t50 >= t38) ? t53 : t52);
-    const S t55 = -S(0.5)*t37/sqrt(t46 - t38 - t50 + S(1)) + S(0.5)*t51/sqrt(t46 - t38 - t50 + S(1));
+    const S u2 = sqrt(t46 - t38 - t50 + S(1));
+    const S u6 = S(1)/u2;
+    const S t55 = -S(0.5)*t37*u6 + S(0.5)*t51*u6;
     const S t56 = ((t50 > t38) ? t50 : t38);
     const S t57 = ((t46 >= t56) ? t55 : t54);
-    const S t58 = S(0.5)*sqrt(t38 + t46 + t50 + S(1));
+    const S u3 = sqrt(t38 + t46 + t50 + S(1));
+    const S t58 = S(0.5)*u3;
     const S t59 = t38 + t46 + t50;
     const S t60 = ((t46 > t56) ? t46 : t56);
     const S t61 = ((t59 >= t60) ? t58 : t57);
     const S t62 = ((t61 < S(0)) ? -t61 : t61);
-    const S t63 = S(0.5)*t36/sqrt(t38 - t46 - t50 + S(1)) + S(0.5)*t48/sqrt(t38 - t46 - t50 + S(1));
-    const S t64 = S(0.5)*t47/sqrt(t50 - t38 - t46 + S(1)) + S(0.5)*t49/sqrt(t50 - t38 - t46 + S(1));
+    const S t63 = S(0.5)*t36*u4 + S(0.5)*t48*u4;
+    const S t64 = S(0.5)*t47*u5 + S(0.5)*t49*u5;
     const S t65 = ((t50 >= t38) ? t64 : t63);
-    const S t66 = S(0.5)*sqrt(t46 - t38 - t50 + S(1));
+    const S t66 = S(0.5)*u2;
     const S t67 = ((t46 >= t56) ? t66 : t65);
-    const S t68 = -S(0.5)*t37/sqrt(t38 + t46 + t50 + S(1)) + S(0.5)*t51/sqrt(t38 + t46 + t50 + S(1));
+    const S u7 = S(1)/u3;
+    const S t68 = -S(0.5)*t37*u7 + S(0.5)*t51*u7;
     const S t69 = ((t59 >= t60) ? t68 : t67);
     const S t70 = ((t61 < S(0)) ? -t69 : t69);
-    const S t71 = S(0.5)*t37/sqrt(t38 - t46 - t50 + S(1)) + S(0.5)*t51/sqrt(t38 - t46 - t50 + S(1));
-    const S t72 = S(0.5)*sqrt(t50 - t38 - t46 + S(1));
+    const S t71 = S(0.5)*t37*u4 + S(0.5)*t51*u4;
+    const S t72 = S(0.5)*u1;
     const S t73 = ((t50 >= t38) ? t72 : t71);
-    const S t74 = S(0.5)*t47/sqrt(t46 - t38 - t50 + S(1)) + S(0.5)*t49/sqrt(t46 - t38 - t50 + S(1));
+    const S t74 = S(0.5)*t47*u6 + S(0.5)*t49*u6;
     const S t75 = ((t46 >= t56) ? t74 : t73);
-    const S t76 = S(0.5)*t36/sqrt(t38 + t46 + t50 + S(1)) - S(0.5)*t48/sqrt(t38 + t46 + t50 + S(1));
+    const S t76 = S(0.5)*t36*u7 - S(0.5)*t48*u7;
     const S t77 = ((t59 >= t60) ? t76 : t75);
     const S t78 = ((t61 < S(0)) ? -t77 : t77);
-    const S t79 = S(0.5)*sqrt(t38 - t46 - t50 + S(1));
-    const S t80 = S(0.5)*t37/sqrt(t50 - t38 - t46 + S(1)) + S(0.5)*t51/sqrt(t50 - t38 - t46 + S(1));
+    const S t79 = S(0.5)*u0;
+    const S t80 = S(0.5)*t37*u5 + S(0.5)*t51*u5;
     const S t81 = ((t50 >= t38) ? t80 : t79);
-    const S t82 = S(0.5)*t36/sqrt(t46 - t38 - t50 + S(1)) + S(0.5)*t48/sqrt(t46 - t38 - t50 + S(1));
+    const S t82 = S(0.5)*t36*u6 + S(0.5)*t48*u6;
     const S t83 = ((t46 >= t56) ? t82 : t81);
-    const S t84 = S(0.5)*t47/sqrt(t38 + t46 + t50 + S(1)) - S(0.5)*t49/sqrt(t38 + t46 + t50 + S(1));
+    const S t84 = S(0.5)*t47*u7 - S(0.5)*t49*u7;
     const S t85 = ((t59 >= t60) ? t84 : t83);
     const S t86 = ((t61 < S(0)) ? -t85 : t85);
     Eigen::Matrix<S, 4, 1> angles;
@@ -767,6 +786,7 @@ Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion([[maybe_unused]] const Eigen
 }
 
 // the orientation of frame 'tool0' as xyz (phi, theta, psi).
+// ops: 32 mul, 15 add, 0 div, 4 sincos, 1 sqrt, 4 atan2, 2 select, 31 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> orientation_tool0_xyz([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                              [[maybe_unused]] const Params& p = {},

@@ -4,7 +4,7 @@
 #include "kingen/emit/cpp_header.hpp"
 #include "kingen/emit/write_files.hpp"
 #include "kingen/model/build.hpp"
-#include "kingen/opt/dead_code.hpp"
+#include "kingen/opt/passes.hpp"
 
 #include <filesystem>
 #include <ostream>
@@ -14,7 +14,7 @@ namespace kingen::cli {
 int generate(const GenerateOptions& o, std::ostream& out) {
     const model::Model m = model::load(o.spec);
     std::vector<derive::Kernel> kernels;
-    for (derive::Kernel& k : derive::all_kernels(m)) kernels.push_back(opt::remove_dead_code(std::move(k)));
+    for (derive::Kernel& k : derive::all_kernels(m)) kernels.push_back(opt::optimise(std::move(k)));
     const std::string path = (std::filesystem::path(o.output_dir) / (m.name + ".hpp")).string();
     emit::write_files({{path, emit::cpp_header(m, kernels)}});
     out << "wrote " << path << " (" << kernels.size() << (kernels.size() == 1 ? " function)\n" : " functions)\n");

@@ -1,6 +1,7 @@
 #include "kingen/emit/cpp_header.hpp"
 
 #include "kingen/emit/print_contexts.hpp"
+#include "kingen/opt/op_count.hpp"
 #include "kingen/version.hpp"
 
 #include <fmt/format.h>
@@ -43,7 +44,7 @@ std::string function(const derive::Kernel& k, const print_cpp::Names& names) {
     arguments.push_back("[[maybe_unused]] const Params& p = {}");
     if (!k.flag.is_zero()) arguments.push_back("bool* singular = nullptr");
     const std::string head = (returns ? type(k.outputs[0]) : "void") + " " + k.name + "(";
-    std::string out = "// " + k.summary + ".\ntemplate <class S = double>\n" + head;
+    std::string out = "// " + k.summary + ".\n// " + opt::ops_summary(opt::count_ops(k)) + "\ntemplate <class S = double>\n" + head;
     for (std::size_t i = 0; i < arguments.size(); ++i)
         out += (i ? fmt::format(",\n{:{}}", "", head.size()) : "") + arguments[i];
     out += ") noexcept {\n    using std::atan2;\n    using std::cos;\n    using std::sin;\n    using std::sqrt;\n";
