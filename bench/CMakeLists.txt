@@ -1,0 +1,24 @@
+# Timings, not tests: kingen_bench (Google Benchmark) and kingen_callgrind_driver (for scripts/bench_callgrind.sh)
+# compare the generated UR5 and Panda kernels with KDL, kingen's runtime and the n × sincos floor.
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+kingen_add_kinematics(bench_ur5_kinematics SPEC ${PROJECT_SOURCE_DIR}/specs/ur5.yaml)
+kingen_add_kinematics(bench_panda_kinematics SPEC ${PROJECT_SOURCE_DIR}/specs/panda.yaml)
+
+foreach(program kingen_bench kingen_callgrind_driver)
+  if(program STREQUAL kingen_bench)
+    add_executable(${program} bench_kernels.cpp)
+  else()
+    add_executable(${program} callgrind_driver.cpp)
+  endif()
+  target_include_directories(${program} PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(${program} PRIVATE bench_ur5_kinematics bench_panda_kinematics kingen_generator
+                                           benchmark::benchmark ${orocos_kdl_LIBRARIES})
+  # Eigen's alignment as the runtime and generator libraries were compiled (without -march): rt::Model and rt::Data
+  # cross that boundary, and AVX would otherwise raise the alignment of their fixed-size members.
+  target_compile_definitions(${program} PRIVATE KINGEN_SPECS_DIR="${PROJECT_SOURCE_DIR}/specs" EIGEN_MAX_ALIGN_BYTES=16
+                                                EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+  # AVX-512 off: its frequency drop would skew the comparison on machines that have it.
+  target_compile_options(${program} PRIVATE -O3 -march=native -mno-avx512f -Wall -Wextra)
+endforeach()

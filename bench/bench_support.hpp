@@ -1,0 +1,153 @@
+// What bench/ times, shared by the Google Benchmark program and the callgrind driver: the generated UR5 and Panda
+// kernels, KDL chains from the makers' DH tables (as tests/kernels/test_kdl.cpp builds them), kingen's runtime,
+// and the n × sincos floor, each consuming every output entry into an accumulator.
+#pragma once
+
+#include "panda.hpp"
+#include "ur5.hpp"
+
+#include "kingen/model/build.hpp"
+#include "kingen/model/to_runtime.hpp"
+
+#include <kingen/rt/data.hpp>
+#include <kingen/rt/forward_kinematics.hpp>
+#include <kingen/rt/jacobian.hpp>
+
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jacobian.hpp>
+#include <kdl/jntarray.hpp>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace kingen::bench {
+
+constexpr double pi = EIGEN_PI;
+constexpr int table_size = 1024;  // configurations, cycled through
+
+// UR5, standard DH: Rz(q) Tz(d) Tx(a) Rx(alpha) per joint.
+inline KDL::Chain ur5_chain() {
+    const double a[] = {0, -0.425, -0.39225, 0, 0, 0};
+    const double d[] = {0.089159, 0, 0, 0.10915, 0.09465, 0.0823};
+    const double alpha[] = {pi / 2, 0, 0, pi / 2, -pi / 2, 0};
+    KDL::Chain chain;
+    for (int i = 0; i < 6; ++i)
+        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(a[i], alpha[i], d[i], 0)));
+    return chain;
+}
+
+// Panda, modified DH: Rx(alpha) Tx(a) as a fixed segment, then Rz(q) Tz(d); the flange Tz(0.107).
+inline KDL::Chain panda_chain() {
+    const double a[] = {0, 0, 0, 0.0825, -0.0825, 0, 0.088};
+    const double d[] = {0.333, 0, 0.316, 0, 0.384, 0, 0};
+    const double alpha[] = {0, -pi / 2, pi / 2, pi / 2, -pi / 2, pi / 2, pi / 2};
+    KDL::Chain chain;
+    for (int i = 0; i < 7; ++i) {
+        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), KDL::Frame::DH_Craig1989(a[i], alpha[i], 0, 0)));
+        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(0, 0, d[i]))));
+    }
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), KDL::Frame(KDL::Vector(0, 0, 0.107))));
+    return chain;
+}
+
+template <int N>
+std::vector<Eigen::Matrix<double, N, 1>> configurations(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> angle(-pi, pi);
+    std::vector<Eigen::Matrix<double, N, 1>> out(table_size);
+    for (auto& q : out)
+        for (int i = 0; i < N; ++i) q[i] = angle(rng);
+    return out;
+}
+
+// One robot: its configurations in every form the contenders take, and their workspaces, allocated once.
+template <int N>
+struct Fixture {
+    std::vector<Eigen::Matrix<double, N, 1>> q;
+    std::vector<Eigen::VectorXd> qx;
+    std::vector<KDL::JntArray> qk;
+    KDL::Chain chain;
+    KDL::ChainFkSolverPos_recursive fk;
+    KDL::ChainJntToJacSolver jac;
+    KDL::Frame frame;
+    KDL::Jacobian kdl_jacobian;
+    rt::Model model;
+    rt::Data data;
+    int tip;
+    rt::Jacobian J;
+
+    Fixture(const KDL::Chain& c, const std::string& spec, const std::string& tip_frame, unsigned seed)
+        : q(configurations<N>(seed)), chain(c), fk(chain), jac(chain), kdl_jacobian(N),
+          model(load_runtime(spec)), data(model), J(6, N) {
+        for (const auto& x : q) {
+            qx.emplace_back(x);
+            KDL::JntArray k(N);
+            k.data = x;
+            qk.push_back(k);
+        }
+        tip = model::load(spec).frame_index(tip_frame);
+    }
+
+    static rt::Model load_runtime(const std::string& spec) {
+        const model::Model m = model::load(spec);
+        return model::to_runtime(m, model::parameter_values(m));
+    }
+};
+
+// The contenders, one call each on configuration i, returning the sum of every output entry.
+template <int N>
+double sincos_floor(const Eigen::Matrix<double, N, 1>& q) {
+    double sum = 0;
+    for (int j = 0; j < N; ++j) sum += std::sin(q[j]) + std::cos(q[j]);  // GCC fuses the pair into one sincos
+    return sum;
+}
+
+inline double ur5_pose(const Eigen::Matrix<double, 6, 1>& q) { return ur5::pose_tool0(q).sum(); }
+inline double ur5_pose_and_jacobian(const Eigen::Matrix<double, 6, 1>& q) {
+    Eigen::Matrix4d H;
+    Eigen::Matrix<double, 6, 6> J;
+    ur5::pose_and_jacobian_tool0(q, H, J);
+    return H.sum() + J.sum();
+}
+inline double panda_pose(const Eigen::Matrix<double, 7, 1>& q) { return panda::pose_flange(q).sum(); }
+inline double panda_pose_and_jacobian(const Eigen::Matrix<double, 7, 1>& q) {
+    Eigen::Matrix4d H;
+    Eigen::Matrix<double, 6, 7> J;
+    panda::pose_and_jacobian_flange(q, H, J);
+    return H.sum() + J.sum();
+}
+
+template <int N>
+double kdl_pose(Fixture<N>& f, int i) {
+    f.fk.JntToCart(f.qk[i], f.frame);
+    double sum = f.frame.p.x() + f.frame.p.y() + f.frame.p.z();
+    for (double m : f.frame.M.data) sum += m;
+    return sum;
+}
+
+template <int N>
+double kdl_jacobian(Fixture<N>& f, int i) {
+    f.jac.JntToJac(f.qk[i], f.kdl_jacobian);
+    return f.kdl_jacobian.data.sum();
+}
+
+template <int N>
+double runtime_pose(Fixture<N>& f, int i) {
+    rt::forward_kinematics(f.model, f.data, f.qx[i]);
+    return f.data.poses[f.tip].sum();
+}
+
+template <int N>
+double runtime_pose_and_jacobian(Fixture<N>& f, int i) {
+    rt::frame_jacobian(f.model, f.data, f.qx[i], f.tip, f.J);  // forward kinematics first, into data
+    return f.data.poses[f.tip].sum() + f.J.sum();
+}
+
+}  // namespace kingen::bench
