@@ -1,29 +1,100 @@
-# kingen_add_kinematics(<target> SPEC <file.yaml> [OUTPUT_DIR <dir>])
-# Generates <name>.hpp from the spec at build time (again whenever the spec or kingen changes) and defines
-# <target>, an INTERFACE library that puts the header on the include path and links Eigen.
+# kingen_add_kinematics(<target> SPEC <file.yaml> [OUTPUT_DIR <dir>] [OPTIONS <flag>...])
+#
+# Generates <name>.hpp from the spec at build time (again whenever the spec or the kingen executable
+# changes) and defines <target>, an INTERFACE library that puts the header on the include path, links
+# Eigen3::Eigen, requires C++17 and defines KINGEN_GENERATED_FORMAT to the header format this kingen
+# writes: a header from an incompatible kingen then fails to compile, asking to be regenerated.
+# OPTIONS are passed to `kingen generate` verbatim. OUTPUT_DIR defaults to
+# ${CMAKE_CURRENT_BINARY_DIR}/<target>.
+#
+# The same file serves three uses: this repository's own build, a project that includes kingen with
+# add_subdirectory() or FetchContent (both use the kingen::kingen alias of the built executable), and the
+# installed package (kingenConfig.cmake sets KINGEN_GENERATED_FORMAT and imports kingen::kingen).
+
+set(_kingen_version_header "${CMAKE_CURRENT_LIST_DIR}/../generator/kingen/version.hpp")
+if(EXISTS "${_kingen_version_header}")
+  # A source tree: the format is the one generator/kingen/version.hpp states.
+  file(STRINGS "${_kingen_version_header}" _kingen_format_line
+       REGEX "^[ \t]*inline[ \t]+constexpr[ \t]+int[ \t]+generated_format[ \t]*=[ \t]*[0-9]+[ \t]*;")
+  list(LENGTH _kingen_format_line _kingen_format_lines)  # file(STRINGS) escapes the ';' as '\;'
+  if(NOT _kingen_format_lines EQUAL 1 OR NOT _kingen_format_line MATCHES "generated_format[ \t]*=[ \t]*([0-9]+)")
+    message(FATAL_ERROR "KingenGenerate.cmake: expected one 'inline constexpr int generated_format = N;' "
+                        "in ${_kingen_version_header}")
+  endif()
+  set(KINGEN_GENERATED_FORMAT "${CMAKE_MATCH_1}")
+  # Reconfigure when the format changes.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_kingen_version_header}")
+  unset(_kingen_format_line)
+  unset(_kingen_format_lines)
+elseif(NOT KINGEN_GENERATED_FORMAT MATCHES "^[0-9]+$")
+  # The installed package: kingenConfig.cmake sets it before including this file.
+  message(FATAL_ERROR "KingenGenerate.cmake: KINGEN_GENERATED_FORMAT is not set; use find_package(kingen) "
+                      "or add kingen's source tree")
+endif()
+unset(_kingen_version_header)
+# Global, so that the function sees it from any directory, also that of a project including kingen with
+# add_subdirectory() (which does not see kingen's directory variables).
+set_property(GLOBAL PROPERTY KINGEN_GENERATED_FORMAT "${KINGEN_GENERATED_FORMAT}")
+
 function(kingen_add_kinematics target)
-  cmake_parse_arguments(ARG "" "SPEC;OUTPUT_DIR" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "SPEC;OUTPUT_DIR" "OPTIONS" ${ARGN})
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "kingen_add_kinematics(${target}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
   if(NOT ARG_SPEC)
     message(FATAL_ERROR "kingen_add_kinematics(${target}): SPEC is required")
   endif()
+  if(NOT TARGET kingen::kingen)
+    message(FATAL_ERROR "kingen_add_kinematics(${target}): no kingen::kingen target; "
+                        "use find_package(kingen) or add kingen's source tree first")
+  endif()
   get_filename_component(spec "${ARG_SPEC}" ABSOLUTE)
+  if(NOT EXISTS "${spec}")
+    message(FATAL_ERROR "kingen_add_kinematics(${target}): no spec ${spec}")
+  endif()
   if(NOT ARG_OUTPUT_DIR)
     set(ARG_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/${target}")
   endif()
+  get_filename_component(output_dir "${ARG_OUTPUT_DIR}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
   # The header is named after the spec's `name:`, which the spec states on a line of its own.
   file(STRINGS "${spec}" name_line REGEX "^name:")
   string(REGEX REPLACE "^name:[ \t]*([A-Za-z_][A-Za-z0-9_]*).*$" "\\1" name "${name_line}")
+  if(NOT name MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
+    message(FATAL_ERROR "kingen_add_kinematics(${target}): ${spec} has no 'name: <identifier>' line")
+  endif()
+  # A renamed chain renames the header: configure again when the spec changes.
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${spec}")
-  set(header "${ARG_OUTPUT_DIR}/${name}.hpp")
+  get_property(format GLOBAL PROPERTY KINGEN_GENERATED_FORMAT)
+
+  set(header "${output_dir}/${name}.hpp")
+  # kingen writes into a directory of the target's own; the header is copied only when its content changed,
+  # and the stamp records the run. So a spec edit or a new kingen that leaves the output as it was rebuilds
+  # no dependent (the byproduct keeps its time stamp; Ninja restats it).
+  set(work_dir "${CMAKE_CURRENT_BINARY_DIR}/${target}.kingen")
+  set(stamp "${work_dir}/${name}.stamp")
   add_custom_command(
-    OUTPUT "${header}"
-    COMMAND kingen::kingen generate "${spec}" -o "${ARG_OUTPUT_DIR}"
-    DEPENDS "${spec}" kingen::kingen
+    OUTPUT "${stamp}"
+    BYPRODUCTS "${header}"
+    COMMAND kingen::kingen generate "${spec}" -o "${work_dir}" ${ARG_OPTIONS}
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${output_dir}"
+    COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${work_dir}/${name}.hpp" "${header}"
+    COMMAND "${CMAKE_COMMAND}" -E touch "${stamp}"
+    # The target name orders the build in-tree; the file makes an imported (installed) kingen a
+    # dependency too.
+    DEPENDS "${spec}" kingen::kingen "$<TARGET_FILE:kingen::kingen>"
     COMMENT "kingen: generating ${name}.hpp"
     VERBATIM)
-  add_custom_target(${target}_generate DEPENDS "${header}")
+  add_custom_target(${target}_generate DEPENDS "${stamp}")
+
+  if(NOT TARGET Eigen3::Eigen)
+    # Imported targets are visible only in the directory that found them: find Eigen here too.
+    find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  endif()
   add_library(${target} INTERFACE)
+  # Dependencies of an interface library are followed by the targets that link it.
   add_dependencies(${target} ${target}_generate)
-  target_include_directories(${target} INTERFACE "${ARG_OUTPUT_DIR}")
+  target_include_directories(${target} INTERFACE "${output_dir}")
   target_link_libraries(${target} INTERFACE Eigen3::Eigen)
+  target_compile_features(${target} INTERFACE cxx_std_17)
+  target_compile_definitions(${target} INTERFACE KINGEN_GENERATED_FORMAT=${format})
 endfunction()

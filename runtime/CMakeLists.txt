@@ -14,3 +14,13 @@ target_compile_features(kingen_runtime PUBLIC cxx_std_17)
 target_compile_options(kingen_runtime PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra>)
 # Controllers are often shared-library plugins, which can only link position-independent code.
 set_target_properties(kingen_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Installed as kingen::runtime (see cmake/KingenPackage.cmake): the library and every public header.
+set_target_properties(kingen_runtime PROPERTIES EXPORT_NAME runtime)
+if(KINGEN_INSTALL)
+  install(TARGETS kingen_runtime EXPORT kingenTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()
