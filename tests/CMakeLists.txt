@@ -8,6 +8,7 @@ target_link_libraries(kingen_catch_main PUBLIC Catch2::Catch2)
 add_subdirectory(runtime)
 add_subdirectory(generator)
 add_subdirectory(kernels)
+add_subdirectory(ik)
 
 add_test(NAME generated_is_fresh
          COMMAND ${CMAKE_COMMAND} -DKINGEN=$<TARGET_FILE:kingen> -DSPECS=${PROJECT_SOURCE_DIR}/specs

@@ -1,0 +1,12 @@
+# ik_tests: the runtime's IK solvers (kingen/rt/ik.hpp) on kernels generated at build time from the UR5 and
+# Panda specs through kingen_add_kinematics, as a controller would build them.
+kingen_add_kinematics(ik_ur5_kinematics SPEC ${PROJECT_SOURCE_DIR}/specs/ur5.yaml)
+kingen_add_kinematics(ik_panda_kinematics SPEC ${PROJECT_SOURCE_DIR}/specs/panda.yaml)
+
+add_executable(ik_tests test_ik_generated.cpp ${PROJECT_SOURCE_DIR}/tests/runtime/allocation_counter.cpp)
+target_include_directories(ik_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)  # allocation_counter.hpp
+target_link_libraries(ik_tests PRIVATE ik_ur5_kinematics ik_panda_kinematics kingen::runtime kingen_catch_main)
+target_compile_options(ik_tests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra>)
+# The allocation test counts malloc calls from the test's objects too (GNU ld, gold, lld).
+target_link_options(ik_tests PRIVATE LINKER:--wrap=malloc)
+catch_discover_tests(ik_tests)
