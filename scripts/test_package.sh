@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Tests kingen as a controller project uses it, from a finished build (default build/, or $1):
+#  1. installs it into a temporary prefix;
+#  2. configures, builds and tests examples/ur5_controller against that prefix alone, as its own project
+#     (find_package(kingen), kingen_add_kinematics, kingen::runtime), and runs the controller;
+#  3. checks that the kernels are regenerated when the spec or the installed kingen changes, and that a
+#     build with nothing changed does nothing;
+#  4. configures examples/subproject (kingen through add_subdirectory) and checks its build plan (building
+#     it would build kingen a second time).
+# Exits non-zero at the first failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+build=$(realpath "${1:-${KINGEN_BUILD_DIR:-build}}")
+work=$(mktemp -d "${TMPDIR:-/tmp}/kingen-package.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+fail() { echo "test_package: FAILED: $*" >&2; exit 1; }
+
+echo "== install into $prefix"
+cmake --install "$build" --prefix "$prefix" >"$work/install.log"
+for f in bin/kingen lib/cmake/kingen/kingenConfig.cmake lib/cmake/kingen/kingenConfigVersion.cmake \
+         lib/cmake/kingen/kingenTargets.cmake lib/cmake/kingen/KingenGenerate.cmake \
+         include/kingen/rt/ik.hpp lib/libkingen_runtime.a; do
+  [ -e "$prefix/$f" ] || fail "the install lacks $f"
+done
+"$prefix/bin/kingen" --help >/dev/null || fail "the installed kingen does not run"
+
+echo "== examples/ur5_controller against the installed package"
+cp specs/ur5.yaml "$work/ur5.yaml"  # a copy of the spec, so that step 3 can touch it
+ext=$work/ur5_controller
+cmake -S examples/ur5_controller -B "$ext" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" -DUR5_SPEC="$work/ur5.yaml" \
+      >"$work/configure.log" || { cat "$work/configure.log"; fail "configuring the example"; }
+grep -qx "kingen_DIR:PATH=$prefix/lib/cmake/kingen" "$ext/CMakeCache.txt" ||
+  fail "find_package(kingen) did not find the package in $prefix: $(grep kingen_DIR "$ext/CMakeCache.txt")"
+cmake --build "$ext" --parallel "$(nproc)" >"$work/build.log" || { cat "$work/build.log"; fail "building the example"; }
+ctest --test-dir "$ext" --output-on-failure || fail "the example's tests"
+"$ext/ur5_controller"
+"$ext/ur5_controller_no_allocation"
+
+echo "== regeneration"
+rebuild() { cmake --build "$ext" >"$work/rebuild.log" 2>&1 || { cat "$work/rebuild.log"; fail "rebuilding"; }; }
+rebuild
+grep -q "no work to do" "$work/rebuild.log" || { cat "$work/rebuild.log"; fail "a build with nothing changed did work"; }
+for changed in "$work/ur5.yaml" "$prefix/bin/kingen"; do
+  sleep 1 && touch "$changed"  # a coarse file system time stamp must move
+  rebuild
+  grep -q "kingen: generating ur5.hpp" "$work/rebuild.log" || { cat "$work/rebuild.log"; fail "touching $changed did not regenerate"; }
+  # The header came out the same: nothing is recompiled.
+  ! grep -q "Building CXX" "$work/rebuild.log" || { cat "$work/rebuild.log"; fail "an unchanged header recompiled"; }
+  echo "touching ${changed#"$work"/} regenerates ur5.hpp (unchanged, so nothing recompiles)"
+done
+
+echo "== examples/subproject: kingen through add_subdirectory (configure and build plan)"
+sub=$work/subproject
+cmake -S examples/subproject -B "$sub" -G Ninja >"$work/sub.log" || { cat "$work/sub.log"; fail "configuring the subproject"; }
+ninja -C "$sub" -t commands ur5_controller >"$work/sub-plan.log"
+for step in "-o kingen/generator/kingen " "kingen/generator/kingen generate $root/specs/ur5.yaml" \
+            "-DKINGEN_GENERATED_FORMAT=[0-9]* .*ur5_controller.cpp" "libkingen_runtime.a" "-o ur5_controller "; do
+  grep -q -- "$step" "$work/sub-plan.log" || { cat "$work/sub-plan.log"; fail "the subproject's plan lacks '$step'"; }
+done
+echo "the subproject builds kingen, generates ur5.hpp, builds the runtime and links the controller"
+echo "test_package: OK"
