@@ -204,7 +204,7 @@ private:
             throw Error(table.convention.where, "DH convention must be 'standard' or 'modified', not '" +
                                                     table.convention.value + "'");
         if (const auto p = optional(node, "parent", "'dh'")) table.parent = *p;
-        else table.parent = {"world", table.where};
+        else table.parent = {"world", table.where, {}};
         const YAML::Node rows = node["rows"];
         if (!rows) fail(node, "'dh' needs 'rows'");
         require_sequence(rows, "'rows' of 'dh'");
