@@ -45,7 +45,7 @@ public:
                 where.verbatim = true;
             }
         }
-        return {node.Scalar(), where};
+        return {node.Scalar(), where, {}};
     }
 
     // A literal or folded block scalar: its lines follow the indicator, each stripped of the indentation,
