@@ -1,4 +1,4 @@
-// Shared by the kernel tests: seeded random joint configurations and worst-case deviation tracking.
+// Shared by the kernel tests: seeded random joint configurations and rates, and worst-case deviation tracking.
 #pragma once
 
 #include "kingen/model/model.hpp"
@@ -42,6 +42,24 @@ public:
 private:
     std::mt19937 rng_;
     std::vector<std::uniform_real_distribution<double>> ranges_;
+};
+
+// Joint rates uniform in [-1, 1] (rad/s or m/s), seeded apart from the configurations so that drawing rates
+// leaves every check's configurations the same.
+class RateSampler {
+public:
+    explicit RateSampler(int dof) : rng_(20240612), dof_(dof) {}
+
+    Eigen::VectorXd operator()() {
+        Eigen::VectorXd qdot(dof_);
+        for (Eigen::Index i = 0; i < dof_; ++i) qdot[i] = range_(rng_);
+        return qdot;
+    }
+
+private:
+    std::mt19937 rng_;
+    std::uniform_real_distribution<double> range_{-1.0, 1.0};
+    Eigen::Index dof_;
 };
 
 // max |a - b| over all entries; infinity if either has a NaN or infinity, so those cannot pass.

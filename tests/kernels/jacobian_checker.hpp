@@ -1,0 +1,231 @@
+// Checks of one spec's Jacobian kernels (jacobian, body_jacobian, J̇q̇, the combined kernels), instantiated per spec
+// with joints by kernel_test.cpp.in; Kin as in kernel_checker.hpp. Float and AutoDiff values of these kernels are
+// covered there too, via for_each_kernel.
+#pragma once
+
+#include "kernel_checker.hpp"
+
+#include <kingen/rt/jacobian.hpp>
+#include <kingen/rt/jacobian_derivative.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace kingen::kernel_tests {
+
+// The Jacobian that derivatives of a placement imply, column j from dX/dq_j = derivative(j). For a pose
+// [dp; vee(dR Rᵀ)]: dR Rᵀ is skew (R Rᵀ = I), so ω is read off its antisymmetric part. For a position only the
+// v rows, the ones a point's position determines.
+template <int dof, class Derivative>
+Eigen::Matrix<double, 6, dof> implied_jacobian(const Eigen::Matrix4d& H, const Derivative& derivative) {
+    Eigen::Matrix<double, 6, dof> J;
+    for (int j = 0; j < dof; ++j) {
+        const Eigen::Matrix4d dH = derivative(j);
+        const Eigen::Matrix3d W = dH.topLeftCorner<3, 3>() * H.topLeftCorner<3, 3>().transpose();
+        J.col(j) << dH.topRightCorner<3, 1>(), (W(2, 1) - W(1, 2)) / 2, (W(0, 2) - W(2, 0)) / 2,
+            (W(1, 0) - W(0, 1)) / 2;
+    }
+    return J;
+}
+template <int dof, class Derivative>
+Eigen::Matrix<double, 3, dof> implied_jacobian(const Eigen::Vector3d&, const Derivative& derivative) {
+    Eigen::Matrix<double, 3, dof> J;
+    for (int j = 0; j < dof; ++j) J.col(j) = derivative(j);
+    return J;
+}
+
+// Name of one of a target's kernels, e.g. kernel_name("jacobian_", t) == "jacobian_tip".
+template <class Target>
+std::string kernel_name(const char* prefix, const Target& t) {
+    return prefix + std::string(t.name);
+}
+
+// The runtime's counterparts of one target's kernels.
+struct RuntimeTarget {
+    const rt::Model* model;
+    bool frame;
+    int index;
+
+    rt::Jacobian jacobian(const Eigen::VectorXd& q) const {
+        return frame ? rt::jacobian(*model, q, index) : rt::point_jacobian(*model, q, index);
+    }
+    rt::Jacobian body_jacobian(const Eigen::VectorXd& q) const {
+        return frame ? rt::body_jacobian(*model, q, index) : rt::point_body_jacobian(*model, q, index);
+    }
+    rt::Vector6d jacobian_dot_qdot(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const {
+        return frame ? rt::frame_jacobian_dot_qdot(*model, q, qdot, index)
+                     : rt::point_jacobian_dot_qdot(*model, q, qdot, index);
+    }
+};
+
+// The generated tables list exactly the model's Jacobian targets in its order, each with the kernels of its name,
+// and the per-target list (written from the same model) has each target under its kind.
+template <class Kin>
+void check_jacobian_tables(const std::string& spec) {
+    const model::Model m = load_model<Kin>(spec);
+    const auto& jacobians = Kin::template jacobians<double>();
+    const auto& dots = Kin::template jacobian_dots<double>();
+    REQUIRE(jacobians.size() == m.jacobians.size());
+    REQUIRE(dots.size() == m.jacobians.size());
+    std::size_t listed = 0;
+    for_each_target<Kin, double>([&](const auto& t, const auto&) {
+        const auto i = static_cast<std::size_t>(
+            std::find_if(jacobians.begin(), jacobians.end(), [&](const auto& k) { return k.target == t.name; }) -
+            jacobians.begin());
+        INFO("target " << t.name);
+        REQUIRE(i < jacobians.size());
+        CHECK(m.name_of(m.jacobians[i]) == t.name);
+        CHECK((m.jacobians[i].kind == model::Target::Kind::frame) == is_frame_target<decltype(t)>);
+        CHECK(jacobians[i].function == t.jacobian);
+        CHECK(dots[i].target == t.name);
+        CHECK(dots[i].function == t.jacobian_dot_qdot);
+        ++listed;
+    });
+    CHECK(listed == m.jacobians.size());
+}
+
+// jacobian, body_jacobian and J̇q̇ equal the runtime's (written independently of the generator) on the same model.
+template <class Kin>
+void check_jacobians_against_runtime(const std::string& spec) {
+    const model::Model m = load_model<Kin>(spec);
+    const rt::Model runtime = model::to_runtime(m, model::parameter_values(m));
+    std::vector<RuntimeTarget> counterparts;
+    for_each_target<Kin, double>([&](const auto& t, const auto&) {
+        constexpr bool frame = is_frame_target<decltype(t)>;
+        const int index = frame ? runtime.frame_index(t.name) : runtime.point_index(t.name);
+        INFO("target " << t.name);
+        REQUIRE(index >= 0);
+        counterparts.push_back({&runtime, frame, index});
+    });
+    ConfigurationSampler sample(m);
+    RateSampler rates(Kin::dof);
+    Worst world, body, dot;
+    for (int n = 0; n < configurations; ++n) {
+        const Eigen::VectorXd q = sample(), qdot = rates();
+        const Eigen::Matrix<double, Kin::dof, 1> qk = q, qdk = qdot;
+        const RuntimeTarget* r = counterparts.data();
+        for_each_target<Kin, double>([&](const auto& t, const auto&) {
+            world.update(deviation(t.jacobian(qk, {}), r->jacobian(q)), kernel_name("jacobian_", t), q);
+            if constexpr (is_frame_target<decltype(t)>)
+                body.update(deviation(t.body_jacobian(qk, {}), r->body_jacobian(q)), kernel_name("body_jacobian_", t),
+                            q);
+            dot.update(deviation(t.jacobian_dot_qdot(qk, qdk, {}), r->jacobian_dot_qdot(q, qdot)),
+                       kernel_name("jacobian_dot_qdot_", t), q);
+            ++r;
+        });
+    }
+    report("jacobian kernels vs runtime", world, 1e-12);
+    report("body_jacobian kernels vs runtime", body, 1e-12);
+    report("jacobian_dot_qdot kernels vs runtime", dot, 1e-12);
+}
+
+// Against the generated pose and position kernels alone: jacobian vs their central differences, body_jacobian vs
+// diag(Rᵀ, Rᵀ) jacobian, and J̇q̇ vs the central difference of jacobian along q̇, times q̇.
+// Step h = 1e-5, near the optimum (3 eps)^(1/3) for central differences: truncation h²/6 |X'''| ~ 2e-11 |X| and
+// rounding ~ eps |X| / h ~ 2e-11 |X| (lengths set both |X| and |X'''|), so relative to max(1, |X|) the error is
+// ~1e-10 (seen: up to 4e-10 for J̇q̇, whose rates add a factor |q̇|² <= dof). The tolerance 1e-7 leaves over two
+// orders of margin; a wrong sign, axis or lever arm is O(1). (h = 1e-6 would raise the rounding part tenfold.)
+template <class Kin>
+void check_jacobians_against_pose_kernels(const std::string& spec) {
+    constexpr int dof = Kin::dof;
+    using Q = Eigen::Matrix<double, dof, 1>;
+    constexpr double h = 1e-5;
+    const model::Model m = load_model<Kin>(spec);
+    ConfigurationSampler sample(m);
+    RateSampler rates(dof);
+    Worst jacobian, body, dot;
+    for (int n = 0; n < configurations; ++n) {
+        const Eigen::VectorXd q = sample();
+        const Q qk = q, qdot = rates();
+        for_each_target<Kin, double>([&](const auto& t, const auto&) {
+            const auto X = t.placement(qk, {});
+            const auto J = t.jacobian(qk, {});
+            const auto central = [&](int j) {
+                const Q step = h * Q::Unit(j);
+                return ((t.placement(qk + step, {}) - t.placement(qk - step, {})) / (2 * h)).eval();
+            };
+            const auto implied = implied_jacobian<dof>(X, central);
+            const double scale = std::max(1.0, X.cwiseAbs().maxCoeff());
+            jacobian.update(deviation(implied, J.topRows(implied.rows())) / scale, kernel_name("jacobian_", t), q);
+            if constexpr (is_frame_target<decltype(t)>) {
+                const Eigen::Matrix3d Rt = X.template topLeftCorner<3, 3>().transpose();
+                Eigen::Matrix<double, 6, dof> rotated;
+                rotated << Rt * J.template topRows<3>(), Rt * J.template bottomRows<3>();
+                body.update(deviation(t.body_jacobian(qk, {}), rotated), kernel_name("body_jacobian_", t), q);
+            }
+            const auto J_dot = ((t.jacobian(qk + h * qdot, {}) - t.jacobian(qk - h * qdot, {})) / (2 * h)).eval();
+            const double J_scale = std::max(1.0, J.cwiseAbs().maxCoeff());
+            dot.update(deviation(t.jacobian_dot_qdot(qk, qdot, {}), J_dot * qdot) / J_scale,
+                       kernel_name("jacobian_dot_qdot_", t), q);
+        });
+    }
+    report("jacobian vs central differences of the pose/position kernels, relative", jacobian, 1e-7);
+    report("body_jacobian vs diag(R^T, R^T) jacobian", body, 1e-12);
+    report("jacobian_dot_qdot vs central differences of jacobian along qdot, relative", dot, 1e-7);
+}
+
+// pose_and_jacobian_<F> / position_and_jacobian_<P> equal the separate kernels. Not bit for bit: the combined kernel
+// sums positions from the tip (suffix sums), so entries may differ by a few ulps; allowed: 4 eps relative to
+// max(1, |X|).
+template <class Kin>
+void check_combined_kernels(const std::string& spec) {
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    ConfigurationSampler sample(load_model<Kin>(spec));
+    Worst worst;
+    for (int n = 0; n < configurations; ++n) {
+        const Eigen::VectorXd q = sample();
+        const Eigen::Matrix<double, Kin::dof, 1> qk = q;
+        for_each_target<Kin, double>([&](const auto& t, const auto&) {
+            using Kernels = std::decay_t<decltype(t)>;
+            typename Kernels::Placement X;
+            typename Kernels::Jacobian J;
+            t.placement_and_jacobian(qk, X, J, {});
+            const auto separate = t.placement(qk, {});
+            const double scale = eps * std::max(1.0, separate.cwiseAbs().maxCoeff());
+            const char* const kind = Kernels::is_frame ? "pose_and_jacobian_" : "position_and_jacobian_";
+            worst.update(std::max(deviation(X, separate), deviation(J, t.jacobian(qk, {}))) / scale,
+                         kernel_name(kind, t), q);
+        });
+    }
+    report("combined kernels vs separate kernels, in eps relative to max(1, |X|)", worst, 4);
+}
+
+// With S = AutoDiffScalar (derivatives exact, no step): the derivative of the generated pose/position w.r.t. q
+// implies the generated Jacobian's columns, and sum_j dJ/dq_j qdot_j qdot equals the generated J̇q̇. Both are pure
+// rounding, hence 1e-12 relative to max(1, |X|) and max(1, |J|).
+template <class Kin>
+void check_autodiff_jacobians(const std::string& spec) {
+    constexpr int dof = Kin::dof;
+    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, dof, 1>>;
+    ConfigurationSampler sample(load_model<Kin>(spec));
+    RateSampler rates(dof);
+    Worst columns, dot;
+    for (int n = 0; n < configurations; ++n) {
+        const Eigen::VectorXd q = sample();
+        const Eigen::Matrix<double, dof, 1> qk = q, qdot = rates();
+        Eigen::Matrix<AD, dof, 1> qa;
+        for (int j = 0; j < dof; ++j) qa[j] = AD(qk[j], dof, j);
+        const auto value = [](const AD& x) { return x.value(); };
+        for_each_target<Kin, AD>([&](const auto& t, const auto& reference) {
+            const auto Xa = t.placement(qa, {});
+            const auto X = Xa.unaryExpr(value).eval();
+            const auto J = reference.jacobian(qk, {});
+            const auto implied = implied_jacobian<dof>(
+                X, [&](int j) { return Xa.unaryExpr([j](const AD& x) { return x.derivatives()[j]; }).eval(); });
+            columns.update(deviation(implied, J.topRows(implied.rows())) / std::max(1.0, X.cwiseAbs().maxCoeff()),
+                           kernel_name("d pose/position d q vs jacobian_", t), q);
+            const auto J_dot =
+                t.jacobian(qa, {}).unaryExpr([&](const AD& x) { return x.derivatives().dot(qdot); }).eval();
+            dot.update(deviation(reference.jacobian_dot_qdot(qk, qdot, {}), J_dot * qdot) /
+                           std::max(1.0, J.cwiseAbs().maxCoeff()),
+                       kernel_name("jacobian_dot_qdot_", t), q);
+        });
+    }
+    report("AutoDiff derivatives of the pose/position kernels vs jacobian, relative", columns, 1e-12);
+    report("AutoDiff sum_j dJ/dq_j qdot_j qdot vs jacobian_dot_qdot, relative", dot, 1e-12);
+}
+
+}  // namespace kingen::kernel_tests
