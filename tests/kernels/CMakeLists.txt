@@ -1,6 +1,6 @@
 # kernel tests: freshly generated code for every spec against the runtime (double, float, AutoDiff), Jacobian
-# kernels also against differences and AutoDiff of the pose kernels, and the UR5 and Panda against KDL chains
-# built from the makers' DH tables.
+# kernels also against differences and AutoDiff of the pose kernels and two by-hand closed forms, and the UR5 and
+# Panda against KDL chains built from the makers' DH tables.
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(targets_dir ${CMAKE_CURRENT_BINARY_DIR}/targets)
 
@@ -30,9 +30,10 @@ foreach(spec IN LISTS specs)
   list(APPEND spec_kinematics kernels_${NAME})
 endforeach()
 
-add_executable(kernel_tests ${spec_tests})
+add_executable(kernel_tests ${spec_tests} test_closed_forms.cpp)
 target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${targets_dir})
 target_link_libraries(kernel_tests PRIVATE ${spec_kinematics} kingen_generator kingen_catch_main)
+target_compile_definitions(kernel_tests PRIVATE KINGEN_SPECS_DIR="${PROJECT_SOURCE_DIR}/specs")
 target_compile_options(kernel_tests PRIVATE -Wall -Wextra)
 # Every spec's test parses the same heavy headers (GiNaC through the model, Eigen, Catch): parse them once.
 target_precompile_headers(kernel_tests PRIVATE <catch2/catch.hpp> <Eigen/Core> <unsupported/Eigen/AutoDiff>
