@@ -1,17 +1,13 @@
 #include "kingen/derive/differentiate.hpp"
 
+#include "kingen/derive/constant.hpp"
+
 #include <map>
-#include <set>
 
 namespace kingen::derive {
 namespace {
 
 using ExMap = std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less>;
-
-void collect_symbols(const GiNaC::ex& e, std::set<GiNaC::ex, GiNaC::ex_is_less>& out) {
-    if (GiNaC::is_a<GiNaC::symbol>(e)) out.insert(e);
-    for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
-}
 
 bool is_function(const GiNaC::ex& e, const char* name) {
     return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
@@ -19,7 +15,7 @@ bool is_function(const GiNaC::ex& e, const char* name) {
 
 // d value = Σ over its symbols σ of ∂value/∂σ · dσ.
 GiNaC::ex chain_rule(const GiNaC::ex& value, const ExMap& derivatives) {
-    std::set<GiNaC::ex, GiNaC::ex_is_less> symbols;
+    SymbolSet symbols;
     collect_symbols(value, symbols);
     GiNaC::ex sum = 0;
     for (const GiNaC::ex& s : symbols)

@@ -1,18 +1,11 @@
 #include "kingen/opt/dead_code.hpp"
 
-#include <set>
+#include "kingen/derive/constant.hpp"
 
 namespace kingen::opt {
-namespace {
 
-using SymbolSet = std::set<GiNaC::ex, GiNaC::ex_is_less>;
-
-void collect_symbols(const GiNaC::ex& e, SymbolSet& out) {
-    if (GiNaC::is_a<GiNaC::symbol>(e)) out.insert(e);
-    for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
-}
-
-}  // namespace
+using derive::collect_symbols;
+using derive::SymbolSet;
 
 derive::Kernel remove_dead_code(derive::Kernel kernel) {
     SymbolSet live;
