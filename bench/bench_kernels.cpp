@@ -22,49 +22,32 @@ kb::Fixture<7>& panda_fixture() {
     return f;
 }
 
-// Calls `body(i)` on configuration i = 0, 1, ..., 1023, 0, ... and keeps the sum of its results alive.
-template <class Body>
-void cycle(benchmark::State& state, Body body) {
-    double sum = 0;
+// Calls contender(f, o, i) on configuration i = 0, 1, ..., 1023, 0, ...; the stores into o stay observable.
+template <int n, class Contender>
+void cycle(benchmark::State& state, kb::Fixture<n>& f, Contender contender) {
+    kb::Outputs<n> o;
+    benchmark::DoNotOptimize(&o);
     int i = 0;
     for (auto _ : state) {
-        sum += body(i);
+        contender(f, o, i);
+        benchmark::ClobberMemory();
         i = (i + 1) & (kb::table_size - 1);
-        benchmark::DoNotOptimize(sum);
     }
 }
 
-template <int n>
-void fixture_benchmarks(const std::string& robot, kb::Fixture<n>& (*fixture)(),
-                        double (*pose)(const Eigen::Matrix<double, n, 1>&), double (*both)(const Eigen::Matrix<double, n, 1>&)) {
-    benchmark::RegisterBenchmark((robot + "/sincos_floor").c_str(), [fixture](benchmark::State& s) {
-        auto& f = fixture();
-        cycle(s, [&](int i) { return kb::sincos_floor<n>(f.q[i]); });
-    });
-    benchmark::RegisterBenchmark((robot + "/generated_pose").c_str(), [fixture, pose](benchmark::State& s) {
-        auto& f = fixture();
-        cycle(s, [&](int i) { return pose(f.q[i]); });
-    });
-    benchmark::RegisterBenchmark((robot + "/generated_pose_and_jacobian").c_str(), [fixture, both](benchmark::State& s) {
-        auto& f = fixture();
-        cycle(s, [&](int i) { return both(f.q[i]); });
-    });
-    benchmark::RegisterBenchmark((robot + "/kdl_JntToCart").c_str(), [fixture](benchmark::State& s) {
-        auto& f = fixture();
-        cycle(s, [&](int i) { return kb::kdl_pose<n>(f, i); });
-    });
-    benchmark::RegisterBenchmark((robot + "/kdl_JntToJac").c_str(), [fixture](benchmark::State& s) {
-        auto& f = fixture();
-        cycle(s, [&](int i) { return kb::kdl_jacobian<n>(f, i); });
-    });
-    benchmark::RegisterBenchmark((robot + "/runtime_forward_kinematics").c_str(), [fixture](benchmark::State& s) {
-        auto& f = fixture();
-        cycle(s, [&](int i) { return kb::runtime_pose<n>(f, i); });
-    });
-    benchmark::RegisterBenchmark((robot + "/runtime_frame_jacobian").c_str(), [fixture](benchmark::State& s) {
-        auto& f = fixture();
-        cycle(s, [&](int i) { return kb::runtime_pose_and_jacobian<n>(f, i); });
-    });
+template <int n, auto pose, auto both>
+void fixture_benchmarks(const std::string& robot, kb::Fixture<n>& (*fixture)()) {
+    const auto add = [&](const std::string& name, auto contender) {
+        benchmark::RegisterBenchmark((robot + "/" + name).c_str(),
+                                     [fixture, contender](benchmark::State& s) { cycle(s, fixture(), contender); });
+    };
+    add("sincos_floor", [](auto& f, auto& o, int i) { kb::sincos_floor(f, o, i); });
+    add("generated_pose", [](auto& f, auto& o, int i) { pose(f, o, i); });
+    add("generated_pose_and_jacobian", [](auto& f, auto& o, int i) { both(f, o, i); });
+    add("kdl_JntToCart", [](auto& f, auto& o, int i) { kb::kdl_pose(f, o, i); });
+    add("kdl_JntToJac", [](auto& f, auto& o, int i) { kb::kdl_jacobian(f, o, i); });
+    add("runtime_forward_kinematics", [](auto& f, auto& o, int i) { kb::runtime_pose(f, o, i); });
+    add("runtime_frame_jacobian", [](auto& f, auto& o, int i) { kb::runtime_pose_and_jacobian(f, o, i); });
 }
 
 // The console output, plus each benchmark's CPU time kept for the ratio table.
@@ -97,8 +80,8 @@ private:
 }  // namespace
 
 int main(int argc, char** argv) {
-    fixture_benchmarks("ur5", &ur5_fixture, &kb::ur5_pose, &kb::ur5_pose_and_jacobian);
-    fixture_benchmarks("panda", &panda_fixture, &kb::panda_pose, &kb::panda_pose_and_jacobian);
+    fixture_benchmarks<6, kb::ur5_pose, kb::ur5_pose_and_jacobian>("ur5", &ur5_fixture);
+    fixture_benchmarks<7, kb::panda_pose, kb::panda_pose_and_jacobian>("panda", &panda_fixture);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     RatioReporter reporter;

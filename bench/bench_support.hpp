@@ -1,6 +1,6 @@
 // What bench/ times, shared by the Google Benchmark program and the callgrind driver: the generated UR5 and Panda
 // kernels, KDL chains from the makers' DH tables (as tests/kernels/test_kdl.cpp builds them), kingen's runtime,
-// and the n × sincos floor, each consuming every output entry into an accumulator.
+// and the n × sincos floor, each writing its outputs to memory.
 #pragma once
 
 #include "panda.hpp"
@@ -101,53 +101,44 @@ struct Fixture {
     }
 };
 
-// The contenders, one call each on configuration i, returning the sum of every output entry.
+// What the contenders write, one set per robot. Every output lands in memory and nothing is summed afterwards, so
+// that a count is the contender's own work (the loops make the stores observable with benchmark::ClobberMemory).
 template <int N>
-double sincos_floor(const Eigen::Matrix<double, N, 1>& q) {
-    double sum = 0;
-    for (int j = 0; j < N; ++j) sum += std::sin(q[j]) + std::cos(q[j]);  // GCC fuses the pair into one sincos
-    return sum;
-}
-
-inline double ur5_pose(const Eigen::Matrix<double, 6, 1>& q) { return ur5::pose_tool0(q).sum(); }
-inline double ur5_pose_and_jacobian(const Eigen::Matrix<double, 6, 1>& q) {
+struct Outputs {
     Eigen::Matrix4d H;
-    Eigen::Matrix<double, 6, 6> J;
-    ur5::pose_and_jacobian_tool0(q, H, J);
-    return H.sum() + J.sum();
+    Eigen::Matrix<double, 6, N> J;
+    double sine[N], cosine[N];
+};
+
+// The contenders, one call each on configuration i of fixture f, writing into o.
+template <int N>
+void sincos_floor(Fixture<N>& f, Outputs<N>& o, int i) {
+    for (int j = 0; j < N; ++j) {
+        const double x = f.q[i][j];  // one argument, so that GCC fuses the pair into one sincos call
+        o.sine[j] = std::sin(x);
+        o.cosine[j] = std::cos(x);
+    }
 }
-inline double panda_pose(const Eigen::Matrix<double, 7, 1>& q) { return panda::pose_flange(q).sum(); }
-inline double panda_pose_and_jacobian(const Eigen::Matrix<double, 7, 1>& q) {
-    Eigen::Matrix4d H;
-    Eigen::Matrix<double, 6, 7> J;
-    panda::pose_and_jacobian_flange(q, H, J);
-    return H.sum() + J.sum();
+
+inline void ur5_pose(Fixture<6>& f, Outputs<6>& o, int i) { o.H = ur5::pose_tool0(f.q[i]); }
+inline void ur5_pose_and_jacobian(Fixture<6>& f, Outputs<6>& o, int i) { ur5::pose_and_jacobian_tool0(f.q[i], o.H, o.J); }
+inline void panda_pose(Fixture<7>& f, Outputs<7>& o, int i) { o.H = panda::pose_flange(f.q[i]); }
+inline void panda_pose_and_jacobian(Fixture<7>& f, Outputs<7>& o, int i) {
+    panda::pose_and_jacobian_flange(f.q[i], o.H, o.J);
 }
 
 template <int N>
-double kdl_pose(Fixture<N>& f, int i) {
-    f.fk.JntToCart(f.qk[i], f.frame);
-    double sum = f.frame.p.x() + f.frame.p.y() + f.frame.p.z();
-    for (double m : f.frame.M.data) sum += m;
-    return sum;
-}
+void kdl_pose(Fixture<N>& f, Outputs<N>&, int i) { f.fk.JntToCart(f.qk[i], f.frame); }
 
 template <int N>
-double kdl_jacobian(Fixture<N>& f, int i) {
-    f.jac.JntToJac(f.qk[i], f.kdl_jacobian);
-    return f.kdl_jacobian.data.sum();
-}
+void kdl_jacobian(Fixture<N>& f, Outputs<N>&, int i) { f.jac.JntToJac(f.qk[i], f.kdl_jacobian); }
 
 template <int N>
-double runtime_pose(Fixture<N>& f, int i) {
-    rt::forward_kinematics(f.model, f.data, f.qx[i]);
-    return f.data.poses[f.tip].sum();
-}
+void runtime_pose(Fixture<N>& f, Outputs<N>&, int i) { rt::forward_kinematics(f.model, f.data, f.qx[i]); }
 
 template <int N>
-double runtime_pose_and_jacobian(Fixture<N>& f, int i) {
+void runtime_pose_and_jacobian(Fixture<N>& f, Outputs<N>&, int i) {
     rt::frame_jacobian(f.model, f.data, f.qx[i], f.tip, f.J);  // forward kinematics first, into data
-    return f.data.poses[f.tip].sum() + f.J.sum();
 }
 
 }  // namespace kingen::bench

@@ -14,16 +14,34 @@ namespace kb = kingen::bench;
 
 namespace {
 
-template <class Body>
-double run(long calls, Body body) {
-    double sum = 0;
+// Calls contender(f, o, i) over the configuration table, `calls` times; the stores into o stay observable.
+template <int N, class Contender>
+void run(long calls, kb::Fixture<N>& f, kb::Outputs<N>& o, Contender contender) {
+    benchmark::DoNotOptimize(&o);
     int i = 0;
     for (long n = 0; n < calls; ++n) {
-        sum += body(i);
+        contender(f, o, i);
+        benchmark::ClobberMemory();
         i = (i + 1) & (kb::table_size - 1);
-        benchmark::DoNotOptimize(sum);
     }
-    return sum;
+}
+
+template <int N, auto pose, auto both>
+bool run_robot(const std::string& kernel, const std::string& robot, long calls, kb::Fixture<N>& f) {
+    kb::Outputs<N> o;
+    // The contenders are called inline, as in bench_kernels, so that each loop is compiled as the benchmark's is.
+    const auto inlined = [&](auto contender) { run(calls, f, o, contender); };
+    if (kernel == robot + "_floor") inlined([](auto& f, auto& o, int i) { kb::sincos_floor(f, o, i); });
+    else if (kernel == robot + "_pose") inlined([](auto& f, auto& o, int i) { pose(f, o, i); });
+    else if (kernel == robot + "_pose_and_jacobian") inlined([](auto& f, auto& o, int i) { both(f, o, i); });
+    else if (kernel == robot + "_kdl_pose") inlined([](auto& f, auto& o, int i) { kb::kdl_pose(f, o, i); });
+    else if (kernel == robot + "_kdl_jacobian") inlined([](auto& f, auto& o, int i) { kb::kdl_jacobian(f, o, i); });
+    else if (kernel == robot + "_runtime_pose") inlined([](auto& f, auto& o, int i) { kb::runtime_pose(f, o, i); });
+    else if (kernel == robot + "_runtime_jacobian")
+        inlined([](auto& f, auto& o, int i) { kb::runtime_pose_and_jacobian(f, o, i); });
+    else if (kernel == "baseline") inlined([](auto&, auto&, int) {});
+    else return false;
+    return true;
 }
 
 }  // namespace
@@ -37,27 +55,10 @@ int main(int argc, char** argv) {
     const long calls = std::atol(argv[2]);
     kb::Fixture<6> ur5(kb::ur5_chain(), KINGEN_SPECS_DIR "/ur5.yaml", "tool0", 1);
     kb::Fixture<7> panda(kb::panda_chain(), KINGEN_SPECS_DIR "/panda.yaml", "flange", 2);
-    double sum = 0;
-    // The contenders are called inline, as in bench_kernels, so that each loop is compiled as the benchmark's is.
-    if (kernel == "baseline") sum = run(calls, [&](int i) { return ur5.q[i][0]; });
-    else if (kernel == "ur5_floor") sum = run(calls, [&](int i) { return kb::sincos_floor<6>(ur5.q[i]); });
-    else if (kernel == "ur5_pose") sum = run(calls, [&](int i) { return kb::ur5_pose(ur5.q[i]); });
-    else if (kernel == "ur5_pose_and_jacobian") sum = run(calls, [&](int i) { return kb::ur5_pose_and_jacobian(ur5.q[i]); });
-    else if (kernel == "ur5_kdl_pose") sum = run(calls, [&](int i) { return kb::kdl_pose<6>(ur5, i); });
-    else if (kernel == "ur5_kdl_jacobian") sum = run(calls, [&](int i) { return kb::kdl_jacobian<6>(ur5, i); });
-    else if (kernel == "ur5_runtime_pose") sum = run(calls, [&](int i) { return kb::runtime_pose<6>(ur5, i); });
-    else if (kernel == "ur5_runtime_jacobian") sum = run(calls, [&](int i) { return kb::runtime_pose_and_jacobian<6>(ur5, i); });
-    else if (kernel == "panda_floor") sum = run(calls, [&](int i) { return kb::sincos_floor<7>(panda.q[i]); });
-    else if (kernel == "panda_pose") sum = run(calls, [&](int i) { return kb::panda_pose(panda.q[i]); });
-    else if (kernel == "panda_pose_and_jacobian") sum = run(calls, [&](int i) { return kb::panda_pose_and_jacobian(panda.q[i]); });
-    else if (kernel == "panda_kdl_pose") sum = run(calls, [&](int i) { return kb::kdl_pose<7>(panda, i); });
-    else if (kernel == "panda_kdl_jacobian") sum = run(calls, [&](int i) { return kb::kdl_jacobian<7>(panda, i); });
-    else if (kernel == "panda_runtime_pose") sum = run(calls, [&](int i) { return kb::runtime_pose<7>(panda, i); });
-    else if (kernel == "panda_runtime_jacobian") sum = run(calls, [&](int i) { return kb::runtime_pose_and_jacobian<7>(panda, i); });
-    else {
+    if (!run_robot<6, kb::ur5_pose, kb::ur5_pose_and_jacobian>(kernel, "ur5", calls, ur5) &&
+        !run_robot<7, kb::panda_pose, kb::panda_pose_and_jacobian>(kernel, "panda", calls, panda)) {
         std::fprintf(stderr, "unknown kernel %s\n", kernel.c_str());
         return 2;
     }
-    std::printf("%.17g\n", sum);
     return 0;
 }

@@ -58,10 +58,10 @@ Eigen::Matrix<S, 4, 4> pose_fore([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t2 = S(p.l1)*s0;
     const S c3 = cos(q[1]);
     const S s3 = sin(q[1]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
     Eigen::Matrix<S, 4, 4> H;
     H << c3, -s3, S(0), t1,
          s3, c3, S(0), t2,
@@ -81,10 +81,10 @@ Eigen::Matrix<S, 4, 4> pose_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t2 = S(p.l1)*s0;
     const S c3 = cos(q[1]);
     const S s3 = sin(q[1]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
     const S t4 = c3*S(p.l2);
     const S t5 = t1 + t4;
     const S t6 = S(p.l2)*s3;
@@ -122,10 +122,10 @@ Eigen::Matrix<S, 6, dof> jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, d
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t2 = S(p.l1)*s0;
     const S c3 = cos(q[1]);
     const S s3 = sin(q[1]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
     const S t4 = c3*S(p.l2);
     const S t5 = t1 + t4;
     const S t6 = S(p.l2)*s3;
@@ -153,10 +153,10 @@ Eigen::Matrix<S, 6, dof> body_jacobian_hand([[maybe_unused]] const Eigen::Matrix
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t2 = S(p.l1)*s0;
     const S c3 = cos(q[1]);
     const S s3 = sin(q[1]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
     const S t4 = c3*S(p.l2);
     const S t5 = t1 + t4;
     const S t6 = S(p.l2)*s3;
@@ -205,10 +205,10 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hand([[maybe_unused]] const Eigen::Matr
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t2 = S(p.l1)*s0;
     const S c3 = cos(q[1]);
     const S s3 = sin(q[1]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
     const S t4 = c3*S(p.l2);
     const S t6 = S(p.l2)*s3;
     const S t8 = -qd[0]*t2;
@@ -242,10 +242,10 @@ void pose_and_jacobian_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t2 = S(p.l1)*s0;
     const S c3 = cos(q[1]);
     const S s3 = sin(q[1]);
+    const S t1 = c0*S(p.l1);
+    const S t2 = S(p.l1)*s0;
     const S t4 = c3*S(p.l2);
     const S t5 = t1 + t4;
     const S t6 = S(p.l2)*s3;

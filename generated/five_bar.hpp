@@ -67,11 +67,11 @@ Eigen::Matrix<S, 4, 4> pose_left_distal([[maybe_unused]] const Eigen::Matrix<S, 
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
+    const S c4 = cos(q[0] + q[2]);
+    const S s4 = sin(q[0] + q[2]);
     const S t1 = c0*S(p.l1);
     const S t2 = t1 - S(p.d);
     const S t3 = S(p.l1)*s0;
-    const S c4 = cos(q[0] + q[2]);
-    const S s4 = sin(q[0] + q[2]);
     Eigen::Matrix<S, 4, 4> H;
     H << c4, -s4, S(0), t2,
          s4, c4, S(0), t3,
@@ -110,11 +110,11 @@ Eigen::Matrix<S, 4, 4> pose_right_distal([[maybe_unused]] const Eigen::Matrix<S,
     using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
+    const S c4 = cos(q[1] + q[3]);
+    const S s4 = sin(q[1] + q[3]);
     const S t1 = c0*S(p.l1);
     const S t2 = S(p.d) + t1;
     const S t3 = S(p.l1)*s0;
-    const S c4 = cos(q[1] + q[3]);
-    const S s4 = sin(q[1] + q[3]);
     Eigen::Matrix<S, 4, 4> H;
     H << c4, -s4, S(0), t2,
          s4, c4, S(0), t3,
@@ -134,11 +134,11 @@ Eigen::Matrix<S, 3, 1> position_tip_left([[maybe_unused]] const Eigen::Matrix<S,
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
+    const S c4 = cos(q[0] + q[2]);
+    const S s4 = sin(q[0] + q[2]);
     const S t1 = c0*S(p.l1);
     const S t2 = t1 - S(p.d);
     const S t3 = S(p.l1)*s0;
-    const S c4 = cos(q[0] + q[2]);
-    const S s4 = sin(q[0] + q[2]);
     const S t5 = c4*S(p.l2);
     const S t6 = t2 + t5;
     const S t7 = S(p.l2)*s4;
@@ -161,11 +161,11 @@ Eigen::Matrix<S, 3, 1> position_tip_right([[maybe_unused]] const Eigen::Matrix<S
     using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
+    const S c4 = cos(q[1] + q[3]);
+    const S s4 = sin(q[1] + q[3]);
     const S t1 = c0*S(p.l1);
     const S t2 = S(p.d) + t1;
     const S t3 = S(p.l1)*s0;
-    const S c4 = cos(q[1] + q[3]);
-    const S s4 = sin(q[1] + q[3]);
     const S t5 = c4*S(p.l2);
     const S t6 = t2 + t5;
     const S t7 = S(p.l2)*s4;
@@ -211,10 +211,10 @@ Eigen::Matrix<S, 6, dof> body_jacobian_left_distal([[maybe_unused]] const Eigen:
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t3 = S(p.l1)*s0;
     const S c4 = cos(q[0] + q[2]);
     const S s4 = sin(q[0] + q[2]);
+    const S t1 = c0*S(p.l1);
+    const S t3 = S(p.l1)*s0;
     const S t5 = -c4*t3 + s4*t1;
     const S t6 = c4*t1 + s4*t3;
     Eigen::Matrix<S, 6, dof> J;
@@ -268,11 +268,11 @@ void pose_and_jacobian_left_distal([[maybe_unused]] const Eigen::Matrix<S, dof, 
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
+    const S c4 = cos(q[0] + q[2]);
+    const S s4 = sin(q[0] + q[2]);
     const S t1 = c0*S(p.l1);
     const S t2 = t1 - S(p.d);
     const S t3 = S(p.l1)*s0;
-    const S c4 = cos(q[0] + q[2]);
-    const S s4 = sin(q[0] + q[2]);
     H << c4, -s4, S(0), t2,
          s4, c4, S(0), t3,
          S(0), S(0), S(1), S(0),
@@ -319,10 +319,10 @@ Eigen::Matrix<S, 6, dof> body_jacobian_right_distal([[maybe_unused]] const Eigen
     using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
-    const S t1 = c0*S(p.l1);
-    const S t3 = S(p.l1)*s0;
     const S c4 = cos(q[1] + q[3]);
     const S s4 = sin(q[1] + q[3]);
+    const S t1 = c0*S(p.l1);
+    const S t3 = S(p.l1)*s0;
     const S t5 = -c4*t3 + s4*t1;
     const S t6 = c4*t1 + s4*t3;
     Eigen::Matrix<S, 6, dof> J;
@@ -376,11 +376,11 @@ void pose_and_jacobian_right_distal([[maybe_unused]] const Eigen::Matrix<S, dof,
     using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
+    const S c4 = cos(q[1] + q[3]);
+    const S s4 = sin(q[1] + q[3]);
     const S t1 = c0*S(p.l1);
     const S t2 = S(p.d) + t1;
     const S t3 = S(p.l1)*s0;
-    const S c4 = cos(q[1] + q[3]);
-    const S s4 = sin(q[1] + q[3]);
     H << c4, -s4, S(0), t2,
          s4, c4, S(0), t3,
          S(0), S(0), S(1), S(0),
@@ -404,10 +404,10 @@ Eigen::Matrix<S, 6, dof> jacobian_tip_left([[maybe_unused]] const Eigen::Matrix<
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t3 = S(p.l1)*s0;
     const S c4 = cos(q[0] + q[2]);
     const S s4 = sin(q[0] + q[2]);
+    const S t1 = c0*S(p.l1);
+    const S t3 = S(p.l1)*s0;
     const S t5 = c4*S(p.l2);
     const S t7 = S(p.l2)*s4;
     const S t8 = t3 + t7;
@@ -434,10 +434,10 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip_left([[maybe_unused]] const Eigen::
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t3 = S(p.l1)*s0;
     const S c4 = cos(q[0] + q[2]);
     const S s4 = sin(q[0] + q[2]);
+    const S t1 = c0*S(p.l1);
+    const S t3 = S(p.l1)*s0;
     const S t5 = c4*S(p.l2);
     const S t7 = S(p.l2)*s4;
     const S t9 = -qd[0]*t3;
@@ -472,10 +472,10 @@ void position_and_jacobian_tip_left([[maybe_unused]] const Eigen::Matrix<S, dof,
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t3 = S(p.l1)*s0;
     const S c4 = cos(q[0] + q[2]);
     const S s4 = sin(q[0] + q[2]);
+    const S t1 = c0*S(p.l1);
+    const S t3 = S(p.l1)*s0;
     const S t5 = c4*S(p.l2);
     const S t7 = S(p.l2)*s4;
     const S t8 = t3 + t7;
@@ -503,10 +503,10 @@ Eigen::Matrix<S, 6, dof> jacobian_tip_right([[maybe_unused]] const Eigen::Matrix
     using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
-    const S t1 = c0*S(p.l1);
-    const S t3 = S(p.l1)*s0;
     const S c4 = cos(q[1] + q[3]);
     const S s4 = sin(q[1] + q[3]);
+    const S t1 = c0*S(p.l1);
+    const S t3 = S(p.l1)*s0;
     const S t5 = c4*S(p.l2);
     const S t7 = S(p.l2)*s4;
     const S t8 = t3 + t7;
@@ -533,10 +533,10 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip_right([[maybe_unused]] const Eigen:
     using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
-    const S t1 = c0*S(p.l1);
-    const S t3 = S(p.l1)*s0;
     const S c4 = cos(q[1] + q[3]);
     const S s4 = sin(q[1] + q[3]);
+    const S t1 = c0*S(p.l1);
+    const S t3 = S(p.l1)*s0;
     const S t5 = c4*S(p.l2);
     const S t7 = S(p.l2)*s4;
     const S t9 = -qd[1]*t3;
@@ -571,10 +571,10 @@ void position_and_jacobian_tip_right([[maybe_unused]] const Eigen::Matrix<S, dof
     using std::sqrt;
     const S c0 = cos(q[1]);
     const S s0 = sin(q[1]);
-    const S t1 = c0*S(p.l1);
-    const S t3 = S(p.l1)*s0;
     const S c4 = cos(q[1] + q[3]);
     const S s4 = sin(q[1] + q[3]);
+    const S t1 = c0*S(p.l1);
+    const S t3 = S(p.l1)*s0;
     const S t5 = c4*S(p.l2);
     const S t7 = S(p.l2)*s4;
     const S t8 = t3 + t7;
@@ -602,22 +602,22 @@ Eigen::Matrix<S, 2, 1> constraints([[maybe_unused]] const Eigen::Matrix<S, dof, 
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
+    const S c4 = cos(q[0] + q[2]);
+    const S s4 = sin(q[0] + q[2]);
+    const S c9 = cos(q[1]);
+    const S s9 = sin(q[1]);
+    const S c13 = cos(q[1] + q[3]);
+    const S s13 = sin(q[1] + q[3]);
     const S t1 = c0*S(p.l1);
     const S t2 = t1 - S(p.d);
     const S t3 = S(p.l1)*s0;
-    const S c4 = cos(q[0] + q[2]);
-    const S s4 = sin(q[0] + q[2]);
     const S t5 = c4*S(p.l2);
     const S t6 = t2 + t5;
     const S t7 = S(p.l2)*s4;
     const S t8 = t3 + t7;
-    const S c9 = cos(q[1]);
-    const S s9 = sin(q[1]);
     const S t10 = c9*S(p.l1);
     const S t11 = S(p.d) + t10;
     const S t12 = S(p.l1)*s9;
-    const S c13 = cos(q[1] + q[3]);
-    const S s13 = sin(q[1] + q[3]);
     const S t14 = c13*S(p.l2);
     const S t15 = t11 + t14;
     const S t16 = S(p.l2)*s13;
@@ -641,19 +641,19 @@ Eigen::Matrix<S, 2, dof> constraint_jacobian([[maybe_unused]] const Eigen::Matri
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = c0*S(p.l1);
-    const S t3 = S(p.l1)*s0;
     const S c4 = cos(q[0] + q[2]);
     const S s4 = sin(q[0] + q[2]);
+    const S c9 = cos(q[1]);
+    const S s9 = sin(q[1]);
+    const S c13 = cos(q[1] + q[3]);
+    const S s13 = sin(q[1] + q[3]);
+    const S t1 = c0*S(p.l1);
+    const S t3 = S(p.l1)*s0;
     const S t5 = c4*S(p.l2);
     const S t7 = S(p.l2)*s4;
     const S t8 = t3 + t7;
-    const S c9 = cos(q[1]);
-    const S s9 = sin(q[1]);
     const S t10 = c9*S(p.l1);
     const S t12 = S(p.l1)*s9;
-    const S c13 = cos(q[1] + q[3]);
-    const S s13 = sin(q[1] + q[3]);
     const S t14 = c13*S(p.l2);
     const S t16 = S(p.l2)*s13;
     const S t17 = t12 + t16;

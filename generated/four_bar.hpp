@@ -68,10 +68,10 @@ Eigen::Matrix<S, 4, 4> pose_B([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = S(p.a)*c0;
-    const S t2 = -S(p.a)*s0;
     const S c3 = cos(q[1] + q[0]);
     const S s3 = sin(q[1] + q[0]);
+    const S t1 = S(p.a)*c0;
+    const S t2 = -S(p.a)*s0;
     Eigen::Matrix<S, 4, 4> H;
     H << c3, S(0), s3, t1,
          S(0), S(1), S(0), S(0.1),
@@ -110,10 +110,10 @@ Eigen::Matrix<S, 3, 1> position_B_end([[maybe_unused]] const Eigen::Matrix<S, do
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = S(p.a)*c0;
-    const S t2 = -S(p.a)*s0;
     const S c3 = cos(q[1] + q[0]);
     const S s3 = sin(q[1] + q[0]);
+    const S t1 = S(p.a)*c0;
+    const S t2 = -S(p.a)*s0;
     const S t4 = S(p.b)*c3;
     const S t5 = t1 + t4;
     const S t6 = -S(p.b)*s3;
@@ -180,10 +180,10 @@ Eigen::Matrix<S, 6, dof> body_jacobian_B([[maybe_unused]] const Eigen::Matrix<S,
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = S(p.a)*c0;
-    const S t2 = -S(p.a)*s0;
     const S c3 = cos(q[1] + q[0]);
     const S s3 = sin(q[1] + q[0]);
+    const S t1 = S(p.a)*c0;
+    const S t2 = -S(p.a)*s0;
     const S t4 = c3*t2 + s3*t1;
     const S t5 = -c3*t1 + s3*t2;
     Eigen::Matrix<S, 6, dof> J;
@@ -237,10 +237,10 @@ void pose_and_jacobian_B([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = S(p.a)*c0;
-    const S t2 = -S(p.a)*s0;
     const S c3 = cos(q[1] + q[0]);
     const S s3 = sin(q[1] + q[0]);
+    const S t1 = S(p.a)*c0;
+    const S t2 = -S(p.a)*s0;
     H << c3, S(0), s3, t1,
          S(0), S(1), S(0), S(0.1),
          -s3, S(0), c3, t2,
@@ -347,10 +347,10 @@ Eigen::Matrix<S, 6, dof> jacobian_B_end([[maybe_unused]] const Eigen::Matrix<S, 
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = S(p.a)*c0;
-    const S t2 = -S(p.a)*s0;
     const S c3 = cos(q[1] + q[0]);
     const S s3 = sin(q[1] + q[0]);
+    const S t1 = S(p.a)*c0;
+    const S t2 = -S(p.a)*s0;
     const S t4 = S(p.b)*c3;
     const S t5 = t1 + t4;
     const S t6 = -S(p.b)*s3;
@@ -377,10 +377,10 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_B_end([[maybe_unused]] const Eigen::Mat
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = S(p.a)*c0;
-    const S t2 = -S(p.a)*s0;
     const S c3 = cos(q[1] + q[0]);
     const S s3 = sin(q[1] + q[0]);
+    const S t1 = S(p.a)*c0;
+    const S t2 = -S(p.a)*s0;
     const S t4 = S(p.b)*c3;
     const S t6 = -S(p.b)*s3;
     const S t8 = qd[0]*t2;
@@ -415,10 +415,10 @@ void position_and_jacobian_B_end([[maybe_unused]] const Eigen::Matrix<S, dof, 1>
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = S(p.a)*c0;
-    const S t2 = -S(p.a)*s0;
     const S c3 = cos(q[1] + q[0]);
     const S s3 = sin(q[1] + q[0]);
+    const S t1 = S(p.a)*c0;
+    const S t2 = -S(p.a)*s0;
     const S t4 = S(p.b)*c3;
     const S t5 = t1 + t4;
     const S t6 = -S(p.b)*s3;
@@ -523,16 +523,16 @@ Eigen::Matrix<S, 2, 1> constraints([[maybe_unused]] const Eigen::Matrix<S, dof, 
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = S(p.a)*c0;
-    const S t2 = -S(p.a)*s0;
     const S c3 = cos(q[1] + q[0]);
     const S s3 = sin(q[1] + q[0]);
+    const S c8 = cos(q[2]);
+    const S s8 = sin(q[2]);
+    const S t1 = S(p.a)*c0;
+    const S t2 = -S(p.a)*s0;
     const S t4 = S(p.b)*c3;
     const S t5 = t1 + t4;
     const S t6 = -S(p.b)*s3;
     const S t7 = t2 + t6;
-    const S c8 = cos(q[2]);
-    const S s8 = sin(q[2]);
     const S t9 = S(p.c)*c8;
     const S t10 = t9 - S(p.g);
     const S t11 = -S(p.c)*s8;
@@ -555,16 +555,16 @@ Eigen::Matrix<S, 2, dof> constraint_jacobian([[maybe_unused]] const Eigen::Matri
     using std::sqrt;
     const S c0 = cos(q[0]);
     const S s0 = sin(q[0]);
-    const S t1 = S(p.a)*c0;
-    const S t2 = -S(p.a)*s0;
     const S c3 = cos(q[1] + q[0]);
     const S s3 = sin(q[1] + q[0]);
+    const S c8 = cos(q[2]);
+    const S s8 = sin(q[2]);
+    const S t1 = S(p.a)*c0;
+    const S t2 = -S(p.a)*s0;
     const S t4 = S(p.b)*c3;
     const S t5 = t1 + t4;
     const S t6 = -S(p.b)*s3;
     const S t7 = t2 + t6;
-    const S c8 = cos(q[2]);
-    const S s8 = sin(q[2]);
     const S t9 = S(p.c)*c8;
     const S t11 = -S(p.c)*s8;
     Eigen::Matrix<S, 2, dof> Phi_q;

@@ -83,12 +83,12 @@ Eigen::Matrix<S, 4, 4> pose_link3([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
     const S t9 = S(0.316)*c1;
@@ -120,12 +120,14 @@ Eigen::Matrix<S, 4, 4> pose_link4([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
     const S t9 = S(0.316)*c1;
@@ -142,8 +144,6 @@ Eigen::Matrix<S, 4, 4> pose_link4([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t20 = t19 + t8;
     const S t21 = S(0.0825)*t13;
     const S t22 = t10 + t21;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
@@ -171,12 +171,16 @@ Eigen::Matrix<S, 4, 4> pose_link5([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
     const S t9 = S(0.316)*c1;
@@ -193,8 +197,6 @@ Eigen::Matrix<S, 4, 4> pose_link5([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t20 = t19 + t8;
     const S t21 = S(0.0825)*t13;
     const S t22 = t10 + t21;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
@@ -207,8 +209,6 @@ Eigen::Matrix<S, 4, 4> pose_link5([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t33 = t20 + t32;
     const S t34 = -S(0.0825)*t26;
     const S t35 = t22 + t34;
-    const S c36 = cos(q[4]);
-    const S s36 = sin(q[4]);
     const S t37 = S(0.384)*t27;
     const S t38 = t31 + t37;
     const S t39 = S(0.384)*t28;
@@ -242,12 +242,18 @@ Eigen::Matrix<S, 4, 4> pose_link6([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
     const S t9 = S(0.316)*c1;
@@ -264,8 +270,6 @@ Eigen::Matrix<S, 4, 4> pose_link6([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t20 = t19 + t8;
     const S t21 = S(0.0825)*t13;
     const S t22 = t10 + t21;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
@@ -278,8 +282,6 @@ Eigen::Matrix<S, 4, 4> pose_link6([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t33 = t20 + t32;
     const S t34 = -S(0.0825)*t26;
     const S t35 = t22 + t34;
-    const S c36 = cos(q[4]);
-    const S s36 = sin(q[4]);
     const S t37 = S(0.384)*t27;
     const S t38 = t31 + t37;
     const S t39 = S(0.384)*t28;
@@ -292,8 +294,6 @@ Eigen::Matrix<S, 4, 4> pose_link6([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t46 = c36*t14 - s36*t24;
     const S t47 = c36*t15 - s36*t25;
     const S t48 = c36*t16 - s36*t26;
-    const S c49 = cos(q[5]);
-    const S s49 = sin(q[5]);
     const S t50 = c49*t43 + s49*t27;
     const S t51 = c49*t44 + s49*t28;
     const S t52 = c49*t45 + s49*t29;
@@ -321,12 +321,20 @@ Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
     const S t9 = S(0.316)*c1;
@@ -343,8 +351,6 @@ Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t20 = t19 + t8;
     const S t21 = S(0.0825)*t13;
     const S t22 = t10 + t21;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
@@ -357,8 +363,6 @@ Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t33 = t20 + t32;
     const S t34 = -S(0.0825)*t26;
     const S t35 = t22 + t34;
-    const S c36 = cos(q[4]);
-    const S s36 = sin(q[4]);
     const S t37 = S(0.384)*t27;
     const S t38 = t31 + t37;
     const S t39 = S(0.384)*t28;
@@ -371,8 +375,6 @@ Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t46 = c36*t14 - s36*t24;
     const S t47 = c36*t15 - s36*t25;
     const S t48 = c36*t16 - s36*t26;
-    const S c49 = cos(q[5]);
-    const S s49 = sin(q[5]);
     const S t50 = c49*t43 + s49*t27;
     const S t51 = c49*t44 + s49*t28;
     const S t52 = c49*t45 + s49*t29;
@@ -385,8 +387,6 @@ Eigen::Matrix<S, 4, 4> pose_link7([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t59 = t40 + t58;
     const S t60 = S(0.088)*t52;
     const S t61 = t42 + t60;
-    const S c62 = cos(q[6]);
-    const S s62 = sin(q[6]);
     const S t63 = c62*t50 - s62*t46;
     const S t64 = c62*t51 - s62*t47;
     const S t65 = c62*t52 - s62*t48;
@@ -414,12 +414,20 @@ Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
     const S t9 = S(0.316)*c1;
@@ -436,8 +444,6 @@ Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 
     const S t20 = t19 + t8;
     const S t21 = S(0.0825)*t13;
     const S t22 = t10 + t21;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
@@ -450,8 +456,6 @@ Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 
     const S t33 = t20 + t32;
     const S t34 = -S(0.0825)*t26;
     const S t35 = t22 + t34;
-    const S c36 = cos(q[4]);
-    const S s36 = sin(q[4]);
     const S t37 = S(0.384)*t27;
     const S t38 = t31 + t37;
     const S t39 = S(0.384)*t28;
@@ -464,8 +468,6 @@ Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 
     const S t46 = c36*t14 - s36*t24;
     const S t47 = c36*t15 - s36*t25;
     const S t48 = c36*t16 - s36*t26;
-    const S c49 = cos(q[5]);
-    const S s49 = sin(q[5]);
     const S t50 = c49*t43 + s49*t27;
     const S t51 = c49*t44 + s49*t28;
     const S t52 = c49*t45 + s49*t29;
@@ -478,8 +480,6 @@ Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 
     const S t59 = t40 + t58;
     const S t60 = S(0.088)*t52;
     const S t61 = t42 + t60;
-    const S c62 = cos(q[6]);
-    const S s62 = sin(q[6]);
     const S t63 = -S(0.107)*t53;
     const S t64 = t57 + t63;
     const S t65 = -S(0.107)*t54;
@@ -501,7 +501,7 @@ Eigen::Matrix<S, 4, 4> pose_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'flange', world coordinates.
-// ops: 102 mul, 53 add, 0 div, 6 sincos, 91 temporaries
+// ops: 96 mul, 50 add, 0 div, 6 sincos, 88 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                          [[maybe_unused]] const Params& p = {}) noexcept {
@@ -513,12 +513,18 @@ Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S,
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
     const S t9 = S(0.316)*c1;
@@ -531,8 +537,6 @@ Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S,
     const S t17 = S(0.0825)*t11;
     const S t19 = S(0.0825)*t12;
     const S t21 = S(0.0825)*t13;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
@@ -542,8 +546,6 @@ Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S,
     const S t30 = -S(0.0825)*t24;
     const S t32 = -S(0.0825)*t25;
     const S t34 = -S(0.0825)*t26;
-    const S c36 = cos(q[4]);
-    const S s36 = sin(q[4]);
     const S t37 = S(0.384)*t27;
     const S t39 = S(0.384)*t28;
     const S t41 = S(0.384)*t29;
@@ -553,8 +555,6 @@ Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S,
     const S t46 = c36*t14 - s36*t24;
     const S t47 = c36*t15 - s36*t25;
     const S t48 = c36*t16 - s36*t26;
-    const S c49 = cos(q[5]);
-    const S s49 = sin(q[5]);
     const S t50 = c49*t43 + s49*t27;
     const S t51 = c49*t44 + s49*t28;
     const S t52 = c49*t45 + s49*t29;
@@ -567,43 +567,40 @@ Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S,
     const S t63 = -S(0.107)*t53;
     const S t65 = -S(0.107)*t54;
     const S t67 = -S(0.107)*t55;
-    const S t69 = -t54*t67 + t55*t65;
-    const S t70 = t53*t67 - t55*t63;
-    const S t71 = -t53*t65 + t54*t63;
-    const S t72 = t56 + t63;
-    const S t73 = t58 + t65;
-    const S t74 = t60 + t67;
-    const S t75 = -t47*t74 + t48*t73;
-    const S t76 = t46*t74 - t48*t72;
-    const S t77 = -t46*t73 + t47*t72;
-    const S t78 = t37 + t72;
-    const S t79 = t39 + t73;
-    const S t80 = t41 + t74;
-    const S t81 = t28*t80 - t29*t79;
-    const S t82 = -t27*t80 + t29*t78;
-    const S t83 = t27*t79 - t28*t78;
-    const S t84 = t30 + t78;
-    const S t85 = t32 + t79;
-    const S t86 = t34 + t80;
-    const S t87 = -t15*t86 + t16*t85;
-    const S t88 = t14*t86 - t16*t84;
-    const S t89 = -t14*t85 + t15*t84;
-    const S t90 = t17 + t84;
-    const S t91 = t19 + t85;
-    const S t92 = t21 + t86;
-    const S t93 = t7 + t90;
-    const S t94 = t8 + t91;
-    const S t95 = t9 + t92;
-    const S t96 = -c1*t94 - t5*t95;
-    const S t97 = c1*t93 + t4*t95;
-    const S t98 = -t4*t94 + t5*t93;
-    const S t99 = c0*t95;
-    const S t100 = s0*t95;
-    const S t101 = -c0*t93 - s0*t94;
+    const S t69 = t56 + t63;
+    const S t70 = t58 + t65;
+    const S t71 = t60 + t67;
+    const S t72 = -t47*t71 + t48*t70;
+    const S t73 = t46*t71 - t48*t69;
+    const S t74 = -t46*t70 + t47*t69;
+    const S t75 = t37 + t69;
+    const S t76 = t39 + t70;
+    const S t77 = t41 + t71;
+    const S t78 = t28*t71 - t29*t70;
+    const S t79 = -t27*t71 + t29*t69;
+    const S t80 = t27*t70 - t28*t69;
+    const S t81 = t30 + t75;
+    const S t82 = t32 + t76;
+    const S t83 = t34 + t77;
+    const S t84 = -t15*t83 + t16*t82;
+    const S t85 = t14*t83 - t16*t81;
+    const S t86 = -t14*t82 + t15*t81;
+    const S t87 = t17 + t81;
+    const S t88 = t19 + t82;
+    const S t89 = t21 + t83;
+    const S t90 = t7 + t87;
+    const S t91 = t8 + t88;
+    const S t92 = t89 + t9;
+    const S t93 = -c1*t88 - t5*t89;
+    const S t94 = c1*t87 + t4*t89;
+    const S t95 = -t4*t88 + t5*t87;
+    const S t96 = c0*t92;
+    const S t97 = s0*t92;
+    const S t98 = -c0*t90 - s0*t91;
     Eigen::Matrix<S, 6, dof> J;
-    J << -t94, t99, t96, t87, t81, t75, t69,
-         t93, t100, t97, t88, t82, t76, t70,
-         S(0), t101, t98, t89, t83, t77, t71,
+    J << -t91, t96, t93, t84, t78, t72, S(0),
+         t90, t97, t94, t85, t79, t73, S(0),
+         S(0), t98, t95, t86, t80, t74, S(0),
          S(0), -s0, -t4, -t14, t27, -t46, -t53,
          S(0), c0, -t5, -t15, t28, -t47, -t54,
          S(1), S(0), c1, -t16, t29, -t48, -t55;
@@ -611,7 +608,7 @@ Eigen::Matrix<S, 6, dof> jacobian_flange([[maybe_unused]] const Eigen::Matrix<S,
 }
 
 // the geometric Jacobian of frame 'flange' in its own coordinates.
-// ops: 225 mul, 131 add, 0 div, 7 sincos, 138 temporaries
+// ops: 210 mul, 122 add, 0 div, 7 sincos, 132 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
@@ -623,12 +620,20 @@ Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matr
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
     const S t9 = S(0.316)*c1;
@@ -641,8 +646,6 @@ Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matr
     const S t17 = S(0.0825)*t11;
     const S t19 = S(0.0825)*t12;
     const S t21 = S(0.0825)*t13;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
@@ -652,8 +655,6 @@ Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matr
     const S t30 = -S(0.0825)*t24;
     const S t32 = -S(0.0825)*t25;
     const S t34 = -S(0.0825)*t26;
-    const S c36 = cos(q[4]);
-    const S s36 = sin(q[4]);
     const S t37 = S(0.384)*t27;
     const S t39 = S(0.384)*t28;
     const S t41 = S(0.384)*t29;
@@ -663,8 +664,6 @@ Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matr
     const S t46 = c36*t14 - s36*t24;
     const S t47 = c36*t15 - s36*t25;
     const S t48 = c36*t16 - s36*t26;
-    const S c49 = cos(q[5]);
-    const S s49 = sin(q[5]);
     const S t50 = c49*t43 + s49*t27;
     const S t51 = c49*t44 + s49*t28;
     const S t52 = c49*t45 + s49*t29;
@@ -674,96 +673,88 @@ Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matr
     const S t56 = S(0.088)*t50;
     const S t58 = S(0.088)*t51;
     const S t60 = S(0.088)*t52;
-    const S c62 = cos(q[6]);
-    const S s62 = sin(q[6]);
     const S t63 = -S(0.107)*t53;
     const S t65 = -S(0.107)*t54;
     const S t67 = -S(0.107)*t55;
-    const S t69 = -t54*t67 + t55*t65;
-    const S t70 = t53*t67 - t55*t63;
-    const S t71 = -t53*t65 + t54*t63;
-    const S t72 = t56 + t63;
-    const S t73 = t58 + t65;
-    const S t74 = t60 + t67;
-    const S t75 = -t47*t74 + t48*t73;
-    const S t76 = t46*t74 - t48*t72;
-    const S t77 = -t46*t73 + t47*t72;
-    const S t78 = t37 + t72;
-    const S t79 = t39 + t73;
-    const S t80 = t41 + t74;
-    const S t81 = t28*t80 - t29*t79;
-    const S t82 = -t27*t80 + t29*t78;
-    const S t83 = t27*t79 - t28*t78;
-    const S t84 = t30 + t78;
-    const S t85 = t32 + t79;
-    const S t86 = t34 + t80;
-    const S t87 = -t15*t86 + t16*t85;
-    const S t88 = t14*t86 - t16*t84;
-    const S t89 = -t14*t85 + t15*t84;
-    const S t90 = t17 + t84;
-    const S t91 = t19 + t85;
-    const S t92 = t21 + t86;
-    const S t93 = t7 + t90;
-    const S t94 = t8 + t91;
-    const S t95 = t9 + t92;
-    const S t96 = -c1*t94 - t5*t95;
-    const S t97 = c1*t93 + t4*t95;
-    const S t98 = -t4*t94 + t5*t93;
-    const S t99 = c0*t95;
-    const S t100 = s0*t95;
-    const S t101 = -c0*t93 - s0*t94;
-    const S t103 = c62*t50 - s62*t46;
-    const S t104 = c62*t51 - s62*t47;
-    const S t105 = c62*t52 - s62*t48;
-    const S t106 = -c62*t46 - s62*t50;
-    const S t107 = -c62*t47 - s62*t51;
-    const S t108 = -c62*t48 - s62*t52;
-    const S t109 = -t103*t94 + t104*t93;
-    const S t110 = -t106*t94 + t107*t93;
-    const S t111 = t53*t94 - t54*t93;
-    const S t112 = t100*t104 + t101*t105 + t103*t99;
-    const S t113 = c0*t104 - s0*t103;
-    const S t114 = t100*t107 + t101*t108 + t106*t99;
-    const S t115 = c0*t107 - s0*t106;
-    const S t116 = -t100*t54 - t101*t55 - t53*t99;
-    const S t117 = -c0*t54 + s0*t53;
-    const S t118 = t103*t96 + t104*t97 + t105*t98;
-    const S t119 = c1*t105 - t103*t4 - t104*t5;
-    const S t120 = t106*t96 + t107*t97 + t108*t98;
-    const S t121 = c1*t108 - t106*t4 - t107*t5;
-    const S t122 = -t53*t96 - t54*t97 - t55*t98;
-    const S t123 = -c1*t55 + t4*t53 + t5*t54;
-    const S t124 = t103*t87 + t104*t88 + t105*t89;
-    const S t125 = -t103*t14 - t104*t15 - t105*t16;
-    const S t126 = t106*t87 + t107*t88 + t108*t89;
-    const S t127 = -t106*t14 - t107*t15 - t108*t16;
-    const S t128 = -t53*t87 - t54*t88 - t55*t89;
-    const S t129 = t14*t53 + t15*t54 + t16*t55;
-    const S t130 = t103*t81 + t104*t82 + t105*t83;
-    const S t131 = t103*t27 + t104*t28 + t105*t29;
-    const S t132 = t106*t81 + t107*t82 + t108*t83;
-    const S t133 = t106*t27 + t107*t28 + t108*t29;
-    const S t134 = -t53*t81 - t54*t82 - t55*t83;
-    const S t135 = -t27*t53 - t28*t54 - t29*t55;
-    const S t136 = t103*t75 + t104*t76 + t105*t77;
-    const S t137 = -t103*t46 - t104*t47 - t105*t48;
-    const S t138 = t106*t75 + t107*t76 + t108*t77;
-    const S t139 = -t106*t46 - t107*t47 - t108*t48;
-    const S t140 = -t53*t75 - t54*t76 - t55*t77;
-    const S t141 = t46*t53 + t47*t54 + t48*t55;
-    const S t142 = t103*t69 + t104*t70 + t105*t71;
-    const S t143 = -t103*t53 - t104*t54 - t105*t55;
-    const S t144 = t106*t69 + t107*t70 + t108*t71;
-    const S t145 = -t106*t53 - t107*t54 - t108*t55;
-    const S t146 = -t53*t69 - t54*t70 - t55*t71;
-    const S t147 = (t53*t53) + (t54*t54) + (t55*t55);
+    const S t69 = t56 + t63;
+    const S t70 = t58 + t65;
+    const S t71 = t60 + t67;
+    const S t72 = -t47*t71 + t48*t70;
+    const S t73 = t46*t71 - t48*t69;
+    const S t74 = -t46*t70 + t47*t69;
+    const S t75 = t37 + t69;
+    const S t76 = t39 + t70;
+    const S t77 = t41 + t71;
+    const S t78 = t28*t71 - t29*t70;
+    const S t79 = -t27*t71 + t29*t69;
+    const S t80 = t27*t70 - t28*t69;
+    const S t81 = t30 + t75;
+    const S t82 = t32 + t76;
+    const S t83 = t34 + t77;
+    const S t84 = -t15*t83 + t16*t82;
+    const S t85 = t14*t83 - t16*t81;
+    const S t86 = -t14*t82 + t15*t81;
+    const S t87 = t17 + t81;
+    const S t88 = t19 + t82;
+    const S t89 = t21 + t83;
+    const S t90 = t7 + t87;
+    const S t91 = t8 + t88;
+    const S t92 = t89 + t9;
+    const S t93 = -c1*t88 - t5*t89;
+    const S t94 = c1*t87 + t4*t89;
+    const S t95 = -t4*t88 + t5*t87;
+    const S t96 = c0*t92;
+    const S t97 = s0*t92;
+    const S t98 = -c0*t90 - s0*t91;
+    const S t100 = c62*t50 - s62*t46;
+    const S t101 = c62*t51 - s62*t47;
+    const S t102 = c62*t52 - s62*t48;
+    const S t103 = -c62*t46 - s62*t50;
+    const S t104 = -c62*t47 - s62*t51;
+    const S t105 = -c62*t48 - s62*t52;
+    const S t106 = -t100*t91 + t101*t90;
+    const S t107 = -t103*t91 + t104*t90;
+    const S t108 = t53*t91 - t54*t90;
+    const S t109 = t100*t96 + t101*t97 + t102*t98;
+    const S t110 = c0*t101 - s0*t100;
+    const S t111 = t103*t96 + t104*t97 + t105*t98;
+    const S t112 = c0*t104 - s0*t103;
+    const S t113 = -t53*t96 - t54*t97 - t55*t98;
+    const S t114 = -c0*t54 + s0*t53;
+    const S t115 = t100*t93 + t101*t94 + t102*t95;
+    const S t116 = c1*t102 - t100*t4 - t101*t5;
+    const S t117 = t103*t93 + t104*t94 + t105*t95;
+    const S t118 = c1*t105 - t103*t4 - t104*t5;
+    const S t119 = -t53*t93 - t54*t94 - t55*t95;
+    const S t120 = -c1*t55 + t4*t53 + t5*t54;
+    const S t121 = t100*t84 + t101*t85 + t102*t86;
+    const S t122 = -t100*t14 - t101*t15 - t102*t16;
+    const S t123 = t103*t84 + t104*t85 + t105*t86;
+    const S t124 = -t103*t14 - t104*t15 - t105*t16;
+    const S t125 = -t53*t84 - t54*t85 - t55*t86;
+    const S t126 = t14*t53 + t15*t54 + t16*t55;
+    const S t127 = t100*t78 + t101*t79 + t102*t80;
+    const S t128 = t100*t27 + t101*t28 + t102*t29;
+    const S t129 = t103*t78 + t104*t79 + t105*t80;
+    const S t130 = t103*t27 + t104*t28 + t105*t29;
+    const S t131 = -t53*t78 - t54*t79 - t55*t80;
+    const S t132 = -t27*t53 - t28*t54 - t29*t55;
+    const S t133 = t100*t72 + t101*t73 + t102*t74;
+    const S t134 = -t100*t46 - t101*t47 - t102*t48;
+    const S t135 = t103*t72 + t104*t73 + t105*t74;
+    const S t136 = -t103*t46 - t104*t47 - t105*t48;
+    const S t137 = -t53*t72 - t54*t73 - t55*t74;
+    const S t138 = t46*t53 + t47*t54 + t48*t55;
+    const S t139 = -t100*t53 - t101*t54 - t102*t55;
+    const S t140 = -t103*t53 - t104*t54 - t105*t55;
+    const S t141 = (t53*t53) + (t54*t54) + (t55*t55);
     Eigen::Matrix<S, 6, dof> J;
-    J << t109, t112, t118, t124, t130, t136, t142,
-         t110, t114, t120, t126, t132, t138, t144,
-         t111, t116, t122, t128, t134, t140, t146,
-         t105, t113, t119, t125, t131, t137, t143,
-         t108, t115, t121, t127, t133, t139, t145,
-         -t55, t117, t123, t129, t135, t141, t147;
+    J << t106, t109, t115, t121, t127, t133, S(0),
+         t107, t111, t117, t123, t129, t135, S(0),
+         t108, t113, t119, t125, t131, t137, S(0),
+         t102, t110, t116, t122, t128, t134, t139,
+         t105, t112, t118, t124, t130, t136, t140,
+         -t55, t114, t120, t126, t132, t138, t141;
     return J;
 }
 
@@ -781,12 +772,18 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange([[maybe_unused]] const Eigen::Ma
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
     const S t9 = S(0.316)*c1;
@@ -799,8 +796,6 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange([[maybe_unused]] const Eigen::Ma
     const S t17 = S(0.0825)*t11;
     const S t19 = S(0.0825)*t12;
     const S t21 = S(0.0825)*t13;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
@@ -810,8 +805,6 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange([[maybe_unused]] const Eigen::Ma
     const S t30 = -S(0.0825)*t24;
     const S t32 = -S(0.0825)*t25;
     const S t34 = -S(0.0825)*t26;
-    const S c36 = cos(q[4]);
-    const S s36 = sin(q[4]);
     const S t37 = S(0.384)*t27;
     const S t39 = S(0.384)*t28;
     const S t41 = S(0.384)*t29;
@@ -821,8 +814,6 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange([[maybe_unused]] const Eigen::Ma
     const S t46 = c36*t14 - s36*t24;
     const S t47 = c36*t15 - s36*t25;
     const S t48 = c36*t16 - s36*t26;
-    const S c49 = cos(q[5]);
-    const S s49 = sin(q[5]);
     const S t50 = c49*t43 + s49*t27;
     const S t51 = c49*t44 + s49*t28;
     const S t52 = c49*t45 + s49*t29;
@@ -916,7 +907,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange([[maybe_unused]] const Eigen::Ma
 }
 
 // the pose H and the Jacobian J of the origin of frame 'flange', sharing all work.
-// ops: 114 mul, 60 add, 0 div, 7 sincos, 100 temporaries
+// ops: 108 mul, 57 add, 0 div, 7 sincos, 97 temporaries
 template <class S = double>
 void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                               Eigen::Matrix<S, 4, 4>& H,
@@ -930,12 +921,20 @@ void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t7 = -S(0.316)*t4;
     const S t8 = -S(0.316)*t5;
     const S t9 = S(0.316)*c1;
@@ -948,8 +947,6 @@ void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q
     const S t17 = S(0.0825)*t11;
     const S t19 = S(0.0825)*t12;
     const S t21 = S(0.0825)*t13;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
@@ -959,8 +956,6 @@ void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q
     const S t30 = -S(0.0825)*t24;
     const S t32 = -S(0.0825)*t25;
     const S t34 = -S(0.0825)*t26;
-    const S c36 = cos(q[4]);
-    const S s36 = sin(q[4]);
     const S t37 = S(0.384)*t27;
     const S t39 = S(0.384)*t28;
     const S t41 = S(0.384)*t29;
@@ -970,8 +965,6 @@ void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q
     const S t46 = c36*t14 - s36*t24;
     const S t47 = c36*t15 - s36*t25;
     const S t48 = c36*t16 - s36*t26;
-    const S c49 = cos(q[5]);
-    const S s49 = sin(q[5]);
     const S t50 = c49*t43 + s49*t27;
     const S t51 = c49*t44 + s49*t28;
     const S t52 = c49*t45 + s49*t29;
@@ -981,58 +974,53 @@ void pose_and_jacobian_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q
     const S t56 = S(0.088)*t50;
     const S t58 = S(0.088)*t51;
     const S t60 = S(0.088)*t52;
-    const S c62 = cos(q[6]);
-    const S s62 = sin(q[6]);
     const S t63 = -S(0.107)*t53;
     const S t65 = -S(0.107)*t54;
     const S t67 = -S(0.107)*t55;
-    const S t69 = -t54*t67 + t55*t65;
-    const S t70 = t53*t67 - t55*t63;
-    const S t71 = -t53*t65 + t54*t63;
-    const S t72 = t56 + t63;
-    const S t73 = t58 + t65;
-    const S t74 = t60 + t67;
-    const S t75 = -t47*t74 + t48*t73;
-    const S t76 = t46*t74 - t48*t72;
-    const S t77 = -t46*t73 + t47*t72;
-    const S t78 = t37 + t72;
-    const S t79 = t39 + t73;
-    const S t80 = t41 + t74;
-    const S t81 = t28*t80 - t29*t79;
-    const S t82 = -t27*t80 + t29*t78;
-    const S t83 = t27*t79 - t28*t78;
-    const S t84 = t30 + t78;
-    const S t85 = t32 + t79;
-    const S t86 = t34 + t80;
-    const S t87 = -t15*t86 + t16*t85;
-    const S t88 = t14*t86 - t16*t84;
-    const S t89 = -t14*t85 + t15*t84;
-    const S t90 = t17 + t84;
-    const S t91 = t19 + t85;
-    const S t92 = t21 + t86;
-    const S t93 = t7 + t90;
-    const S t94 = t8 + t91;
-    const S t95 = t9 + t92;
-    const S t96 = -c1*t94 - t5*t95;
-    const S t97 = c1*t93 + t4*t95;
-    const S t98 = -t4*t94 + t5*t93;
-    const S t99 = c0*t95;
-    const S t100 = s0*t95;
-    const S t101 = -c0*t93 - s0*t94;
-    const S t102 = t95 + S(0.333);
-    const S t103 = c62*t50 - s62*t46;
-    const S t104 = c62*t51 - s62*t47;
-    const S t105 = c62*t52 - s62*t48;
-    const S t106 = -c62*t46 - s62*t50;
-    const S t107 = -c62*t47 - s62*t51;
-    const S t108 = -c62*t48 - s62*t52;
-    H << t103, t106, -t53, t93,
-         t104, t107, -t54, t94,
-         t105, t108, -t55, t102,
+    const S t69 = t56 + t63;
+    const S t70 = t58 + t65;
+    const S t71 = t60 + t67;
+    const S t72 = -t47*t71 + t48*t70;
+    const S t73 = t46*t71 - t48*t69;
+    const S t74 = -t46*t70 + t47*t69;
+    const S t75 = t37 + t69;
+    const S t76 = t39 + t70;
+    const S t77 = t41 + t71;
+    const S t78 = t28*t71 - t29*t70;
+    const S t79 = -t27*t71 + t29*t69;
+    const S t80 = t27*t70 - t28*t69;
+    const S t81 = t30 + t75;
+    const S t82 = t32 + t76;
+    const S t83 = t34 + t77;
+    const S t84 = -t15*t83 + t16*t82;
+    const S t85 = t14*t83 - t16*t81;
+    const S t86 = -t14*t82 + t15*t81;
+    const S t87 = t17 + t81;
+    const S t88 = t19 + t82;
+    const S t89 = t21 + t83;
+    const S t90 = t7 + t87;
+    const S t91 = t8 + t88;
+    const S t92 = t89 + t9;
+    const S t93 = -c1*t88 - t5*t89;
+    const S t94 = c1*t87 + t4*t89;
+    const S t95 = -t4*t88 + t5*t87;
+    const S t96 = c0*t92;
+    const S t97 = s0*t92;
+    const S t98 = -c0*t90 - s0*t91;
+    const S t99 = t92 + S(0.333);
+    const S t100 = c62*t50 - s62*t46;
+    const S t101 = c62*t51 - s62*t47;
+    const S t102 = c62*t52 - s62*t48;
+    const S t103 = -c62*t46 - s62*t50;
+    const S t104 = -c62*t47 - s62*t51;
+    const S t105 = -c62*t48 - s62*t52;
+    H << t100, t103, -t53, t90,
+         t101, t104, -t54, t91,
+         t102, t105, -t55, t99,
          S(0), S(0), S(0), S(1);
-    J << -t94, t99, t96, t87, t81, t75, t69,
-         t93, t100, t97, t88, t82, t76, t70,
-         S(0), t101, t98, t89, t83, t77, t71,
+    J << -t91, t96, t93, t84, t78, t72, S(0),
+         t90, t97, t94, t85, t79, t73, S(0),
+         S(0), t98, t95, t86, t80, t74, S(0),
          S(0), -s0, -t4, -t14, t27, -t46, -t53,
          S(0), c0, -t5, -t15, t28, -t47, -t54,
          S(1), S(0), c1, -t16, t29, -t48, -t55;
@@ -1052,44 +1040,44 @@ Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle([[maybe_unused]] const Eige
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t11 = c6*t2 - s0*s6;
     const S t12 = c0*s6 + c6*t3;
     const S t13 = -c6*s1;
     const S t14 = -c6*s0 - s6*t2;
     const S t15 = c0*c6 - s6*t3;
     const S t16 = s1*s6;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
     const S t27 = -c23*t4 - s23*t11;
     const S t28 = -c23*t5 - s23*t12;
     const S t29 = c1*c23 - s23*t13;
-    const S c36 = cos(q[4]);
-    const S s36 = sin(q[4]);
     const S t43 = c36*t24 + s36*t14;
     const S t44 = c36*t25 + s36*t15;
     const S t45 = c36*t26 + s36*t16;
     const S t46 = c36*t14 - s36*t24;
     const S t47 = c36*t15 - s36*t25;
     const S t48 = c36*t16 - s36*t26;
-    const S c49 = cos(q[5]);
-    const S s49 = sin(q[5]);
     const S t50 = c49*t43 + s49*t27;
     const S t51 = c49*t44 + s49*t28;
     const S t52 = c49*t45 + s49*t29;
     const S t53 = c49*t27 - s49*t43;
     const S t54 = c49*t28 - s49*t44;
     const S t55 = c49*t29 - s49*t45;
-    const S c62 = cos(q[6]);
-    const S s62 = sin(q[6]);
     const S t69 = c62*t50 - s62*t46;
     const S t70 = c62*t51 - s62*t47;
     const S t71 = c62*t52 - s62*t48;
@@ -1187,44 +1175,44 @@ Eigen::Matrix<S, 3, 1> orientation_flange_zyx([[maybe_unused]] const Eigen::Matr
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c6 = cos(q[2]);
+    const S s6 = sin(q[2]);
+    const S c23 = cos(q[3]);
+    const S s23 = sin(q[3]);
+    const S c36 = cos(q[4]);
+    const S s36 = sin(q[4]);
+    const S c49 = cos(q[5]);
+    const S s49 = sin(q[5]);
+    const S c62 = cos(q[6]);
+    const S s62 = sin(q[6]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -c0*s1;
     const S t5 = -s0*s1;
-    const S c6 = cos(q[2]);
-    const S s6 = sin(q[2]);
     const S t11 = c6*t2 - s0*s6;
     const S t12 = c0*s6 + c6*t3;
     const S t13 = -c6*s1;
     const S t14 = -c6*s0 - s6*t2;
     const S t15 = c0*c6 - s6*t3;
     const S t16 = s1*s6;
-    const S c23 = cos(q[3]);
-    const S s23 = sin(q[3]);
     const S t24 = c23*t11 - s23*t4;
     const S t25 = c23*t12 - s23*t5;
     const S t26 = c1*s23 + c23*t13;
     const S t27 = -c23*t4 - s23*t11;
     const S t28 = -c23*t5 - s23*t12;
     const S t29 = c1*c23 - s23*t13;
-    const S c36 = cos(q[4]);
-    const S s36 = sin(q[4]);
     const S t43 = c36*t24 + s36*t14;
     const S t44 = c36*t25 + s36*t15;
     const S t45 = c36*t26 + s36*t16;
     const S t46 = c36*t14 - s36*t24;
     const S t47 = c36*t15 - s36*t25;
     const S t48 = c36*t16 - s36*t26;
-    const S c49 = cos(q[5]);
-    const S s49 = sin(q[5]);
     const S t50 = c49*t43 + s49*t27;
     const S t51 = c49*t44 + s49*t28;
     const S t52 = c49*t45 + s49*t29;
     const S t53 = c49*t27 - s49*t43;
     const S t54 = c49*t28 - s49*t44;
     const S t55 = c49*t29 - s49*t45;
-    const S c62 = cos(q[6]);
-    const S s62 = sin(q[6]);
     const S t69 = c62*t50 - s62*t46;
     const S t70 = c62*t51 - s62*t47;
     const S t71 = c62*t52 - s62*t48;

@@ -87,14 +87,14 @@ Eigen::Matrix<S, 4, 4> pose_forearm([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
     const S t6 = -S(0.425)*s1;
     const S t7 = t6 + S(0.089159);
-    const S c8 = cos(q[1] + q[2]);
-    const S s8 = sin(q[1] + q[2]);
     const S t9 = c0*c8;
     const S t10 = c8*s0;
     const S t11 = -S(0.39225)*t9;
@@ -126,14 +126,16 @@ Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
     const S t6 = -S(0.425)*s1;
     const S t7 = t6 + S(0.089159);
-    const S c8 = cos(q[1] + q[2]);
-    const S s8 = sin(q[1] + q[2]);
     const S t9 = c0*c8;
     const S t10 = c8*s0;
     const S t11 = -S(0.39225)*t9;
@@ -142,8 +144,6 @@ Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S t14 = t13 + t5;
     const S t15 = -S(0.39225)*s8;
     const S t16 = t15 + t7;
-    const S c17 = cos(q[1] + q[2] + q[3]);
-    const S s17 = sin(q[1] + q[2] + q[3]);
     const S t18 = S(0.10915)*s0;
     const S t19 = t12 + t18;
     const S t20 = -S(0.10915)*c0;
@@ -173,14 +173,18 @@ Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
     const S t6 = -S(0.425)*s1;
     const S t7 = t6 + S(0.089159);
-    const S c8 = cos(q[1] + q[2]);
-    const S s8 = sin(q[1] + q[2]);
     const S t9 = c0*c8;
     const S t10 = c8*s0;
     const S t11 = -S(0.39225)*t9;
@@ -189,8 +193,6 @@ Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S t14 = t13 + t5;
     const S t15 = -S(0.39225)*s8;
     const S t16 = t15 + t7;
-    const S c17 = cos(q[1] + q[2] + q[3]);
-    const S s17 = sin(q[1] + q[2] + q[3]);
     const S t18 = S(0.10915)*s0;
     const S t19 = t12 + t18;
     const S t20 = -S(0.10915)*c0;
@@ -199,8 +201,6 @@ Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S t23 = c17*s0;
     const S t24 = -c0*s17;
     const S t25 = -s0*s17;
-    const S c26 = cos(q[4]);
-    const S s26 = sin(q[4]);
     const S t27 = -S(0.09465)*t24;
     const S t28 = t19 + t27;
     const S t29 = -S(0.09465)*t25;
@@ -234,14 +234,20 @@ Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S c39 = cos(q[5]);
+    const S s39 = sin(q[5]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
     const S t6 = -S(0.425)*s1;
     const S t7 = t6 + S(0.089159);
-    const S c8 = cos(q[1] + q[2]);
-    const S s8 = sin(q[1] + q[2]);
     const S t9 = c0*c8;
     const S t10 = c8*s0;
     const S t11 = -S(0.39225)*t9;
@@ -250,8 +256,6 @@ Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t14 = t13 + t5;
     const S t15 = -S(0.39225)*s8;
     const S t16 = t15 + t7;
-    const S c17 = cos(q[1] + q[2] + q[3]);
-    const S s17 = sin(q[1] + q[2] + q[3]);
     const S t18 = S(0.10915)*s0;
     const S t19 = t12 + t18;
     const S t20 = -S(0.10915)*c0;
@@ -260,8 +264,6 @@ Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t23 = c17*s0;
     const S t24 = -c0*s17;
     const S t25 = -s0*s17;
-    const S c26 = cos(q[4]);
-    const S s26 = sin(q[4]);
     const S t27 = -S(0.09465)*t24;
     const S t28 = t19 + t27;
     const S t29 = -S(0.09465)*t25;
@@ -274,8 +276,6 @@ Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S t36 = c26*s0 - s26*t22;
     const S t37 = -c0*c26 - s26*t23;
     const S t38 = -s17*s26;
-    const S c39 = cos(q[5]);
-    const S s39 = sin(q[5]);
     const S t40 = S(0.0823)*t36;
     const S t41 = t28 + t40;
     const S t42 = S(0.0823)*t37;
@@ -297,7 +297,7 @@ Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'tool0', world coordinates.
-// ops: 51 mul, 25 add, 0 div, 5 sincos, 61 temporaries
+// ops: 45 mul, 22 add, 0 div, 5 sincos, 58 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                         [[maybe_unused]] const Params& p = {}) noexcept {
@@ -309,28 +309,28 @@ Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, 
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
     const S t6 = -S(0.425)*s1;
-    const S c8 = cos(q[1] + q[2]);
-    const S s8 = sin(q[1] + q[2]);
     const S t9 = c0*c8;
     const S t10 = c8*s0;
     const S t11 = -S(0.39225)*t9;
     const S t13 = -S(0.39225)*t10;
     const S t15 = -S(0.39225)*s8;
-    const S c17 = cos(q[1] + q[2] + q[3]);
-    const S s17 = sin(q[1] + q[2] + q[3]);
     const S t18 = S(0.10915)*s0;
     const S t20 = -S(0.10915)*c0;
     const S t22 = c0*c17;
     const S t23 = c17*s0;
     const S t24 = -c0*s17;
     const S t25 = -s0*s17;
-    const S c26 = cos(q[4]);
-    const S s26 = sin(q[4]);
     const S t27 = -S(0.09465)*t24;
     const S t29 = -S(0.09465)*t25;
     const S t31 = -S(0.09465)*c17;
@@ -340,36 +340,33 @@ Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, 
     const S t40 = S(0.0823)*t36;
     const S t42 = S(0.0823)*t37;
     const S t44 = S(0.0823)*t38;
-    const S t46 = t37*t44 - t38*t42;
-    const S t47 = -t36*t44 + t38*t40;
-    const S t48 = t36*t42 - t37*t40;
-    const S t49 = t27 + t40;
-    const S t50 = t29 + t42;
-    const S t51 = t31 + t44;
-    const S t52 = c17*t50 - t25*t51;
-    const S t53 = -c17*t49 + t24*t51;
-    const S t54 = -t24*t50 + t25*t49;
-    const S t55 = t18 + t49;
-    const S t56 = t20 + t50;
-    const S t57 = -c0*t51;
-    const S t58 = -s0*t51;
-    const S t59 = c0*t55 + s0*t56;
-    const S t60 = t11 + t55;
-    const S t61 = t13 + t56;
-    const S t62 = t15 + t51;
-    const S t63 = -c0*t62;
-    const S t64 = -s0*t62;
-    const S t65 = c0*t60 + s0*t61;
-    const S t66 = t4 + t60;
-    const S t67 = t5 + t61;
-    const S t68 = t6 + t62;
-    const S t69 = -c0*t68;
-    const S t70 = -s0*t68;
-    const S t71 = c0*t66 + s0*t67;
+    const S t46 = t27 + t40;
+    const S t47 = t29 + t42;
+    const S t48 = t31 + t44;
+    const S t49 = c17*t42 - t25*t44;
+    const S t50 = -c17*t40 + t24*t44;
+    const S t51 = -t24*t42 + t25*t40;
+    const S t52 = t18 + t46;
+    const S t53 = t20 + t47;
+    const S t54 = -c0*t48;
+    const S t55 = -s0*t48;
+    const S t56 = c0*t46 + s0*t47;
+    const S t57 = t11 + t52;
+    const S t58 = t13 + t53;
+    const S t59 = t15 + t48;
+    const S t60 = -c0*t59;
+    const S t61 = -s0*t59;
+    const S t62 = c0*t57 + s0*t58;
+    const S t63 = t4 + t57;
+    const S t64 = t5 + t58;
+    const S t65 = t59 + t6;
+    const S t66 = -c0*t65;
+    const S t67 = -s0*t65;
+    const S t68 = c0*t63 + s0*t64;
     Eigen::Matrix<S, 6, dof> J;
-    J << -t67, t69, t63, t57, t52, t46,
-         t66, t70, t64, t58, t53, t47,
-         S(0), t71, t65, t59, t54, t48,
+    J << -t64, t66, t60, t54, t49, S(0),
+         t63, t67, t61, t55, t50, S(0),
+         S(0), t68, t62, t56, t51, S(0),
          S(0), s0, s0, s0, -t24, t36,
          S(0), -c0, -c0, -c0, -t25, t37,
          S(1), S(0), S(0), S(0), -c17, t38;
@@ -377,7 +374,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, 
 }
 
 // the geometric Jacobian of frame 'tool0' in its own coordinates.
-// ops: 143 mul, 81 add, 0 div, 6 sincos, 99 temporaries
+// ops: 128 mul, 72 add, 0 div, 6 sincos, 93 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                              [[maybe_unused]] const Params& p = {}) noexcept {
@@ -389,28 +386,30 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matri
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S c39 = cos(q[5]);
+    const S s39 = sin(q[5]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
     const S t6 = -S(0.425)*s1;
-    const S c8 = cos(q[1] + q[2]);
-    const S s8 = sin(q[1] + q[2]);
     const S t9 = c0*c8;
     const S t10 = c8*s0;
     const S t11 = -S(0.39225)*t9;
     const S t13 = -S(0.39225)*t10;
     const S t15 = -S(0.39225)*s8;
-    const S c17 = cos(q[1] + q[2] + q[3]);
-    const S s17 = sin(q[1] + q[2] + q[3]);
     const S t18 = S(0.10915)*s0;
     const S t20 = -S(0.10915)*c0;
     const S t22 = c0*c17;
     const S t23 = c17*s0;
     const S t24 = -c0*s17;
     const S t25 = -s0*s17;
-    const S c26 = cos(q[4]);
-    const S s26 = sin(q[4]);
     const S t27 = -S(0.09465)*t24;
     const S t29 = -S(0.09465)*t25;
     const S t31 = -S(0.09465)*c17;
@@ -420,77 +419,69 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matri
     const S t36 = c26*s0 - s26*t22;
     const S t37 = -c0*c26 - s26*t23;
     const S t38 = -s17*s26;
-    const S c39 = cos(q[5]);
-    const S s39 = sin(q[5]);
     const S t40 = S(0.0823)*t36;
     const S t42 = S(0.0823)*t37;
     const S t44 = S(0.0823)*t38;
-    const S t46 = t37*t44 - t38*t42;
-    const S t47 = -t36*t44 + t38*t40;
-    const S t48 = t36*t42 - t37*t40;
-    const S t49 = t27 + t40;
-    const S t50 = t29 + t42;
-    const S t51 = t31 + t44;
-    const S t52 = c17*t50 - t25*t51;
-    const S t53 = -c17*t49 + t24*t51;
-    const S t54 = -t24*t50 + t25*t49;
-    const S t55 = t18 + t49;
-    const S t56 = t20 + t50;
-    const S t57 = -c0*t51;
-    const S t58 = -s0*t51;
-    const S t59 = c0*t55 + s0*t56;
-    const S t60 = t11 + t55;
-    const S t61 = t13 + t56;
-    const S t62 = t15 + t51;
-    const S t63 = -c0*t62;
-    const S t64 = -s0*t62;
-    const S t65 = c0*t60 + s0*t61;
-    const S t66 = t4 + t60;
-    const S t67 = t5 + t61;
-    const S t68 = t6 + t62;
-    const S t69 = -c0*t68;
-    const S t70 = -s0*t68;
-    const S t71 = c0*t66 + s0*t67;
-    const S t73 = c39*t33 + s39*t24;
-    const S t74 = c39*t34 + s39*t25;
-    const S t75 = c17*s39 + c39*t35;
-    const S t76 = c39*t24 - s39*t33;
-    const S t77 = c39*t25 - s39*t34;
-    const S t78 = c17*c39 - s39*t35;
-    const S t79 = t66*t74 - t67*t73;
-    const S t80 = t66*t77 - t67*t76;
-    const S t81 = -t36*t67 + t37*t66;
-    const S t82 = t69*t73 + t70*t74 + t71*t75;
-    const S t83 = -c0*t74 + s0*t73;
-    const S t84 = t69*t76 + t70*t77 + t71*t78;
-    const S t85 = -c0*t77 + s0*t76;
-    const S t86 = t36*t69 + t37*t70 + t38*t71;
-    const S t87 = -c0*t37 + s0*t36;
-    const S t88 = t63*t73 + t64*t74 + t65*t75;
-    const S t89 = t63*t76 + t64*t77 + t65*t78;
-    const S t90 = t36*t63 + t37*t64 + t38*t65;
-    const S t91 = t57*t73 + t58*t74 + t59*t75;
-    const S t92 = t57*t76 + t58*t77 + t59*t78;
-    const S t93 = t36*t57 + t37*t58 + t38*t59;
-    const S t94 = t52*t73 + t53*t74 + t54*t75;
-    const S t95 = -c17*t75 - t24*t73 - t25*t74;
-    const S t96 = t52*t76 + t53*t77 + t54*t78;
-    const S t97 = -c17*t78 - t24*t76 - t25*t77;
-    const S t98 = t36*t52 + t37*t53 + t38*t54;
-    const S t99 = -c17*t38 - t24*t36 - t25*t37;
-    const S t100 = t46*t73 + t47*t74 + t48*t75;
-    const S t101 = t36*t73 + t37*t74 + t38*t75;
-    const S t102 = t46*t76 + t47*t77 + t48*t78;
-    const S t103 = t36*t76 + t37*t77 + t38*t78;
-    const S t104 = t36*t46 + t37*t47 + t38*t48;
-    const S t105 = (t36*t36) + (t37*t37) + (t38*t38);
+    const S t46 = t27 + t40;
+    const S t47 = t29 + t42;
+    const S t48 = t31 + t44;
+    const S t49 = c17*t42 - t25*t44;
+    const S t50 = -c17*t40 + t24*t44;
+    const S t51 = -t24*t42 + t25*t40;
+    const S t52 = t18 + t46;
+    const S t53 = t20 + t47;
+    const S t54 = -c0*t48;
+    const S t55 = -s0*t48;
+    const S t56 = c0*t46 + s0*t47;
+    const S t57 = t11 + t52;
+    const S t58 = t13 + t53;
+    const S t59 = t15 + t48;
+    const S t60 = -c0*t59;
+    const S t61 = -s0*t59;
+    const S t62 = c0*t57 + s0*t58;
+    const S t63 = t4 + t57;
+    const S t64 = t5 + t58;
+    const S t65 = t59 + t6;
+    const S t66 = -c0*t65;
+    const S t67 = -s0*t65;
+    const S t68 = c0*t63 + s0*t64;
+    const S t70 = c39*t33 + s39*t24;
+    const S t71 = c39*t34 + s39*t25;
+    const S t72 = c17*s39 + c39*t35;
+    const S t73 = c39*t24 - s39*t33;
+    const S t74 = c39*t25 - s39*t34;
+    const S t75 = c17*c39 - s39*t35;
+    const S t76 = t63*t71 - t64*t70;
+    const S t77 = t63*t74 - t64*t73;
+    const S t78 = -t36*t64 + t37*t63;
+    const S t79 = t66*t70 + t67*t71 + t68*t72;
+    const S t80 = -c0*t71 + s0*t70;
+    const S t81 = t66*t73 + t67*t74 + t68*t75;
+    const S t82 = -c0*t74 + s0*t73;
+    const S t83 = t36*t66 + t37*t67 + t38*t68;
+    const S t84 = -c0*t37 + s0*t36;
+    const S t85 = t60*t70 + t61*t71 + t62*t72;
+    const S t86 = t60*t73 + t61*t74 + t62*t75;
+    const S t87 = t36*t60 + t37*t61 + t38*t62;
+    const S t88 = t54*t70 + t55*t71 + t56*t72;
+    const S t89 = t54*t73 + t55*t74 + t56*t75;
+    const S t90 = t36*t54 + t37*t55 + t38*t56;
+    const S t91 = t49*t70 + t50*t71 + t51*t72;
+    const S t92 = -c17*t72 - t24*t70 - t25*t71;
+    const S t93 = t49*t73 + t50*t74 + t51*t75;
+    const S t94 = -c17*t75 - t24*t73 - t25*t74;
+    const S t95 = t36*t49 + t37*t50 + t38*t51;
+    const S t96 = -c17*t38 - t24*t36 - t25*t37;
+    const S t97 = t36*t70 + t37*t71 + t38*t72;
+    const S t98 = t36*t73 + t37*t74 + t38*t75;
+    const S t99 = (t36*t36) + (t37*t37) + (t38*t38);
     Eigen::Matrix<S, 6, dof> J;
-    J << t79, t82, t88, t91, t94, t100,
-         t80, t84, t89, t92, t96, t102,
-         t81, t86, t90, t93, t98, t104,
-         t75, t83, t83, t83, t95, t101,
-         t78, t85, t85, t85, t97, t103,
-         t38, t87, t87, t87, t99, t105;
+    J << t76, t79, t85, t88, t91, S(0),
+         t77, t81, t86, t89, t93, S(0),
+         t78, t83, t87, t90, t95, S(0),
+         t72, t80, t80, t80, t92, t97,
+         t75, t82, t82, t82, t94, t98,
+         t38, t84, t84, t84, t96, t99;
     return J;
 }
 
@@ -508,28 +499,28 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0([[maybe_unused]] const Eigen::Mat
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
     const S t6 = -S(0.425)*s1;
-    const S c8 = cos(q[1] + q[2]);
-    const S s8 = sin(q[1] + q[2]);
     const S t9 = c0*c8;
     const S t10 = c8*s0;
     const S t11 = -S(0.39225)*t9;
     const S t13 = -S(0.39225)*t10;
     const S t15 = -S(0.39225)*s8;
-    const S c17 = cos(q[1] + q[2] + q[3]);
-    const S s17 = sin(q[1] + q[2] + q[3]);
     const S t18 = S(0.10915)*s0;
     const S t20 = -S(0.10915)*c0;
     const S t22 = c0*c17;
     const S t23 = c17*s0;
     const S t24 = -c0*s17;
     const S t25 = -s0*s17;
-    const S c26 = cos(q[4]);
-    const S s26 = sin(q[4]);
     const S t27 = -S(0.09465)*t24;
     const S t29 = -S(0.09465)*t25;
     const S t31 = -S(0.09465)*c17;
@@ -606,7 +597,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0([[maybe_unused]] const Eigen::Mat
 }
 
 // the pose H and the Jacobian J of the origin of frame 'tool0', sharing all work.
-// ops: 68 mul, 34 add, 0 div, 6 sincos, 73 temporaries
+// ops: 62 mul, 31 add, 0 div, 6 sincos, 70 temporaries
 template <class S = double>
 void pose_and_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                              Eigen::Matrix<S, 4, 4>& H,
@@ -620,28 +611,30 @@ void pose_and_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
     const S s0 = sin(q[0]);
     const S c1 = cos(q[1]);
     const S s1 = sin(q[1]);
+    const S c8 = cos(q[1] + q[2]);
+    const S s8 = sin(q[1] + q[2]);
+    const S c17 = cos(q[1] + q[2] + q[3]);
+    const S s17 = sin(q[1] + q[2] + q[3]);
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S c39 = cos(q[5]);
+    const S s39 = sin(q[5]);
     const S t2 = c0*c1;
     const S t3 = c1*s0;
     const S t4 = -S(0.425)*t2;
     const S t5 = -S(0.425)*t3;
     const S t6 = -S(0.425)*s1;
-    const S c8 = cos(q[1] + q[2]);
-    const S s8 = sin(q[1] + q[2]);
     const S t9 = c0*c8;
     const S t10 = c8*s0;
     const S t11 = -S(0.39225)*t9;
     const S t13 = -S(0.39225)*t10;
     const S t15 = -S(0.39225)*s8;
-    const S c17 = cos(q[1] + q[2] + q[3]);
-    const S s17 = sin(q[1] + q[2] + q[3]);
     const S t18 = S(0.10915)*s0;
     const S t20 = -S(0.10915)*c0;
     const S t22 = c0*c17;
     const S t23 = c17*s0;
     const S t24 = -c0*s17;
     const S t25 = -s0*s17;
-    const S c26 = cos(q[4]);
-    const S s26 = sin(q[4]);
     const S t27 = -S(0.09465)*t24;
     const S t29 = -S(0.09465)*t25;
     const S t31 = -S(0.09465)*c17;
@@ -651,51 +644,46 @@ void pose_and_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
     const S t36 = c26*s0 - s26*t22;
     const S t37 = -c0*c26 - s26*t23;
     const S t38 = -s17*s26;
-    const S c39 = cos(q[5]);
-    const S s39 = sin(q[5]);
     const S t40 = S(0.0823)*t36;
     const S t42 = S(0.0823)*t37;
     const S t44 = S(0.0823)*t38;
-    const S t46 = t37*t44 - t38*t42;
-    const S t47 = -t36*t44 + t38*t40;
-    const S t48 = t36*t42 - t37*t40;
-    const S t49 = t27 + t40;
-    const S t50 = t29 + t42;
-    const S t51 = t31 + t44;
-    const S t52 = c17*t50 - t25*t51;
-    const S t53 = -c17*t49 + t24*t51;
-    const S t54 = -t24*t50 + t25*t49;
-    const S t55 = t18 + t49;
-    const S t56 = t20 + t50;
-    const S t57 = -c0*t51;
-    const S t58 = -s0*t51;
-    const S t59 = c0*t55 + s0*t56;
-    const S t60 = t11 + t55;
-    const S t61 = t13 + t56;
-    const S t62 = t15 + t51;
-    const S t63 = -c0*t62;
-    const S t64 = -s0*t62;
-    const S t65 = c0*t60 + s0*t61;
-    const S t66 = t4 + t60;
-    const S t67 = t5 + t61;
-    const S t68 = t6 + t62;
-    const S t69 = -c0*t68;
-    const S t70 = -s0*t68;
-    const S t71 = c0*t66 + s0*t67;
-    const S t72 = t68 + S(0.089159);
-    const S t73 = c39*t33 + s39*t24;
-    const S t74 = c39*t34 + s39*t25;
-    const S t75 = c17*s39 + c39*t35;
-    const S t76 = c39*t24 - s39*t33;
-    const S t77 = c39*t25 - s39*t34;
-    const S t78 = c17*c39 - s39*t35;
-    H << t73, t76, t36, t66,
-         t74, t77, t37, t67,
-         t75, t78, t38, t72,
+    const S t46 = t27 + t40;
+    const S t47 = t29 + t42;
+    const S t48 = t31 + t44;
+    const S t49 = c17*t42 - t25*t44;
+    const S t50 = -c17*t40 + t24*t44;
+    const S t51 = -t24*t42 + t25*t40;
+    const S t52 = t18 + t46;
+    const S t53 = t20 + t47;
+    const S t54 = -c0*t48;
+    const S t55 = -s0*t48;
+    const S t56 = c0*t46 + s0*t47;
+    const S t57 = t11 + t52;
+    const S t58 = t13 + t53;
+    const S t59 = t15 + t48;
+    const S t60 = -c0*t59;
+    const S t61 = -s0*t59;
+    const S t62 = c0*t57 + s0*t58;
+    const S t63 = t4 + t57;
+    const S t64 = t5 + t58;
+    const S t65 = t59 + t6;
+    const S t66 = -c0*t65;
+    const S t67 = -s0*t65;
+    const S t68 = c0*t63 + s0*t64;
+    const S t69 = t65 + S(0.089159);
+    const S t70 = c39*t33 + s39*t24;
+    const S t71 = c39*t34 + s39*t25;
+    const S t72 = c17*s39 + c39*t35;
+    const S t73 = c39*t24 - s39*t33;
+    const S t74 = c39*t25 - s39*t34;
+    const S t75 = c17*c39 - s39*t35;
+    H << t70, t73, t36, t63,
+         t71, t74, t37, t64,
+         t72, t75, t38, t69,
          S(0), S(0), S(0), S(1);
-    J << -t67, t69, t63, t57, t52, t46,
-         t66, t70, t64, t58, t53, t47,
-         S(0), t71, t65, t59, t54, t48,
+    J << -t64, t66, t60, t54, t49, S(0),
+         t63, t67, t61, t55, t50, S(0),
+         S(0), t68, t62, t56, t51, S(0),
          S(0), s0, s0, s0, -t24, t36,
          S(0), -c0, -c0, -c0, -t25, t37,
          S(1), S(0), S(0), S(0), -c17, t38;
@@ -714,20 +702,20 @@ Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion([[maybe_unused]] const Eigen
     const S s0 = sin(q[0]);
     const S c17 = cos(q[1] + q[2] + q[3]);
     const S s17 = sin(q[1] + q[2] + q[3]);
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S c39 = cos(q[5]);
+    const S s39 = sin(q[5]);
     const S t22 = c0*c17;
     const S t23 = c17*s0;
     const S t24 = -c0*s17;
     const S t25 = -s0*s17;
-    const S c26 = cos(q[4]);
-    const S s26 = sin(q[4]);
     const S t33 = c26*t22 + s0*s26;
     const S t34 = -c0*s26 + c26*t23;
     const S t35 = c26*s17;
     const S t36 = c26*s0 - s26*t22;
     const S t37 = -c0*c26 - s26*t23;
     const S t38 = -s17*s26;
-    const S c39 = cos(q[5]);
-    const S s39 = sin(q[5]);
     const S t46 = c39*t33 + s39*t24;
     const S t47 = c39*t34 + s39*t25;
     const S t48 = c17*s39 + c39*t35;
@@ -799,20 +787,20 @@ Eigen::Matrix<S, 3, 1> orientation_tool0_xyz([[maybe_unused]] const Eigen::Matri
     const S s0 = sin(q[0]);
     const S c17 = cos(q[1] + q[2] + q[3]);
     const S s17 = sin(q[1] + q[2] + q[3]);
+    const S c26 = cos(q[4]);
+    const S s26 = sin(q[4]);
+    const S c39 = cos(q[5]);
+    const S s39 = sin(q[5]);
     const S t22 = c0*c17;
     const S t23 = c17*s0;
     const S t24 = -c0*s17;
     const S t25 = -s0*s17;
-    const S c26 = cos(q[4]);
-    const S s26 = sin(q[4]);
     const S t33 = c26*t22 + s0*s26;
     const S t34 = -c0*s26 + c26*t23;
     const S t35 = c26*s17;
     const S t36 = c26*s0 - s26*t22;
     const S t37 = -c0*c26 - s26*t23;
     const S t38 = -s17*s26;
-    const S c39 = cos(q[5]);
-    const S s39 = sin(q[5]);
     const S t46 = c39*t33 + s39*t24;
     const S t47 = c39*t34 + s39*t25;
     const S t48 = c17*s39 + c39*t35;

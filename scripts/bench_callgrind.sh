@@ -25,7 +25,7 @@ per_call() {  # KERNEL -> instructions per call, loop included
 }
 
 baseline=$(per_call baseline)
-echo "callgrind: instructions per call, the driver loop's $baseline subtracted (outputs summed into an accumulator)"
+echo "callgrind: instructions per call, the driver loop's $baseline subtracted (every output written to memory)"
 printf '%-28s %8s %8s\n' kernel instr /floor
 for robot in ur5 panda; do
     floor=$(($(per_call ${robot}_floor) - baseline))

@@ -11,15 +11,34 @@ Vec3 bound(Sink& sink, const Vec3& v) { return {sink.bind(v[0]), sink.bind(v[1])
 
 Vec3 plus(const Vec3& a, const Vec3& b, const GiNaC::ex& k = 1) { return {a[0] + k * b[0], a[1] + k * b[1], a[2] + k * b[2]}; }
 
+// Exactly, as GiNaC's canonical products show it: the same direction (a DH offset d along the joint axis, a flange
+// on the last axis) gives z × z = 0 term by term.
+bool parallel(const Vec3& axis, const Vec3& direction) {
+    const Vec3 c = cross(axis, direction);
+    return c[0].is_zero() && c[1].is_zero() && c[2].is_zero();
+}
+
 }  // namespace
 
 Jacobian geometric_jacobian(Sink& sink, const std::vector<Event>& events, int dof) {
     const Vec3 zero{0, 0, 0};
     std::vector<Vec3> linear(dof, zero), angular(dof, zero);
-    Vec3 arm = zero;  // p − o: from the current motion to the end point
+    Vec3 arm = zero;                         // p − o: from the current motion to the end point
+    Vec3 arm_at_rotation = zero;             // p − o at the rotation last passed
+    std::vector<const Event*> translations;  // since then
     for (auto e = events.rbegin(); e != events.rend(); ++e) {
         if (e->kind == model::Motion::Kind::rotation) {
-            const Vec3 moment = bound(sink, cross(e->axis, arm));
+            // The increments along this axis drop out of z × (p − o): leaving them out of the lever arm keeps a
+            // moment that is zero exactly (a tip on the axis) from being computed as a rounded difference.
+            Vec3 lever = arm_at_rotation;
+            bool dropped = false;
+            for (const Event* t : translations) {
+                if (parallel(e->axis, t->axis)) dropped = true;
+                else lever = plus(lever, t->increment);
+            }
+            const Vec3 moment = bound(sink, cross(e->axis, dropped ? bound(sink, lever) : arm));
+            arm_at_rotation = arm;
+            translations.clear();
             for (const auto& [joint, k] : e->rates) {
                 linear[joint] = plus(linear[joint], moment, k);
                 angular[joint] = plus(angular[joint], e->axis, k);
@@ -27,6 +46,7 @@ Jacobian geometric_jacobian(Sink& sink, const std::vector<Event>& events, int do
         } else {
             for (const auto& [joint, k] : e->rates) linear[joint] = plus(linear[joint], e->axis, k);
             arm = bound(sink, plus(arm, e->increment));
+            translations.push_back(&*e);
         }
     }
     Jacobian j{arm, {}, {}};

@@ -5,6 +5,10 @@
 
 namespace kingen::derive {
 
+bool is_trig(const GiNaC::ex& value) {
+    return GiNaC::is_the_function<GiNaC::sin_SERIAL>(value) || GiNaC::is_the_function<GiNaC::cos_SERIAL>(value);
+}
+
 bool is_operand(const GiNaC::ex& v) {
     if (GiNaC::is_a<GiNaC::symbol>(v)) return true;
     if (GiNaC::is_a<GiNaC::mul>(v) && v.nops() == 2 && v.op(1).is_equal(-1)) return GiNaC::is_a<GiNaC::symbol>(v.op(0));

@@ -37,4 +37,7 @@ private:
 // A value that needs no temporary: a constant, a symbol, or a negated symbol.
 bool is_operand(const GiNaC::ex& value);
 
+// Whether a value is a sine or a cosine, as the steps that Sink::cos_sin makes are.
+bool is_trig(const GiNaC::ex& value);
+
 }  // namespace kingen::derive

@@ -11,12 +11,6 @@ namespace {
 
 using Lookup = std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less>;  // lookup only, never iterated
 
-bool is_trig_step(const GiNaC::ex& e) {
-    if (!GiNaC::is_a<GiNaC::function>(e)) return false;
-    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-    return name == "sin" || name == "cos";
-}
-
 bool half_integer_power(const GiNaC::ex& e) {
     return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
            GiNaC::ex_to<GiNaC::numeric>(e.op(1)).denom() == 2 && !derive::is_operand(e.op(0));
@@ -166,7 +160,7 @@ bool hoist_round(derive::Kernel& k, Names& names) {
         }
     } visit{candidates, index};
     for (std::size_t s = 0; s < k.steps.size(); ++s)
-        if (!is_trig_step(k.steps[s].rhs)) visit(k.steps[s].rhs, s, true);
+        if (!derive::is_trig(k.steps[s].rhs)) visit(k.steps[s].rhs, s, true);
 
     Lookup chosen;
     std::vector<GiNaC::ex> symbols;
@@ -188,7 +182,7 @@ bool hoist_round(derive::Kernel& k, Names& names) {
     if (chosen.empty()) return false;
     Replace replace(chosen, symbols);
     for (derive::Step& s : k.steps) {
-        if (is_trig_step(s.rhs)) continue;
+        if (derive::is_trig(s.rhs)) continue;
         const auto own = chosen.find(canonical(s.rhs).key);
         if (own != chosen.end() && symbols[own->second].has(s.lhs)) s.rhs = s.rhs.map(replace);
         else s.rhs = replace(s.rhs);

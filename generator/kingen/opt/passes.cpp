@@ -3,6 +3,7 @@
 #include "kingen/opt/cse.hpp"
 #include "kingen/opt/dead_code.hpp"
 #include "kingen/opt/fold_constants.hpp"
+#include "kingen/opt/hoist_trig.hpp"
 
 namespace kingen::opt {
 
@@ -11,7 +12,7 @@ derive::Kernel optimise(derive::Kernel kernel) {
     kernel = remove_dead_code(std::move(kernel));  // first too: CSE then sees only live steps
     kernel = eliminate_common_subexpressions(std::move(kernel));
     kernel = fold_constants(std::move(kernel));
-    return remove_dead_code(std::move(kernel));
+    return hoist_trig(remove_dead_code(std::move(kernel)));
 }
 
 }  // namespace kingen::opt
