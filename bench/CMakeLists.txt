@@ -1,10 +1,13 @@
 # Timings, not tests: kingen_bench (Google Benchmark) and kingen_callgrind_driver (for scripts/bench_callgrind.sh)
-# compare the generated UR5 and Panda kernels with KDL, kingen's runtime and the n × sincos floor.
+# compare the generated UR5 and Panda kernels (scalar, and --simd with their batch functions) with KDL, kingen's
+# runtime and the n × sincos floor.
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
 kingen_add_kinematics(bench_ur5_kinematics SPEC ${PROJECT_SOURCE_DIR}/specs/ur5.yaml)
 kingen_add_kinematics(bench_panda_kinematics SPEC ${PROJECT_SOURCE_DIR}/specs/panda.yaml)
+kingen_add_kinematics(bench_ur5_simd_kinematics SPEC ${PROJECT_SOURCE_DIR}/specs/ur5.yaml NAME ur5_simd SIMD)
+kingen_add_kinematics(bench_panda_simd_kinematics SPEC ${PROJECT_SOURCE_DIR}/specs/panda.yaml NAME panda_simd SIMD)
 
 foreach(program kingen_bench kingen_callgrind_driver)
   if(program STREQUAL kingen_bench)
@@ -13,7 +16,8 @@ foreach(program kingen_bench kingen_callgrind_driver)
     add_executable(${program} callgrind_driver.cpp)
   endif()
   target_include_directories(${program} PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(${program} PRIVATE bench_ur5_kinematics bench_panda_kinematics kingen_generator
+  target_link_libraries(${program} PRIVATE bench_ur5_kinematics bench_panda_kinematics bench_ur5_simd_kinematics
+                                           bench_panda_simd_kinematics kingen_generator
                                            benchmark::benchmark ${orocos_kdl_LIBRARIES})
   # Eigen's alignment as the runtime and generator libraries were compiled (without -march): rt::Model and rt::Data
   # cross that boundary, and AVX would otherwise raise the alignment of their fixed-size members.

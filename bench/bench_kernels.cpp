@@ -35,40 +35,49 @@ void cycle(benchmark::State& state, kb::Fixture<n>& f, Contender contender) {
     }
 }
 
-template <int n, auto pose, auto both>
-void fixture_benchmarks(const std::string& robot, kb::Fixture<n>& (*fixture)()) {
-    const auto add = [&](const std::string& name, auto contender) {
-        benchmark::RegisterBenchmark((robot + "/" + name).c_str(),
-                                     [fixture, contender](benchmark::State& s) { cycle(s, fixture(), contender); });
+template <class Robot>
+void fixture_benchmarks(const std::string& robot, kb::Fixture<Robot::dof>& (*fixture)()) {
+    const auto add = [&](const std::string& name, auto contender, int configurations = 1) {
+        benchmark::RegisterBenchmark((robot + "/" + name).c_str(), [fixture, contender, configurations](benchmark::State& s) {
+            cycle(s, fixture(), contender);
+            s.counters["configurations"] = configurations;  // per iteration
+        });
     };
     add("sincos_floor", [](auto& f, auto& o, int i) { kb::sincos_floor(f, o, i); });
-    add("generated_pose", [](auto& f, auto& o, int i) { pose(f, o, i); });
-    add("generated_pose_and_jacobian", [](auto& f, auto& o, int i) { both(f, o, i); });
+    add("generated_pose", [](auto& f, auto& o, int i) { Robot::pose(f, o, i); });
+    add("generated_pose_and_jacobian", [](auto& f, auto& o, int i) { Robot::pose_and_jacobian(f, o, i); });
+    add("simd_pose", [](auto& f, auto& o, int i) { Robot::simd_pose(f, o, i); });
+    add("simd_pose_and_jacobian", [](auto& f, auto& o, int i) { Robot::simd_pose_and_jacobian(f, o, i); });
+    add("batch_pose_and_jacobian", [](auto& f, auto& o, int i) { Robot::batch_pose_and_jacobian(f, o, i); }, kb::batch);
     add("kdl_JntToCart", [](auto& f, auto& o, int i) { kb::kdl_pose(f, o, i); });
     add("kdl_JntToJac", [](auto& f, auto& o, int i) { kb::kdl_jacobian(f, o, i); });
     add("runtime_forward_kinematics", [](auto& f, auto& o, int i) { kb::runtime_pose(f, o, i); });
     add("runtime_frame_jacobian", [](auto& f, auto& o, int i) { kb::runtime_pose_and_jacobian(f, o, i); });
 }
 
-// The console output, plus each benchmark's CPU time kept for the ratio table.
+// The console output, plus each benchmark's CPU time per configuration kept for the ratio table.
 class RatioReporter : public benchmark::ConsoleReporter {
 public:
     void ReportRuns(const std::vector<Run>& runs) override {
         ConsoleReporter::ReportRuns(runs);
         for (const Run& r : runs)
-            if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median")
-                times_[r.run_name.function_name] = r.GetAdjustedCPUTime();
+            if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median") {
+                const auto c = r.counters.find("configurations");
+                times_[r.run_name.function_name] = r.GetAdjustedCPUTime() / (c == r.counters.end() ? 1.0 : c->second.value);
+            }
         for (const Run& r : runs)
             if (std::find(order_.begin(), order_.end(), r.run_name.function_name) == order_.end())
                 order_.push_back(r.run_name.function_name);
     }
+    // Per configuration: a batch call's time is divided by its configurations.
     void print_ratios() const {
-        std::printf("\n%-40s %10s %8s\n", "benchmark", "ns", "/floor");
+        std::printf("\n%-40s %12s %8s %16s\n", "benchmark", "ns/config", "/floor", "Mconfigs/s/core");
         for (const std::string& name : order_) {
             const std::string robot = name.substr(0, name.find('/'));
             const auto floor = times_.find(robot + "/sincos_floor");
             const double t = times_.at(name);
-            std::printf("%-40s %10.1f %8.2f\n", name.c_str(), t, floor == times_.end() ? 0.0 : t / floor->second);
+            std::printf("%-40s %12.1f %8.2f %16.2f\n", name.c_str(), t, floor == times_.end() ? 0.0 : t / floor->second,
+                        1e3 / t);
         }
     }
 
@@ -80,8 +89,8 @@ private:
 }  // namespace
 
 int main(int argc, char** argv) {
-    fixture_benchmarks<6, kb::ur5_pose, kb::ur5_pose_and_jacobian>("ur5", &ur5_fixture);
-    fixture_benchmarks<7, kb::panda_pose, kb::panda_pose_and_jacobian>("panda", &panda_fixture);
+    fixture_benchmarks<kb::Ur5>("ur5", &ur5_fixture);
+    fixture_benchmarks<kb::Panda>("panda", &panda_fixture);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     RatioReporter reporter;

@@ -4,7 +4,9 @@
 #pragma once
 
 #include "panda.hpp"
+#include "panda_simd.hpp"
 #include "ur5.hpp"
+#include "ur5_simd.hpp"
 
 #include "kingen/model/build.hpp"
 #include "kingen/model/to_runtime.hpp"
@@ -31,6 +33,7 @@ namespace kingen::bench {
 
 constexpr double pi = EIGEN_PI;
 constexpr int table_size = 1024;  // configurations, cycled through
+constexpr int batch = 8;          // configurations per call of a _batch function
 
 // UR5, standard DH: Rz(q) Tz(d) Tx(a) Rx(alpha) per joint.
 inline KDL::Chain ur5_chain() {
@@ -108,6 +111,8 @@ struct Outputs {
     Eigen::Matrix4d H;
     Eigen::Matrix<double, 6, N> J;
     double sine[N], cosine[N];
+    Eigen::Matrix4d batch_H[batch];
+    Eigen::Matrix<double, 6, N> batch_J[batch];
 };
 
 // The contenders, one call each on configuration i of fixture f, writing into o.
@@ -120,12 +125,35 @@ void sincos_floor(Fixture<N>& f, Outputs<N>& o, int i) {
     }
 }
 
-inline void ur5_pose(Fixture<6>& f, Outputs<6>& o, int i) { o.H = ur5::pose_tool0(f.q[i]); }
-inline void ur5_pose_and_jacobian(Fixture<6>& f, Outputs<6>& o, int i) { ur5::pose_and_jacobian_tool0(f.q[i], o.H, o.J); }
-inline void panda_pose(Fixture<7>& f, Outputs<7>& o, int i) { o.H = panda::pose_flange(f.q[i]); }
-inline void panda_pose_and_jacobian(Fixture<7>& f, Outputs<7>& o, int i) {
-    panda::pose_and_jacobian_flange(f.q[i], o.H, o.J);
-}
+// A robot's generated kernels as contenders: scalar, generated with --simd, and the --simd batch function on the
+// `batch` configurations from i on (rounded down to a multiple of `batch`).
+struct Ur5 {
+    static constexpr int dof = 6;
+    static void pose(Fixture<6>& f, Outputs<6>& o, int i) { o.H = ur5::pose_tool0(f.q[i]); }
+    static void pose_and_jacobian(Fixture<6>& f, Outputs<6>& o, int i) { ur5::pose_and_jacobian_tool0(f.q[i], o.H, o.J); }
+    static void simd_pose(Fixture<6>& f, Outputs<6>& o, int i) { o.H = ur5_simd::pose_tool0(f.q[i]); }
+    static void simd_pose_and_jacobian(Fixture<6>& f, Outputs<6>& o, int i) {
+        ur5_simd::pose_and_jacobian_tool0(f.q[i], o.H, o.J);
+    }
+    static void batch_pose_and_jacobian(Fixture<6>& f, Outputs<6>& o, int i) {
+        ur5_simd::pose_and_jacobian_tool0_batch(&f.q[i & ~(batch - 1)], o.batch_H, o.batch_J, batch);
+    }
+};
+
+struct Panda {
+    static constexpr int dof = 7;
+    static void pose(Fixture<7>& f, Outputs<7>& o, int i) { o.H = panda::pose_flange(f.q[i]); }
+    static void pose_and_jacobian(Fixture<7>& f, Outputs<7>& o, int i) {
+        panda::pose_and_jacobian_flange(f.q[i], o.H, o.J);
+    }
+    static void simd_pose(Fixture<7>& f, Outputs<7>& o, int i) { o.H = panda_simd::pose_flange(f.q[i]); }
+    static void simd_pose_and_jacobian(Fixture<7>& f, Outputs<7>& o, int i) {
+        panda_simd::pose_and_jacobian_flange(f.q[i], o.H, o.J);
+    }
+    static void batch_pose_and_jacobian(Fixture<7>& f, Outputs<7>& o, int i) {
+        panda_simd::pose_and_jacobian_flange_batch(&f.q[i & ~(batch - 1)], o.batch_H, o.batch_J, batch);
+    }
+};
 
 template <int N>
 void kdl_pose(Fixture<N>& f, Outputs<N>&, int i) { f.fk.JntToCart(f.qk[i], f.frame); }

@@ -1,7 +1,9 @@
-// callgrind_driver KERNEL CALLS: calls one bench/ contender CALLS times over the configuration table, for
-// scripts/bench_callgrind.sh, which counts instructions at two call counts and takes the difference.
-// KERNEL is one of baseline (the loop alone), ur5_floor, ur5_pose, ur5_pose_and_jacobian, ur5_kdl_pose,
-// ur5_kdl_jacobian, ur5_runtime_pose, ur5_runtime_jacobian, and the same with panda_.
+// callgrind_driver KERNEL CALLS: calls one bench/ contender CALLS times over the configuration table, then prints
+// how many configurations one call evaluates; for scripts/bench_callgrind.sh, which counts instructions at two
+// call counts and takes the difference.
+// KERNEL is baseline (the loop alone) or ur5_ or panda_ followed by floor, pose, pose_and_jacobian, simd_pose,
+// simd_pose_and_jacobian, batch_pose_and_jacobian (kb::batch configurations per call), kdl_pose, kdl_jacobian,
+// runtime_pose or runtime_jacobian.
 #include "bench_support.hpp"
 
 #include <benchmark/benchmark.h>
@@ -26,20 +28,23 @@ void run(long calls, kb::Fixture<N>& f, kb::Outputs<N>& o, Contender contender) 
     }
 }
 
-template <int N, auto pose, auto both>
-bool run_robot(const std::string& kernel, const std::string& robot, long calls, kb::Fixture<N>& f) {
-    kb::Outputs<N> o;
+template <class Robot>
+bool run_robot(const std::string& kernel, const std::string& robot, long calls, kb::Fixture<Robot::dof>& f) {
+    kb::Outputs<Robot::dof> o;
     // The contenders are called inline, as in bench_kernels, so that each loop is compiled as the benchmark's is.
     const auto inlined = [&](auto contender) { run(calls, f, o, contender); };
-    if (kernel == robot + "_floor") inlined([](auto& f, auto& o, int i) { kb::sincos_floor(f, o, i); });
-    else if (kernel == robot + "_pose") inlined([](auto& f, auto& o, int i) { pose(f, o, i); });
-    else if (kernel == robot + "_pose_and_jacobian") inlined([](auto& f, auto& o, int i) { both(f, o, i); });
-    else if (kernel == robot + "_kdl_pose") inlined([](auto& f, auto& o, int i) { kb::kdl_pose(f, o, i); });
-    else if (kernel == robot + "_kdl_jacobian") inlined([](auto& f, auto& o, int i) { kb::kdl_jacobian(f, o, i); });
-    else if (kernel == robot + "_runtime_pose") inlined([](auto& f, auto& o, int i) { kb::runtime_pose(f, o, i); });
-    else if (kernel == robot + "_runtime_jacobian")
-        inlined([](auto& f, auto& o, int i) { kb::runtime_pose_and_jacobian(f, o, i); });
-    else if (kernel == "baseline") inlined([](auto&, auto&, int) {});
+    const std::string k = kernel.substr(0, robot.size() + 1) == robot + "_" ? kernel.substr(robot.size() + 1) : "";
+    if (kernel == "baseline") inlined([](auto&, auto&, int) {});
+    else if (k == "floor") inlined([](auto& f, auto& o, int i) { kb::sincos_floor(f, o, i); });
+    else if (k == "pose") inlined([](auto& f, auto& o, int i) { Robot::pose(f, o, i); });
+    else if (k == "pose_and_jacobian") inlined([](auto& f, auto& o, int i) { Robot::pose_and_jacobian(f, o, i); });
+    else if (k == "simd_pose") inlined([](auto& f, auto& o, int i) { Robot::simd_pose(f, o, i); });
+    else if (k == "simd_pose_and_jacobian") inlined([](auto& f, auto& o, int i) { Robot::simd_pose_and_jacobian(f, o, i); });
+    else if (k == "batch_pose_and_jacobian") inlined([](auto& f, auto& o, int i) { Robot::batch_pose_and_jacobian(f, o, i); });
+    else if (k == "kdl_pose") inlined([](auto& f, auto& o, int i) { kb::kdl_pose(f, o, i); });
+    else if (k == "kdl_jacobian") inlined([](auto& f, auto& o, int i) { kb::kdl_jacobian(f, o, i); });
+    else if (k == "runtime_pose") inlined([](auto& f, auto& o, int i) { kb::runtime_pose(f, o, i); });
+    else if (k == "runtime_jacobian") inlined([](auto& f, auto& o, int i) { kb::runtime_pose_and_jacobian(f, o, i); });
     else return false;
     return true;
 }
@@ -55,10 +60,11 @@ int main(int argc, char** argv) {
     const long calls = std::atol(argv[2]);
     kb::Fixture<6> ur5(kb::ur5_chain(), KINGEN_SPECS_DIR "/ur5.yaml", "tool0", 1);
     kb::Fixture<7> panda(kb::panda_chain(), KINGEN_SPECS_DIR "/panda.yaml", "flange", 2);
-    if (!run_robot<6, kb::ur5_pose, kb::ur5_pose_and_jacobian>(kernel, "ur5", calls, ur5) &&
-        !run_robot<7, kb::panda_pose, kb::panda_pose_and_jacobian>(kernel, "panda", calls, panda)) {
+    if (!run_robot<kb::Ur5>(kernel, "ur5", calls, ur5) && !run_robot<kb::Panda>(kernel, "panda", calls, panda)) {
         std::fprintf(stderr, "unknown kernel %s\n", kernel.c_str());
         return 2;
     }
+    // For the script: how many configurations one call evaluates.
+    std::printf("%d\n", kernel.find("batch_") != std::string::npos ? kb::batch : 1);
     return 0;
 }

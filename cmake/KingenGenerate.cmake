@@ -1,11 +1,13 @@
-# kingen_add_kinematics(<target> SPEC <file.yaml> [OUTPUT_DIR <dir>] [OPTIONS <flag>...])
+# kingen_add_kinematics(<target> SPEC <file.yaml> [NAME <name>] [SIMD] [OUTPUT_DIR <dir>] [OPTIONS <flag>...])
 #
 # Generates <name>.hpp from the spec at build time (again whenever the spec or the kingen executable
 # changes) and defines <target>, an INTERFACE library that puts the header on the include path, links
 # Eigen3::Eigen, requires C++17 and defines KINGEN_GENERATED_FORMAT to the header format this kingen
 # writes: a header from an incompatible kingen then fails to compile, asking to be regenerated.
-# OPTIONS are passed to `kingen generate` verbatim. OUTPUT_DIR defaults to
-# ${CMAKE_CURRENT_BINARY_DIR}/<target>.
+# NAME names the header <name>.hpp and its namespace instead of the spec's `name:` (kingen generate --name), so
+# that one spec can be generated twice. SIMD generates with --simd (one vector sincos per kernel, <kernel>_batch
+# functions) and links what that code needs: SLEEF (pkg-config sleef) and xsimd (find_package). OPTIONS are passed
+# to `kingen generate` verbatim. OUTPUT_DIR defaults to ${CMAKE_CURRENT_BINARY_DIR}/<target>.
 #
 # The same file serves three uses: this repository's own build, a project that includes kingen with
 # add_subdirectory() or FetchContent (both use the kingen::kingen alias of the built executable), and the
@@ -37,7 +39,7 @@ unset(_kingen_version_header)
 set_property(GLOBAL PROPERTY KINGEN_GENERATED_FORMAT "${KINGEN_GENERATED_FORMAT}")
 
 function(kingen_add_kinematics target)
-  cmake_parse_arguments(ARG "" "SPEC;OUTPUT_DIR" "OPTIONS" ${ARGN})
+  cmake_parse_arguments(ARG "SIMD" "SPEC;NAME;OUTPUT_DIR" "OPTIONS" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "kingen_add_kinematics(${target}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -56,11 +58,23 @@ function(kingen_add_kinematics target)
     set(ARG_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/${target}")
   endif()
   get_filename_component(output_dir "${ARG_OUTPUT_DIR}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
-  # The header is named after the spec's `name:`, which the spec states on a line of its own.
-  file(STRINGS "${spec}" name_line REGEX "^name:")
-  string(REGEX REPLACE "^name:[ \t]*([A-Za-z_][A-Za-z0-9_]*).*$" "\\1" name "${name_line}")
-  if(NOT name MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
-    message(FATAL_ERROR "kingen_add_kinematics(${target}): ${spec} has no 'name: <identifier>' line")
+  set(options ${ARG_OPTIONS})
+  if(ARG_NAME)
+    if(NOT ARG_NAME MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
+      message(FATAL_ERROR "kingen_add_kinematics(${target}): NAME ${ARG_NAME} is not a C++ identifier")
+    endif()
+    set(name "${ARG_NAME}")
+    list(APPEND options --name "${name}")
+  else()
+    # The header is named after the spec's `name:`, which the spec states on a line of its own.
+    file(STRINGS "${spec}" name_line REGEX "^name:")
+    string(REGEX REPLACE "^name:[ \t]*([A-Za-z_][A-Za-z0-9_]*).*$" "\\1" name "${name_line}")
+    if(NOT name MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
+      message(FATAL_ERROR "kingen_add_kinematics(${target}): ${spec} has no 'name: <identifier>' line")
+    endif()
+  endif()
+  if(ARG_SIMD)
+    list(APPEND options --simd)
   endif()
   # A renamed chain renames the header: configure again when the spec changes.
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${spec}")
@@ -75,7 +89,7 @@ function(kingen_add_kinematics target)
   add_custom_command(
     OUTPUT "${stamp}"
     BYPRODUCTS "${header}"
-    COMMAND kingen::kingen generate "${spec}" -o "${work_dir}" ${ARG_OPTIONS}
+    COMMAND kingen::kingen generate "${spec}" -o "${work_dir}" ${options}
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${output_dir}"
     COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${work_dir}/${name}.hpp" "${header}"
     COMMAND "${CMAKE_COMMAND}" -E touch "${stamp}"
@@ -97,4 +111,14 @@ function(kingen_add_kinematics target)
   target_link_libraries(${target} INTERFACE Eigen3::Eigen)
   target_compile_features(${target} INTERFACE cxx_std_17)
   target_compile_definitions(${target} INTERFACE KINGEN_GENERATED_FORMAT=${format})
+  if(ARG_SIMD)
+    # xsimd is header-only; Debian's xsimd target also links an xtl it does not install, so only its headers.
+    find_package(xsimd REQUIRED)
+    if(NOT TARGET PkgConfig::SLEEF)
+      find_package(PkgConfig REQUIRED)
+      pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+    endif()
+    target_include_directories(${target} INTERFACE ${xsimd_INCLUDE_DIRS})
+    target_link_libraries(${target} INTERFACE PkgConfig::SLEEF)
+  endif()
 endfunction()

@@ -197,7 +197,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_hand([[maybe_unused]] const Eigen::Matrix
 // ops: 12 mul, 2 add, 0 div, 2 sincos, 16 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hand([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

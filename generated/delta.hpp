@@ -727,7 +727,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tcp([[maybe_unused]] const Eigen::Matrix<S, do
 // ops: 150 mul, 83 add, 0 div, 6 sincos, 87 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tcp([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                             const Eigen::Matrix<S, dof, 1>& qd,
+                                             [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                              [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -1102,7 +1102,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_platform([[maybe_unused]] const Eigen::Ma
 // ops: 129 mul, 68 add, 0 div, 6 sincos, 78 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_platform([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                                  const Eigen::Matrix<S, dof, 1>& qd,
+                                                  [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                   [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -1711,7 +1711,7 @@ Eigen::Matrix<S, 9, dof> constraint_jacobian([[maybe_unused]] const Eigen::Matri
 // ops: 832 mul, 464 add, 3 div, 12 sincos, 27 sqrt, 369 temporaries
 template <class S = double>
 Eigen::Matrix<S, 9, 1> constraint_bias([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                       const Eigen::Matrix<S, dof, 1>& qd,
+                                       [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

@@ -231,7 +231,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_left_distal([[maybe_unused]] const Eigen:
 // ops: 6 mul, 0 add, 0 div, 1 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_left_distal([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                                     const Eigen::Matrix<S, dof, 1>& qd,
+                                                     [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                      [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -339,7 +339,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_right_distal([[maybe_unused]] const Eigen
 // ops: 6 mul, 0 add, 0 div, 1 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_right_distal([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                                      const Eigen::Matrix<S, dof, 1>& qd,
+                                                      [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                       [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -426,7 +426,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tip_left([[maybe_unused]] const Eigen::Matrix<
 // ops: 12 mul, 4 add, 0 div, 2 sincos, 17 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip_left([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                                  const Eigen::Matrix<S, dof, 1>& qd,
+                                                  [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                   [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -525,7 +525,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tip_right([[maybe_unused]] const Eigen::Matrix
 // ops: 12 mul, 4 add, 0 div, 2 sincos, 17 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip_right([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                                   const Eigen::Matrix<S, dof, 1>& qd,
+                                                   [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                    [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -669,7 +669,7 @@ Eigen::Matrix<S, 2, dof> constraint_jacobian([[maybe_unused]] const Eigen::Matri
 // ops: 28 mul, 16 add, 0 div, 4 sincos, 30 temporaries
 template <class S = double>
 Eigen::Matrix<S, 2, 1> constraint_bias([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                       const Eigen::Matrix<S, dof, 1>& qd,
+                                       [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

@@ -200,7 +200,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_B([[maybe_unused]] const Eigen::Matrix<S,
 // ops: 6 mul, 0 add, 0 div, 1 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_B([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                           const Eigen::Matrix<S, dof, 1>& qd,
+                                           [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                            [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -295,7 +295,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_C([[maybe_unused]] const Eigen::Matrix<S,
 // ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_C([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                           const Eigen::Matrix<S, dof, 1>& qd,
+                                           [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                            [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -369,7 +369,7 @@ Eigen::Matrix<S, 6, dof> jacobian_B_end([[maybe_unused]] const Eigen::Matrix<S, 
 // ops: 12 mul, 4 add, 0 div, 2 sincos, 17 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_B_end([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                               const Eigen::Matrix<S, dof, 1>& qd,
+                                               [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -461,7 +461,7 @@ Eigen::Matrix<S, 6, dof> jacobian_C_end([[maybe_unused]] const Eigen::Matrix<S, 
 // ops: 6 mul, 0 add, 0 div, 1 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_C_end([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                               const Eigen::Matrix<S, dof, 1>& qd,
+                                               [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -577,7 +577,7 @@ Eigen::Matrix<S, 2, dof> constraint_jacobian([[maybe_unused]] const Eigen::Matri
 // ops: 20 mul, 9 add, 0 div, 3 sincos, 22 temporaries
 template <class S = double>
 Eigen::Matrix<S, 2, 1> constraint_bias([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                       const Eigen::Matrix<S, dof, 1>& qd,
+                                       [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

@@ -762,7 +762,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_flange([[maybe_unused]] const Eigen::Matr
 // ops: 257 mul, 153 add, 0 div, 6 sincos, 128 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                                const Eigen::Matrix<S, dof, 1>& qd,
+                                                [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                 [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

@@ -250,7 +250,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_G4([[maybe_unused]] const Eigen::Matrix<S
 // ops: 24 mul, 15 add, 0 div, 4 sincos, 35 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_G4([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                            const Eigen::Matrix<S, dof, 1>& qd,
+                                            [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                             [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -430,7 +430,7 @@ Eigen::Matrix<S, 2, dof> constraint_jacobian([[maybe_unused]] const Eigen::Matri
 // ops: 36 mul, 36 add, 0 div, 4 sincos, 38 temporaries
 template <class S = double>
 Eigen::Matrix<S, 2, 1> constraint_bias([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                       const Eigen::Matrix<S, dof, 1>& qd,
+                                       [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                        [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

@@ -131,7 +131,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_x_then_y([[maybe_unused]] const Eigen::Ma
 // ops: 4 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_x_then_y([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                                  const Eigen::Matrix<S, dof, 1>& qd,
+                                                  [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                   [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -237,7 +237,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_y_then_x([[maybe_unused]] const Eigen::Ma
 // ops: 4 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_y_then_x([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                                  const Eigen::Matrix<S, dof, 1>& qd,
+                                                  [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                   [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

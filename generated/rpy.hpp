@@ -129,7 +129,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_body([[maybe_unused]] const Eigen::Matrix
 // ops: 20 mul, 5 add, 0 div, 2 sincos, 13 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_body([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

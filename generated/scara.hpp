@@ -233,7 +233,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tool([[maybe_unused]] const Eigen::Matrix
 // ops: 12 mul, 4 add, 0 div, 2 sincos, 17 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -342,7 +342,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tcp([[maybe_unused]] const Eigen::Matrix<S, do
 // ops: 18 mul, 9 add, 0 div, 3 sincos, 26 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tcp([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                             const Eigen::Matrix<S, dof, 1>& qd,
+                                             [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                              [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

@@ -301,7 +301,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_load([[maybe_unused]] const Eigen::Matrix
 // ops: 81 mul, 32 add, 0 div, 3 sincos, 38 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_load([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -463,7 +463,7 @@ Eigen::Matrix<S, 6, dof> jacobian_hook([[maybe_unused]] const Eigen::Matrix<S, d
 // ops: 102 mul, 47 add, 0 div, 3 sincos, 47 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hook([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

@@ -211,7 +211,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tip([[maybe_unused]] const Eigen::Matrix<
 // ops: 12 mul, 4 add, 0 div, 2 sincos, 17 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                             const Eigen::Matrix<S, dof, 1>& qd,
+                                             [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                              [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -304,7 +304,7 @@ Eigen::Matrix<S, 6, dof> jacobian_com1([[maybe_unused]] const Eigen::Matrix<S, d
 // ops: 6 mul, 0 add, 0 div, 1 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;
@@ -387,7 +387,7 @@ Eigen::Matrix<S, 6, dof> jacobian_com2([[maybe_unused]] const Eigen::Matrix<S, d
 // ops: 12 mul, 4 add, 0 div, 2 sincos, 17 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                              const Eigen::Matrix<S, dof, 1>& qd,
+                                              [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                               [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

@@ -489,7 +489,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matri
 // ops: 167 mul, 100 add, 0 div, 5 sincos, 91 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
-                                               const Eigen::Matrix<S, dof, 1>& qd,
+                                               [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
                                                [[maybe_unused]] const Params& p = {}) noexcept {
     using std::atan2;
     using std::cos;

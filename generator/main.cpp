@@ -1,6 +1,7 @@
 // The kingen command line: check, print, generate, stats and eval a chain spec.
 #include "kingen/cli/commands.hpp"
 #include "kingen/error.hpp"
+#include "kingen/model/names.hpp"
 #include "kingen/version.hpp"
 
 #include <CLI/CLI.hpp>
@@ -35,6 +36,12 @@ int main(int argc, char** argv) {
     CLI::App* generate_cmd = app.add_subcommand("generate", "write the C++ kernels <name>.hpp");
     generate_cmd->add_option("spec", generate.spec, "the spec file (YAML)")->required();
     generate_cmd->add_option("-o,--output", generate.output_dir, "output directory")->required();
+    generate_cmd->add_flag("--simd", generate.simd,
+                           "sin/cos of all angles by one vector call (SLEEF) and <kernel>_batch functions (xsimd)");
+    generate_cmd->add_option("--name", generate.name, "name the header and namespace NAME instead of the spec's name:")
+        ->check([](const std::string& s) {
+            return model::is_valid_name(s) ? std::string() : "'" + s + "' is not a valid C++ identifier";
+        });
 
     cli::StatsOptions stats;
     CLI::App* stats_cmd = app.add_subcommand("stats", "count the operations of every generated kernel");

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Instructions per call under callgrind for the bench/ contenders (generated kernels, KDL, runtime, n × sincos),
+# Instructions per configuration under callgrind for the bench/ contenders (generated kernels, scalar and --simd,
+# the --simd batch functions, KDL, runtime, n × sincos),
 # then generation time and operation counts of synthetic chains of 6 ... 96 joints with alternating axes.
 #   BUILD=dir (default build/) is configured as a Release build if it is not one yet.
 #   CALLS=n (default 4096): each contender runs n and 2n calls; per call = (I(2n) − I(n)) / n − the driver loop's.
@@ -25,13 +26,15 @@ per_call() {  # KERNEL -> instructions per call, loop included
 }
 
 baseline=$(per_call baseline)
-echo "callgrind: instructions per call, the driver loop's $baseline subtracted (every output written to memory)"
-printf '%-28s %8s %8s\n' kernel instr /floor
+echo "callgrind: instructions per configuration, the driver loop's $baseline subtracted (every output written to memory)"
+printf '%-32s %8s %8s\n' kernel instr /floor
 for robot in ur5 panda; do
     floor=$(($(per_call ${robot}_floor) - baseline))
-    for k in floor pose pose_and_jacobian kdl_pose kdl_jacobian runtime_pose runtime_jacobian; do
-        n=$(($(per_call ${robot}_$k) - baseline))
-        printf '%-28s %8d %8s\n' "${robot}_$k" "$n" "$(awk -v a="$n" -v b="$floor" 'BEGIN { printf "%.2f", a / b }')"
+    for k in floor pose pose_and_jacobian simd_pose simd_pose_and_jacobian batch_pose_and_jacobian \
+             kdl_pose kdl_jacobian runtime_pose runtime_jacobian; do
+        configurations=$("$driver" "${robot}_$k" 0)  # per call: a batch call evaluates several
+        n=$((($(per_call ${robot}_$k) - baseline) / configurations))
+        printf '%-32s %8d %8s\n' "${robot}_$k" "$n" "$(awk -v a="$n" -v b="$floor" 'BEGIN { printf "%.2f", a / b }')"
     done
 done
 

@@ -431,6 +431,12 @@ TEST_CASE("usage errors from the option parser exit non-zero", "[cli][errors]") 
     const Run no_subcommand = run_kingen({});
     CHECK(no_subcommand.exit_code != 0);
     CHECK_THAT(no_subcommand.err, Catch::Contains("subcommand"));
+
+    const TempDir dir;
+    const Run bad_name = run_kingen({"generate", two_link_arm, "-o", dir.path().string(), "--name", "two-link"});
+    CHECK(bad_name.exit_code != 0);
+    CHECK_THAT(bad_name.err, Catch::Contains("'two-link' is not a valid C++ identifier"));
+    CHECK(listing(dir.path()).empty());
 }
 
 TEST_CASE("print: compact trigonometry for the two-link arm", "[cli][print]") {
@@ -484,6 +490,22 @@ TEST_CASE("generate writes <name>.hpp and nothing else", "[cli][generate]") {
     const std::string header = read_file(dir / "tower_crane.hpp");
     CHECK_THAT(header, Catch::Contains("#pragma once"));
     CHECK_THAT(header, Catch::Contains("namespace tower_crane"));
+}
+
+TEST_CASE("generate --name renames header and namespace; --simd adds SinCos and _batch functions", "[cli][generate]") {
+    const TempDir dir;
+    const Run run = ok({"generate", two_link_arm, "-o", dir.path().string(), "--name", "arm_simd", "--simd"});
+    CHECK_THAT(run.out, Catch::Contains("wrote " + (dir / "arm_simd.hpp")));
+    CHECK(listing(dir.path()) == std::set<std::string>{"arm_simd.hpp"});
+    const std::string header = read_file(dir / "arm_simd.hpp");
+    CHECK_THAT(header, Catch::Contains("namespace arm_simd {") && Catch::Contains("#include <sleef.h>"));
+    CHECK_THAT(header, Catch::Contains("const detail::SinCos<S, 2> trig({q[0], q[0] + q[1]});"));
+    CHECK_THAT(header, Catch::Contains("inline void pose_tip_batch(const Eigen::Matrix<double, dof, 1>* q,"));
+
+    const TempDir plain;
+    ok({"generate", two_link_arm, "-o", plain.path().string()});
+    const std::string scalar = read_file(plain / "two_link_arm.hpp");
+    CHECK_THAT(scalar, !Catch::Contains("SinCos") && !Catch::Contains("_batch") && !Catch::Contains("sleef"));
 }
 
 TEST_CASE("generate creates a missing output directory", "[cli][generate]") {

@@ -24,6 +24,8 @@ struct PrintOptions {
 struct GenerateOptions {
     std::string spec;
     std::string output_dir;
+    bool simd = false;  // vector sin/cos and batch kernels (SLEEF, xsimd)
+    std::string name;   // header and namespace name instead of the spec's `name:`
 };
 
 struct StatsOptions {

@@ -12,11 +12,12 @@
 namespace kingen::cli {
 
 int generate(const GenerateOptions& o, std::ostream& out) {
-    const model::Model m = model::load(o.spec);
+    model::Model m = model::load(o.spec);
+    if (!o.name.empty()) m.name = o.name;
     std::vector<derive::Kernel> kernels;
     for (derive::Kernel& k : derive::all_kernels(m)) kernels.push_back(opt::optimise(std::move(k)));
     const std::string path = (std::filesystem::path(o.output_dir) / (m.name + ".hpp")).string();
-    emit::write_files({{path, emit::cpp_header(m, kernels)}});
+    emit::write_files({{path, emit::cpp_header(m, kernels, {o.simd})}});
     out << "wrote " << path << " (" << kernels.size() << (kernels.size() == 1 ? " function)\n" : " functions)\n");
     return 0;
 }

@@ -1,5 +1,6 @@
 #include "kingen/emit/cpp_header.hpp"
 
+#include "kingen/derive/select.hpp"
 #include "kingen/emit/print_contexts.hpp"
 #include "kingen/opt/op_count.hpp"
 #include "kingen/version.hpp"
@@ -30,15 +31,49 @@ print_cpp::Names operand_names(const model::Model& model) {
     return names;
 }
 
-std::string matrix_type(const derive::Output& o) {
-    return fmt::format("Eigen::Matrix<S, {}, {}>", o.rows, o.per_joint ? "dof" : std::to_string(o.cols));
+std::string matrix_type(const derive::Output& o, const std::string& scalar = "S") {
+    return fmt::format("Eigen::Matrix<{}, {}, {}>", scalar, o.rows, o.per_joint ? "dof" : std::to_string(o.cols));
 }
 
-std::string function(const derive::Kernel& k, const print_cpp::Names& names) {
+// The kernel's steps as declarations. With `simd`, the leading run of sin/cos steps that hoist_trig formed is one
+// detail::SinCos over the distinct angles, whose results the steps then name.
+std::string steps(const derive::Kernel& k, const print_cpp::Names& names, bool simd) {
+    const std::vector<derive::Step>& all = k.steps;
+    const auto first = std::find_if(all.begin(), all.end(), [](const derive::Step& s) { return derive::is_trig(s.rhs); });
+    const auto last = std::find_if(first, all.end(), [](const derive::Step& s) { return !derive::is_trig(s.rhs); });
+    const auto declare = [&](const derive::Step& s, const std::string& value) {
+        return fmt::format("    const S {} = {};\n", s.lhs.get_name(), value);
+    };
+    std::string out;
+    if (!simd || first == last) {
+        for (const derive::Step& s : all) out += declare(s, to_cpp(s.rhs, names));
+        return out;
+    }
+    std::vector<GiNaC::ex> angles;  // distinct, in order of first use
+    const auto index = [&](const GiNaC::ex& angle) {
+        const auto at = std::find_if(angles.begin(), angles.end(), [&](const GiNaC::ex& a) { return a.is_equal(angle); });
+        if (at != angles.end()) return static_cast<std::size_t>(at - angles.begin());
+        angles.push_back(angle);
+        return angles.size() - 1;
+    };
+    std::string named;
+    for (auto s = first; s != last; ++s) {
+        const bool sine = GiNaC::is_the_function<GiNaC::sin_SERIAL>(s->rhs);
+        named += declare(*s, fmt::format("trig.{}[{}]", sine ? "s" : "c", index(s->rhs.op(0))));
+    }
+    for (auto s = all.begin(); s != first; ++s) out += declare(*s, to_cpp(s->rhs, names));
+    out += fmt::format("    const detail::SinCos<S, {}> trig({{", angles.size());
+    for (std::size_t i = 0; i < angles.size(); ++i) out += (i ? ", " : "") + to_cpp(angles[i], names);
+    out += "});\n" + named;
+    for (auto s = last; s != all.end(); ++s) out += declare(*s, to_cpp(s->rhs, names));
+    return out;
+}
+
+std::string function(const derive::Kernel& k, const print_cpp::Names& names, bool simd) {
     const bool returns = k.outputs.size() == 1;
     const auto type = [](const derive::Output& o) { return matrix_type(o); };
     std::vector<std::string> arguments{"[[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q"};
-    if (k.takes_velocity) arguments.push_back("const Eigen::Matrix<S, dof, 1>& qd");
+    if (k.takes_velocity) arguments.push_back("[[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd");
     if (!returns)
         for (const derive::Output& o : k.outputs) arguments.push_back(type(o) + "& " + o.name);
     arguments.push_back("[[maybe_unused]] const Params& p = {}");
@@ -48,7 +83,7 @@ std::string function(const derive::Kernel& k, const print_cpp::Names& names) {
     for (std::size_t i = 0; i < arguments.size(); ++i)
         out += (i ? fmt::format(",\n{:{}}", "", head.size()) : "") + arguments[i];
     out += ") noexcept {\n    using std::atan2;\n    using std::cos;\n    using std::sin;\n    using std::sqrt;\n";
-    for (const derive::Step& s : k.steps) out += fmt::format("    const S {} = {};\n", s.lhs.get_name(), to_cpp(s.rhs, names));
+    out += steps(k, names, simd);
     for (const derive::Output& o : k.outputs) {
         if (returns) out += fmt::format("    {} {};\n", type(o), o.name);
         const std::string lead = fmt::format("    {} << ", o.name);
@@ -63,6 +98,157 @@ std::string function(const derive::Kernel& k, const print_cpp::Names& names) {
     if (returns) out += "    return " + k.outputs[0].name + ";\n";
     return out + "}\n";
 }
+
+bool has_select(const GiNaC::ex& e) {
+    if (GiNaC::is_the_function<derive::select_SERIAL>(e)) return true;
+    for (std::size_t i = 0; i < e.nops(); ++i)
+        if (has_select(e.op(i))) return true;
+    return false;
+}
+
+// Kernels that a batch of configurations can take: no selects (a batch has no single truth value), no flag, no
+// joint velocities.
+bool batchable(const derive::Kernel& k) {
+    if (!k.flag.is_zero() || k.takes_velocity) return false;
+    return std::none_of(k.steps.begin(), k.steps.end(), [](const derive::Step& s) { return has_select(s.rhs); });
+}
+
+// `<kernel>_batch`: the kernel at count configurations, detail::Batch::size of them per evaluation.
+std::string batch_function(const derive::Kernel& k) {
+    const bool returns = k.outputs.size() == 1;
+    std::vector<std::string> arguments{"const Eigen::Matrix<double, dof, 1>* q"};
+    for (const derive::Output& o : k.outputs) arguments.push_back(matrix_type(o, "double") + "* " + o.name);
+    arguments.push_back("std::size_t count");
+    arguments.push_back("const Params& p = {}");
+    const std::string head = "inline void " + k.name + "_batch(";
+    std::string out = fmt::format("// {} at q[0], ..., q[count - 1], into {}[0], ...: SIMD across configurations.\n{}", k.name,
+                                  k.outputs[0].name, head);
+    for (std::size_t i = 0; i < arguments.size(); ++i)
+        out += (i ? fmt::format(",\n{:{}}", "", head.size()) : "") + arguments[i];
+    out += ") noexcept {\n    for (std::size_t i = 0; i < count; i += detail::Batch::size) {\n"
+           "        const std::size_t n = std::min<std::size_t>(detail::Batch::size, count - i);\n"
+           "        const Eigen::Matrix<detail::Batch, dof, 1> lanes = detail::gather(q + i, n);\n";
+    if (returns) {
+        out += fmt::format("        detail::scatter({}<detail::Batch>(lanes, p), {} + i, n);\n", k.name, k.outputs[0].name);
+    } else {
+        std::string call = k.name + "<detail::Batch>(lanes";
+        for (const derive::Output& o : k.outputs) {
+            out += fmt::format("        {} {}_lanes;\n", matrix_type(o, "detail::Batch"), o.name);
+            call += ", " + o.name + "_lanes";
+        }
+        out += "        " + call + ", p);\n";
+        for (const derive::Output& o : k.outputs) out += fmt::format("        detail::scatter({0}_lanes, {0} + i, n);\n", o.name);
+    }
+    return out + "    }\n}\n";
+}
+
+// What --simd kernels call: SinCos (one vector sincos for all angles), and the batch's gather and scatter.
+constexpr const char* simd_support = R"(
+// kingen generate --simd: sin and cos by SLEEF's vector sincos (1.0 ulp), batches of configurations by xsimd.
+namespace detail {
+
+// The widest vector of doubles the target is compiled for: 4 lanes with AVX2, 2 with SSE2.
+using Batch = xsimd::batch<double>;
+inline constexpr std::size_t alignment = Batch::arch_type::alignment();
+
+// sin and cos of every lane, by SLEEF's function for the vector width at hand (xsimd's on other targets).
+inline std::pair<Batch, Batch> sincos(const Batch& x) noexcept {
+#if defined(__AVX512F__)
+    const Sleef___m512d_2 r = Sleef_sincosd8_u10avx512f(x);
+#elif defined(__AVX2__)
+    const Sleef___m256d_2 r = Sleef_sincosd4_u10avx2(x);
+#elif defined(__AVX__)
+    const Sleef___m256d_2 r = Sleef_sincosd4_u10avx(x);
+#elif defined(__SSE4_1__)
+    const Sleef___m128d_2 r = Sleef_sincosd2_u10sse4(x);
+#elif defined(__SSE2__)
+    const Sleef___m128d_2 r = Sleef_sincosd2_u10sse2(x);
+#else
+    const std::pair<Batch, Batch> r = xsimd::sincos(x);
+    return r;
+#endif
+#if defined(__SSE2__)
+    return {Batch(r.x), Batch(r.y)};
+#endif
+}
+
+// sin and cos of N angles: one by one for any scalar type (float, AutoDiff) ...
+template <class S, int N>
+struct SinCos {
+    S s[N], c[N];
+    explicit SinCos(const std::array<S, N>& angle) noexcept {
+        using std::cos;
+        using std::sin;
+        for (int i = 0; i < N; ++i) {
+            s[i] = sin(angle[i]);
+            c[i] = cos(angle[i]);
+        }
+    }
+};
+
+// ... Batch::size angles per call for double ...
+template <int N>
+struct SinCos<double, N> {
+    static constexpr int padded = (N + int(Batch::size) - 1) / int(Batch::size) * int(Batch::size);
+    alignas(alignment) double s[padded], c[padded];
+    explicit SinCos(const std::array<double, N>& angle) noexcept {
+        alignas(alignment) double x[padded] = {};
+        for (int i = 0; i < N; ++i) x[i] = angle[i];
+        for (int i = 0; i < padded; i += int(Batch::size)) {
+            const std::pair<Batch, Batch> r = sincos(Batch::load_aligned(x + i));
+            r.first.store_aligned(s + i);
+            r.second.store_aligned(c + i);
+        }
+    }
+};
+
+// ... and one angle per call for a batch of configurations.
+template <int N>
+struct SinCos<Batch, N> {
+    Batch s[N], c[N];
+    explicit SinCos(const std::array<Batch, N>& angle) noexcept {
+        for (int i = 0; i < N; ++i) std::tie(s[i], c[i]) = sincos(angle[i]);
+    }
+};
+)";
+
+constexpr const char* batch_support = R"(
+// Configurations q[0], ..., q[n - 1] as one joint vector of batches; the lanes past n repeat q[n - 1].
+inline Eigen::Matrix<Batch, dof, 1> gather(const Eigen::Matrix<double, dof, 1>* q, std::size_t n) noexcept {
+    Eigen::Matrix<Batch, dof, 1> out;
+    for (int j = 0; j < dof; ++j) {
+        alignas(alignment) double lane[Batch::size];
+        for (std::size_t k = 0; k < Batch::size; ++k) lane[k] = q[std::min(k, n - 1)][j];
+        out[j] = Batch::load_aligned(lane);
+    }
+    return out;
+}
+
+// Lane k of every entry of m into out[k], for k < n.
+template <int R, int C>
+void scatter(const Eigen::Matrix<Batch, R, C>& m, Eigen::Matrix<double, R, C>* out, std::size_t n) noexcept {
+    int e = 0;
+#if defined(__AVX__)
+    if constexpr (Batch::size == 4) {
+        // Four entries of four configurations at a time, transposed in registers.
+        for (; n == 4 && e + 4 <= R * C; e += 4) {
+            const __m256d v0 = m.data()[e], v1 = m.data()[e + 1], v2 = m.data()[e + 2], v3 = m.data()[e + 3];
+            const __m256d low01 = _mm256_unpacklo_pd(v0, v1), high01 = _mm256_unpackhi_pd(v0, v1);
+            const __m256d low23 = _mm256_unpacklo_pd(v2, v3), high23 = _mm256_unpackhi_pd(v2, v3);
+            _mm256_storeu_pd(out[0].data() + e, _mm256_permute2f128_pd(low01, low23, 0x20));
+            _mm256_storeu_pd(out[1].data() + e, _mm256_permute2f128_pd(high01, high23, 0x20));
+            _mm256_storeu_pd(out[2].data() + e, _mm256_permute2f128_pd(low01, low23, 0x31));
+            _mm256_storeu_pd(out[3].data() + e, _mm256_permute2f128_pd(high01, high23, 0x31));
+        }
+    }
+#endif
+    for (; e < R * C; ++e) {
+        alignas(alignment) double lane[Batch::size];
+        m.data()[e].store_aligned(lane);
+        for (std::size_t k = 0; k < n; ++k) out[k].data()[e] = lane[k];
+    }
+}
+)";
 
 // A table of kernels by frame or point name, for callers that choose what to evaluate at run time.
 std::string registry(const std::string& table, const std::string& type, const std::string& key,
@@ -170,13 +356,19 @@ Eigen::Matrix<S, 6, independent_count> independent_jacobian_{0}(const Eigen::Mat
 
 }  // namespace
 
-std::string cpp_header(const model::Model& model, const std::vector<derive::Kernel>& kernels) {
+std::string cpp_header(const model::Model& model, const std::vector<derive::Kernel>& kernels, const CppOptions& options) {
     const std::string source = std::filesystem::path(model.source).filename().string();
     std::string out = fmt::format("// Generated by kingen {} from {}: do not edit, regenerate instead.\n", version, source);
     GiNaC::exmap defaults;
     for (const model::Parameter& p : model.parameters) defaults[p.symbol] = p.value;
     if (!model.description.empty()) out += "// " + model.description + "\n";
-    out += std::string("#pragma once\n\n#include <Eigen/Core>\n") + (square_partition(model) ? "#include <Eigen/LU>\n" : "") + "\n#include <array>\n#include <cmath>\n#include <limits>\n#include <string_view>\n\n";
+    out += "#pragma once\n\n#include <Eigen/Core>\n";
+    if (square_partition(model)) out += "#include <Eigen/LU>\n";
+    if (options.simd) out += "#include <xsimd/xsimd.hpp>\n#include <sleef.h>\n\n#include <algorithm>\n#include <cstddef>\n";
+    else out += "\n";
+    out += "#include <array>\n#include <cmath>\n#include <limits>\n#include <string_view>\n";
+    if (options.simd) out += "#include <tuple>\n#include <utility>\n";
+    out += "\n";
     // The build that uses this header states the format its kingen generates (kingen_add_kinematics does).
     out += fmt::format("#if defined(KINGEN_GENERATED_FORMAT) && KINGEN_GENERATED_FORMAT != {}\n", generated_format);
     out += fmt::format("#error \"{}.hpp was generated by an incompatible kingen (format {}): regenerate it with 'kingen generate'\"\n#endif\n\n",
@@ -208,8 +400,16 @@ std::string cpp_header(const model::Model& model, const std::vector<derive::Kern
     out += "};\n";
     if (!fixed.empty()) out += "// Fixed in the spec, and folded into the code: " + fixed + ".\n";
     out += loop_declarations(model);
+    if (options.simd) {
+        out += simd_support;
+        if (model.dof() > 0) out += batch_support;
+        out += "\n}  // namespace detail\n";
+    }
     const print_cpp::Names names = operand_names(model);
-    for (const derive::Kernel& k : kernels) out += "\n" + function(k, names);
+    for (const derive::Kernel& k : kernels) {
+        out += "\n" + function(k, names, options.simd);
+        if (options.simd && model.dof() > 0 && batchable(k)) out += "\n" + batch_function(k);
+    }
     out += projections(model);
     out += registries(model);
     out += fmt::format("\n}}  // namespace {}\n", model.name);

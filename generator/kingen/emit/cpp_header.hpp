@@ -9,7 +9,13 @@
 
 namespace kingen::emit {
 
+struct CppOptions {
+    // Vector sin/cos (SLEEF, 1.0 ulp) of all a kernel's angles at once for double, and a `<kernel>_batch` function
+    // per kernel that evaluates many configurations, SIMD across them (xsimd::batch<double> through the template).
+    bool simd = false;
+};
+
 // The whole header `<model.name>.hpp`, byte-identical for identical input.
-std::string cpp_header(const model::Model& model, const std::vector<derive::Kernel>& kernels);
+std::string cpp_header(const model::Model& model, const std::vector<derive::Kernel>& kernels, const CppOptions& options = {});
 
 }  // namespace kingen::emit
