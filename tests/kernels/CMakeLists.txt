@@ -12,6 +12,7 @@ target_compile_options(kernel_write_targets PRIVATE -Wall -Wextra)
 file(GLOB specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.yaml)
 set(spec_tests "")
 set(spec_kinematics "")
+set(target_headers "")
 foreach(spec IN LISTS specs)
   # Header and namespace are named after the spec's `name:` line, as in kingen_add_kinematics.
   file(STRINGS ${spec} name_line REGEX "^name:")
@@ -27,8 +28,12 @@ foreach(spec IN LISTS specs)
     VERBATIM)
   configure_file(kernel_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/kernel_test_${NAME}.cpp @ONLY)
   list(APPEND spec_tests ${CMAKE_CURRENT_BINARY_DIR}/kernel_test_${NAME}.cpp ${targets_dir}/${NAME}_targets.hpp)
+  list(APPEND target_headers ${targets_dir}/${NAME}_targets.hpp)
   list(APPEND spec_kinematics kernels_${NAME})
 endforeach()
+
+# The <name>_targets.hpp headers for tests elsewhere (tests/simd), which depend on this target.
+add_custom_target(kernel_test_targets DEPENDS ${target_headers})
 
 add_executable(kernel_tests ${spec_tests} test_closed_forms.cpp)
 target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${targets_dir})
