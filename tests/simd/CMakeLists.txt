@@ -26,7 +26,7 @@ endif()
 
 foreach(program IN LISTS programs)
   if(program STREQUAL simd_tests)
-    add_executable(${program} ${spec_tests} test_batch.cpp)
+    add_executable(${program} ${spec_tests} test_batch.cpp test_other_kernels.cpp)
     target_link_libraries(${program} PRIVATE ${spec_kinematics})
     add_dependencies(${program} kernel_test_targets)  # the <name>_targets.hpp headers, from tests/kernels
     # AVX2 where the machine has it, AVX-512 off as in bench/.
