@@ -4,10 +4,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <map>
-#include <memory>
+#include <string>
+#include <vector>
 
 namespace kb = kingen::bench;
 
@@ -35,9 +35,16 @@ void cycle(benchmark::State& state, kb::Fixture<n>& f, Contender contender) {
     }
 }
 
+// The benchmarks' names in registration order, for the ratio table (runs may be interleaved).
+std::vector<std::string>& registered() {
+    static std::vector<std::string> names;
+    return names;
+}
+
 template <class Robot>
 void fixture_benchmarks(const std::string& robot, kb::Fixture<Robot::dof>& (*fixture)()) {
     const auto add = [&](const std::string& name, auto contender, int configurations = 1) {
+        registered().push_back(robot + "/" + name);
         benchmark::RegisterBenchmark((robot + "/" + name).c_str(), [fixture, contender, configurations](benchmark::State& s) {
             cycle(s, fixture(), contender);
             s.counters["configurations"] = configurations;  // per iteration
@@ -65,14 +72,12 @@ public:
                 const auto c = r.counters.find("configurations");
                 times_[r.run_name.function_name] = r.GetAdjustedCPUTime() / (c == r.counters.end() ? 1.0 : c->second.value);
             }
-        for (const Run& r : runs)
-            if (std::find(order_.begin(), order_.end(), r.run_name.function_name) == order_.end())
-                order_.push_back(r.run_name.function_name);
     }
     // Per configuration: a batch call's time is divided by its configurations.
     void print_ratios() const {
         std::printf("\n%-40s %12s %8s %16s\n", "benchmark", "ns/config", "/floor", "Mconfigs/s/core");
-        for (const std::string& name : order_) {
+        for (const std::string& name : registered()) {
+            if (!times_.count(name)) continue;  // filtered out
             const std::string robot = name.substr(0, name.find('/'));
             const auto floor = times_.find(robot + "/sincos_floor");
             const double t = times_.at(name);
@@ -83,7 +88,6 @@ public:
 
 private:
     std::map<std::string, double> times_;
-    std::vector<std::string> order_;
 };
 
 }  // namespace

@@ -43,7 +43,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 echo
 echo "synthetic chains: kingen generate (all kernels of one tip frame with its Jacobian) and kingen stats"
-printf '%6s %10s | %-28s | %-28s\n' joints generate "pose_tip (mul add sincos tmp)" "pose_and_jacobian_tip"
+printf '%6s %10s | %-28s | %s\n' joints generate "pose_tip (mul add sincos tmp)" "pose_and_jacobian_tip"
 for n in 6 12 24 48 96; do
     spec=$work/chain$n.yaml
     {
@@ -65,5 +65,5 @@ for n in 6 12 24 48 96; do
     "$kingen" generate "$spec" -o "$work" >/dev/null
     seconds=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f s", b - a }')
     row() { "$kingen" stats "$spec" | awk -v k="$1" '$1 == k { printf "%6d %6d %6d %6d", $3, $2, $5, $11 }'; }
-    printf '%6d %10s | %-28s | %-28s\n' "$n" "$seconds" "$(row pose_tip)" "$(row pose_and_jacobian_tip)"
+    printf '%6d %10s | %-28s | %s\n' "$n" "$seconds" "$(row pose_tip)" "$(row pose_and_jacobian_tip)"
 done
