@@ -2,6 +2,7 @@
 
 #include "kingen/derive/select.hpp"
 #include "kingen/emit/print_contexts.hpp"
+#include "kingen/emit/simd_support.hpp"
 #include "kingen/opt/op_count.hpp"
 #include "kingen/version.hpp"
 
@@ -141,114 +142,6 @@ std::string batch_function(const derive::Kernel& k) {
     }
     return out + "    }\n}\n";
 }
-
-// What --simd kernels call: SinCos (one vector sincos for all angles), and the batch's gather and scatter.
-constexpr const char* simd_support = R"(
-// kingen generate --simd: sin and cos by SLEEF's vector sincos (1.0 ulp), batches of configurations by xsimd.
-namespace detail {
-
-// The widest vector of doubles the target is compiled for: 4 lanes with AVX2, 2 with SSE2.
-using Batch = xsimd::batch<double>;
-inline constexpr std::size_t alignment = Batch::arch_type::alignment();
-
-// sin and cos of every lane, by SLEEF's function for the vector width at hand (xsimd's on other targets).
-inline std::pair<Batch, Batch> sincos(const Batch& x) noexcept {
-#if defined(__AVX512F__)
-    const Sleef___m512d_2 r = Sleef_sincosd8_u10avx512f(x);
-#elif defined(__AVX2__)
-    const Sleef___m256d_2 r = Sleef_sincosd4_u10avx2(x);
-#elif defined(__AVX__)
-    const Sleef___m256d_2 r = Sleef_sincosd4_u10avx(x);
-#elif defined(__SSE4_1__)
-    const Sleef___m128d_2 r = Sleef_sincosd2_u10sse4(x);
-#elif defined(__SSE2__)
-    const Sleef___m128d_2 r = Sleef_sincosd2_u10sse2(x);
-#else
-    const std::pair<Batch, Batch> r = xsimd::sincos(x);
-    return r;
-#endif
-#if defined(__SSE2__)
-    return {Batch(r.x), Batch(r.y)};
-#endif
-}
-
-// sin and cos of N angles: one by one for any scalar type (float, AutoDiff) ...
-template <class S, int N>
-struct SinCos {
-    S s[N], c[N];
-    explicit SinCos(const std::array<S, N>& angle) noexcept {
-        using std::cos;
-        using std::sin;
-        for (int i = 0; i < N; ++i) {
-            s[i] = sin(angle[i]);
-            c[i] = cos(angle[i]);
-        }
-    }
-};
-
-// ... Batch::size angles per call for double ...
-template <int N>
-struct SinCos<double, N> {
-    static constexpr int padded = (N + int(Batch::size) - 1) / int(Batch::size) * int(Batch::size);
-    alignas(alignment) double s[padded], c[padded];
-    explicit SinCos(const std::array<double, N>& angle) noexcept {
-        alignas(alignment) double x[padded] = {};
-        for (int i = 0; i < N; ++i) x[i] = angle[i];
-        for (int i = 0; i < padded; i += int(Batch::size)) {
-            const std::pair<Batch, Batch> r = sincos(Batch::load_aligned(x + i));
-            r.first.store_aligned(s + i);
-            r.second.store_aligned(c + i);
-        }
-    }
-};
-
-// ... and one angle per call for a batch of configurations.
-template <int N>
-struct SinCos<Batch, N> {
-    Batch s[N], c[N];
-    explicit SinCos(const std::array<Batch, N>& angle) noexcept {
-        for (int i = 0; i < N; ++i) std::tie(s[i], c[i]) = sincos(angle[i]);
-    }
-};
-)";
-
-constexpr const char* batch_support = R"(
-// Configurations q[0], ..., q[n - 1] as one joint vector of batches; the lanes past n repeat q[n - 1].
-inline Eigen::Matrix<Batch, dof, 1> gather(const Eigen::Matrix<double, dof, 1>* q, std::size_t n) noexcept {
-    Eigen::Matrix<Batch, dof, 1> out;
-    for (int j = 0; j < dof; ++j) {
-        alignas(alignment) double lane[Batch::size];
-        for (std::size_t k = 0; k < Batch::size; ++k) lane[k] = q[std::min(k, n - 1)][j];
-        out[j] = Batch::load_aligned(lane);
-    }
-    return out;
-}
-
-// Lane k of every entry of m into out[k], for k < n.
-template <int R, int C>
-void scatter(const Eigen::Matrix<Batch, R, C>& m, Eigen::Matrix<double, R, C>* out, std::size_t n) noexcept {
-    int e = 0;
-#if defined(__AVX__)
-    if constexpr (Batch::size == 4) {
-        // Four entries of four configurations at a time, transposed in registers.
-        for (; n == 4 && e + 4 <= R * C; e += 4) {
-            const __m256d v0 = m.data()[e], v1 = m.data()[e + 1], v2 = m.data()[e + 2], v3 = m.data()[e + 3];
-            const __m256d low01 = _mm256_unpacklo_pd(v0, v1), high01 = _mm256_unpackhi_pd(v0, v1);
-            const __m256d low23 = _mm256_unpacklo_pd(v2, v3), high23 = _mm256_unpackhi_pd(v2, v3);
-            _mm256_storeu_pd(out[0].data() + e, _mm256_permute2f128_pd(low01, low23, 0x20));
-            _mm256_storeu_pd(out[1].data() + e, _mm256_permute2f128_pd(high01, high23, 0x20));
-            _mm256_storeu_pd(out[2].data() + e, _mm256_permute2f128_pd(low01, low23, 0x31));
-            _mm256_storeu_pd(out[3].data() + e, _mm256_permute2f128_pd(high01, high23, 0x31));
-        }
-    }
-#endif
-    for (; e < R * C; ++e) {
-        alignas(alignment) double lane[Batch::size];
-        m.data()[e].store_aligned(lane);
-        for (std::size_t k = 0; k < n; ++k) out[k].data()[e] = lane[k];
-    }
-}
-)";
 
 // A table of kernels by frame or point name, for callers that choose what to evaluate at run time.
 std::string registry(const std::string& table, const std::string& type, const std::string& key,
@@ -400,11 +293,7 @@ std::string cpp_header(const model::Model& model, const std::vector<derive::Kern
     out += "};\n";
     if (!fixed.empty()) out += "// Fixed in the spec, and folded into the code: " + fixed + ".\n";
     out += loop_declarations(model);
-    if (options.simd) {
-        out += simd_support;
-        if (model.dof() > 0) out += batch_support;
-        out += "\n}  // namespace detail\n";
-    }
+    if (options.simd) out += simd_support(model.dof() > 0);
     const print_cpp::Names names = operand_names(model);
     for (const derive::Kernel& k : kernels) {
         out += "\n" + function(k, names, options.simd);
