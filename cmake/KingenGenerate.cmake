@@ -38,6 +38,17 @@ unset(_kingen_version_header)
 # add_subdirectory() (which does not see kingen's directory variables).
 set_property(GLOBAL PROPERTY KINGEN_GENERATED_FORMAT "${KINGEN_GENERATED_FORMAT}")
 
+# kingen_spec_name(<variable> <spec>): the spec's `name:`, which names its header and namespace; the spec states
+# it on a line of its own.
+function(kingen_spec_name variable spec)
+  file(STRINGS "${spec}" name_line REGEX "^name:")
+  string(REGEX REPLACE "^name:[ \t]*([A-Za-z_][A-Za-z0-9_]*).*$" "\\1" name "${name_line}")
+  if(NOT name MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
+    message(FATAL_ERROR "kingen: ${spec} has no 'name: <identifier>' line")
+  endif()
+  set(${variable} "${name}" PARENT_SCOPE)
+endfunction()
+
 function(kingen_add_kinematics target)
   cmake_parse_arguments(ARG "SIMD" "SPEC;NAME;OUTPUT_DIR" "OPTIONS" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
@@ -66,12 +77,7 @@ function(kingen_add_kinematics target)
     set(name "${ARG_NAME}")
     list(APPEND options --name "${name}")
   else()
-    # The header is named after the spec's `name:`, which the spec states on a line of its own.
-    file(STRINGS "${spec}" name_line REGEX "^name:")
-    string(REGEX REPLACE "^name:[ \t]*([A-Za-z_][A-Za-z0-9_]*).*$" "\\1" name "${name_line}")
-    if(NOT name MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
-      message(FATAL_ERROR "kingen_add_kinematics(${target}): ${spec} has no 'name: <identifier>' line")
-    endif()
+    kingen_spec_name(name "${spec}")
   endif()
   if(ARG_SIMD)
     list(APPEND options --simd)

@@ -7,6 +7,7 @@
 #include "kingen/opt/cse.hpp"
 #include "kingen/opt/dead_code.hpp"
 #include "kingen/opt/fold_constants.hpp"
+#include "kingen/opt/hoist_trig.hpp"
 #include "kingen/opt/op_count.hpp"
 #include "kingen/opt/passes.hpp"
 #include "symbolic_support.hpp"
@@ -102,4 +103,19 @@ TEST_CASE("constant folding resolves selects decided by numbers and drops operan
     CHECK(f.steps[0].rhs.is_equal(-x * x));
     CHECK(f.steps[1].rhs.is_equal(f.steps[0].lhs + x));
     CHECK(f.outputs[0].entries[0].is_equal(-x));
+}
+
+TEST_CASE("trig hoisting: independent sin/cos first, after what their angles need; dependent ones stay", "[opt]") {
+    using namespace kingen;
+    const GiNaC::symbol x("x"), y("y"), t0("t0"), c1("c1"), t2("t2"), s3("s3"), c4("c4"), t5("t5");
+    derive::Kernel k;
+    k.name = "hoisted";
+    // t0 is what the second angle needs; c4 takes the cosine of a value computed from a sine.
+    k.steps = {{t0, 2 * y}, {c1, GiNaC::cos(x)}, {t2, c1 * x}, {s3, GiNaC::sin(t0)}, {c4, GiNaC::cos(s3 * x)},
+               {t5, t2 + c4}};
+    k.outputs = {{"y", 1, 1, {t5}, false}};
+    const derive::Kernel h = opt::hoist_trig(k);
+    std::vector<std::string> order;
+    for (const derive::Step& s : h.steps) order.push_back(s.lhs.get_name());
+    CHECK(order == std::vector<std::string>{"t0", "c1", "s3", "t2", "c4", "t5"});
 }

@@ -14,9 +14,7 @@ set(spec_tests "")
 set(spec_kinematics "")
 set(target_headers "")
 foreach(spec IN LISTS specs)
-  # Header and namespace are named after the spec's `name:` line, as in kingen_add_kinematics.
-  file(STRINGS ${spec} name_line REGEX "^name:")
-  string(REGEX REPLACE "^name:[ \t]*([A-Za-z_][A-Za-z0-9_]*).*$" "\\1" NAME "${name_line}")
+  kingen_spec_name(NAME ${spec})
   set(SPEC ${spec})
   kingen_add_kinematics(kernels_${NAME} SPEC ${spec} OUTPUT_DIR ${generated_dir})
   add_custom_command(

@@ -12,7 +12,8 @@ Vec3 bound(Sink& sink, const Vec3& v) { return {sink.bind(v[0]), sink.bind(v[1])
 Vec3 plus(const Vec3& a, const Vec3& b, const GiNaC::ex& k = 1) { return {a[0] + k * b[0], a[1] + k * b[1], a[2] + k * b[2]}; }
 
 // Exactly, as GiNaC's canonical products show it: the same direction (a DH offset d along the joint axis, a flange
-// on the last axis) gives z × z = 0 term by term.
+// on the last axis) gives z × z = 0 term by term. Testing the direction suffices because the chain walker makes
+// every increment amount · direction.
 bool parallel(const Vec3& axis, const Vec3& direction) {
     const Vec3 c = cross(axis, direction);
     return c[0].is_zero() && c[1].is_zero() && c[2].is_zero();

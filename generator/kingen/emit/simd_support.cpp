@@ -15,19 +15,21 @@ inline constexpr std::size_t alignment = Batch::arch_type::alignment();
 inline std::pair<Batch, Batch> sincos(const Batch& x) noexcept {
 #if defined(__AVX512F__)
     const Sleef___m512d_2 r = Sleef_sincosd8_u10avx512f(x);
+    return {Batch(r.x), Batch(r.y)};
 #elif defined(__AVX2__)
     const Sleef___m256d_2 r = Sleef_sincosd4_u10avx2(x);
+    return {Batch(r.x), Batch(r.y)};
 #elif defined(__AVX__)
     const Sleef___m256d_2 r = Sleef_sincosd4_u10avx(x);
+    return {Batch(r.x), Batch(r.y)};
 #elif defined(__SSE4_1__)
     const Sleef___m128d_2 r = Sleef_sincosd2_u10sse4(x);
+    return {Batch(r.x), Batch(r.y)};
 #elif defined(__SSE2__)
     const Sleef___m128d_2 r = Sleef_sincosd2_u10sse2(x);
+    return {Batch(r.x), Batch(r.y)};
 #else
     return xsimd::sincos(x);  // a target SLEEF has no function for here
-#endif
-#if defined(__SSE2__)  // each SLEEF branch above
-    return {Batch(r.x), Batch(r.y)};
 #endif
 }
 
@@ -109,7 +111,28 @@ void scatter(const Eigen::Matrix<Batch, R, C>& m, Eigen::Matrix<double, R, C>* o
 }
 )";
 
+constexpr const char* instruction_set_namespace = R"(// Everything below depends on the instruction set (vector width, SLEEF function): an inline namespace per set
+// keeps translation units compiled for different ones (runtime dispatch) from linking one set's code for all.
+#if defined(__AVX512F__)
+inline namespace avx512 {
+#elif defined(__AVX2__)
+inline namespace avx2 {
+#elif defined(__AVX__)
+inline namespace avx {
+#elif defined(__SSE4_1__)
+inline namespace sse4 {
+#elif defined(__SSE2__)
+inline namespace sse2 {
+#else
+inline namespace generic {
+#endif
+)";
+
 }  // namespace
+
+std::string simd_namespace_open() { return instruction_set_namespace; }
+
+std::string simd_namespace_close() { return "}  // inline namespace (instruction set)\n"; }
 
 std::string simd_support(bool batches) {
     return std::string(sincos_support) + (batches ? batch_support : "") + "\n}  // namespace detail\n";

@@ -9,8 +9,8 @@ namespace kingen::opt {
 // The System V ABI saves no floating-point register across a call, so each value live across a sin/cos call is
 // spilled and reloaded; with the calls first, the arithmetic after them runs in registers. The calls then also
 // form one contiguous run, which the emitter can hand to a vector sincos at once. A sin/cos of an angle computed
-// from other sines (an orientation's last angle from atan2) stays where it is. Steps keep their relative order
-// within each group.
+// from other sines or cosines stays where it is (the chain walker's angles are affine in joints and parameters,
+// so its kernels have none). Steps keep their relative order within each group.
 derive::Kernel hoist_trig(derive::Kernel kernel);
 
 }  // namespace kingen::opt
