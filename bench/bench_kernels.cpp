@@ -43,23 +43,13 @@ std::vector<std::string>& registered() {
 
 template <class Robot>
 void fixture_benchmarks(const std::string& robot, kb::Fixture<Robot::dof>& (*fixture)()) {
-    const auto add = [&](const std::string& name, auto contender, int configurations = 1) {
+    kb::for_each_contender<Robot>([&](const std::string& name, auto contender, int configurations) {
         registered().push_back(robot + "/" + name);
         benchmark::RegisterBenchmark((robot + "/" + name).c_str(), [fixture, contender, configurations](benchmark::State& s) {
             cycle(s, fixture(), contender);
             s.counters["configurations"] = configurations;  // per iteration
         });
-    };
-    add("sincos_floor", [](auto& f, auto& o, int i) { kb::sincos_floor(f, o, i); });
-    add("generated_pose", [](auto& f, auto& o, int i) { Robot::pose(f, o, i); });
-    add("generated_pose_and_jacobian", [](auto& f, auto& o, int i) { Robot::pose_and_jacobian(f, o, i); });
-    add("simd_pose", [](auto& f, auto& o, int i) { Robot::simd_pose(f, o, i); });
-    add("simd_pose_and_jacobian", [](auto& f, auto& o, int i) { Robot::simd_pose_and_jacobian(f, o, i); });
-    add("batch_pose_and_jacobian", [](auto& f, auto& o, int i) { Robot::batch_pose_and_jacobian(f, o, i); }, kb::batch);
-    add("kdl_JntToCart", [](auto& f, auto& o, int i) { kb::kdl_pose(f, o, i); });
-    add("kdl_JntToJac", [](auto& f, auto& o, int i) { kb::kdl_jacobian(f, o, i); });
-    add("runtime_forward_kinematics", [](auto& f, auto& o, int i) { kb::runtime_pose(f, o, i); });
-    add("runtime_frame_jacobian", [](auto& f, auto& o, int i) { kb::runtime_pose_and_jacobian(f, o, i); });
+    });
 }
 
 // The console output, plus each benchmark's CPU time per configuration kept for the ratio table.
@@ -79,7 +69,7 @@ public:
         for (const std::string& name : registered()) {
             if (!times_.count(name)) continue;  // filtered out
             const std::string robot = name.substr(0, name.find('/'));
-            const auto floor = times_.find(robot + "/sincos_floor");
+            const auto floor = times_.find(robot + "/floor");
             const double t = times_.at(name);
             std::printf("%-40s %12.1f %8.2f %16.2f\n", name.c_str(), t, floor == times_.end() ? 0.0 : t / floor->second,
                         1e3 / t);

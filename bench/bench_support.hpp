@@ -169,4 +169,19 @@ void runtime_pose_and_jacobian(Fixture<N>& f, Outputs<N>&, int i) {
     rt::frame_jacobian(f.model, f.data, f.qx[i], f.tip, f.J);  // forward kinematics first, into data
 }
 
+// Every contender for one robot, in report order: add(name, contender, configurations per call).
+template <class Robot, class Add>
+void for_each_contender(Add&& add) {
+    add("floor", [](auto& f, auto& o, int i) { sincos_floor(f, o, i); }, 1);
+    add("pose", [](auto& f, auto& o, int i) { Robot::pose(f, o, i); }, 1);
+    add("pose_and_jacobian", [](auto& f, auto& o, int i) { Robot::pose_and_jacobian(f, o, i); }, 1);
+    add("simd_pose", [](auto& f, auto& o, int i) { Robot::simd_pose(f, o, i); }, 1);
+    add("simd_pose_and_jacobian", [](auto& f, auto& o, int i) { Robot::simd_pose_and_jacobian(f, o, i); }, 1);
+    add("batch_pose_and_jacobian", [](auto& f, auto& o, int i) { Robot::batch_pose_and_jacobian(f, o, i); }, batch);
+    add("kdl_pose", [](auto& f, auto& o, int i) { kdl_pose(f, o, i); }, 1);
+    add("kdl_jacobian", [](auto& f, auto& o, int i) { kdl_jacobian(f, o, i); }, 1);
+    add("runtime_pose", [](auto& f, auto& o, int i) { runtime_pose(f, o, i); }, 1);
+    add("runtime_jacobian", [](auto& f, auto& o, int i) { runtime_pose_and_jacobian(f, o, i); }, 1);
+}
+
 }  // namespace kingen::bench

@@ -1,13 +1,13 @@
 // callgrind_driver KERNEL CALLS: calls one bench/ contender CALLS times over the configuration table, then prints
 // how many configurations one call evaluates; for scripts/bench_callgrind.sh, which counts instructions at two
 // call counts and takes the difference.
-// KERNEL is baseline (the loop alone) or ur5_ or panda_ followed by floor, pose, pose_and_jacobian, simd_pose,
-// simd_pose_and_jacobian, batch_pose_and_jacobian (kb::batch configurations per call), kdl_pose, kdl_jacobian,
-// runtime_pose or runtime_jacobian.
+// KERNEL is baseline (the loop alone) or ur5_ or panda_ followed by a contender of kb::for_each_contender;
+// `callgrind_driver --list 0` lists them.
 #include "bench_support.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -28,25 +28,20 @@ void run(long calls, kb::Fixture<N>& f, kb::Outputs<N>& o, Contender contender) 
     }
 }
 
+// Runs robot_<contender> if that is `kernel`, and returns the configurations per call, else 0; with kernel
+// "--list", prints every robot_<contender> instead.
 template <class Robot>
-bool run_robot(const std::string& kernel, const std::string& robot, long calls, kb::Fixture<Robot::dof>& f) {
+int run_robot(const std::string& kernel, const std::string& robot, long calls, kb::Fixture<Robot::dof>& f) {
     kb::Outputs<Robot::dof> o;
+    int found = 0;
     // The contenders are called inline, as in bench_kernels, so that each loop is compiled as the benchmark's is.
-    const auto inlined = [&](auto contender) { run(calls, f, o, contender); };
-    const std::string k = kernel.substr(0, robot.size() + 1) == robot + "_" ? kernel.substr(robot.size() + 1) : "";
-    if (kernel == "baseline") inlined([](auto&, auto&, int) {});
-    else if (k == "floor") inlined([](auto& f, auto& o, int i) { kb::sincos_floor(f, o, i); });
-    else if (k == "pose") inlined([](auto& f, auto& o, int i) { Robot::pose(f, o, i); });
-    else if (k == "pose_and_jacobian") inlined([](auto& f, auto& o, int i) { Robot::pose_and_jacobian(f, o, i); });
-    else if (k == "simd_pose") inlined([](auto& f, auto& o, int i) { Robot::simd_pose(f, o, i); });
-    else if (k == "simd_pose_and_jacobian") inlined([](auto& f, auto& o, int i) { Robot::simd_pose_and_jacobian(f, o, i); });
-    else if (k == "batch_pose_and_jacobian") inlined([](auto& f, auto& o, int i) { Robot::batch_pose_and_jacobian(f, o, i); });
-    else if (k == "kdl_pose") inlined([](auto& f, auto& o, int i) { kb::kdl_pose(f, o, i); });
-    else if (k == "kdl_jacobian") inlined([](auto& f, auto& o, int i) { kb::kdl_jacobian(f, o, i); });
-    else if (k == "runtime_pose") inlined([](auto& f, auto& o, int i) { kb::runtime_pose(f, o, i); });
-    else if (k == "runtime_jacobian") inlined([](auto& f, auto& o, int i) { kb::runtime_pose_and_jacobian(f, o, i); });
-    else return false;
-    return true;
+    kb::for_each_contender<Robot>([&](const std::string& name, auto contender, int configurations) {
+        if (kernel == "--list") std::printf("%s_%s\n", robot.c_str(), name.c_str());
+        if (kernel != robot + "_" + name) return;
+        run(calls, f, o, contender);
+        found = configurations;
+    });
+    return found;
 }
 
 }  // namespace
@@ -60,11 +55,19 @@ int main(int argc, char** argv) {
     const long calls = std::atol(argv[2]);
     kb::Fixture<6> ur5(kb::ur5_chain(), KINGEN_SPECS_DIR "/ur5.yaml", "tool0", 1);
     kb::Fixture<7> panda(kb::panda_chain(), KINGEN_SPECS_DIR "/panda.yaml", "flange", 2);
-    if (!run_robot<kb::Ur5>(kernel, "ur5", calls, ur5) && !run_robot<kb::Panda>(kernel, "panda", calls, panda)) {
+    if (kernel == "baseline") {
+        kb::Outputs<6> o;
+        run(calls, ur5, o, [](auto&, auto&, int) {});
+        return 0;
+    }
+    const int ur5_configurations = run_robot<kb::Ur5>(kernel, "ur5", calls, ur5);  // UR5 first in --list
+    const int configurations = std::max(ur5_configurations, run_robot<kb::Panda>(kernel, "panda", calls, panda));
+    if (kernel == "--list") return 0;
+    if (configurations == 0) {
         std::fprintf(stderr, "unknown kernel %s\n", kernel.c_str());
         return 2;
     }
     // For the script: how many configurations one call evaluates.
-    std::printf("%d\n", kernel.find("batch_") != std::string::npos ? kb::batch : 1);
+    std::printf("%d\n", configurations);
     return 0;
 }

@@ -28,14 +28,11 @@ per_call() {  # KERNEL -> instructions per call, loop included
 baseline=$(per_call baseline)
 echo "callgrind: instructions per configuration, the driver loop's $baseline subtracted (every output written to memory)"
 printf '%-32s %8s %8s\n' kernel instr /floor
-for robot in ur5 panda; do
-    floor=$(($(per_call ${robot}_floor) - baseline))
-    for k in floor pose pose_and_jacobian simd_pose simd_pose_and_jacobian batch_pose_and_jacobian \
-             kdl_pose kdl_jacobian runtime_pose runtime_jacobian; do
-        configurations=$("$driver" "${robot}_$k" 0)  # per call: a batch call evaluates several
-        n=$((($(per_call ${robot}_$k) - baseline) / configurations))
-        printf '%-32s %8d %8s\n' "${robot}_$k" "$n" "$(awk -v a="$n" -v b="$floor" 'BEGIN { printf "%.2f", a / b }')"
-    done
+for kernel in $("$driver" --list 0); do
+    configurations=$("$driver" "$kernel" 0)  # per call: a batch call evaluates several
+    n=$((($(per_call "$kernel") - baseline) / configurations))
+    [ "$kernel" != "${kernel%%_*}_floor" ] || floor=$n  # each robot's list starts with its floor
+    printf '%-32s %8d %8s\n' "$kernel" "$n" "$(awk -v a="$n" -v b="$floor" 'BEGIN { printf "%.2f", a / b }')"
 done
 
 # Synthetic chains: one frame 'tip' through n revolute joints about z, y, z, y, ... with links of 0.1 along x.
