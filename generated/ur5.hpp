@@ -75,7 +75,7 @@ Eigen::Matrix<S, 4, 4> pose_upper_arm([[maybe_unused]] const Eigen::Matrix<S, do
 }
 
 // H_world^forearm: the pose of frame 'forearm' in world coordinates.
-// ops: 12 mul, 5 add, 0 div, 3 sincos, 22 temporaries
+// ops: 11 mul, 5 add, 0 div, 3 sincos, 21 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_forearm([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -89,10 +89,9 @@ Eigen::Matrix<S, 4, 4> pose_forearm([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S s1 = sin(q[1]);
     const S c8 = cos(q[1] + q[2]);
     const S s8 = sin(q[1] + q[2]);
-    const S t2 = c0*c1;
-    const S t3 = c1*s0;
-    const S t4 = -S(0.425)*t2;
-    const S t5 = -S(0.425)*t3;
+    const S u0 = -S(0.425)*c1;
+    const S t4 = c0*u0;
+    const S t5 = s0*u0;
     const S t6 = -S(0.425)*s1;
     const S t7 = t6 + S(0.089159);
     const S t9 = c0*c8;
@@ -114,7 +113,7 @@ Eigen::Matrix<S, 4, 4> pose_forearm([[maybe_unused]] const Eigen::Matrix<S, dof,
 }
 
 // H_world^wrist_1: the pose of frame 'wrist_1' in world coordinates.
-// ops: 16 mul, 9 add, 0 div, 4 sincos, 30 temporaries
+// ops: 14 mul, 9 add, 0 div, 4 sincos, 28 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -130,17 +129,15 @@ Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S s8 = sin(q[1] + q[2]);
     const S c17 = cos(q[1] + q[2] + q[3]);
     const S s17 = sin(q[1] + q[2] + q[3]);
-    const S t2 = c0*c1;
-    const S t3 = c1*s0;
-    const S t4 = -S(0.425)*t2;
-    const S t5 = -S(0.425)*t3;
+    const S u0 = -S(0.425)*c1;
+    const S t4 = c0*u0;
+    const S t5 = s0*u0;
     const S t6 = -S(0.425)*s1;
     const S t7 = t6 + S(0.089159);
-    const S t9 = c0*c8;
-    const S t10 = c8*s0;
-    const S t11 = -S(0.39225)*t9;
+    const S u1 = -S(0.39225)*c8;
+    const S t11 = c0*u1;
     const S t12 = t11 + t4;
-    const S t13 = -S(0.39225)*t10;
+    const S t13 = s0*u1;
     const S t14 = t13 + t5;
     const S t15 = -S(0.39225)*s8;
     const S t16 = t15 + t7;
@@ -161,7 +158,7 @@ Eigen::Matrix<S, 4, 4> pose_wrist_1([[maybe_unused]] const Eigen::Matrix<S, dof,
 }
 
 // H_world^wrist_2: the pose of frame 'wrist_2' in world coordinates.
-// ops: 29 mul, 16 add, 0 div, 5 sincos, 44 temporaries
+// ops: 27 mul, 16 add, 0 div, 5 sincos, 42 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -179,17 +176,15 @@ Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof,
     const S s17 = sin(q[1] + q[2] + q[3]);
     const S c26 = cos(q[4]);
     const S s26 = sin(q[4]);
-    const S t2 = c0*c1;
-    const S t3 = c1*s0;
-    const S t4 = -S(0.425)*t2;
-    const S t5 = -S(0.425)*t3;
+    const S u0 = -S(0.425)*c1;
+    const S t4 = c0*u0;
+    const S t5 = s0*u0;
     const S t6 = -S(0.425)*s1;
     const S t7 = t6 + S(0.089159);
-    const S t9 = c0*c8;
-    const S t10 = c8*s0;
-    const S t11 = -S(0.39225)*t9;
+    const S u1 = -S(0.39225)*c8;
+    const S t11 = c0*u1;
     const S t12 = t11 + t4;
-    const S t13 = -S(0.39225)*t10;
+    const S t13 = s0*u1;
     const S t14 = t13 + t5;
     const S t15 = -S(0.39225)*s8;
     const S t16 = t15 + t7;
@@ -222,7 +217,7 @@ Eigen::Matrix<S, 4, 4> pose_wrist_2([[maybe_unused]] const Eigen::Matrix<S, dof,
 }
 
 // H_world^tool0: the pose of frame 'tool0' in world coordinates.
-// ops: 44 mul, 25 add, 0 div, 6 sincos, 58 temporaries
+// ops: 42 mul, 25 add, 0 div, 6 sincos, 56 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                   [[maybe_unused]] const Params& p = {}) noexcept {
@@ -242,17 +237,15 @@ Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1
     const S s26 = sin(q[4]);
     const S c39 = cos(q[5]);
     const S s39 = sin(q[5]);
-    const S t2 = c0*c1;
-    const S t3 = c1*s0;
-    const S t4 = -S(0.425)*t2;
-    const S t5 = -S(0.425)*t3;
+    const S u0 = -S(0.425)*c1;
+    const S t4 = c0*u0;
+    const S t5 = s0*u0;
     const S t6 = -S(0.425)*s1;
     const S t7 = t6 + S(0.089159);
-    const S t9 = c0*c8;
-    const S t10 = c8*s0;
-    const S t11 = -S(0.39225)*t9;
+    const S u1 = -S(0.39225)*c8;
+    const S t11 = c0*u1;
     const S t12 = t11 + t4;
-    const S t13 = -S(0.39225)*t10;
+    const S t13 = s0*u1;
     const S t14 = t13 + t5;
     const S t15 = -S(0.39225)*s8;
     const S t16 = t15 + t7;
@@ -297,7 +290,7 @@ Eigen::Matrix<S, 4, 4> pose_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1
 }
 
 // the geometric Jacobian [J_v; J_w] of the origin of frame 'tool0', world coordinates.
-// ops: 45 mul, 22 add, 0 div, 5 sincos, 58 temporaries
+// ops: 43 mul, 22 add, 0 div, 5 sincos, 56 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                         [[maybe_unused]] const Params& p = {}) noexcept {
@@ -315,15 +308,13 @@ Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, 
     const S s17 = sin(q[1] + q[2] + q[3]);
     const S c26 = cos(q[4]);
     const S s26 = sin(q[4]);
-    const S t2 = c0*c1;
-    const S t3 = c1*s0;
-    const S t4 = -S(0.425)*t2;
-    const S t5 = -S(0.425)*t3;
+    const S u0 = -S(0.425)*c1;
+    const S t4 = c0*u0;
+    const S t5 = s0*u0;
     const S t6 = -S(0.425)*s1;
-    const S t9 = c0*c8;
-    const S t10 = c8*s0;
-    const S t11 = -S(0.39225)*t9;
-    const S t13 = -S(0.39225)*t10;
+    const S u1 = -S(0.39225)*c8;
+    const S t11 = c0*u1;
+    const S t13 = s0*u1;
     const S t15 = -S(0.39225)*s8;
     const S t18 = S(0.10915)*s0;
     const S t20 = -S(0.10915)*c0;
@@ -374,7 +365,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, 
 }
 
 // the geometric Jacobian of frame 'tool0' in its own coordinates.
-// ops: 128 mul, 72 add, 0 div, 6 sincos, 93 temporaries
+// ops: 126 mul, 72 add, 0 div, 6 sincos, 91 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                              [[maybe_unused]] const Params& p = {}) noexcept {
@@ -394,15 +385,13 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matri
     const S s26 = sin(q[4]);
     const S c39 = cos(q[5]);
     const S s39 = sin(q[5]);
-    const S t2 = c0*c1;
-    const S t3 = c1*s0;
-    const S t4 = -S(0.425)*t2;
-    const S t5 = -S(0.425)*t3;
+    const S u0 = -S(0.425)*c1;
+    const S t4 = c0*u0;
+    const S t5 = s0*u0;
     const S t6 = -S(0.425)*s1;
-    const S t9 = c0*c8;
-    const S t10 = c8*s0;
-    const S t11 = -S(0.39225)*t9;
-    const S t13 = -S(0.39225)*t10;
+    const S u1 = -S(0.39225)*c8;
+    const S t11 = c0*u1;
+    const S t13 = s0*u1;
     const S t15 = -S(0.39225)*s8;
     const S t18 = S(0.10915)*s0;
     const S t20 = -S(0.10915)*c0;
@@ -486,7 +475,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tool0([[maybe_unused]] const Eigen::Matri
 }
 
 // J̇(q, q̇)·q̇ of the origin of frame 'tool0', world coordinates.
-// ops: 167 mul, 100 add, 0 div, 5 sincos, 91 temporaries
+// ops: 165 mul, 100 add, 0 div, 5 sincos, 89 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                                [[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd,
@@ -505,15 +494,13 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0([[maybe_unused]] const Eigen::Mat
     const S s17 = sin(q[1] + q[2] + q[3]);
     const S c26 = cos(q[4]);
     const S s26 = sin(q[4]);
-    const S t2 = c0*c1;
-    const S t3 = c1*s0;
-    const S t4 = -S(0.425)*t2;
-    const S t5 = -S(0.425)*t3;
+    const S u0 = -S(0.425)*c1;
+    const S t4 = c0*u0;
+    const S t5 = s0*u0;
     const S t6 = -S(0.425)*s1;
-    const S t9 = c0*c8;
-    const S t10 = c8*s0;
-    const S t11 = -S(0.39225)*t9;
-    const S t13 = -S(0.39225)*t10;
+    const S u1 = -S(0.39225)*c8;
+    const S t11 = c0*u1;
+    const S t13 = s0*u1;
     const S t15 = -S(0.39225)*s8;
     const S t18 = S(0.10915)*s0;
     const S t20 = -S(0.10915)*c0;
@@ -597,7 +584,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0([[maybe_unused]] const Eigen::Mat
 }
 
 // the pose H and the Jacobian J of the origin of frame 'tool0', sharing all work.
-// ops: 62 mul, 31 add, 0 div, 6 sincos, 70 temporaries
+// ops: 60 mul, 31 add, 0 div, 6 sincos, 68 temporaries
 template <class S = double>
 void pose_and_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                              Eigen::Matrix<S, 4, 4>& H,
@@ -619,15 +606,13 @@ void pose_and_jacobian_tool0([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
     const S s26 = sin(q[4]);
     const S c39 = cos(q[5]);
     const S s39 = sin(q[5]);
-    const S t2 = c0*c1;
-    const S t3 = c1*s0;
-    const S t4 = -S(0.425)*t2;
-    const S t5 = -S(0.425)*t3;
+    const S u0 = -S(0.425)*c1;
+    const S t4 = c0*u0;
+    const S t5 = s0*u0;
     const S t6 = -S(0.425)*s1;
-    const S t9 = c0*c8;
-    const S t10 = c8*s0;
-    const S t11 = -S(0.39225)*t9;
-    const S t13 = -S(0.39225)*t10;
+    const S u1 = -S(0.39225)*c8;
+    const S t11 = c0*u1;
+    const S t13 = s0*u1;
     const S t15 = -S(0.39225)*s8;
     const S t18 = S(0.10915)*s0;
     const S t20 = -S(0.10915)*c0;

@@ -10,6 +10,7 @@
 #include "kingen/opt/hoist_trig.hpp"
 #include "kingen/opt/op_count.hpp"
 #include "kingen/opt/passes.hpp"
+#include "kingen/opt/share_factors.hpp"
 #include "symbolic_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -118,4 +119,23 @@ TEST_CASE("trig hoisting: independent sin/cos first, after what their angles nee
     std::vector<std::string> order;
     for (const derive::Step& s : h.steps) order.push_back(s.lhs.get_name());
     CHECK(order == std::vector<std::string>{"t0", "c1", "s3", "t2", "c4", "t5"});
+}
+
+TEST_CASE("factor sharing: k (x y) and k (x z) become u = k x, u y and u z, only where the products have one use", "[opt]") {
+    using namespace kingen;
+    const GiNaC::symbol x("x"), y("y"), z("z"), t0("t0"), t1("t1"), t2("t2"), t3("t3"), t4("t4"), t5("t5");
+    derive::Kernel k;
+    k.name = "shared";
+    // t1 and t3 scale single-use products sharing x by 3; t5 scales t4, which is also an output.
+    k.steps = {{t0, x * y}, {t1, 3 * t0}, {t2, x * z}, {t3, 3 * t2}, {t4, x * y * z}, {t5, 2 * t4}};
+    k.outputs = {{"y", 4, 1, {t1, t3, t5, t4}, false}};
+    const derive::Kernel s = opt::remove_dead_code(opt::share_factors(k));
+    REQUIRE(s.steps.size() == 5);
+    CHECK(s.steps[0].rhs.is_equal(3 * x));
+    CHECK(s.steps[1].lhs.is_equal(t1));
+    CHECK(s.steps[1].rhs.is_equal(s.steps[0].lhs * y));
+    CHECK(s.steps[2].lhs.is_equal(t3));
+    CHECK(s.steps[2].rhs.is_equal(s.steps[0].lhs * z));
+    CHECK(s.steps[3].rhs.is_equal(x * y * z));
+    CHECK(s.steps[4].rhs.is_equal(2 * t4));
 }

@@ -1,5 +1,7 @@
 #include "kingen/opt/cse.hpp"
 
+#include "kingen/opt/fresh_names.hpp"
+
 #include "kingen/derive/program.hpp"
 #include "kingen/derive/stable_order.hpp"
 
@@ -15,24 +17,6 @@ bool half_integer_power(const GiNaC::ex& e) {
     return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
            GiNaC::ex_to<GiNaC::numeric>(e.op(1)).denom() == 2 && !derive::is_operand(e.op(0));
 }
-
-// Fresh names u0, u1, ... that no step uses yet.
-class Names {
-public:
-    explicit Names(const derive::Kernel& k) {
-        for (const derive::Step& s : k.steps) used_.emplace(s.lhs.get_name(), 0);
-    }
-    GiNaC::symbol next() {
-        for (;;) {
-            std::string name = "u" + std::to_string(count_++);
-            if (used_.emplace(name, 0).second) return GiNaC::symbol(name);
-        }
-    }
-
-private:
-    std::map<std::string, int> used_;
-    int count_ = 0;
-};
 
 // Operands in an order that depends on structure and names only: GiNaC's own order of the operands of a sum
 // or product follows hashes, which change from run to run.
@@ -92,7 +76,7 @@ std::vector<derive::Step> merge(const std::vector<derive::Step>& steps,
 }
 
 // One sqrt per radicand used in several half-integer powers.
-derive::Kernel share_radicals(derive::Kernel k, Names& names) {
+derive::Kernel share_radicals(derive::Kernel k, FreshNames& names) {
     std::vector<Candidate> radicands;
     Lookup index;
     for (std::size_t s = 0; s < k.steps.size(); ++s) {
@@ -136,7 +120,7 @@ derive::Kernel share_radicals(derive::Kernel k, Names& names) {
 }
 
 // One round: finds subexpressions occurring twice and gives each a temporary. False when there is none.
-bool hoist_round(derive::Kernel& k, Names& names) {
+bool hoist_round(derive::Kernel& k, FreshNames& names) {
     std::vector<Candidate> candidates;
     Lookup index;
     // Post-order, so that a candidate's operands come before it; a repeated occurrence is not entered again,
@@ -212,7 +196,7 @@ void propagate_copies(derive::Kernel& k) {
 }  // namespace
 
 derive::Kernel eliminate_common_subexpressions(derive::Kernel k) {
-    Names names(k);
+    FreshNames names(k);
     k = share_radicals(std::move(k), names);
     for (int round = 0; round < 16 && hoist_round(k, names); ++round) propagate_copies(k);
     return k;

@@ -6,7 +6,7 @@
 namespace kingen::opt {
 
 // fold_constants, remove_dead_code (so that CSE counts only live uses), eliminate_common_subexpressions,
-// fold_constants again, remove_dead_code, and hoist_trig last.
+// fold_constants again, remove_dead_code, share_factors, remove_dead_code, and hoist_trig last.
 derive::Kernel optimise(derive::Kernel kernel);
 
 }  // namespace kingen::opt

@@ -1,0 +1,28 @@
+// Fresh temporary names for passes that add steps: u0, u1, ... that no step of the kernel uses yet.
+#pragma once
+
+#include "kingen/derive/kernel.hpp"
+
+#include <set>
+#include <string>
+
+namespace kingen::opt {
+
+class FreshNames {
+public:
+    explicit FreshNames(const derive::Kernel& k) {
+        for (const derive::Step& s : k.steps) used_.insert(s.lhs.get_name());
+    }
+    GiNaC::symbol next() {
+        for (;;) {
+            std::string name = "u" + std::to_string(count_++);
+            if (used_.insert(name).second) return GiNaC::symbol(name);
+        }
+    }
+
+private:
+    std::set<std::string> used_;
+    int count_ = 0;
+};
+
+}  // namespace kingen::opt
