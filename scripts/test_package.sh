@@ -2,7 +2,7 @@
 # Tests kingen as a controller project uses it, from a finished build (default build/, or $1):
 #  1. installs it into a temporary prefix;
 #  2. configures, builds and tests examples/ur5_controller against that prefix alone, as its own project
-#     (find_package(kingen), kingen_add_kinematics, kingen::runtime), and runs the controller;
+#     (find_package(kingen), kingen_add_kinematics with and without SIMD, kingen::runtime), and runs it;
 #  3. checks that the kernels are regenerated when the spec or the installed kingen changes, and that a
 #     build with nothing changed does nothing;
 #  4. configures examples/subproject (kingen through add_subdirectory) and checks its build plan (building
@@ -37,6 +37,7 @@ cmake --build "$ext" --parallel "$(nproc)" >"$work/build.log" || { cat "$work/bu
 ctest --test-dir "$ext" --output-on-failure || fail "the example's tests"
 "$ext/ur5_controller"
 "$ext/ur5_controller_no_allocation"
+"$ext/ur5_workspace_map"
 
 echo "== regeneration"
 rebuild() { cmake --build "$ext" >"$work/rebuild.log" 2>&1 || { cat "$work/rebuild.log"; fail "rebuilding"; }; }

@@ -24,6 +24,14 @@ add_executable(ur5_controller_no_allocation test_no_allocation.cpp allocation_co
 target_link_libraries(ur5_controller_no_allocation PRIVATE arm_kinematics kingen::runtime)
 target_link_options(ur5_controller_no_allocation PRIVATE LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc)
 
+# The same spec generated again with --simd, under its own name, for a batch workload (needs libsleef-dev and
+# libxsimd-dev); the scalar header checks it. Built for the compiler's default target (2 lanes on x86-64);
+# -march=native gives the machine's widest vectors.
+kingen_add_kinematics(arm_kinematics_simd SPEC "${UR5_SPEC}" NAME ur5_simd SIMD)
+add_executable(ur5_workspace_map ur5_workspace_map.cpp)
+target_link_libraries(ur5_workspace_map PRIVATE arm_kinematics arm_kinematics_simd)
+
 enable_testing()
 add_test(NAME ur5_controller COMMAND ur5_controller)
 add_test(NAME ur5_controller_no_allocation COMMAND ur5_controller_no_allocation)
+add_test(NAME ur5_workspace_map COMMAND ur5_workspace_map)
