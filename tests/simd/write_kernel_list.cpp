@@ -25,19 +25,32 @@ std::string type(const Output& o, const std::string& scalar, const std::string& 
     return fmt::format("Eigen::Matrix<{}, {}, {}>", scalar, o.rows, o.per_joint ? dof : std::to_string(o.cols));
 }
 
+// The outputs o0, o1, ... of k: their declarations (each from `declare(type, i)`), the arguments passing them
+// (each from `pass(i)`) and the list of their names.
+struct Outputs {
+    std::string declarations, arguments, names;
+};
+template <class Declare, class Pass>
+Outputs outputs(const Kernel& k, Declare declare, Pass pass) {
+    Outputs out;
+    for (std::size_t i = 0; i < k.outputs.size(); ++i) {
+        out.declarations += declare(k.outputs[i], i);
+        out.arguments += pass(i);
+        out.names += fmt::format("{}o{}", i ? ", " : "", i);
+    }
+    return out;
+}
+
 // A generic lambda (q, qd) -> stacked outputs of namespace ns's kernel k, for q's scalar type S.
 std::string single(const Kernel& k, const std::string& ns) {
     const std::string rates = k.takes_velocity ? ", qd" : "";
-    std::string declarations, arguments, names;
-    for (std::size_t i = 0; i < k.outputs.size(); ++i) {
-        declarations += fmt::format("{} o{}; ", type(k.outputs[i], "S", ns + "::dof"), i);
-        arguments += fmt::format(", o{}", i);
-        names += fmt::format("{}o{}", i ? ", " : "", i);
-    }
+    const Outputs o = outputs(
+        k, [&](const Output& out, std::size_t i) { return fmt::format("{} o{}; ", type(out, "S", ns + "::dof"), i); },
+        [](std::size_t i) { return fmt::format(", o{}", i); });
     const std::string body = k.outputs.size() == 1
                                  ? fmt::format("return st::stack({}::{}<S>(q{}));", ns, k.name, rates)
-                                 : fmt::format("{}{}::{}<S>(q{}{}); return st::stack({});", declarations, ns, k.name,
-                                               rates, arguments, names);
+                                 : fmt::format("{}{}::{}<S>(q{}{}); return st::stack({});", o.declarations, ns, k.name,
+                                               rates, o.arguments, o.names);
     return "[](const auto& q, [[maybe_unused]] const auto& qd) { using S = typename std::decay_t<decltype(q)>::Scalar; " +
            body + " }";
 }
@@ -45,14 +58,14 @@ std::string single(const Kernel& k, const std::string& ns) {
 // A lambda (configurations) -> stacked outputs per configuration of k's _batch twin, or nullptr.
 std::string batch(const kingen::model::Model& m, const Kernel& k, const std::string& ns) {
     if (!kingen::emit::batchable(m, k)) return "nullptr";
-    std::string declarations, arguments, names;
-    for (std::size_t i = 0; i < k.outputs.size(); ++i) {
-        declarations += fmt::format("std::vector<{}> o{}(q.size()); ", type(k.outputs[i], "double", ns + "::dof"), i);
-        arguments += fmt::format(", o{}.data()", i);
-        names += fmt::format("{}o{}", i ? ", " : "", i);
-    }
+    const Outputs o = outputs(
+        k,
+        [&](const Output& out, std::size_t i) {
+            return fmt::format("std::vector<{}> o{}(q.size()); ", type(out, "double", ns + "::dof"), i);
+        },
+        [](std::size_t i) { return fmt::format(", o{}.data()", i); });
     return fmt::format("[](const std::vector<Q>& q) {{ {}{}::{}_batch(q.data(){}, q.size()); return st::stack_each({}); }}",
-                       declarations, ns, k.name, arguments, names);
+                       o.declarations, ns, k.name, o.arguments, o.names);
 }
 
 }  // namespace

@@ -36,6 +36,14 @@ std::string matrix_type(const derive::Output& o, const std::string& scalar = "S"
     return fmt::format("Eigen::Matrix<{}, {}, {}>", scalar, o.rows, o.per_joint ? "dof" : std::to_string(o.cols));
 }
 
+// `head` and the arguments, one per line, aligned after the opening parenthesis.
+std::string signature(const std::string& head, const std::vector<std::string>& arguments) {
+    std::string out = head;
+    for (std::size_t i = 0; i < arguments.size(); ++i)
+        out += (i ? fmt::format(",\n{:{}}", "", head.size()) : "") + arguments[i];
+    return out;
+}
+
 // The kernel's steps as declarations. With `simd`, the leading run of sin/cos steps that hoist_trig formed is one
 // detail::SinCos over the distinct angles, whose results the steps then name.
 std::string steps(const derive::Kernel& k, const print_cpp::Names& names, bool simd) {
@@ -88,9 +96,8 @@ std::string function(const derive::Kernel& k, const print_cpp::Names& names, boo
     arguments.push_back("[[maybe_unused]] const Params& p = {}");
     if (!k.flag.is_zero()) arguments.push_back("bool* singular = nullptr");
     const std::string head = (returns ? type(k.outputs[0]) : "void") + " " + k.name + "(";
-    std::string out = "// " + k.summary + ".\n// " + opt::ops_summary(opt::count_ops(k)) + "\ntemplate <class S = double>\n" + head;
-    for (std::size_t i = 0; i < arguments.size(); ++i)
-        out += (i ? fmt::format(",\n{:{}}", "", head.size()) : "") + arguments[i];
+    std::string out = "// " + k.summary + ".\n// " + opt::ops_summary(opt::count_ops(k)) + "\ntemplate <class S = double>\n" +
+                      signature(head, arguments);
     out += ") noexcept {\n    using std::atan2;\n    using std::cos;\n    using std::sin;\n    using std::sqrt;\n";
     out += steps(k, names, simd);
     for (const derive::Output& o : k.outputs) {
@@ -116,10 +123,9 @@ std::string batch_function(const derive::Kernel& k) {
     arguments.push_back("std::size_t count");
     arguments.push_back("const Params& p = {}");
     const std::string head = "inline void " + k.name + "_batch(";
-    std::string out = fmt::format("// {} at q[0], ..., q[count - 1], into {}[0], ...: SIMD across configurations.\n{}", k.name,
-                                  k.outputs[0].name, head);
-    for (std::size_t i = 0; i < arguments.size(); ++i)
-        out += (i ? fmt::format(",\n{:{}}", "", head.size()) : "") + arguments[i];
+    std::string out = fmt::format("// {} at q[0], ..., q[count - 1], into {}[0], ...: SIMD across configurations.\n", k.name,
+                                  k.outputs[0].name) +
+                      signature(head, arguments);
     out += ") noexcept {\n    for (std::size_t i = 0; i < count; i += detail::Batch::size) {\n"
            "        const std::size_t n = std::min<std::size_t>(detail::Batch::size, count - i);\n"
            "        const Eigen::Matrix<detail::Batch, dof, 1> lanes = detail::gather(q + i, n);\n";
