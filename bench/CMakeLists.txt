@@ -15,7 +15,7 @@ foreach(program kingen_bench kingen_callgrind_driver)
   else()
     add_executable(${program} callgrind_driver.cpp)
   endif()
-  target_include_directories(${program} PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_include_directories(${program} PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests/kernels)  # kdl_dh_chains.hpp
   target_link_libraries(${program} PRIVATE bench_ur5_kinematics bench_panda_kinematics bench_ur5_simd_kinematics
                                            bench_panda_simd_kinematics kingen_generator
                                            benchmark::benchmark ${orocos_kdl_LIBRARIES})

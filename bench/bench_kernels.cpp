@@ -14,11 +14,11 @@ namespace kb = kingen::bench;
 namespace {
 
 kb::Fixture<6>& ur5_fixture() {
-    static kb::Fixture<6> f(kb::ur5_chain(), KINGEN_SPECS_DIR "/ur5.yaml", "tool0", 1);
+    static kb::Fixture<6> f(kingen::kernel_tests::ur5_dh_chain(), KINGEN_SPECS_DIR "/ur5.yaml", "tool0", 1);
     return f;
 }
 kb::Fixture<7>& panda_fixture() {
-    static kb::Fixture<7> f(kb::panda_chain(), KINGEN_SPECS_DIR "/panda.yaml", "flange", 2);
+    static kb::Fixture<7> f(kingen::kernel_tests::panda_dh_chain(), KINGEN_SPECS_DIR "/panda.yaml", "flange", 2);
     return f;
 }
 

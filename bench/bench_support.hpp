@@ -1,5 +1,5 @@
 // What bench/ times, shared by the Google Benchmark program and the callgrind driver: the generated UR5 and Panda
-// kernels, KDL chains from the makers' DH tables (as tests/kernels/test_kdl.cpp builds them), kingen's runtime,
+// kernels, KDL chains from the makers' DH tables (tests/kernels/kdl_dh_chains.hpp), kingen's runtime,
 // and the n × sincos floor, each writing its outputs to memory.
 #pragma once
 
@@ -7,6 +7,8 @@
 #include "panda_simd.hpp"
 #include "ur5.hpp"
 #include "ur5_simd.hpp"
+
+#include "kdl_dh_chains.hpp"
 
 #include "kingen/model/build.hpp"
 #include "kingen/model/to_runtime.hpp"
@@ -34,31 +36,6 @@ namespace kingen::bench {
 constexpr double pi = EIGEN_PI;
 constexpr int table_size = 1024;  // configurations, cycled through
 constexpr int batch = 8;          // configurations per call of a _batch function
-
-// UR5, standard DH: Rz(q) Tz(d) Tx(a) Rx(alpha) per joint.
-inline KDL::Chain ur5_chain() {
-    const double a[] = {0, -0.425, -0.39225, 0, 0, 0};
-    const double d[] = {0.089159, 0, 0, 0.10915, 0.09465, 0.0823};
-    const double alpha[] = {pi / 2, 0, 0, pi / 2, -pi / 2, 0};
-    KDL::Chain chain;
-    for (int i = 0; i < 6; ++i)
-        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(a[i], alpha[i], d[i], 0)));
-    return chain;
-}
-
-// Panda, modified DH: Rx(alpha) Tx(a) as a fixed segment, then Rz(q) Tz(d); the flange Tz(0.107).
-inline KDL::Chain panda_chain() {
-    const double a[] = {0, 0, 0, 0.0825, -0.0825, 0, 0.088};
-    const double d[] = {0.333, 0, 0.316, 0, 0.384, 0, 0};
-    const double alpha[] = {0, -pi / 2, pi / 2, pi / 2, -pi / 2, pi / 2, pi / 2};
-    KDL::Chain chain;
-    for (int i = 0; i < 7; ++i) {
-        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), KDL::Frame::DH_Craig1989(a[i], alpha[i], 0, 0)));
-        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(0, 0, d[i]))));
-    }
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), KDL::Frame(KDL::Vector(0, 0, 0.107))));
-    return chain;
-}
 
 template <int N>
 std::vector<Eigen::Matrix<double, N, 1>> configurations(unsigned seed) {

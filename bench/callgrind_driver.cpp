@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
     }
     const std::string kernel = argv[1];
     const long calls = std::atol(argv[2]);
-    kb::Fixture<6> ur5(kb::ur5_chain(), KINGEN_SPECS_DIR "/ur5.yaml", "tool0", 1);
-    kb::Fixture<7> panda(kb::panda_chain(), KINGEN_SPECS_DIR "/panda.yaml", "flange", 2);
+    kb::Fixture<6> ur5(kingen::kernel_tests::ur5_dh_chain(), KINGEN_SPECS_DIR "/ur5.yaml", "tool0", 1);
+    kb::Fixture<7> panda(kingen::kernel_tests::panda_dh_chain(), KINGEN_SPECS_DIR "/panda.yaml", "flange", 2);
     if (kernel == "baseline") {
         kb::Outputs<6> o;
         run(calls, ur5, o, [](auto&, auto&, int) {});

@@ -3,6 +3,7 @@
 #include "panda.hpp"
 #include "ur5.hpp"
 
+#include "kdl_dh_chains.hpp"
 #include "test_support.hpp"
 
 #include "kingen/model/build.hpp"
@@ -23,36 +24,10 @@
 #include <vector>
 
 namespace kt = kingen::kernel_tests;
+using kt::panda_dh_chain;
+using kt::ur5_dh_chain;
 
 namespace {
-
-constexpr double pi = EIGEN_PI;
-
-// UR5, standard DH (Universal Robots): each segment is Rz(q) Tz(d) Tx(a) Rx(alpha).
-KDL::Chain ur5_dh_chain() {
-    const double a[] = {0, -0.425, -0.39225, 0, 0, 0};
-    const double d[] = {0.089159, 0, 0, 0.10915, 0.09465, 0.0823};
-    const double alpha[] = {pi / 2, 0, 0, pi / 2, -pi / 2, 0};
-    KDL::Chain chain;
-    for (int i = 0; i < 6; ++i)
-        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(a[i], alpha[i], d[i], 0)));
-    return chain;
-}
-
-// Panda, modified (Craig) DH (Franka): Rx(alpha) Tx(a) Rz(q) Tz(d) per joint. KDL segments start with their
-// joint, so Rx(alpha) Tx(a) is a fixed segment before a RotZ segment ending in Tz(d); then the flange Tz(0.107).
-KDL::Chain panda_dh_chain() {
-    const double a[] = {0, 0, 0, 0.0825, -0.0825, 0, 0.088};
-    const double d[] = {0.333, 0, 0.316, 0, 0.384, 0, 0};
-    const double alpha[] = {0, -pi / 2, pi / 2, pi / 2, -pi / 2, pi / 2, pi / 2};
-    KDL::Chain chain;
-    for (int i = 0; i < 7; ++i) {
-        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), KDL::Frame::DH_Craig1989(a[i], alpha[i], 0, 0)));
-        chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(0, 0, d[i]))));
-    }
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), KDL::Frame(KDL::Vector(0, 0, 0.107))));
-    return chain;
-}
 
 // The URDF's joints from `root` to `tip`: each joint's origin as a fixed segment, then its rotation.
 KDL::Chain urdf_chain(const std::string& path, const std::string& root, const std::string& tip) {
