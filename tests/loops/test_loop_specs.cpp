@@ -7,6 +7,7 @@
 #include "kingen/rt/forward_kinematics.hpp"
 #include "kingen/rt/loop_constraints.hpp"
 
+#include "assembly_support.hpp"
 #include "test_loop_models.hpp"
 #include "test_support.hpp"
 
@@ -31,25 +32,6 @@ Eigen::VectorXd random_angles(Random& random, int dof) {
     Eigen::VectorXd q(dof);
     for (int i = 0; i < dof; ++i) q[i] = random.angle();
     return q;
-}
-
-// Re-assembles after moving the independent joints to q_ind, from the nearby assembled q.
-Eigen::VectorXd reassemble(const rt::Model& model, AssemblyWorkspace& work, Eigen::VectorXd q,
-                           const Eigen::VectorXd& q_ind) {
-    for (std::size_t i = 0; i < work.independent.size(); ++i)
-        q[work.independent[i]] = q_ind[static_cast<Eigen::Index>(i)];
-    AssemblyOptions tight;
-    tight.tolerance = 1e-14;
-    const AssemblyResult& result = assemble(model, work, q, tight);
-    REQUIRE(result.converged());
-    return result.q;
-}
-
-Eigen::VectorXd independent_values(const AssemblyWorkspace& work, const Eigen::VectorXd& q) {
-    Eigen::VectorXd v(static_cast<Eigen::Index>(work.independent.size()));
-    for (std::size_t i = 0; i < work.independent.size(); ++i)
-        v[static_cast<Eigen::Index>(i)] = q[work.independent[i]];
-    return v;
 }
 
 }  // namespace

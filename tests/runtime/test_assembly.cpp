@@ -5,6 +5,7 @@
 #include "kingen/rt/assembly.hpp"
 
 #include "allocation_counter.hpp"
+#include "assembly_support.hpp"
 #include "kingen/rt/forward_kinematics.hpp"
 #include "kingen/rt/jacobian.hpp"
 #include "test_loop_models.hpp"
@@ -19,32 +20,6 @@ using namespace kingen::rt;
 using namespace kingen::rt::test;
 
 namespace {
-
-// Tighter than the default, so that differences of assembled configurations over h are accurate: with
-// ‖Φ‖∞ <= 1e-14 (about 50 ulps of the mechanisms' sizes) the dependent joints are off by ~1e-14 / σ_min(Φ_dep).
-AssemblyOptions tight() {
-    AssemblyOptions options;
-    options.tolerance = 1e-14;
-    return options;
-}
-
-// Re-assembles with the independent joints moved to q_ind, starting from q (a nearby assembled
-// configuration), and requires convergence.
-Eigen::VectorXd reassemble(const Model& model, AssemblyWorkspace& work, Eigen::VectorXd q,
-                           const Eigen::VectorXd& q_ind) {
-    for (std::size_t i = 0; i < work.independent.size(); ++i)
-        q[work.independent[i]] = q_ind[static_cast<Eigen::Index>(i)];
-    const AssemblyResult& result = assemble(model, work, q, tight());
-    REQUIRE(result.status == AssemblyStatus::converged);
-    return result.q;
-}
-
-Eigen::VectorXd independent_values(const AssemblyWorkspace& work, const Eigen::VectorXd& q) {
-    Eigen::VectorXd v(static_cast<Eigen::Index>(work.independent.size()));
-    for (std::size_t i = 0; i < work.independent.size(); ++i)
-        v[static_cast<Eigen::Index>(i)] = q[work.independent[i]];
-    return v;
-}
 
 // d(point position)/d(q_ind) by central differences through the solver: move one independent joint by
 // ±h, re-assemble, difference the point's position.
