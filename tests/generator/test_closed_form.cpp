@@ -1,6 +1,6 @@
 // The symbolic poses of the lecture's worked examples equal the matrices printed in the lecture.
 #include "kingen/derive/closed_form.hpp"
-#include "kingen/derive/kernel.hpp"
+#include "kingen/derive/kernels.hpp"
 #include "symbolic_support.hpp"
 
 #include <catch2/catch.hpp>

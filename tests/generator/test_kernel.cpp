@@ -1,5 +1,5 @@
 // Kernels are straight-line programs: exact zeros and ones fold, sin/cos are shared, nothing is expanded.
-#include "kingen/derive/kernel.hpp"
+#include "kingen/derive/kernels.hpp"
 #include "kingen/opt/dead_code.hpp"
 #include "kingen/spec/load.hpp"
 #include "symbolic_support.hpp"
@@ -8,7 +8,7 @@
 
 namespace {
 
-int trig_calls(const kingen::derive::Kernel& k) {
+int trig_calls(const kingen::ir::Kernel& k) {
     int n = 0;
     for (const auto& s : k.steps) n += GiNaC::is_a<GiNaC::function>(s.rhs);
     return n;

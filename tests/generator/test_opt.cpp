@@ -1,8 +1,8 @@
 // The opt passes change how kernels compute, never what: every optimised kernel of every spec equals its
 // unoptimised self at seeded random configurations, and the passes never add work.
 #include "kingen/derive/evaluate.hpp"
-#include "kingen/derive/kernel.hpp"
-#include "kingen/derive/select.hpp"
+#include "kingen/derive/kernels.hpp"
+#include "kingen/symbolic/select.hpp"
 #include "kingen/model/build.hpp"
 #include "kingen/opt/cse.hpp"
 #include "kingen/opt/dead_code.hpp"
@@ -47,9 +47,9 @@ TEST_CASE("optimised kernels equal the unoptimised ones at random configurations
     std::mt19937 rng(20261213);
     for (const std::string& spec : spec_files()) {
         const kingen::model::Model m = kingen::model::load(spec);
-        for (const kingen::derive::Kernel& k : kingen::derive::all_kernels(m)) {
-            const kingen::derive::Kernel o = kingen::opt::optimise(k);
-            INFO(spec << ": " << k.name);
+        for (const kingen::ir::Kernel& k : kingen::derive::all_kernels(m)) {
+            const kingen::ir::Kernel o = kingen::opt::optimise(k);
+            INFO(spec << ": " << k.name());
             for (int n = 0; n < 3; ++n) {
                 const GiNaC::exmap in = random_inputs(m, rng);
                 const std::vector<double> a = kingen::derive::evaluate(k, in), b = kingen::derive::evaluate(o, in);
@@ -66,7 +66,7 @@ TEST_CASE("optimised kernels equal the unoptimised ones at random configurations
             CHECK(after.calls() <= before.calls());
             CHECK(after.add + after.div <= before.add + before.div);
             for (const auto& out : o.outputs)
-                for (const auto& e : out.entries) CHECK(kingen::derive::is_operand(e));
+                for (const auto& e : out.entries) CHECK(kingen::ir::is_operand(e));
         }
     }
 }
@@ -74,7 +74,7 @@ TEST_CASE("optimised kernels equal the unoptimised ones at random configurations
 TEST_CASE("CSE gives a repeated radicand one sqrt and a repeated reciprocal one division", "[opt]") {
     const auto m = kingen::test::spec_model("ur5.yaml");
     const auto k = kingen::derive::orientation_kernel(m, m.orientations[0]);  // quaternion
-    REQUIRE(k.name == "orientation_tool0_quaternion");
+    REQUIRE(k.name() == "orientation_tool0_quaternion");
     const auto before = kingen::opt::count_ops(kingen::opt::remove_dead_code(k));
     const auto after = kingen::opt::count_ops(kingen::opt::optimise(k));
     CHECK(before.sqrt > 4);
@@ -87,7 +87,7 @@ TEST_CASE("the passes are deterministic and idempotent", "[opt]") {
     for (const auto& k : kingen::derive::all_kernels(m)) {
         const auto once = kingen::opt::optimise(k);
         const auto twice = kingen::opt::optimise(once);
-        INFO(k.name);
+        INFO(k.name());
         CHECK(kingen::opt::ops_summary(kingen::opt::count_ops(once)) == kingen::opt::ops_summary(kingen::opt::count_ops(twice)));
     }
 }
@@ -95,11 +95,11 @@ TEST_CASE("the passes are deterministic and idempotent", "[opt]") {
 TEST_CASE("constant folding resolves selects decided by numbers and drops operand steps", "[opt]") {
     using namespace kingen;
     const GiNaC::symbol x("x"), t0("t0"), t1("t1"), t2("t2");
-    derive::Kernel k;
-    k.name = "folded";
-    k.steps = {{t0, -x}, {t1, derive::select(GiNaC::ex(2) > GiNaC::ex(1), t0 * x, x)}, {t2, derive::select(x > 0, t1, t1) + x}};
-    k.outputs = {{"y", 2, 1, {t0, t2}, false}};
-    const derive::Kernel f = opt::fold_constants(k);
+    ir::Kernel k;
+    k.target = "folded";
+    k.steps = {{t0, -x}, {t1, symbolic::select(GiNaC::ex(2) > GiNaC::ex(1), t0 * x, x)}, {t2, symbolic::select(x > 0, t1, t1) + x}};
+    k.outputs = {{"y", 2, 1, {t0, t2}}};
+    const ir::Kernel f = opt::fold_constants(k);
     REQUIRE(f.steps.size() == 2);
     CHECK(f.steps[0].rhs.is_equal(-x * x));
     CHECK(f.steps[1].rhs.is_equal(f.steps[0].lhs + x));
@@ -109,27 +109,27 @@ TEST_CASE("constant folding resolves selects decided by numbers and drops operan
 TEST_CASE("trig hoisting: independent sin/cos first, after what their angles need; dependent ones stay", "[opt]") {
     using namespace kingen;
     const GiNaC::symbol x("x"), y("y"), t0("t0"), c1("c1"), t2("t2"), s3("s3"), c4("c4"), t5("t5");
-    derive::Kernel k;
-    k.name = "hoisted";
+    ir::Kernel k;
+    k.target = "hoisted";
     // t0 is what the second angle needs; c4 takes the cosine of a value computed from a sine.
     k.steps = {{t0, 2 * y}, {c1, GiNaC::cos(x)}, {t2, c1 * x}, {s3, GiNaC::sin(t0)}, {c4, GiNaC::cos(s3 * x)},
                {t5, t2 + c4}};
-    k.outputs = {{"y", 1, 1, {t5}, false}};
-    const derive::Kernel h = opt::hoist_trig(k);
+    k.outputs = {{"y", 1, 1, {t5}}};
+    const ir::Kernel h = opt::hoist_trig(k);
     std::vector<std::string> order;
-    for (const derive::Step& s : h.steps) order.push_back(s.lhs.get_name());
+    for (const ir::Step& s : h.steps) order.push_back(s.lhs.get_name());
     CHECK(order == std::vector<std::string>{"t0", "c1", "s3", "t2", "c4", "t5"});
 }
 
 TEST_CASE("factor sharing: k (x y) and k (x z) become u = k x, u y and u z, only where the products have one use", "[opt]") {
     using namespace kingen;
     const GiNaC::symbol x("x"), y("y"), z("z"), t0("t0"), t1("t1"), t2("t2"), t3("t3"), t4("t4"), t5("t5");
-    derive::Kernel k;
-    k.name = "shared";
+    ir::Kernel k;
+    k.target = "shared";
     // t1 and t3 scale single-use products sharing x by 3; t5 scales t4, which is also an output.
     k.steps = {{t0, x * y}, {t1, 3 * t0}, {t2, x * z}, {t3, 3 * t2}, {t4, x * y * z}, {t5, 2 * t4}};
-    k.outputs = {{"y", 4, 1, {t1, t3, t5, t4}, false}};
-    const derive::Kernel s = opt::remove_dead_code(opt::share_factors(k));
+    k.outputs = {{"y", 4, 1, {t1, t3, t5, t4}}};
+    const ir::Kernel s = opt::remove_dead_code(opt::share_factors(k));
     REQUIRE(s.steps.size() == 5);
     CHECK(s.steps[0].rhs.is_equal(3 * x));
     CHECK(s.steps[1].lhs.is_equal(t1));

@@ -1,5 +1,5 @@
 // The stable order depends on structure and names only: built in any order, an expression prints the same.
-#include "kingen/derive/stable_order.hpp"
+#include "kingen/symbolic/stable_order.hpp"
 #include "kingen/emit/print_contexts.hpp"
 
 #include <catch2/catch.hpp>
@@ -14,12 +14,12 @@ TEST_CASE("sums and products print in name order whatever the construction order
     const ex e2 = sin(a2 + z2) - 3 * m2 + a2 * a2 + cos(a2) * z2;
     CHECK(kingen::emit::to_text(e1) == kingen::emit::to_text(e2));
     CHECK(kingen::emit::to_text(e1) == "a^2 + sin(a + z) - 3*m + z*cos(a)");
-    CHECK(kingen::derive::stable_compare(e1, e2.subs(lst{a2 == a, m2 == m, z2 == z})) == 0);
+    CHECK(kingen::symbolic::stable_compare(e1, e2.subs(lst{a2 == a, m2 == m, z2 == z})) == 0);
 }
 
 TEST_CASE("stable_compare is a strict order", "[stable_order]") {
     const symbol x("x"), y("y");
-    const kingen::derive::StableLess less;
+    const kingen::symbolic::StableLess less;
     CHECK(less(x, y));
     CHECK_FALSE(less(y, x));
     CHECK_FALSE(less(x, x));

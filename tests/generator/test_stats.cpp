@@ -1,6 +1,6 @@
 // Operation counts as the header comments and `kingen stats` report them.
-#include "kingen/derive/kernel.hpp"
-#include "kingen/derive/select.hpp"
+#include "kingen/derive/kernels.hpp"
+#include "kingen/symbolic/select.hpp"
 #include "kingen/opt/op_count.hpp"
 #include "kingen/opt/passes.hpp"
 #include "cli_runner.hpp"
@@ -12,12 +12,12 @@ using kingen::opt::count_ops;
 
 TEST_CASE("sums, products, negations, powers and divisions", "[stats]") {
     const GiNaC::symbol a("a"), b("b"), c("c"), t0("t0"), t1("t1"), t2("t2"), t3("t3");
-    kingen::derive::Kernel k;
+    kingen::ir::Kernel k;
     k.steps = {{t0, a + b - c + 1},                     // 3 add
                {t1, -a * b * GiNaC::numeric(1, 2)},      // 2 mul, negation free
                {t2, GiNaC::pow(a, 3) / (b * c)},         // 2 mul (a^3) + 2 div
                {t3, GiNaC::sqrt(a) + GiNaC::pow(b, GiNaC::numeric(-1, 2))}};  // 1 add, 2 sqrt, 1 div
-    k.outputs = {{"y", 1, 1, {t3}, false}};
+    k.outputs = {{"y", 1, 1, {t3}}};
     const auto n = count_ops(k);
     CHECK(n.add == 4);
     CHECK(n.mul == 4);
@@ -28,7 +28,7 @@ TEST_CASE("sums, products, negations, powers and divisions", "[stats]") {
 
 TEST_CASE("a cos and a sin of one angle are one sincos, their argument counted once", "[stats]") {
     const GiNaC::symbol q0("q0"), q1("q1"), c("c0"), s("s0"), s1("s1");
-    kingen::derive::Kernel k;
+    kingen::ir::Kernel k;
     k.steps = {{c, GiNaC::cos(q0 + q1)}, {s, GiNaC::sin(q0 + q1)}, {s1, GiNaC::sin(q1)}};
     const auto n = count_ops(k);
     CHECK(n.sincos == 1);

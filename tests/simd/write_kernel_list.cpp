@@ -2,7 +2,7 @@
 // kernel of NAME.hpp and of NAME_simd.hpp (generated from SPEC without and with --simd) and every _batch function,
 // all with their outputs stacked in one column (the scalar kernels for any scalar type, for a long double
 // reference). Only the model knows every kernel's name and signature.
-#include "kingen/derive/kernel.hpp"
+#include "kingen/derive/kernels.hpp"
 #include "kingen/emit/cpp_header.hpp"
 #include "kingen/model/build.hpp"
 #include "kingen/opt/passes.hpp"
@@ -18,8 +18,8 @@
 
 namespace {
 
-using kingen::derive::Kernel;
-using kingen::derive::Output;
+using kingen::ir::Kernel;
+using kingen::ir::Output;
 
 std::string type(const Output& o, const std::string& scalar, const std::string& dof) {
     return fmt::format("Eigen::Matrix<{}, {}, {}>", scalar, o.rows, o.per_joint ? dof : std::to_string(o.cols));
@@ -43,13 +43,13 @@ Outputs outputs(const Kernel& k, Declare declare, Pass pass) {
 
 // A generic lambda (q, qd) -> stacked outputs of namespace ns's kernel k, for q's scalar type S.
 std::string single(const Kernel& k, const std::string& ns) {
-    const std::string rates = k.takes_velocity ? ", qd" : "";
+    const std::string rates = k.takes_velocity() ? ", qd" : "";
     const Outputs o = outputs(
         k, [&](const Output& out, std::size_t i) { return fmt::format("{} o{}; ", type(out, "S", ns + "::dof"), i); },
         [](std::size_t i) { return fmt::format(", o{}", i); });
     const std::string body = k.outputs.size() == 1
-                                 ? fmt::format("return st::stack({}::{}<S>(q{}));", ns, k.name, rates)
-                                 : fmt::format("{}{}::{}<S>(q{}{}); return st::stack({});", o.declarations, ns, k.name,
+                                 ? fmt::format("return st::stack({}::{}<S>(q{}));", ns, k.name(), rates)
+                                 : fmt::format("{}{}::{}<S>(q{}{}); return st::stack({});", o.declarations, ns, k.name(),
                                                rates, o.arguments, o.names);
     return "[](const auto& q, [[maybe_unused]] const auto& qd) { using S = typename std::decay_t<decltype(q)>::Scalar; " +
            body + " }";
@@ -65,7 +65,7 @@ std::string batch(const kingen::model::Model& m, const Kernel& k, const std::str
         },
         [](std::size_t i) { return fmt::format(", o{}.data()", i); });
     return fmt::format("[](const std::vector<Q>& q) {{ {}{}::{}_batch(q.data(){}, q.size()); return st::stack_each({}); }}",
-                       o.declarations, ns, k.name, o.arguments, o.names);
+                       o.declarations, ns, k.name(), o.arguments, o.names);
 }
 
 }  // namespace
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
                "template <class Visit>\nvoid for_each(Visit&& visit) {\n";
         for (const Kernel& k : kingen::derive::all_kernels(m)) {
             const Kernel o = kingen::opt::optimise(k);
-            out << "    visit(\"" << o.name << "\",\n          " << single(o, simd) << ",\n          " << single(o, name)
+            out << "    visit(\"" << o.name() << "\",\n          " << single(o, simd) << ",\n          " << single(o, name)
                 << ",\n          " << batch(m, o, simd) << ");\n";
         }
         out << "}\n\n}  // namespace " << name << "_kernel_list\n";

@@ -1,7 +1,7 @@
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/derive/evaluate.hpp"
-#include "kingen/derive/kernel.hpp"
+#include "kingen/derive/kernels.hpp"
 #include "kingen/model/build.hpp"
 
 #include <kingen/rt/singularity.hpp>

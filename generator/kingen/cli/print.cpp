@@ -1,7 +1,7 @@
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/derive/closed_form.hpp"
-#include "kingen/derive/kernel.hpp"
+#include "kingen/derive/kernels.hpp"
 #include "kingen/derive/orientation.hpp"
 #include "kingen/emit/abbreviations.hpp"
 #include "kingen/emit/matrix_format.hpp"

@@ -1,6 +1,6 @@
 #include "kingen/cli/commands.hpp"
 
-#include "kingen/derive/kernel.hpp"
+#include "kingen/derive/kernels.hpp"
 #include "kingen/model/build.hpp"
 #include "kingen/opt/dead_code.hpp"
 #include "kingen/opt/op_count.hpp"
@@ -18,11 +18,11 @@ int stats(const StatsOptions& o, std::ostream& out) {
     const model::Model m = model::load(o.spec);
     std::vector<std::pair<std::string, opt::OpCount>> rows;
     std::size_t width = 6;
-    for (derive::Kernel& k : derive::all_kernels(m)) {
+    for (ir::Kernel& k : derive::all_kernels(m)) {
         // Unoptimised still drops dead steps: they would never reach the compiler's output either.
-        const derive::Kernel final = o.unoptimised ? opt::remove_dead_code(std::move(k)) : opt::optimise(std::move(k));
-        rows.emplace_back(final.name, opt::count_ops(final));
-        width = std::max(width, final.name.size());
+        const ir::Kernel final = o.unoptimised ? opt::remove_dead_code(std::move(k)) : opt::optimise(std::move(k));
+        rows.emplace_back(final.name(), opt::count_ops(final));
+        width = std::max(width, rows.back().first.size());
     }
     out << fmt::format("{}: {} kernels{}\n", m.name, rows.size(), o.unoptimised ? " (unoptimised)" : "");
     out << fmt::format("{:<{}} {:>5} {:>5} {:>4} {:>6} {:>4} {:>4} {:>4} {:>5} {:>6} {:>5}\n", "kernel", width, "add", "mul",

@@ -4,7 +4,7 @@
 #include "kingen/derive/closure.hpp"
 #include "kingen/derive/contract_trig.hpp"
 #include "kingen/derive/jacobian.hpp"
-#include "kingen/derive/kernel.hpp"
+#include "kingen/derive/kernels.hpp"
 #include "kingen/derive/trig.hpp"
 
 namespace kingen::derive {

@@ -1,7 +1,7 @@
 #include "kingen/derive/closure.hpp"
 
 #include "kingen/derive/chain_walker.hpp"
-#include "kingen/derive/kernel.hpp"
+#include "kingen/derive/kernels.hpp"
 
 namespace kingen::derive {
 namespace {

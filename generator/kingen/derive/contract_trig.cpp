@@ -1,6 +1,7 @@
 #include "kingen/derive/contract_trig.hpp"
 
-#include "kingen/derive/stable_order.hpp"
+#include "kingen/symbolic/stable_order.hpp"
+#include "kingen/symbolic/trig_call.hpp"
 #include "kingen/derive/trig.hpp"
 
 #include <map>
@@ -8,13 +9,13 @@
 namespace kingen::derive {
 namespace {
 
-bool is_cos(const GiNaC::ex& e) { return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "cos"; }
-bool is_sin(const GiNaC::ex& e) { return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "sin"; }
+using symbolic::is_cos;
+using symbolic::is_sin;
 
 // The factors of a term, powers with integer exponents spelled out (c² = c·c), in stable order.
 std::vector<GiNaC::ex> factors(const GiNaC::ex& term) {
     std::vector<GiNaC::ex> out;
-    for (const GiNaC::ex& f : sorted_operands(GiNaC::is_a<GiNaC::mul>(term) ? term : GiNaC::ex(term))) {
+    for (const GiNaC::ex& f : symbolic::sorted_operands(GiNaC::is_a<GiNaC::mul>(term) ? term : GiNaC::ex(term))) {
         if (GiNaC::is_a<GiNaC::power>(f) && f.op(1).info(GiNaC::info_flags::posint) &&
             (is_cos(f.op(0)) || is_sin(f.op(0)))) {
             for (long i = 0; i < GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long(); ++i) out.push_back(f.op(0));
@@ -59,7 +60,7 @@ bool contract_once(std::vector<GiNaC::ex>& terms, const std::vector<GiNaC::symbo
 }
 
 std::vector<GiNaC::ex> sorted_terms(const GiNaC::ex& sum) {
-    return GiNaC::is_a<GiNaC::add>(sum) ? sorted_operands(sum) : std::vector<GiNaC::ex>{sum};
+    return GiNaC::is_a<GiNaC::add>(sum) ? symbolic::sorted_operands(sum) : std::vector<GiNaC::ex>{sum};
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "kingen/derive/differentiate.hpp"
 
-#include "kingen/derive/constant.hpp"
+#include "kingen/symbolic/constant.hpp"
+#include "kingen/symbolic/trig_call.hpp"
 
 #include <map>
 
@@ -9,14 +10,10 @@ namespace {
 
 using ExMap = std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less>;
 
-bool is_function(const GiNaC::ex& e, const char* name) {
-    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
-}
-
 // d value = Σ over its symbols σ of ∂value/∂σ · dσ.
 GiNaC::ex chain_rule(const GiNaC::ex& value, const ExMap& derivatives) {
-    SymbolSet symbols;
-    collect_symbols(value, symbols);
+    symbolic::SymbolSet symbols;
+    symbolic::collect_symbols(value, symbols);
     GiNaC::ex sum = 0;
     for (const GiNaC::ex& s : symbols)
         if (const auto d = derivatives.find(s); d != derivatives.end())
@@ -33,18 +30,18 @@ std::vector<GiNaC::ex> directional_derivative(Program& program, const std::vecto
     ExMap cosine, sine;  // angle -> temporary
     const std::size_t original = program.steps().size();
     for (std::size_t i = 0; i < original; ++i) {
-        const Step& step = program.steps()[i];
-        if (is_function(step.rhs, "cos")) cosine[step.rhs.op(0)] = step.lhs;
-        if (is_function(step.rhs, "sin")) sine[step.rhs.op(0)] = step.lhs;
+        const ir::Step& step = program.steps()[i];
+        if (symbolic::is_cos(step.rhs)) cosine[step.rhs.op(0)] = step.lhs;
+        if (symbolic::is_sin(step.rhs)) sine[step.rhs.op(0)] = step.lhs;
     }
     for (std::size_t i = 0; i < original; ++i) {
-        const Step step = program.steps()[i];  // copied: binding below appends to the steps
+        const ir::Step step = program.steps()[i];  // copied: binding below appends to the steps
         GiNaC::ex d;
-        if (is_function(step.rhs, "cos") || is_function(step.rhs, "sin")) {
+        if (symbolic::is_cos(step.rhs) || symbolic::is_sin(step.rhs)) {
             const GiNaC::ex angle = step.rhs.op(0);
             const GiNaC::ex d_angle = chain_rule(angle, derivatives);
             if (d_angle.is_zero()) continue;
-            const bool cos = is_function(step.rhs, "cos");
+            const bool cos = symbolic::is_cos(step.rhs);
             const auto partner = (cos ? sine : cosine).find(angle);
             const GiNaC::ex other = partner != (cos ? sine : cosine).end() ? partner->second
                                                                           : GiNaC::ex(cos ? GiNaC::sin(angle) : GiNaC::cos(angle));

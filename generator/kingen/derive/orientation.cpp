@@ -1,6 +1,6 @@
 #include "kingen/derive/orientation.hpp"
 
-#include "kingen/derive/select.hpp"
+#include "kingen/symbolic/select.hpp"
 
 #include <stdexcept>
 
@@ -10,6 +10,7 @@ namespace {
 using GiNaC::atan2;
 using GiNaC::ex;
 using GiNaC::sqrt;
+using symbolic::select;
 
 const char axis_letter[] = {'x', 'y', 'z'};
 

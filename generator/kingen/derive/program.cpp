@@ -1,20 +1,9 @@
 #include "kingen/derive/program.hpp"
 
-#include "kingen/derive/constant.hpp"
+#include "kingen/symbolic/constant.hpp"
 #include "kingen/derive/trig.hpp"
 
 namespace kingen::derive {
-
-bool is_trig(const GiNaC::ex& value) {
-    return GiNaC::is_the_function<GiNaC::sin_SERIAL>(value) || GiNaC::is_the_function<GiNaC::cos_SERIAL>(value);
-}
-
-bool is_operand(const GiNaC::ex& v) {
-    if (GiNaC::is_a<GiNaC::symbol>(v)) return true;
-    if (GiNaC::is_a<GiNaC::mul>(v) && v.nops() == 2 && v.op(1).is_equal(-1)) return GiNaC::is_a<GiNaC::symbol>(v.op(0));
-    if (GiNaC::is_a<GiNaC::mul>(v) && v.nops() == 2 && v.op(0).is_equal(-1)) return GiNaC::is_a<GiNaC::symbol>(v.op(1));
-    return is_constant(v);
-}
 
 GiNaC::symbol Program::fresh(const std::string& prefix) {
     return GiNaC::symbol(prefix + std::to_string(count_++));
@@ -22,7 +11,7 @@ GiNaC::symbol Program::fresh(const std::string& prefix) {
 
 GiNaC::ex Program::bind(const GiNaC::ex& value) {
     const GiNaC::ex v = value.expand();
-    if (is_operand(v)) return v;
+    if (ir::is_operand(v)) return v;
     if (const auto known = values_.find(v); known != values_.end()) return known->second;
     if (const auto negated = values_.find((-v).expand()); negated != values_.end()) return -negated->second;
     const GiNaC::symbol t = fresh("t");
@@ -33,7 +22,7 @@ GiNaC::ex Program::bind(const GiNaC::ex& value) {
 
 std::pair<GiNaC::ex, GiNaC::ex> Program::cos_sin(const GiNaC::ex& angle) {
     const SplitAngle split = split_angle(angle, joints_);
-    if (is_constant(split.base)) return rotate(split, GiNaC::cos(split.base), GiNaC::sin(split.base));
+    if (symbolic::is_constant(split.base)) return rotate(split, GiNaC::cos(split.base), GiNaC::sin(split.base));
     auto known = trig_.find(split.base);
     if (known == trig_.end()) {
         const int index = count_++;

@@ -2,17 +2,13 @@
 #pragma once
 
 #include "kingen/derive/sink.hpp"
+#include "kingen/ir/step.hpp"
 
 #include <map>
 #include <string>
 #include <vector>
 
 namespace kingen::derive {
-
-struct Step {
-    GiNaC::symbol lhs;
-    GiNaC::ex rhs;
-};
 
 // The sink that emits code: one temporary per non-trivial value, identical values computed once.
 class Program : public Sink {
@@ -22,22 +18,16 @@ public:
     GiNaC::ex bind(const GiNaC::ex& value) override;
     std::pair<GiNaC::ex, GiNaC::ex> cos_sin(const GiNaC::ex& angle) override;
 
-    const std::vector<Step>& steps() const { return steps_; }
+    const std::vector<ir::Step>& steps() const { return steps_; }
 
 private:
     GiNaC::symbol fresh(const std::string& prefix);
 
     std::vector<GiNaC::symbol> joints_;
-    std::vector<Step> steps_;
+    std::vector<ir::Step> steps_;
     std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> values_;                             // rhs -> temporary
     std::map<GiNaC::ex, std::pair<GiNaC::ex, GiNaC::ex>, GiNaC::ex_is_less> trig_;          // base -> (cos, sin)
     int count_ = 0;
 };
-
-// A value that needs no temporary: a constant, a symbol, or a negated symbol.
-bool is_operand(const GiNaC::ex& value);
-
-// Whether a value is a sine or a cosine, as the steps that Sink::cos_sin makes are.
-bool is_trig(const GiNaC::ex& value);
 
 }  // namespace kingen::derive

@@ -1,6 +1,6 @@
 #include "kingen/emit/abbreviations.hpp"
 
-#include "kingen/derive/stable_order.hpp"
+#include "kingen/symbolic/stable_order.hpp"
 #include "kingen/emit/print_contexts.hpp"
 
 #include <cctype>
@@ -9,7 +9,7 @@
 namespace kingen::emit {
 namespace {
 
-void collect(const GiNaC::ex& e, std::set<GiNaC::ex, derive::StableLess>& out) {
+void collect(const GiNaC::ex& e, std::set<GiNaC::ex, symbolic::StableLess>& out) {
     if (GiNaC::is_a<GiNaC::function>(e)) {
         const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
         if (name == "cos" || name == "sin") out.insert(e);
@@ -27,7 +27,7 @@ std::string split_digits(const std::string& name, std::string& prefix) {
 // phi1 + phi2 -> "phi12"; alpha + beta -> "alpha_beta"; anything else -> "(its text)".
 std::string compact(const GiNaC::ex& angle) {
     std::vector<std::string> names;
-    for (const GiNaC::ex& term : derive::sorted_operands(angle)) {
+    for (const GiNaC::ex& term : symbolic::sorted_operands(angle)) {
         if (!GiNaC::is_a<GiNaC::symbol>(term)) return "(" + to_text(angle) + ")";
         names.push_back(GiNaC::ex_to<GiNaC::symbol>(term).get_name());
     }
@@ -50,7 +50,7 @@ std::string compact(const GiNaC::ex& angle) {
 }  // namespace
 
 Abbreviations abbreviate(const std::vector<GiNaC::ex>& expressions) {
-    std::set<GiNaC::ex, derive::StableLess> functions;
+    std::set<GiNaC::ex, symbolic::StableLess> functions;
     for (const GiNaC::ex& e : expressions) collect(e, functions);
     Abbreviations out;
     std::set<std::string> taken;

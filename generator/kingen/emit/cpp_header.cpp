@@ -1,6 +1,7 @@
 #include "kingen/emit/cpp_header.hpp"
 
-#include "kingen/derive/constant.hpp"
+#include "kingen/symbolic/constant.hpp"
+#include "kingen/symbolic/trig_call.hpp"
 #include "kingen/emit/print_contexts.hpp"
 #include "kingen/emit/simd_support.hpp"
 #include "kingen/opt/op_count.hpp"
@@ -28,12 +29,15 @@ print_cpp::Names operand_names(const model::Model& model) {
         names[model.joints[i].velocity] = fmt::format("qd[{}]", i);
     }
     for (const model::Parameter& p : model.parameters) names[p.symbol] = "S(p." + p.name + ")";
-    names[derive::precision()] = "Eigen::NumTraits<S>::dummy_precision()";
+    names[ir::precision()] = "Eigen::NumTraits<S>::dummy_precision()";
     return names;
 }
 
-std::string matrix_type(const derive::Output& o, const std::string& scalar = "S") {
-    return fmt::format("Eigen::Matrix<{}, {}, {}>", scalar, o.rows, o.per_joint ? "dof" : std::to_string(o.cols));
+std::string matrix_type(const ir::Kernel& k, const ir::Output& o, const std::string& scalar = "S") {
+    bool per_joint = false;
+    for (const ir::OutputSignature& s : ir::signature(k.kind).outputs)
+        if (s.name == o.name) per_joint = s.cols.of == ir::Extent::Of::dof;
+    return fmt::format("Eigen::Matrix<{}, {}, {}>", scalar, o.rows, per_joint ? "dof" : std::to_string(o.cols));
 }
 
 // `head` and the arguments, one per line, aligned after the opening parenthesis.
@@ -46,24 +50,24 @@ std::string signature(const std::string& head, const std::vector<std::string>& a
 
 // The kernel's steps as declarations. With `simd`, the leading run of sin/cos steps that hoist_trig formed is one
 // detail::SinCos over the distinct angles, whose results the steps then name.
-std::string steps(const derive::Kernel& k, const print_cpp::Names& names, bool simd) {
-    const std::vector<derive::Step>& all = k.steps;
-    const auto first = std::find_if(all.begin(), all.end(), [](const derive::Step& s) { return derive::is_trig(s.rhs); });
+std::string steps(const ir::Kernel& k, const print_cpp::Names& names, bool simd) {
+    const std::vector<ir::Step>& all = k.steps;
+    const auto first = std::find_if(all.begin(), all.end(), [](const ir::Step& s) { return symbolic::is_trig(s.rhs); });
     // The run ends at the first step that is not a sin/cos, or whose angle needs one of the run's.
-    derive::SymbolSet run;
+    symbolic::SymbolSet run;
     auto last = first;
-    for (; last != all.end() && derive::is_trig(last->rhs); ++last) {
-        derive::SymbolSet uses;
-        derive::collect_symbols(last->rhs, uses);
+    for (; last != all.end() && symbolic::is_trig(last->rhs); ++last) {
+        symbolic::SymbolSet uses;
+        symbolic::collect_symbols(last->rhs, uses);
         if (std::any_of(uses.begin(), uses.end(), [&](const GiNaC::ex& u) { return run.count(u) > 0; })) break;
         run.insert(last->lhs);
     }
-    const auto declare = [&](const derive::Step& s, const std::string& value) {
+    const auto declare = [&](const ir::Step& s, const std::string& value) {
         return fmt::format("    const S {} = {};\n", s.lhs.get_name(), value);
     };
     std::string out;
     if (!simd || first == last) {
-        for (const derive::Step& s : all) out += declare(s, to_cpp(s.rhs, names));
+        for (const ir::Step& s : all) out += declare(s, to_cpp(s.rhs, names));
         return out;
     }
     std::vector<GiNaC::ex> angles;  // distinct, in order of first use
@@ -86,21 +90,21 @@ std::string steps(const derive::Kernel& k, const print_cpp::Names& names, bool s
     return out;
 }
 
-std::string function(const derive::Kernel& k, const print_cpp::Names& names, bool simd) {
+std::string function(const ir::Kernel& k, const print_cpp::Names& names, bool simd) {
     const bool returns = k.outputs.size() == 1;
-    const auto type = [](const derive::Output& o) { return matrix_type(o); };
+    const auto type = [&](const ir::Output& o) { return matrix_type(k, o); };
     std::vector<std::string> arguments{"[[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q"};
-    if (k.takes_velocity) arguments.push_back("[[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd");
+    if (k.takes_velocity()) arguments.push_back("[[maybe_unused]] const Eigen::Matrix<S, dof, 1>& qd");
     if (!returns)
-        for (const derive::Output& o : k.outputs) arguments.push_back(type(o) + "& " + o.name);
+        for (const ir::Output& o : k.outputs) arguments.push_back(type(o) + "& " + o.name);
     arguments.push_back("[[maybe_unused]] const Params& p = {}");
     if (!k.flag.is_zero()) arguments.push_back("bool* singular = nullptr");
-    const std::string head = (returns ? type(k.outputs[0]) : "void") + " " + k.name + "(";
+    const std::string head = (returns ? type(k.outputs[0]) : "void") + " " + k.name() + "(";
     std::string out = "// " + k.summary + ".\n// " + opt::ops_summary(opt::count_ops(k)) + "\ntemplate <class S = double>\n" +
                       signature(head, arguments);
     out += ") noexcept {\n    using std::atan2;\n    using std::cos;\n    using std::sin;\n    using std::sqrt;\n";
     out += steps(k, names, simd);
-    for (const derive::Output& o : k.outputs) {
+    for (const ir::Output& o : k.outputs) {
         if (returns) out += fmt::format("    {} {};\n", type(o), o.name);
         const std::string lead = fmt::format("    {} << ", o.name);
         out += lead;
@@ -116,29 +120,29 @@ std::string function(const derive::Kernel& k, const print_cpp::Names& names, boo
 }
 
 // `<kernel>_batch`: the kernel at count configurations, detail::Batch::size of them per evaluation.
-std::string batch_function(const derive::Kernel& k) {
+std::string batch_function(const ir::Kernel& k) {
     const bool returns = k.outputs.size() == 1;
     std::vector<std::string> arguments{"const Eigen::Matrix<double, dof, 1>* q"};
-    for (const derive::Output& o : k.outputs) arguments.push_back(matrix_type(o, "double") + "* " + o.name);
+    for (const ir::Output& o : k.outputs) arguments.push_back(matrix_type(k, o, "double") + "* " + o.name);
     arguments.push_back("std::size_t count");
     arguments.push_back("const Params& p = {}");
-    const std::string head = "inline void " + k.name + "_batch(";
-    std::string out = fmt::format("// {} at q[0], ..., q[count - 1], into {}[0], ...: SIMD across configurations.\n", k.name,
+    const std::string head = "inline void " + k.name() + "_batch(";
+    std::string out = fmt::format("// {} at q[0], ..., q[count - 1], into {}[0], ...: SIMD across configurations.\n", k.name(),
                                   k.outputs[0].name) +
                       signature(head, arguments);
     out += ") noexcept {\n    for (std::size_t i = 0; i < count; i += detail::Batch::size) {\n"
            "        const std::size_t n = std::min<std::size_t>(detail::Batch::size, count - i);\n"
            "        const Eigen::Matrix<detail::Batch, dof, 1> lanes = detail::gather(q + i, n);\n";
     if (returns) {
-        out += fmt::format("        detail::scatter({}<detail::Batch>(lanes, p), {} + i, n);\n", k.name, k.outputs[0].name);
+        out += fmt::format("        detail::scatter({}<detail::Batch>(lanes, p), {} + i, n);\n", k.name(), k.outputs[0].name);
     } else {
-        std::string call = k.name + "<detail::Batch>(lanes";
-        for (const derive::Output& o : k.outputs) {
-            out += fmt::format("        {} {}_lanes;\n", matrix_type(o, "detail::Batch"), o.name);
+        std::string call = k.name() + "<detail::Batch>(lanes";
+        for (const ir::Output& o : k.outputs) {
+            out += fmt::format("        {} {}_lanes;\n", matrix_type(k, o, "detail::Batch"), o.name);
             call += ", " + o.name + "_lanes";
         }
         out += "        " + call + ", p);\n";
-        for (const derive::Output& o : k.outputs) out += fmt::format("        detail::scatter({0}_lanes, {0} + i, n);\n", o.name);
+        for (const ir::Output& o : k.outputs) out += fmt::format("        detail::scatter({0}_lanes, {0} + i, n);\n", o.name);
     }
     return out + "    }\n}\n";
 }
@@ -249,11 +253,11 @@ Eigen::Matrix<S, 6, independent_count> independent_jacobian_{0}(const Eigen::Mat
 
 }  // namespace
 
-bool batchable(const model::Model& model, const derive::Kernel& k) {
-    return model.dof() > 0 && k.flag.is_zero() && !k.takes_velocity && opt::count_ops(k).select == 0;
+bool batchable(const model::Model& model, const ir::Kernel& k) {
+    return model.dof() > 0 && k.flag.is_zero() && !k.takes_velocity() && opt::count_ops(k).select == 0;
 }
 
-std::string cpp_header(const model::Model& model, const std::vector<derive::Kernel>& kernels, const CppOptions& options) {
+std::string cpp_header(const model::Model& model, const std::vector<ir::Kernel>& kernels, const CppOptions& options) {
     const std::string source = std::filesystem::path(model.source).filename().string();
     std::string out = fmt::format("// Generated by kingen {} from {}: do not edit, regenerate instead.\n", version, source);
     GiNaC::exmap defaults;
@@ -302,7 +306,7 @@ std::string cpp_header(const model::Model& model, const std::vector<derive::Kern
     out += loop_declarations(model);
     if (options.simd) out += simd_support(model.dof() > 0);
     const print_cpp::Names names = operand_names(model);
-    for (const derive::Kernel& k : kernels) {
+    for (const ir::Kernel& k : kernels) {
         out += "\n" + function(k, names, options.simd);
         if (options.simd && batchable(model, k)) out += "\n" + batch_function(k);
     }

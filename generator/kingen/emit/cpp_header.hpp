@@ -1,7 +1,7 @@
 // Emits the generated C++ header: one Eigen-typed, noexcept, allocation-free function template per kernel.
 #pragma once
 
-#include "kingen/derive/kernel.hpp"
+#include "kingen/ir/kernel.hpp"
 #include "kingen/model/model.hpp"
 
 #include <string>
@@ -17,9 +17,9 @@ struct CppOptions {
 
 // Whether --simd gives a kernel a `<name>_batch` twin: the chain has joints, and the kernel no selects (a batch
 // has no single truth value), no flag and no joint velocities.
-bool batchable(const model::Model& model, const derive::Kernel& kernel);
+bool batchable(const model::Model& model, const ir::Kernel& kernel);
 
 // The whole header `<model.name>.hpp`, byte-identical for identical input.
-std::string cpp_header(const model::Model& model, const std::vector<derive::Kernel>& kernels, const CppOptions& options = {});
+std::string cpp_header(const model::Model& model, const std::vector<ir::Kernel>& kernels, const CppOptions& options = {});
 
 }  // namespace kingen::emit

@@ -1,6 +1,6 @@
 #include "kingen/emit/print_contexts.hpp"
 
-#include "kingen/derive/stable_order.hpp"
+#include "kingen/symbolic/stable_order.hpp"
 
 #include <fmt/format.h>
 
@@ -57,11 +57,11 @@ GiNaC::numeric term_coefficient(const GiNaC::ex& term) {
 bool leads_negative(const GiNaC::ex& sum) {
     GiNaC::ex first_unsigned;
     bool first_negative = false;
-    for (const GiNaC::ex& term : derive::sorted_operands(sum)) {
+    for (const GiNaC::ex& term : symbolic::sorted_operands(sum)) {
         const GiNaC::numeric k = term_coefficient(term);
         const bool negative = k.is_real() && k.is_negative();
         const GiNaC::ex unsigned_term = negative ? (-term).expand() : term;
-        if (first_unsigned.is_zero() || derive::stable_compare(unsigned_term, first_unsigned) < 0) {
+        if (first_unsigned.is_zero() || symbolic::stable_compare(unsigned_term, first_unsigned) < 0) {
             first_unsigned = unsigned_term;
             first_negative = negative;
         }
@@ -75,7 +75,7 @@ Product product(const GiNaC::ex& term) {
         p.coefficient = GiNaC::ex_to<GiNaC::numeric>(term);
         return p;
     }
-    for (const GiNaC::ex& f : GiNaC::is_a<GiNaC::mul>(term) ? derive::sorted_operands(term) : std::vector<GiNaC::ex>{term}) {
+    for (const GiNaC::ex& f : GiNaC::is_a<GiNaC::mul>(term) ? symbolic::sorted_operands(term) : std::vector<GiNaC::ex>{term}) {
         if (GiNaC::is_a<GiNaC::numeric>(f)) {
             p.coefficient *= GiNaC::ex_to<GiNaC::numeric>(f);
             continue;
@@ -90,7 +90,7 @@ Product product(const GiNaC::ex& term) {
             p.factors.push_back(f);
         }
     }
-    std::sort(p.factors.begin(), p.factors.end(), derive::StableLess{});
+    std::sort(p.factors.begin(), p.factors.end(), symbolic::StableLess{});
     return p;
 }
 
@@ -144,7 +144,7 @@ template <class C>
 void print_sum(const GiNaC::add& a, const C& c, unsigned level) {
     if (level >= sum_level) c.s << '(';
     bool first = true;
-    for (const GiNaC::ex& term : derive::sorted_operands(a)) {
+    for (const GiNaC::ex& term : symbolic::sorted_operands(a)) {
         if (first) term.print(c, sum_level);
         else if (negative(term)) { c.s << " - "; (-term).print(c, sum_level); }
         else { c.s << " + "; term.print(c, sum_level); }

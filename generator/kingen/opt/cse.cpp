@@ -2,8 +2,8 @@
 
 #include "kingen/opt/fresh_names.hpp"
 
-#include "kingen/derive/program.hpp"
-#include "kingen/derive/stable_order.hpp"
+#include "kingen/symbolic/stable_order.hpp"
+#include "kingen/symbolic/trig_call.hpp"
 
 #include <map>
 #include <string>
@@ -15,13 +15,13 @@ using Lookup = std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less>;  // lookup o
 
 bool half_integer_power(const GiNaC::ex& e) {
     return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
-           GiNaC::ex_to<GiNaC::numeric>(e.op(1)).denom() == 2 && !derive::is_operand(e.op(0));
+           GiNaC::ex_to<GiNaC::numeric>(e.op(1)).denom() == 2 && !ir::is_operand(e.op(0));
 }
 
 // Operands in an order that depends on structure and names only: GiNaC's own order of the operands of a sum
 // or product follows hashes, which change from run to run.
 std::vector<GiNaC::ex> operands(const GiNaC::ex& e) {
-    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) return derive::sorted_operands(e);
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) return symbolic::sorted_operands(e);
     std::vector<GiNaC::ex> out;
     for (std::size_t i = 0; i < e.nops(); ++i) out.push_back(e.op(i));
     return out;
@@ -37,7 +37,7 @@ struct Canonical {
 Canonical canonical(const GiNaC::ex& e) {
     if (!GiNaC::is_a<GiNaC::add>(e)) return {e, 1};
     const GiNaC::ex negated = (-e).expand();
-    return derive::stable_compare(negated, e) < 0 ? Canonical{negated, -1} : Canonical{e, 1};
+    return symbolic::stable_compare(negated, e) < 0 ? Canonical{negated, -1} : Canonical{e, 1};
 }
 
 struct Candidate {
@@ -54,7 +54,7 @@ struct Replace : GiNaC::map_function {
     const std::vector<GiNaC::ex>& symbols;
     Replace(const Lookup& c, const std::vector<GiNaC::ex>& s) : chosen(c), symbols(s) {}
     GiNaC::ex operator()(const GiNaC::ex& e) override {
-        if (derive::is_operand(e)) return e;
+        if (ir::is_operand(e)) return e;
         if (GiNaC::is_a<GiNaC::relational>(e)) return e.map(*this);
         const Canonical c = canonical(e);
         if (const auto it = chosen.find(c.key); it != chosen.end()) return c.sign * symbols[it->second];
@@ -63,11 +63,11 @@ struct Replace : GiNaC::map_function {
 };
 
 // Inserts `added` (step index before which it goes, step) keeping program order; ties keep the order given.
-std::vector<derive::Step> merge(const std::vector<derive::Step>& steps,
-                                const std::vector<std::pair<std::size_t, derive::Step>>& added) {
-    std::vector<std::vector<derive::Step>> before(steps.size() + 1);
+std::vector<ir::Step> merge(const std::vector<ir::Step>& steps,
+                                const std::vector<std::pair<std::size_t, ir::Step>>& added) {
+    std::vector<std::vector<ir::Step>> before(steps.size() + 1);
     for (const auto& [at, step] : added) before[at].push_back(step);
-    std::vector<derive::Step> out;
+    std::vector<ir::Step> out;
     for (std::size_t i = 0; i <= steps.size(); ++i) {
         out.insert(out.end(), before[i].begin(), before[i].end());
         if (i < steps.size()) out.push_back(steps[i]);
@@ -76,7 +76,7 @@ std::vector<derive::Step> merge(const std::vector<derive::Step>& steps,
 }
 
 // One sqrt per radicand used in several half-integer powers.
-derive::Kernel share_radicals(derive::Kernel k, FreshNames& names) {
+ir::Kernel share_radicals(ir::Kernel k, FreshNames& names) {
     std::vector<Candidate> radicands;
     Lookup index;
     for (std::size_t s = 0; s < k.steps.size(); ++s) {
@@ -93,7 +93,7 @@ derive::Kernel share_radicals(derive::Kernel k, FreshNames& names) {
             stack.insert(stack.end(), ops.rbegin(), ops.rend());
         }
     }
-    std::vector<std::pair<std::size_t, derive::Step>> added;
+    std::vector<std::pair<std::size_t, ir::Step>> added;
     std::map<std::size_t, GiNaC::ex> roots;  // radicand index -> r
     for (std::size_t i = 0; i < radicands.size(); ++i) {
         if (radicands[i].count < 2) continue;
@@ -114,13 +114,13 @@ derive::Kernel share_radicals(derive::Kernel k, FreshNames& names) {
             return e.map(*this);
         }
     } rewrite(index, roots);
-    for (derive::Step& s : k.steps) s.rhs = rewrite(s.rhs);
+    for (ir::Step& s : k.steps) s.rhs = rewrite(s.rhs);
     k.steps = merge(k.steps, added);
     return k;
 }
 
 // One round: finds subexpressions occurring twice and gives each a temporary. False when there is none.
-bool hoist_round(derive::Kernel& k, FreshNames& names) {
+bool hoist_round(ir::Kernel& k, FreshNames& names) {
     std::vector<Candidate> candidates;
     Lookup index;
     // Post-order, so that a candidate's operands come before it; a repeated occurrence is not entered again,
@@ -129,7 +129,7 @@ bool hoist_round(derive::Kernel& k, FreshNames& names) {
         std::vector<Candidate>& candidates;
         Lookup& index;
         void operator()(const GiNaC::ex& e, std::size_t step, bool root) {
-            if (derive::is_operand(e)) return;
+            if (ir::is_operand(e)) return;
             const bool relational = GiNaC::is_a<GiNaC::relational>(e);
             const Canonical c = canonical(e);
             if (!relational)
@@ -144,11 +144,11 @@ bool hoist_round(derive::Kernel& k, FreshNames& names) {
         }
     } visit{candidates, index};
     for (std::size_t s = 0; s < k.steps.size(); ++s)
-        if (!derive::is_trig(k.steps[s].rhs)) visit(k.steps[s].rhs, s, true);
+        if (!symbolic::is_trig(k.steps[s].rhs)) visit(k.steps[s].rhs, s, true);
 
     Lookup chosen;
     std::vector<GiNaC::ex> symbols;
-    std::vector<std::pair<std::size_t, derive::Step>> added;
+    std::vector<std::pair<std::size_t, ir::Step>> added;
     std::vector<std::size_t> definitions;  // per chosen: index into `added`, or npos for an existing step
     for (const Candidate& c : candidates) {
         if (c.count < 2) continue;
@@ -165,8 +165,8 @@ bool hoist_round(derive::Kernel& k, FreshNames& names) {
     }
     if (chosen.empty()) return false;
     Replace replace(chosen, symbols);
-    for (derive::Step& s : k.steps) {
-        if (derive::is_trig(s.rhs)) continue;
+    for (ir::Step& s : k.steps) {
+        if (symbolic::is_trig(s.rhs)) continue;
         const auto own = chosen.find(canonical(s.rhs).key);
         if (own != chosen.end() && symbols[own->second].has(s.lhs)) s.rhs = s.rhs.map(replace);
         else s.rhs = replace(s.rhs);
@@ -178,24 +178,24 @@ bool hoist_round(derive::Kernel& k, FreshNames& names) {
 }
 
 // A step that became a (negated) temporary, its value hoisted earlier, is replaced by it.
-void propagate_copies(derive::Kernel& k) {
+void propagate_copies(ir::Kernel& k) {
     GiNaC::exmap copies;
-    std::vector<derive::Step> kept;
-    for (derive::Step& s : k.steps) {
+    std::vector<ir::Step> kept;
+    for (ir::Step& s : k.steps) {
         if (!copies.empty()) s.rhs = s.rhs.subs(copies);
-        if (derive::is_operand(s.rhs)) copies[s.lhs] = s.rhs;
+        if (ir::is_operand(s.rhs)) copies[s.lhs] = s.rhs;
         else kept.push_back(s);
     }
     if (copies.empty()) return;
     k.steps = kept;
-    for (derive::Output& o : k.outputs)
+    for (ir::Output& o : k.outputs)
         for (GiNaC::ex& e : o.entries) e = e.subs(copies);
     if (!k.flag.is_zero()) k.flag = k.flag.subs(copies);
 }
 
 }  // namespace
 
-derive::Kernel eliminate_common_subexpressions(derive::Kernel k) {
+ir::Kernel eliminate_common_subexpressions(ir::Kernel k) {
     FreshNames names(k);
     k = share_radicals(std::move(k), names);
     for (int round = 0; round < 16 && hoist_round(k, names); ++round) propagate_copies(k);

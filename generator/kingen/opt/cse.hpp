@@ -2,7 +2,7 @@
 // right-hand sides: a repeated sum, product, power or call inside right-hand sides becomes one temporary.
 #pragma once
 
-#include "kingen/derive/kernel.hpp"
+#include "kingen/ir/kernel.hpp"
 
 namespace kingen::opt {
 
@@ -12,6 +12,6 @@ namespace kingen::opt {
 // sqrt: x^(-1/2) and x^(3/2) become 1/r and r^3 with r = sqrt(x). Arguments of sin/cos steps are left alone
 // (the compiler shares them) and relationals never become temporaries. Deterministic: candidates are found
 // in program order, never in GiNaC's hash order.
-derive::Kernel eliminate_common_subexpressions(derive::Kernel kernel);
+ir::Kernel eliminate_common_subexpressions(ir::Kernel kernel);
 
 }  // namespace kingen::opt

@@ -1,17 +1,17 @@
 #include "kingen/opt/dead_code.hpp"
 
-#include "kingen/derive/constant.hpp"
+#include "kingen/symbolic/constant.hpp"
 
 namespace kingen::opt {
 
-using derive::collect_symbols;
-using derive::SymbolSet;
+using symbolic::collect_symbols;
+using symbolic::SymbolSet;
 
-derive::Kernel remove_dead_code(derive::Kernel kernel) {
+ir::Kernel remove_dead_code(ir::Kernel kernel) {
     SymbolSet live;
-    for (const derive::Output& o : kernel.outputs)
+    for (const ir::Output& o : kernel.outputs)
         for (const GiNaC::ex& e : o.entries) collect_symbols(e, live);
-    std::vector<derive::Step> kept;
+    std::vector<ir::Step> kept;
     for (auto it = kernel.steps.rbegin(); it != kernel.steps.rend(); ++it) {
         if (!live.count(it->lhs)) continue;
         collect_symbols(it->rhs, live);

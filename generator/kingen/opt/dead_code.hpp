@@ -1,10 +1,10 @@
 // Dead-code removal: drops every step of a kernel that no output depends on.
 #pragma once
 
-#include "kingen/derive/kernel.hpp"
+#include "kingen/ir/kernel.hpp"
 
 namespace kingen::opt {
 
-derive::Kernel remove_dead_code(derive::Kernel kernel);
+ir::Kernel remove_dead_code(ir::Kernel kernel);
 
 }  // namespace kingen::opt

@@ -2,13 +2,13 @@
 // uses, and conditionals decided by numbers or with equal branches are resolved.
 #pragma once
 
-#include "kingen/derive/kernel.hpp"
+#include "kingen/ir/kernel.hpp"
 
 namespace kingen::opt {
 
 // GiNaC already folds exact 0 and ±1 in sums, products and powers as expressions are built; what can survive
 // into a program is a step whose value is an operand (after other passes), a select whose condition compares
 // two numbers, and a select whose branches are equal. Outputs stay operands.
-derive::Kernel fold_constants(derive::Kernel kernel);
+ir::Kernel fold_constants(ir::Kernel kernel);
 
 }  // namespace kingen::opt

@@ -1,7 +1,7 @@
 // Fresh temporary names for passes that add steps: u0, u1, ... that no step of the kernel uses yet.
 #pragma once
 
-#include "kingen/derive/kernel.hpp"
+#include "kingen/ir/kernel.hpp"
 
 #include <set>
 #include <string>
@@ -10,8 +10,8 @@ namespace kingen::opt {
 
 class FreshNames {
 public:
-    explicit FreshNames(const derive::Kernel& k) {
-        for (const derive::Step& s : k.steps) used_.insert(s.lhs.get_name());
+    explicit FreshNames(const ir::Kernel& k) {
+        for (const ir::Step& s : k.steps) used_.insert(s.lhs.get_name());
     }
     GiNaC::symbol next() {
         for (;;) {

@@ -1,33 +1,34 @@
 #include "kingen/opt/hoist_trig.hpp"
 
-#include "kingen/derive/constant.hpp"
+#include "kingen/symbolic/constant.hpp"
+#include "kingen/symbolic/trig_call.hpp"
 
 namespace kingen::opt {
 
-derive::Kernel hoist_trig(derive::Kernel kernel) {
-    const std::vector<derive::Step>& steps = kernel.steps;
+ir::Kernel hoist_trig(ir::Kernel kernel) {
+    const std::vector<ir::Step>& steps = kernel.steps;
     // Forwards: which steps are, or depend on, a sin/cos; the independent sin/cos steps are hoisted.
-    derive::SymbolSet trig_dependent;
+    symbolic::SymbolSet trig_dependent;
     std::vector<bool> hoisted(steps.size(), false);
     for (std::size_t i = 0; i < steps.size(); ++i) {
-        derive::SymbolSet uses;
-        derive::collect_symbols(steps[i].rhs, uses);
+        symbolic::SymbolSet uses;
+        symbolic::collect_symbols(steps[i].rhs, uses);
         bool dependent = false;
         for (const GiNaC::ex& u : uses) dependent = dependent || trig_dependent.count(u);
-        if (derive::is_trig(steps[i].rhs) && !dependent) hoisted[i] = true;
-        if (dependent || derive::is_trig(steps[i].rhs)) trig_dependent.insert(steps[i].lhs);
+        if (symbolic::is_trig(steps[i].rhs) && !dependent) hoisted[i] = true;
+        if (dependent || symbolic::is_trig(steps[i].rhs)) trig_dependent.insert(steps[i].lhs);
     }
     // Backwards: what the hoisted angles need (none of it depends on a sin/cos).
-    derive::SymbolSet needed;
+    symbolic::SymbolSet needed;
     std::vector<bool> before(steps.size(), false);
     for (std::size_t i = steps.size(); i-- > 0;) {
-        if (hoisted[i]) derive::collect_symbols(steps[i].rhs, needed);
+        if (hoisted[i]) symbolic::collect_symbols(steps[i].rhs, needed);
         else if (needed.count(steps[i].lhs)) {
             before[i] = true;
-            derive::collect_symbols(steps[i].rhs, needed);
+            symbolic::collect_symbols(steps[i].rhs, needed);
         }
     }
-    std::vector<derive::Step> ordered;
+    std::vector<ir::Step> ordered;
     for (std::size_t i = 0; i < steps.size(); ++i)
         if (before[i]) ordered.push_back(steps[i]);
     for (std::size_t i = 0; i < steps.size(); ++i)

@@ -2,7 +2,7 @@
 // only the steps their angles need.
 #pragma once
 
-#include "kingen/derive/kernel.hpp"
+#include "kingen/ir/kernel.hpp"
 
 namespace kingen::opt {
 
@@ -11,6 +11,6 @@ namespace kingen::opt {
 // form one contiguous run, which the emitter can hand to a vector sincos at once. A sin/cos of an angle computed
 // from other sines or cosines stays where it is (the chain walker's angles are affine in joints and parameters,
 // so its kernels have none). Steps keep their relative order within each group.
-derive::Kernel hoist_trig(derive::Kernel kernel);
+ir::Kernel hoist_trig(ir::Kernel kernel);
 
 }  // namespace kingen::opt

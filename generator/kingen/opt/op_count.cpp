@@ -1,6 +1,6 @@
 #include "kingen/opt/op_count.hpp"
 
-#include "kingen/derive/select.hpp"
+#include "kingen/symbolic/select.hpp"
 
 #include <fmt/format.h>
 
@@ -81,7 +81,7 @@ void count(const GiNaC::ex& e, OpCount& n) {
 
 }  // namespace
 
-OpCount count_ops(const derive::Kernel& k) {
+OpCount count_ops(const ir::Kernel& k) {
     OpCount n;
     n.temporaries = static_cast<int>(k.steps.size());
     // cos(a) and sin(a) anywhere in the program are one sincos, and their argument is computed once.
@@ -99,7 +99,7 @@ OpCount count_ops(const derive::Kernel& k) {
     for (std::size_t i = 0; i < k.steps.size(); ++i)
         if (!paired[i]) count(k.steps[i].rhs, n);
     if (!k.flag.is_zero()) count(k.flag, n);
-    for (const derive::Output& o : k.outputs)
+    for (const ir::Output& o : k.outputs)
         for (const GiNaC::ex& e : o.entries) count(e, n);  // operands: free, unless a pass left more
     return n;
 }

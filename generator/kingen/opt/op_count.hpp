@@ -1,7 +1,7 @@
 // Operation counts of a kernel's straight-line program, read from the right-hand sides of its steps.
 #pragma once
 
-#include "kingen/derive/kernel.hpp"
+#include "kingen/ir/kernel.hpp"
 
 #include <string>
 
@@ -23,7 +23,7 @@ struct OpCount {
     int calls() const { return sincos + sin + cos + sqrt + atan2; }
 };
 
-OpCount count_ops(const derive::Kernel& kernel);
+OpCount count_ops(const ir::Kernel& kernel);
 
 // "ops: 12 mul, 9 add, 0 div, 6 sincos, 31 temporaries", with sin, cos, sqrt, atan2, select where present.
 std::string ops_summary(const OpCount& count);

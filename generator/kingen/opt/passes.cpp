@@ -8,7 +8,7 @@
 
 namespace kingen::opt {
 
-derive::Kernel optimise(derive::Kernel kernel) {
+ir::Kernel optimise(ir::Kernel kernel) {
     kernel = fold_constants(std::move(kernel));
     kernel = remove_dead_code(std::move(kernel));  // first too: CSE then sees only live steps
     kernel = eliminate_common_subexpressions(std::move(kernel));

@@ -1,6 +1,6 @@
 #include "kingen/opt/share_factors.hpp"
 
-#include "kingen/derive/constant.hpp"
+#include "kingen/symbolic/constant.hpp"
 #include "kingen/opt/fresh_names.hpp"
 
 #include <map>
@@ -27,13 +27,13 @@ bool product_of_two_symbols(const GiNaC::ex& e) {
 
 }  // namespace
 
-derive::Kernel share_factors(derive::Kernel kernel) {
-    std::vector<derive::Step>& steps = kernel.steps;
+ir::Kernel share_factors(ir::Kernel kernel) {
+    std::vector<ir::Step>& steps = kernel.steps;
     // How often each symbol is used, and where each temporary is defined.
     std::map<GiNaC::ex, int, GiNaC::ex_is_less> uses;  // lookup only
     const auto count = [&](const GiNaC::ex& e) {
-        derive::SymbolSet seen;
-        derive::collect_symbols(e, seen);
+        symbolic::SymbolSet seen;
+        symbolic::collect_symbols(e, seen);
         for (const GiNaC::ex& s : seen) ++uses[s];
     };
     Index defined;
@@ -41,7 +41,7 @@ derive::Kernel share_factors(derive::Kernel kernel) {
         count(steps[i].rhs);
         defined[steps[i].lhs] = i;
     }
-    for (const derive::Output& o : kernel.outputs)
+    for (const ir::Output& o : kernel.outputs)
         for (const GiNaC::ex& e : o.entries) count(e);
 
     // Candidates a = k·(x·y), grouped by (k, x) in the order of the steps: (step of a, the other factor y).
@@ -65,20 +65,20 @@ derive::Kernel share_factors(derive::Kernel kernel) {
         }
     }
     FreshNames names(kernel);
-    std::map<std::size_t, derive::Step> inserted;  // before step index: u = k·x
+    std::map<std::size_t, ir::Step> inserted;  // before step index: u = k·x
     for (std::size_t g = 0; g < groups.size(); ++g) {
         std::vector<std::pair<std::size_t, GiNaC::ex>> members;
         for (const auto& m : groups[g])
             if (!taken[m.first]) members.push_back(m);
         if (members.size() < 2) continue;
         const GiNaC::symbol u = names.next();
-        inserted.emplace(members.front().first, derive::Step{u, keys[g].first * keys[g].second});
+        inserted.emplace(members.front().first, ir::Step{u, keys[g].first * keys[g].second});
         for (const auto& [i, y] : members) {
             steps[i].rhs = u * y;
             taken[i] = true;
         }
     }
-    std::vector<derive::Step> out;
+    std::vector<ir::Step> out;
     for (std::size_t i = 0; i < steps.size(); ++i) {
         if (const auto at = inserted.find(i); at != inserted.end()) out.push_back(at->second);
         out.push_back(steps[i]);

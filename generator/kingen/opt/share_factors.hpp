@@ -1,7 +1,7 @@
 // Factor sharing: k·(x·y) and k·(x·z), each product used only there, become u = k·x, u·y and u·z.
 #pragma once
 
-#include "kingen/derive/kernel.hpp"
+#include "kingen/ir/kernel.hpp"
 
 namespace kingen::opt {
 
@@ -9,6 +9,6 @@ namespace kingen::opt {
 // itself is needed nowhere else, the length can scale the shared factor once instead, which saves a
 // multiplication per further axis entry (the UR5's -0.425·c1 for c0·c1 and s0·c1). Only numbers k are shared, in
 // the order of the steps; what becomes dead is left to remove_dead_code.
-derive::Kernel share_factors(derive::Kernel kernel);
+ir::Kernel share_factors(ir::Kernel kernel);
 
 }  // namespace kingen::opt

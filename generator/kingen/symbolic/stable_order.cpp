@@ -1,9 +1,9 @@
-#include "kingen/derive/stable_order.hpp"
+#include "kingen/symbolic/stable_order.hpp"
 
 #include <algorithm>
 #include <sstream>
 
-namespace kingen::derive {
+namespace kingen::symbolic {
 namespace {
 
 int rank(const GiNaC::ex& e) {
@@ -64,4 +64,4 @@ int stable_compare(const GiNaC::ex& a, const GiNaC::ex& b) {
     return compare_strings(sa.str(), sb.str());
 }
 
-}  // namespace kingen::derive
+}  // namespace kingen::symbolic

@@ -4,8 +4,8 @@
 
 #include <ginac/ginac.h>
 
-namespace kingen::derive {
+namespace kingen::symbolic {
 
 DECLARE_FUNCTION_3P(select)
 
-}  // namespace kingen::derive
+}  // namespace kingen::symbolic

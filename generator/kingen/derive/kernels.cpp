@@ -1,12 +1,13 @@
-#include "kingen/derive/kernel.hpp"
+#include "kingen/derive/kernels.hpp"
 
 #include "kingen/derive/chain_walker.hpp"
 #include "kingen/derive/closure.hpp"
 #include "kingen/derive/differentiate.hpp"
 #include "kingen/derive/jacobian.hpp"
 #include "kingen/derive/orientation.hpp"
-#include "kingen/derive/select.hpp"
-#include "kingen/derive/stable_order.hpp"
+#include "kingen/derive/program.hpp"
+#include "kingen/symbolic/select.hpp"
+#include "kingen/symbolic/stable_order.hpp"
 #include "kingen/model/transform.hpp"
 
 namespace kingen::derive {
@@ -41,21 +42,34 @@ struct Walk {
     }
 };
 
-Output pose_output(const Pose& pose) {
-    Output out{"H", 4, 4, {}};
+std::vector<GiNaC::ex> pose_entries(const Pose& pose) {
+    std::vector<GiNaC::ex> out;
     for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) out.entries.push_back(pose.R[i][j]);
-        out.entries.push_back(pose.p[i]);
+        for (int j = 0; j < 3; ++j) out.push_back(pose.R[i][j]);
+        out.push_back(pose.p[i]);
     }
-    for (int j = 0; j < 4; ++j) out.entries.push_back(j == 3 ? 1 : 0);
+    for (int j = 0; j < 4; ++j) out.push_back(j == 3 ? 1 : 0);
     return out;
 }
 
-Output jacobian_output(const Jacobian& j, int dof) {
-    Output out{"J", 6, dof, {}, true};
+std::vector<GiNaC::ex> jacobian_entries(const Jacobian& j, int dof) {
+    std::vector<GiNaC::ex> out;
     for (int row = 0; row < 6; ++row)
-        for (int col = 0; col < dof; ++col) out.entries.push_back(row < 3 ? j.linear[col][row] : j.angular[col][row - 3]);
+        for (int col = 0; col < dof; ++col) out.push_back(row < 3 ? j.linear[col][row] : j.angular[col][row - 3]);
     return out;
+}
+
+// The kernel of `kind` for `target` with the program's steps and the entries of each output in signature order.
+ir::Kernel finish(const model::Model& model, ir::KernelKind kind, std::string target, std::string summary,
+                  const Program& program, std::vector<std::vector<GiNaC::ex>> entries) {
+    ir::Kernel k;
+    k.kind = kind;
+    k.target = std::move(target);
+    k.summary = std::move(summary);
+    k.steps = program.steps();
+    for (std::size_t i = 0; i < entries.size(); ++i)
+        k.outputs.push_back(ir::make_output(kind, i, model.dof(), model.constraint_count(), std::move(entries[i])));
+    return k;
 }
 
 std::string describe(const model::Model& model, const model::Target& t) {
@@ -95,29 +109,31 @@ std::vector<model::Motion> motions_to(const model::Model& model, const model::Ta
     return t.kind == model::Target::Kind::frame ? motions_to_frame(model, t.index) : motions_to_point(model, t.index);
 }
 
-Kernel pose_kernel(const model::Model& model, int frame) {
+ir::Kernel pose_kernel(const model::Model& model, int frame) {
     Walk w(model, motions_to_frame(model, frame));
-    const Output H = pose_output(w.walker.pose());
-    return {"pose_" + model.frames[frame].name, "H_world^" + model.frames[frame].name + ": the pose of frame '" +
-            model.frames[frame].name + "' in world coordinates", false, w.program.steps(), {H}, {}};
+    const std::string& name = model.frames[frame].name;
+    return finish(model, ir::KernelKind::pose, name,
+                  "H_world^" + name + ": the pose of frame '" + name + "' in world coordinates", w.program,
+                  {pose_entries(w.walker.pose())});
 }
 
-Kernel position_kernel(const model::Model& model, int point) {
+ir::Kernel position_kernel(const model::Model& model, int point) {
     Walk w(model, motions_to_point(model, point));
     const Vec3& p = w.walker.position();
     const std::string& name = model.points[point].name;
-    return {"position_" + name, "the world position of point '" + name + "'", false, w.program.steps(),
-            {{"x", 3, 1, {p[0], p[1], p[2]}}}, {}};
+    return finish(model, ir::KernelKind::position, name, "the world position of point '" + name + "'", w.program,
+                  {{p[0], p[1], p[2]}});
 }
 
-Kernel jacobian_kernel(const model::Model& model, const model::Target& t) {
+ir::Kernel jacobian_kernel(const model::Model& model, const model::Target& t) {
     Walk w(model, motions_to(model, t));
     const Jacobian j = geometric_jacobian(w.program, w.walker.events(), model.dof());
-    return {"jacobian_" + model.name_of(t), "the geometric Jacobian [J_v; J_w] of " + describe(model, t) +
-            ", world coordinates", false, w.program.steps(), {jacobian_output(j, model.dof())}, {}};
+    return finish(model, ir::KernelKind::jacobian, model.name_of(t),
+                  "the geometric Jacobian [J_v; J_w] of " + describe(model, t) + ", world coordinates", w.program,
+                  {jacobian_entries(j, model.dof())});
 }
 
-Kernel body_jacobian_kernel(const model::Model& model, int frame) {
+ir::Kernel body_jacobian_kernel(const model::Model& model, int frame) {
     Walk w(model, motions_to_frame(model, frame));
     const Jacobian j = geometric_jacobian(w.program, w.walker.events(), model.dof());
     const Mat3 R = w.walker.pose().R;
@@ -133,33 +149,39 @@ Kernel body_jacobian_kernel(const model::Model& model, int frame) {
         body.angular.push_back(a);
     }
     const std::string& name = model.frames[frame].name;
-    return {"body_jacobian_" + name, "the geometric Jacobian of frame '" + name + "' in its own coordinates", false,
-            w.program.steps(), {jacobian_output(body, model.dof())}, {}};
+    return finish(model, ir::KernelKind::body_jacobian, name,
+                  "the geometric Jacobian of frame '" + name + "' in its own coordinates", w.program,
+                  {jacobian_entries(body, model.dof())});
 }
 
-Kernel jacobian_dot_qdot_kernel(const model::Model& model, const model::Target& t) {
+ir::Kernel jacobian_dot_qdot_kernel(const model::Model& model, const model::Target& t) {
     Walk w(model, motions_to(model, t));
     const auto a = jacobian_dot_qdot(w.program, w.walker.events(), velocity_symbols(model));
-    return {"jacobian_dot_qdot_" + model.name_of(t), "J̇(q, q̇)·q̇ of " + describe(model, t) + ", world coordinates",
-            true, w.program.steps(), {{"a", 6, 1, {a.begin(), a.end()}}}, {}};
+    return finish(model, ir::KernelKind::jacobian_dot_qdot, model.name_of(t),
+                  "J̇(q, q̇)·q̇ of " + describe(model, t) + ", world coordinates", w.program, {{a.begin(), a.end()}});
 }
 
-Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Target& t) {
+ir::Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Target& t) {
     Walk w(model, motions_to(model, t));
     const Jacobian j = geometric_jacobian(w.program, w.walker.events(), model.dof());
-    const bool frame = t.kind == model::Target::Kind::frame;
-    Output first;
-    if (frame) {
-        Pose pose = w.walker.pose();
-        pose.p = j.position;  // the Jacobian's suffix sums already add up to the position
-        first = pose_output(pose);
-    } else {
-        first = {"x", 3, 1, {j.position[0], j.position[1], j.position[2]}};
-    }
-    return {(frame ? "pose_and_jacobian_" : "position_and_jacobian_") + model.name_of(t),
-            (frame ? "the pose H and the Jacobian J of " : "the position x and the Jacobian J of ") + describe(model, t) +
-                ", sharing all work",
-            false, w.program.steps(), {first, jacobian_output(j, model.dof())}, {}};
+    std::vector<GiNaC::ex> J = jacobian_entries(j, model.dof());
+    if (t.kind == model::Target::Kind::point)
+        return finish(model, ir::KernelKind::position_and_jacobian, model.name_of(t),
+                      "the position x and the Jacobian J of " + describe(model, t) + ", sharing all work", w.program,
+                      {{j.position[0], j.position[1], j.position[2]}, std::move(J)});
+    Pose pose = w.walker.pose();
+    pose.p = j.position;  // the Jacobian's suffix sums already add up to the position
+    return finish(model, ir::KernelKind::pose_and_jacobian, model.name_of(t),
+                  "the pose H and the Jacobian J of " + describe(model, t) + ", sharing all work", w.program,
+                  {pose_entries(pose), std::move(J)});
+}
+
+namespace {
+
+ir::KernelKind orientation_kind(const std::string& as) {
+    if (as == "quaternion") return ir::KernelKind::quaternion;
+    if (as == "axis_angle") return ir::KernelKind::axis_angle;
+    return ir::KernelKind::euler_angles;
 }
 
 // Binds the branches and condition operands of every select before the select itself, so that nested
@@ -169,23 +191,20 @@ struct BindBranches : GiNaC::map_function {
     explicit BindBranches(Program& p) : program(p) {}
     GiNaC::ex operator()(const GiNaC::ex& e) override {
         if (GiNaC::is_a<GiNaC::relational>(e)) return e.map(*this);
-        if (is_ex_the_function(e, select)) return program.bind(select(e.op(0).map(*this), (*this)(e.op(1)), (*this)(e.op(2))));
-        if (!e.has(select(GiNaC::wild(0), GiNaC::wild(1), GiNaC::wild(2)))) return program.bind(e);
+        if (is_ex_the_function(e, symbolic::select)) return program.bind(symbolic::select(e.op(0).map(*this), (*this)(e.op(1)), (*this)(e.op(2))));
+        if (!e.has(symbolic::select(GiNaC::wild(0), GiNaC::wild(1), GiNaC::wild(2)))) return program.bind(e);
         if (!GiNaC::is_a<GiNaC::add>(e) && !GiNaC::is_a<GiNaC::mul>(e)) return program.bind(e.map(*this));
         // Temporaries are numbered in creation order: visit operands in stable order, not GiNaC's.
         GiNaC::ex combined = GiNaC::is_a<GiNaC::add>(e) ? 0 : 1;
-        for (const GiNaC::ex& operand : sorted_operands(e))
+        for (const GiNaC::ex& operand : symbolic::sorted_operands(e))
             combined = GiNaC::is_a<GiNaC::add>(e) ? combined + (*this)(operand) : combined * (*this)(operand);
         return program.bind(combined);
     }
 };
 
-const GiNaC::symbol& precision() {
-    static const GiNaC::symbol eps("eps");
-    return eps;
-}
+}  // namespace
 
-Kernel orientation_kernel(const model::Model& model, const model::OrientationOutput& o) {
+ir::Kernel orientation_kernel(const model::Model& model, const model::OrientationOutput& o) {
     Walk w(model, motions_to_frame(model, o.frame));
     const Pose pose = w.walker.pose();
     GiNaC::matrix R(3, 3);
@@ -194,19 +213,20 @@ Kernel orientation_kernel(const model::Model& model, const model::OrientationOut
     const Inverse inv = inverse(o.as, R);
     // Where there is a singular set, select its convention when the distance to it is below precision.
     const GiNaC::ex distance = w.program.bind(inv.distance);
-    const GiNaC::ex singular = inv.singular.empty() ? GiNaC::ex() : GiNaC::ex(distance < precision());
-    Output angles{"angles", static_cast<int>(inv.robust.size()), 1, {}};
+    const GiNaC::ex singular = inv.singular.empty() ? GiNaC::ex() : GiNaC::ex(distance < ir::precision());
+    std::vector<GiNaC::ex> angles;
     for (std::size_t n = 0; n < inv.robust.size(); ++n) {
         const GiNaC::ex regular = inv.robust[n].subs(inv.distance == distance);
         const bool same = singular.is_zero() || inv.singular[n].is_equal(inv.robust[n]);
         BindBranches bind(w.program);
-        angles.entries.push_back(bind(same ? regular : select(singular, inv.singular[n].subs(inv.distance == distance), regular)));
+        angles.push_back(bind(same ? regular : symbolic::select(singular, inv.singular[n].subs(inv.distance == distance), regular)));
     }
     const std::string& name = model.frames[o.frame].name;
     std::string list;
     for (const std::string& c : components(o.as)) list += (list.empty() ? "" : ", ") + c;
-    Kernel k{"orientation_" + name + "_" + o.as, "the orientation of frame '" + name + "' as " + o.as + " (" + list + ")",
-             false, w.program.steps(), {angles}, {}};
+    ir::Kernel k = finish(model, orientation_kind(o.as), name,
+                          "the orientation of frame '" + name + "' as " + o.as + " (" + list + ")", w.program, {angles});
+    k.variant = o.as;
     k.flag = singular;
     return k;
 }
@@ -231,29 +251,30 @@ struct Constraints {
         for (const model::Joint& j : model.joints) columns.push_back(directional_derivative(program, phi, {{j.symbol, 1}}));
     }
 
-    Output jacobian(int dof) const {
-        Output out{"Phi_q", static_cast<int>(phi.size()), dof, {}, true};
+    std::vector<GiNaC::ex> jacobian(int dof) const {
+        std::vector<GiNaC::ex> out;
         for (std::size_t i = 0; i < phi.size(); ++i)
-            for (int j = 0; j < dof; ++j) out.entries.push_back(columns[j][i]);
+            for (int j = 0; j < dof; ++j) out.push_back(columns[j][i]);
         return out;
     }
 };
 
 }  // namespace
 
-Kernel constraints_kernel(const model::Model& model) {
+ir::Kernel constraints_kernel(const model::Model& model) {
     Constraints c(model);
-    return {"constraints", "Phi(q): the closure constraints of every loop, zero when the loops are closed", false,
-            c.program.steps(), {{"Phi", static_cast<int>(c.phi.size()), 1, c.phi}}, {}};
+    return finish(model, ir::KernelKind::constraints, "",
+                  "Phi(q): the closure constraints of every loop, zero when the loops are closed", c.program, {c.phi});
 }
 
-Kernel constraint_jacobian_kernel(const model::Model& model) {
+ir::Kernel constraint_jacobian_kernel(const model::Model& model) {
     Constraints c(model);
     c.differentiate(model);
-    return {"constraint_jacobian", "Phi_q(q) = dPhi/dq", false, c.program.steps(), {c.jacobian(model.dof())}, {}};
+    return finish(model, ir::KernelKind::constraint_jacobian, "", "Phi_q(q) = dPhi/dq", c.program,
+                  {c.jacobian(model.dof())});
 }
 
-Kernel constraint_bias_kernel(const model::Model& model) {
+ir::Kernel constraint_bias_kernel(const model::Model& model) {
     Constraints c(model);
     c.differentiate(model);
     // d/dt (Phi_q q̇) with q̈ = 0: the directional derivative of Phi_q·q̇ along q̇.
@@ -266,12 +287,12 @@ Kernel constraint_bias_kernel(const model::Model& model) {
     GiNaC::exmap along;
     for (const model::Joint& j : model.joints) along[j.symbol] = j.velocity;
     const std::vector<GiNaC::ex> bias = directional_derivative(c.program, product, along);
-    return {"constraint_bias", "Phi_q_dot(q, q̇)·q̇, the velocity-product term of the constraint accelerations", true,
-            c.program.steps(), {{"bias", static_cast<int>(bias.size()), 1, bias}}, {}};
+    return finish(model, ir::KernelKind::constraint_bias, "",
+                  "Phi_q_dot(q, q̇)·q̇, the velocity-product term of the constraint accelerations", c.program, {bias});
 }
 
-std::vector<Kernel> all_kernels(const model::Model& model) {
-    std::vector<Kernel> out;
+std::vector<ir::Kernel> all_kernels(const model::Model& model) {
+    std::vector<ir::Kernel> out;
     for (int f = 1; f < static_cast<int>(model.frames.size()); ++f) out.push_back(pose_kernel(model, f));
     for (int p = 0; p < static_cast<int>(model.points.size()); ++p) out.push_back(position_kernel(model, p));
     for (const model::Target& t : model.jacobians) {

@@ -1,6 +1,6 @@
-#include "kingen/derive/select.hpp"
+#include "kingen/symbolic/select.hpp"
 
-namespace kingen::derive {
+namespace kingen::symbolic {
 namespace {
 
 // Decided as soon as the condition is: both sides numbers.
@@ -30,4 +30,4 @@ void select_print_c(const GiNaC::ex& condition, const GiNaC::ex& a, const GiNaC:
 
 REGISTER_FUNCTION(select, eval_func(select_eval).evalf_func(select_evalf).print_func<GiNaC::print_csrc>(select_print_c))
 
-}  // namespace kingen::derive
+}  // namespace kingen::symbolic

@@ -5,7 +5,7 @@
 
 #include <set>
 
-namespace kingen::derive {
+namespace kingen::symbolic {
 
 inline bool is_constant(const GiNaC::ex& e) {
     if (GiNaC::is_a<GiNaC::symbol>(e)) return false;
@@ -22,4 +22,4 @@ inline void collect_symbols(const GiNaC::ex& e, SymbolSet& out) {
     for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
 }
 
-}  // namespace kingen::derive
+}  // namespace kingen::symbolic

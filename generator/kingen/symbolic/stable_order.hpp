@@ -6,7 +6,7 @@
 
 #include <vector>
 
-namespace kingen::derive {
+namespace kingen::symbolic {
 
 // <0, 0, >0 like strcmp. Symbols compare by name, numbers by value, sums and products by sorted operands.
 int stable_compare(const GiNaC::ex& a, const GiNaC::ex& b);
@@ -18,4 +18,4 @@ struct StableLess {
 // The operands of a sum or product (or the expression itself otherwise) in stable order.
 std::vector<GiNaC::ex> sorted_operands(const GiNaC::ex& e);
 
-}  // namespace kingen::derive
+}  // namespace kingen::symbolic

@@ -1,0 +1,58 @@
+#include "kingen/ir/kernel_kind.hpp"
+
+#include <map>
+
+namespace kingen::ir {
+namespace {
+
+constexpr Extent number(int n) { return {Extent::Of::number, n}; }
+constexpr Extent dof{Extent::Of::dof, 0};
+constexpr Extent constraints{Extent::Of::constraints, 0};
+
+const OutputSignature pose_H{"H", number(4), number(4)};
+const OutputSignature position_x{"x", number(3), number(1)};
+const OutputSignature jacobian_J{"J", number(6), dof};
+
+const std::map<KernelKind, KindSignature>& signatures() {
+    static const std::map<KernelKind, KindSignature> all = {
+        {KernelKind::pose, {"pose", true, {Input::q}, {pose_H}}},
+        {KernelKind::position, {"position", true, {Input::q}, {position_x}}},
+        {KernelKind::jacobian, {"jacobian", true, {Input::q}, {jacobian_J}}},
+        {KernelKind::body_jacobian, {"body_jacobian", true, {Input::q}, {jacobian_J}}},
+        {KernelKind::jacobian_dot_qdot, {"jacobian_dot_qdot", true, {Input::q, Input::qd}, {{"a", number(6), number(1)}}}},
+        {KernelKind::pose_and_jacobian, {"pose_and_jacobian", true, {Input::q}, {pose_H, jacobian_J}}},
+        {KernelKind::position_and_jacobian, {"position_and_jacobian", true, {Input::q}, {position_x, jacobian_J}}},
+        {KernelKind::euler_angles, {"euler_angles", true, {Input::q}, {{"angles", number(3), number(1)}}, true}},
+        {KernelKind::quaternion, {"quaternion", true, {Input::q}, {{"angles", number(4), number(1)}}}},
+        {KernelKind::axis_angle, {"axis_angle", true, {Input::q}, {{"angles", number(4), number(1)}}, true}},
+        {KernelKind::constraints, {"constraints", false, {Input::q}, {{"Phi", constraints, number(1)}}}},
+        {KernelKind::constraint_jacobian, {"constraint_jacobian", false, {Input::q}, {{"Phi_q", constraints, dof}}}},
+        {KernelKind::constraint_bias, {"constraint_bias", false, {Input::q, Input::qd}, {{"bias", constraints, number(1)}}}},
+    };
+    return all;
+}
+
+bool is_orientation(KernelKind kind) {
+    return kind == KernelKind::euler_angles || kind == KernelKind::quaternion || kind == KernelKind::axis_angle;
+}
+
+}  // namespace
+
+const KindSignature& signature(KernelKind kind) { return signatures().at(kind); }
+
+std::string kernel_name(KernelKind kind, const std::string& target, const std::string& variant) {
+    if (is_orientation(kind)) return "orientation_" + target + "_" + variant;
+    const KindSignature& s = signature(kind);
+    return s.has_target ? std::string(s.name) + "_" + target : std::string(s.name);
+}
+
+int size_of(const Extent& e, int dof_count, int constraint_count) {
+    switch (e.of) {
+    case Extent::Of::dof: return dof_count;
+    case Extent::Of::constraints: return constraint_count;
+    case Extent::Of::number: break;
+    }
+    return e.number;
+}
+
+}  // namespace kingen::ir

@@ -1,0 +1,14 @@
+#include "kingen/ir/step.hpp"
+
+#include "kingen/symbolic/constant.hpp"
+
+namespace kingen::ir {
+
+bool is_operand(const GiNaC::ex& v) {
+    if (GiNaC::is_a<GiNaC::symbol>(v)) return true;
+    if (GiNaC::is_a<GiNaC::mul>(v) && v.nops() == 2 && v.op(1).is_equal(-1)) return GiNaC::is_a<GiNaC::symbol>(v.op(0));
+    if (GiNaC::is_a<GiNaC::mul>(v) && v.nops() == 2 && v.op(0).is_equal(-1)) return GiNaC::is_a<GiNaC::symbol>(v.op(1));
+    return symbolic::is_constant(v);
+}
+
+}  // namespace kingen::ir
