@@ -8,11 +8,11 @@ find_package(CLI11 REQUIRED)
 file(GLOB_RECURSE kingen_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kingen/*.cpp)
 add_library(kingen_generator STATIC ${kingen_sources})
 target_include_directories(kingen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kingen_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt kingen::runtime)
+target_link_libraries(kingen_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt CLI11::CLI11 kingen::runtime)
 target_compile_options(kingen_generator PRIVATE -Wall -Wextra)
 
 add_executable(kingen main.cpp)
-target_link_libraries(kingen PRIVATE kingen_generator CLI11::CLI11)
+target_link_libraries(kingen PRIVATE kingen_generator)
 target_compile_options(kingen PRIVATE -Wall -Wextra)
 add_executable(kingen::kingen ALIAS kingen)
 

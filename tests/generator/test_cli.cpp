@@ -567,3 +567,65 @@ TEST_CASE("generate that cannot write its file leaves no temporary behind", "[cl
         CHECK(listing(dir.path()) == std::set<std::string>{"plain"});
     }
 }
+
+// ---- generate --list-outputs: the files generate would write, for build systems ----
+
+TEST_CASE("generate --list-outputs prints the paths generate writes and writes nothing", "[cli][generate][list-outputs]") {
+    const TempDir dir;
+    const std::string out = dir / "out";
+    const std::vector<std::vector<std::string>> options = {{}, {"--name", "arm_simd", "--simd"}};
+    for (const std::vector<std::string>& extra : options)
+        DYNAMIC_SECTION((extra.empty() ? "the spec's name" : "--name arm_simd --simd")) {
+            std::vector<std::string> arguments = {"generate", two_link_arm, "-o", out};
+            arguments.insert(arguments.end(), extra.begin(), extra.end());
+            std::vector<std::string> listing_arguments = arguments;
+            listing_arguments.push_back("--list-outputs");
+            const std::string file = std::string(extra.empty() ? "two_link_arm" : "arm_simd") + ".hpp";
+            const std::string expected = out + "/" + file;
+
+            const Run listed = ok(listing_arguments);
+            CHECK(listed.out == expected + "\n");
+            CHECK(!std::filesystem::exists(out));
+
+            const Run generated = ok(arguments);
+            CHECK_THAT(generated.out, Catch::StartsWith("wrote " + expected + " ("));
+            CHECK(listing(out) == std::set<std::string>{file});
+        }
+}
+
+TEST_CASE("generate --list-outputs without -o prints paths relative to the output directory", "[cli][generate][list-outputs]") {
+    CHECK(ok({"generate", tower_crane, "--list-outputs"}).out == "tower_crane.hpp\n");
+    CHECK(ok({"generate", tower_crane, "--list-outputs", "--name", "crane"}).out == "crane.hpp\n");
+}
+
+TEST_CASE("generate without -o and without --list-outputs is a usage error", "[cli][generate][list-outputs][errors]") {
+    const Run run = run_kingen({"generate", tower_crane});
+    CHECK(run.exit_code == 1);
+    CHECK(run.out.empty());
+    CHECK(run.err == "kingen: error: --output is required\nrun 'kingen --help' for usage\n");
+}
+
+TEST_CASE("generate --list-outputs fails on a bad spec as generate does", "[cli][generate][list-outputs][errors]") {
+    const TempDir dir;
+    const std::string spec = dir / "broken.yaml";
+    write_file(spec, broken_crane);
+    const Run run = run_kingen({"generate", spec, "-o", dir / "out", "--list-outputs"});
+    CHECK(run.exit_code == 1);
+    CHECK(run.out.empty());
+    CHECK(run.err == "kingen: " + spec + ":6:50: error: undefined symbol 'h'\n");
+    CHECK(!std::filesystem::exists(dir / "out"));
+}
+
+// kingen_add_kinematics names a header after its spec file unless given NAME, and passes that as --name; the
+// tests/ CMake files name their targets so too. Without --name, every spec's header is named after its file.
+TEST_CASE("every spec in specs/ is named after its file", "[cli][generate][list-outputs]") {
+    int count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(specs)) {
+        if (entry.path().extension() != ".yaml") continue;
+        ++count;
+        DYNAMIC_SECTION(entry.path().filename().string()) {
+            CHECK(ok({"generate", entry.path().string(), "--list-outputs"}).out == entry.path().stem().string() + ".hpp\n");
+        }
+    }
+    CHECK(count > 0);
+}

@@ -59,4 +59,11 @@ int check(const std::string& spec, std::ostream& out) {
     return 0;
 }
 
+void add_check(CLI::App& app, int& exit_code) {
+    const auto spec = std::make_shared<std::string>();
+    CLI::App* command = app.add_subcommand("check", "validate a spec and summarise it");
+    add_spec_argument(*command, *spec);
+    command->callback([spec, &exit_code] { exit_code = check(*spec, std::cout); });
+}
+
 }  // namespace kingen::cli

@@ -1,51 +1,23 @@
-// The `kingen` subcommands: each takes its parsed options, writes to the given streams, returns the exit code.
+// The `kingen` subcommands: each adds itself to the app, with its options and a callback that runs it.
 #pragma once
 
-#include <iosfwd>
+#include <CLI/CLI.hpp>
+
 #include <string>
-#include <vector>
 
 namespace kingen::cli {
 
-struct PrintOptions {
-    std::string spec;
-    std::vector<std::string> frames;  // empty: every frame
-    std::string from = "world";
-    std::string format = "text";      // text | latex
-    bool abbreviate = false;
-    std::string jacobian;             // print the Jacobian of this frame or point instead of poses
-    std::string in = "world";         // ... expressed in world or in the target's own frame
-    std::string determinant;          // print the singularity determinant of this frame's or point's Jacobian
-    std::string rotation;             // print this frame's rotation as a product of elementary rotations, and back
-    std::string as = "zyz";           // ... in this parametrisation
-    bool loops = false;               // print the closure constraints Φ and Φ_q
-};
+// Each adds its subcommand to `app`; when that subcommand is the one parsed, its callback runs it (writing to
+// std::cout, failing by kingen::Error) and stores its exit code in `exit_code`, which must outlive app.parse().
+void add_check(CLI::App& app, int& exit_code);
+void add_print(CLI::App& app, int& exit_code);
+void add_generate(CLI::App& app, int& exit_code);
+void add_stats(CLI::App& app, int& exit_code);
+void add_eval(CLI::App& app, int& exit_code);
 
-struct GenerateOptions {
-    std::string spec;
-    std::string output_dir;
-    bool simd = false;  // vector sin/cos and batch kernels (SLEEF, xsimd)
-    std::string name;   // header and namespace name instead of the spec's `name:`
-};
-
-struct StatsOptions {
-    std::string spec;
-    bool unoptimised = false;          // the kernels as derived, before the opt passes
-};
-
-struct EvalOptions {
-    std::string spec;
-    std::string frame, point;          // exactly one of them
-    bool jacobian = false;             // the Jacobian of the frame or point instead of its pose
-    std::string q;                     // "v1,v2,..."
-    std::vector<std::string> params;   // "name=value"
-    bool json = false;
-};
-
-int check(const std::string& spec, std::ostream& out);
-int print(const PrintOptions& options, std::ostream& out);
-int generate(const GenerateOptions& options, std::ostream& out);
-int eval(const EvalOptions& options, std::ostream& out);
-int stats(const StatsOptions& options, std::ostream& out);
+// The spec file, the first argument of every subcommand.
+inline void add_spec_argument(CLI::App& command, std::string& spec) {
+    command.add_option("spec", spec, "the spec file (YAML)")->required();
+}
 
 }  // namespace kingen::cli

@@ -1,3 +1,4 @@
+// `kingen eval`: a pose, position or Jacobian evaluated numerically by the runtime, as text or JSON.
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/emit/print_contexts.hpp"
@@ -11,10 +12,20 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <ostream>
+#include <iostream>
+#include <memory>
 
 namespace kingen::cli {
 namespace {
+
+struct EvalOptions {
+    std::string spec;
+    std::string frame, point;          // exactly one of them
+    bool jacobian = false;             // the Jacobian of the frame or point instead of its pose
+    std::string q;                     // "v1,v2,..."
+    std::vector<std::string> params;   // "name=value"
+    bool json = false;
+};
 
 double parse_number(const std::string& text, const std::string& what) {
     char* end = nullptr;
@@ -50,8 +61,6 @@ std::string rows(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
     }
     return json ? "[" + s + "]" : s;
 }
-
-}  // namespace
 
 int eval(const EvalOptions& o, std::ostream& out) {
     const model::Model m = model::load(o.spec);
@@ -91,6 +100,21 @@ int eval(const EvalOptions& o, std::ostream& out) {
     if (o.json) out << fmt::format("{{\"point\": \"{}\", \"position\": {}}}\n", name, row(x.data(), 3));
     else out << fmt::format("p_world^{} = {}\n", name, row(x.data(), 3));
     return 0;
+}
+
+}  // namespace
+
+void add_eval(CLI::App& app, int& exit_code) {
+    const auto o = std::make_shared<EvalOptions>();
+    CLI::App* command = app.add_subcommand("eval", "evaluate numerically with the runtime (not generated code)");
+    add_spec_argument(*command, o->spec);
+    command->add_option("--frame", o->frame, "frame F: print H_world^F");
+    command->add_option("--point", o->point, "point P: print its world position");
+    command->add_option("--q", o->q, "joint values v1,v2,... in spec order");
+    command->add_option("--param", o->params, "override a parameter: name=value (repeatable)");
+    command->add_flag("--jacobian", o->jacobian, "print the geometric Jacobian (world coordinates) instead");
+    command->add_flag("--json", o->json, "print JSON");
+    command->callback([o, &exit_code] { exit_code = eval(*o, std::cout); });
 }
 
 }  // namespace kingen::cli

@@ -1,25 +1,64 @@
+// `kingen generate`: writes the C++ kernels of a spec as <name>.hpp, or with --list-outputs names the files it would write.
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/derive/kernel.hpp"
 #include "kingen/emit/cpp_header.hpp"
 #include "kingen/emit/write_files.hpp"
 #include "kingen/model/build.hpp"
+#include "kingen/model/names.hpp"
 #include "kingen/opt/passes.hpp"
 
 #include <filesystem>
-#include <ostream>
+#include <iostream>
+#include <memory>
 
 namespace kingen::cli {
+namespace {
+
+struct GenerateOptions {
+    std::string spec;
+    std::string output_dir;
+    bool simd = false;          // vector sin/cos and batch kernels (SLEEF, xsimd)
+    std::string name;           // header and namespace name instead of the spec's `name:`
+    bool list_outputs = false;  // print the paths of the files it would write instead of writing them
+};
 
 int generate(const GenerateOptions& o, std::ostream& out) {
     model::Model m = model::load(o.spec);
     if (!o.name.empty()) m.name = o.name;
+    const std::string path = (std::filesystem::path(o.output_dir) / (m.name + ".hpp")).string();
+    if (o.list_outputs) {
+        out << path << "\n";
+        return 0;
+    }
     std::vector<derive::Kernel> kernels;
     for (derive::Kernel& k : derive::all_kernels(m)) kernels.push_back(opt::optimise(std::move(k)));
-    const std::string path = (std::filesystem::path(o.output_dir) / (m.name + ".hpp")).string();
     emit::write_files({{path, emit::cpp_header(m, kernels, {o.simd})}});
     out << "wrote " << path << " (" << kernels.size() << (kernels.size() == 1 ? " function)\n" : " functions)\n");
     return 0;
+}
+
+}  // namespace
+
+void add_generate(CLI::App& app, int& exit_code) {
+    const auto o = std::make_shared<GenerateOptions>();
+    CLI::App* command = app.add_subcommand("generate", "write the C++ kernels <name>.hpp");
+    add_spec_argument(*command, o->spec);
+    CLI::Option* output =
+        command->add_option("-o,--output", o->output_dir, "output directory (required unless --list-outputs)");
+    command->add_flag("--simd", o->simd,
+                      "sin/cos of all angles by one vector call (SLEEF) and <kernel>_batch functions (xsimd)");
+    command->add_option("--name", o->name, "name the header and namespace NAME instead of the spec's name:")
+        ->check([](const std::string& s) {
+            return model::is_valid_name(s) ? std::string() : "'" + s + "' is not a valid C++ identifier";
+        });
+    command->add_flag("--list-outputs", o->list_outputs,
+                      "print the paths of the files generate would write, one per line, and write nothing");
+    command->callback([o, output, &exit_code] {
+        // Listing needs no directory: without one, the paths are relative to the output directory.
+        if (!o->list_outputs && output->count() == 0) throw CLI::RequiredError(output->get_name());
+        exit_code = generate(*o, std::cout);
+    });
 }
 
 }  // namespace kingen::cli

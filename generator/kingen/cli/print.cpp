@@ -1,3 +1,4 @@
+// `kingen print`: symbolic poses, Jacobians, their determinants, loop constraints and rotation parametrisations.
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/derive/closed_form.hpp"
@@ -9,10 +10,25 @@
 #include "kingen/model/build.hpp"
 #include "kingen/model/orientations.hpp"
 
-#include <ostream>
+#include <iostream>
+#include <memory>
 
 namespace kingen::cli {
 namespace {
+
+struct PrintOptions {
+    std::string spec;
+    std::vector<std::string> frames;  // empty: every frame
+    std::string from = "world";
+    std::string format = "text";      // text | latex
+    bool abbreviate = false;
+    std::string jacobian;             // print the Jacobian of this frame or point instead of poses
+    std::string in = "world";         // ... expressed in world or in the target's own frame
+    std::string determinant;          // print the singularity determinant of this frame's or point's Jacobian
+    std::string rotation;             // print this frame's rotation as a product of elementary rotations, and back
+    std::string as = "zyz";           // ... in this parametrisation
+    bool loops = false;               // print the closure constraints Φ and Φ_q
+};
 
 int frame_or_throw(const model::Model& m, const std::string& name) {
     const int f = m.frame_index(name);
@@ -99,8 +115,6 @@ void rotation(const model::Model& m, const PrintOptions& o, const Titles& title,
     out << "\n" << emit::format_matrix(title("R", "world", o.rotation), Rf, format);
 }
 
-}  // namespace
-
 int print(const PrintOptions& o, std::ostream& out) {
     if (o.format != "text" && o.format != "latex") throw Error("--format must be 'text' or 'latex', not '" + o.format + "'");
     const emit::Format format = o.format == "latex" ? emit::Format::latex : emit::Format::text;
@@ -154,6 +168,25 @@ int print(const PrintOptions& o, std::ostream& out) {
         if (tex) out << "\\end{aligned}\n";
     }
     return 0;
+}
+
+}  // namespace
+
+void add_print(CLI::App& app, int& exit_code) {
+    const auto o = std::make_shared<PrintOptions>();
+    CLI::App* command = app.add_subcommand("print", "print symbolic homogeneous transforms H_world^F");
+    add_spec_argument(*command, o->spec);
+    command->add_option("--frame", o->frames, "frame(s) to print (default: all, and all points)");
+    command->add_option("--from", o->from, "reference frame G: print H_G^F (default: world)");
+    command->add_option("--format", o->format, "text or latex")->check(CLI::IsMember({"text", "latex"}));
+    command->add_flag("--abbrev", o->abbreviate, "write c_phi1, s_phi12, ... with a legend");
+    command->add_option("--jacobian", o->jacobian, "print the geometric Jacobian of frame or point F instead");
+    command->add_option("--in", o->in, "with --jacobian: 'world' (default) or F itself (body coordinates)");
+    command->add_option("--det", o->determinant, "print the determinant deciding singularity of F's Jacobian");
+    command->add_flag("--loops", o->loops, "print the closure constraints Phi of the loops and Phi_q");
+    command->add_option("--rotation", o->rotation, "print frame F's rotation in a parametrisation and its inverse");
+    command->add_option("--as", o->as, "with --rotation: an Euler sequence (zyz, xyz, ...), rpy, quaternion, axis_angle");
+    command->callback([o, &exit_code] { exit_code = print(*o, std::cout); });
 }
 
 }  // namespace kingen::cli

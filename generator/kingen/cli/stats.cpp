@@ -1,3 +1,4 @@
+// `kingen stats`: the operation counts of every kernel that `generate` writes.
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/derive/kernel.hpp"
@@ -9,9 +10,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <ostream>
+#include <iostream>
+#include <memory>
 
 namespace kingen::cli {
+namespace {
+
+struct StatsOptions {
+    std::string spec;
+    bool unoptimised = false;          // the kernels as derived, before the opt passes
+};
 
 // One row per kernel that `generate` writes, in the header's order, counted as the header's comments count.
 int stats(const StatsOptions& o, std::ostream& out) {
@@ -31,6 +39,16 @@ int stats(const StatsOptions& o, std::ostream& out) {
         out << fmt::format("{:<{}} {:>5} {:>5} {:>4} {:>6} {:>4} {:>4} {:>4} {:>5} {:>6} {:>5}\n", name, width, n.add, n.mul,
                            n.div, n.sincos, n.sin, n.cos, n.sqrt, n.atan2, n.select, n.temporaries);
     return 0;
+}
+
+}  // namespace
+
+void add_stats(CLI::App& app, int& exit_code) {
+    const auto o = std::make_shared<StatsOptions>();
+    CLI::App* command = app.add_subcommand("stats", "count the operations of every generated kernel");
+    add_spec_argument(*command, o->spec);
+    command->add_flag("--unoptimised", o->unoptimised, "count the kernels as derived, before the opt passes");
+    command->callback([o, &exit_code] { exit_code = stats(*o, std::cout); });
 }
 
 }  // namespace kingen::cli
