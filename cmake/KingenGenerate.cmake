@@ -4,10 +4,12 @@
 # changes) and defines <target>, an INTERFACE library that puts the header on the include path, links
 # Eigen3::Eigen, requires C++17 and defines KINGEN_GENERATED_FORMAT to the header format this kingen
 # writes: a header from an incompatible kingen then fails to compile, asking to be regenerated.
-# NAME names the header <name>.hpp and its namespace instead of the spec's `name:` (kingen generate --name), so
-# that one spec can be generated twice. SIMD generates with --simd (one vector sincos per kernel, <kernel>_batch
-# functions) and links what that code needs: SLEEF (pkg-config sleef) and xsimd (find_package). OPTIONS are passed
-# to `kingen generate` verbatim. OUTPUT_DIR defaults to ${CMAKE_CURRENT_BINARY_DIR}/<target>.
+# <name> is NAME if given, else the spec's file name up to its first dot (ur5.yaml: ur5), and must be a C++
+# identifier. It is always passed as `kingen generate --name <name>`, so it names the header and its namespace
+# whatever the spec's `name:` says: CMake never reads the spec (kingen may not be built yet when it configures),
+# and NAME lets one spec be generated twice. SIMD generates with --simd (one vector sincos per kernel,
+# <kernel>_batch functions) and links what that code needs: SLEEF (pkg-config sleef) and xsimd (find_package).
+# OPTIONS are passed to `kingen generate` verbatim. OUTPUT_DIR defaults to ${CMAKE_CURRENT_BINARY_DIR}/<target>.
 #
 # The same file serves three uses: this repository's own build, a project that includes kingen with
 # add_subdirectory() or FetchContent (both use the kingen::kingen alias of the built executable), and the
@@ -38,17 +40,6 @@ unset(_kingen_version_header)
 # add_subdirectory() (which does not see kingen's directory variables).
 set_property(GLOBAL PROPERTY KINGEN_GENERATED_FORMAT "${KINGEN_GENERATED_FORMAT}")
 
-# kingen_spec_name(<variable> <spec>): the spec's `name:`, which names its header and namespace; the spec states
-# it on a line of its own.
-function(kingen_spec_name variable spec)
-  file(STRINGS "${spec}" name_line REGEX "^name:")
-  string(REGEX REPLACE "^name:[ \t]*([A-Za-z_][A-Za-z0-9_]*).*$" "\\1" name "${name_line}")
-  if(NOT name MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
-    message(FATAL_ERROR "kingen: ${spec} has no 'name: <identifier>' line")
-  endif()
-  set(${variable} "${name}" PARENT_SCOPE)
-endfunction()
-
 function(kingen_add_kinematics target)
   cmake_parse_arguments(ARG "SIMD" "SPEC;NAME;OUTPUT_DIR" "OPTIONS" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
@@ -69,21 +60,23 @@ function(kingen_add_kinematics target)
     set(ARG_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/${target}")
   endif()
   get_filename_component(output_dir "${ARG_OUTPUT_DIR}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
-  set(options ${ARG_OPTIONS})
   if(ARG_NAME)
-    if(NOT ARG_NAME MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
-      message(FATAL_ERROR "kingen_add_kinematics(${target}): NAME ${ARG_NAME} is not a C++ identifier")
-    endif()
     set(name "${ARG_NAME}")
-    list(APPEND options --name "${name}")
   else()
-    kingen_spec_name(name "${spec}")
+    get_filename_component(name "${spec}" NAME_WE)
   endif()
+  if(NOT name MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
+    if(ARG_NAME)
+      message(FATAL_ERROR "kingen_add_kinematics(${target}): NAME ${name} is not a C++ identifier")
+    endif()
+    message(FATAL_ERROR "kingen_add_kinematics(${target}): the header would be named '${name}' after the spec "
+                        "file ${spec}, which is not a C++ identifier; give NAME <identifier>")
+  endif()
+  # The header kingen writes is then the one named here.
+  set(options ${ARG_OPTIONS} --name "${name}")
   if(ARG_SIMD)
     list(APPEND options --simd)
   endif()
-  # A renamed chain renames the header: configure again when the spec changes.
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${spec}")
   get_property(format GLOBAL PROPERTY KINGEN_GENERATED_FORMAT)
 
   set(header "${output_dir}/${name}.hpp")

@@ -14,7 +14,7 @@ set(spec_tests "")
 set(spec_kinematics "")
 set(target_headers "")
 foreach(spec IN LISTS specs)
-  kingen_spec_name(NAME ${spec})
+  get_filename_component(NAME ${spec} NAME_WE)  # the header and namespace kingen_add_kinematics names after the file
   set(SPEC ${spec})
   kingen_add_kinematics(kernels_${NAME} SPEC ${spec} OUTPUT_DIR ${generated_dir})
   add_custom_command(

@@ -14,7 +14,7 @@ target_compile_options(simd_write_kernel_list PRIVATE -Wall -Wextra)
 file(GLOB specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.yaml)
 set(lists "")
 foreach(spec IN LISTS specs)
-  kingen_spec_name(NAME ${spec})
+  get_filename_component(NAME ${spec} NAME_WE)  # the scalar chain's, as tests/kernels names it
   set(SPEC ${spec})
   kingen_add_kinematics(simd_${NAME} SPEC ${spec} NAME ${NAME}_simd SIMD OUTPUT_DIR ${generated_dir})
   add_custom_command(
