@@ -50,8 +50,8 @@ add_executable(kernel_kdl_tests test_kdl.cpp)
 target_include_directories(kernel_kdl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(kernel_kdl_tests PRIVATE kernels_ur5 kernels_panda kingen_generator kingen_catch_main
                                                ${orocos_kdl_LIBRARIES} PkgConfig::URDFDOM)
-# shared/ (robot descriptions) sits beside the clone, locally and in CI.
+# tests/data holds the vendored robot descriptions (sources and licences in tests/data/robots/README.md).
 target_compile_definitions(kernel_kdl_tests PRIVATE KINGEN_SPECS_DIR="${PROJECT_SOURCE_DIR}/specs"
-                                                    KINGEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+                                                    KINGEN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 target_compile_options(kernel_kdl_tests PRIVATE -Wall -Wextra)
 catch_discover_tests(kernel_kdl_tests)

@@ -1,5 +1,5 @@
 // UR5 and Panda pose, Jacobian and J̇q̇ kernels against KDL chains built here from the makers' published DH tables
-// (not from kingen's specs), and the Panda against its URDF from example-robot-data (../shared/robots/panda.urdf).
+// (not from kingen's specs), and the Panda against its URDF from example-robot-data (tests/data/robots/panda.urdf).
 #include "panda.hpp"
 #include "ur5.hpp"
 
@@ -31,7 +31,7 @@ namespace {
 
 // The URDF's joints from `root` to `tip`: each joint's origin as a fixed segment, then its rotation.
 KDL::Chain urdf_chain(const std::string& path, const std::string& root, const std::string& tip) {
-    INFO("URDF file " << path << " (CI keeps shared/ beside the clone)");
+    INFO("URDF file " << path);
     REQUIRE(std::filesystem::exists(path));
     const urdf::ModelInterfaceSharedPtr robot = urdf::parseURDFFile(path);
     REQUIRE(robot);
@@ -147,7 +147,7 @@ TEST_CASE("panda: flange pose kernel equals KDL's modified DH chain", "[kernels]
 }
 
 TEST_CASE("panda: flange pose kernel equals KDL's chain from the URDF's panda_link8", "[kernels][kdl][urdf]") {
-    const KDL::Chain chain = urdf_chain(KINGEN_SHARED_DIR "/robots/panda.urdf", "panda_link0", "panda_link8");
+    const KDL::Chain chain = urdf_chain(KINGEN_TEST_DATA_DIR "/robots/panda.urdf", "panda_link0", "panda_link8");
     check_against_kdl(chain, panda::pose_kernels<double>, {{"flange", chain.getNrOfSegments()}}, specs + "/panda.yaml");
 }
 
@@ -165,7 +165,7 @@ TEST_CASE("panda: jacobian and Jdot qdot kernels of the flange equal KDL's solve
 
 TEST_CASE("panda: jacobian and Jdot qdot kernels of the flange equal KDL's solvers on the URDF's chain",
           "[kernels][kdl][jacobian][urdf]") {
-    const KDL::Chain chain = urdf_chain(KINGEN_SHARED_DIR "/robots/panda.urdf", "panda_link0", "panda_link8");
+    const KDL::Chain chain = urdf_chain(KINGEN_TEST_DATA_DIR "/robots/panda.urdf", "panda_link0", "panda_link8");
     check_jacobian_against_kdl(chain, "flange", panda::jacobian_flange<double>, panda::jacobian_dot_qdot_flange<double>,
                                specs + "/panda.yaml");
 }
