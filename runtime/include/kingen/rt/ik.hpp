@@ -27,6 +27,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace kingen::rt {
 
@@ -147,130 +148,196 @@ private:
 };
 
 // Levenberg-Marquardt on the first Rows rows of the kernel's Jacobian; error(H) gives those rows of e.
+// Holds the workspace: the current configuration (in the result) and a trial one, and the best one seen.
+template <int Rows, int Dof, typename Kernel, typename Error>
+class IkSolver {
+public:
+    using Vector = Eigen::Matrix<double, Dof, 1>;
+
+    IkSolver(Kernel& kernel, const Error& error, const Vector& q_start, const JointLimits<Dof>& limits,
+             const IkOptions& options)
+        : kernel_(kernel), error_(error), q_start_(q_start), limits_(limits), options_(options), n_(q_start.size()),
+          J_(6, n_), J_trial_(6, n_), q_trial_(n_), dq_(n_), gradient_(n_), q_best_(n_), J_free_(Rows, n_),
+          random_(options.seed) {
+        result_.q.resize(n_);
+    }
+
+    IkResult<Dof> solve() {
+        result_.q = q_start_.cwiseMax(limits_.lower).cwiseMin(limits_.upper);
+        start();
+        q_best_ = result_.q;
+        error_best_ = result_.error;
+        for (;;) {
+            remember_best();
+            if (result_.error <= options_.tolerance) return finish(IkStatus::converged);  // never for a NaN error
+            if (result_.iterations >= options_.max_iterations) return finish_at_best(IkStatus::iteration_limit);
+            ++result_.iterations;
+            compute_step();
+            const bool stalled = stationary() || !try_step();
+            const bool stagnating = window_stagnated();
+            if (stalled || (stagnating && result_.restarts < options_.restarts)) {
+                if (result_.restarts >= options_.restarts) return finish_at_best(IkStatus::singular);
+                restart();
+            }
+        }
+    }
+
+private:
+    using Jac = Eigen::Matrix<double, 6, Dof>;
+    using Task = Eigen::Matrix<double, Rows, 1>;
+
+    // Evaluates the kernel at result_.q, with the initial damping and a new stagnation window.
+    void start() {
+        kernel_(result_.q, H_, J_);
+        e_ = error_(H_);
+        result_.error = e_.norm();
+        lambda_ = options_.damping;
+        begin_window();
+    }
+
+    void begin_window() {
+        window_start_ = result_.iterations;
+        window_error_ = result_.error;
+    }
+
+    void remember_best() {
+        if (!(result_.error < error_best_)) return;
+        q_best_ = result_.q;
+        error_best_ = result_.error;
+    }
+
+    // The damped least-squares step; a joint at a limit that the step would push further out is held
+    // (its column taken out of J) and the step recomputed, so that the other joints make up for it.
+    void compute_step() {
+        J_free_ = J_.template topRows<Rows>();
+        for (Eigen::Index pass = 0; pass <= n_; ++pass) {
+            damped_step();
+            if (!hold_pushed_out_joints()) break;
+        }
+    }
+
+    // dq = J_free^T (J_free J_free^T + lambda^2 E)^-1 e.
+    void damped_step() {
+        A_.noalias() = J_free_.lazyProduct(J_free_.transpose());
+        A_.diagonal().array() += lambda_ * lambda_;
+        ldlt_.compute(A_);
+        y_ = ldlt_.solve(e_);
+        dq_.noalias() = J_free_.transpose().lazyProduct(y_);
+    }
+
+    // Takes the columns of the joints that dq pushes out of their limits out of J_free; whether there was one.
+    bool hold_pushed_out_joints() {
+        bool held = false;
+        for (Eigen::Index i = 0; i < n_; ++i) {
+            if (pushed_out(i) && J_free_.col(i).any()) {
+                J_free_.col(i).setZero();
+                held = true;
+            }
+        }
+        return held;
+    }
+
+    bool pushed_out(Eigen::Index i) const {
+        return (result_.q[i] <= limits_.lower[i] && dq_[i] < 0.0) || (result_.q[i] >= limits_.upper[i] && dq_[i] > 0.0);
+    }
+
+    // |e|^2 is stationary for the joints free to move: a singularity, or a local minimum within the limits.
+    bool stationary() {
+        gradient_.noalias() = J_free_.transpose().lazyProduct(e_);
+        return !(gradient_.norm() > options_.gradient_tolerance * result_.error);
+    }
+
+    // Takes q + dq (projected into the limits) if it reduces |e|; else keeps q and damps more. False when
+    // the damping has grown beyond max_damping: no damping makes a step reduce |e|.
+    bool try_step() {
+        q_trial_ = (result_.q + dq_).cwiseMax(limits_.lower).cwiseMin(limits_.upper);
+        kernel_(q_trial_, H_trial_, J_trial_);
+        e_trial_ = error_(H_trial_);
+        const double error_trial = e_trial_.norm();
+        if (error_trial < result_.error) {
+            accept_trial(error_trial);
+            return true;
+        }
+        lambda_ *= options_.damping_increase;
+        return lambda_ <= options_.max_damping;
+    }
+
+    void accept_trial(double error_trial) {
+        result_.q.swap(q_trial_);
+        J_.swap(J_trial_);
+        H_ = H_trial_;
+        e_ = e_trial_;
+        result_.error = error_trial;
+        lambda_ = std::max(lambda_ * options_.damping_decrease, options_.min_damping);
+    }
+
+    // At the end of a stagnation window: whether |e| did not fall below stagnation_ratio times its value at
+    // the window's start; the next window begins.
+    bool window_stagnated() {
+        if (options_.stagnation_window <= 0 || result_.iterations - window_start_ < options_.stagnation_window)
+            return false;
+        const bool stagnating = !(result_.error <= options_.stagnation_ratio * window_error_);
+        begin_window();
+        return stagnating;
+    }
+
+    // Starts again from a random configuration in the limits.
+    void restart() {
+        ++result_.restarts;
+        for (Eigen::Index i = 0; i < n_; ++i) result_.q[i] = random_joint(i);
+        start();
+    }
+
+    // Uniform in joint i's limits, or within pi of q_start where it has none.
+    double random_joint(Eigen::Index i) {
+        constexpr double pi = 3.141592653589793238462643383279502884;
+        const double low = std::isfinite(limits_.lower[i]) ? limits_.lower[i] : q_start_[i] - pi;
+        const double high = std::isfinite(limits_.upper[i]) ? limits_.upper[i] : q_start_[i] + pi;
+        return std::min(std::max(random_.uniform(low, high), limits_.lower[i]), limits_.upper[i]);
+    }
+
+    IkResult<Dof> finish(IkStatus status) {
+        result_.status = status;
+        return std::move(result_);
+    }
+
+    // Not converged: report the best configuration seen.
+    IkResult<Dof> finish_at_best(IkStatus status) {
+        result_.q.swap(q_best_);
+        result_.error = error_best_;
+        return finish(status);
+    }
+
+    Kernel& kernel_;
+    const Error& error_;
+    const Vector& q_start_;
+    const JointLimits<Dof>& limits_;
+    const IkOptions& options_;
+    const Eigen::Index n_;
+
+    IkResult<Dof> result_;
+    Eigen::Matrix4d H_, H_trial_;
+    Jac J_, J_trial_;
+    Task e_, e_trial_, y_;
+    Vector q_trial_, dq_, gradient_, q_best_;
+    double error_best_ = std::numeric_limits<double>::infinity();
+    Eigen::Matrix<double, Rows, Dof> J_free_;
+    Eigen::Matrix<double, Rows, Rows> A_;
+    Eigen::LDLT<Eigen::Matrix<double, Rows, Rows>> ldlt_;
+    RestartGenerator random_;
+    double lambda_ = 0.0;
+    int window_start_ = 0;      // the step at which the current stagnation window began
+    double window_error_ = 0.0;  // |e| then
+};
+
 template <int Rows, int Dof, typename Kernel, typename Error>
 IkResult<Dof> solve_ik(Kernel& kernel, const Error& error, const Eigen::Matrix<double, Dof, 1>& q_start,
                        const JointLimits<Dof>& limits, const IkOptions& options) {
-    using Vector = Eigen::Matrix<double, Dof, 1>;
-    using Jac = Eigen::Matrix<double, 6, Dof>;
-    using Task = Eigen::Matrix<double, Rows, 1>;
-    constexpr double pi = 3.141592653589793238462643383279502884;
-    const Eigen::Index n = q_start.size();
-    assert(limits.lower.size() == n && limits.upper.size() == n);
+    assert(limits.lower.size() == q_start.size() && limits.upper.size() == q_start.size());
     assert((limits.lower.array() <= limits.upper.array()).all());
     assert(options.max_iterations >= 0 && options.restarts >= 0 && options.damping > 0.0 &&
            options.damping_decrease < 1.0 && options.damping_increase > 1.0);
-
-    // The workspace: the current configuration (in result) and a trial one, and the best one seen.
-    IkResult<Dof> result;
-    result.q.resize(n);
-    Eigen::Matrix4d H, H_trial;
-    Jac J(6, n), J_trial(6, n);
-    Task e, e_trial, y;
-    Vector q_trial(n), dq(n), gradient(n), q_best(n);
-    double error_best = std::numeric_limits<double>::infinity();
-    Eigen::Matrix<double, Rows, Dof> J_free(Rows, n);
-    Eigen::Matrix<double, Rows, Rows> A;
-    Eigen::LDLT<Eigen::Matrix<double, Rows, Rows>> ldlt;
-    RestartGenerator random(options.seed);
-    double lambda = options.damping;
-    int window_start = 0;      // the step at which the current stagnation window began
-    double window_error = 0.0;  // |e| then
-
-    const auto start = [&] {
-        kernel(result.q, H, J);
-        e = error(H);
-        result.error = e.norm();
-        lambda = options.damping;
-        window_start = result.iterations;
-        window_error = result.error;
-    };
-    result.q = q_start.cwiseMax(limits.lower).cwiseMin(limits.upper);
-    start();
-    q_best = result.q;
-    error_best = result.error;
-    for (;;) {
-        if (result.error < error_best) {
-            q_best = result.q;
-            error_best = result.error;
-        }
-        if (result.error <= options.tolerance) {  // a NaN error never converges
-            result.status = IkStatus::converged;
-            return result;
-        }
-        if (result.iterations >= options.max_iterations) {
-            result.status = IkStatus::iteration_limit;
-            break;
-        }
-        ++result.iterations;
-
-        // The damped least-squares step; a joint at a limit that the step would push further out is held
-        // (its column taken out of J) and the step recomputed, so that the other joints make up for it.
-        J_free = J.template topRows<Rows>();
-        for (Eigen::Index pass = 0; pass <= n; ++pass) {
-            A.noalias() = J_free.lazyProduct(J_free.transpose());
-            A.diagonal().array() += lambda * lambda;
-            ldlt.compute(A);
-            y = ldlt.solve(e);
-            dq.noalias() = J_free.transpose().lazyProduct(y);
-            bool held = false;
-            for (Eigen::Index i = 0; i < n; ++i) {
-                const bool pushed_out = (result.q[i] <= limits.lower[i] && dq[i] < 0.0) ||
-                                        (result.q[i] >= limits.upper[i] && dq[i] > 0.0);
-                if (pushed_out && J_free.col(i).any()) {
-                    J_free.col(i).setZero();
-                    held = true;
-                }
-            }
-            if (!held) break;
-        }
-
-        // Stalled: |e|^2 is stationary for the joints free to move (a singularity, or a local minimum
-        // within the limits), or no damping makes a step reduce |e|.
-        gradient.noalias() = J_free.transpose().lazyProduct(e);
-        bool stalled = !(gradient.norm() > options.gradient_tolerance * result.error);
-        if (!stalled) {
-            q_trial = (result.q + dq).cwiseMax(limits.lower).cwiseMin(limits.upper);
-            kernel(q_trial, H_trial, J_trial);
-            e_trial = error(H_trial);
-            const double error_trial = e_trial.norm();
-            if (error_trial < result.error) {
-                result.q.swap(q_trial);
-                J.swap(J_trial);
-                H = H_trial;
-                e = e_trial;
-                result.error = error_trial;
-                lambda = std::max(lambda * options.damping_decrease, options.min_damping);
-            } else {
-                lambda *= options.damping_increase;
-                stalled = !(lambda <= options.max_damping);
-            }
-        }
-        bool stagnating = false;
-        if (options.stagnation_window > 0 && result.iterations - window_start >= options.stagnation_window) {
-            stagnating = !(result.error <= options.stagnation_ratio * window_error);
-            window_start = result.iterations;
-            window_error = result.error;
-        }
-        if (stalled || (stagnating && result.restarts < options.restarts)) {
-            if (result.restarts >= options.restarts) {
-                result.status = IkStatus::singular;
-                break;
-            }
-            // Start again from a random configuration in the limits (within pi of q_start where a
-            // joint has no limit).
-            ++result.restarts;
-            for (Eigen::Index i = 0; i < n; ++i) {
-                const double low = std::isfinite(limits.lower[i]) ? limits.lower[i] : q_start[i] - pi;
-                const double high = std::isfinite(limits.upper[i]) ? limits.upper[i] : q_start[i] + pi;
-                result.q[i] = std::min(std::max(random.uniform(low, high), limits.lower[i]), limits.upper[i]);
-            }
-            start();
-        }
-    }
-    // Not converged: report the best configuration seen.
-    result.q.swap(q_best);
-    result.error = error_best;
-    return result;
+    return IkSolver<Rows, Dof, Kernel, Error>(kernel, error, q_start, limits, options).solve();
 }
 
 }  // namespace detail
