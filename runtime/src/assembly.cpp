@@ -7,6 +7,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -109,6 +110,132 @@ ProjectionStatus compute_velocity_map(const Model& model, AssemblyWorkspace& wor
     return ProjectionStatus::ok;
 }
 
+// q = q_start, with Φ and Φ_q there; diverged for a non-finite start or Φ.
+std::optional<AssemblyStatus> start(const Model& model, AssemblyWorkspace& work,
+                                    const Eigen::Ref<const Eigen::VectorXd>& q_start) {
+    AssemblyResult& result = work.result;
+    result.q = q_start;
+    result.iterations = 0;
+    result.residual = std::numeric_limits<double>::infinity();
+    if (!result.q.allFinite()) return AssemblyStatus::diverged;
+    constraints_and_jacobian(model, work.loop, result.q, work.phi, work.Phi_q);
+    result.residual = max_abs(work.phi);
+    if (!std::isfinite(result.residual)) return AssemblyStatus::diverged;
+    return std::nullopt;
+}
+
+// The status at q if the solve ends there, before a step.
+std::optional<AssemblyStatus> status_at(const AssemblyWorkspace& work, const AssemblyOptions& options) {
+    if (work.result.residual <= options.tolerance) return AssemblyStatus::converged;
+    if (work.dependent.empty()) return AssemblyStatus::singular;  // nothing to move
+    if (!work.Phi_q.allFinite()) return AssemblyStatus::diverged;
+    return std::nullopt;
+}
+
+// work.A and the gradient Aᵀ Φ at q; whether q is a stationary point of ‖Φ‖ (Φ ≠ 0): no column of A
+// reduces it to first order.
+bool stationary(AssemblyWorkspace& work, const AssemblyOptions& options, double phi_squared) {
+    gather_columns(work.Phi_q, work.dependent, work.A);
+    work.gradient.noalias() = work.A.transpose() * work.phi;
+    return largest_cosine(work.A, work.gradient, std::sqrt(phi_squared)) <= options.gradient_tolerance;
+}
+
+// Damping μ and its growth factor ν after a rejected step (Nielsen's update, Madsen, Nielsen and
+// Tingleff, "Methods for non-linear least squares problems", 2004, section 3.2).
+struct Damping {
+    double mu = -1.0;  // < 0 until scaled to the first AᵀA
+    double nu = 2.0;
+    double floor = 0.0;
+};
+
+// μ relative to the largest diagonal entry of the first AᵀA.
+void scale_damping(Damping& damping, const Eigen::MatrixXd& normal, double initial_damping) {
+    if (!(damping.mu < 0.0)) return;
+    const double scale = std::max(normal.diagonal().maxCoeff(), std::numeric_limits<double>::min());
+    damping.mu = initial_damping * scale;
+    damping.floor = epsilon * epsilon * scale;
+}
+
+void increase_damping(Damping& damping) {
+    damping.mu *= damping.nu;
+    damping.nu *= 2.0;
+}
+
+// After an accepted step with gain ratio rho (actual over predicted decrease).
+void decrease_damping(Damping& damping, double rho) {
+    const double t = 2.0 * rho - 1.0;
+    damping.mu = std::max(damping.mu * std::max(1.0 / 3.0, 1.0 - t * t * t), damping.floor);
+    damping.nu = 2.0;
+}
+
+// work.step minimising ‖Φ + A step‖² + μ ‖step‖²; false if it cannot be computed (only for a huge
+// ill-conditioned AᵀA with a tiny μ).
+bool damped_step(AssemblyWorkspace& work, double mu) {
+    work.damped = work.normal;
+    work.damped.diagonal().array() += mu;
+    work.llt.compute(work.damped);
+    if (work.llt.info() != Eigen::Success) return false;
+    work.step = work.llt.solve(work.gradient);
+    work.step = -work.step;
+    return work.step.allFinite();
+}
+
+// Φ at q_trial = q + step (in the dependent joints); q_trial becomes q if it reduces ‖Φ‖₂, and the
+// damping follows. Whether it did.
+bool try_step(const Model& model, AssemblyWorkspace& work, Damping& damping, double phi_squared) {
+    // The decrease of ½‖Φ‖² that the linear model ½‖Φ + A step‖² predicts (> 0 for a descent step).
+    const double predicted = -work.step.dot(work.gradient) - 0.5 * quadratic_form(work.normal, work.step);
+    work.q_trial = work.result.q;
+    for (Eigen::Index c = 0; c < work.step.size(); ++c)
+        work.q_trial[work.dependent[static_cast<std::size_t>(c)]] += work.step[c];
+    constraints(model, work.loop, work.q_trial, work.phi_trial);
+    const double trial_squared = work.phi_trial.squaredNorm();
+    if (!(std::isfinite(trial_squared) && trial_squared < phi_squared)) {
+        increase_damping(damping);
+        return false;
+    }
+    const double rho = 0.5 * (phi_squared - trial_squared) / std::max(predicted, std::numeric_limits<double>::min());
+    work.result.q.swap(work.q_trial);
+    work.phi.swap(work.phi_trial);
+    work.result.residual = max_abs(work.phi);
+    decrease_damping(damping, rho);
+    return true;
+}
+
+// Damped steps from q until one reduces ‖Φ‖₂ and is taken (then nullopt), or the status the solve ends with.
+std::optional<AssemblyStatus> descend(const Model& model, AssemblyWorkspace& work, const AssemblyOptions& options,
+                                      Damping& damping, double phi_squared) {
+    AssemblyResult& result = work.result;
+    for (;;) {
+        if (result.iterations >= options.max_iterations) return AssemblyStatus::iteration_limit;
+        ++result.iterations;
+        if (!damped_step(work, damping.mu)) {
+            damping.mu = std::max(damping.mu, damping.floor);
+            increase_damping(damping);
+            continue;
+        }
+        const double largest = work.step.cwiseAbs().maxCoeff();
+        if (largest <= 4.0 * epsilon * (1.0 + max_abs_dependent(result.q, work.dependent)))
+            return AssemblyStatus::singular;  // stalled: steps below rounding
+        if (largest > options.max_step) work.step *= options.max_step / largest;  // the same descent direction
+        if (try_step(model, work, damping, phi_squared)) return std::nullopt;
+    }
+}
+
+// One step taken from q, with Φ_q at the new q (then nullopt), or the status the solve ends with.
+std::optional<AssemblyStatus> iterate(const Model& model, AssemblyWorkspace& work, const AssemblyOptions& options,
+                                      Damping& damping) {
+    if (const std::optional<AssemblyStatus> status = status_at(work, options)) return status;
+    const double phi_squared = work.phi.squaredNorm();
+    if (stationary(work, options, phi_squared)) return AssemblyStatus::singular;
+    work.normal.noalias() = work.A.transpose() * work.A;
+    scale_damping(damping, work.normal, options.initial_damping);
+    if (const std::optional<AssemblyStatus> status = descend(model, work, options, damping, phi_squared)) return status;
+    if (max_abs_dependent(work.result.q, work.dependent) > options.divergence_bound) return AssemblyStatus::diverged;
+    constraint_jacobian(model, work.loop, work.result.q, work.Phi_q);
+    return std::nullopt;
+}
+
 }  // namespace
 
 const char* to_string(AssemblyStatus status) {
@@ -160,86 +287,10 @@ AssemblyWorkspace::AssemblyWorkspace(const Model& model, std::vector<int> indepe
 const AssemblyResult& assemble(const Model& model, AssemblyWorkspace& work,
                                const Eigen::Ref<const Eigen::VectorXd>& q_start, const AssemblyOptions& options) {
     assert(q_start.size() == model.dof() && work.q_trial.size() == model.dof());
-    AssemblyResult& result = work.result;
-    Eigen::VectorXd& q = result.q;
-    q = q_start;
-    result.iterations = 0;
-    result.residual = std::numeric_limits<double>::infinity();
-    if (!q.allFinite()) return finish(result, AssemblyStatus::diverged);
-
-    constraints_and_jacobian(model, work.loop, q, work.phi, work.Phi_q);
-    result.residual = max_abs(work.phi);
-    if (!std::isfinite(result.residual)) return finish(result, AssemblyStatus::diverged);
-
-    const Eigen::Index k = static_cast<Eigen::Index>(work.dependent.size());
-    // Damping μ and its growth factor ν after a rejected step (Nielsen's update, Madsen, Nielsen and
-    // Tingleff, "Methods for non-linear least squares problems", 2004, section 3.2).
-    double mu = -1.0, nu = 2.0, mu_floor = 0.0;
-    for (;;) {
-        if (result.residual <= options.tolerance) return finish(result, AssemblyStatus::converged);
-        if (k == 0) return finish(result, AssemblyStatus::singular);  // nothing to move
-        if (!work.Phi_q.allFinite()) return finish(result, AssemblyStatus::diverged);
-
-        gather_columns(work.Phi_q, work.dependent, work.A);
-        work.gradient.noalias() = work.A.transpose() * work.phi;
-        const double phi_squared = work.phi.squaredNorm();
-        if (largest_cosine(work.A, work.gradient, std::sqrt(phi_squared)) <= options.gradient_tolerance)
-            return finish(result, AssemblyStatus::singular);
-        work.normal.noalias() = work.A.transpose() * work.A;
-        if (mu < 0.0) {
-            const double scale = std::max(work.normal.diagonal().maxCoeff(), std::numeric_limits<double>::min());
-            mu = options.initial_damping * scale;
-            mu_floor = epsilon * epsilon * scale;
-        }
-
-        // Damped steps from q until one reduces ‖Φ‖₂.
-        for (;;) {
-            if (result.iterations >= options.max_iterations) return finish(result, AssemblyStatus::iteration_limit);
-            ++result.iterations;
-            work.damped = work.normal;
-            work.damped.diagonal().array() += mu;
-            work.llt.compute(work.damped);
-            bool usable = work.llt.info() == Eigen::Success;
-            if (usable) {
-                work.step = work.llt.solve(work.gradient);
-                work.step = -work.step;  // minimises ‖Φ + A step‖² + μ ‖step‖²
-                usable = work.step.allFinite();
-            }
-            if (!usable) {  // only for a huge ill-conditioned AᵀA with a tiny μ
-                mu = std::max(mu, mu_floor) * nu;
-                nu *= 2.0;
-                continue;
-            }
-            const double largest = work.step.cwiseAbs().maxCoeff();
-            if (largest <= 4.0 * epsilon * (1.0 + max_abs_dependent(q, work.dependent)))
-                return finish(result, AssemblyStatus::singular);  // stalled: steps below rounding
-            if (largest > options.max_step) work.step *= options.max_step / largest;  // the same descent direction
-            // The decrease of ½‖Φ‖² that the linear model ½‖Φ + A step‖² predicts (> 0 for a descent step).
-            const double predicted =
-                -work.step.dot(work.gradient) - 0.5 * quadratic_form(work.normal, work.step);
-            work.q_trial = q;
-            for (Eigen::Index c = 0; c < k; ++c)
-                work.q_trial[work.dependent[static_cast<std::size_t>(c)]] += work.step[c];
-            constraints(model, work.loop, work.q_trial, work.phi_trial);
-            const double trial_squared = work.phi_trial.squaredNorm();
-            if (std::isfinite(trial_squared) && trial_squared < phi_squared) {
-                const double rho =
-                    0.5 * (phi_squared - trial_squared) / std::max(predicted, std::numeric_limits<double>::min());
-                q.swap(work.q_trial);
-                work.phi.swap(work.phi_trial);
-                result.residual = max_abs(work.phi);
-                const double t = 2.0 * rho - 1.0;
-                mu = std::max(mu * std::max(1.0 / 3.0, 1.0 - t * t * t), mu_floor);
-                nu = 2.0;
-                break;
-            }
-            mu *= nu;
-            nu *= 2.0;
-        }
-        if (max_abs_dependent(q, work.dependent) > options.divergence_bound)
-            return finish(result, AssemblyStatus::diverged);
-        constraint_jacobian(model, work.loop, q, work.Phi_q);
-    }
+    Damping damping;
+    std::optional<AssemblyStatus> status = start(model, work, q_start);
+    while (!status) status = iterate(model, work, options, damping);
+    return finish(work.result, *status);
 }
 
 AssemblyResult assemble(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q_start,
