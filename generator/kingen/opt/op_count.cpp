@@ -13,70 +13,84 @@ bool is_trig(const GiNaC::ex& e, const char* name) {
     return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
 }
 
-// Operations of one expression tree; symbols and numbers are free.
-void count(const GiNaC::ex& e, OpCount& n) {
-    if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) return;
-    if (GiNaC::is_a<GiNaC::add>(e)) {
-        n.add += static_cast<int>(e.nops()) - 1;
-        for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), n);
-        return;
-    }
-    if (GiNaC::is_a<GiNaC::mul>(e)) {
-        int factors = 0, divisors = 0;
-        for (std::size_t i = 0; i < e.nops(); ++i) {
-            const GiNaC::ex& f = e.op(i);
-            if (f.is_equal(-1)) continue;  // a negation
-            if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
-                GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
-                ++divisors;
-                count(GiNaC::pow(f.op(0), -f.op(1)), n);  // the divisor's own work
-            } else {
-                ++factors;
-                count(f, n);
-            }
+void count(const GiNaC::ex& e, OpCount& n);
+
+void count_operands(const GiNaC::ex& e, OpCount& n) {
+    for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), n);
+}
+
+void count_sum(const GiNaC::ex& e, OpCount& n) {
+    n.add += static_cast<int>(e.nops()) - 1;
+    count_operands(e, n);
+}
+
+// A factor x^k with a negative number k.
+bool is_divisor(const GiNaC::ex& f) {
+    return GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+           GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative();
+}
+
+void count_product(const GiNaC::ex& e, OpCount& n) {
+    int factors = 0, divisors = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+        const GiNaC::ex& f = e.op(i);
+        if (f.is_equal(-1)) continue;  // a negation
+        if (is_divisor(f)) {
+            ++divisors;
+            count(GiNaC::pow(f.op(0), -f.op(1)), n);  // the divisor's own work
+        } else {
+            ++factors;
+            count(f, n);
         }
-        if (factors == 0) factors = 1;  // 1/x: the division alone
-        n.mul += factors - 1;
-        n.div += divisors;
-        // Several divisors: a/(x*y) is computed as a/x/y here, one division each.
-        return;
     }
-    if (GiNaC::is_a<GiNaC::power>(e)) {
-        const GiNaC::ex& base = e.op(0);
-        count(base, n);
-        if (!GiNaC::is_a<GiNaC::numeric>(e.op(1))) {  // a symbolic exponent: pow(), counted as a call
-            ++n.mul;
-            count(e.op(1), n);
-            return;
-        }
-        GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
-        if (k.is_negative()) {
-            ++n.div;
-            k = -k;
-        }
-        if (k.denom() == 2) {
-            ++n.sqrt;
-            k = (k - GiNaC::numeric(1, 2));  // x^(m + 1/2) = x^m · sqrt(x)
-            if (!k.is_zero()) ++n.mul;
-        }
-        if (k.is_integer() && k.to_int() > 1) n.mul += k.to_int() - 1;
-        return;
+    if (factors == 0) factors = 1;  // 1/x: the division alone
+    n.mul += factors - 1;
+    n.div += divisors;
+    // Several divisors: a/(x*y) is computed as a/x/y here, one division each.
+}
+
+// x^k for a number k, beyond the work of x.
+void count_numeric_power(GiNaC::numeric k, OpCount& n) {
+    if (k.is_negative()) {
+        ++n.div;
+        k = -k;
     }
-    if (GiNaC::is_a<GiNaC::function>(e)) {
-        const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-        if (name == "sin") ++n.sin;
-        else if (name == "cos") ++n.cos;
-        else if (name == "atan2") ++n.atan2;
-        else if (name == "select") ++n.select;
-        for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), n);
-        return;
+    if (k.denom() == 2) {
+        ++n.sqrt;
+        k = (k - GiNaC::numeric(1, 2));  // x^(m + 1/2) = x^m · sqrt(x)
+        if (!k.is_zero()) ++n.mul;
     }
-    if (GiNaC::is_a<GiNaC::relational>(e)) {
-        count(e.op(0), n);
+    if (k.is_integer() && k.to_int() > 1) n.mul += k.to_int() - 1;
+}
+
+void count_power(const GiNaC::ex& e, OpCount& n) {
+    count(e.op(0), n);
+    if (!GiNaC::is_a<GiNaC::numeric>(e.op(1))) {  // a symbolic exponent: pow(), counted as a call
+        ++n.mul;
         count(e.op(1), n);
         return;
     }
-    for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), n);
+    count_numeric_power(GiNaC::ex_to<GiNaC::numeric>(e.op(1)), n);
+}
+
+void count_call(const GiNaC::ex& e, OpCount& n) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    if (name == "sin") ++n.sin;
+    else if (name == "cos") ++n.cos;
+    else if (name == "atan2") ++n.atan2;
+    else if (name == "select") ++n.select;
+    count_operands(e, n);
+}
+
+// Operations of one expression tree; symbols and numbers are free, and so are relations (both sides
+// counted) and any other container.
+void count(const GiNaC::ex& e, OpCount& n) {
+    if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) return;
+    if (GiNaC::is_a<GiNaC::add>(e)) return count_sum(e, n);
+    if (GiNaC::is_a<GiNaC::mul>(e)) return count_product(e, n);
+    if (GiNaC::is_a<GiNaC::power>(e)) return count_power(e, n);
+    if (GiNaC::is_a<GiNaC::function>(e)) return count_call(e, n);
+    count_operands(e, n);
 }
 
 }  // namespace
