@@ -15,15 +15,8 @@ namespace {
 
 // Parameter folding: fixed parameters become their exact values before anything is derived, so that
 // cos(alpha) with alpha = pi/2 folds to 0 like any literal.
-GiNaC::exmap fixed_values(const model::Model& model) {
-    GiNaC::exmap values;
-    for (const model::Parameter& p : model.parameters)
-        if (p.fixed) values[p.symbol] = p.value;
-    return values;
-}
-
 std::vector<model::Motion> fold_fixed(const model::Model& model, std::vector<model::Motion> motions) {
-    const GiNaC::exmap values = fixed_values(model);
+    const GiNaC::exmap values = model.fixed_parameter_values();
     for (model::Motion& m : motions) {
         m.amount = m.amount.subs(values);
         for (GiNaC::ex& a : m.axis) a = a.subs(values);
@@ -243,7 +236,7 @@ struct Constraints {
         model::Model folded = model;  // loops fold fixed parameters like every other kernel
         for (model::Frame& f : folded.frames) f.motions = fold_fixed(model, f.motions);
         for (model::Point& p : folded.points)
-            for (GiNaC::ex& x : p.at) x = x.subs(fixed_values(model));
+            for (GiNaC::ex& x : p.at) x = x.subs(model.fixed_parameter_values());
         phi = closures(program, folded);
     }
 

@@ -15,10 +15,6 @@ struct CppOptions {
     bool simd = false;
 };
 
-// Whether --simd gives a kernel a `<name>_batch` twin: the chain has joints, and the kernel no selects (a batch
-// has no single truth value), no flag and no joint velocities.
-bool batchable(const model::Model& model, const ir::Kernel& kernel);
-
 // The whole header `<model.name>.hpp`, byte-identical for identical input.
 std::string cpp_header(const model::Model& model, const std::vector<ir::Kernel>& kernels, const CppOptions& options = {});
 

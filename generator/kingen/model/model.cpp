@@ -49,4 +49,17 @@ int Model::constraint_count() const {
     return m;
 }
 
+GiNaC::exmap Model::parameter_values() const {
+    GiNaC::exmap values;
+    for (const Parameter& p : parameters) values[p.symbol] = p.value;
+    return values;
+}
+
+GiNaC::exmap Model::fixed_parameter_values() const {
+    GiNaC::exmap values;
+    for (const Parameter& p : parameters)
+        if (p.fixed) values[p.symbol] = p.value;
+    return values;
+}
+
 }  // namespace kingen::model

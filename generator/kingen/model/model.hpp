@@ -87,6 +87,9 @@ struct Model {
     std::vector<int> independent;  // joint indices from `independent:`, in spec order
 
     int constraint_count() const;
+    // Every parameter at its spec value, and the fixed ones only (folded into generated code).
+    GiNaC::exmap parameter_values() const;
+    GiNaC::exmap fixed_parameter_values() const;
 
     int dof() const { return static_cast<int>(joints.size()); }
     int frame_index(const std::string& name) const;  // -1 when unknown

@@ -15,8 +15,7 @@ double number(const GiNaC::ex& e, const GiNaC::exmap& parameters) {
 }  // namespace
 
 GiNaC::exmap parameter_values(const Model& model, const std::map<std::string, double>& overrides) {
-    GiNaC::exmap values;
-    for (const Parameter& p : model.parameters) values[p.symbol] = p.value;
+    GiNaC::exmap values = model.parameter_values();
     for (const auto& [name, value] : overrides) {
         bool found = false;
         for (const Parameter& p : model.parameters)

@@ -1,0 +1,102 @@
+#include "kingen/emit/cpp_function.hpp"
+
+#include "kingen/emit/cpp_types.hpp"
+#include "kingen/emit/kernel_body.hpp"
+#include "kingen/emit/operand_names.hpp"
+#include "kingen/emit/print_contexts.hpp"
+#include "kingen/emit/wrap_lines.hpp"
+#include "kingen/opt/op_count.hpp"
+
+#include <fmt/format.h>
+
+#include <regex>
+
+namespace kingen::emit {
+namespace {
+
+Language cpp_language(const SymbolNames& names) {
+    return {[](const std::string& name, const std::string& value) { return fmt::format("    const S {} = {};\n", name, value); },
+            [&names](const GiNaC::ex& e) { return to_cpp(e, names); },
+            [&names](const GiNaC::symbol& t) { return names.at(t); }};
+}
+
+// The steps, the leading sin/cos as one detail::SinCos over their distinct angles with `simd`.
+std::string steps(const ir::Kernel& k, const Language& language, bool simd) {
+    const TrigRun run = leading_trig_run(k.steps);
+    if (!simd || run.first == run.last) return declarations(k.steps.begin(), k.steps.end(), language);
+    std::vector<GiNaC::ex> angles;  // distinct, in order of first use
+    const auto index = [&](const GiNaC::ex& angle) {
+        const auto at = std::find_if(angles.begin(), angles.end(), [&](const GiNaC::ex& a) { return a.is_equal(angle); });
+        if (at != angles.end()) return static_cast<std::size_t>(at - angles.begin());
+        angles.push_back(angle);
+        return angles.size() - 1;
+    };
+    std::string named;
+    for (auto s = run.first; s != run.last; ++s) {
+        const bool sine = GiNaC::is_the_function<GiNaC::sin_SERIAL>(s->rhs);
+        named += language.declare(language.name(s->lhs), fmt::format("trig.{}[{}]", sine ? "s" : "c", index(s->rhs.op(0))));
+    }
+    std::string list;
+    for (std::size_t i = 0; i < angles.size(); ++i) list += (i ? ", " : "") + language.print(angles[i]);
+    return declarations(k.steps.begin(), run.first, language) +
+           wrap_lines(fmt::format("    const detail::SinCos<S, {}> trig({{{}}});\n", angles.size(), list)) + named +
+           declarations(run.last, k.steps.end(), language);
+}
+
+// `name << entries` in rows, the comma initializer aligned under the first entry.
+std::string assignment(const ir::Output& o, const Language& language) {
+    const std::string lead = fmt::format("    {} << ", o.name);
+    std::string out;
+    for (int i = 0; i < o.rows; ++i) {
+        std::string row = i ? std::string(lead.size(), ' ') : lead;
+        for (int j = 0; j < o.cols; ++j) row += (j ? ", " : "") + language.print(o.entries[i * o.cols + j]);
+        out += wrap_lines(row + (i + 1 < o.rows ? ",\n" : ";\n"));
+    }
+    return out;
+}
+
+// `using std::cos;` and the like for the functions the body calls, so that other scalar types find theirs.
+std::string usings(const std::string& body) {
+    std::string out;
+    for (const char* f : {"atan2", "cos", "pow", "sin", "sqrt"})
+        if (std::regex_search(body, std::regex(std::string("\\b") + f + "\\("))) out += fmt::format("    using std::{};\n", f);
+    return out;
+}
+
+std::vector<std::string> arguments(const model::Model& model, const ir::Kernel& k) {
+    const Reads r = reads(model, k);
+    std::vector<std::string> out = cpp_arguments(k.kind, "S", true);
+    const auto unused = [](bool used, std::string& argument) {
+        if (!used) argument = "[[maybe_unused]] " + argument;
+    };
+    unused(r.q, out[0]);
+    if (k.takes_velocity()) unused(r.qd, out[1]);
+    std::string& p = ir::signature(k.kind).reports_singular ? out[out.size() - 2] : out.back();
+    unused(r.p, p);
+    p += " = {}";
+    if (ir::signature(k.kind).reports_singular) out.back() += " = nullptr";
+    return out;
+}
+
+}  // namespace
+
+std::string cpp_function(const model::Model& model, const ir::Kernel& k, bool simd) {
+    const SymbolNames names =
+        operand_names(model, k, {"S(p.{})", "Eigen::NumTraits<S>::dummy_precision()"});
+    const Language language = cpp_language(names);
+    const ir::KindSignature& kind = ir::signature(k.kind);
+    const bool returns = kind.outputs.size() == 1;
+    std::string body = steps(k, language, simd);
+    for (std::size_t i = 0; i < k.outputs.size(); ++i) {
+        if (returns) body += fmt::format("    {} {};\n", cpp_matrix_type(kind.outputs[i]), k.outputs[i].name);
+        body += assignment(k.outputs[i], language);
+    }
+    if (kind.reports_singular)
+        body += wrap_lines("    if (singular) *singular = " + (k.flag.is_zero() ? "false" : language.print(k.flag)) + ";\n");
+    if (returns) body += "    return " + k.outputs[0].name + ";\n";
+    const std::string head = (returns ? cpp_matrix_type(kind.outputs[0]) : "void") + " " + k.name() + "(";
+    return wrap_lines("// " + k.summary + ".\n") + "// " + opt::ops_summary(opt::count_ops(k)) + "\ntemplate <class S = double>\n" +
+           signature(head, arguments(model, k), ") noexcept {\n") + usings(body) + body + "}\n";
+}
+
+}  // namespace kingen::emit
