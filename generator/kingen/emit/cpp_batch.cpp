@@ -7,17 +7,39 @@
 
 namespace kingen::emit {
 
+bool batchable_kind(ir::KernelKind kind) {
+    const ir::KindSignature& s = ir::signature(kind);
+    return !s.reports_singular && s.inputs.size() == 1;
+}
+
 bool batchable(const model::Model& model, const ir::Kernel& k) {
-    return model.dof() > 0 && !ir::signature(k.kind).reports_singular && !k.takes_velocity() && opt::count_ops(k).select == 0;
+    return model.dof() > 0 && batchable_kind(k.kind) && opt::count_ops(k).select == 0;
+}
+
+namespace {
+
+std::vector<std::string> batch_arguments(ir::KernelKind kind, bool named) {
+    const auto name = [&](const std::string& n) { return named ? " " + n : std::string(); };
+    std::vector<std::string> out{"const Eigen::Matrix<double, dof, 1>*" + name("q")};
+    for (const ir::OutputSignature& o : ir::signature(kind).outputs)
+        out.push_back(cpp_matrix_type(o, "double") + "*" + name(std::string(o.name)));
+    out.push_back("std::size_t" + name("count"));
+    out.push_back("const Params&" + name("p = {}"));
+    return out;
+}
+
+}  // namespace
+
+std::string cpp_batch_function_type(ir::KernelKind kind) {
+    std::string list;
+    for (const std::string& a : batch_arguments(kind, false)) list += (list.empty() ? "" : ", ") + a;
+    return "void(" + list + ") noexcept";
 }
 
 std::string cpp_batch_function(const ir::Kernel& k) {
     const std::vector<ir::OutputSignature>& outputs = ir::signature(k.kind).outputs;
     const bool returns = outputs.size() == 1;
-    std::vector<std::string> arguments{"const Eigen::Matrix<double, dof, 1>* q"};
-    for (const ir::OutputSignature& o : outputs) arguments.push_back(cpp_matrix_type(o, "double") + "* " + std::string(o.name));
-    arguments.push_back("std::size_t count");
-    arguments.push_back("const Params& p = {}");
+    const std::vector<std::string> arguments = batch_arguments(k.kind, true);
     std::string out = fmt::format("// {} at q[0], ..., q[count - 1], into {}[0], ...: SIMD across configurations.\n",
                                   k.name(), outputs[0].name) +
                       signature("inline void " + k.name() + "_batch(", arguments, ") noexcept {\n");

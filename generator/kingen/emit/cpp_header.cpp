@@ -89,7 +89,7 @@ std::string cpp_header(const model::Model& model, const std::vector<ir::Kernel>&
         out += "\n" + cpp_function(model, k, options.simd);
         if (options.simd && batchable(model, k)) out += "\n" + cpp_batch_function(k);
     }
-    out += cpp_loop_projections(model) + cpp_tables(model, kernels);
+    out += cpp_loop_projections(model) + cpp_tables(model, kernels, options.simd);
     if (options.simd) out += "\n" + simd_namespace_close();
     out += fmt::format("\n}}  // namespace {}\n", model.name);
     return out;

@@ -1,5 +1,6 @@
 #include "kingen/emit/cpp_tables.hpp"
 
+#include "kingen/emit/cpp_batch.hpp"
 #include "kingen/emit/cpp_types.hpp"
 #include "kingen/emit/wrap_lines.hpp"
 
@@ -70,28 +71,49 @@ struct KernelEntry {
 };
 )";
 
-std::string table(ir::KernelKind kind, const std::vector<ir::Kernel>& kernels) {
+// `entries` as the initializer of a table of KernelEntry: {name, target, &function}.
+std::string entries(const std::vector<const ir::Kernel*>& kernels, const std::string& function_suffix) {
+    std::string out;
+    for (std::size_t i = 0; i < kernels.size(); ++i)
+        out += fmt::format("{}\n    {{\"{}\", \"{}\", &{}{}}}", i ? "," : "", kernels[i]->name(), kernels[i]->target,
+                           kernels[i]->name(), function_suffix);
+    return out + (kernels.empty() ? "}};\n" : "\n}};\n");
+}
+
+std::string table(ir::KernelKind kind, const std::vector<const ir::Kernel*>& of_kind) {
     const std::string type = cpp_function_type_name(kind), name = std::string(ir::signature(kind).name) + "_kernels";
-    std::vector<const ir::Kernel*> of_kind;
-    for (const ir::Kernel& k : kernels)
-        if (k.kind == kind) of_kind.push_back(&k);
     std::string out = wrap_lines(fmt::format("\ntemplate <class S = double>\nusing {} = {};\n", type, cpp_function_type(kind)));
     out += fmt::format("template <class S = double>\ninline constexpr std::array<KernelEntry<{}<S>>, {}> {} = {{{{", type,
                        of_kind.size(), name);
-    for (std::size_t i = 0; i < of_kind.size(); ++i)
-        out += fmt::format("{}\n    {{\"{}\", \"{}\", &{}<S>}}", i ? "," : "", of_kind[i]->name(), of_kind[i]->target,
-                           of_kind[i]->name());
-    return out + (of_kind.empty() ? "}};\n" : "\n}};\n");
+    return out + entries(of_kind, "<S>");
+}
+
+// --simd: the _batch functions of a kind, of the kernels that have one.
+std::string batch_table(ir::KernelKind kind, const std::vector<const ir::Kernel*>& batched) {
+    std::string type = cpp_function_type_name(kind);
+    type.replace(type.size() - std::string("Function").size(), std::string::npos, "BatchFunction");
+    const std::string name = std::string(ir::signature(kind).name) + "_batch_kernels";
+    std::string out = wrap_lines(fmt::format("using {} = {};\n", type, cpp_batch_function_type(kind)));
+    out += fmt::format("inline constexpr std::array<KernelEntry<{}>, {}> {} = {{{{", type, batched.size(), name);
+    return out + entries(batched, "_batch");
 }
 
 }  // namespace
 
-std::string cpp_tables(const model::Model& model, const std::vector<ir::Kernel>& kernels) {
-    std::string out = descriptors(kernels) + entry_type + "\n// Every kernel of a kind, for choosing at run time.\n";
+std::string cpp_tables(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd) {
+    std::string out = descriptors(kernels) + entry_type + "\n// Every kernel of a kind, for choosing at run time";
+    out += simd ? "; with its _batch function where it has one.\n" : ".\n";
     for (ir::KernelKind kind : ir::all_kinds) {
         // The loop kernels' types need constraint_count, which only chains with loops declare.
         if (!ir::signature(kind).has_target && model.loops.empty()) continue;
-        out += table(kind, kernels);
+        std::vector<const ir::Kernel*> of_kind, batched;
+        for (const ir::Kernel& k : kernels)
+            if (k.kind == kind) {
+                of_kind.push_back(&k);
+                if (batchable(model, k)) batched.push_back(&k);
+            }
+        out += table(kind, of_kind);
+        if (simd && model.dof() > 0 && batchable_kind(kind)) out += batch_table(kind, batched);
     }
     return out;
 }
