@@ -1,4 +1,8 @@
-// Spec validation: every diagnostic of spec::parse and model::build, checked for its message and its line:column.
+// Spec validation: the corpus of bad specs, a case for every diagnostic of kingen/diagnostics.hpp checked for its
+// diagnostic, message and line:column, and the test that no registered diagnostic lacks a case; valid corner cases.
+#include "cli_runner.hpp"
+#include "kingen/cli/commands.hpp"
+#include "kingen/diagnostics.hpp"
 #include "kingen/model/build.hpp"
 #include "kingen/model/expression.hpp"
 #include "kingen/spec/load.hpp"
@@ -6,13 +10,17 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
 
 using namespace kingen;
+using test::TempDir;
+using test::write_file;
 
 const std::string file = "test.yaml";
 
@@ -31,291 +39,70 @@ std::string replaced(std::string text, const std::string& placeholder, const std
     return text;
 }
 
-// The spec must be rejected at exactly line:column, with a message containing `message`.
-void expect_error(const std::string& yaml, int line, int column, const std::string& message) {
-    try {
-        build(yaml);
-    } catch (const Error& e) {
-        INFO("diagnostic: " << e.what());
-        CHECK(e.where().file == file);
-        CHECK(e.where().line == line);
-        CHECK(e.where().column == column);
-        CHECK_THAT(e.message(), Catch::Contains(message));
-        CHECK(std::string(e.what()) ==
-              file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + e.message());
-        return;
-    }
-    FAIL("the spec was accepted; expected an error containing \"" << message << "\"");
-}
-
+// A bad spec: loading it raises `id` (an error from spec::load or model::build, a warning from `kingen check`)
+// at exactly line:column, with a message containing `message`.
 struct Case {
-    const char* what;
-    const char* yaml;  // the offending line is marked "# <-"
+    Diagnostic id;
+    std::string what;
+    std::optional<std::string> yaml;  // the offending line is marked "# <-"; none: there is no such file
     int line, column;
     std::string message;
 };
 
-void expect_errors(const std::vector<Case>& cases) {
-    for (const Case& c : cases)
-        DYNAMIC_SECTION(c.what) { expect_error(c.yaml, c.line, c.column, c.message); }
+struct Group {
+    std::string title;
+    std::vector<Case> cases;
+};
+
+// "file:line:column", or "file" for the file as a whole.
+std::string position(const std::string& path, int line, int column) {
+    return line == 0 ? path : path + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
-}  // namespace
-
-TEST_CASE("YAML syntax, empty spec and format version", "[spec][errors]") {
-    expect_errors({
-        {"a second ': ' in a plain value", R"yaml(
-kingen: 1
-name: arm: x
-)yaml", 2, 10, "invalid YAML: illegal map value"},
-        {"an unclosed flow sequence", R"yaml(
-kingen: 1
-name: arm
-joints: [ { name: q, type: revolute }
-)yaml", 4, 1, "invalid YAML: end of sequence flow not found"},  // yaml-cpp notices at the end of the text
-        {"an empty document", R"yaml(
-# nothing here
-)yaml", 1, 1, "the spec is empty"},
-        {"a list instead of a mapping", R"yaml(
-- kingen: 1
-)yaml", 1, 1, "the spec must be a mapping"},
-        {"no 'kingen:'", R"yaml(
-name: arm
-joints: []
-)yaml", 1, 1, "the spec needs 'kingen'"},
-        {"format version 2", R"yaml(
-kingen: 2
-name: arm
-joints: []
-)yaml", 1, 9, "unsupported spec format 'kingen: 2'"},
-        {"no 'name:'", R"yaml(
-kingen: 1
-joints: []
-)yaml", 1, 1, "the spec needs 'name'"},
-    });
+void expect_error(const Case& c, const std::string& path) {
+    try {
+        model::load(path);
+    } catch (const Error& e) {
+        INFO("diagnostic: " << e.what());
+        REQUIRE(e.diagnostic().has_value());
+        CHECK(info(*e.diagnostic()).name == std::string(info(c.id).name));
+        CHECK(e.where().file == path);
+        CHECK(e.where().line == c.line);
+        CHECK(e.where().column == c.column);
+        CHECK_THAT(e.message(), Catch::Contains(c.message));
+        CHECK(std::string(e.what()) == position(path, c.line, c.column) + ": error: " + e.message());
+        return;
+    }
+    FAIL("the spec was accepted; expected an error containing \"" << c.message << "\"");
 }
 
-TEST_CASE("unknown keys are rejected where they are written", "[spec][errors]") {
-    expect_errors({
-        {"top level", R"yaml(
-kingen: 1
-name: arm
-joint: []    # <-
-)yaml", 3, 1, "unknown key 'joint' in the spec (expected one of: kingen, name, description"},
-        {"in a joint", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute, limit: [0, 1] }    # <-
-frames:
-  - { name: link, parent: world, transform: "Rz(q)" }
-)yaml", 4, 32, "unknown key 'limit' in a joint (expected one of: name, type, limits)"},
-        {"in a frame", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-frames:
-  - { name: link, parent: world, transfrom: "Rz(q)" }    # <-
-)yaml", 6, 34, "unknown key 'transfrom' in a frame (expected one of: name, parent, transform)"},
-        {"in a DH table", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-dh:
-  convention: standard
-  base: world    # <-
-  rows:
-    - { joint: q, frame: link }
-)yaml", 7, 3, "unknown key 'base' in 'dh'"},
-        {"in a DH row", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-dh:
-  convention: standard
-  rows:
-    - { joint: q, frame: link, alfa: 0 }    # <-
-)yaml", 8, 32, "unknown key 'alfa' in a DH row"},
-        {"in a point", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-frames:
-  - { name: link, parent: world, transform: "Rz(q)" }
-points:
-  - { name: tip, frame: link, pos: [0, 0, 1] }    # <-
-)yaml", 8, 31, "unknown key 'pos' in a point (expected one of: name, frame, at)"},
-    });
+void expect_warning(const Case& c, const std::string& path) {
+    const WarningCollector collected;
+    std::ostringstream summary;
+    CHECK(cli::check(path, summary) == 0);
+    CHECK_THAT(summary.str(), Catch::StartsWith(path + ": ok\n"));
+    REQUIRE(collected.warnings().size() == 1);
+    const Warning& w = collected.warnings().front();
+    INFO("diagnostic: " << w.text());
+    CHECK(info(w.id).name == std::string(info(c.id).name));
+    CHECK(w.where.file == path);
+    CHECK(w.where.line == c.line);
+    CHECK(w.where.column == c.column);
+    CHECK_THAT(w.message, Catch::Contains(c.message));
+    CHECK(w.text() == position(path, c.line, c.column) + ": warning: " + w.message);
 }
 
-TEST_CASE("repeated keys in one mapping", "[spec][errors]") {
-    expect_errors({
-        {"top level", R"yaml(
-kingen: 1
-name: arm
-name: arm2    # <-
-joints: []
-)yaml", 3, 1, "duplicate key 'name' in the spec"},
-        {"in a joint", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute, name: r }    # <-
-frames:
-  - { name: link, parent: world, transform: "Rz(q)" }
-)yaml", 4, 32, "duplicate key 'name' in a joint"},
-    });
+// Through the front door: the spec is a file, read by model::load or by `kingen check`.
+void expect(const Case& c) {
+    const TempDir dir;
+    const std::string path = dir / file;
+    if (c.yaml) write_file(path, without_leading_newline(*c.yaml));
+    if (info(c.id).severity == Severity::warning) expect_warning(c, path);
+    else expect_error(c, path);
 }
 
-TEST_CASE("structural mistakes in joints, frames and points", "[spec][errors]") {
-    expect_errors({
-        {"a joint without a type", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q }    # <-
-)yaml", 4, 5, "joint 'q' needs 'type'"},
-        {"an unknown joint type", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: rotary }    # <-
-)yaml", 4, 22, "joint type must be 'revolute' or 'prismatic', not 'rotary'"},
-        {"limits that are not a pair", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute, limits: [1] }    # <-
-)yaml", 4, 40, "'limits' of joint 'q' must be a list [lower, upper]"},
-        {"a frame without a parent", R"yaml(
-kingen: 1
-name: arm
-joints: []
-frames:
-  - { name: link, transform: "Tz(1)" }    # <-
-)yaml", 5, 5, "frame 'link' needs 'parent'"},
-        {"a point without 'at'", R"yaml(
-kingen: 1
-name: arm
-joints: []
-frames:
-  - { name: link, parent: world }
-points:
-  - { name: tip, frame: link }    # <-
-)yaml", 7, 5, "point 'tip' needs 'at'"},
-        {"'at' with two coordinates", R"yaml(
-kingen: 1
-name: arm
-joints: []
-frames:
-  - { name: link, parent: world }
-points:
-  - { name: tip, frame: link, at: [0, 1] }    # <-
-)yaml", 7, 35, "'at' of point 'tip' must be a list [x, y, z]"},
-    });
-}
-
-TEST_CASE("duplicate names", "[spec][errors]") {
-    expect_errors({
-        {"two joints", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-  - { name: q, type: revolute }    # <-
-frames:
-  - { name: link, parent: world, transform: "Rz(q)" }
-)yaml", 5, 13, "duplicate name 'q' (already declared at line 4)"},
-        {"a joint named like a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  q: 1.0
-joints:
-  - { name: q, type: revolute }    # <-
-frames:
-  - { name: link, parent: world, transform: "Rz(q)" }
-)yaml", 6, 13, "duplicate name 'q' (already declared at line 4)"},
-        {"two frames", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-frames:
-  - { name: link, parent: world, transform: "Rz(q)" }
-  - { name: link, parent: world }    # <-
-)yaml", 7, 13, "duplicate frame name 'link' (already declared at line 6)"},
-        {"a frame named like a DH row's frame", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-dh:
-  convention: standard
-  rows:
-    - { joint: q, frame: link }
-frames:
-  - { name: link, parent: world }    # <-
-)yaml", 10, 13, "duplicate frame name 'link' (already declared at line 8)"},
-        {"two points", R"yaml(
-kingen: 1
-name: arm
-joints: []
-frames:
-  - { name: link, parent: world }
-points:
-  - { name: tip, frame: link, at: [0, 0, 1] }
-  - { name: tip, frame: link, at: [0, 0, 2] }    # <-
-)yaml", 8, 13, "duplicate point name 'tip' (already declared at line 7)"},
-    });
-}
-
-TEST_CASE("the frame tree: unknown parents and cycles", "[spec][errors]") {
-    expect_errors({
-        {"an unknown parent", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-frames:
-  - { name: link, parent: base, transform: "Rz(q)" }    # <-
-)yaml", 6, 27, "unknown parent frame 'base' of frame 'link'"},
-        {"an unknown DH parent", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-dh:
-  convention: standard
-  parent: base    # <-
-  rows:
-    - { joint: q, frame: link }
-)yaml", 7, 11, "unknown parent frame 'base' of frame 'link'"},
-        {"a -> b -> a", R"yaml(
-kingen: 1
-name: arm
-joints: []
-frames:
-  - { name: a, parent: b }    # <-
-  - { name: b, parent: a }
-)yaml", 5, 24, "frame 'a' is on a cycle of parents and never reaches 'world'"},
-        {"a frame that is its own parent", R"yaml(
-kingen: 1
-name: arm
-joints: []
-frames:
-  - { name: base, parent: world }
-  - { name: a, parent: a }    # <-
-)yaml", 6, 24, "frame 'a' is on a cycle of parents"},
-    });
-}
-
-// Columns inside a transform count from the first character after the opening quote (column 46 below).
-TEST_CASE("transform texts and expressions", "[spec][errors]") {
+// Columns inside a transform count from the first character after the opening quote (column 46 here).
+std::vector<Case> transform_cases() {
     const std::string frame_with = R"yaml(
 kingen: 1
 name: arm
@@ -327,160 +114,40 @@ frames:
   - { name: link, parent: world, transform: "TRANSFORM" }    # <-
 )yaml";
     struct TransformCase {
+        Diagnostic id;
         const char* transform;
         int column;
         const char* message;
     };
     const TransformCase cases[] = {
-        {"Rz(q) Tz(len2)", 55, "undefined symbol 'len2'"},
-        {"Rz(q) T(0, len2, 0)", 57, "undefined symbol 'len2'"},
-        {"Rz(q) Tz(tan(len))", 55, "unknown function 'tan' (allowed: sin, cos, sqrt, deg)"},
-        {"Rz(q) Tz(exp(len))", 55, "unknown function 'exp'"},
-        {"Rz(q) Rw(q)", 52, "unknown elementary transform 'Rw' (expected Rx, Ry, Rz, Tx, Ty, Tz, T, Rot, RPY, DH or MDH)"},
-        {"Rz(q) T(1, 2)", 52, "T takes 3 arguments, got 2"},
-        {"Rz(q, 1)", 46, "Rz takes 1 argument, got 2"},
-        {"Rz(q) Rot(0, 0, 1)", 52, "Rot takes 4 arguments, got 3"},
-        {"Rz(q) Tz()", 55, "empty expression"},
-        {"Rz(q) Tz(len", 52, "missing ')' after the arguments of 'Tz'"},
-        {"Rz(q) Tz", 54, "expected '(' after 'Tz'"},
-        {"Rz(q) + Tz(len)", 52, "expected an elementary transform name, found '+'"},
-        {"Rz(q) Tz(len +)", 55, "cannot parse expression 'len +'"},
-        {"Tz(1) Rot(0, 0, 0, q)", 52, "the axis of Rot must not be zero"},
+        {Diagnostic::undefined_symbol, "Rz(q) Tz(len2)", 55, "undefined symbol 'len2'"},
+        {Diagnostic::undefined_symbol, "Rz(q) T(0, len2, 0)", 57, "undefined symbol 'len2'"},
+        {Diagnostic::unknown_function, "Rz(q) Tz(tan(len))", 55, "unknown function 'tan' (allowed: sin, cos, sqrt, deg)"},
+        {Diagnostic::unknown_function, "Rz(q) Tz(exp(len))", 55, "unknown function 'exp'"},
+        {Diagnostic::unknown_transform, "Rz(q) Rw(q)", 52,
+         "unknown elementary transform 'Rw' (expected Rx, Ry, Rz, Tx, Ty, Tz, T, Rot, RPY, DH or MDH)"},
+        {Diagnostic::wrong_arity, "Rz(q) T(1, 2)", 52, "T takes 3 arguments, got 2"},
+        {Diagnostic::wrong_arity, "Rz(q, 1)", 46, "Rz takes 1 argument, got 2"},
+        {Diagnostic::wrong_arity, "Rz(q) Rot(0, 0, 1)", 52, "Rot takes 4 arguments, got 3"},
+        {Diagnostic::empty_expression, "Rz(q) Tz()", 55, "empty expression"},
+        {Diagnostic::missing_parenthesis, "Rz(q) Tz(len", 52, "missing ')' after the arguments of 'Tz'"},
+        {Diagnostic::expected_parenthesis, "Rz(q) Tz", 54, "expected '(' after 'Tz'"},
+        {Diagnostic::expected_transform_name, "Rz(q) + Tz(len)", 52, "expected an elementary transform name, found '+'"},
+        {Diagnostic::cannot_parse, "Rz(q) Tz(len +)", 55, "cannot parse expression 'len +'"},
+        {Diagnostic::cannot_parse, "Rz(q) T(0,  len +, 0)", 58, "cannot parse expression 'len +'"},  // at its first character
+        {Diagnostic::zero_rot_axis, "Tz(1) Rot(0, 0, 0, q)", 52, "the axis of Rot is zero at the parameters' defaults"},
+        {Diagnostic::zero_rot_axis, "Tz(1) Rot(len - 0.5, 0, 0, q)", 52, "the axis of Rot is zero at the parameters' defaults"},
     };
+    std::vector<Case> out;
     for (const TransformCase& c : cases)
-        DYNAMIC_SECTION(c.transform) { expect_error(replaced(frame_with, "TRANSFORM", c.transform), 8, c.column, c.message); }
-}
-
-TEST_CASE("expressions outside transforms", "[spec][errors]") {
-    expect_errors({
-        {"a parameter defined by an unknown name", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  a: 2 * b    # <-
-joints: []
-)yaml", 4, 10, "undefined symbol 'b'"},
-        {"a parameter defined by another parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  a: 1
-  b: 2 * a    # <-
-joints: []
-)yaml", 5, 10, "undefined symbol 'a'"},
-        {"a function name used as a value", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  a: sin    # <-
-joints: []
-)yaml", 4, 6, "'sin' is a function; write sin(x)"},
-        {"a limit naming a joint", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute, limits: [0, q] }    # <-
-frames:
-  - { name: link, parent: world, transform: "Rz(q)" }
-)yaml", 4, 44, "undefined symbol 'q'"},
-        {"a point coordinate naming an unknown symbol", R"yaml(
-kingen: 1
-name: arm
-joints: []
-frames:
-  - { name: link, parent: world }
-points:
-  - { name: tip, frame: link, at: [0, 0, "2 * len"] }    # <-
-)yaml", 7, 47, "undefined symbol 'len'"},
-    });
-}
-
-TEST_CASE("joint usage: declared, kind and affinity", "[spec][errors]") {
-    expect_errors({
-        {"a joint declared but unused", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-  - { name: r, type: revolute }    # <-
-frames:
-  - { name: link, parent: world, transform: "Rz(q)" }
-)yaml", 5, 13, "joint 'r' is declared but never used"},
-        {"a revolute joint in a translation", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-frames:
-  - { name: link, parent: world, transform: "Rz(q) Tx(q)" }    # <-
-)yaml", 6, 52, "revolute joint 'q' is used in a translation of frame 'link'"},
-        {"a prismatic joint in a rotation", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: d, type: prismatic }
-frames:
-  - { name: link, parent: world, transform: "Tz(d) Rx(d)" }    # <-
-)yaml", 6, 52, "prismatic joint 'd' is used in a rotation of frame 'link'"},
-        {"sin(q)", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-frames:
-  - { name: link, parent: world, transform: "Tz(1) Rz(sin(q))" }    # <-
-)yaml", 6, 52, "joint 'q' enters non-affinely in frame 'link' (as sin(q)); a joint may only appear as k*q + c"},
-        {"q^2", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-frames:
-  - { name: link, parent: world, transform: "Rz(q^2)" }    # <-
-)yaml", 6, 46, "joint 'q' enters non-affinely in frame 'link' (as q^2)"},
-        {"q1*q2", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q1, type: revolute }
-  - { name: q2, type: revolute }
-frames:
-  - { name: link, parent: world, transform: "Rz(q2) Rz(q1*q2)" }    # <-
-)yaml", 7, 53, "joint 'q1' enters non-affinely in frame 'link' (as "},  // GiNaC may print q2*q1
-        {"a joint in a rotation axis", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-frames:
-  - { name: link, parent: world, transform: "Rz(q) Rot(1, q, 0, 1)" }    # <-
-)yaml", 6, 52, "joint 'q' may not appear in a rotation axis"},
-        {"a joint in a point coordinate", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-frames:
-  - { name: link, parent: world, transform: "Rz(q)" }
-points:
-  - { name: tip, frame: link, at: [0, q, 0] }    # <-
-)yaml", 8, 39, "a point's coordinates may not depend on joint 'q'; move the point with a frame instead"},
-        {"a point in an unknown frame", R"yaml(
-kingen: 1
-name: arm
-joints: []
-frames:
-  - { name: link, parent: world }
-points:
-  - { name: tip, frame: hand, at: [0, 0, 1] }    # <-
-)yaml", 7, 25, "point 'tip' is in unknown frame 'hand'"},
-    });
+        out.push_back({c.id, c.transform, replaced(frame_with, "TRANSFORM", c.transform), 8, c.column, c.message});
+    return out;
 }
 
 // Every name becomes a C++ identifier in generated code; NAME is replaced by each bad name in turn.
-TEST_CASE("names that are not valid C++ identifiers", "[spec][errors]") {
+std::vector<Case> name_cases() {
     struct Place {
-        const char* what;     // how the message names it
+        const char* what;  // how the message names it
         const char* yaml;
         int line, column;
     };
@@ -519,214 +186,473 @@ frames:
 points:
   - { name: NAME, frame: link, at: [0, 0, 0] }    # <-
 )yaml", 7, 13},
+        {"loop name", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: a, parent: world, transform: "Rz(q) Tx(1)" }
+loops:
+  - { name: NAME, frame: a, to: world, constrain: [x] }    # <-
+)yaml", 8, 13},
     };
-    const char* const bad_names[] = {"2arm", "my-arm", "class", "_Arm", "my__arm"};
+    std::vector<Case> out;
     for (const Place& p : places)
-        for (const std::string name : bad_names)
-            DYNAMIC_SECTION(p.what << " " << name) {
-                const std::string suffix = name == "class" ? " (it is a C++ keyword)" : "";
-                expect_error(replaced(p.yaml, "NAME", name), p.line, p.column,
-                             std::string(p.what) + " '" + name + "' is not a valid C++ identifier" + suffix);
-            }
+        for (const std::string name : {"2arm", "my-arm", "class", "_Arm", "my__arm"}) {
+            const bool keyword = name == "class";
+            out.push_back({keyword ? Diagnostic::keyword_identifier : Diagnostic::invalid_identifier,
+                           std::string(p.what) + " " + name, replaced(p.yaml, "NAME", name), p.line, p.column,
+                           std::string(p.what) + " '" + name + "' is not a valid C++ identifier" +
+                               (keyword ? " (it is a C++ keyword)" : "")});
+        }
+    return out;
 }
 
-TEST_CASE("reserved names", "[spec][errors]") {
-    expect_errors({
-        {"'world' as a frame", R"yaml(
+// A chain with a frame `link` (driven by q) and a point `tip` on it; OUTPUT is the output under test.
+std::vector<Case> output_cases() {
+    const std::string with = R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Tx(1)" }
+points:
+  - { name: tip, frame: link, at: [1, 0, 0] }
+outputs:
+  - OUTPUT    # <-
+)yaml";
+    const auto output = [&](Diagnostic id, const char* o, int column, const char* message) {
+        return Case{id, o, replaced(with, "OUTPUT", o), 10, column, message};
+    };
+    return {
+        output(Diagnostic::output_kind, "{ jacobian: link, orientation: link, as: zyz }", 5,
+               "an output names either 'jacobian: F' or 'orientation: F' (with 'as:')"),
+        output(Diagnostic::output_kind, "{ as: zyz }", 5, "an output names either 'jacobian: F' or 'orientation: F'"),
+        output(Diagnostic::orientation_without_as, "{ orientation: link }", 5,
+               "an orientation output needs 'as' (e.g. as: zyz)"),
+        output(Diagnostic::as_without_orientation, "{ jacobian: link, as: zyz }", 27, "'as' belongs to orientation outputs"),
+        output(Diagnostic::orientation_of_unknown_frame, "{ orientation: hand, as: zyz }", 20,
+               "orientation of unknown or fixed frame 'hand'"),
+        output(Diagnostic::orientation_of_unknown_frame, "{ orientation: world, as: zyz }", 20,
+               "orientation of unknown or fixed frame 'world'"),
+        output(Diagnostic::unknown_orientation, "{ orientation: link, as: zyzz }", 30,
+               "unknown orientation 'zyzz' (expected one of: "),
+        output(Diagnostic::jacobian_of_world, "{ jacobian: world }", 17,
+               "the Jacobian of 'world' is zero; name a moving frame"),
+        output(Diagnostic::jacobian_of_unknown, "{ jacobian: hand }", 17, "Jacobian of unknown frame or point 'hand'"),
+        output(Diagnostic::not_a_mapping, "link", 5, "an output must be a mapping of keys to values"),
+        {Diagnostic::frame_and_point, "a frame and a point of one name", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Tx(1)" }
+points:
+  - { name: link, frame: link, at: [1, 0, 0] }
+outputs:
+  - { jacobian: link }    # <-
+)yaml", 10, 17, "'link' names both a frame and a point; rename one"},
+        {Diagnostic::jacobian_without_joints, "a Jacobian of a chain without joints", R"yaml(
 kingen: 1
 name: arm
 joints: []
 frames:
-  - { name: world, parent: world }    # <-
-)yaml", 5, 13, "'world' is the implicit root frame; choose another name"},
-        {"'world' as a DH frame", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-dh:
-  convention: standard
-  rows:
-    - { joint: q, frame: world }    # <-
-)yaml", 8, 26, "'world' is the implicit root frame"},
-        {"'pi' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  pi: 3.14    # <-
-joints: []
-)yaml", 4, 3, "parameter 'pi' is a reserved name in expressions"},
-        {"'sin' as a joint", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: sin, type: revolute }    # <-
-)yaml", 4, 13, "joint 'sin' is a reserved name in expressions"},
-        {"'deg' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  deg: 1    # <-
-joints: []
-)yaml", 4, 3, "parameter 'deg' is a reserved name in expressions"},
-    });
+  - { name: link, parent: world, transform: "Tx(1)" }
+outputs:
+  - { jacobian: link }    # <-
+)yaml", 7, 17, "a Jacobian needs joints; this chain has none"},
+    };
 }
 
-TEST_CASE("DH tables", "[spec][errors][dh]") {
-    expect_errors({
-        {"an unknown convention", R"yaml(
+// A chain with frame `a` (driven by q) and point `tip` on it; LOOP is the loop under test.
+std::vector<Case> loop_cases() {
+    const std::string with = R"yaml(
 kingen: 1
 name: arm
 joints:
   - { name: q, type: revolute }
-dh:
-  convention: craig    # <-
-  rows:
-    - { joint: q, frame: link }
-)yaml", 6, 15, "DH convention must be 'standard' or 'modified', not 'craig'"},
-        {"no rows", R"yaml(
-kingen: 1
-name: arm
-joints: []
-dh:
-  convention: standard    # <- the table's mapping starts here
-)yaml", 5, 3, "'dh' needs 'rows'"},
-        {"a joint that is not declared", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-dh:
-  convention: standard
-  rows:
-    - { joint: q9, frame: link }    # <-
-)yaml", 8, 16, "joint 'q9' is not declared in 'joints'"},
-        {"'theta' in a revolute row", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-dh:
-  convention: standard
-  rows:
-    - { joint: q, frame: link, theta: 0.1 }    # <-
-)yaml", 8, 39, "a revolute row's theta is its joint plus 'offset'; remove 'theta'"},
-        {"'d' in a prismatic row", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: s, type: prismatic }
-dh:
-  convention: modified
-  rows:
-    - { joint: s, frame: link, d: 0.1 }    # <-
-)yaml", 8, 35, "a prismatic row's d is its joint plus 'offset'; remove 'd'"},
-        {"'offset' without a joint", R"yaml(
-kingen: 1
-name: arm
-joints: []
-dh:
-  convention: standard
-  rows:
-    - { frame: link, offset: 0.1 }    # <-
-)yaml", 7, 30, "'offset' needs a 'joint' in the same row"},
-        {"'type' without a joint", R"yaml(
-kingen: 1
-name: arm
-joints: []
-dh:
-  convention: standard
-  rows:
-    - { frame: link, type: revolute }    # <-
-)yaml", 7, 28, "'type' needs a 'joint' in the same row"},
-        {"a row type contradicting the joint", R"yaml(
+frames:
+  - { name: a, parent: world, transform: "Rz(q) Tx(1)" }
+points:
+  - { name: tip, frame: a, at: [1, 0, 0] }
+loops:
+  - LOOP    # <-
+)yaml";
+    const auto loop = [&](Diagnostic id, const char* l, int column, const char* message) {
+        return Case{id, l, replaced(with, "LOOP", l), 10, column, message};
+    };
+    const std::string closed = replaced(with, "LOOP", "{ name: c, frame: a, to: world, constrain: [x] }");
+    return {
+        loop(Diagnostic::exactly_one_key, "{ name: c, to: world, constrain: [x] }", 5,
+             "loop 'c' needs exactly one of 'frame' and 'point'"),
+        loop(Diagnostic::exactly_one_key, "{ name: c, frame: a, point: tip, to: world, constrain: [x] }", 5,
+             "loop 'c' needs exactly one of 'frame' and 'point'"),
+        loop(Diagnostic::exactly_one_key, "{ name: c, frame: a, constrain: [x] }", 5,
+             "loop 'c' needs exactly one of 'to' and 'to_point'"),
+        loop(Diagnostic::missing_constrain, "{ name: c, frame: a, to: world }", 5,
+             "loop 'c' needs 'constrain' (a list of x, y, z, rx, ry, rz)"),
+        loop(Diagnostic::missing_key, "{ frame: a, to: world, constrain: [x] }", 5, "a loop needs 'name'"),
+        loop(Diagnostic::not_a_list, "{ name: c, frame: a, to: world, constrain: x }", 48,
+             "'constrain' of loop 'c' must be a list"),
+        loop(Diagnostic::loop_unknown_end, "{ name: c, point: nib, to: world, constrain: [x] }", 23,
+             "loop 'c' names unknown point 'nib'"),
+        loop(Diagnostic::loop_unknown_end, "{ name: c, frame: a, to: b, constrain: [x] }", 30,
+             "loop 'c' names unknown frame 'b'"),
+        loop(Diagnostic::loop_unknown_end, "{ name: c, frame: a, to_point: nib, constrain: [x] }", 36,
+             "loop 'c' names unknown point 'nib'"),
+        loop(Diagnostic::unknown_component, "{ name: c, frame: a, to: world, constrain: [w] }", 49,
+             "unknown component 'w' (expected x, y, z, rx, ry or rz)"),
+        loop(Diagnostic::orientation_component_needs_frames, "{ name: c, point: tip, to: world, constrain: [rz] }", 51,
+             "orientation components need a frame on both ends (frame: and to:)"),
+        loop(Diagnostic::component_twice, "{ name: c, frame: a, to: world, constrain: [x, x] }", 52,
+             "component 'x' is constrained twice"),
+        loop(Diagnostic::loop_constrains_nothing, "{ name: c, frame: a, to: world, constrain: [] }", 5,
+             "loop 'c' constrains nothing"),
+        {Diagnostic::duplicate_name, "two loops of one name", closed + "  - { name: c, frame: a, to: world, constrain: [y] }    # <-\n",
+         11, 13, "duplicate loop name 'c' (already declared at line 10)"},
+        {Diagnostic::independent_unknown_joint, "an unknown independent joint", closed + "independent: [r]    # <-\n",
+         11, 15, "'independent' names unknown joint 'r'"},
+        {Diagnostic::independent_twice, "an independent joint listed twice", closed + "independent: [q, q]    # <-\n",
+         11, 18, "joint 'q' is listed twice in 'independent'"},
+        {Diagnostic::not_a_list, "'independent' that is not a list", closed + "independent: q    # <-\n", 11, 14,
+         "'independent' must be a list"},
+        {Diagnostic::independent_without_loops, "'independent' without loops", R"yaml(
 kingen: 1
 name: arm
 joints:
   - { name: q, type: revolute }
-dh:
-  convention: standard
-  rows:
-    - { joint: q, type: prismatic, frame: link }    # <-
-)yaml", 8, 25, "row type 'prismatic' contradicts joint 'q', declared revolute"},
-        {"a tool with a parent", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-dh:
-  convention: standard
-  rows:
-    - { joint: q, frame: link }
-  tool: { name: flange, parent: link, transform: "Tz(0.1)" }    # <-
-)yaml", 9, 33, "the DH tool's parent is the last row's frame; remove 'parent'"},
-        {"an undefined symbol in a row", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-dh:
-  convention: standard
-  rows:
-    - { joint: q, frame: link, a: "2 * l1" }    # <-
-)yaml", 8, 40, "undefined symbol 'l1'"},
-    });
+frames:
+  - { name: a, parent: world, transform: "Rz(q) Tx(1)" }
+independent: [q]    # <-
+)yaml", 7, 15, "'independent' needs 'loops': without them every joint is independent"},
+    };
 }
 
-TEST_CASE("joint limits", "[spec][errors]") {
-    expect_errors({
-        {"lower > upper", R"yaml(
+// Two joints, one closure row x = 2 cos q1 that q2 does not move; INDEPENDENT names the actuated joints.
+std::vector<Case> warning_cases() {
+    const std::string with = R"yaml(
 kingen: 1
 name: arm
 joints:
-  - { name: q, type: revolute, limits: [1, -1] }    # <-
+  - { name: q1, type: revolute }
+  - { name: q2, type: revolute }
+frames:
+  - { name: a, parent: world, transform: "Rz(q1) Tx(1)" }
+  - { name: b, parent: a, transform: "Tx(1) Rz(q2)" }
+loops:
+  - { name: c, frame: b, to: world, constrain: [x] }
+independent: [INDEPENDENT]    # <-
+)yaml";
+    return {
+        {Diagnostic::no_square_partition, "no dependent joint for one constraint", replaced(with, "INDEPENDENT", "q1, q2"),
+         11, 15, "2 independent joints leave 0 dependent ones for 1 constraints; no square partition"},
+        {Diagnostic::singular_partition, "a dependent joint that does not move the constraint",
+         replaced(with, "INDEPENDENT", "q1"), 11, 15,
+         "the independent joints make Phi_q of the dependent ones singular at a regular configuration"},
+    };
+}
+
+// Every bad spec, by area.
+const std::vector<Group>& corpus() {
+    static const std::vector<Group> groups = {
+        {"the file, its YAML and the format version", {
+        {Diagnostic::cannot_open, "a file that does not exist", std::nullopt, 0, 0, "cannot open the spec file"},
+        {Diagnostic::invalid_yaml, "a second ': ' in a plain value", R"yaml(
+kingen: 1
+name: arm: x
+)yaml", 2, 10, "invalid YAML: illegal map value"},
+        {Diagnostic::invalid_yaml, "an unclosed flow sequence", R"yaml(
+kingen: 1
+name: arm
+joints: [ { name: q, type: revolute }
+)yaml", 4, 1, "invalid YAML: end of sequence flow not found"},  // yaml-cpp notices at the end of the text
+        {Diagnostic::empty_spec, "an empty document", R"yaml(
+# nothing here
+)yaml", 1, 1, "the spec is empty"},
+        {Diagnostic::not_a_mapping, "a list instead of a mapping", R"yaml(
+- kingen: 1
+)yaml", 1, 1, "the spec must be a mapping"},
+        {Diagnostic::missing_key, "no 'kingen:'", R"yaml(
+name: arm
+joints: []
+)yaml", 1, 1, "the spec needs 'kingen'"},
+        {Diagnostic::unsupported_format, "format version 2", R"yaml(
+kingen: 2
+name: arm
+joints: []
+)yaml", 1, 9, "unsupported spec format 'kingen: 2' (this kingen reads format 1)"},
+        {Diagnostic::missing_key, "no 'name:'", R"yaml(
+kingen: 1
+joints: []
+)yaml", 1, 1, "the spec needs 'name'"},
+        {Diagnostic::not_a_value, "a list as the name", R"yaml(
+kingen: 1
+name: [arm, leg]    # <-
+joints: []
+)yaml", 2, 7, "'name' of the spec must be a single value"},
+        {Diagnostic::not_a_list, "a mapping as 'joints'", R"yaml(
+kingen: 1
+name: arm
+joints: { name: q, type: revolute }    # <-
+)yaml", 3, 9, "'joints' must be a list"},
+        }},
+        {"unknown keys are rejected where they are written", {
+        {Diagnostic::unknown_key, "top level", R"yaml(
+kingen: 1
+name: arm
+joint: []    # <-
+)yaml", 3, 1, "unknown key 'joint' in the spec (expected one of: kingen, name, description"},
+        {Diagnostic::unknown_key, "in a joint", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute, limit: [0, 1] }    # <-
 frames:
   - { name: link, parent: world, transform: "Rz(q)" }
-)yaml", 4, 41, "the lower limit of joint 'q' exceeds its upper limit"},
-        {"lower > upper through a parameter", R"yaml(
+)yaml", 4, 32, "unknown key 'limit' in a joint (expected one of: name, type, limits)"},
+        {Diagnostic::unknown_key, "in a frame", R"yaml(
 kingen: 1
 name: arm
-parameters:
-  stroke: 0.5
-joints:
-  - { name: s, type: prismatic, limits: [stroke, 0.2] }    # <-
-frames:
-  - { name: link, parent: world, transform: "Tz(s)" }
-)yaml", 6, 42, "the lower limit of joint 's' exceeds its upper limit"},
-    });
-}
-
-// Values that only go wrong when evaluated: caught by `kingen check`, with their location.
-TEST_CASE("a parameter with a complex value is rejected", "[spec][errors]") {
-    expect_error(R"yaml(
-kingen: 1
-name: arm
-parameters:
-  a: sqrt(-1)    # <-
 joints:
   - { name: q, type: revolute }
 frames:
-  - { name: link, parent: world, transform: "Rz(q) Tz(a)" }
-)yaml", 4, 6, "the value of parameter 'a' must be a real constant");
-}
-
-TEST_CASE("a Rot axis that is zero at the parameter defaults is rejected", "[spec][errors]") {
-    expect_error(R"yaml(
+  - { name: link, parent: world, transfrom: "Rz(q)" }    # <-
+)yaml", 6, 34, "unknown key 'transfrom' in a frame (expected one of: name, parent, transform)"},
+        {Diagnostic::unknown_key, "in a DH table", R"yaml(
 kingen: 1
 name: arm
-parameters:
-  len: 0.5
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  base: world    # <-
+  rows:
+    - { joint: q, frame: link }
+)yaml", 7, 3, "unknown key 'base' in 'dh'"},
+        {Diagnostic::unknown_key, "in a DH row", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  rows:
+    - { joint: q, frame: link, alfa: 0 }    # <-
+)yaml", 8, 32, "unknown key 'alfa' in a DH row"},
+        {Diagnostic::unknown_key, "in a point", R"yaml(
+kingen: 1
+name: arm
 joints:
   - { name: q, type: revolute }
 frames:
-  - { name: link, parent: world, transform: "Tz(1) Rot(len - 0.5, 0, 0, q)" }    # <-
-)yaml", 8, 52, "the axis of Rot is zero at the parameters' values");
-}
-
-// A block scalar's text starts on the line after its indicator.
-TEST_CASE("an error inside a YAML block scalar is located on its own line",
-          "[spec][errors]") {
-    expect_error(R"yaml(
+  - { name: link, parent: world, transform: "Rz(q)" }
+points:
+  - { name: tip, frame: link, pos: [0, 0, 1] }    # <-
+)yaml", 8, 31, "unknown key 'pos' in a point (expected one of: name, frame, at)"},
+        }},
+        {"repeated keys in one mapping", {
+        {Diagnostic::duplicate_key, "top level", R"yaml(
+kingen: 1
+name: arm
+name: arm2    # <-
+joints: []
+)yaml", 3, 1, "duplicate key 'name' in the spec"},
+        {Diagnostic::duplicate_key, "in a joint", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute, name: r }    # <-
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+)yaml", 4, 32, "duplicate key 'name' in a joint"},
+        }},
+        {"structural mistakes in parameters, joints, frames and points", {
+        {Diagnostic::not_a_boolean, "'fixed' that is not true or false", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  a: { value: 1, fixed: yes }    # <-
+joints: []
+)yaml", 4, 25, "'fixed' of parameter 'a' must be true or false"},
+        {Diagnostic::missing_key, "a joint without a type", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q }    # <-
+)yaml", 4, 5, "joint 'q' needs 'type'"},
+        {Diagnostic::unknown_joint_type, "an unknown joint type", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: rotary }    # <-
+)yaml", 4, 22, "joint type must be 'revolute' or 'prismatic', not 'rotary'"},
+        {Diagnostic::limits_not_a_pair, "limits that are not a pair", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute, limits: [1] }    # <-
+)yaml", 4, 40, "'limits' of joint 'q' must be a list [lower, upper]"},
+        {Diagnostic::missing_key, "a frame without a parent", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: link, transform: "Tz(1)" }    # <-
+)yaml", 5, 5, "frame 'link' needs 'parent'"},
+        {Diagnostic::missing_key, "a point without 'at'", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: link, parent: world }
+points:
+  - { name: tip, frame: link }    # <-
+)yaml", 7, 5, "point 'tip' needs 'at'"},
+        {Diagnostic::at_not_a_triple, "'at' with two coordinates", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: link, parent: world }
+points:
+  - { name: tip, frame: link, at: [0, 1] }    # <-
+)yaml", 7, 35, "'at' of point 'tip' must be a list [x, y, z]"},
+        }},
+        {"duplicate names", {
+        {Diagnostic::duplicate_name, "two joints", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+  - { name: q, type: revolute }    # <-
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+)yaml", 5, 13, "duplicate parameter or joint name 'q' (already declared at line 4)"},
+        {Diagnostic::duplicate_name, "a joint named like a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  q: 1.0
+joints:
+  - { name: q, type: revolute }    # <-
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+)yaml", 6, 13, "duplicate parameter or joint name 'q' (already declared at line 4)"},
+        {Diagnostic::duplicate_name, "two frames", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+  - { name: link, parent: world }    # <-
+)yaml", 7, 13, "duplicate frame name 'link' (already declared at line 6)"},
+        {Diagnostic::duplicate_name, "a frame named like a DH row's frame", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  rows:
+    - { joint: q, frame: link }
+frames:
+  - { name: link, parent: world }    # <-
+)yaml", 10, 13, "duplicate frame name 'link' (already declared at line 8)"},
+        {Diagnostic::duplicate_name, "two points", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: link, parent: world }
+points:
+  - { name: tip, frame: link, at: [0, 0, 1] }
+  - { name: tip, frame: link, at: [0, 0, 2] }    # <-
+)yaml", 8, 13, "duplicate point name 'tip' (already declared at line 7)"},
+        }},
+        {"the frame tree: unknown parents and cycles", {
+        {Diagnostic::unknown_parent, "an unknown parent", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: base, transform: "Rz(q)" }    # <-
+)yaml", 6, 27, "unknown parent frame 'base' of frame 'link'"},
+        {Diagnostic::unknown_parent, "an unknown DH parent", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  parent: base    # <-
+  rows:
+    - { joint: q, frame: link }
+)yaml", 7, 11, "unknown parent frame 'base' of frame 'link'"},
+        {Diagnostic::parent_cycle, "a -> b -> a", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: a, parent: b }    # <-
+  - { name: b, parent: a }
+)yaml", 5, 24, "frame 'a' is on a cycle of parents and never reaches 'world'"},
+        {Diagnostic::parent_cycle, "a frame that is its own parent", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: base, parent: world }
+  - { name: a, parent: a }    # <-
+)yaml", 6, 24, "frame 'a' is on a cycle of parents"},
+        }},
+        {"transform texts and expressions", transform_cases()},
+        {"expressions outside transforms", {
+        {Diagnostic::undefined_symbol, "a parameter defined by an unknown name", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  a: 2 * b    # <-
+joints: []
+)yaml", 4, 10, "undefined symbol 'b'"},
+        {Diagnostic::undefined_symbol, "a parameter defined by another parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  a: 1
+  b: 2 * a    # <-
+joints: []
+)yaml", 5, 10, "undefined symbol 'a'"},
+        {Diagnostic::function_as_value, "a function name used as a value", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  a: sin    # <-
+joints: []
+)yaml", 4, 6, "'sin' is a function; write sin(x)"},
+        {Diagnostic::undefined_symbol, "a limit naming a joint", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute, limits: [0, q] }    # <-
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+)yaml", 4, 44, "undefined symbol 'q'"},
+        {Diagnostic::undefined_symbol, "a point coordinate naming an unknown symbol", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: link, parent: world }
+points:
+  - { name: tip, frame: link, at: [0, 0, "2 * len"] }    # <-
+)yaml", 7, 47, "undefined symbol 'len'"},
+        // A block scalar's text starts on the line after its indicator.
+        {Diagnostic::undefined_symbol, "in a YAML block scalar, on its own line", R"yaml(
 kingen: 1
 name: arm
 joints:
@@ -737,7 +663,381 @@ frames:
     transform: >-
       Rz(q)
       Tz(len2)
-)yaml", 10, 10, "undefined symbol 'len2'");
+)yaml", 10, 10, "undefined symbol 'len2'"},
+        }},
+        // Every expression is a finite real number at the parameters' defaults; otherwise `check` stops it there.
+        {"values at the parameters' defaults", {
+        {Diagnostic::not_real, "Tx(sqrt(k - 2)) with k: 1", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  k: 1
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Tx(sqrt(k - 2))" }    # <-
+)yaml", 8, 55, "'sqrt(k - 2)' is I at the parameters' defaults, not a real number"},
+        {Diagnostic::divides_by_zero, "Tx(1/l1) with l1: 0 fixed", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  l1: { value: 0, fixed: true }
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Tx(1/l1)" }    # <-
+)yaml", 8, 55, "'1/l1' divides by zero at the parameters' defaults"},
+        {Diagnostic::not_real, "a complex parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  a: sqrt(-1)    # <-
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Tz(a)" }
+)yaml", 4, 6, "'sqrt(-1)' is I at the parameters' defaults, not a real number"},
+        {Diagnostic::divides_by_zero, "a parameter 1/0", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  a: 1/0    # <-
+joints: []
+)yaml", 4, 6, "'1/0' divides by zero at the parameters' defaults"},
+        {Diagnostic::too_large, "a parameter beyond double", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  a: 1e400    # <-
+joints: []
+)yaml", 4, 6, "'1e400' is 1.0E400 at the parameters' defaults, too large for a double"},
+        {Diagnostic::not_real, "a complex coefficient of a joint", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  k: 1
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Tz(1) Rz(q*sqrt(k - 2))" }    # <-
+)yaml", 8, 55, "'q*sqrt(k - 2)' is I*q at the parameters' defaults, not a real number"},
+        {Diagnostic::divides_by_zero, "next to a joint, after leading blanks", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  k: 1
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(  q + 1/(k - 1))" }    # <-
+)yaml", 8, 51, "'q + 1/(k - 1)' divides by zero at the parameters' defaults"},
+        {Diagnostic::not_real, "a joint limit", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  k: 1
+joints:
+  - { name: q, type: revolute, limits: [0, sqrt(k - 2)] }    # <-
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+)yaml", 6, 44, "'sqrt(k - 2)' is I at the parameters' defaults, not a real number"},
+        {Diagnostic::divides_by_zero, "a point coordinate", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  k: 1
+joints: []
+frames:
+  - { name: link, parent: world }
+points:
+  - { name: tip, frame: link, at: [0, 0, "1/(k - 1)"] }    # <-
+)yaml", 9, 43, "'1/(k - 1)' divides by zero at the parameters' defaults"},
+        {Diagnostic::divides_by_zero, "a DH value", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  a1: 0
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  rows:
+    - { joint: q, a: 1/a1 }    # <-
+)yaml", 10, 22, "'1/a1' divides by zero at the parameters' defaults"},
+        }},
+        {"joint usage: declared, kind and affinity", {
+        {Diagnostic::unused_joint, "a joint declared but unused", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+  - { name: r, type: revolute }    # <-
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+)yaml", 5, 13, "joint 'r' is declared but never used"},
+        {Diagnostic::joint_against_type, "a revolute joint in a translation", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Tx(q)" }    # <-
+)yaml", 6, 52, "revolute joint 'q' is used in a translation of frame 'link'"},
+        {Diagnostic::joint_against_type, "a prismatic joint in a rotation", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: d, type: prismatic }
+frames:
+  - { name: link, parent: world, transform: "Tz(d) Rx(d)" }    # <-
+)yaml", 6, 52, "prismatic joint 'd' is used in a rotation of frame 'link'"},
+        {Diagnostic::nonaffine_joint, "sin(q)", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Tz(1) Rz(sin(q))" }    # <-
+)yaml", 6, 52, "joint 'q' enters non-affinely in frame 'link' (as sin(q)); a joint may only appear as k*q + c"},
+        {Diagnostic::nonaffine_joint, "q^2", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q^2)" }    # <-
+)yaml", 6, 46, "joint 'q' enters non-affinely in frame 'link' (as q^2)"},
+        {Diagnostic::nonaffine_joint, "q1*q2", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q1, type: revolute }
+  - { name: q2, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q2) Rz(q1*q2)" }    # <-
+)yaml", 7, 53, "joint 'q1' enters non-affinely in frame 'link' (as "},  // GiNaC may print q2*q1
+        {Diagnostic::nonaffine_joint, "1/q, which divides by zero only at q = 0", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Rz(1/q)" }    # <-
+)yaml", 6, 52, "joint 'q' enters non-affinely in frame 'link' (as q^(-1))"},
+        {Diagnostic::joint_in_axis, "a joint in a rotation axis", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Rot(1, q, 0, 1)" }    # <-
+)yaml", 6, 52, "joint 'q' may not appear in a rotation axis"},
+        {Diagnostic::point_on_joint, "a joint in a point coordinate", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+points:
+  - { name: tip, frame: link, at: [0, q, 0] }    # <-
+)yaml", 8, 39, "a point's coordinates may not depend on joint 'q'; move the point with a frame instead"},
+        {Diagnostic::point_in_unknown_frame, "a point in an unknown frame", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: link, parent: world }
+points:
+  - { name: tip, frame: hand, at: [0, 0, 1] }    # <-
+)yaml", 7, 25, "point 'tip' is in unknown frame 'hand'"},
+        }},
+        {"names that are not valid C++ identifiers", name_cases()},
+        {"reserved names", {
+        {Diagnostic::world_frame_name, "'world' as a frame", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: world, parent: world }    # <-
+)yaml", 5, 13, "'world' is the implicit root frame; choose another name"},
+        {Diagnostic::world_frame_name, "'world' as a DH frame", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  rows:
+    - { joint: q, frame: world }    # <-
+)yaml", 8, 26, "'world' is the implicit root frame"},
+        {Diagnostic::reserved_name, "'pi' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  pi: 3.14    # <-
+joints: []
+)yaml", 4, 3, "parameter 'pi' is a reserved name in expressions"},
+        {Diagnostic::reserved_name, "'sin' as a joint", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: sin, type: revolute }    # <-
+)yaml", 4, 13, "joint 'sin' is a reserved name in expressions"},
+        {Diagnostic::reserved_name, "'deg' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  deg: 1    # <-
+joints: []
+)yaml", 4, 3, "parameter 'deg' is a reserved name in expressions"},
+        }},
+        {"DH tables", {
+        {Diagnostic::unknown_convention, "an unknown convention", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: craig    # <-
+  rows:
+    - { joint: q, frame: link }
+)yaml", 6, 15, "DH convention must be 'standard' or 'modified', not 'craig'"},
+        {Diagnostic::missing_key, "no rows", R"yaml(
+kingen: 1
+name: arm
+joints: []
+dh:
+  convention: standard    # <- the table's mapping starts here
+)yaml", 5, 3, "'dh' needs 'rows'"},
+        {Diagnostic::undeclared_joint, "a joint that is not declared", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  rows:
+    - { joint: q9, frame: link }    # <-
+)yaml", 8, 16, "joint 'q9' is not declared in 'joints'"},
+        {Diagnostic::driven_row_value, "'theta' in a revolute row", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  rows:
+    - { joint: q, frame: link, theta: 0.1 }    # <-
+)yaml", 8, 39, "a revolute row's theta is its joint plus 'offset'; remove 'theta'"},
+        {Diagnostic::driven_row_value, "'d' in a prismatic row", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: s, type: prismatic }
+dh:
+  convention: modified
+  rows:
+    - { joint: s, frame: link, d: 0.1 }    # <-
+)yaml", 8, 35, "a prismatic row's d is its joint plus 'offset'; remove 'd'"},
+        {Diagnostic::row_key_needs_joint, "'offset' without a joint", R"yaml(
+kingen: 1
+name: arm
+joints: []
+dh:
+  convention: standard
+  rows:
+    - { frame: link, offset: 0.1 }    # <-
+)yaml", 7, 30, "'offset' needs a 'joint' in the same row"},
+        {Diagnostic::row_key_needs_joint, "'type' without a joint", R"yaml(
+kingen: 1
+name: arm
+joints: []
+dh:
+  convention: standard
+  rows:
+    - { frame: link, type: revolute }    # <-
+)yaml", 7, 28, "'type' needs a 'joint' in the same row"},
+        {Diagnostic::contradicting_row_type, "a row type contradicting the joint", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  rows:
+    - { joint: q, type: prismatic, frame: link }    # <-
+)yaml", 8, 25, "row type 'prismatic' contradicts joint 'q', declared revolute"},
+        {Diagnostic::tool_with_parent, "a tool with a parent", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  rows:
+    - { joint: q, frame: link }
+  tool: { name: flange, parent: link, transform: "Tz(0.1)" }    # <-
+)yaml", 9, 33, "the DH tool's parent is the last row's frame; remove 'parent'"},
+        {Diagnostic::undefined_symbol, "an undefined symbol in a row", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+dh:
+  convention: standard
+  rows:
+    - { joint: q, frame: link, a: "2 * l1" }    # <-
+)yaml", 8, 40, "undefined symbol 'l1'"},
+        }},
+        {"joint limits", {
+        {Diagnostic::reversed_limits, "lower > upper", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute, limits: [1, -1] }    # <-
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+)yaml", 4, 41, "the lower limit of joint 'q' exceeds its upper limit"},
+        {Diagnostic::reversed_limits, "lower > upper through a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  stroke: 0.5
+joints:
+  - { name: s, type: prismatic, limits: [stroke, 0.2] }    # <-
+frames:
+  - { name: link, parent: world, transform: "Tz(s)" }
+)yaml", 6, 42, "the lower limit of joint 's' exceeds its upper limit"},
+        }},
+        {"outputs", output_cases()},
+        {"loops and independent joints", loop_cases()},
+        {"warnings of kingen check", warning_cases()},
+    };
+    return groups;
+}
+
+}  // namespace
+
+TEST_CASE("every case of the corpus fails with its diagnostic, message and line:column", "[spec][errors]") {
+    for (const Group& g : corpus())
+        DYNAMIC_SECTION(g.title) {
+            for (const Case& c : g.cases)
+                DYNAMIC_SECTION(c.what) { expect(c); }
+        }
+}
+
+TEST_CASE("every diagnostic of kingen/diagnostics.hpp has a case in the corpus", "[spec][errors][registry]") {
+    std::set<Diagnostic> covered;
+    for (const Group& g : corpus())
+        for (const Case& c : g.cases) covered.insert(c.id);
+    REQUIRE(!all_diagnostics().empty());
+    for (std::size_t i = 0; i < all_diagnostics().size(); ++i) {
+        const DiagnosticInfo& d = all_diagnostics()[i];
+        INFO("diagnostic '" << d.name << "': \"" << d.message << "\"");
+        CHECK(static_cast<std::size_t>(d.id) == i);  // info() finds it
+        CHECK(covered.count(d.id) == 1);
+    }
 }
 
 TEST_CASE("every spec in specs/ builds", "[spec][valid]") {

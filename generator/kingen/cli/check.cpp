@@ -2,7 +2,9 @@
 
 #include "kingen/derive/evaluate.hpp"
 #include "kingen/derive/kernel.hpp"
+#include "kingen/diagnostics.hpp"
 #include "kingen/model/build.hpp"
+#include "kingen/spec/load.hpp"
 
 #include <kingen/rt/singularity.hpp>
 
@@ -17,7 +19,8 @@ namespace kingen::cli {
 namespace {
 
 // Mobility dof − rank Φ_q at a seeded pseudo-random (hence regular) configuration; the rank there is the generic one.
-void mobility(const model::Model& m, std::ostream& out) {
+// Warnings about the choice of independent joints point at the first of them in the spec.
+void mobility(const spec::Spec& s, const model::Model& m, std::ostream& out) {
     GiNaC::exmap at;
     for (const model::Parameter& p : m.parameters) at[p.symbol] = p.value;
     for (int j = 0; j < m.dof(); ++j) at[m.joints[j].symbol] = 0.3 + 0.7 * std::sin(1.0 + 2.3 * j);
@@ -29,20 +32,21 @@ void mobility(const model::Model& m, std::ostream& out) {
     out << fmt::format("loops: {} with {} constraints; mobility {} (dof {} - rank {} of Phi_q)\n", m.loops.size(), rows,
                        m.dof() - rank, m.dof(), rank);
     if (m.independent.empty()) return;
+    const Location& independent = s.independent.front().where;
     Eigen::MatrixXd dependent(rows, m.dof() - static_cast<int>(m.independent.size()));
     for (int j = 0, c = 0; j < m.dof(); ++j)
         if (std::find(m.independent.begin(), m.independent.end(), j) == m.independent.end()) dependent.col(c++) = J.col(j);
     if (dependent.cols() != rows)
-        out << fmt::format("warning: {} independent joints leave {} dependent ones for {} constraints; no square partition\n",
-                           m.independent.size(), dependent.cols(), rows);
+        warn(independent, Diagnostic::no_square_partition, m.independent.size(), dependent.cols(), rows);
     else if (rt::rank(dependent) < rows)
-        out << "warning: the independent joints make Phi_q of the dependent ones singular at a regular configuration\n";
+        warn(independent, Diagnostic::singular_partition);
 }
 
 }  // namespace
 
 int check(const std::string& spec, std::ostream& out) {
-    const model::Model m = model::load(spec);
+    const spec::Spec text = spec::load(spec);
+    const model::Model m = model::build(text);
     int leaves = 0;
     for (int f = 1; f < static_cast<int>(m.frames.size()); ++f) leaves += m.is_leaf(f);
     out << fmt::format("{}: ok\n", spec);
@@ -55,7 +59,7 @@ int check(const std::string& spec, std::ostream& out) {
     out << fmt::format("frames: {} besides world ({} leaf)\n", m.frames.size() - 1, leaves);
     out << fmt::format("points: {}\n", m.points.size());
     out << fmt::format("parameters: {}\n", m.parameters.size());
-    if (!m.loops.empty()) mobility(m, out);
+    if (!m.loops.empty()) mobility(text, m, out);
     return 0;
 }
 

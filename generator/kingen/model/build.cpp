@@ -1,5 +1,6 @@
 #include "kingen/model/build.hpp"
 
+#include "kingen/diagnostics.hpp"
 #include "kingen/model/affine.hpp"
 #include "kingen/model/expression.hpp"
 #include "kingen/model/names.hpp"
@@ -10,16 +11,25 @@
 #include <algorithm>
 #include <map>
 #include <set>
-#include <sstream>
 
 namespace kingen::model {
 namespace {
 
-std::string text(const GiNaC::ex& e) {
-    std::ostringstream out;
-    out << e;
-    return out.str();
-}
+// One kind of names, each declared once: a second declaration points back at the first.
+class Declared {
+public:
+    explicit Declared(const char* kind) : kind_(kind) {}
+
+    void add(const spec::Text& name) {
+        const auto [first, fresh] = lines_.emplace(name.value, name.where.line);
+        if (!fresh) throw Error(name.where, Diagnostic::duplicate_name, kind_, name.value, first->second);
+    }
+    bool contains(const std::string& name) const { return lines_.count(name) > 0; }
+
+private:
+    const char* kind_;
+    std::map<std::string, int> lines_;  // name -> line of its declaration
+};
 
 // A frame before its parent is resolved.
 struct PendingFrame {
@@ -64,38 +74,36 @@ public:
     }
 
 private:
-    std::string checked_name(const spec::Text& name, const std::string& what) const {
+    std::string checked_name(const spec::Text& name, const char* what) const {
         if (!is_valid_name(name.value))
-            throw Error(name.where, what + " '" + name.value + "' is not a valid C++ identifier" +
-                                        (is_cpp_keyword(name.value) ? " (it is a C++ keyword)" : ""));
+            throw Error(name.where, is_cpp_keyword(name.value) ? Diagnostic::keyword_identifier : Diagnostic::invalid_identifier,
+                        what, name.value);
         return name.value;
     }
 
     // Parameters and joints share one namespace: both are names inside expressions.
-    void declare_symbol(const spec::Text& name, const std::string& what) {
+    void declare_symbol(const spec::Text& name, const char* what) {
         checked_name(name, what);
-        if (is_expression_builtin(name.value))
-            throw Error(name.where, what + " '" + name.value + "' is a reserved name in expressions");
-        if (!symbols_.emplace(name.value, name.where).second)
-            throw Error(name.where, "duplicate name '" + name.value + "' (already declared at line " +
-                                        std::to_string(symbols_.at(name.value).line) + ")");
+        if (is_expression_builtin(name.value)) throw Error(name.where, Diagnostic::reserved_name, what, name.value);
+        symbols_.add(name);
     }
+
+    // Reads the parameters and joints declared so far; each expression must be a finite real number with the
+    // parameters at their defaults.
+    ExpressionParser expressions() const { return ExpressionParser(table_, defaults()); }
 
     void parameters() {
         const ExpressionParser constants({});
         for (const spec::Parameter& p : spec_.parameters) {
             declare_symbol(p.name, "parameter");
             Parameter param{p.name.value, GiNaC::symbol(p.name.value, tex_name(p.name.value)), constants.parse(p.value), p.fixed};
-            const GiNaC::ex number = param.value.evalf();
-            if (!GiNaC::is_a<GiNaC::numeric>(number) || !number.info(GiNaC::info_flags::real))
-                throw Error(p.value.where, "the value of parameter '" + p.name.value + "' must be a real constant");
             table_[param.name] = param.symbol;
             model_.parameters.push_back(param);
         }
     }
 
     void joints() {
-        const ExpressionParser with_parameters(table_);
+        const ExpressionParser with_parameters = expressions();
         for (const spec::Joint& j : spec_.joints) {
             declare_symbol(j.name, "joint");
             Joint joint;
@@ -104,11 +112,11 @@ private:
             joint.velocity = GiNaC::symbol(joint.name + "_dot", "\\dot{" + tex_name(joint.name) + "}");
             if (j.type.value == "revolute") joint.type = Joint::Type::revolute;
             else if (j.type.value == "prismatic") joint.type = Joint::Type::prismatic;
-            else throw Error(j.type.where, "joint type must be 'revolute' or 'prismatic', not '" + j.type.value + "'");
+            else throw Error(j.type.where, Diagnostic::unknown_joint_type, j.type.value);
             if (j.lower) {
                 joint.limits = {with_parameters.parse(*j.lower), with_parameters.parse(*j.upper)};
-                if ((joint.limits->first - joint.limits->second).evalf().subs(defaults()) > 0)
-                    throw Error(j.lower->where, "the lower limit of joint '" + joint.name + "' exceeds its upper limit");
+                if (with_parameters.at_defaults(joint.limits->first - joint.limits->second).evalf() > 0)
+                    throw Error(j.lower->where, Diagnostic::reversed_limits, joint.name);
             }
             model_.joints.push_back(joint);
         }
@@ -124,7 +132,7 @@ private:
     const Joint* joint_named(const spec::Text& name) const {
         for (const Joint& j : model_.joints)
             if (j.name == name.value) return &j;
-        throw Error(name.where, "joint '" + name.value + "' is not declared in 'joints'");
+        throw Error(name.where, Diagnostic::undeclared_joint, name.value);
     }
 
     // A DH row's value, or `fallback` where the row leaves it out.
@@ -133,7 +141,7 @@ private:
     }
 
     void dh_table(const spec::DhTable& t, std::vector<PendingFrame>& out) const {
-        const ExpressionParser parser(table_);
+        const ExpressionParser parser = expressions();
         spec::Text parent = t.parent;
         for (std::size_t i = 0; i < t.rows.size(); ++i) {
             const spec::DhRow& r = t.rows[i];
@@ -145,18 +153,17 @@ private:
             if (r.joint) {
                 const Joint* j = joint_named(*r.joint);
                 const bool prismatic = j->type == Joint::Type::prismatic;
-                if (r.type && r.type->value != (prismatic ? "prismatic" : "revolute"))
-                    throw Error(r.type->where, "row type '" + r.type->value + "' contradicts joint '" + j->name +
-                                                   "', declared " + (prismatic ? "prismatic" : "revolute"));
-                const std::optional<spec::Text>& driven = prismatic ? r.d : r.theta;
-                if (driven)
-                    throw Error(driven->where, std::string("a ") + (prismatic ? "prismatic row's d" : "revolute row's theta") +
-                                                   " is its joint plus 'offset'; remove '" + (prismatic ? "d" : "theta") + "'");
+                const char* const type = prismatic ? "prismatic" : "revolute";
+                if (r.type && r.type->value != type)
+                    throw Error(r.type->where, Diagnostic::contradicting_row_type, r.type->value, j->name, type);
+                const char* const key = prismatic ? "d" : "theta";
+                if (const std::optional<spec::Text>& driven = prismatic ? r.d : r.theta)
+                    throw Error(driven->where, Diagnostic::driven_row_value, type, key);
                 (prismatic ? d : theta) = j->symbol + value(r.offset, parser);
             } else if (r.offset) {
-                throw Error(r.offset->where, "'offset' needs a 'joint' in the same row");
+                throw Error(r.offset->where, Diagnostic::row_key_needs_joint, "offset");
             } else if (r.type) {
-                throw Error(r.type->where, "'type' needs a 'joint' in the same row");
+                throw Error(r.type->where, Diagnostic::row_key_needs_joint, "type");
             }
             const GiNaC::ex a = value(r.a, parser), alpha = value(r.alpha, parser);
             f.motions = t.convention.value == "standard" ? dh(theta, d, a, alpha, r.where) : mdh(alpha, a, theta, d, r.where);
@@ -172,22 +179,20 @@ private:
     void frames() {
         std::vector<PendingFrame> pending;
         for (const spec::DhTable& t : spec_.dh) dh_table(t, pending);
-        const ExpressionParser parser(table_);
+        const ExpressionParser parser = expressions();
         for (const spec::Frame& f : spec_.frames) {
-            if (f.parent.value.empty()) throw Error(f.where, "frame '" + f.name.value + "' needs 'parent'");
+            if (f.parent.value.empty()) throw Error(f.where, Diagnostic::missing_key, "frame '" + f.name.value + "'", "parent");
             pending.push_back({f.name, f.parent, parse_transform(f.transform, parser), f.where});
         }
-        std::map<std::string, Location> declared;
+        Declared declared("frame");
         for (const PendingFrame& f : pending) {
             checked_name(f.name, "frame name");
-            if (f.name.value == "world") throw Error(f.name.where, "'world' is the implicit root frame; choose another name");
-            if (!declared.emplace(f.name.value, f.name.where).second)
-                throw Error(f.name.where, "duplicate frame name '" + f.name.value + "' (already declared at line " +
-                                              std::to_string(declared.at(f.name.value).line) + ")");
+            if (f.name.value == "world") throw Error(f.name.where, Diagnostic::world_frame_name);
+            declared.add(f.name);
         }
         for (const PendingFrame& f : pending)
-            if (f.parent.value != "world" && !declared.count(f.parent.value))
-                throw Error(f.parent.where, "unknown parent frame '" + f.parent.value + "' of frame '" + f.name.value + "'");
+            if (f.parent.value != "world" && !declared.contains(f.parent.value))
+                throw Error(f.parent.where, Diagnostic::unknown_parent, f.parent.value, f.name.value);
 
         // Parents before children, otherwise in declaration order; what cannot be placed lies on a cycle.
         model_.frames.push_back({"world", -1, {}, {spec_.file, 0, 0}});
@@ -203,27 +208,21 @@ private:
         }
         for (std::size_t i = 0; i < pending.size(); ++i)
             if (!placed[i])
-                throw Error(pending[i].parent.where, "frame '" + pending[i].name.value +
-                                                         "' is on a cycle of parents and never reaches 'world'");
+                throw Error(pending[i].parent.where, Diagnostic::parent_cycle, pending[i].name.value);
     }
 
     void points() {
-        std::map<std::string, Location> declared;
-        const ExpressionParser parser(table_);
+        Declared declared("point");
+        const ExpressionParser parser = expressions();
         for (const spec::Point& p : spec_.points) {
             checked_name(p.name, "point name");
-            if (!declared.emplace(p.name.value, p.name.where).second)
-                throw Error(p.name.where, "duplicate point name '" + p.name.value + "' (already declared at line " +
-                                              std::to_string(declared.at(p.name.value).line) + ")");
+            declared.add(p.name);
             Point point{p.name.value, model_.frame_index(p.frame.value), {}};
-            if (point.frame < 0)
-                throw Error(p.frame.where, "point '" + p.name.value + "' is in unknown frame '" + p.frame.value + "'");
+            if (point.frame < 0) throw Error(p.frame.where, Diagnostic::point_in_unknown_frame, p.name.value, p.frame.value);
             for (int k = 0; k < 3; ++k) {
                 point.at[k] = parser.parse(p.at[k]);
                 for (const Joint& j : model_.joints)
-                    if (point.at[k].has(j.symbol))
-                        throw Error(p.at[k].where, "a point's coordinates may not depend on joint '" + j.name +
-                                                       "'; move the point with a frame instead");
+                    if (point.at[k].has(j.symbol)) throw Error(p.at[k].where, Diagnostic::point_on_joint, j.name);
             }
             model_.points.push_back(point);
         }
@@ -241,23 +240,22 @@ private:
         for (const spec::Output& o : *spec_.outputs) {
             if (o.orientation) {
                 const int frame = model_.frame_index(o.orientation->value);
-                if (frame <= 0)
-                    throw Error(o.orientation->where, "orientation of unknown or fixed frame '" + o.orientation->value + "'");
+                if (frame <= 0) throw Error(o.orientation->where, Diagnostic::orientation_of_unknown_frame, o.orientation->value);
                 if (!is_orientation(o.as->value)) {
                     std::string list;
                     for (const std::string& n : orientation_names()) list += (list.empty() ? "" : ", ") + n;
-                    throw Error(o.as->where, "unknown orientation '" + o.as->value + "' (expected one of: " + list + ")");
+                    throw Error(o.as->where, Diagnostic::unknown_orientation, o.as->value, list);
                 }
                 model_.orientations.push_back({frame, o.as->value});
                 continue;
             }
             const spec::Text& name = *o.jacobian;
-            if (model_.dof() == 0) throw Error(name.where, "a Jacobian needs joints; this chain has none");
-            if (name.value == "world") throw Error(name.where, "the Jacobian of 'world' is zero; name a moving frame");
+            if (model_.dof() == 0) throw Error(name.where, Diagnostic::jacobian_without_joints);
+            if (name.value == "world") throw Error(name.where, Diagnostic::jacobian_of_world);
             if (model_.frame_index(name.value) > 0 && model_.point_index(name.value) >= 0)
-                throw Error(name.where, "'" + name.value + "' names both a frame and a point; rename one");
+                throw Error(name.where, Diagnostic::frame_and_point, name.value);
             const std::optional<Target> target = model_.find_target(name.value);
-            if (!target) throw Error(name.where, "Jacobian of unknown frame or point '" + name.value + "'");
+            if (!target) throw Error(name.where, Diagnostic::jacobian_of_unknown, name.value);
             model_.jacobians.push_back(*target);
         }
     }
@@ -265,59 +263,45 @@ private:
     Target endpoint(const spec::Text& name, bool point, const std::string& loop) const {
         if (point) {
             const int p = model_.point_index(name.value);
-            if (p < 0) throw Error(name.where, "loop '" + loop + "' names unknown point '" + name.value + "'");
+            if (p < 0) throw Error(name.where, Diagnostic::loop_unknown_end, loop, "point", name.value);
             return {Target::Kind::point, p};
         }
         const int f = model_.frame_index(name.value);
-        if (f < 0) throw Error(name.where, "loop '" + loop + "' names unknown frame '" + name.value + "'");
+        if (f < 0) throw Error(name.where, Diagnostic::loop_unknown_end, loop, "frame", name.value);
         return {Target::Kind::frame, f};
     }
 
     void loops() {
         static const char* const names[] = {"x", "y", "z", "rx", "ry", "rz"};
-        std::set<std::string> declared;
+        Declared declared("loop");
         for (const spec::Loop& l : spec_.loops) {
             checked_name(l.name, "loop name");
-            if (!declared.insert(l.name.value).second) throw Error(l.name.where, "duplicate loop name '" + l.name.value + "'");
+            declared.add(l.name);
             Loop loop{l.name.value, endpoint(l.frame ? *l.frame : *l.point, l.point.has_value(), l.name.value),
                       endpoint(l.to ? *l.to : *l.to_point, l.to_point.has_value(), l.name.value), 0, {}};
             if (l.to) loop.expressed_in = loop.b.index;
             for (const spec::Text& c : l.constrain) {
                 int k = 0;
                 while (k < 6 && c.value != names[k]) ++k;
-                if (k == 6) throw Error(c.where, "unknown component '" + c.value + "' (expected x, y, z, rx, ry or rz)");
-                if (k >= 3 && (!l.frame || !l.to))
-                    throw Error(c.where, "orientation components need a frame on both ends (frame: and to:)");
+                if (k == 6) throw Error(c.where, Diagnostic::unknown_component, c.value);
+                if (k >= 3 && (!l.frame || !l.to)) throw Error(c.where, Diagnostic::orientation_component_needs_frames);
                 if (std::find(loop.components.begin(), loop.components.end(), k) != loop.components.end())
-                    throw Error(c.where, "component '" + c.value + "' is constrained twice");
+                    throw Error(c.where, Diagnostic::component_twice, c.value);
                 loop.components.push_back(k);
             }
-            if (loop.components.empty()) throw Error(l.where, "loop '" + l.name.value + "' constrains nothing");
+            if (loop.components.empty()) throw Error(l.where, Diagnostic::loop_constrains_nothing, l.name.value);
             model_.loops.push_back(loop);
         }
         for (const spec::Text& name : spec_.independent) {
             int j = 0;
             while (j < model_.dof() && model_.joints[j].name != name.value) ++j;
-            if (j == model_.dof()) throw Error(name.where, "'independent' names unknown joint '" + name.value + "'");
+            if (j == model_.dof()) throw Error(name.where, Diagnostic::independent_unknown_joint, name.value);
             if (std::find(model_.independent.begin(), model_.independent.end(), j) != model_.independent.end())
-                throw Error(name.where, "joint '" + name.value + "' is listed twice in 'independent'");
+                throw Error(name.where, Diagnostic::independent_twice, name.value);
             model_.independent.push_back(j);
         }
         if (!spec_.independent.empty() && model_.loops.empty())
-            throw Error(spec_.independent.front().where, "'independent' needs 'loops': without them every joint is independent");
-    }
-
-    // A parameter-dependent axis was normalised symbolically; at the parameters' values it must exist.
-    bool finite_axis(const Vec3& axis) const {
-        try {
-            for (const GiNaC::ex& a : axis) {
-                const GiNaC::ex v = a.subs(defaults()).evalf();
-                if (!GiNaC::is_a<GiNaC::numeric>(v) || !v.info(GiNaC::info_flags::real)) return false;
-            }
-            return true;
-        } catch (const std::exception&) {  // GiNaC throws on 1/sqrt(0)
-            return false;
-        }
+            throw Error(spec_.independent.front().where, Diagnostic::independent_without_loops);
     }
 
     // Every joint drives at least one motion of its kind, and only affinely.
@@ -327,33 +311,28 @@ private:
             for (const Motion& m : f.motions) {
                 for (int k = 0; k < 3; ++k)
                     for (const Joint& j : model_.joints)
-                        if (m.axis[k].has(j.symbol))
-                            throw Error(m.where, "joint '" + j.name + "' may not appear in a rotation axis");
-                if (!finite_axis(m.axis))
-                    throw Error(m.where, "the axis of Rot is zero at the parameters' values in frame '" + f.name + "'");
+                        if (m.axis[k].has(j.symbol)) throw Error(m.where, Diagnostic::joint_in_axis, j.name);
                 const AffineForm form = affine_form(m.amount, model_.joints);
                 if (form.nonaffine_joint >= 0)
-                    throw Error(m.where, "joint '" + model_.joints[form.nonaffine_joint].name +
-                                             "' enters non-affinely in frame '" + f.name + "' (as " + text(m.amount) +
-                                             "); a joint may only appear as k*q + c");
+                    throw Error(m.where, Diagnostic::nonaffine_joint, model_.joints[form.nonaffine_joint].name, f.name,
+                                printed(m.amount));
                 for (const auto& [index, coefficient] : form.terms) {
                     const Joint& j = model_.joints[index];
                     const bool rotation = m.kind == Motion::Kind::rotation;
                     if (rotation != (j.type == Joint::Type::revolute))
-                        throw Error(m.where, std::string(rotation ? "prismatic" : "revolute") + " joint '" + j.name +
-                                                 "' is used in a " + (rotation ? "rotation" : "translation") +
-                                                 " of frame '" + f.name + "'");
+                        throw Error(m.where, Diagnostic::joint_against_type, rotation ? "prismatic" : "revolute", j.name,
+                                    rotation ? "rotation" : "translation", f.name);
                     used[index] = true;
                 }
             }
         for (std::size_t i = 0; i < used.size(); ++i)
             if (!used[i])
-                throw Error(spec_.joints[i].name.where, "joint '" + model_.joints[i].name + "' is declared but never used");
+                throw Error(spec_.joints[i].name.where, Diagnostic::unused_joint, model_.joints[i].name);
     }
 
     const spec::Spec& spec_;
     Model model_;
-    std::map<std::string, Location> symbols_;
+    Declared symbols_{"parameter or joint"};
     GiNaC::symtab table_;
 };
 

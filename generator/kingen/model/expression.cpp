@@ -1,7 +1,11 @@
 #include "kingen/model/expression.hpp"
 
+#include "kingen/diagnostics.hpp"
+
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 namespace kingen::model {
 namespace {
@@ -18,6 +22,12 @@ bool is_function(const std::string& name) {
     for (const char* f : functions)
         if (name == f) return true;
     return false;
+}
+
+std::string function_list() {
+    std::string list;
+    for (const char* f : functions) list += std::string(list.empty() ? "" : ", ") + f;
+    return list;
 }
 
 // GiNaC's default table knows every registered function; keep only the ones the spec format allows.
@@ -61,7 +71,32 @@ std::string exact_number(const std::string& token) {
 bool identifier_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
+// The numbers an expression affine in its symbols stands for: its coefficients and its constant term.
+// None when it is not affine.
+std::vector<GiNaC::ex> affine_numbers(const GiNaC::ex& e) {
+    GiNaC::exset symbols;
+    for (auto i = e.preorder_begin(); i != e.preorder_end(); ++i)
+        if (GiNaC::is_a<GiNaC::symbol>(*i)) symbols.insert(*i);
+    std::vector<GiNaC::ex> numbers;
+    GiNaC::exmap at_zero;
+    for (const GiNaC::ex& s : symbols) {
+        const GiNaC::ex k = e.diff(GiNaC::ex_to<GiNaC::symbol>(s));
+        for (const GiNaC::ex& t : symbols)
+            if (k.has(t)) return {};
+        numbers.push_back(k);
+        at_zero[s] = 0;
+    }
+    numbers.push_back(e.subs(at_zero));
+    return numbers;
+}
+
 }  // namespace
+
+std::string printed(const GiNaC::ex& e) {
+    std::ostringstream out;
+    out << e;
+    return out.str();
+}
 
 bool is_expression_builtin(const std::string& name) {
     // GiNaC's lexer reads these as literals whatever the symbol table says.
@@ -69,8 +104,25 @@ bool is_expression_builtin(const std::string& name) {
            is_function(name);
 }
 
-ExpressionParser::ExpressionParser(GiNaC::symtab symbols) : symbols_(std::move(symbols)) {
+ExpressionParser::ExpressionParser(GiNaC::symtab symbols, GiNaC::exmap defaults)
+    : symbols_(std::move(symbols)), defaults_(std::move(defaults)) {
     symbols_["pi"] = GiNaC::Pi;
+}
+
+// What is left free at the defaults are joints.
+void ExpressionParser::check_value(const GiNaC::ex& e, const std::string& text, const Location& where) const {
+    GiNaC::ex value;
+    try {
+        value = at_defaults(e).evalf();
+    } catch (const GiNaC::pole_error&) {
+        throw Error(where, Diagnostic::divides_by_zero, text);
+    }
+    for (const GiNaC::ex& n : affine_numbers(value)) {
+        if (!GiNaC::is_a<GiNaC::numeric>(n) || !n.info(GiNaC::info_flags::real))
+            throw Error(where, Diagnostic::not_real, text, printed(value));
+        if (!std::isfinite(GiNaC::ex_to<GiNaC::numeric>(n).to_double()))
+            throw Error(where, Diagnostic::too_large, text, printed(value));
+    }
 }
 
 GiNaC::ex ExpressionParser::parse(const std::string& text, const Location& where) const {
@@ -98,23 +150,30 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Location& where
         while (next < text.size() && std::isspace(static_cast<unsigned char>(text[next]))) ++next;
         const Location at = where.shifted(static_cast<int>(start));
         if (next < text.size() && text[next] == '(') {
-            if (!is_function(name))
-                throw Error(at, "unknown function '" + name + "' (allowed: sin, cos, sqrt, deg)");
+            if (!is_function(name)) throw Error(at, Diagnostic::unknown_function, name, function_list());
         } else if (is_function(name)) {
-            throw Error(at, "'" + name + "' is a function; write " + name + "(x)");
+            throw Error(at, Diagnostic::function_as_value, name);
         } else if (symbols_.count(name) == 0) {
-            throw Error(at, "undefined symbol '" + name + "'");
+            throw Error(at, Diagnostic::undefined_symbol, name);
         }
     }
-    if (!any) throw Error(where, "empty expression");
+    if (!any) throw Error(where, Diagnostic::empty_expression);
+    // The diagnostics below are about the whole expression: point at its first character.
+    static const char* const blanks = " \t\n\r\f\v";
+    const std::size_t first = text.find_first_not_of(blanks);
+    const std::string trimmed = text.substr(first, text.find_last_not_of(blanks) + 1 - first);
+    const Location start = where.shifted(static_cast<int>(first));
+    GiNaC::ex e;
     try {
         GiNaC::parser reader(symbols_, true, allowed_functions());
-        return reader(exact);
-    } catch (const GiNaC::parse_error& e) {
-        throw Error(where, "cannot parse expression '" + text + "': " + e.what());
-    } catch (const std::exception& e) {
-        throw Error(where, "cannot parse expression '" + text + "': " + e.what());
+        e = reader(exact);
+    } catch (const GiNaC::pole_error&) {  // a literal 1/0
+        throw Error(start, Diagnostic::divides_by_zero, trimmed);
+    } catch (const std::exception& error) {
+        throw Error(start, Diagnostic::cannot_parse, trimmed, error.what());
     }
+    check_value(e, trimmed, start);
+    return e;
 }
 
 }  // namespace kingen::model

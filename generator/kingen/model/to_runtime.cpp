@@ -1,15 +1,28 @@
 #include "kingen/model/to_runtime.hpp"
 
 #include "kingen/model/affine.hpp"
+#include "kingen/model/expression.hpp"
+
+#include <cmath>
 
 namespace kingen::model {
 namespace {
 
+// The builder checked every expression at the parameters' defaults; other values (eval --param) can still fail.
 double number(const GiNaC::ex& e, const GiNaC::exmap& parameters) {
-    const GiNaC::ex value = e.subs(parameters).evalf();
-    if (!GiNaC::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_real())
-        throw Error("a spec expression does not evaluate to a real number");
-    return GiNaC::ex_to<GiNaC::numeric>(value).to_double();
+    const auto fail = [&] {
+        return Error("with the given parameter values, the spec expression " + printed(e) + " is not a finite real number");
+    };
+    GiNaC::ex value;
+    try {
+        value = e.subs(parameters).evalf();
+    } catch (const GiNaC::pole_error&) {
+        throw fail();
+    }
+    if (!GiNaC::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_real()) throw fail();
+    const double number = GiNaC::ex_to<GiNaC::numeric>(value).to_double();
+    if (!std::isfinite(number)) throw fail();
+    return number;
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "kingen/model/transform.hpp"
 
+#include "kingen/diagnostics.hpp"
+
 #include <cctype>
 
 namespace kingen::model {
@@ -36,9 +38,9 @@ std::vector<Factor> split_factors(const spec::Text& text) {
         Factor f;
         f.where = at(i);
         while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_')) f.name += s[i++];
-        if (f.name.empty()) throw Error(at(i), std::string("expected an elementary transform name, found '") + s[i] + "'");
+        if (f.name.empty()) throw Error(at(i), Diagnostic::expected_transform_name, s[i]);
         while (i < s.size() && blank(s[i])) ++i;
-        if (i == s.size() || s[i] != '(') throw Error(at(i), "expected '(' after '" + f.name + "'");
+        if (i == s.size() || s[i] != '(') throw Error(at(i), Diagnostic::expected_parenthesis, f.name);
         std::size_t start = ++i;
         int depth = 0;
         for (; i < s.size(); ++i) {
@@ -50,7 +52,7 @@ std::vector<Factor> split_factors(const spec::Text& text) {
                 if (c == ')') break;
             } else if (c == ')') --depth;
         }
-        if (i == s.size()) throw Error(f.where, "missing ')' after the arguments of '" + f.name + "'");
+        if (i == s.size()) throw Error(f.where, Diagnostic::missing_parenthesis, f.name);
         ++i;
         factors.push_back(std::move(f));
     }
@@ -92,11 +94,9 @@ std::vector<Motion> parse_transform(const spec::Text& text, const ExpressionPars
         const std::string& n = f.name;
         const std::size_t expected = arity(n);
         if (expected == 0)
-            throw Error(f.where, "unknown elementary transform '" + n +
-                                     "' (expected Rx, Ry, Rz, Tx, Ty, Tz, T, Rot, RPY, DH or MDH)");
+            throw Error(f.where, Diagnostic::unknown_transform, n, "Rx, Ry, Rz, Tx, Ty, Tz, T, Rot, RPY, DH or MDH");
         if (f.arguments.size() != expected)
-            throw Error(f.where, n + " takes " + std::to_string(expected) + " argument" + (expected == 1 ? "" : "s") +
-                                     ", got " + std::to_string(f.arguments.size()));
+            throw Error(f.where, Diagnostic::wrong_arity, n, expected, expected == 1 ? "" : "s", f.arguments.size());
         std::vector<GiNaC::ex> x;
         for (const Argument& a : f.arguments) x.push_back(expressions.parse(a.text, a.where));
 
@@ -113,7 +113,7 @@ std::vector<Motion> parse_transform(const spec::Text& text, const ExpressionPars
             append(mdh(x[0], x[1], x[2], x[3], f.where));
         } else {  // Rot(ax, ay, az, angle): normalise the axis exactly
             const GiNaC::ex norm2 = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).expand();
-            if (norm2.is_zero()) throw Error(f.where, "the axis of Rot must not be zero");
+            if (expressions.at_defaults(norm2).is_zero()) throw Error(f.where, Diagnostic::zero_rot_axis);
             const GiNaC::ex scale = norm2.is_equal(1) ? GiNaC::ex(1) : 1 / GiNaC::sqrt(norm2);
             motions.push_back({Motion::Kind::rotation, {x[0] * scale, x[1] * scale, x[2] * scale}, x[3], f.where});
         }

@@ -1,5 +1,7 @@
 #include "kingen/spec/load.hpp"
 
+#include "kingen/diagnostics.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -9,6 +11,9 @@
 
 namespace kingen::spec {
 namespace {
+
+// The value of `kingen:` this reader understands.
+const char* const format_version = "1";
 
 // Walks the YAML tree; every diagnostic it raises points at the offending node.
 class Reader {
@@ -24,14 +29,15 @@ public:
         return {file_, mark.line + 1, mark.column + 1};
     }
 
-    [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
-        throw Error(at(node), message);
+    template <typename... Args>
+    [[noreturn]] void fail(const YAML::Node& node, Diagnostic d, const Args&... args) const {
+        throw Error(at(node), d, args...);
     }
 
     // A scalar's text and where its first character is (inside the quotes, for quoted scalars). Block and
     // multi-line or escaped scalars differ from their source text: their location stays at the scalar's start.
     Text text(const YAML::Node& node, const std::string& what) const {
-        if (!node.IsScalar()) fail(node, what + " must be a single value");
+        if (!node.IsScalar()) fail(node, Diagnostic::not_a_value, what);
         Location where = at(node);
         where.verbatim = false;
         if (where.line >= 1 && where.line <= static_cast<int>(lines_.size())) {
@@ -70,11 +76,11 @@ public:
     }
 
     void require_map(const YAML::Node& node, const std::string& what) const {
-        if (!node.IsMap()) fail(node, what + " must be a mapping of keys to values");
+        if (!node.IsMap()) fail(node, Diagnostic::not_a_mapping, what);
     }
 
     void require_sequence(const YAML::Node& node, const std::string& what) const {
-        if (!node.IsSequence()) fail(node, what + " must be a list");
+        if (!node.IsSequence()) fail(node, Diagnostic::not_a_list, what);
     }
 
     // Rejects keys outside `allowed`, and repeated keys, so that typos do not pass silently.
@@ -83,19 +89,19 @@ public:
         std::set<std::string> seen;
         for (const auto& entry : map) {
             const std::string key = entry.first.Scalar();
-            if (!seen.insert(key).second) fail(entry.first, "duplicate key '" + key + "' in " + what);
+            if (!seen.insert(key).second) fail(entry.first, Diagnostic::duplicate_key, key, what);
             bool known = false;
             for (const char* a : allowed) known = known || key == a;
             if (known) continue;
             std::string list;
             for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-            fail(entry.first, "unknown key '" + key + "' in " + what + " (expected one of: " + list + ")");
+            fail(entry.first, Diagnostic::unknown_key, key, what, list);
         }
     }
 
     Text required(const YAML::Node& map, const char* key, const std::string& what) const {
         const YAML::Node value = map[key];
-        if (!value) fail(map, what + " needs '" + key + "'");
+        if (!value) fail(map, Diagnostic::missing_key, what, key);
         return text(value, "'" + std::string(key) + "' of " + what);
     }
 
@@ -106,7 +112,7 @@ public:
     }
 
     Spec spec(const YAML::Node& root) const {
-        if (!root || root.IsNull()) throw Error({file_, 1, 1}, "the spec is empty");
+        if (!root || root.IsNull()) throw Error({file_, 1, 1}, Diagnostic::empty_spec);
         require_map(root, "the spec");
         check_keys(root, "the spec",
                    {"kingen", "name", "description", "parameters", "joints", "frames", "dh", "points", "outputs",
@@ -114,9 +120,8 @@ public:
         Spec out;
         out.file = file_;
         const Text version = required(root, "kingen", "the spec");
-        if (version.value != "1")
-            throw Error(version.where, "unsupported spec format 'kingen: " + version.value +
-                                           "' (this kingen reads format 1)");
+        if (version.value != format_version)
+            throw Error(version.where, Diagnostic::unsupported_format, version.value, format_version);
         out.name = required(root, "name", "the spec");
         if (const auto d = optional(root, "description", "the spec")) out.description = d->value;
         if (const YAML::Node node = root["parameters"]) parameters(node, out);
@@ -151,7 +156,7 @@ private:
                 p.value = required(entry.second, "value", what);
                 if (const auto fixed = optional(entry.second, "fixed", what)) {
                     if (fixed->value != "true" && fixed->value != "false")
-                        throw Error(fixed->where, "'fixed' of " + what + " must be true or false");
+                        throw Error(fixed->where, Diagnostic::not_a_boolean, "fixed", what);
                     p.fixed = fixed->value == "true";
                 }
             } else {
@@ -173,7 +178,7 @@ private:
             joint.type = required(j, "type", "joint '" + joint.name.value + "'");
             if (const YAML::Node limits = j["limits"]) {
                 if (!limits.IsSequence() || limits.size() != 2)
-                    fail(limits, "'limits' of joint '" + joint.name.value + "' must be a list [lower, upper]");
+                    fail(limits, Diagnostic::limits_not_a_pair, joint.name.value);
                 joint.lower = text(limits[0], "a joint limit");
                 joint.upper = text(limits[1], "a joint limit");
             }
@@ -201,12 +206,11 @@ private:
         table.where = at(node);
         table.convention = required(node, "convention", "'dh'");
         if (table.convention.value != "standard" && table.convention.value != "modified")
-            throw Error(table.convention.where, "DH convention must be 'standard' or 'modified', not '" +
-                                                    table.convention.value + "'");
+            throw Error(table.convention.where, Diagnostic::unknown_convention, table.convention.value);
         if (const auto p = optional(node, "parent", "'dh'")) table.parent = *p;
         else table.parent = {"world", table.where, {}};
         const YAML::Node rows = node["rows"];
-        if (!rows) fail(node, "'dh' needs 'rows'");
+        if (!rows) fail(node, Diagnostic::missing_key, "'dh'", "rows");
         require_sequence(rows, "'rows' of 'dh'");
         for (const auto& r : rows) {
             require_map(r, "a DH row");
@@ -225,7 +229,7 @@ private:
         }
         if (const YAML::Node tool = node["tool"]) {
             Frame f = frame(tool, "the DH tool");
-            if (f.parent.value.size()) throw Error(f.parent.where, "the DH tool's parent is the last row's frame; remove 'parent'");
+            if (f.parent.value.size()) throw Error(f.parent.where, Diagnostic::tool_with_parent);
             table.tool = f;
         }
         return table;
@@ -243,8 +247,8 @@ private:
             const std::string named = "point '" + point.name.value + "'";
             point.frame = required(p, "frame", named);
             const YAML::Node xyz = p["at"];
-            if (!xyz) fail(p, named + " needs 'at'");
-            if (!xyz.IsSequence() || xyz.size() != 3) fail(xyz, "'at' of " + named + " must be a list [x, y, z]");
+            if (!xyz) fail(p, Diagnostic::missing_key, named, "at");
+            if (!xyz.IsSequence() || xyz.size() != 3) fail(xyz, Diagnostic::at_not_a_triple, named);
             for (int i = 0; i < 3; ++i) point.at[i] = text(xyz[i], "a coordinate of " + named);
             out.points.push_back(point);
         }
@@ -263,9 +267,9 @@ private:
             output.orientation = optional(o, "orientation", "an output");
             output.as = optional(o, "as", "an output");
             if (output.jacobian.has_value() == output.orientation.has_value())
-                fail(o, "an output names either 'jacobian: F' or 'orientation: F' (with 'as:')");
-            if (output.orientation && !output.as) fail(o, "an orientation output needs 'as' (e.g. as: zyz)");
-            if (output.jacobian && output.as) throw Error(output.as->where, "'as' belongs to orientation outputs");
+                fail(o, Diagnostic::output_kind);
+            if (output.orientation && !output.as) fail(o, Diagnostic::orientation_without_as);
+            if (output.jacobian && output.as) throw Error(output.as->where, Diagnostic::as_without_orientation);
             out.outputs->push_back(output);
         }
     }
@@ -291,10 +295,10 @@ private:
             loop.point = optional(l, "point", what);
             loop.to = optional(l, "to", what);
             loop.to_point = optional(l, "to_point", what);
-            if (loop.frame.has_value() == loop.point.has_value()) fail(l, what + " needs exactly one of 'frame' and 'point'");
-            if (loop.to.has_value() == loop.to_point.has_value()) fail(l, what + " needs exactly one of 'to' and 'to_point'");
+            if (loop.frame.has_value() == loop.point.has_value()) fail(l, Diagnostic::exactly_one_key, what, "frame", "point");
+            if (loop.to.has_value() == loop.to_point.has_value()) fail(l, Diagnostic::exactly_one_key, what, "to", "to_point");
             const YAML::Node constrain = l["constrain"];
-            if (!constrain) fail(l, what + " needs 'constrain' (a list of x, y, z, rx, ry, rz)");
+            if (!constrain) fail(l, Diagnostic::missing_constrain, what);
             loop.constrain = texts(constrain, "'constrain' of " + what, "a constrained component");
             out.loops.push_back(loop);
         }
@@ -312,14 +316,14 @@ Spec parse(const std::string& text, const std::string& file) {
     try {
         root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
-        throw Error({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+        throw Error({file, e.mark.line + 1, e.mark.column + 1}, Diagnostic::invalid_yaml, e.msg);
     }
     return reader.spec(root);
 }
 
 Spec load(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error({path, 0, 0}, "cannot open the spec file");
+    if (!in) throw Error({path, 0, 0}, Diagnostic::cannot_open);
     std::ostringstream text;
     text << in.rdbuf();
     return parse(text.str(), path);

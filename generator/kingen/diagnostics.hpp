@@ -1,0 +1,150 @@
+// Every diagnostic kingen reports about a spec, listed once: its id, its severity and its message.
+#pragma once
+
+#include "kingen/error.hpp"
+
+#include <string>
+#include <vector>
+
+namespace kingen {
+
+// X(id, severity, message): the message is an fmt format whose {} take the arguments given where it is reported,
+//   throw Error(name.where, Diagnostic::undefined_symbol, name.value);
+//   warn(where, Diagnostic::singular_partition);
+// tests/generator/test_spec_errors.cpp has a case for each; a diagnostic without one fails that test.
+#define KINGEN_DIAGNOSTICS(X)                                                                                          \
+    /* The file and its YAML structure (spec/load.cpp). */                                                             \
+    X(cannot_open, error, "cannot open the spec file")                                                                 \
+    X(invalid_yaml, error, "invalid YAML: {}")                                                                         \
+    X(empty_spec, error, "the spec is empty")                                                                          \
+    X(unsupported_format, error, "unsupported spec format 'kingen: {}' (this kingen reads format {})")                 \
+    X(not_a_mapping, error, "{} must be a mapping of keys to values")                                                  \
+    X(not_a_list, error, "{} must be a list")                                                                          \
+    X(not_a_value, error, "{} must be a single value")                                                                 \
+    X(unknown_key, error, "unknown key '{}' in {} (expected one of: {})")                                              \
+    X(duplicate_key, error, "duplicate key '{}' in {}")                                                                \
+    X(missing_key, error, "{} needs '{}'")                                                                             \
+    X(exactly_one_key, error, "{} needs exactly one of '{}' and '{}'")                                                 \
+    X(not_a_boolean, error, "'{}' of {} must be true or false")                                                        \
+    X(limits_not_a_pair, error, "'limits' of joint '{}' must be a list [lower, upper]")                                \
+    X(at_not_a_triple, error, "'at' of {} must be a list [x, y, z]")                                                   \
+    X(unknown_convention, error, "DH convention must be 'standard' or 'modified', not '{}'")                           \
+    X(tool_with_parent, error, "the DH tool's parent is the last row's frame; remove 'parent'")                        \
+    X(output_kind, error, "an output names either 'jacobian: F' or 'orientation: F' (with 'as:')")                     \
+    X(orientation_without_as, error, "an orientation output needs 'as' (e.g. as: zyz)")                                \
+    X(as_without_orientation, error, "'as' belongs to orientation outputs")                                            \
+    X(missing_constrain, error, "{} needs 'constrain' (a list of x, y, z, rx, ry, rz)")                                \
+    /* Expressions (model/expression.cpp): their syntax, names and values. */                                          \
+    X(empty_expression, error, "empty expression")                                                                     \
+    X(unknown_function, error, "unknown function '{}' (allowed: {})")                                                  \
+    X(function_as_value, error, "'{0}' is a function; write {0}(x)")                                                   \
+    X(undefined_symbol, error, "undefined symbol '{}'")                                                                \
+    X(cannot_parse, error, "cannot parse expression '{}': {}")                                                         \
+    X(divides_by_zero, error, "'{}' divides by zero at the parameters' defaults")                                      \
+    X(not_real, error, "'{}' is {} at the parameters' defaults, not a real number")                                    \
+    X(too_large, error, "'{}' is {} at the parameters' defaults, too large for a double")                              \
+    /* Transform texts (model/transform.cpp). */                                                                       \
+    X(expected_transform_name, error, "expected an elementary transform name, found '{}'")                             \
+    X(expected_parenthesis, error, "expected '(' after '{}'")                                                          \
+    X(missing_parenthesis, error, "missing ')' after the arguments of '{}'")                                           \
+    X(unknown_transform, error, "unknown elementary transform '{}' (expected {})")                                     \
+    X(wrong_arity, error, "{} takes {} argument{}, got {}")                                                            \
+    X(zero_rot_axis, error, "the axis of Rot is zero at the parameters' defaults")                                     \
+    /* Names (model/build.cpp). */                                                                                     \
+    X(invalid_identifier, error, "{} '{}' is not a valid C++ identifier")                                              \
+    X(keyword_identifier, error, "{} '{}' is not a valid C++ identifier (it is a C++ keyword)")                        \
+    X(reserved_name, error, "{} '{}' is a reserved name in expressions")                                               \
+    X(duplicate_name, error, "duplicate {} name '{}' (already declared at line {})")                                   \
+    X(world_frame_name, error, "'world' is the implicit root frame; choose another name")                              \
+    /* Joints, DH rows, frames and points (model/build.cpp). */                                                        \
+    X(unknown_joint_type, error, "joint type must be 'revolute' or 'prismatic', not '{}'")                             \
+    X(reversed_limits, error, "the lower limit of joint '{}' exceeds its upper limit")                                 \
+    X(undeclared_joint, error, "joint '{}' is not declared in 'joints'")                                               \
+    X(contradicting_row_type, error, "row type '{}' contradicts joint '{}', declared {}")                              \
+    X(driven_row_value, error, "a {0} row's {1} is its joint plus 'offset'; remove '{1}'")                             \
+    X(row_key_needs_joint, error, "'{}' needs a 'joint' in the same row")                                              \
+    X(unknown_parent, error, "unknown parent frame '{}' of frame '{}'")                                                \
+    X(parent_cycle, error, "frame '{}' is on a cycle of parents and never reaches 'world'")                            \
+    X(point_in_unknown_frame, error, "point '{}' is in unknown frame '{}'")                                            \
+    X(point_on_joint, error,                                                                                           \
+      "a point's coordinates may not depend on joint '{}'; move the point with a frame instead")                       \
+    X(joint_in_axis, error, "joint '{}' may not appear in a rotation axis")                                            \
+    X(nonaffine_joint, error,                                                                                          \
+      "joint '{}' enters non-affinely in frame '{}' (as {}); a joint may only appear as k*q + c")                      \
+    X(joint_against_type, error, "{} joint '{}' is used in a {} of frame '{}'")                                        \
+    X(unused_joint, error, "joint '{}' is declared but never used")                                                    \
+    /* outputs: (model/build.cpp). */                                                                                  \
+    X(orientation_of_unknown_frame, error, "orientation of unknown or fixed frame '{}'")                               \
+    X(unknown_orientation, error, "unknown orientation '{}' (expected one of: {})")                                    \
+    X(jacobian_without_joints, error, "a Jacobian needs joints; this chain has none")                                  \
+    X(jacobian_of_world, error, "the Jacobian of 'world' is zero; name a moving frame")                                \
+    X(frame_and_point, error, "'{}' names both a frame and a point; rename one")                                       \
+    X(jacobian_of_unknown, error, "Jacobian of unknown frame or point '{}'")                                           \
+    /* loops: and independent: (model/build.cpp). */                                                                   \
+    X(loop_unknown_end, error, "loop '{}' names unknown {} '{}'")                                                      \
+    X(unknown_component, error, "unknown component '{}' (expected x, y, z, rx, ry or rz)")                             \
+    X(orientation_component_needs_frames, error,                                                                       \
+      "orientation components need a frame on both ends (frame: and to:)")                                             \
+    X(component_twice, error, "component '{}' is constrained twice")                                                   \
+    X(loop_constrains_nothing, error, "loop '{}' constrains nothing")                                                  \
+    X(independent_unknown_joint, error, "'independent' names unknown joint '{}'")                                      \
+    X(independent_twice, error, "joint '{}' is listed twice in 'independent'")                                         \
+    X(independent_without_loops, error, "'independent' needs 'loops': without them every joint is independent")        \
+    /* The independent joints at a regular configuration (cli/check.cpp). */                                           \
+    X(no_square_partition, warning,                                                                                    \
+      "{} independent joints leave {} dependent ones for {} constraints; no square partition")                         \
+    X(singular_partition, warning,                                                                                     \
+      "the independent joints make Phi_q of the dependent ones singular at a regular configuration")
+
+enum class Diagnostic : int {
+#define KINGEN_DIAGNOSTIC_ID(id, severity, message) id,
+    KINGEN_DIAGNOSTICS(KINGEN_DIAGNOSTIC_ID)
+#undef KINGEN_DIAGNOSTIC_ID
+};
+
+struct DiagnosticInfo {
+    Diagnostic id;
+    const char* name;  // the id as written above
+    Severity severity;
+    const char* message;
+};
+
+// The list above, in its order.
+const std::vector<DiagnosticInfo>& all_diagnostics();
+const DiagnosticInfo& info(Diagnostic d);
+
+// A diagnostic that does not stop the run.
+struct Warning {
+    Location where;
+    Diagnostic id;
+    std::string message;
+
+    std::string text() const { return located(where, "warning", message); }
+};
+
+// The one channel for warnings: "kingen: file:line:column: warning: message" on stderr, or into the innermost
+// WarningCollector while one exists.
+void report(const Warning& warning);
+
+template <typename... Args>
+void warn(const Location& where, Diagnostic d, const Args&... args) {
+    report({where, d, diagnostic_message(d, Severity::warning, fmt::make_format_args(args...))});
+}
+
+// Collects the warnings reported during its lifetime instead of printing them (for tests).
+class WarningCollector {
+public:
+    WarningCollector();
+    ~WarningCollector();
+    WarningCollector(const WarningCollector&) = delete;
+    WarningCollector& operator=(const WarningCollector&) = delete;
+
+    const std::vector<Warning>& warnings() const { return warnings_; }
+
+private:
+    friend void report(const Warning& warning);
+    WarningCollector* outer_;
+    std::vector<Warning> warnings_;
+};
+
+}  // namespace kingen
