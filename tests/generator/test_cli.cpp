@@ -283,6 +283,12 @@ frames:
   - { name: tower, parent: world, transform: "Tz(h) Rz(phi1)" }
 )yaml";
 
+// One revolute joint q and one frame 'link' moved by `transform` (line 8, from column 46); `parameter` is 1.
+std::string one_link(const std::string& parameter, const std::string& transform) {
+    return "kingen: 1\nname: arm\nparameters:\n  " + parameter + ": 1\njoints:\n  - { name: q, type: revolute }\n"
+           "frames:\n  - { name: link, parent: world, transform: \"" + transform + "\" }\n";
+}
+
 }  // namespace
 
 TEST_CASE("check summarises the tower crane", "[cli]") {
@@ -420,6 +426,58 @@ TEST_CASE("a spec with an error is reported as file:line:column by every subcomm
             CHECK(run.err == expected);
         }
     CHECK(!std::filesystem::exists(out));
+}
+
+TEST_CASE("a value that only fails when evaluated is reported at its place, before eval", "[cli][errors]") {
+    const TempDir dir;
+    const std::string spec = dir / "complex.yaml";
+    write_file(spec, one_link("k", "Rz(q) Tx(sqrt(k - 2))"));
+    const std::string expected = "kingen: " + spec + ":8:55: error: 'sqrt(k - 2)' is I at the parameters' defaults, not a real number\n";
+    for (const std::vector<std::string>& command : {std::vector<std::string>{"check", spec},
+                                                    std::vector<std::string>{"eval", spec, "--frame", "link", "--q", "0"}})
+        DYNAMIC_SECTION(command[0]) {
+            const Run run = run_kingen(command);
+            CHECK(run.exit_code == 1);
+            CHECK(run.out.empty());
+            CHECK(run.err == expected);
+        }
+}
+
+TEST_CASE("eval --param with a value that makes an expression complex fails", "[cli][errors]") {
+    const TempDir dir;
+    const std::string spec = dir / "root.yaml";
+    write_file(spec, one_link("h", "Rz(q) Tz(sqrt(h))"));
+    ok({"eval", spec, "--frame", "link", "--q", "0", "--param", "h=4"});
+    const Run run = run_kingen({"eval", spec, "--frame", "link", "--q", "0", "--param", "h=-1"});
+    CHECK(run.exit_code == 1);
+    CHECK(run.out.empty());
+    CHECK(run.err == "kingen: error: with the given parameter values, the spec expression sqrt(h) is not a finite real number\n");
+}
+
+TEST_CASE("check: the loop specs summarise without warnings", "[cli][loops]") {
+    for (const char* name : {"four_bar", "five_bar", "delta", "parallelogram"})
+        DYNAMIC_SECTION(name) {
+            const Run run = ok({"check", specs + "/" + name + ".yaml"});
+            CHECK_THAT(run.out, Catch::Contains("; mobility "));
+            CHECK_THAT(run.out, !Catch::Contains("warning"));
+        }
+}
+
+TEST_CASE("check: warnings go to stderr with their place, the summary to stdout, and the exit code stays 0",
+          "[cli][loops][errors]") {
+    const TempDir dir;
+    const std::string spec = dir / "parallelogram.yaml";
+    const std::string original = read_file(specs + "/parallelogram.yaml");
+    const std::string all = "independent: [phi1, phi3]";
+    REQUIRE(original.find(all) != std::string::npos);
+    write_file(spec, original.substr(0, original.find(all)) + "independent: [phi1]" + original.substr(original.find(all) + all.size()));
+    const Run run = run_kingen({"check", spec});
+    CHECK(run.exit_code == 0);
+    CHECK_THAT(run.out, Catch::StartsWith(spec + ": ok\n"));
+    CHECK_THAT(run.out, Catch::Contains("loops: 1 with 2 constraints; mobility 2 (dof 4 - rank 2 of Phi_q)\n"));
+    CHECK_THAT(run.out, !Catch::Contains("warning"));
+    CHECK(run.err == "kingen: " + spec +
+                         ":19:15: warning: 1 independent joints leave 3 dependent ones for 2 constraints; no square partition\n");
 }
 
 TEST_CASE("usage errors from the option parser exit non-zero", "[cli][errors]") {
