@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <iosfwd>
 #include <string>
 
 namespace kingen::cli {
@@ -14,6 +15,9 @@ void add_print(CLI::App& app, int& exit_code);
 void add_generate(CLI::App& app, int& exit_code);
 void add_stats(CLI::App& app, int& exit_code);
 void add_eval(CLI::App& app, int& exit_code);
+
+// `kingen check SPEC`'s work: the summary on `out`, warnings through kingen's warning channel (stderr).
+int check(const std::string& spec, std::ostream& out);
 
 // The spec file, the first argument of every subcommand.
 inline void add_spec_argument(CLI::App& command, std::string& spec) {
