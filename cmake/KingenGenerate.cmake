@@ -1,9 +1,12 @@
-# kingen_add_kinematics(<target> SPEC <file.yaml> [NAME <name>] [SIMD] [OUTPUT_DIR <dir>] [OPTIONS <flag>...])
+# kingen_add_kinematics(<target> SPEC <file.yaml> [NAME <name>] [LANGUAGE CXX|C] [SIMD] [OUTPUT_DIR <dir>]
+#                       [OPTIONS <flag>...])
 #
 # Generates <name>.hpp from the spec at build time (again whenever the spec or the kingen executable
 # changes) and defines <target>, an INTERFACE library that puts the header on the include path, links
 # Eigen3::Eigen, requires C++17 and defines KINGEN_GENERATED_FORMAT to the header format this kingen
 # writes: a header from an incompatible kingen then fails to compile, asking to be regenerated.
+# LANGUAGE C generates the C99 header <name>.h instead (kingen generate --lang c): the target then links the
+# math library and requires C99, and needs no Eigen.
 # <name> is NAME if given, else the spec's file name up to its first dot (ur5.yaml: ur5), and must be a C++
 # identifier. It is always passed as `kingen generate --name <name>`, so it names the header and its namespace
 # whatever the spec's `name:` says: CMake never reads the spec (kingen may not be built yet when it configures),
@@ -41,12 +44,25 @@ unset(_kingen_version_header)
 set_property(GLOBAL PROPERTY KINGEN_GENERATED_FORMAT "${KINGEN_GENERATED_FORMAT}")
 
 function(kingen_add_kinematics target)
-  cmake_parse_arguments(ARG "SIMD" "SPEC;NAME;OUTPUT_DIR" "OPTIONS" ${ARGN})
+  cmake_parse_arguments(ARG "SIMD" "SPEC;NAME;LANGUAGE;OUTPUT_DIR" "OPTIONS" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "kingen_add_kinematics(${target}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
   endif()
   if(NOT ARG_SPEC)
     message(FATAL_ERROR "kingen_add_kinematics(${target}): SPEC is required")
+  endif()
+  if(NOT ARG_LANGUAGE)
+    set(ARG_LANGUAGE CXX)
+  endif()
+  if(ARG_LANGUAGE STREQUAL "CXX")
+    set(extension ".hpp")
+  elseif(ARG_LANGUAGE STREQUAL "C")
+    set(extension ".h")
+    if(ARG_SIMD)
+      message(FATAL_ERROR "kingen_add_kinematics(${target}): SIMD writes C++; it cannot be combined with LANGUAGE C")
+    endif()
+  else()
+    message(FATAL_ERROR "kingen_add_kinematics(${target}): LANGUAGE is CXX or C, not ${ARG_LANGUAGE}")
   endif()
   if(NOT TARGET kingen::kingen)
     message(FATAL_ERROR "kingen_add_kinematics(${target}): no kingen::kingen target; "
@@ -77,9 +93,12 @@ function(kingen_add_kinematics target)
   if(ARG_SIMD)
     list(APPEND options --simd)
   endif()
+  if(ARG_LANGUAGE STREQUAL "C")
+    list(APPEND options --lang c)
+  endif()
   get_property(format GLOBAL PROPERTY KINGEN_GENERATED_FORMAT)
 
-  set(header "${output_dir}/${name}.hpp")
+  set(header "${output_dir}/${name}${extension}")
   # kingen writes into a directory of the target's own; the header is copied only when its content changed,
   # and the stamp records the run. So a spec edit or a new kingen that leaves the output as it was rebuilds
   # no dependent (the byproduct keeps its time stamp; Ninja restats it).
@@ -90,26 +109,31 @@ function(kingen_add_kinematics target)
     BYPRODUCTS "${header}"
     COMMAND kingen::kingen generate "${spec}" -o "${work_dir}" ${options}
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${output_dir}"
-    COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${work_dir}/${name}.hpp" "${header}"
+    COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${work_dir}/${name}${extension}" "${header}"
     COMMAND "${CMAKE_COMMAND}" -E touch "${stamp}"
     # The target name orders the build in-tree; the file makes an imported (installed) kingen a
     # dependency too.
     DEPENDS "${spec}" kingen::kingen "$<TARGET_FILE:kingen::kingen>"
-    COMMENT "kingen: generating ${name}.hpp"
+    COMMENT "kingen: generating ${name}${extension}"
     VERBATIM)
   add_custom_target(${target}_generate DEPENDS "${stamp}")
 
-  if(NOT TARGET Eigen3::Eigen)
-    # Imported targets are visible only in the directory that found them: find Eigen here too.
-    find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-  endif()
   add_library(${target} INTERFACE)
   # Dependencies of an interface library are followed by the targets that link it.
   add_dependencies(${target} ${target}_generate)
   target_include_directories(${target} INTERFACE "${output_dir}")
+  target_compile_definitions(${target} INTERFACE KINGEN_GENERATED_FORMAT=${format})
+  if(ARG_LANGUAGE STREQUAL "C")
+    target_link_libraries(${target} INTERFACE m)
+    target_compile_features(${target} INTERFACE c_std_99)
+    return()
+  endif()
+  if(NOT TARGET Eigen3::Eigen)
+    # Imported targets are visible only in the directory that found them: find Eigen here too.
+    find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  endif()
   target_link_libraries(${target} INTERFACE Eigen3::Eigen)
   target_compile_features(${target} INTERFACE cxx_std_17)
-  target_compile_definitions(${target} INTERFACE KINGEN_GENERATED_FORMAT=${format})
   if(ARG_SIMD)
     # xsimd is header-only; Debian's xsimd target also links an xtl it does not install, so only its headers.
     find_package(xsimd REQUIRED)

@@ -5,11 +5,23 @@
 
 #include <ginac/ginac.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 namespace kingen::test {
 
 inline model::Model spec_model(const std::string& file) { return model::load(std::string(KINGEN_SPECS_DIR) + "/" + file); }
+
+// Every spec in specs/, in name order.
+inline std::vector<std::string> spec_files() {
+    std::vector<std::string> out;
+    for (const auto& entry : std::filesystem::directory_iterator(KINGEN_SPECS_DIR))
+        if (entry.path().extension() == ".yaml") out.push_back(entry.path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
 
 // The symbol of the joint or parameter called `name`.
 inline GiNaC::ex var(const model::Model& m, const std::string& name) {

@@ -22,14 +22,6 @@
 
 namespace {
 
-std::vector<std::string> spec_files() {
-    std::vector<std::string> out;
-    for (const auto& entry : std::filesystem::directory_iterator(KINGEN_SPECS_DIR))
-        if (entry.path().extension() == ".yaml") out.push_back(entry.path().string());
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
 GiNaC::exmap random_inputs(const kingen::model::Model& m, std::mt19937& rng) {
     std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-2.0, 2.0);
     GiNaC::exmap in;
@@ -45,7 +37,7 @@ GiNaC::exmap random_inputs(const kingen::model::Model& m, std::mt19937& rng) {
 
 TEST_CASE("optimised kernels equal the unoptimised ones at random configurations, every spec", "[opt]") {
     std::mt19937 rng(20261213);
-    for (const std::string& spec : spec_files()) {
+    for (const std::string& spec : kingen::test::spec_files()) {
         const kingen::model::Model m = kingen::model::load(spec);
         for (const kingen::ir::Kernel& k : kingen::derive::all_kernels(m)) {
             const kingen::ir::Kernel o = kingen::opt::optimise(k);

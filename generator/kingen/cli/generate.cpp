@@ -1,9 +1,12 @@
-// `kingen generate`: writes the C++ kernels of a spec as <name>.hpp, or with --list-outputs names the files it would write.
+// `kingen generate`: writes the kernels of a spec as C++ (<name>.hpp) or C (<name>.h), or with --list-outputs names
+// the files it would write.
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/derive/kernels.hpp"
+#include "kingen/emit/c_header.hpp"
 #include "kingen/emit/cpp_header.hpp"
 #include "kingen/emit/write_files.hpp"
+#include "kingen/error.hpp"
 #include "kingen/model/build.hpp"
 #include "kingen/model/names.hpp"
 #include "kingen/opt/passes.hpp"
@@ -18,7 +21,8 @@ namespace {
 struct GenerateOptions {
     std::string spec;
     std::string output_dir;
-    bool simd = false;          // vector sin/cos and batch kernels (SLEEF, xsimd)
+    std::string lang = "cpp";   // cpp | c
+    bool simd = false;          // vector sin/cos and batch kernels (SLEEF, xsimd); C++ only
     std::string name;           // header and namespace name instead of the spec's `name:`
     bool list_outputs = false;  // print the paths of the files it would write instead of writing them
 };
@@ -26,14 +30,16 @@ struct GenerateOptions {
 int generate(const GenerateOptions& o, std::ostream& out) {
     model::Model m = model::load(o.spec);
     if (!o.name.empty()) m.name = o.name;
-    const std::string path = (std::filesystem::path(o.output_dir) / (m.name + ".hpp")).string();
+    const bool c = o.lang == "c";
+    if (c && o.simd) throw Error("--simd writes C++: it cannot be combined with --lang c");
+    const std::string path = (std::filesystem::path(o.output_dir) / (m.name + (c ? ".h" : ".hpp"))).string();
     if (o.list_outputs) {
         out << path << "\n";
         return 0;
     }
     std::vector<ir::Kernel> kernels;
     for (ir::Kernel& k : derive::all_kernels(m)) kernels.push_back(opt::optimise(std::move(k)));
-    emit::write_files({{path, emit::cpp_header(m, kernels, {o.simd})}});
+    emit::write_files({{path, c ? emit::c_header(m, kernels) : emit::cpp_header(m, kernels, {o.simd})}});
     out << "wrote " << path << " (" << kernels.size() << (kernels.size() == 1 ? " function)\n" : " functions)\n");
     return 0;
 }
@@ -42,10 +48,12 @@ int generate(const GenerateOptions& o, std::ostream& out) {
 
 void add_generate(CLI::App& app, int& exit_code) {
     const auto o = std::make_shared<GenerateOptions>();
-    CLI::App* command = app.add_subcommand("generate", "write the C++ kernels <name>.hpp");
+    CLI::App* command = app.add_subcommand("generate", "write the kernels as C++ (<name>.hpp) or C (<name>.h)");
     add_spec_argument(*command, o->spec);
     CLI::Option* output =
         command->add_option("-o,--output", o->output_dir, "output directory (required unless --list-outputs)");
+    command->add_option("--lang", o->lang, "cpp (default): Eigen templates; c: a C99 header with flat arrays")
+        ->check(CLI::IsMember({"cpp", "c"}));
     command->add_flag("--simd", o->simd,
                       "sin/cos of all angles by one vector call (SLEEF) and <kernel>_batch functions (xsimd)");
     command->add_option("--name", o->name, "name the header and namespace NAME instead of the spec's name:")

@@ -1,6 +1,7 @@
 #include "kingen/emit/abbreviations.hpp"
 
 #include "kingen/symbolic/stable_order.hpp"
+#include "kingen/symbolic/trig_call.hpp"
 #include "kingen/emit/print_contexts.hpp"
 
 #include <cctype>
@@ -10,10 +11,7 @@ namespace kingen::emit {
 namespace {
 
 void collect(const GiNaC::ex& e, std::set<GiNaC::ex, symbolic::StableLess>& out) {
-    if (GiNaC::is_a<GiNaC::function>(e)) {
-        const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-        if (name == "cos" || name == "sin") out.insert(e);
-    }
+    if (symbolic::is_trig(e)) out.insert(e);
     for (std::size_t i = 0; i < e.nops(); ++i) collect(e.op(i), out);
 }
 

@@ -1,6 +1,7 @@
 #include "kingen/opt/op_count.hpp"
 
 #include "kingen/symbolic/select.hpp"
+#include "kingen/symbolic/trig_call.hpp"
 
 #include <fmt/format.h>
 
@@ -8,10 +9,6 @@
 
 namespace kingen::opt {
 namespace {
-
-bool is_trig(const GiNaC::ex& e, const char* name) {
-    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
-}
 
 void count(const GiNaC::ex& e, OpCount& n);
 
@@ -101,9 +98,9 @@ OpCount count_ops(const ir::Kernel& k) {
     // cos(a) and sin(a) anywhere in the program are one sincos, and their argument is computed once.
     std::vector<bool> paired(k.steps.size(), false);
     for (std::size_t i = 0; i < k.steps.size(); ++i) {
-        if (!is_trig(k.steps[i].rhs, "cos")) continue;
+        if (!symbolic::is_cos(k.steps[i].rhs)) continue;
         for (std::size_t j = 0; j < k.steps.size(); ++j)
-            if (!paired[j] && is_trig(k.steps[j].rhs, "sin") && k.steps[j].rhs.op(0).is_equal(k.steps[i].rhs.op(0))) {
+            if (!paired[j] && symbolic::is_sin(k.steps[j].rhs) && k.steps[j].rhs.op(0).is_equal(k.steps[i].rhs.op(0))) {
                 paired[i] = paired[j] = true;
                 ++n.sincos;
                 count(k.steps[i].rhs.op(0), n);

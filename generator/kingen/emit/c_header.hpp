@@ -1,0 +1,16 @@
+// Emits the generated C99 header `<name>.h` (kingen generate --lang c): no Eigen, no templates, one
+// `static inline` function per kernel with flat double arrays, column-major like Eigen, and the same tables.
+#pragma once
+
+#include "kingen/ir/kernel.hpp"
+#include "kingen/model/model.hpp"
+
+#include <string>
+#include <vector>
+
+namespace kingen::emit {
+
+// The whole header, byte-identical for identical input.
+std::string c_header(const model::Model& model, const std::vector<ir::Kernel>& kernels);
+
+}  // namespace kingen::emit
