@@ -1,3 +1,5 @@
+// kingen's print contexts: the printing of numbers, sums, products and powers written once, asking each
+// format's hook set for what the formats write differently.
 #include "kingen/emit/print_contexts.hpp"
 
 #include "kingen/symbolic/stable_order.hpp"
@@ -5,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 #include <sstream>
 
 namespace kingen::emit {
@@ -30,11 +33,6 @@ namespace {
 
 // GiNaC's precedences: a sum inside a product or power needs parentheses, a product inside a power too.
 constexpr unsigned sum_level = 40, product_level = 50, power_level = 60;
-
-enum class Style { text, tex, cpp };
-Style style(const print_text&) { return Style::text; }
-Style style(const print_tex&) { return Style::tex; }
-Style style(const print_cpp&) { return Style::cpp; }
 
 // A product as coefficient × factors, with the sign of every sum factor (to an integer power) chosen so that its
 // first term in stable order is positive. GiNaC makes that choice by hashes, which change between runs:
@@ -118,30 +116,133 @@ std::string finite_decimal(const GiNaC::numeric& n) {
     return (n.is_negative() ? "-" : "") + s;
 }
 
-template <class C>
-void print_number(const GiNaC::numeric& n, const C& c, unsigned level) {
-    const bool parenthesise = n.is_negative() && level > sum_level && style(c) != Style::cpp;
-    if (parenthesise) c.s << '(';
-    if (style(c) == Style::cpp) {
-        c.s << "S(" << shortest(n.to_double()) << ')';
-    } else if (n.is_integer()) {
-        c.s << n.to_long();
-    } else if (const std::string decimal = finite_decimal(n); !decimal.empty()) {
-        c.s << decimal;
-    } else if (n.is_rational()) {
-        if (style(c) == Style::tex) c.s << (n.is_negative() ? "-" : "") << "\\frac{" << abs(n.numer()).to_long() << "}{" << n.denom().to_long() << '}';
-        else c.s << n.numer().to_long() << '/' << n.denom().to_long();
-    } else {
-        c.s << shortest(n.to_double());
-    }
-    if (parenthesise) c.s << ')';
+// A number that exact formats write as a fraction: 1/3, not 0.333...
+bool is_fraction(const GiNaC::numeric& n) { return n.is_rational() && !n.is_integer() && finite_decimal(n).empty(); }
+
+// ---- What the formats write alike, used by their hook sets ----
+
+using Printer = std::function<void()>;
+
+// numerator/denominator, the denominator in parentheses when it is a product.
+void slash(const GiNaC::print_context& c, const Printer& numerator, const Printer& denominator, bool product) {
+    numerator();
+    c.s << '/';
+    if (product) c.s << '(';
+    denominator();
+    if (product) c.s << ')';
 }
 
-template <class C>
-void print_numeric(const GiNaC::numeric& n, const C& c, unsigned level) { print_number(n, c, level); }
+// base^exponent, in parentheses inside another power.
+void superscript(const GiNaC::ex& base, const GiNaC::ex& exponent, const GiNaC::print_context& c, unsigned level,
+                 const char* open, const char* close, unsigned exponent_level) {
+    if (level >= power_level) c.s << '(';
+    base.print(c, power_level);
+    c.s << open;
+    exponent.print(c, exponent_level);
+    c.s << close;
+    if (level >= power_level) c.s << ')';
+}
 
-template <class C>
-void print_sum(const GiNaC::add& a, const C& c, unsigned level) {
+// C and C++ have no power operator: small integer powers multiplied out (exact, and cheaper than pow), others pow().
+void power_call(const GiNaC::ex& base, const GiNaC::ex& exponent, const GiNaC::print_context& c, unsigned) {
+    if (GiNaC::is_a<GiNaC::numeric>(exponent) && exponent.info(GiNaC::info_flags::integer) &&
+        GiNaC::ex_to<GiNaC::numeric>(exponent) <= 4) {
+        c.s << '(';
+        for (long i = 0; i < GiNaC::ex_to<GiNaC::numeric>(exponent).to_long(); ++i) {
+            if (i) c.s << '*';
+            base.print(c, product_level);
+        }
+        c.s << ')';
+    } else {
+        c.s << "pow(";
+        base.print(c, 0);
+        c.s << ", ";
+        exponent.print(c, 0);
+        c.s << ')';
+    }
+}
+
+// ---- Each format's hook set: what it writes its own way ----
+// context                 the print context the hooks are for
+// exact                   numbers exactly (3/4, 0.425; a term's fraction moves to its denominator: 3*x/4), a
+//                         fraction as fraction(n); or every number as the double literal(value)
+// times                   the product operator
+// quotient(c, n, d, p)    numerator n over denominator d (p: d is a product)
+// sqrt_open, sqrt_close   around a square root's argument
+// power(b, e, c, level)   b^e for exponents other than 1/2 and negative numbers (those are sqrt and quotients)
+// pi                      pi's name, or nullptr to write its value
+
+// Plain text in the lecture's notation: l1*cos(phi1), 3*x/4, a/(b*c), sqrt(a), a^2, pi.
+struct TextNotation {
+    using context = print_text;
+    static constexpr bool exact = true;
+    static std::string fraction(const GiNaC::numeric& n) { return fmt::format("{}/{}", n.numer().to_long(), n.denom().to_long()); }
+    static constexpr const char* times = "*";
+    static constexpr auto quotient = slash;
+    static constexpr const char *sqrt_open = "sqrt(", *sqrt_close = ")";
+    static void power(const GiNaC::ex& b, const GiNaC::ex& e, const GiNaC::print_context& c, unsigned level) {
+        superscript(b, e, c, level, "^", "", power_level);
+    }
+    static constexpr const char* pi = "pi";
+};
+
+// LaTeX: l_{1} \cos(\varphi_{1}), \frac{3 x}{4}, \sqrt{a}, a^{2}, \pi.
+struct TexNotation {
+    using context = print_tex;
+    static constexpr bool exact = true;
+    static std::string fraction(const GiNaC::numeric& n) {
+        return fmt::format("{}\\frac{{{}}}{{{}}}", n.is_negative() ? "-" : "", abs(n.numer()).to_long(), n.denom().to_long());
+    }
+    static constexpr const char* times = " ";
+    static void quotient(const GiNaC::print_context& c, const Printer& n, const Printer& d, bool) {
+        c.s << "\\frac{";
+        n();
+        c.s << "}{";
+        d();
+        c.s << '}';
+    }
+    static constexpr const char *sqrt_open = "\\sqrt{", *sqrt_close = "}";
+    static void power(const GiNaC::ex& b, const GiNaC::ex& e, const GiNaC::print_context& c, unsigned level) {
+        superscript(b, e, c, level, "^{", "}", 0);
+    }
+    static constexpr const char* pi = "\\pi";
+};
+
+// C++ for a scalar type S: numbers as S(literal), so that they take the kernel's type.
+struct CppNotation {
+    using context = print_cpp;
+    static constexpr bool exact = false;
+    static std::string literal(double value) { return "S(" + shortest(value) + ")"; }
+    static constexpr const char* times = "*";
+    static constexpr auto quotient = slash;
+    static constexpr const char *sqrt_open = "sqrt(", *sqrt_close = ")";
+    static constexpr auto power = power_call;
+    static constexpr const char* pi = nullptr;
+};
+
+// ---- The printing all formats share ----
+
+template <class N>
+std::string spelling(const GiNaC::numeric& n) {
+    if constexpr (N::exact) {
+        if (n.is_integer()) return std::to_string(n.to_long());
+        if (std::string decimal = finite_decimal(n); !decimal.empty()) return decimal;
+        if (n.is_rational()) return N::fraction(n);
+        return shortest(n.to_double());
+    } else {
+        return N::literal(n.to_double());
+    }
+}
+
+template <class N>
+void print_number(const GiNaC::numeric& n, const typename N::context& c, unsigned level) {
+    const std::string s = spelling<N>(n);
+    const bool parenthesise = level > sum_level && s.front() == '-';  // a*(-2), not a*-2
+    c.s << (parenthesise ? "(" : "") << s << (parenthesise ? ")" : "");
+}
+
+template <class N>
+void print_sum(const GiNaC::add& a, const typename N::context& c, unsigned level) {
     if (level >= sum_level) c.s << '(';
     bool first = true;
     for (const GiNaC::ex& term : symbolic::sorted_operands(a)) {
@@ -153,17 +254,17 @@ void print_sum(const GiNaC::add& a, const C& c, unsigned level) {
     if (level >= sum_level) c.s << ')';
 }
 
-template <class C>
-void print_factors(const std::vector<GiNaC::ex>& factors, const C& c) {
-    const char* separator = style(c) == Style::tex ? " " : "*";
+template <class N>
+void print_factors(const std::vector<GiNaC::ex>& factors, const typename N::context& c) {
     for (std::size_t i = 0; i < factors.size(); ++i) {
-        if (i) c.s << separator;
+        if (i) c.s << N::times;
         factors[i].print(c, product_level);
     }
 }
 
-template <class C>
-void print_term(const GiNaC::ex& m, const C& c, unsigned level) {
+// A product or a lone reciprocal: sign, then numerator over denominator.
+template <class N>
+void print_term(const GiNaC::ex& m, const typename N::context& c, unsigned level) {
     const Product canonical = product(m);
     GiNaC::numeric k = canonical.coefficient;
     std::vector<GiNaC::ex> numerator, denominator;
@@ -178,82 +279,60 @@ void print_term(const GiNaC::ex& m, const C& c, unsigned level) {
         c.s << '-';
         k = -k;
     }
-    if (style(c) != Style::cpp && k.is_rational() && !k.is_integer() && finite_decimal(k).empty()) {
-        if (!k.denom().is_equal(1)) denominator.insert(denominator.begin(), GiNaC::ex(k.denom()));
+    if (N::exact && is_fraction(k)) {
+        denominator.insert(denominator.begin(), GiNaC::ex(k.denom()));
         k = k.numer();
     }
-    const bool tex_fraction = style(c) == Style::tex && !denominator.empty();
-    if (tex_fraction) c.s << "\\frac{";
-    if (!k.is_equal(1) || numerator.empty()) {
-        print_number(k, c, product_level);
-        if (!numerator.empty()) c.s << (style(c) == Style::tex ? " " : "*");
-    }
-    print_factors(numerator, c);
-    if (tex_fraction) {
-        c.s << "}{";
-        print_factors(denominator, c);
-        c.s << '}';
-    } else if (!denominator.empty()) {
-        c.s << '/';
-        if (denominator.size() > 1) c.s << '(';
-        print_factors(denominator, c);
-        if (denominator.size() > 1) c.s << ')';
-    }
+    const Printer print_numerator = [&] {
+        if (!k.is_equal(1) || numerator.empty()) {
+            print_number<N>(k, c, product_level);
+            if (!numerator.empty()) c.s << N::times;
+        }
+        print_factors<N>(numerator, c);
+    };
+    if (denominator.empty()) print_numerator();
+    else N::quotient(c, print_numerator, [&] { print_factors<N>(denominator, c); }, denominator.size() > 1);
     if (level >= product_level) c.s << ')';
 }
 
-template <class C>
-void print_product(const GiNaC::mul& m, const C& c, unsigned level) { print_term(m, c, level); }
+template <class N>
+void print_product(const GiNaC::mul& m, const typename N::context& c, unsigned level) { print_term<N>(m, c, level); }
 
-template <class C>
-void print_power(const GiNaC::power& p, const C& c, unsigned level) {
+template <class N>
+void print_power(const GiNaC::power& p, const typename N::context& c, unsigned level) {
     const GiNaC::ex base = p.op(0), exponent = p.op(1);
-    const bool is_number = GiNaC::is_a<GiNaC::numeric>(exponent);
-    const GiNaC::numeric e = is_number ? GiNaC::ex_to<GiNaC::numeric>(exponent) : GiNaC::numeric(0);
-    if (is_number && e.is_negative()) {  // a lone reciprocal
-        print_term(p, c, level);
-        return;
-    }
-    if (is_number && e.is_equal(GiNaC::numeric(1, 2))) {
-        c.s << (style(c) == Style::tex ? "\\sqrt{" : "sqrt(");
+    if (GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<GiNaC::numeric>(exponent).is_negative()) {  // a lone reciprocal
+        print_term<N>(p, c, level);
+    } else if (exponent.is_equal(GiNaC::numeric(1, 2))) {
+        c.s << N::sqrt_open;
         base.print(c, 0);
-        c.s << (style(c) == Style::tex ? "}" : ")");
-        return;
+        c.s << N::sqrt_close;
+    } else {
+        N::power(base, exponent, c, level);
     }
-    if (style(c) == Style::cpp) {
-        if (is_number && e.is_integer() && e <= 4) {
-            c.s << '(';
-            for (long i = 0; i < e.to_long(); ++i) {
-                if (i) c.s << '*';
-                base.print(c, product_level);
-            }
-            c.s << ')';
-        } else {
-            c.s << "pow(";
-            base.print(c, 0);
-            c.s << ", ";
-            exponent.print(c, 0);
-            c.s << ')';
-        }
-        return;
-    }
-    if (level >= power_level) c.s << '(';
-    base.print(c, power_level);
-    c.s << (style(c) == Style::tex ? "^{" : "^");
-    exponent.print(c, style(c) == Style::tex ? 0 : power_level);
-    if (style(c) == Style::tex) c.s << '}';
-    if (level >= power_level) c.s << ')';
 }
+
+template <class N>
+void print_constant(const GiNaC::constant& k, const typename N::context& c, unsigned level) {
+    if (N::pi != nullptr && k.is_equal(GiNaC::Pi)) c.s << N::pi;
+    else print_number<N>(GiNaC::ex_to<GiNaC::numeric>(GiNaC::ex(k).evalf()), c, level);
+}
+
+template <class N>
+void register_format() {
+    using C = typename N::context;
+    GiNaC::set_print_func<GiNaC::numeric, C>(print_number<N>);
+    GiNaC::set_print_func<GiNaC::constant, C>(print_constant<N>);
+    GiNaC::set_print_func<GiNaC::add, C>(print_sum<N>);
+    GiNaC::set_print_func<GiNaC::mul, C>(print_product<N>);
+    GiNaC::set_print_func<GiNaC::power, C>(print_power<N>);
+}
+
+// ---- What only code contexts print: renamed symbols and relationals ----
 
 void print_cpp_symbol(const GiNaC::symbol& s, const print_cpp& c, unsigned) {
     const auto found = c.names->find(s);
     c.s << (found != c.names->end() ? found->second : s.get_name());
-}
-
-template <class C>
-void print_constant(const GiNaC::constant& k, const C& c, unsigned level) {
-    if (k.is_equal(GiNaC::Pi)) c.s << (style(c) == Style::tex ? "\\pi" : "pi");
-    else print_number(GiNaC::ex_to<GiNaC::numeric>(GiNaC::ex(k).evalf()), c, level);
 }
 
 // A relational's operator in C++ spelling (GiNaC exposes it only through info flags).
@@ -274,45 +353,32 @@ void print_cpp_relational(const GiNaC::relational& r, const print_cpp& c, unsign
     c.s << ')';
 }
 
-template <class C>
-void register_for() {
-    GiNaC::set_print_func<GiNaC::add, C>(print_sum<C>);
-    GiNaC::set_print_func<GiNaC::mul, C>(print_product<C>);
-    GiNaC::set_print_func<GiNaC::power, C>(print_power<C>);
-    GiNaC::set_print_func<GiNaC::numeric, C>(print_numeric<C>);
-}
-
-// GiNaC dispatches printing per (class, context) through a table filled once, here.
+// GiNaC dispatches printing per (class, context) through a table filled once, here. A context without an entry
+// uses its parent's: print_cpp takes select (symbolic/select.cpp) from print_csrc.
 const bool registered = [] {
-    register_for<print_text>();
-    register_for<print_tex>();
-    register_for<print_cpp>();
-    GiNaC::set_print_func<GiNaC::constant, print_text>(print_constant<print_text>);
-    GiNaC::set_print_func<GiNaC::constant, print_tex>(print_constant<print_tex>);
+    register_format<TextNotation>();
+    register_format<TexNotation>();
+    register_format<CppNotation>();
     GiNaC::set_print_func<GiNaC::symbol, print_cpp>(print_cpp_symbol);
     GiNaC::set_print_func<GiNaC::relational, print_cpp>(print_cpp_relational);
     return true;
 }();
 
+template <class Context, class... Names>
+std::string printed(const GiNaC::ex& e, const Names&... names) {
+    std::ostringstream out;
+    e.print(Context(out, names...));
+    return out.str();
+}
+
+// Exact constants (pi/2, sqrt(2)/2) become doubles only now, after all folding is done.
+template <class Context>
+std::string code(const GiNaC::ex& e, const print_cpp::Names& names) { return printed<Context>(e.evalf(), names); }
+
 }  // namespace
 
-std::string to_text(const GiNaC::ex& e) {
-    std::ostringstream out;
-    e.print(print_text(out));
-    return out.str();
-}
-
-std::string to_tex(const GiNaC::ex& e) {
-    std::ostringstream out;
-    e.print(print_tex(out));
-    return out.str();
-}
-
-std::string to_cpp(const GiNaC::ex& e, const print_cpp::Names& names) {
-    std::ostringstream out;
-    // Exact constants (pi/2, sqrt(2)/2) become doubles only now, after all folding is done.
-    e.evalf().print(print_cpp(out, names));
-    return out.str();
-}
+std::string to_text(const GiNaC::ex& e) { return printed<print_text>(e); }
+std::string to_tex(const GiNaC::ex& e) { return printed<print_tex>(e); }
+std::string to_cpp(const GiNaC::ex& e, const print_cpp::Names& names) { return code<print_cpp>(e, names); }
 
 }  // namespace kingen::emit

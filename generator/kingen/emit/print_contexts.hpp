@@ -1,6 +1,6 @@
-// GiNaC print contexts for kingen's three output formats. Sums and products print their operands in a
-// stable order (GiNaC's own order follows hashes that change between runs), numbers print exactly or
-// as the shortest decimal that reads back to the same double.
+// GiNaC print contexts for kingen's output formats, one subclass per format. Sums and products print their
+// operands in a stable order (GiNaC's own order follows hashes that change between runs), numbers print
+// exactly or as the shortest decimal that reads back to the same double.
 #pragma once
 
 #include <ginac/ginac.h>
