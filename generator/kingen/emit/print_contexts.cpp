@@ -19,6 +19,7 @@ using GiNaC::print_latex;
 GINAC_IMPLEMENT_PRINT_CONTEXT(print_text, print_dflt)
 GINAC_IMPLEMENT_PRINT_CONTEXT(print_tex, print_latex)
 GINAC_IMPLEMENT_PRINT_CONTEXT(print_cpp, print_csrc_double)
+GINAC_IMPLEMENT_PRINT_CONTEXT(print_c, print_cpp)
 
 print_text::print_text() : GiNaC::print_dflt(std::cout) {}
 print_text::print_text(std::ostream& os) : GiNaC::print_dflt(os) {}
@@ -26,6 +27,8 @@ print_tex::print_tex() : GiNaC::print_latex(std::cout) {}
 print_tex::print_tex(std::ostream& os) : GiNaC::print_latex(os) {}
 print_cpp::print_cpp() : GiNaC::print_csrc_double(std::cout) {}
 print_cpp::print_cpp(std::ostream& os, const Names& n) : GiNaC::print_csrc_double(os), names(&n) {}
+print_c::print_c() = default;
+print_c::print_c(std::ostream& os, const Names& n) : print_cpp(os, n) {}
 
 std::string shortest(double value) { return fmt::format("{}", value); }
 
@@ -220,6 +223,16 @@ struct CppNotation {
     static constexpr const char* pi = nullptr;
 };
 
+// C99: C++'s hooks but for the literals, which must read as doubles ("2.0", not "2").
+struct CNotation : CppNotation {
+    using context = print_c;
+    static std::string literal(double value) {
+        std::string s = shortest(value);
+        if (s.find_first_of(".eni") == std::string::npos) s += ".0";  // neither 1.5, 1e-05, nan nor inf
+        return s;
+    }
+};
+
 // ---- The printing all formats share ----
 
 template <class N>
@@ -354,11 +367,13 @@ void print_cpp_relational(const GiNaC::relational& r, const print_cpp& c, unsign
 }
 
 // GiNaC dispatches printing per (class, context) through a table filled once, here. A context without an entry
-// uses its parent's: print_cpp takes select (symbolic/select.cpp) from print_csrc.
+// uses its parent's: print_c takes symbols and relationals from print_cpp, select (symbolic/select.cpp) from
+// print_csrc.
 const bool registered = [] {
     register_format<TextNotation>();
     register_format<TexNotation>();
     register_format<CppNotation>();
+    register_format<CNotation>();
     GiNaC::set_print_func<GiNaC::symbol, print_cpp>(print_cpp_symbol);
     GiNaC::set_print_func<GiNaC::relational, print_cpp>(print_cpp_relational);
     return true;
@@ -380,5 +395,6 @@ std::string code(const GiNaC::ex& e, const print_cpp::Names& names) { return pri
 std::string to_text(const GiNaC::ex& e) { return printed<print_text>(e); }
 std::string to_tex(const GiNaC::ex& e) { return printed<print_tex>(e); }
 std::string to_cpp(const GiNaC::ex& e, const print_cpp::Names& names) { return code<print_cpp>(e, names); }
+std::string to_c(const GiNaC::ex& e, const print_cpp::Names& names) { return code<print_c>(e, names); }
 
 }  // namespace kingen::emit

@@ -33,9 +33,18 @@ public:
     const Names* names = nullptr;
 };
 
+// C99: the C++ context's code but for numbers, plain double literals (0.425, 2.0, 1e-05), so that a C kernel runs
+// the same floating-point operations in the same order as its C++ twin, and 1.0/2.0 is never integer division.
+class print_c : public print_cpp {
+    GINAC_DECLARE_PRINT_CONTEXT(print_c, print_cpp)
+public:
+    print_c(std::ostream& os, const Names& names);
+};
+
 std::string to_text(const GiNaC::ex& e);
 std::string to_tex(const GiNaC::ex& e);
 std::string to_cpp(const GiNaC::ex& e, const print_cpp::Names& names);
+std::string to_c(const GiNaC::ex& e, const print_cpp::Names& names);
 
 // The shortest decimal that reads back as the same double ("0.425", "2", "1e-05").
 std::string shortest(double value);
