@@ -26,6 +26,9 @@ inline constexpr std::array<double, dof> upper_limits = {};
 struct Params {
 };
 
+// Closed loops: the number of closure constraints (rows of Phi).
+inline constexpr int constraint_count = 0;
+
 // H_world^object: the pose of frame 'object' in world coordinates.
 // ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries
 template <class S = double>
@@ -145,5 +148,23 @@ template <class S = double>
 using AxisAngleFunction = Eigen::Matrix<S, 4, 1>(const Eigen::Matrix<S, dof, 1>&, const Params&, bool*) noexcept;
 template <class S = double>
 inline constexpr std::array<KernelEntry<AxisAngleFunction<S>>, 0> axis_angle_kernels = {{}};
+
+template <class S = double>
+using ConstraintsFunction = Eigen::Matrix<S, constraint_count, 1>(const Eigen::Matrix<S, dof, 1>&,
+    const Params&) noexcept;
+template <class S = double>
+inline constexpr std::array<KernelEntry<ConstraintsFunction<S>>, 0> constraints_kernels = {{}};
+
+template <class S = double>
+using ConstraintJacobianFunction = Eigen::Matrix<S, constraint_count, dof>(const Eigen::Matrix<S, dof, 1>&,
+    const Params&) noexcept;
+template <class S = double>
+inline constexpr std::array<KernelEntry<ConstraintJacobianFunction<S>>, 0> constraint_jacobian_kernels = {{}};
+
+template <class S = double>
+using ConstraintBiasFunction = Eigen::Matrix<S, constraint_count, 1>(const Eigen::Matrix<S, dof, 1>&,
+    const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+template <class S = double>
+inline constexpr std::array<KernelEntry<ConstraintBiasFunction<S>>, 0> constraint_bias_kernels = {{}};
 
 }  // namespace rpy_pose

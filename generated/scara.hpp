@@ -30,6 +30,9 @@ struct Params {
     double a2 = 0.275;
 };
 
+// Closed loops: the number of closure constraints (rows of Phi).
+inline constexpr int constraint_count = 0;
+
 // H_world^inner: the pose of frame 'inner' in world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
@@ -510,5 +513,23 @@ template <class S = double>
 using AxisAngleFunction = Eigen::Matrix<S, 4, 1>(const Eigen::Matrix<S, dof, 1>&, const Params&, bool*) noexcept;
 template <class S = double>
 inline constexpr std::array<KernelEntry<AxisAngleFunction<S>>, 0> axis_angle_kernels = {{}};
+
+template <class S = double>
+using ConstraintsFunction = Eigen::Matrix<S, constraint_count, 1>(const Eigen::Matrix<S, dof, 1>&,
+    const Params&) noexcept;
+template <class S = double>
+inline constexpr std::array<KernelEntry<ConstraintsFunction<S>>, 0> constraints_kernels = {{}};
+
+template <class S = double>
+using ConstraintJacobianFunction = Eigen::Matrix<S, constraint_count, dof>(const Eigen::Matrix<S, dof, 1>&,
+    const Params&) noexcept;
+template <class S = double>
+inline constexpr std::array<KernelEntry<ConstraintJacobianFunction<S>>, 0> constraint_jacobian_kernels = {{}};
+
+template <class S = double>
+using ConstraintBiasFunction = Eigen::Matrix<S, constraint_count, 1>(const Eigen::Matrix<S, dof, 1>&,
+    const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
+template <class S = double>
+inline constexpr std::array<KernelEntry<ConstraintBiasFunction<S>>, 0> constraint_bias_kernels = {{}};
 
 }  // namespace scara

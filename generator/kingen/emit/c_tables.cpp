@@ -66,7 +66,9 @@ std::string table(const model::Model& model, ir::KernelKind kind, const std::vec
     out += fmt::format("typedef struct {0}_entry {{\n    const char* name;\n    const char* target;\n    {0}_function function;\n}} {0}_entry;\n",
                        type);
     const std::string count = c_macro_prefix(model) + "_" + upper(kind_name) + "_KERNEL_COUNT";
-    out += fmt::format("#define {} {}\nstatic const {}_entry {}_kernels[{}] = {{", count, of_kind.size(), type, type, count);
+    out += fmt::format("#define {} {}\n", count, of_kind.size());
+    if (of_kind.empty()) return out;  // C has no empty arrays: the count says there is no table
+    out += wrap_lines(fmt::format("static const {}_entry {}_kernels[] = {{", type, type));
     for (std::size_t i = 0; i < of_kind.size(); ++i)
         out += fmt::format("{}\n    {{\"{}\", \"{}\", {}_{}}}", i ? "," : "", of_kind[i]->name(), of_kind[i]->target, model.name,
                            of_kind[i]->name());
@@ -84,12 +86,12 @@ std::string c_tables(const model::Model& model, const std::vector<ir::Kernel>& k
                        model.name, count);
     for (std::size_t i = 0; i < kernels.size(); ++i)
         out += wrap_lines(descriptor(model, kernels[i]) + (i + 1 < kernels.size() ? ",\n" : "\n"));
-    out += "};\n\n// Every kernel of a kind, for choosing at run time (only the kinds this chain has).\n";
+    out += "};\n\n// Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.\n";
     for (ir::KernelKind kind : ir::all_kinds) {
         std::vector<const ir::Kernel*> of_kind;
         for (const ir::Kernel& k : kernels)
             if (k.kind == kind) of_kind.push_back(&k);
-        if (!of_kind.empty()) out += table(model, kind, of_kind);
+        out += table(model, kind, of_kind);
     }
     return out;
 }

@@ -29,7 +29,7 @@ bool square_partition(const model::Model& model) {
 }
 
 std::string cpp_loop_declarations(const model::Model& model) {
-    if (model.loops.empty()) return "";
+    // Declared for every chain (0 without loops), so that the loop kernels' tables are there for any chain.
     std::string out = fmt::format("\n// Closed loops: the number of closure constraints (rows of Phi).\n"
                                   "inline constexpr int constraint_count = {};\n",
                                   model.constraint_count());

@@ -83,9 +83,8 @@ std::string entries(const std::vector<const ir::Kernel*>& kernels, const std::st
 std::string table(ir::KernelKind kind, const std::vector<const ir::Kernel*>& of_kind) {
     const std::string type = cpp_function_type_name(kind), name = std::string(ir::signature(kind).name) + "_kernels";
     std::string out = wrap_lines(fmt::format("\ntemplate <class S = double>\nusing {} = {};\n", type, cpp_function_type(kind)));
-    out += fmt::format("template <class S = double>\ninline constexpr std::array<KernelEntry<{}<S>>, {}> {} = {{{{", type,
-                       of_kind.size(), name);
-    return out + entries(of_kind, "<S>");
+    return out + wrap_lines(fmt::format("template <class S = double>\ninline constexpr std::array<KernelEntry<{}<S>>, {}> {} = {{{{",
+                                        type, of_kind.size(), name) + entries(of_kind, "<S>"));
 }
 
 // --simd: the _batch functions of a kind, of the kernels that have one.
@@ -94,8 +93,8 @@ std::string batch_table(ir::KernelKind kind, const std::vector<const ir::Kernel*
     type.replace(type.size() - std::string("Function").size(), std::string::npos, "BatchFunction");
     const std::string name = std::string(ir::signature(kind).name) + "_batch_kernels";
     std::string out = wrap_lines(fmt::format("using {} = {};\n", type, cpp_batch_function_type(kind)));
-    out += fmt::format("inline constexpr std::array<KernelEntry<{}>, {}> {} = {{{{", type, batched.size(), name);
-    return out + entries(batched, "_batch");
+    return out + wrap_lines(fmt::format("inline constexpr std::array<KernelEntry<{}>, {}> {} = {{{{", type, batched.size(), name) +
+                            entries(batched, "_batch"));
 }
 
 }  // namespace
@@ -104,8 +103,6 @@ std::string cpp_tables(const model::Model& model, const std::vector<ir::Kernel>&
     std::string out = descriptors(kernels) + entry_type + "\n// Every kernel of a kind, for choosing at run time";
     out += simd ? "; with its _batch function where it has one.\n" : ".\n";
     for (ir::KernelKind kind : ir::all_kinds) {
-        // The loop kernels' types need constraint_count, which only chains with loops declare.
-        if (!ir::signature(kind).has_target && model.loops.empty()) continue;
         std::vector<const ir::Kernel*> of_kind, batched;
         for (const ir::Kernel& k : kernels)
             if (k.kind == kind) {
