@@ -10,6 +10,9 @@
 using namespace GiNaC;
 using kingen::derive::inverse;
 using kingen::derive::orientation_product;
+using kingen::model::Parametrisation;
+using kingen::model::parametrisations;
+using kingen::model::to_string;
 
 namespace {
 
@@ -35,16 +38,16 @@ std::vector<ex> numbers(const std::vector<ex>& es) {
     return out;
 }
 
-bool is_angles(const std::string& as) { return as != "quaternion" && as != "axis_angle"; }
+Parametrisation named(const char* name) { return kingen::model::parse_parametrisation(name).value(); }
 
 }  // namespace
 
 TEST_CASE("R -> angles -> R for every Euler sequence and RPY at random rotations", "[orientation]") {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> angle(-3.1, 3.1);
-    for (const std::string& as : kingen::model::orientation_names()) {
-        if (!is_angles(as)) continue;
-        DYNAMIC_SECTION(as) {
+    for (const Parametrisation& as : parametrisations()) {
+        if (!as.angles()) continue;
+        DYNAMIC_SECTION(to_string(as)) {
             for (int trial = 0; trial < 50; ++trial) {
                 const std::vector<ex> angles{angle(rng), angle(rng), angle(rng)};
                 const matrix R = numeric_matrix(orientation_product(as, angles));
@@ -58,10 +61,10 @@ TEST_CASE("R -> angles -> R for every Euler sequence and RPY at random rotations
 TEST_CASE("on the singular set the convention (last angle 0) still reproduces R", "[orientation]") {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> angle(-3.1, 3.1);
-    for (const std::string& as : kingen::model::orientation_names()) {
-        if (!is_angles(as)) continue;
-        const bool proper = as.size() == 3 && as[0] == as[2];
-        DYNAMIC_SECTION(as) {
+    for (const Parametrisation& as : parametrisations()) {
+        if (!as.angles()) continue;
+        const bool proper = as.proper();
+        DYNAMIC_SECTION(to_string(as)) {
             for (const double middle : proper ? std::vector<double>{0.0, M_PI, 1e-9} : std::vector<double>{M_PI / 2, -M_PI / 2, M_PI / 2 - 1e-9}) {
                 const std::vector<ex> angles{angle(rng), middle, angle(rng)};
                 const matrix R = numeric_matrix(orientation_product(as, angles));
@@ -80,10 +83,10 @@ TEST_CASE("Loesung 2.2 and 2.3: the lecture's atan2 formulas", "[orientation][le
     matrix R(3, 3);
     for (unsigned i = 0; i < 3; ++i)
         for (unsigned j = 0; j < 3; ++j) R(i, j) = symbol("R" + std::to_string(i + 1) + std::to_string(j + 1));
-    const auto zyz = inverse("zyz", R);
+    const auto zyz = inverse(named("zyz"), R);
     CHECK(zyz.regular[0].is_equal(atan2(R(1, 2), R(0, 2))));   // tan phi = R23 / R13
     CHECK(zyz.regular[2].is_equal(atan2(R(2, 1), -R(2, 0))));  // tan psi = -R32 / R31
-    const auto rpy = inverse("rpy", R);                          // components (about x, about y, about z)
+    const auto rpy = inverse(named("rpy"), R);                  // components (about x, about y, about z)
     CHECK(rpy.regular[2].is_equal(atan2(R(1, 0), R(0, 0))));    // the lecture's phi (about z0): R21 / R11
     CHECK(rpy.regular[0].is_equal(atan2(R(2, 1), R(2, 2))));    // the lecture's psi (about x0): R32 / R33
     CHECK(rpy.regular[1].is_equal(atan2(-R(2, 0), sqrt(R(2, 1) * R(2, 1) + R(2, 2) * R(2, 2)))));
@@ -91,7 +94,7 @@ TEST_CASE("Loesung 2.2 and 2.3: the lecture's atan2 formulas", "[orientation][le
 
 TEST_CASE("the slides' example: A from (0 deg, 90 deg, 90 deg) RPY gives back (0, 90, 90) with the free angle 0", "[orientation][lecture]") {
     const matrix A(3, 3, lst{0, -1, 0, 0, 0, 1, -1, 0, 0});
-    const auto inv = inverse("rpy", A);
+    const auto inv = inverse(named("rpy"), A);
     CHECK(value(inv.distance) == 0);
     const std::vector<ex> angles = numbers(inv.singular);
     CHECK(value(angles[0]) == 0);
@@ -105,8 +108,8 @@ TEST_CASE("quaternion (Shepperd, w >= 0) and axis-angle reproduce R", "[orientat
     for (int trial = 0; trial < 100; ++trial) {
         // Include rotations by almost pi, where the trace is close to -1 and w is small.
         const std::vector<ex> angles{angle(rng), trial % 10 == 0 ? 3.14159 : angle(rng), angle(rng)};
-        const matrix R = numeric_matrix(orientation_product("xyz", angles));
-        const std::vector<ex> q = numbers(inverse("quaternion", R).regular);
+        const matrix R = numeric_matrix(orientation_product(named("xyz"), angles));
+        const std::vector<ex> q = numbers(inverse(named("quaternion"), R).regular);
         const double w = value(q[0]), x = value(q[1]), y = value(q[2]), z = value(q[3]);
         CHECK(w >= 0);
         CHECK(std::abs(w * w + x * x + y * y + z * z - 1) < 1e-12);
@@ -115,7 +118,7 @@ TEST_CASE("quaternion (Shepperd, w >= 0) and axis-angle reproduce R", "[orientat
                                   2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
                                   2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)});
         CHECK(distance(R, Rq) < 1e-12);
-        const std::vector<ex> aa = numbers(inverse("axis_angle", R).regular);
+        const std::vector<ex> aa = numbers(inverse(named("axis_angle"), R).regular);
         const double theta = value(aa[3]);
         CHECK(std::abs(value(aa[0] * aa[0] + aa[1] * aa[1] + aa[2] * aa[2]) - 1) < 1e-12);
         CHECK(std::abs(std::cos(theta / 2) - w) < 1e-12);
@@ -125,10 +128,10 @@ TEST_CASE("quaternion (Shepperd, w >= 0) and axis-angle reproduce R", "[orientat
 TEST_CASE("the robust last angle equals the textbook one, and stays exact 1e-9 from the singular set", "[orientation]") {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> angle(-3.1, 3.1);
-    for (const std::string& as : kingen::model::orientation_names()) {
-        if (!is_angles(as)) continue;
-        const bool proper = as[0] == as[2];
-        DYNAMIC_SECTION(as) {
+    for (const Parametrisation& as : parametrisations()) {
+        if (!as.angles()) continue;
+        const bool proper = as.proper();
+        DYNAMIC_SECTION(to_string(as)) {
             for (int trial = 0; trial < 20; ++trial) {
                 const double middle = trial % 2 ? angle(rng) : (proper ? 1e-9 : M_PI / 2 - 1e-9);
                 const matrix R = numeric_matrix(orientation_product(as, {angle(rng), middle, angle(rng)}));

@@ -88,19 +88,20 @@ std::string show(const GiNaC::ex& e, emit::Format format) {
 // and the frame's rotation in closed form.
 void rotation(const model::Model& m, const PrintOptions& o, const Titles& title, emit::Format format, std::ostream& out) {
     const int frame = frame_or_throw(m, o.rotation);
-    if (!model::is_orientation(o.as)) throw Error("--as: unknown orientation '" + o.as + "'");
-    const std::vector<std::string> names = derive::components(o.as);
+    const std::optional<model::Parametrisation> as = model::parse_parametrisation(o.as);
+    if (!as) throw Error("--as: unknown orientation '" + o.as + "'");
+    const std::vector<std::string> names = derive::components(*as);
     GiNaC::matrix R(3, 3);
     for (unsigned i = 0; i < 3; ++i)
         for (unsigned j = 0; j < 3; ++j)
             R(i, j) = GiNaC::symbol("R" + std::to_string(i + 1) + std::to_string(j + 1),
                                     "R_{" + std::to_string(i + 1) + std::to_string(j + 1) + "}");
     const auto line = [&](const std::string& name, const GiNaC::ex& e) { out << "  " << name << " = " << show(e, format) << "\n"; };
-    const derive::Inverse inv = derive::inverse(o.as, R);
-    if (o.as != "quaternion" && o.as != "axis_angle") {
+    const derive::Inverse inv = derive::inverse(*as, R);
+    if (as->angles()) {
         std::vector<GiNaC::ex> angles;
         for (const std::string& n : names) angles.push_back(GiNaC::symbol(n, n == "phi" ? "\\varphi" : (n == "theta" || n == "psi" ? "\\" + n : n)));
-        out << emit::format_matrix("R = " + derive::product_text(o.as), derive::orientation_product(o.as, angles), format) << "\n";
+        out << emit::format_matrix("R = " + derive::product_text(*as), derive::orientation_product(*as, angles), format) << "\n";
     }
     out << "inverse, with R = [R11 R12 R13; R21 R22 R23; R31 R32 R33]:\n";
     for (std::size_t n = 0; n < names.size(); ++n) line(names[n], inv.regular[n]);

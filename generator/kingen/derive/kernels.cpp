@@ -171,9 +171,13 @@ ir::Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Targ
 
 namespace {
 
-ir::KernelKind orientation_kind(const std::string& as) {
-    if (as == "quaternion") return ir::KernelKind::quaternion;
-    if (as == "axis_angle") return ir::KernelKind::axis_angle;
+ir::KernelKind orientation_kind(const Parametrisation& as) {
+    switch (as.kind) {
+        case Parametrisation::Kind::quaternion: return ir::KernelKind::quaternion;
+        case Parametrisation::Kind::axis_angle: return ir::KernelKind::axis_angle;
+        case Parametrisation::Kind::euler:
+        case Parametrisation::Kind::rpy: break;
+    }
     return ir::KernelKind::euler_angles;
 }
 
@@ -215,11 +219,12 @@ ir::Kernel orientation_kernel(const model::Model& model, const model::Orientatio
         angles.push_back(bind(same ? regular : symbolic::select(singular, inv.singular[n].subs(inv.distance == distance), regular)));
     }
     const std::string& name = model.frames[o.frame].name;
+    const std::string& as = model::to_string(o.as);
     std::string list;
     for (const std::string& c : components(o.as)) list += (list.empty() ? "" : ", ") + c;
     ir::Kernel k = finish(model, orientation_kind(o.as), name,
-                          "the orientation of frame '" + name + "' as " + o.as + " (" + list + ")", w.program, {angles});
-    k.variant = o.as;
+                          "the orientation of frame '" + name + "' as " + as + " (" + list + ")", w.program, {angles});
+    k.variant = as;
     k.flag = singular;
     return k;
 }

@@ -1,3 +1,4 @@
+// The orientation parametrisations' products and their inverses by atan2, with the singular sets.
 #include "kingen/derive/orientation.hpp"
 
 #include "kingen/symbolic/select.hpp"
@@ -14,22 +15,11 @@ using symbolic::select;
 
 const char axis_letter[] = {'x', 'y', 'z'};
 
-struct Sequence {
-    int i, j, k;  // axes of the first, second and third rotation
-};
+using Kind = Parametrisation::Kind;
 
-bool euler(const std::string& as) {
-    if (as.size() != 3) return false;
-    for (char c : as)
-        if (c < 'x' || c > 'z') return false;
-    return as[0] != as[1] && as[1] != as[2];
-}
-
-// RPY is the moving-axes sequence zyx with its angles listed in reverse: (roll, pitch, yaw) = (c, b, a).
-Sequence sequence(const std::string& as) {
-    const std::string s = as == "rpy" ? "zyx" : as;
-    return {s[0] - 'x', s[1] - 'x', s[2] - 'x'};
-}
+// Where a of R_i(a) R_j(b) R_k(c) sits among the components; b sits at 1, c at 2 − this. RPY lists the
+// angles in reverse: (roll, pitch, yaw) = (c, b, a).
+int first_angle(const Parametrisation& as) { return as.kind == Kind::rpy ? 2 : 0; }
 
 // +1 where (i, j, 3 − i − j) is a cyclic permutation of (x, y, z), i.e. e_i × e_j = +e_m.
 int parity(int i, int j) { return (j - i + 3) % 3 == 1 ? 1 : -1; }
@@ -68,37 +58,38 @@ std::vector<ex> quaternion(const GiNaC::matrix& R) {
 
 }  // namespace
 
-std::vector<std::string> components(const std::string& as) {
-    if (as == "rpy") return {"roll", "pitch", "yaw"};
-    if (as == "quaternion") return {"w", "x", "y", "z"};
-    if (as == "axis_angle") return {"x", "y", "z", "angle"};
+std::vector<std::string> components(const Parametrisation& as) {
+    switch (as.kind) {
+        case Kind::rpy: return {"roll", "pitch", "yaw"};
+        case Kind::quaternion: return {"w", "x", "y", "z"};
+        case Kind::axis_angle: return {"x", "y", "z", "angle"};
+        case Kind::euler: break;
+    }
     return {"phi", "theta", "psi"};
 }
 
-GiNaC::matrix orientation_product(const std::string& as, const std::vector<ex>& angles) {
-    if (!euler(as) && as != "rpy") throw std::invalid_argument("no elementary product for " + as);
-    const Sequence s = sequence(as);
-    const bool rpy = as == "rpy";
-    const ex a = rpy ? angles[2] : angles[0], b = angles[1], c = rpy ? angles[0] : angles[2];
-    return elementary(s.i, a).mul(elementary(s.j, b)).mul(elementary(s.k, c));
+GiNaC::matrix orientation_product(const Parametrisation& as, const std::vector<ex>& angles) {
+    if (!as.angles()) throw std::invalid_argument("no elementary product for " + model::to_string(as));
+    const int f = first_angle(as);
+    const ex a = angles[f], b = angles[1], c = angles[2 - f];
+    return elementary(as.axes[0], a).mul(elementary(as.axes[1], b)).mul(elementary(as.axes[2], c));
 }
 
-std::string product_text(const std::string& as) {
-    const Sequence s = sequence(as);
+std::string product_text(const Parametrisation& as) {
     const std::vector<std::string> n = components(as);
-    const bool rpy = as == "rpy";
+    const int f = first_angle(as);
     const auto factor = [&](int axis, const std::string& angle) { return std::string("R") + axis_letter[axis] + "(" + angle + ")"; };
-    return factor(s.i, rpy ? n[2] : n[0]) + " " + factor(s.j, n[1]) + " " + factor(s.k, rpy ? n[0] : n[2]);
+    return factor(as.axes[0], n[f]) + " " + factor(as.axes[1], n[1]) + " " + factor(as.axes[2], n[2 - f]);
 }
 
-Inverse inverse(const std::string& as, const GiNaC::matrix& R) {
+Inverse inverse(const Parametrisation& as, const GiNaC::matrix& R) {
     Inverse out;
-    if (as == "quaternion") {
+    if (as.kind == Kind::quaternion) {
         out.regular = out.robust = quaternion(R);
         out.distance = 1;
         return out;
     }
-    if (as == "axis_angle") {
+    if (as.kind == Kind::axis_angle) {
         const std::vector<ex> q = quaternion(R);
         const ex n = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
         out.regular = out.robust = {q[1] / n, q[2] / n, q[3] / n, 2 * atan2(n, q[0])};
@@ -107,13 +98,13 @@ Inverse inverse(const std::string& as, const GiNaC::matrix& R) {
         out.singular_set = "angle = 0: the axis is not determined (x axis chosen)";
         return out;
     }
-    const Sequence s = sequence(as);
-    const int i = s.i, j = s.j, m = 3 - s.i - s.j;
+    const int i = as.axes[0], j = as.axes[1], m = 3 - i - j;
     const int p = parity(i, j);
     ex a, b, c;
     const std::vector<std::string> n = components(as);
-    const std::string first = as == "rpy" ? n[2] : n[0], middle = n[1], last = as == "rpy" ? n[0] : n[2];
-    if (s.k == i) {  // proper Euler angles: the middle angle's sine vanishes on the singular set
+    const int f = first_angle(as);
+    const std::string first = n[f], middle = n[1], last = n[2 - f];
+    if (as.proper()) {  // proper Euler angles: the middle angle's sine vanishes on the singular set
         out.distance = sqrt(R(i, j) * R(i, j) + R(i, m) * R(i, m));
         b = atan2(out.distance, R(i, i));
         a = atan2(R(j, i), -p * R(m, i));
@@ -133,10 +124,10 @@ Inverse inverse(const std::string& as, const GiNaC::matrix& R) {
     const ex a_singular = atan2(p * R(m, j), R(j, j));
     // Row j of X = R_i(a)^T R is a row of R_k(c) alone; with a = atan2(y, x) it is (x R[j] + p y R[m]) / r, and
     // atan2 ignores the common factor 1/r. Near the singular set a is inaccurate, and this c makes up for it.
-    const ex y = (s.k == i) ? R(j, i) : -p * R(j, m), x = (s.k == i) ? -p * R(m, i) : R(m, m);
+    const ex y = as.proper() ? R(j, i) : -p * R(j, m), x = as.proper() ? -p * R(m, i) : R(m, m);
     const auto X = [&](int col) { return x * R(j, col) + p * y * R(m, col); };
-    const ex c_robust = (s.k == i) ? atan2(-p * X(m), X(j)) : atan2(p * X(i), X(j));
-    if (as == "rpy") {
+    const ex c_robust = as.proper() ? atan2(-p * X(m), X(j)) : atan2(p * X(i), X(j));
+    if (as.kind == Kind::rpy) {
         out.regular = {c, b, a};
         out.robust = {c_robust, b, a};
         out.singular = {0, b, a_singular};

@@ -3,6 +3,8 @@
 // with the singular set and the convention used there.
 #pragma once
 
+#include "kingen/model/orientations.hpp"
+
 #include <ginac/ginac.h>
 
 #include <string>
@@ -10,15 +12,15 @@
 
 namespace kingen::derive {
 
-// `as` is one of model::orientation_names().
+using model::Parametrisation;
 
 // The names of the components, e.g. {"phi", "theta", "psi"}, {"roll", "pitch", "yaw"}, {"w", "x", "y", "z"}.
-std::vector<std::string> components(const std::string& as);
+std::vector<std::string> components(const Parametrisation& as);
 
-// R as the product of elementary rotations of an Euler sequence or RPY, in the given angles (2.17, 2.19),
-// and the product written out ("Rz(phi) Ry(theta) Rz(psi)").
-GiNaC::matrix orientation_product(const std::string& as, const std::vector<GiNaC::ex>& angles);
-std::string product_text(const std::string& as);
+// R as the product of elementary rotations of an Euler sequence or RPY (as.angles()), in the given angles
+// (2.17, 2.19), and the product written out ("Rz(phi) Ry(theta) Rz(psi)").
+GiNaC::matrix orientation_product(const Parametrisation& as, const std::vector<GiNaC::ex>& angles);
+std::string product_text(const Parametrisation& as);
 
 // The components as expressions in R's entries. Euler sequences and RPY are singular where the middle
 // angle's sin (proper Euler) or cos (Tait-Bryan, RPY) vanishes; there the last moving-axis angle is set to 0.
@@ -29,6 +31,6 @@ struct Inverse {
     GiNaC::ex distance;               // |sin| or |cos| of the middle angle, ≥ 0; singular where it is 0
     std::string singular_set;         // e.g. "sin(theta) = 0", and what is determinable there
 };
-Inverse inverse(const std::string& as, const GiNaC::matrix& R);
+Inverse inverse(const Parametrisation& as, const GiNaC::matrix& R);
 
 }  // namespace kingen::derive

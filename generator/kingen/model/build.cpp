@@ -237,12 +237,9 @@ private:
             if (o.orientation) {
                 const int frame = model_.frame_index(o.orientation->value);
                 if (frame <= 0) throw Error(o.orientation->where, Diagnostic::orientation_of_unknown_frame, o.orientation->value);
-                if (!is_orientation(o.as->value)) {
-                    std::string list;
-                    for (const std::string& n : orientation_names()) list += (list.empty() ? "" : ", ") + n;
-                    throw Error(o.as->where, Diagnostic::unknown_orientation, o.as->value, list);
-                }
-                model_.orientations.push_back({frame, o.as->value});
+                const std::optional<Parametrisation> as = parse_parametrisation(o.as->value);
+                if (!as) throw Error(o.as->where, Diagnostic::unknown_orientation, o.as->value, parametrisation_names());
+                model_.orientations.push_back({frame, *as});
                 continue;
             }
             const spec::Text& name = *o.jacobian;

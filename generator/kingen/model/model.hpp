@@ -2,6 +2,7 @@
 #pragma once
 
 #include "kingen/error.hpp"
+#include "kingen/model/orientations.hpp"
 
 #include <ginac/ginac.h>
 
@@ -62,7 +63,7 @@ struct Target {
 // An orientation of a frame, in one parametrisation (see derive/orientation.hpp).
 struct OrientationOutput {
     int frame = 0;
-    std::string as;  // "zyz", "rpy", "quaternion", ...
+    Parametrisation as;
 };
 
 // A closure constraint Φ = 0 (see rt::Loop for the definition of its rows).
