@@ -5,7 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
+#include <regex>
 
 using namespace GiNaC;
 using kingen::derive::inverse;
@@ -139,6 +141,55 @@ TEST_CASE("the robust last angle equals the textbook one, and stays exact 1e-9 f
                 const matrix robust = numeric_matrix(orientation_product(as, numbers(inv.robust)));
                 CHECK(distance(R, robust) < 1e-14);
                 if (trial % 2) CHECK(distance(R, numeric_matrix(orientation_product(as, numbers(inv.regular)))) < 1e-12);
+            }
+        }
+    }
+}
+
+TEST_CASE("the singular set's text names the combination of the outer angles that R still determines", "[orientation]") {
+    // e.g. "cos(theta) = 0: only phi + psi (theta = pi/2) or phi - psi (theta = -pi/2) is determined; psi = 0 is chosen"
+    const std::regex text(R"(^(sin|cos)\((\w+)\) = 0: only (\w+) ([+-]) (\w+) \((\w+) = ([^)]+)\) or (\w+) ([+-]) (\w+) \((\w+) = ([^)]+)\) is determined; (\w+) = 0 is chosen$)");
+    symtab constants;
+    constants["pi"] = Pi;
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> angle(-3.1, 3.1), turn(0.5, 2.5);
+    for (const Parametrisation& as : parametrisations()) {
+        if (!as.angles()) continue;
+        DYNAMIC_SECTION(to_string(as)) {
+            const std::vector<std::string> names = kingen::derive::components(as);
+            const auto index = [&](const std::string& name) {
+                const auto at = std::find(names.begin(), names.end(), name);
+                REQUIRE(at != names.end());
+                return static_cast<int>(at - names.begin());
+            };
+            const auto inv = inverse(as, ex_to<matrix>(unit_matrix(3)));
+            CAPTURE(inv.singular_set);
+            std::smatch match;
+            REQUIRE(std::regex_search(inv.singular_set, match, text));
+            REQUIRE(index(match[2]) == 1);
+            CHECK(inv.singular[index(match[13])].is_zero());
+            for (const int at : {3, 8}) {
+                // The named combination x ± y stays fixed when x turns by d and y by ∓d; the other one does not.
+                const int x = index(match[at]), y = index(match[at + 2]);
+                const int sign = match[at + 1] == "+" ? 1 : -1;
+                REQUIRE(index(match[at + 3]) == 1);
+                REQUIRE((x != 1 && y != 1 && x != y));
+                parser reader(constants);
+                reader.strict = true;
+                const ex middle = reader(match[at + 4].str());
+                CHECK(std::abs(value(match[1] == "sin" ? sin(middle) : cos(middle))) < 1e-15);
+                for (int trial = 0; trial < 5; ++trial) {
+                    std::vector<ex> angles{angle(rng), middle, angle(rng)};
+                    const double d = turn(rng);
+                    std::vector<ex> kept = angles, changed = angles;
+                    kept[x] += d;
+                    kept[y] -= sign * d;
+                    changed[x] += d;
+                    changed[y] += sign * d;
+                    const matrix R = numeric_matrix(orientation_product(as, angles));
+                    CHECK(distance(R, numeric_matrix(orientation_product(as, kept))) < 1e-12);
+                    CHECK(distance(R, numeric_matrix(orientation_product(as, changed))) > 0.1);
+                }
             }
         }
     }

@@ -104,22 +104,27 @@ Inverse inverse(const Parametrisation& as, const GiNaC::matrix& R) {
     const std::vector<std::string> n = components(as);
     const int f = first_angle(as);
     const std::string first = n[f], middle = n[1], last = n[2 - f];
+    // R_j(b) R_k(c) = R_{R_j(b) e_k}(c) R_j(b); on the singular set R_j(b) e_k = ±e_i, so R = R_i(a ± c) R_j(b)
+    // and only a ± c is determined: the sign at the first and at the second value of b.
+    const auto determined = [&](const std::string& function, int sign0, const std::string& b0, int sign1,
+                                const std::string& b1) {
+        const auto combination = [&](int sign) { return first + (sign > 0 ? " + " : " - ") + last; };
+        return function + "(" + middle + ") = 0: only " + combination(sign0) + " (" + middle + " = " + b0 + ") or " +
+               combination(sign1) + " (" + middle + " = " + b1 + ") is determined; " + last + " = 0 is chosen";
+    };
     if (as.proper()) {  // proper Euler angles: the middle angle's sine vanishes on the singular set
         out.distance = sqrt(R(i, j) * R(i, j) + R(i, m) * R(i, m));
         b = atan2(out.distance, R(i, i));
         a = atan2(R(j, i), -p * R(m, i));
         c = atan2(R(i, j), p * R(i, m));
-        out.singular_set = "sin(" + middle + ") = 0: only " + first + " + " + last + " (" + middle + " = 0) or " + first +
-                           " - " + last + " (" + middle + " = pi) is determined";
+        out.singular_set = determined("sin", 1, "0", -1, "pi");  // R_j(0) e_i = e_i, R_j(pi) e_i = -e_i
     } else {  // Tait-Bryan angles: the middle angle's cosine vanishes
         out.distance = sqrt(R(i, i) * R(i, i) + R(i, j) * R(i, j));
         b = atan2(p * R(i, m), out.distance);
         a = atan2(-p * R(j, m), R(m, m));
         c = atan2(-p * R(i, j), R(i, i));
-        out.singular_set = "cos(" + middle + ") = 0: only " + first + " - " + last + " (" + middle + " = pi/2) or " + first +
-                           " + " + last + " (" + middle + " = -pi/2) is determined";
+        out.singular_set = determined("cos", p, "pi/2", -p, "-pi/2");  // R_j(±pi/2) e_k = ±e_j × e_k = ±p e_i
     }
-    out.singular_set += "; " + last + " = 0 is chosen";
     // With the last angle 0, R = R_i(a) R_j(b), whose j-th column is R_i(a) e_j = cos(a) e_j + p sin(a) e_m.
     const ex a_singular = atan2(p * R(m, j), R(j, j));
     // Row j of X = R_i(a)^T R is a row of R_k(c) alone; with a = atan2(y, x) it is (x R[j] + p y R[m]) / r, and
