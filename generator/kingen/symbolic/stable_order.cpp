@@ -14,7 +14,18 @@ int rank(const GiNaC::ex& e) {
     if (GiNaC::is_a<GiNaC::add>(e)) return 4;
     if (GiNaC::is_a<GiNaC::numeric>(e)) return 5;
     if (GiNaC::is_a<GiNaC::constant>(e)) return 6;
-    return 7;
+    if (GiNaC::is_a<GiNaC::relational>(e)) return 7;
+    return 8;
+}
+
+// A relational's operator as a number (GiNaC exposes it only through info flags).
+int relation(const GiNaC::ex& r) {
+    const unsigned flags[] = {GiNaC::info_flags::relation_equal, GiNaC::info_flags::relation_not_equal,
+                              GiNaC::info_flags::relation_less, GiNaC::info_flags::relation_less_or_equal,
+                                       GiNaC::info_flags::relation_greater, GiNaC::info_flags::relation_greater_or_equal};
+    for (int i = 0; i < 6; ++i)
+        if (r.info(flags[i])) return i;
+    return 6;
 }
 
 int compare_strings(const std::string& a, const std::string& b) { return a < b ? -1 : (b < a ? 1 : 0); }
@@ -57,6 +68,11 @@ int stable_compare(const GiNaC::ex& a, const GiNaC::ex& b) {
     }
     if (GiNaC::is_a<GiNaC::add>(a) || GiNaC::is_a<GiNaC::mul>(a)) return compare_lists(sorted_operands(a), sorted_operands(b));
     if (GiNaC::is_a<GiNaC::power>(a)) return compare_lists(operands(a), operands(b));
+    // GiNaC prints a relational's sides in hash order: compare them by structure instead.
+    if (GiNaC::is_a<GiNaC::relational>(a)) {
+        if (const int c = relation(a) - relation(b)) return c < 0 ? -1 : 1;
+        return compare_lists(operands(a), operands(b));
+    }
     // Constants (Pi) and anything else: by their printed form, which has no term order to vary.
     std::ostringstream sa, sb;
     sa << a;
