@@ -33,6 +33,16 @@ inline bool same_bits(const std::vector<double>& x, const std::vector<double>& y
     return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0;
 }
 
+// pose_and_jacobian_<F> and position_and_jacobian_<P>: two outputs by reference.
+template <class Params, class First, class Second, class Q>
+void call_pair(void (*f)(const Q&, First&, Second&, const Params&) noexcept, const Q& q, Result& r) {
+    First first;
+    Second second;
+    f(q, first, second, Params{});
+    r.a = flat(first);
+    r.b = flat(second);
+}
+
 // Calls the C++ kernel of any kind's signature with the spec's parameters.
 template <class Params, class Function, class Q>
 Result call(Function* f, const Q& q, const Q& qd) {
@@ -47,16 +57,6 @@ Result call(Function* f, const Q& q, const Q& qd) {
         call_pair<Params>(f, q, r);
     }
     return r;
-}
-
-// pose_and_jacobian_<F> and position_and_jacobian_<P>: two outputs by reference.
-template <class Params, class R, class First, class Second, class Q>
-void call_pair(void (*f)(const Q&, First&, Second&, const Params&) noexcept, const Q& q, Result& r) {
-    First first;
-    Second second;
-    f(q, first, second, Params{});
-    r.a = flat(first);
-    r.b = flat(second);
 }
 
 template <class Params, int dof>
