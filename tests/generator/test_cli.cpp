@@ -687,3 +687,30 @@ TEST_CASE("every spec in specs/ is named after its file", "[cli][generate][list-
     }
     CHECK(count > 0);
 }
+
+// ---- generate --lang c: a C99 header ----
+
+TEST_CASE("generate --lang c writes <name>.h, and --list-outputs names it", "[cli][generate][c]") {
+    const TempDir dir;
+    CHECK(ok({"generate", two_link_arm, "--lang", "c", "--list-outputs"}).out == "two_link_arm.h\n");
+    const Run run = ok({"generate", two_link_arm, "-o", dir.path().string(), "--lang", "c"});
+    CHECK_THAT(run.out, Catch::StartsWith("wrote " + (dir / "two_link_arm.h") + " ("));
+    CHECK(listing(dir.path()) == std::set<std::string>{"two_link_arm.h"});
+    const std::string header = read_file(dir / "two_link_arm.h");
+    CHECK_THAT(header, Catch::Contains("static inline void two_link_arm_pose_and_jacobian_tip(const double q[2],\n"
+                                       "                                                      double H[16],\n"
+                                       "                                                      double J[12],\n"));
+    CHECK_THAT(header, Catch::Contains("#define TWO_LINK_ARM_KINGEN_GENERATED_FORMAT"));
+    CHECK_THAT(header, !Catch::Contains("#include <Eigen") && !Catch::Contains("template <"));
+}
+
+TEST_CASE("generate --lang c refuses --simd and unknown languages", "[cli][generate][c][errors]") {
+    const TempDir dir;
+    const Run simd = run_kingen({"generate", two_link_arm, "-o", dir.path().string(), "--lang", "c", "--simd"});
+    CHECK(simd.exit_code == 1);
+    CHECK(simd.err == "kingen: error: --simd writes C++: it cannot be combined with --lang c\n");
+    CHECK(std::filesystem::is_empty(dir.path()));
+    const Run unknown = run_kingen({"generate", two_link_arm, "-o", dir.path().string(), "--lang", "rust"});
+    CHECK(unknown.exit_code == 1);
+    CHECK_THAT(unknown.err, Catch::Contains("--lang"));
+}
