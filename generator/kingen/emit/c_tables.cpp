@@ -11,12 +11,6 @@
 namespace kingen::emit {
 namespace {
 
-std::size_t max_outputs() {
-    std::size_t n = 0;
-    for (ir::KernelKind kind : ir::all_kinds) n = std::max(n, ir::signature(kind).outputs.size());
-    return n;
-}
-
 std::string upper(std::string s) {
     for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     return s;
@@ -43,13 +37,13 @@ typedef struct {0}_kernel_info {{
     int output_count;      // the output arrays after q (and qd), in this order
     {0}_kernel_output outputs[{1}];
 }} {0}_kernel_info;
-)", chain, max_outputs());
+)", chain, ir::max_output_count());
     return out;
 }
 
 std::string descriptor(const model::Model& model, const ir::Kernel& k) {
     std::string outputs;
-    for (std::size_t i = 0; i < max_outputs(); ++i) {
+    for (std::size_t i = 0; i < ir::max_output_count(); ++i) {
         outputs += i ? ", " : "";
         outputs += i < k.outputs.size() ? fmt::format("{{\"{}\", {}, {}, 1}}", k.outputs[i].name, k.outputs[i].rows, k.outputs[i].cols)
                                         : "{0}";

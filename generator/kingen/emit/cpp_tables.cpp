@@ -11,12 +11,6 @@
 namespace kingen::emit {
 namespace {
 
-std::size_t max_outputs() {
-    std::size_t n = 0;
-    for (ir::KernelKind kind : ir::all_kinds) n = std::max(n, ir::signature(kind).outputs.size());
-    return n;
-}
-
 std::string kind_enum() {
     std::string list;
     for (ir::KernelKind kind : ir::all_kinds) list += (list.empty() ? "" : ", ") + std::string(ir::signature(kind).name);
@@ -43,7 +37,7 @@ struct KernelInfo {
 
 std::string descriptor(const ir::Kernel& k) {
     std::string outputs;
-    for (std::size_t i = 0; i < max_outputs(); ++i) {
+    for (std::size_t i = 0; i < ir::max_output_count(); ++i) {
         outputs += i ? ", " : "";
         outputs += i < k.outputs.size() ? fmt::format("{{\"{}\", {}, {}, 1}}", k.outputs[i].name, k.outputs[i].rows, k.outputs[i].cols)
                                         : "{}";
@@ -54,7 +48,7 @@ std::string descriptor(const ir::Kernel& k) {
 
 std::string descriptors(const std::vector<ir::Kernel>& kernels) {
     std::string types = descriptor_types;
-    types.replace(types.find("@outputs@"), 9, std::to_string(max_outputs()));
+    types.replace(types.find("@outputs@"), 9, std::to_string(ir::max_output_count()));
     std::string out = "\n// What this header contains: every kernel, in the order written.\n" + kind_enum() + types;
     out += fmt::format("\ninline constexpr std::array<KernelInfo, {}> kernels = {{{{\n", kernels.size());
     for (std::size_t i = 0; i < kernels.size(); ++i) out += wrap_lines(descriptor(kernels[i]) + (i + 1 < kernels.size() ? ",\n" : "\n"));

@@ -1,5 +1,6 @@
 #include "kingen/ir/kernel_kind.hpp"
 
+#include <algorithm>
 #include <map>
 
 namespace kingen::ir {
@@ -39,6 +40,12 @@ bool is_orientation(KernelKind kind) {
 }  // namespace
 
 const KindSignature& signature(KernelKind kind) { return signatures().at(kind); }
+
+std::size_t max_output_count() {
+    std::size_t n = 0;
+    for (KernelKind kind : all_kinds) n = std::max(n, signature(kind).outputs.size());
+    return n;
+}
 
 std::string kernel_name(KernelKind kind, const std::string& target, const std::string& variant) {
     if (is_orientation(kind)) return "orientation_" + target + "_" + variant;

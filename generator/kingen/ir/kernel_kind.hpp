@@ -59,6 +59,9 @@ struct KindSignature {
 
 const KindSignature& signature(KernelKind kind);
 
+// The most outputs a kernel of any kind has: the length of the descriptors' output arrays.
+std::size_t max_output_count();
+
 // The generated function's name, e.g. pose_tool0, orientation_tool0_zyz, constraints: made here only.
 // `variant` is the parametrisation of an orientation kernel, empty otherwise.
 std::string kernel_name(KernelKind kind, const std::string& target, const std::string& variant = {});
