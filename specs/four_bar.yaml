@@ -20,4 +20,4 @@ points:                            # the far ends, where the sdf's bushing joins
 loops:                             # the joint between B and C: y may differ (the sdf's 0.1 and 0.2 offsets)
   - { name: closure, point: B_end, to_point: C_end, constrain: [x, z] }
 independent: [q_WA]
-# Closed at q_WA = atan2(sqrt(15), 1) with q_AB = q_WC = pi - q_WA (SOURCES.txt); mobility 1.
+# Closed at q_WA = atan2(sqrt(15), 1) with q_AB = q_WC = pi - q_WA (docs/conventions.md, "Four-bar linkage"); mobility 1.

@@ -53,7 +53,7 @@ void check_failure_is_honest(const AssemblyResult& result, const Eigen::VectorXd
 TEST_CASE("Drake's four-bar closes at q_WA = atan2(sqrt 15, 1) with q_AB = q_WC = pi - q_WA", "[assembly]") {
     const Model model = FourBar{}.model();
     const double q_WA = std::atan2(std::sqrt(15.0), 1.0);
-    CHECK(q_WA == Approx(1.318116071652818).epsilon(1e-15));  // SOURCES.txt
+    CHECK(q_WA == Approx(1.318116071652818).epsilon(1e-15));  // docs/conventions.md, "Four-bar linkage"
     // From the straight configuration's neighbourhood and from rough guesses on the same branch.
     for (const auto& [q_AB, q_WC] : std::vector<std::pair<double, double>>{{1.5, 1.5}, {2.2, 1.4}, {1.0, 2.5}}) {
         const AssemblyResult result = assemble(model, Eigen::Vector3d(q_WA, q_AB, q_WC));
