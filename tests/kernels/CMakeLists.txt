@@ -2,45 +2,29 @@
 # kernels also against differences and AutoDiff of the pose kernels and two by-hand closed forms, and the UR5 and
 # Panda against KDL chains built from the makers' DH tables.
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set(targets_dir ${CMAKE_CURRENT_BINARY_DIR}/targets)
-
-# Lists each spec's Jacobian targets with their kernels' names, which only the model knows (see the source).
-add_executable(kernel_write_targets write_targets.cpp)
-target_link_libraries(kernel_write_targets PRIVATE kingen_generator)
-target_compile_options(kernel_write_targets PRIVATE -Wall -Wextra)
 
 file(GLOB specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.yaml)
 set(spec_tests "")
 set(spec_kinematics "")
-set(target_headers "")
 foreach(spec IN LISTS specs)
   get_filename_component(NAME ${spec} NAME_WE)  # the header and namespace kingen_add_kinematics names after the file
   set(SPEC ${spec})
+  kingen_test_spec_facts(${NAME})
   kingen_add_kinematics(kernels_${NAME} SPEC ${spec} OUTPUT_DIR ${generated_dir})
-  add_custom_command(
-    OUTPUT ${targets_dir}/${NAME}_targets.hpp
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${targets_dir}
-    COMMAND kernel_write_targets ${spec} ${targets_dir}/${NAME}_targets.hpp
-    DEPENDS ${spec} kernel_write_targets
-    COMMENT "kernel tests: listing the Jacobian targets of ${NAME}"
-    VERBATIM)
   configure_file(kernel_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/kernel_test_${NAME}.cpp @ONLY)
-  list(APPEND spec_tests ${CMAKE_CURRENT_BINARY_DIR}/kernel_test_${NAME}.cpp ${targets_dir}/${NAME}_targets.hpp)
-  list(APPEND target_headers ${targets_dir}/${NAME}_targets.hpp)
+  list(APPEND spec_tests ${CMAKE_CURRENT_BINARY_DIR}/kernel_test_${NAME}.cpp)
   list(APPEND spec_kinematics kernels_${NAME})
 endforeach()
 
-# The <name>_targets.hpp headers for tests elsewhere (tests/simd), which depend on this target.
-add_custom_target(kernel_test_targets DEPENDS ${target_headers})
-
 add_executable(kernel_tests ${spec_tests} test_closed_forms.cpp)
-target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${targets_dir})
+target_include_directories(kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kernel_tests PRIVATE ${spec_kinematics} kingen_generator kingen_catch_main)
 target_compile_definitions(kernel_tests PRIVATE KINGEN_SPECS_DIR="${PROJECT_SOURCE_DIR}/specs")
 target_compile_options(kernel_tests PRIVATE -Wall -Wextra)
 # Every spec's test parses the same heavy headers (GiNaC through the model, Eigen, Catch): parse them once.
 target_precompile_headers(kernel_tests PRIVATE <catch2/catch.hpp> <Eigen/Core> <unsupported/Eigen/AutoDiff>
-                                               <kingen/model/build.hpp> <kingen/model/to_runtime.hpp>)
+                                               <kingen/model/build.hpp> <kingen/model/to_runtime.hpp>
+                                               <kingen/derive/kernels.hpp>)
 catch_discover_tests(kernel_tests)
 
 find_package(orocos_kdl REQUIRED)

@@ -1,9 +1,11 @@
 // Checks of one spec's Jacobian kernels (jacobian, body_jacobian, J̇q̇, the combined kernels), instantiated per spec
-// with joints by kernel_test.cpp.in; Kin as in kernel_checker.hpp. Float and AutoDiff values of these kernels are
-// covered there too, via for_each_kernel.
+// with joints by kernel_test.cpp.in; Kin as in kernel_checker.hpp, each target's kernels from find_targets. Float
+// and AutoDiff values of these kernels are covered there too, via for_each_kernel.
 #pragma once
 
 #include "kernel_checker.hpp"
+
+#include "kingen/ir/kernel_kind.hpp"
 
 #include <kingen/rt/jacobian.hpp>
 #include <kingen/rt/jacobian_derivative.hpp>
@@ -37,10 +39,10 @@ Eigen::Matrix<double, 3, dof> implied_jacobian(const Eigen::Vector3d&, const Der
     return J;
 }
 
-// Name of one of a target's kernels, e.g. kernel_name("jacobian_", t) == "jacobian_tip".
+// Name of one of a target's kernels, e.g. name_of(ir::KernelKind::jacobian, t) == "jacobian_tip".
 template <class Target>
-std::string kernel_name(const char* prefix, const Target& t) {
-    return prefix + std::string(t.name);
+std::string name_of(ir::KernelKind kind, const Target& t) {
+    return ir::kernel_name(kind, std::string(t.name));
 }
 
 // The runtime's counterparts of one target's kernels.
@@ -61,30 +63,34 @@ struct RuntimeTarget {
     }
 };
 
-// The generated tables list exactly the model's Jacobian targets in its order, each with the kernels of its name,
-// and the per-target list (written from the same model) has each target under its kind.
+// The names of the targets of a table's entries, in its order.
+template <class Table>
+std::vector<std::string> targets_of(const Table& table) {
+    std::vector<std::string> out;
+    for (const auto& entry : table.entries) out.emplace_back(entry.target);
+    return out;
+}
+
+// The Jacobian tables list exactly the model's Jacobian targets in its order: jacobian and J̇q̇ every target,
+// body_jacobian and pose_and_jacobian the frames, position_and_jacobian the points; so find_targets, which the
+// other checks go through, finds every target with all of its kernels.
 template <class Kin>
 void check_jacobian_tables(const std::string& spec) {
     const model::Model m = load_model<Kin>(spec);
-    const auto& jacobians = Kin::template jacobians<double>();
-    const auto& dots = Kin::template jacobian_dots<double>();
-    REQUIRE(jacobians.size() == m.jacobians.size());
-    REQUIRE(dots.size() == m.jacobians.size());
-    std::size_t listed = 0;
-    for_each_target<Kin, double>([&](const auto& t, const auto&) {
-        const auto i = static_cast<std::size_t>(
-            std::find_if(jacobians.begin(), jacobians.end(), [&](const auto& k) { return k.target == t.name; }) -
-            jacobians.begin());
-        INFO("target " << t.name);
-        REQUIRE(i < jacobians.size());
-        CHECK(m.name_of(m.jacobians[i]) == t.name);
-        CHECK((m.jacobians[i].kind == model::Target::Kind::frame) == is_frame_target<decltype(t)>);
-        CHECK(jacobians[i].function == t.jacobian);
-        CHECK(dots[i].target == t.name);
-        CHECK(dots[i].function == t.jacobian_dot_qdot);
-        ++listed;
-    });
-    CHECK(listed == m.jacobians.size());
+    using T = typename Kin::template Tables<double>;
+    std::vector<std::string> all, frames, points;
+    for (const model::Target& t : m.jacobians) {
+        all.push_back(m.name_of(t));
+        (t.kind == model::Target::Kind::frame ? frames : points).push_back(m.name_of(t));
+    }
+    CHECK(targets_of(T::jacobian()) == all);
+    CHECK(targets_of(T::jacobian_dot_qdot()) == all);
+    CHECK(targets_of(T::body_jacobian()) == frames);
+    CHECK(targets_of(T::pose_and_jacobian()) == frames);
+    CHECK(targets_of(T::position_and_jacobian()) == points);
+    const Targets<Kin, double> targets = find_targets<Kin, double>();
+    CHECK(targets.frames.size() == frames.size());
+    CHECK(targets.points.size() == points.size());
 }
 
 // jacobian, body_jacobian and J̇q̇ equal the runtime's (written independently of the generator) on the same model.
@@ -92,8 +98,9 @@ template <class Kin>
 void check_jacobians_against_runtime(const std::string& spec) {
     const model::Model m = load_model<Kin>(spec);
     const rt::Model runtime = model::to_runtime(m, model::parameter_values(m));
+    const Targets<Kin, double> targets = find_targets<Kin, double>();
     std::vector<RuntimeTarget> counterparts;
-    for_each_target<Kin, double>([&](const auto& t, const auto&) {
+    for_each_target(targets, [&](const auto& t) {
         constexpr bool frame = is_frame_target<decltype(t)>;
         const int index = frame ? runtime.frame_index(t.name) : runtime.point_index(t.name);
         INFO("target " << t.name);
@@ -107,13 +114,13 @@ void check_jacobians_against_runtime(const std::string& spec) {
         const Eigen::VectorXd q = sample(), qdot = rates();
         const Eigen::Matrix<double, Kin::dof, 1> qk = q, qdk = qdot;
         const RuntimeTarget* r = counterparts.data();
-        for_each_target<Kin, double>([&](const auto& t, const auto&) {
-            world.update(deviation(t.jacobian(qk, {}), r->jacobian(q)), kernel_name("jacobian_", t), q);
+        for_each_target(targets, [&](const auto& t) {
+            world.update(deviation(t.jacobian(qk, {}), r->jacobian(q)), name_of(ir::KernelKind::jacobian, t), q);
             if constexpr (is_frame_target<decltype(t)>)
-                body.update(deviation(t.body_jacobian(qk, {}), r->body_jacobian(q)), kernel_name("body_jacobian_", t),
-                            q);
+                body.update(deviation(t.body_jacobian(qk, {}), r->body_jacobian(q)),
+                            name_of(ir::KernelKind::body_jacobian, t), q);
             dot.update(deviation(t.jacobian_dot_qdot(qk, qdk, {}), r->jacobian_dot_qdot(q, qdot)),
-                       kernel_name("jacobian_dot_qdot_", t), q);
+                       name_of(ir::KernelKind::jacobian_dot_qdot, t), q);
             ++r;
         });
     }
@@ -134,13 +141,14 @@ void check_jacobians_against_pose_kernels(const std::string& spec) {
     using Q = Eigen::Matrix<double, dof, 1>;
     constexpr double h = 1e-5;
     const model::Model m = load_model<Kin>(spec);
+    const Targets<Kin, double> targets = find_targets<Kin, double>();
     ConfigurationSampler sample(m);
     RateSampler rates(dof);
     Worst jacobian, body, dot;
     for (int n = 0; n < configurations; ++n) {
         const Eigen::VectorXd q = sample();
         const Q qk = q, qdot = rates();
-        for_each_target<Kin, double>([&](const auto& t, const auto&) {
+        for_each_target(targets, [&](const auto& t) {
             const auto X = t.placement(qk, {});
             const auto J = t.jacobian(qk, {});
             const auto central = [&](int j) {
@@ -149,17 +157,18 @@ void check_jacobians_against_pose_kernels(const std::string& spec) {
             };
             const auto implied = implied_jacobian<dof>(X, central);
             const double scale = std::max(1.0, X.cwiseAbs().maxCoeff());
-            jacobian.update(deviation(implied, J.topRows(implied.rows())) / scale, kernel_name("jacobian_", t), q);
+            jacobian.update(deviation(implied, J.topRows(implied.rows())) / scale, name_of(ir::KernelKind::jacobian, t),
+                            q);
             if constexpr (is_frame_target<decltype(t)>) {
                 const Eigen::Matrix3d Rt = X.template topLeftCorner<3, 3>().transpose();
                 Eigen::Matrix<double, 6, dof> rotated;
                 rotated << Rt * J.template topRows<3>(), Rt * J.template bottomRows<3>();
-                body.update(deviation(t.body_jacobian(qk, {}), rotated), kernel_name("body_jacobian_", t), q);
+                body.update(deviation(t.body_jacobian(qk, {}), rotated), name_of(ir::KernelKind::body_jacobian, t), q);
             }
             const auto J_dot = ((t.jacobian(qk + h * qdot, {}) - t.jacobian(qk - h * qdot, {})) / (2 * h)).eval();
             const double J_scale = std::max(1.0, J.cwiseAbs().maxCoeff());
             dot.update(deviation(t.jacobian_dot_qdot(qk, qdot, {}), J_dot * qdot) / J_scale,
-                       kernel_name("jacobian_dot_qdot_", t), q);
+                       name_of(ir::KernelKind::jacobian_dot_qdot, t), q);
         });
     }
     report("jacobian vs central differences of the pose/position kernels, relative", jacobian, 1e-7);
@@ -174,20 +183,22 @@ template <class Kin>
 void check_combined_kernels(const std::string& spec) {
     constexpr double eps = std::numeric_limits<double>::epsilon();
     ConfigurationSampler sample(load_model<Kin>(spec));
+    const Targets<Kin, double> targets = find_targets<Kin, double>();
     Worst worst;
     for (int n = 0; n < configurations; ++n) {
         const Eigen::VectorXd q = sample();
         const Eigen::Matrix<double, Kin::dof, 1> qk = q;
-        for_each_target<Kin, double>([&](const auto& t, const auto&) {
+        for_each_target(targets, [&](const auto& t) {
             using Kernels = std::decay_t<decltype(t)>;
             typename Kernels::Placement X;
             typename Kernels::Jacobian J;
             t.placement_and_jacobian(qk, X, J, {});
             const auto separate = t.placement(qk, {});
             const double scale = eps * std::max(1.0, separate.cwiseAbs().maxCoeff());
-            const char* const kind = Kernels::is_frame ? "pose_and_jacobian_" : "position_and_jacobian_";
+            const ir::KernelKind kind =
+                Kernels::is_frame ? ir::KernelKind::pose_and_jacobian : ir::KernelKind::position_and_jacobian;
             worst.update(std::max(deviation(X, separate), deviation(J, t.jacobian(qk, {}))) / scale,
-                         kernel_name(kind, t), q);
+                         name_of(kind, t), q);
         });
     }
     report("combined kernels vs separate kernels, in eps relative to max(1, |X|)", worst, 4);
@@ -201,6 +212,8 @@ void check_autodiff_jacobians(const std::string& spec) {
     constexpr int dof = Kin::dof;
     using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, dof, 1>>;
     ConfigurationSampler sample(load_model<Kin>(spec));
+    const Targets<Kin, AD> targets = find_targets<Kin, AD>();
+    const Targets<Kin, double> references = find_targets<Kin, double>();
     RateSampler rates(dof);
     Worst columns, dot;
     for (int n = 0; n < configurations; ++n) {
@@ -209,19 +222,19 @@ void check_autodiff_jacobians(const std::string& spec) {
         Eigen::Matrix<AD, dof, 1> qa;
         for (int j = 0; j < dof; ++j) qa[j] = AD(qk[j], dof, j);
         const auto value = [](const AD& x) { return x.value(); };
-        for_each_target<Kin, AD>([&](const auto& t, const auto& reference) {
+        for_each_target(targets, references, [&](const auto& t, const auto& reference) {
             const auto Xa = t.placement(qa, {});
             const auto X = Xa.unaryExpr(value).eval();
             const auto J = reference.jacobian(qk, {});
             const auto implied = implied_jacobian<dof>(
                 X, [&](int j) { return Xa.unaryExpr([j](const AD& x) { return x.derivatives()[j]; }).eval(); });
             columns.update(deviation(implied, J.topRows(implied.rows())) / std::max(1.0, X.cwiseAbs().maxCoeff()),
-                           kernel_name("d pose/position d q vs jacobian_", t), q);
+                           "d pose/position d q vs " + name_of(ir::KernelKind::jacobian, t), q);
             const auto J_dot =
                 t.jacobian(qa, {}).unaryExpr([&](const AD& x) { return x.derivatives().dot(qdot); }).eval();
             dot.update(deviation(reference.jacobian_dot_qdot(qk, qdot, {}), J_dot * qdot) /
                            std::max(1.0, J.cwiseAbs().maxCoeff()),
-                       kernel_name("jacobian_dot_qdot_", t), q);
+                       name_of(ir::KernelKind::jacobian_dot_qdot, t), q);
         });
     }
     report("AutoDiff derivatives of the pose/position kernels vs jacobian, relative", columns, 1e-12);

@@ -1,9 +1,9 @@
 // Generic checks of one spec's generated kernels, instantiated per spec by kernel_test.cpp.in.
-// Kin describes a generated namespace: dof, joint_names, Params, poses<S>(), positions<S>(), and when dof > 0
-// also frame_targets<S>() and point_targets<S>() (TargetKernels, from write_targets.cpp) and the generated
-// tables jacobians<S>() and jacobian_dots<S>().
+// Kin describes a generated header (KINGEN_TEST_HEADER, kernel_tables.hpp): dof, joint_names, Params and its
+// tables Tables<S>.
 #pragma once
 
+#include "kernel_tables.hpp"
 #include "target_kernels.hpp"
 #include "test_support.hpp"
 
@@ -24,52 +24,31 @@
 
 namespace kingen::kernel_tests {
 
-// The model of the spec the kernels were generated from; they must agree on the joints, in order.
-template <class Kin>
-model::Model load_model(const std::string& spec) {
-    model::Model m = model::load(spec);
-    REQUIRE(m.dof() == Kin::dof);
-    for (int i = 0; i < Kin::dof; ++i) CHECK(Kin::joint_names[static_cast<std::size_t>(i)] == m.joints[i].name);
-    return m;
-}
-
-// Calls visit(target<S>, target<double>) for every Jacobian target (TargetKernels), frames first.
-template <class Kin, class S, class Visit>
-void for_each_target(Visit&& visit) {
-    const auto each = [&](const auto& targets, const auto& references) {
-        for (std::size_t i = 0; i < targets.size(); ++i) visit(targets[i], references[i]);
-    };
-    each(Kin::template frame_targets<S>(), Kin::template frame_targets<double>());
-    each(Kin::template point_targets<S>(), Kin::template point_targets<double>());
-}
-
-// Calls visit(name, f<S>, f<double>) for every pose, position, Jacobian and J̇q̇ kernel, each bound to a function
-// of q alone: parameters at the spec's values, J̇q̇ at the joint rates qdot. (Combined kernels: jacobian_checker.)
+// Calls visit(name, f<S>, f<double>) for every pose, position, Jacobian, body Jacobian and J̇q̇ kernel, each bound
+// to a function of q alone: parameters at the spec's values, J̇q̇ at the joint rates qdot. (Combined kernels:
+// jacobian_checker; orientation and loop kernels: tests/orientation, tests/loops and tests/simd.)
 template <class Kin, class S, class Visit>
 void for_each_kernel(const Eigen::Matrix<double, Kin::dof, 1>& qdot, Visit&& visit) {
+    using T = typename Kin::template Tables<S>;
+    using D = typename Kin::template Tables<double>;
     // One closure type per kernel signature, so that visit is instantiated once per signature (compile time).
     const auto of_q = [](auto kernel) { return [kernel](const auto& q) { return kernel(q, {}); }; };
     const auto of_q_at = [](auto kernel, const auto& rates) {
         return [kernel, &rates](const auto& q) { return kernel(q, rates, {}); };
     };
-    const auto& poses = Kin::template poses<S>();
-    const auto& positions = Kin::template positions<S>();
-    for (std::size_t i = 0; i < poses.size(); ++i)
-        visit("pose_" + std::string(poses[i].frame), of_q(poses[i].function),
-              of_q(Kin::template poses<double>()[i].function));
-    for (std::size_t i = 0; i < positions.size(); ++i)
-        visit("position_" + std::string(positions[i].point), of_q(positions[i].function),
-              of_q(Kin::template positions<double>()[i].function));
+    const auto each = [&](const auto& table, const auto& reference, const auto& bind, const auto& bind_reference) {
+        for (std::size_t i = 0; i < table.entries.size(); ++i)
+            visit(std::string(table.entries[i].name), bind(table.entries[i].function),
+                  bind_reference(reference.entries[i].function));
+    };
+    each(T::pose(), D::pose(), of_q, of_q);
+    each(T::position(), D::position(), of_q, of_q);
     if constexpr (Kin::dof > 0) {
         const Eigen::Matrix<S, Kin::dof, 1> rates = qdot.template cast<S>();
-        for_each_target<Kin, S>([&](const auto& t, const auto& reference) {
-            const std::string name(t.name);
-            visit("jacobian_" + name, of_q(t.jacobian), of_q(reference.jacobian));
-            if constexpr (is_frame_target<decltype(t)>)
-                visit("body_jacobian_" + name, of_q(t.body_jacobian), of_q(reference.body_jacobian));
-            visit("jacobian_dot_qdot_" + name, of_q_at(t.jacobian_dot_qdot, rates),
-                  of_q_at(reference.jacobian_dot_qdot, qdot));
-        });
+        each(T::jacobian(), D::jacobian(), of_q, of_q);
+        each(T::body_jacobian(), D::body_jacobian(), of_q, of_q);
+        each(T::jacobian_dot_qdot(), D::jacobian_dot_qdot(), [&](auto kernel) { return of_q_at(kernel, rates); },
+             [&](auto kernel) { return of_q_at(kernel, qdot); });
     }
 }
 
@@ -79,14 +58,14 @@ void check_against_runtime(const std::string& spec) {
     const model::Model m = load_model<Kin>(spec);
     const rt::Model runtime = model::to_runtime(m, model::parameter_values(m));
     rt::Data data(runtime);
-    const auto& poses = Kin::template poses<double>();
-    const auto& positions = Kin::template positions<double>();
+    const auto& poses = Kin::template Tables<double>::pose().entries;
+    const auto& positions = Kin::template Tables<double>::position().entries;
     // A kernel for every frame but world and for every point, so nothing escapes the comparison.
     REQUIRE(poses.size() + 1 == runtime.frames.size());
     REQUIRE(positions.size() == runtime.points.size());
     std::vector<int> frames, points;
-    for (const auto& k : poses) frames.push_back(runtime.frame_index(k.frame));
-    for (const auto& k : positions) points.push_back(runtime.point_index(k.point));
+    for (const auto& k : poses) frames.push_back(runtime.frame_index(k.target));
+    for (const auto& k : positions) points.push_back(runtime.point_index(k.target));
     REQUIRE(std::count(frames.begin(), frames.end(), -1) == 0);
     REQUIRE(std::count(points.begin(), points.end(), -1) == 0);
     ConfigurationSampler sample(m);
@@ -96,11 +75,10 @@ void check_against_runtime(const std::string& spec) {
         const Eigen::Matrix<double, Kin::dof, 1> qk = q;
         rt::forward_kinematics(runtime, data, q);
         for (std::size_t i = 0; i < poses.size(); ++i)
-            worst.update(deviation(poses[i].function(qk, {}), data.poses[frames[i]]),
-                         "pose_" + std::string(poses[i].frame), q);
+            worst.update(deviation(poses[i].function(qk, {}), data.poses[frames[i]]), std::string(poses[i].name), q);
         for (std::size_t i = 0; i < positions.size(); ++i)
             worst.update(deviation(positions[i].function(qk, {}), data.positions[points[i]]),
-                         "position_" + std::string(positions[i].point), q);
+                         std::string(positions[i].name), q);
     }
     report("double kernels vs runtime", worst, 1e-12);
 }

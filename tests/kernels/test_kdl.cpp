@@ -82,22 +82,22 @@ void at_random_configurations(const KDL::Chain& chain, const std::string& spec, 
 template <class PoseKernels>
 void check_against_kdl(const KDL::Chain& chain, const PoseKernels& kernels,
                        const std::vector<std::pair<std::string, unsigned>>& frames_at_segment, const std::string& spec) {
-    std::vector<decltype(kernels[0].function)> functions;
+    std::vector<const typename PoseKernels::value_type*> entries;
     for (const auto& [frame, segment] : frames_at_segment) {
-        const auto k = std::find_if(kernels.begin(), kernels.end(), [&](const auto& k) { return k.frame == frame; });
+        const auto k = std::find_if(kernels.begin(), kernels.end(), [&](const auto& k) { return k.target == frame; });
         INFO("frame " << frame);
         REQUIRE(k != kernels.end());
         REQUIRE(segment <= chain.getNrOfSegments());
-        functions.push_back(k->function);
+        entries.push_back(&*k);
     }
     KDL::ChainFkSolverPos_recursive solver(chain);
     KDL::Frame pose;
     kt::Worst worst;
     at_random_configurations(chain, spec, [&](const Eigen::VectorXd& q, const KDL::JntArray& joints) {
-        for (std::size_t i = 0; i < functions.size(); ++i) {
+        for (std::size_t i = 0; i < entries.size(); ++i) {
             REQUIRE(solver.JntToCart(joints, pose, static_cast<int>(frames_at_segment[i].second)) >= 0);
-            worst.update(kt::deviation(functions[i](q, {}).template topRows<3>(), top_rows(pose)),
-                         "pose_" + frames_at_segment[i].first, q);
+            worst.update(kt::deviation(entries[i]->function(q, {}).template topRows<3>(), top_rows(pose)),
+                         std::string(entries[i]->name), q);
         }
     });
     kt::report("pose kernels vs KDL", worst, 1e-12);

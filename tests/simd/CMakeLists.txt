@@ -1,37 +1,22 @@
 # The --simd headers of every spec (kingen_add_kinematics SIMD) against the scalar ones (tests/kernels), kernel by
-# kernel and through every _batch function, plus detail::SinCos to 1 ulp and one kernel per instruction set:
+# kernel and through every _batch function, all found in the headers' tables, and those tables against the
+# generator's kernels; plus detail::SinCos to 1 ulp and one kernel per instruction set:
 # - simd_tests: every spec, for this machine without AVX-512 (AVX2 where it has it), as bench/ is built;
 # - simd_baseline_tests: the UR5 and Panda for the x86-64 baseline (SSE2);
 # - simd_avx512_tests: the same for AVX-512, where this machine runs it.
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set(lists_dir ${CMAKE_CURRENT_BINARY_DIR}/lists)
-
-# Lists every kernel and _batch function of a spec, which only the model knows (see the source).
-add_executable(simd_write_kernel_list write_kernel_list.cpp)
-target_link_libraries(simd_write_kernel_list PRIVATE kingen_generator)
-target_compile_options(simd_write_kernel_list PRIVATE -Wall -Wextra)
 
 file(GLOB specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.yaml)
-set(lists "")
 foreach(spec IN LISTS specs)
   get_filename_component(NAME ${spec} NAME_WE)  # the scalar chain's, as tests/kernels names it
   set(SPEC ${spec})
+  kingen_test_spec_facts(${NAME})
   kingen_add_kinematics(simd_${NAME} SPEC ${spec} NAME ${NAME}_simd SIMD OUTPUT_DIR ${generated_dir})
-  add_custom_command(
-    OUTPUT ${lists_dir}/${NAME}_kernel_list.hpp
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${lists_dir}
-    COMMAND simd_write_kernel_list ${spec} ${lists_dir}/${NAME}_kernel_list.hpp ${NAME}
-    DEPENDS ${spec} simd_write_kernel_list
-    COMMENT "simd tests: listing the kernels of ${NAME}"
-    VERBATIM)
-  list(APPEND lists ${lists_dir}/${NAME}_kernel_list.hpp)
   configure_file(simd_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/simd_test_${NAME}.cpp @ONLY)
   set(${NAME}_test ${CMAKE_CURRENT_BINARY_DIR}/simd_test_${NAME}.cpp)
   list(APPEND all_tests ${${NAME}_test})
   list(APPEND all_kinematics simd_${NAME} kernels_${NAME})  # kernels_<name>: the scalar header, from tests/kernels
 endforeach()
-# The generated lists and tests/kernels' <name>_targets.hpp, before any test compiles.
-add_custom_target(simd_kernel_lists DEPENDS ${lists})
 
 include(CheckCXXSourceRuns)
 check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx512f\") ? 0 : 1; }" KINGEN_MACHINE_HAS_AVX512)
@@ -54,9 +39,7 @@ foreach(program IN LISTS programs)
       target_compile_options(${program} PRIVATE -march=native -Wno-uninitialized -Wno-maybe-uninitialized)
     endif()
   endif()
-  add_dependencies(${program} simd_kernel_lists kernel_test_targets)
-  target_include_directories(${program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/kernels
-                                                ${PROJECT_BINARY_DIR}/tests/kernels/targets ${lists_dir})
+  target_include_directories(${program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/kernels)
   target_link_libraries(${program} PRIVATE kingen_generator kingen_catch_main)
   # Eigen's alignment as the generator library was compiled (without -march): its Eigen types cross that boundary.
   target_compile_definitions(${program} PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)

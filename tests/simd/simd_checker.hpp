@@ -1,10 +1,9 @@
-// Checks of one spec's kernels generated with --simd against the same spec generated without, over the list of
-// every kernel that write_kernel_list.cpp writes per spec. Each entry of the list is
-// visit(name, simd, scalar, batch): simd and scalar map (q, qdot) to the kernel's outputs stacked in one column
-// (stack), batch maps configurations to one such column each through the kernel's _batch twin (stack_each), or
-// is nullptr where there is none.
+// Checks of one spec's kernels generated with --simd against the same spec generated without, over every table
+// of both headers (kernel_tables.hpp): each --simd kernel against the scalar kernel of the same name, and each
+// _batch function against the scalar kernel it batches. Outputs are compared stacked in one column (stack).
 #pragma once
 
+#include "kernel_tables.hpp"
 #include "test_support.hpp"
 
 #include "kingen/model/build.hpp"
@@ -84,11 +83,75 @@ std::vector<Eigen::VectorXd> stack_each(const std::vector<M>&... m) {
     return out;
 }
 
+// A kernel's outputs at (q, qd) stacked in one column, whichever of qd and the singular flag its kind takes; q and qd
+// may be expressions (the kernel's argument type converts them).
+template <class M, class Q, class P, class A, class B>
+auto call(M (*kernel)(const Q&, const P&) noexcept, const A& q, const B&) {
+    return stack(kernel(q, {}));
+}
+template <class M, class Q, class P, class A, class B>
+auto call(M (*kernel)(const Q&, const Q&, const P&) noexcept, const A& q, const B& qd) {
+    return stack(kernel(q, qd, {}));
+}
+template <class M, class Q, class P, class A, class B>
+auto call(M (*kernel)(const Q&, const P&, bool*) noexcept, const A& q, const B&) {
+    return stack(kernel(q, {}, nullptr));
+}
+template <class Q, class X, class J, class P, class A, class B>
+auto call(void (*kernel)(const Q&, X&, J&, const P&) noexcept, const A& q, const B&) {
+    X x;
+    J jacobian;
+    kernel(q, x, jacobian, {});
+    return stack(x, jacobian);
+}
+
+// A _batch function's outputs at every configuration of q, one column each.
+template <class Q, class M, class P>
+std::vector<Eigen::VectorXd> call_batch(void (*batch)(const Q*, M*, std::size_t, const P&) noexcept,
+                                        const std::vector<Q>& q) {
+    std::vector<M> out(q.size());
+    batch(q.data(), out.data(), q.size(), {});
+    return stack_each(out);
+}
+template <class Q, class X, class J, class P>
+std::vector<Eigen::VectorXd> call_batch(void (*batch)(const Q*, X*, J*, std::size_t, const P&) noexcept,
+                                        const std::vector<Q>& q) {
+    std::vector<X> x(q.size());
+    std::vector<J> jacobian(q.size());
+    batch(q.data(), x.data(), jacobian.data(), q.size(), {});
+    return stack_each(x, jacobian);
+}
+
+// The scalar kernel as excess() takes it: (q, qd) in long double or double to its stacked outputs.
+template <class Exact, class Double>
+auto scalar_kernel(Exact* exact, Double* in_double) {
+    return [exact, in_double](const auto& q, const auto& qd) {
+        if constexpr (std::is_same_v<typename std::decay_t<decltype(q)>::Scalar, long double>)
+            return call(exact, q, qd);
+        else
+            return call(in_double, q, qd);
+    };
+}
+
+// The index of the entry named `name` in a table, or its size.
+template <class Table>
+std::size_t index_of(const Table& table, std::string_view name) {
+    return static_cast<std::size_t>(
+        std::find_if(table.entries.begin(), table.entries.end(), [&](const auto& e) { return e.name == name; }) -
+        table.entries.begin());
+}
+
 // Every --simd kernel is as close to the exact value as the scalar kernel, at seeded random configurations and
-// rates.
-template <int dof, class ForEach>
-void check_kernels(const std::string& spec, ForEach for_each) {
+// rates: Simd the --simd header's Tables<double>, Exact and Scalar the scalar header's Tables<long double> and
+// Tables<double>, which list the same kernels in the same order.
+template <int dof, class Simd, class Exact, class Scalar>
+void check_kernels(const std::string& spec) {
     const model::Model m = model::load(spec);
+    kernel_tests::for_each_table<Simd, Scalar>([&](const auto& simd, const auto& scalar) {
+        INFO("table " << simd.name << "_kernels");
+        REQUIRE(simd.entries.size() == scalar.entries.size());
+        for (std::size_t i = 0; i < simd.entries.size(); ++i) REQUIRE(simd.entries[i].name == scalar.entries[i].name);
+    });
     kernel_tests::ConfigurationSampler sample(m);
     kernel_tests::RateSampler rates(dof);
     Worst worst;
@@ -97,9 +160,13 @@ void check_kernels(const std::string& spec, ForEach for_each) {
         const Eigen::VectorXd at = sample();  // kept dynamic: GCC warns about Eigen's fixed-to-dynamic copy under AVX
         const Eigen::Matrix<double, dof, 1> q = at, qdot = rates();
         kernels = 0;
-        for_each([&](const char* name, auto simd, auto scalar, auto) {
-            worst.update(excess<dof>(simd(q, qdot), scalar, q, qdot), name, at);
-            ++kernels;
+        kernel_tests::for_each_table<Simd, Exact, Scalar>([&](const auto& simd, const auto& exact, const auto& scalar) {
+            for (std::size_t i = 0; i < simd.entries.size(); ++i) {
+                const auto kernel = scalar_kernel(exact.entries[i].function, scalar.entries[i].function);
+                worst.update(excess<dof>(call(simd.entries[i].function, q, qdot), kernel, q, qdot),
+                             std::string(simd.entries[i].name), at);
+                ++kernels;
+            }
         });
     }
     CHECK(kernels > 0);
@@ -107,10 +174,11 @@ void check_kernels(const std::string& spec, ForEach for_each) {
                          worst, 1.0);
 }
 
-// Every _batch function is as close to the exact value as its scalar kernel, for counts that fill no lane, part of one batch, one batch,
-// one and a part, and many.
-template <int dof, class ForEach>
-void check_batches(const std::string& spec, ForEach for_each) {
+// Every _batch function is as close to the exact value as its scalar kernel, for counts that fill no lane, part
+// of one batch, one batch, one and a part, and many: Batch the --simd header's batch tables, Exact and Scalar as
+// for check_kernels.
+template <int dof, class Batch, class Exact, class Scalar>
+void check_batches(const std::string& spec) {
     const model::Model m = model::load(spec);
     kernel_tests::ConfigurationSampler sample(m);
     for (const std::size_t count : {0, 1, 3, 4, 5, 8, 1001}) {
@@ -120,11 +188,17 @@ void check_batches(const std::string& spec, ForEach for_each) {
         const Eigen::Matrix<double, dof, 1> no_rates = Eigen::Matrix<double, dof, 1>::Zero();
         Worst worst;
         int batches = 0;
-        for_each([&](const char* name, auto, auto scalar, auto batch) {
-            if constexpr (!std::is_same_v<decltype(batch), std::nullptr_t>) {
-                const std::vector<Eigen::VectorXd> out = batch(q);
+        kernel_tests::for_each_batch_table<Batch, Exact, Scalar>([&](const auto& batch, const auto& exact,
+                                                                     const auto& scalar) {
+            for (const auto& entry : batch.entries) {
+                INFO(entry.name << "_batch");
+                const std::size_t i = index_of(scalar, entry.name);
+                REQUIRE(i < scalar.entries.size());
+                const auto kernel = scalar_kernel(exact.entries[i].function, scalar.entries[i].function);
+                const std::vector<Eigen::VectorXd> out = call_batch(entry.function, q);
                 REQUIRE(out.size() == count);
-                for (std::size_t i = 0; i < count; ++i) worst.update(excess<dof>(out[i], scalar, q[i], no_rates), name, at[i]);
+                for (std::size_t c = 0; c < count; ++c)
+                    worst.update(excess<dof>(out[c], kernel, q[c], no_rates), std::string(entry.name), at[c]);
                 ++batches;
             }
         });
