@@ -21,7 +21,7 @@
     X(a, position_and_jacobian) X(a, euler_angles) X(a, quaternion) X(a, axis_angle)
 #define KINGEN_TEST_LOOP_KINDS(X, a) X(a, constraints) X(a, constraint_jacobian) X(a, constraint_bias)
 // The kinds with a table <kind>_batch_kernels in a --simd header of a chain with joints, likewise.
-#define KINGEN_TEST_BATCH_KINDS(X, a)                                                                      \
+#define KINGEN_TEST_BATCH_KINDS(X, a)                                                                             \
     X(a, pose) X(a, position) X(a, jacobian) X(a, body_jacobian) X(a, pose_and_jacobian) X(a, position_and_jacobian) \
     X(a, quaternion)
 #define KINGEN_TEST_LOOP_BATCH_KINDS(X, a) X(a, constraints) X(a, constraint_jacobian)
@@ -54,7 +54,7 @@ constexpr bool has_kind(const Kernels& kernels, Kind kind) {
 // (the first's `loops` says whether they have the loop tables).
 template <class T0, class... T, class Visit>
 void for_each_table(Visit&& visit) {
-#define KINGEN_TEST_VISIT(unused, kind) visit(T0::kind(), T::kind()...);
+#define KINGEN_TEST_VISIT(unused, kind) visit(T0::kind(), T::kind()...);  // here and in for_each_batch_table
     KINGEN_TEST_KINDS(KINGEN_TEST_VISIT, )
     if constexpr (T0::loops) { KINGEN_TEST_LOOP_KINDS(KINGEN_TEST_VISIT, ) }
 }
@@ -126,10 +126,11 @@ model::Model load_model(const std::string& spec) {
         };                                                                                                    \
     }
 
-// struct Name: a function <kind>() giving the KindTable of each _batch table of the --simd namespace ns, of a chain with joints.
-#define KINGEN_TEST_BATCH_HEADER(Name, ns)                      \
-    struct Name {                                               \
-        static constexpr bool loops = KERNEL_TEST_LOOPS;        \
-        KINGEN_TEST_BATCH_KINDS(KINGEN_TEST_BATCH_TABLE, ns)    \
-        KINGEN_TEST_LOOP_BATCH_TABLES(KINGEN_TEST_BATCH_TABLE, ns) \
+// struct Name: a function <kind>() giving the KindTable of each _batch table of the --simd namespace ns (chains with
+// joints only).
+#define KINGEN_TEST_BATCH_HEADER(Name, ns)                             \
+    struct Name {                                                      \
+        static constexpr bool loops = KERNEL_TEST_LOOPS;               \
+        KINGEN_TEST_BATCH_KINDS(KINGEN_TEST_BATCH_TABLE, ns)           \
+        KINGEN_TEST_LOOP_BATCH_TABLES(KINGEN_TEST_BATCH_TABLE, ns)     \
     }
