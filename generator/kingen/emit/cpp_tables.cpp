@@ -104,7 +104,7 @@ std::string cpp_tables(const model::Model& model, const std::vector<ir::Kernel>&
                 if (batchable(model, k)) batched.push_back(&k);
             }
         out += table(kind, of_kind);
-        if (simd && model.dof() > 0 && batchable_kind(kind)) out += batch_table(kind, batched);
+        if (simd && batchable_kind(kind)) out += batch_table(kind, batched);
     }
     return out;
 }
