@@ -28,6 +28,9 @@ typedef struct belt_arm_params {
 } belt_arm_params;
 static const belt_arm_params belt_arm_default_params = {0.5, 0.4};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define BELT_ARM_CONSTRAINT_COUNT 0
+
 // H_world^upper: the pose of frame 'upper' in world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries; column-major: H[row + 4*col].
 static inline void belt_arm_pose_upper(const double q[2], double H[16], const belt_arm_params* p) {
@@ -126,7 +129,7 @@ static inline void belt_arm_pose_hand(const double q[2], double H[16], const bel
     H[15] = 1.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'hand', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'hand', world coordinates.
 // ops: 4 mul, 4 add, 0 div, 2 sincos, 12 temporaries; column-major: J[row + 6*col].
 static inline void belt_arm_jacobian_hand(const double q[2], double J[12], const belt_arm_params* p) {
     if (!p) p = &belt_arm_default_params;
@@ -156,7 +159,7 @@ static inline void belt_arm_jacobian_hand(const double q[2], double J[12], const
     J[11] = 1.0;
 }
 
-// the geometric Jacobian of frame 'hand' in its own coordinates.
+// The geometric Jacobian of frame 'hand' in its own coordinates.
 // ops: 36 mul, 24 add, 0 div, 2 sincos, 10 sqrt, 32 temporaries; column-major: J[row + 6*col].
 static inline void belt_arm_body_jacobian_hand(const double q[2], double J[12], const belt_arm_params* p) {
     if (!p) p = &belt_arm_default_params;
@@ -237,7 +240,7 @@ static inline void belt_arm_jacobian_dot_qdot_hand(const double q[2],
     a[5] = 0.0;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'hand', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'hand', sharing all work.
 // ops: 24 mul, 18 add, 0 div, 2 sincos, 10 sqrt, 26 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void belt_arm_pose_and_jacobian_hand(const double q[2],
                                                    double H[16],
@@ -324,12 +327,12 @@ typedef struct belt_arm_kernel_info {
 
 #define BELT_ARM_KERNEL_COUNT 7
 static const belt_arm_kernel_info belt_arm_kernels[BELT_ARM_KERNEL_COUNT] = {
-    {"pose_upper", belt_arm_kind_pose, "upper", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_fore", belt_arm_kind_pose, "fore", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_hand", belt_arm_kind_pose, "hand", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"jacobian_hand", belt_arm_kind_jacobian, "hand", "", false, 1, {{"J", 6, 2, 1}, {0}}},
-    {"body_jacobian_hand", belt_arm_kind_body_jacobian, "hand", "", false, 1, {{"J", 6, 2, 1}, {0}}},
-    {"jacobian_dot_qdot_hand", belt_arm_kind_jacobian_dot_qdot, "hand", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_upper", belt_arm_kind_pose, "upper", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_fore", belt_arm_kind_pose, "fore", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_hand", belt_arm_kind_pose, "hand", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_hand", belt_arm_kind_jacobian, "hand", "", false, 1, {{"J", 6, 2, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_hand", belt_arm_kind_body_jacobian, "hand", "", false, 1, {{"J", 6, 2, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_hand", belt_arm_kind_jacobian_dot_qdot, "hand", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_hand", belt_arm_kind_pose_and_jacobian, "hand", "", false, 2, {{"H", 4, 4, 1}, {"J", 6, 2, 1}}}
 };
 

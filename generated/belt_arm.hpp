@@ -109,7 +109,7 @@ Eigen::Matrix<S, 4, 4> pose_hand(const Eigen::Matrix<S, dof, 1>& q, const Params
     return H;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'hand', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'hand', world coordinates.
 // ops: 4 mul, 4 add, 0 div, 2 sincos, 12 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_hand(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -137,7 +137,7 @@ Eigen::Matrix<S, 6, dof> jacobian_hand(const Eigen::Matrix<S, dof, 1>& q, const 
     return J;
 }
 
-// the geometric Jacobian of frame 'hand' in its own coordinates.
+// The geometric Jacobian of frame 'hand' in its own coordinates.
 // ops: 36 mul, 24 add, 0 div, 2 sincos, 10 sqrt, 32 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_hand(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -219,7 +219,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hand(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'hand', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'hand', sharing all work.
 // ops: 24 mul, 18 add, 0 div, 2 sincos, 10 sqrt, 26 temporaries
 template <class S = double>
 void pose_and_jacobian_hand(const Eigen::Matrix<S, dof, 1>& q,
@@ -305,7 +305,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

@@ -21,6 +21,9 @@ typedef struct chained_pose_params {
 } chained_pose_params;
 static const chained_pose_params chained_pose_default_params = {0};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define CHAINED_POSE_CONSTRAINT_COUNT 0
+
 // H_world^H1: the pose of frame 'H1' in world coordinates.
 // ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries; column-major: H[row + 4*col].
 static inline void chained_pose_pose_H1(const double* q, double H[16], const chained_pose_params* p) {
@@ -92,8 +95,8 @@ typedef struct chained_pose_kernel_info {
 
 #define CHAINED_POSE_KERNEL_COUNT 2
 static const chained_pose_kernel_info chained_pose_kernels[CHAINED_POSE_KERNEL_COUNT] = {
-    {"pose_H1", chained_pose_kind_pose, "H1", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_H2", chained_pose_kind_pose, "H2", "", false, 1, {{"H", 4, 4, 1}, {0}}}
+    {"pose_H1", chained_pose_kind_pose, "H1", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_H2", chained_pose_kind_pose, "H2", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}}
 };
 
 // Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.

@@ -89,7 +89,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

@@ -387,7 +387,7 @@ static inline void delta_pose_platform(const double q[12], double H[16], const d
     H[15] = 1.0;
 }
 
-// the world position of point 'wrist2'.
+// The world position of point 'wrist2'.
 // ops: 21 mul, 8 add, 0 div, 3 sincos, 4 sqrt, 26 temporaries; column-major: x[row + 3*col].
 static inline void delta_position_wrist2(const double q[12], double x[3], const delta_params* p) {
     if (!p) p = &delta_default_params;
@@ -422,7 +422,7 @@ static inline void delta_position_wrist2(const double q[12], double x[3], const 
     x[2] = t20;
 }
 
-// the world position of point 'wrist3'.
+// The world position of point 'wrist3'.
 // ops: 21 mul, 8 add, 0 div, 3 sincos, 4 sqrt, 26 temporaries; column-major: x[row + 3*col].
 static inline void delta_position_wrist3(const double q[12], double x[3], const delta_params* p) {
     if (!p) p = &delta_default_params;
@@ -457,7 +457,7 @@ static inline void delta_position_wrist3(const double q[12], double x[3], const 
     x[2] = t20;
 }
 
-// the world position of point 'attach2'.
+// The world position of point 'attach2'.
 // ops: 55 mul, 26 add, 0 div, 6 sincos, 3 sqrt, 57 temporaries; column-major: x[row + 3*col].
 static inline void delta_position_attach2(const double q[12], double x[3], const delta_params* p) {
     if (!p) p = &delta_default_params;
@@ -523,7 +523,7 @@ static inline void delta_position_attach2(const double q[12], double x[3], const
     x[2] = t45;
 }
 
-// the world position of point 'attach3'.
+// The world position of point 'attach3'.
 // ops: 55 mul, 26 add, 0 div, 6 sincos, 3 sqrt, 57 temporaries; column-major: x[row + 3*col].
 static inline void delta_position_attach3(const double q[12], double x[3], const delta_params* p) {
     if (!p) p = &delta_default_params;
@@ -589,7 +589,7 @@ static inline void delta_position_attach3(const double q[12], double x[3], const
     x[2] = t45;
 }
 
-// the world position of point 'tcp'.
+// The world position of point 'tcp'.
 // ops: 43 mul, 23 add, 0 div, 6 sincos, 51 temporaries; column-major: x[row + 3*col].
 static inline void delta_position_tcp(const double q[12], double x[3], const delta_params* p) {
     if (!p) p = &delta_default_params;
@@ -649,7 +649,7 @@ static inline void delta_position_tcp(const double q[12], double x[3], const del
     x[2] = t39;
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'tcp', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'tcp', world coordinates.
 // ops: 65 mul, 32 add, 0 div, 6 sincos, 62 temporaries; column-major: J[row + 6*col].
 static inline void delta_jacobian_tcp(const double q[12], double J[72], const delta_params* p) {
     if (!p) p = &delta_default_params;
@@ -891,7 +891,7 @@ static inline void delta_jacobian_dot_qdot_tcp(const double q[12],
     a[5] = t60;
 }
 
-// the position x and the Jacobian J of point 'tcp', sharing all work.
+// The position x and the Jacobian J of point 'tcp', sharing all work.
 // ops: 65 mul, 33 add, 0 div, 6 sincos, 63 temporaries; column-major: x[row + 3*col], J[row + 6*col].
 static inline void delta_position_and_jacobian_tcp(const double q[12],
                                                    double x[3],
@@ -1038,7 +1038,7 @@ static inline void delta_position_and_jacobian_tcp(const double q[12],
     J[71] = t21;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'platform', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'platform', world coordinates.
 // ops: 62 mul, 29 add, 0 div, 6 sincos, 56 temporaries; column-major: J[row + 6*col].
 static inline void delta_jacobian_platform(const double q[12], double J[72], const delta_params* p) {
     if (!p) p = &delta_default_params;
@@ -1172,7 +1172,7 @@ static inline void delta_jacobian_platform(const double q[12], double J[72], con
     J[71] = t21;
 }
 
-// the geometric Jacobian of frame 'platform' in its own coordinates.
+// The geometric Jacobian of frame 'platform' in its own coordinates.
 // ops: 149 mul, 83 add, 0 div, 6 sincos, 89 temporaries; column-major: J[row + 6*col].
 static inline void delta_body_jacobian_platform(const double q[12], double J[72], const delta_params* p) {
     if (!p) p = &delta_default_params;
@@ -1432,7 +1432,7 @@ static inline void delta_jacobian_dot_qdot_platform(const double q[12],
     a[5] = t57;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'platform', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'platform', sharing all work.
 // ops: 68 mul, 33 add, 0 div, 6 sincos, 60 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void delta_pose_and_jacobian_platform(const double q[12],
                                                     double H[16],
@@ -2525,31 +2525,32 @@ typedef struct delta_kernel_info {
 
 #define DELTA_KERNEL_COUNT 23
 static const delta_kernel_info delta_kernels[DELTA_KERNEL_COUNT] = {
-    {"pose_upper1", delta_kind_pose, "upper1", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_lower1", delta_kind_pose, "lower1", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_upper2", delta_kind_pose, "upper2", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_lower2", delta_kind_pose, "lower2", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_upper3", delta_kind_pose, "upper3", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_lower3", delta_kind_pose, "lower3", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_wrist", delta_kind_pose, "wrist", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_platform", delta_kind_pose, "platform", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"position_wrist2", delta_kind_position, "wrist2", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"position_wrist3", delta_kind_position, "wrist3", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"position_attach2", delta_kind_position, "attach2", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"position_attach3", delta_kind_position, "attach3", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"position_tcp", delta_kind_position, "tcp", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"jacobian_tcp", delta_kind_jacobian, "tcp", "", false, 1, {{"J", 6, 12, 1}, {0}}},
-    {"jacobian_dot_qdot_tcp", delta_kind_jacobian_dot_qdot, "tcp", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_upper1", delta_kind_pose, "upper1", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_lower1", delta_kind_pose, "lower1", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_upper2", delta_kind_pose, "upper2", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_lower2", delta_kind_pose, "lower2", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_upper3", delta_kind_pose, "upper3", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_lower3", delta_kind_pose, "lower3", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_wrist", delta_kind_pose, "wrist", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_platform", delta_kind_pose, "platform", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"position_wrist2", delta_kind_position, "wrist2", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"position_wrist3", delta_kind_position, "wrist3", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"position_attach2", delta_kind_position, "attach2", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"position_attach3", delta_kind_position, "attach3", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"position_tcp", delta_kind_position, "tcp", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"jacobian_tcp", delta_kind_jacobian, "tcp", "", false, 1, {{"J", 6, 12, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_tcp", delta_kind_jacobian_dot_qdot, "tcp", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"position_and_jacobian_tcp", delta_kind_position_and_jacobian, "tcp", "", false, 2,
         {{"x", 3, 1, 1}, {"J", 6, 12, 1}}},
-    {"jacobian_platform", delta_kind_jacobian, "platform", "", false, 1, {{"J", 6, 12, 1}, {0}}},
-    {"body_jacobian_platform", delta_kind_body_jacobian, "platform", "", false, 1, {{"J", 6, 12, 1}, {0}}},
-    {"jacobian_dot_qdot_platform", delta_kind_jacobian_dot_qdot, "platform", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"jacobian_platform", delta_kind_jacobian, "platform", "", false, 1, {{"J", 6, 12, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_platform", delta_kind_body_jacobian, "platform", "", false, 1, {{"J", 6, 12, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_platform", delta_kind_jacobian_dot_qdot, "platform", "", true, 1,
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_platform", delta_kind_pose_and_jacobian, "platform", "", false, 2,
         {{"H", 4, 4, 1}, {"J", 6, 12, 1}}},
-    {"constraints", delta_kind_constraints, "", "", false, 1, {{"Phi", 9, 1, 1}, {0}}},
-    {"constraint_jacobian", delta_kind_constraint_jacobian, "", "", false, 1, {{"Phi_q", 9, 12, 1}, {0}}},
-    {"constraint_bias", delta_kind_constraint_bias, "", "", true, 1, {{"bias", 9, 1, 1}, {0}}}
+    {"constraints", delta_kind_constraints, "", "", false, 1, {{"Phi", 9, 1, 1}, {"", 0, 0, 0}}},
+    {"constraint_jacobian", delta_kind_constraint_jacobian, "", "", false, 1, {{"Phi_q", 9, 12, 1}, {"", 0, 0, 0}}},
+    {"constraint_bias", delta_kind_constraint_bias, "", "", true, 1, {{"bias", 9, 1, 1}, {"", 0, 0, 0}}}
 };
 
 // Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.

@@ -337,7 +337,7 @@ Eigen::Matrix<S, 4, 4> pose_platform(const Eigen::Matrix<S, dof, 1>& q, const Pa
     return H;
 }
 
-// the world position of point 'wrist2'.
+// The world position of point 'wrist2'.
 // ops: 21 mul, 8 add, 0 div, 3 sincos, 4 sqrt, 26 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_wrist2(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -376,7 +376,7 @@ Eigen::Matrix<S, 3, 1> position_wrist2(const Eigen::Matrix<S, dof, 1>& q, const 
     return x;
 }
 
-// the world position of point 'wrist3'.
+// The world position of point 'wrist3'.
 // ops: 21 mul, 8 add, 0 div, 3 sincos, 4 sqrt, 26 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_wrist3(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -415,7 +415,7 @@ Eigen::Matrix<S, 3, 1> position_wrist3(const Eigen::Matrix<S, dof, 1>& q, const 
     return x;
 }
 
-// the world position of point 'attach2'.
+// The world position of point 'attach2'.
 // ops: 55 mul, 26 add, 0 div, 6 sincos, 3 sqrt, 57 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_attach2(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -485,7 +485,7 @@ Eigen::Matrix<S, 3, 1> position_attach2(const Eigen::Matrix<S, dof, 1>& q, const
     return x;
 }
 
-// the world position of point 'attach3'.
+// The world position of point 'attach3'.
 // ops: 55 mul, 26 add, 0 div, 6 sincos, 3 sqrt, 57 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_attach3(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -555,7 +555,7 @@ Eigen::Matrix<S, 3, 1> position_attach3(const Eigen::Matrix<S, dof, 1>& q, const
     return x;
 }
 
-// the world position of point 'tcp'.
+// The world position of point 'tcp'.
 // ops: 43 mul, 23 add, 0 div, 6 sincos, 51 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_tcp(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -619,7 +619,7 @@ Eigen::Matrix<S, 3, 1> position_tcp(const Eigen::Matrix<S, dof, 1>& q, const Par
     return x;
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'tcp', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'tcp', world coordinates.
 // ops: 65 mul, 32 add, 0 div, 6 sincos, 62 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tcp(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -802,7 +802,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tcp(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the position x and the Jacobian J of point 'tcp', sharing all work.
+// The position x and the Jacobian J of point 'tcp', sharing all work.
 // ops: 65 mul, 33 add, 0 div, 6 sincos, 63 temporaries
 template <class S = double>
 void position_and_jacobian_tcp(const Eigen::Matrix<S, dof, 1>& q,
@@ -885,7 +885,7 @@ void position_and_jacobian_tcp(const Eigen::Matrix<S, dof, 1>& q,
          S(0), S(0), S(0), S(0), c_beta1_theta1, S(0), S(0), S(0), S(0), t9, t12, t21;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'platform', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'platform', world coordinates.
 // ops: 62 mul, 29 add, 0 div, 6 sincos, 56 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_platform(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -957,7 +957,7 @@ Eigen::Matrix<S, 6, dof> jacobian_platform(const Eigen::Matrix<S, dof, 1>& q, co
     return J;
 }
 
-// the geometric Jacobian of frame 'platform' in its own coordinates.
+// The geometric Jacobian of frame 'platform' in its own coordinates.
 // ops: 149 mul, 83 add, 0 div, 6 sincos, 89 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_platform(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -1158,7 +1158,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_platform(const Eigen::Matrix<S, dof, 1>
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'platform', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'platform', sharing all work.
 // ops: 68 mul, 33 add, 0 div, 6 sincos, 60 temporaries
 template <class S = double>
 void pose_and_jacobian_platform(const Eigen::Matrix<S, dof, 1>& q,
@@ -2167,7 +2167,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

@@ -26,6 +26,9 @@ typedef struct euler_zyz_params {
 } euler_zyz_params;
 static const euler_zyz_params euler_zyz_default_params = {0};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define EULER_ZYZ_CONSTRAINT_COUNT 0
+
 // H_world^body: the pose of frame 'body' in world coordinates.
 // ops: 14 mul, 4 add, 0 div, 3 sincos, 16 temporaries; column-major: H[row + 4*col].
 static inline void euler_zyz_pose_body(const double q[3], double H[16], const euler_zyz_params* p) {
@@ -64,7 +67,7 @@ static inline void euler_zyz_pose_body(const double q[3], double H[16], const eu
     H[15] = 1.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'body', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'body', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 2 sincos, 6 temporaries; column-major: J[row + 6*col].
 static inline void euler_zyz_jacobian_body(const double q[3], double J[18], const euler_zyz_params* p) {
     (void)p;
@@ -94,7 +97,7 @@ static inline void euler_zyz_jacobian_body(const double q[3], double J[18], cons
     J[17] = c_theta;
 }
 
-// the geometric Jacobian of frame 'body' in its own coordinates.
+// The geometric Jacobian of frame 'body' in its own coordinates.
 // ops: 29 mul, 13 add, 0 div, 3 sincos, 22 temporaries; column-major: J[row + 6*col].
 static inline void euler_zyz_body_jacobian_body(const double q[3], double J[18], const euler_zyz_params* p) {
     (void)p;
@@ -168,7 +171,7 @@ static inline void euler_zyz_jacobian_dot_qdot_body(const double q[3],
     a[5] = t9;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'body', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'body', sharing all work.
 // ops: 14 mul, 4 add, 0 div, 3 sincos, 16 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void euler_zyz_pose_and_jacobian_body(const double q[3],
                                                     double H[16],
@@ -227,7 +230,7 @@ static inline void euler_zyz_pose_and_jacobian_body(const double q[3],
     J[17] = c_theta;
 }
 
-// the orientation of frame 'body' as zyz (phi, theta, psi).
+// The orientation of frame 'body' as zyz (phi, theta, psi).
 // ops: 20 mul, 7 add, 0 div, 3 sincos, 1 sqrt, 4 atan2, 2 select, 23 temporaries; column-major: angles[row + 3*col].
 static inline void euler_zyz_orientation_body_zyz(const double q[3],
                                                   double angles[3],
@@ -253,14 +256,14 @@ static inline void euler_zyz_orientation_body_zyz(const double q[3],
     const double t11 = sqrt((t10*t10) + (t7*t7));
     const double t12 = atan2(t4,t3);
     const double t13 = atan2(-t8,t9);
-    const double t14 = ((t11 < 1e-12) ? t13 : t12);
+    const double t14 = (t11 < 1e-12 ? t13 : t12);
     const double t15 = atan2(t11,c_theta);
     const double t16 = atan2(t3*t6 - t4*t5,-t8*t4 + t9*t3);
-    const double t17 = ((t11 < 1e-12) ? 0.0 : t16);
+    const double t17 = (t11 < 1e-12 ? 0.0 : t16);
     angles[0] = t14;
     angles[1] = t15;
     angles[2] = t17;
-    if (singular) *singular = (t11 < 1e-12);
+    if (singular) *singular = t11 < 1e-12;
 }
 
 // What this header contains: every kernel, in the order written.
@@ -288,13 +291,13 @@ typedef struct euler_zyz_kernel_info {
 
 #define EULER_ZYZ_KERNEL_COUNT 6
 static const euler_zyz_kernel_info euler_zyz_kernels[EULER_ZYZ_KERNEL_COUNT] = {
-    {"pose_body", euler_zyz_kind_pose, "body", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"jacobian_body", euler_zyz_kind_jacobian, "body", "", false, 1, {{"J", 6, 3, 1}, {0}}},
-    {"body_jacobian_body", euler_zyz_kind_body_jacobian, "body", "", false, 1, {{"J", 6, 3, 1}, {0}}},
-    {"jacobian_dot_qdot_body", euler_zyz_kind_jacobian_dot_qdot, "body", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_body", euler_zyz_kind_pose, "body", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_body", euler_zyz_kind_jacobian, "body", "", false, 1, {{"J", 6, 3, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_body", euler_zyz_kind_body_jacobian, "body", "", false, 1, {{"J", 6, 3, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_body", euler_zyz_kind_jacobian_dot_qdot, "body", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_body", euler_zyz_kind_pose_and_jacobian, "body", "", false, 2,
         {{"H", 4, 4, 1}, {"J", 6, 3, 1}}},
-    {"orientation_body_zyz", euler_zyz_kind_euler_angles, "body", "zyz", false, 1, {{"angles", 3, 1, 1}, {0}}}
+    {"orientation_body_zyz", euler_zyz_kind_euler_angles, "body", "zyz", false, 1, {{"angles", 3, 1, 1}, {"", 0, 0, 0}}}
 };
 
 // Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.

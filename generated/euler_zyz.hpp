@@ -62,7 +62,7 @@ Eigen::Matrix<S, 4, 4> pose_body(const Eigen::Matrix<S, dof, 1>& q, [[maybe_unus
     return H;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'body', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'body', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 2 sincos, 6 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_body(const Eigen::Matrix<S, dof, 1>& q,
@@ -85,7 +85,7 @@ Eigen::Matrix<S, 6, dof> jacobian_body(const Eigen::Matrix<S, dof, 1>& q,
     return J;
 }
 
-// the geometric Jacobian of frame 'body' in its own coordinates.
+// The geometric Jacobian of frame 'body' in its own coordinates.
 // ops: 29 mul, 13 add, 0 div, 3 sincos, 22 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_body(const Eigen::Matrix<S, dof, 1>& q,
@@ -155,7 +155,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_body(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'body', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'body', sharing all work.
 // ops: 14 mul, 4 add, 0 div, 3 sincos, 16 temporaries
 template <class S = double>
 void pose_and_jacobian_body(const Eigen::Matrix<S, dof, 1>& q,
@@ -192,7 +192,7 @@ void pose_and_jacobian_body(const Eigen::Matrix<S, dof, 1>& q,
          S(1), S(0), c_theta;
 }
 
-// the orientation of frame 'body' as zyz (phi, theta, psi).
+// The orientation of frame 'body' as zyz (phi, theta, psi).
 // ops: 20 mul, 7 add, 0 div, 3 sincos, 1 sqrt, 4 atan2, 2 select, 23 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> orientation_body_zyz(const Eigen::Matrix<S, dof, 1>& q,
@@ -221,15 +221,15 @@ Eigen::Matrix<S, 3, 1> orientation_body_zyz(const Eigen::Matrix<S, dof, 1>& q,
     const S t11 = sqrt((t10*t10) + (t7*t7));
     const S t12 = atan2(t4,t3);
     const S t13 = atan2(-t8,t9);
-    const S t14 = ((t11 < Eigen::NumTraits<S>::dummy_precision()) ? t13 : t12);
+    const S t14 = (t11 < Eigen::NumTraits<S>::dummy_precision() ? t13 : t12);
     const S t15 = atan2(t11,c_theta);
     const S t16 = atan2(t3*t6 - t4*t5,-t8*t4 + t9*t3);
-    const S t17 = ((t11 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t16);
+    const S t17 = (t11 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t16);
     Eigen::Matrix<S, 3, 1> angles;
     angles << t14,
               t15,
               t17;
-    if (singular) *singular = (t11 < Eigen::NumTraits<S>::dummy_precision());
+    if (singular) *singular = t11 < Eigen::NumTraits<S>::dummy_precision();
     return angles;
 }
 
@@ -271,7 +271,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

@@ -140,7 +140,7 @@ static inline void five_bar_pose_right_distal(const double q[4], double H[16], c
     H[15] = 1.0;
 }
 
-// the world position of point 'tip_left'.
+// The world position of point 'tip_left'.
 // ops: 4 mul, 4 add, 0 div, 2 sincos, 11 temporaries; column-major: x[row + 3*col].
 static inline void five_bar_position_tip_left(const double q[4], double x[3], const five_bar_params* p) {
     if (!p) p = &five_bar_default_params;
@@ -160,7 +160,7 @@ static inline void five_bar_position_tip_left(const double q[4], double x[3], co
     x[2] = 0.0;
 }
 
-// the world position of point 'tip_right'.
+// The world position of point 'tip_right'.
 // ops: 4 mul, 4 add, 0 div, 2 sincos, 11 temporaries; column-major: x[row + 3*col].
 static inline void five_bar_position_tip_right(const double q[4], double x[3], const five_bar_params* p) {
     if (!p) p = &five_bar_default_params;
@@ -180,7 +180,7 @@ static inline void five_bar_position_tip_right(const double q[4], double x[3], c
     x[2] = 0.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'left_distal', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'left_distal', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries; column-major: J[row + 6*col].
 static inline void five_bar_jacobian_left_distal(const double q[4], double J[24], const five_bar_params* p) {
     if (!p) p = &five_bar_default_params;
@@ -214,7 +214,7 @@ static inline void five_bar_jacobian_left_distal(const double q[4], double J[24]
     J[23] = 0.0;
 }
 
-// the geometric Jacobian of frame 'left_distal' in its own coordinates.
+// The geometric Jacobian of frame 'left_distal' in its own coordinates.
 // ops: 6 mul, 3 add, 0 div, 2 sincos, 8 temporaries; column-major: J[row + 6*col].
 static inline void five_bar_body_jacobian_left_distal(const double q[4], double J[24], const five_bar_params* p) {
     if (!p) p = &five_bar_default_params;
@@ -275,7 +275,7 @@ static inline void five_bar_jacobian_dot_qdot_left_distal(const double q[4],
     a[5] = 0.0;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'left_distal', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'left_distal', sharing all work.
 // ops: 2 mul, 2 add, 0 div, 2 sincos, 7 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void five_bar_pose_and_jacobian_left_distal(const double q[4],
                                                           double H[16],
@@ -331,7 +331,7 @@ static inline void five_bar_pose_and_jacobian_left_distal(const double q[4],
     J[23] = 0.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'right_distal', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'right_distal', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries; column-major: J[row + 6*col].
 static inline void five_bar_jacobian_right_distal(const double q[4], double J[24], const five_bar_params* p) {
     if (!p) p = &five_bar_default_params;
@@ -365,7 +365,7 @@ static inline void five_bar_jacobian_right_distal(const double q[4], double J[24
     J[23] = 1.0;
 }
 
-// the geometric Jacobian of frame 'right_distal' in its own coordinates.
+// The geometric Jacobian of frame 'right_distal' in its own coordinates.
 // ops: 6 mul, 3 add, 0 div, 2 sincos, 8 temporaries; column-major: J[row + 6*col].
 static inline void five_bar_body_jacobian_right_distal(const double q[4], double J[24], const five_bar_params* p) {
     if (!p) p = &five_bar_default_params;
@@ -426,7 +426,7 @@ static inline void five_bar_jacobian_dot_qdot_right_distal(const double q[4],
     a[5] = 0.0;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'right_distal', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'right_distal', sharing all work.
 // ops: 2 mul, 2 add, 0 div, 2 sincos, 7 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void five_bar_pose_and_jacobian_right_distal(const double q[4],
                                                            double H[16],
@@ -482,7 +482,7 @@ static inline void five_bar_pose_and_jacobian_right_distal(const double q[4],
     J[23] = 1.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'tip_left', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'tip_left', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: J[row + 6*col].
 static inline void five_bar_jacobian_tip_left(const double q[4], double J[24], const five_bar_params* p) {
     if (!p) p = &five_bar_default_params;
@@ -554,7 +554,7 @@ static inline void five_bar_jacobian_dot_qdot_tip_left(const double q[4],
     a[5] = 0.0;
 }
 
-// the position x and the Jacobian J of point 'tip_left', sharing all work.
+// The position x and the Jacobian J of point 'tip_left', sharing all work.
 // ops: 4 mul, 4 add, 0 div, 2 sincos, 11 temporaries; column-major: x[row + 3*col], J[row + 6*col].
 static inline void five_bar_position_and_jacobian_tip_left(const double q[4],
                                                            double x[3],
@@ -601,7 +601,7 @@ static inline void five_bar_position_and_jacobian_tip_left(const double q[4],
     J[23] = 0.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'tip_right', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'tip_right', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: J[row + 6*col].
 static inline void five_bar_jacobian_tip_right(const double q[4], double J[24], const five_bar_params* p) {
     if (!p) p = &five_bar_default_params;
@@ -673,7 +673,7 @@ static inline void five_bar_jacobian_dot_qdot_tip_right(const double q[4],
     a[5] = 0.0;
 }
 
-// the position x and the Jacobian J of point 'tip_right', sharing all work.
+// The position x and the Jacobian J of point 'tip_right', sharing all work.
 // ops: 4 mul, 4 add, 0 div, 2 sincos, 11 temporaries; column-major: x[row + 3*col], J[row + 6*col].
 static inline void five_bar_position_and_jacobian_tip_right(const double q[4],
                                                             double x[3],
@@ -851,35 +851,39 @@ typedef struct five_bar_kernel_info {
 
 #define FIVE_BAR_KERNEL_COUNT 23
 static const five_bar_kernel_info five_bar_kernels[FIVE_BAR_KERNEL_COUNT] = {
-    {"pose_left_proximal", five_bar_kind_pose, "left_proximal", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_left_distal", five_bar_kind_pose, "left_distal", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_right_proximal", five_bar_kind_pose, "right_proximal", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_right_distal", five_bar_kind_pose, "right_distal", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"position_tip_left", five_bar_kind_position, "tip_left", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"position_tip_right", five_bar_kind_position, "tip_right", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"jacobian_left_distal", five_bar_kind_jacobian, "left_distal", "", false, 1, {{"J", 6, 4, 1}, {0}}},
-    {"body_jacobian_left_distal", five_bar_kind_body_jacobian, "left_distal", "", false, 1, {{"J", 6, 4, 1}, {0}}},
+    {"pose_left_proximal", five_bar_kind_pose, "left_proximal", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_left_distal", five_bar_kind_pose, "left_distal", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_right_proximal", five_bar_kind_pose, "right_proximal", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_right_distal", five_bar_kind_pose, "right_distal", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"position_tip_left", five_bar_kind_position, "tip_left", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"position_tip_right", five_bar_kind_position, "tip_right", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"jacobian_left_distal", five_bar_kind_jacobian, "left_distal", "", false, 1, {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_left_distal", five_bar_kind_body_jacobian, "left_distal", "", false, 1,
+        {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
     {"jacobian_dot_qdot_left_distal", five_bar_kind_jacobian_dot_qdot, "left_distal", "", true, 1,
-        {{"a", 6, 1, 1}, {0}}},
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_left_distal", five_bar_kind_pose_and_jacobian, "left_distal", "", false, 2,
         {{"H", 4, 4, 1}, {"J", 6, 4, 1}}},
-    {"jacobian_right_distal", five_bar_kind_jacobian, "right_distal", "", false, 1, {{"J", 6, 4, 1}, {0}}},
-    {"body_jacobian_right_distal", five_bar_kind_body_jacobian, "right_distal", "", false, 1, {{"J", 6, 4, 1}, {0}}},
+    {"jacobian_right_distal", five_bar_kind_jacobian, "right_distal", "", false, 1, {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_right_distal", five_bar_kind_body_jacobian, "right_distal", "", false, 1,
+        {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
     {"jacobian_dot_qdot_right_distal", five_bar_kind_jacobian_dot_qdot, "right_distal", "", true, 1,
-        {{"a", 6, 1, 1}, {0}}},
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_right_distal", five_bar_kind_pose_and_jacobian, "right_distal", "", false, 2,
         {{"H", 4, 4, 1}, {"J", 6, 4, 1}}},
-    {"jacobian_tip_left", five_bar_kind_jacobian, "tip_left", "", false, 1, {{"J", 6, 4, 1}, {0}}},
-    {"jacobian_dot_qdot_tip_left", five_bar_kind_jacobian_dot_qdot, "tip_left", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"jacobian_tip_left", five_bar_kind_jacobian, "tip_left", "", false, 1, {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_tip_left", five_bar_kind_jacobian_dot_qdot, "tip_left", "", true, 1,
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"position_and_jacobian_tip_left", five_bar_kind_position_and_jacobian, "tip_left", "", false, 2,
         {{"x", 3, 1, 1}, {"J", 6, 4, 1}}},
-    {"jacobian_tip_right", five_bar_kind_jacobian, "tip_right", "", false, 1, {{"J", 6, 4, 1}, {0}}},
-    {"jacobian_dot_qdot_tip_right", five_bar_kind_jacobian_dot_qdot, "tip_right", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"jacobian_tip_right", five_bar_kind_jacobian, "tip_right", "", false, 1, {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_tip_right", five_bar_kind_jacobian_dot_qdot, "tip_right", "", true, 1,
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"position_and_jacobian_tip_right", five_bar_kind_position_and_jacobian, "tip_right", "", false, 2,
         {{"x", 3, 1, 1}, {"J", 6, 4, 1}}},
-    {"constraints", five_bar_kind_constraints, "", "", false, 1, {{"Phi", 2, 1, 1}, {0}}},
-    {"constraint_jacobian", five_bar_kind_constraint_jacobian, "", "", false, 1, {{"Phi_q", 2, 4, 1}, {0}}},
-    {"constraint_bias", five_bar_kind_constraint_bias, "", "", true, 1, {{"bias", 2, 1, 1}, {0}}}
+    {"constraints", five_bar_kind_constraints, "", "", false, 1, {{"Phi", 2, 1, 1}, {"", 0, 0, 0}}},
+    {"constraint_jacobian", five_bar_kind_constraint_jacobian, "", "", false, 1, {{"Phi_q", 2, 4, 1}, {"", 0, 0, 0}}},
+    {"constraint_bias", five_bar_kind_constraint_bias, "", "", true, 1, {{"bias", 2, 1, 1}, {"", 0, 0, 0}}}
 };
 
 // Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.

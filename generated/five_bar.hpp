@@ -116,7 +116,7 @@ Eigen::Matrix<S, 4, 4> pose_right_distal(const Eigen::Matrix<S, dof, 1>& q, cons
     return H;
 }
 
-// the world position of point 'tip_left'.
+// The world position of point 'tip_left'.
 // ops: 4 mul, 4 add, 0 div, 2 sincos, 11 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_tip_left(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -140,7 +140,7 @@ Eigen::Matrix<S, 3, 1> position_tip_left(const Eigen::Matrix<S, dof, 1>& q, cons
     return x;
 }
 
-// the world position of point 'tip_right'.
+// The world position of point 'tip_right'.
 // ops: 4 mul, 4 add, 0 div, 2 sincos, 11 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_tip_right(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -164,7 +164,7 @@ Eigen::Matrix<S, 3, 1> position_tip_right(const Eigen::Matrix<S, dof, 1>& q, con
     return x;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'left_distal', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'left_distal', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_left_distal(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -184,7 +184,7 @@ Eigen::Matrix<S, 6, dof> jacobian_left_distal(const Eigen::Matrix<S, dof, 1>& q,
     return J;
 }
 
-// the geometric Jacobian of frame 'left_distal' in its own coordinates.
+// The geometric Jacobian of frame 'left_distal' in its own coordinates.
 // ops: 6 mul, 3 add, 0 div, 2 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_left_distal(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -234,7 +234,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_left_distal(const Eigen::Matrix<S, dof,
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'left_distal', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'left_distal', sharing all work.
 // ops: 2 mul, 2 add, 0 div, 2 sincos, 7 temporaries
 template <class S = double>
 void pose_and_jacobian_left_distal(const Eigen::Matrix<S, dof, 1>& q,
@@ -262,7 +262,7 @@ void pose_and_jacobian_left_distal(const Eigen::Matrix<S, dof, 1>& q,
          S(1), S(0), S(1), S(0);
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'right_distal', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'right_distal', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_right_distal(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -282,7 +282,7 @@ Eigen::Matrix<S, 6, dof> jacobian_right_distal(const Eigen::Matrix<S, dof, 1>& q
     return J;
 }
 
-// the geometric Jacobian of frame 'right_distal' in its own coordinates.
+// The geometric Jacobian of frame 'right_distal' in its own coordinates.
 // ops: 6 mul, 3 add, 0 div, 2 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_right_distal(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -332,7 +332,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_right_distal(const Eigen::Matrix<S, dof
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'right_distal', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'right_distal', sharing all work.
 // ops: 2 mul, 2 add, 0 div, 2 sincos, 7 temporaries
 template <class S = double>
 void pose_and_jacobian_right_distal(const Eigen::Matrix<S, dof, 1>& q,
@@ -360,7 +360,7 @@ void pose_and_jacobian_right_distal(const Eigen::Matrix<S, dof, 1>& q,
          S(0), S(1), S(0), S(1);
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'tip_left', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'tip_left', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tip_left(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -421,7 +421,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip_left(const Eigen::Matrix<S, dof, 1>
     return a;
 }
 
-// the position x and the Jacobian J of point 'tip_left', sharing all work.
+// The position x and the Jacobian J of point 'tip_left', sharing all work.
 // ops: 4 mul, 4 add, 0 div, 2 sincos, 11 temporaries
 template <class S = double>
 void position_and_jacobian_tip_left(const Eigen::Matrix<S, dof, 1>& q,
@@ -452,7 +452,7 @@ void position_and_jacobian_tip_left(const Eigen::Matrix<S, dof, 1>& q,
          S(1), S(0), S(1), S(0);
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'tip_right', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'tip_right', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tip_right(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -513,7 +513,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip_right(const Eigen::Matrix<S, dof, 1
     return a;
 }
 
-// the position x and the Jacobian J of point 'tip_right', sharing all work.
+// The position x and the Jacobian J of point 'tip_right', sharing all work.
 // ops: 4 mul, 4 add, 0 div, 2 sincos, 11 temporaries
 template <class S = double>
 void position_and_jacobian_tip_right(const Eigen::Matrix<S, dof, 1>& q,
@@ -774,7 +774,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

@@ -111,7 +111,7 @@ static inline void four_bar_pose_C(const double q[3], double H[16], const four_b
     H[15] = 1.0;
 }
 
-// the world position of point 'B_end'.
+// The world position of point 'B_end'.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: x[row + 3*col].
 static inline void four_bar_position_B_end(const double q[3], double x[3], const four_bar_params* p) {
     if (!p) p = &four_bar_default_params;
@@ -130,7 +130,7 @@ static inline void four_bar_position_B_end(const double q[3], double x[3], const
     x[2] = t6;
 }
 
-// the world position of point 'C_end'.
+// The world position of point 'C_end'.
 // ops: 2 mul, 1 add, 0 div, 1 sincos, 5 temporaries; column-major: x[row + 3*col].
 static inline void four_bar_position_C_end(const double q[3], double x[3], const four_bar_params* p) {
     if (!p) p = &four_bar_default_params;
@@ -144,7 +144,7 @@ static inline void four_bar_position_C_end(const double q[3], double x[3], const
     x[2] = t3;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'B', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'B', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries; column-major: J[row + 6*col].
 static inline void four_bar_jacobian_B(const double q[3], double J[18], const four_bar_params* p) {
     if (!p) p = &four_bar_default_params;
@@ -172,7 +172,7 @@ static inline void four_bar_jacobian_B(const double q[3], double J[18], const fo
     J[17] = 0.0;
 }
 
-// the geometric Jacobian of frame 'B' in its own coordinates.
+// The geometric Jacobian of frame 'B' in its own coordinates.
 // ops: 6 mul, 3 add, 0 div, 2 sincos, 8 temporaries; column-major: J[row + 6*col].
 static inline void four_bar_body_jacobian_B(const double q[3], double J[18], const four_bar_params* p) {
     if (!p) p = &four_bar_default_params;
@@ -227,7 +227,7 @@ static inline void four_bar_jacobian_dot_qdot_B(const double q[3],
     a[5] = 0.0;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'B', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'B', sharing all work.
 // ops: 2 mul, 1 add, 0 div, 2 sincos, 6 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void four_bar_pose_and_jacobian_B(const double q[3],
                                                 double H[16],
@@ -276,7 +276,7 @@ static inline void four_bar_pose_and_jacobian_B(const double q[3],
     J[17] = 0.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'C', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'C', world coordinates.
 // ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries; column-major: J[row + 6*col].
 static inline void four_bar_jacobian_C(const double q[3], double J[18], const four_bar_params* p) {
     (void)q;
@@ -301,7 +301,7 @@ static inline void four_bar_jacobian_C(const double q[3], double J[18], const fo
     J[17] = 0.0;
 }
 
-// the geometric Jacobian of frame 'C' in its own coordinates.
+// The geometric Jacobian of frame 'C' in its own coordinates.
 // ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries; column-major: J[row + 6*col].
 static inline void four_bar_body_jacobian_C(const double q[3], double J[18], const four_bar_params* p) {
     (void)q;
@@ -343,7 +343,7 @@ static inline void four_bar_jacobian_dot_qdot_C(const double q[3],
     a[5] = 0.0;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'C', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'C', sharing all work.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void four_bar_pose_and_jacobian_C(const double q[3],
                                                 double H[16],
@@ -388,7 +388,7 @@ static inline void four_bar_pose_and_jacobian_C(const double q[3],
     J[17] = 0.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'B_end', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'B_end', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: J[row + 6*col].
 static inline void four_bar_jacobian_B_end(const double q[3], double J[18], const four_bar_params* p) {
     if (!p) p = &four_bar_default_params;
@@ -454,7 +454,7 @@ static inline void four_bar_jacobian_dot_qdot_B_end(const double q[3],
     a[5] = 0.0;
 }
 
-// the position x and the Jacobian J of point 'B_end', sharing all work.
+// The position x and the Jacobian J of point 'B_end', sharing all work.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: x[row + 3*col], J[row + 6*col].
 static inline void four_bar_position_and_jacobian_B_end(const double q[3],
                                                         double x[3],
@@ -494,7 +494,7 @@ static inline void four_bar_position_and_jacobian_B_end(const double q[3],
     J[17] = 0.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'C_end', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'C_end', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries; column-major: J[row + 6*col].
 static inline void four_bar_jacobian_C_end(const double q[3], double J[18], const four_bar_params* p) {
     if (!p) p = &four_bar_default_params;
@@ -545,7 +545,7 @@ static inline void four_bar_jacobian_dot_qdot_C_end(const double q[3],
     a[5] = 0.0;
 }
 
-// the position x and the Jacobian J of point 'C_end', sharing all work.
+// The position x and the Jacobian J of point 'C_end', sharing all work.
 // ops: 2 mul, 1 add, 0 div, 1 sincos, 5 temporaries; column-major: x[row + 3*col], J[row + 6*col].
 static inline void four_bar_position_and_jacobian_C_end(const double q[3],
                                                         double x[3],
@@ -688,30 +688,30 @@ typedef struct four_bar_kernel_info {
 
 #define FOUR_BAR_KERNEL_COUNT 22
 static const four_bar_kernel_info four_bar_kernels[FOUR_BAR_KERNEL_COUNT] = {
-    {"pose_A", four_bar_kind_pose, "A", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_B", four_bar_kind_pose, "B", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_C", four_bar_kind_pose, "C", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"position_B_end", four_bar_kind_position, "B_end", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"position_C_end", four_bar_kind_position, "C_end", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"jacobian_B", four_bar_kind_jacobian, "B", "", false, 1, {{"J", 6, 3, 1}, {0}}},
-    {"body_jacobian_B", four_bar_kind_body_jacobian, "B", "", false, 1, {{"J", 6, 3, 1}, {0}}},
-    {"jacobian_dot_qdot_B", four_bar_kind_jacobian_dot_qdot, "B", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_A", four_bar_kind_pose, "A", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_B", four_bar_kind_pose, "B", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_C", four_bar_kind_pose, "C", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"position_B_end", four_bar_kind_position, "B_end", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"position_C_end", four_bar_kind_position, "C_end", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"jacobian_B", four_bar_kind_jacobian, "B", "", false, 1, {{"J", 6, 3, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_B", four_bar_kind_body_jacobian, "B", "", false, 1, {{"J", 6, 3, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_B", four_bar_kind_jacobian_dot_qdot, "B", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_B", four_bar_kind_pose_and_jacobian, "B", "", false, 2, {{"H", 4, 4, 1}, {"J", 6, 3, 1}}},
-    {"jacobian_C", four_bar_kind_jacobian, "C", "", false, 1, {{"J", 6, 3, 1}, {0}}},
-    {"body_jacobian_C", four_bar_kind_body_jacobian, "C", "", false, 1, {{"J", 6, 3, 1}, {0}}},
-    {"jacobian_dot_qdot_C", four_bar_kind_jacobian_dot_qdot, "C", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"jacobian_C", four_bar_kind_jacobian, "C", "", false, 1, {{"J", 6, 3, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_C", four_bar_kind_body_jacobian, "C", "", false, 1, {{"J", 6, 3, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_C", four_bar_kind_jacobian_dot_qdot, "C", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_C", four_bar_kind_pose_and_jacobian, "C", "", false, 2, {{"H", 4, 4, 1}, {"J", 6, 3, 1}}},
-    {"jacobian_B_end", four_bar_kind_jacobian, "B_end", "", false, 1, {{"J", 6, 3, 1}, {0}}},
-    {"jacobian_dot_qdot_B_end", four_bar_kind_jacobian_dot_qdot, "B_end", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"jacobian_B_end", four_bar_kind_jacobian, "B_end", "", false, 1, {{"J", 6, 3, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_B_end", four_bar_kind_jacobian_dot_qdot, "B_end", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"position_and_jacobian_B_end", four_bar_kind_position_and_jacobian, "B_end", "", false, 2,
         {{"x", 3, 1, 1}, {"J", 6, 3, 1}}},
-    {"jacobian_C_end", four_bar_kind_jacobian, "C_end", "", false, 1, {{"J", 6, 3, 1}, {0}}},
-    {"jacobian_dot_qdot_C_end", four_bar_kind_jacobian_dot_qdot, "C_end", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"jacobian_C_end", four_bar_kind_jacobian, "C_end", "", false, 1, {{"J", 6, 3, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_C_end", four_bar_kind_jacobian_dot_qdot, "C_end", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"position_and_jacobian_C_end", four_bar_kind_position_and_jacobian, "C_end", "", false, 2,
         {{"x", 3, 1, 1}, {"J", 6, 3, 1}}},
-    {"constraints", four_bar_kind_constraints, "", "", false, 1, {{"Phi", 2, 1, 1}, {0}}},
-    {"constraint_jacobian", four_bar_kind_constraint_jacobian, "", "", false, 1, {{"Phi_q", 2, 3, 1}, {0}}},
-    {"constraint_bias", four_bar_kind_constraint_bias, "", "", true, 1, {{"bias", 2, 1, 1}, {0}}}
+    {"constraints", four_bar_kind_constraints, "", "", false, 1, {{"Phi", 2, 1, 1}, {"", 0, 0, 0}}},
+    {"constraint_jacobian", four_bar_kind_constraint_jacobian, "", "", false, 1, {{"Phi_q", 2, 3, 1}, {"", 0, 0, 0}}},
+    {"constraint_bias", four_bar_kind_constraint_bias, "", "", true, 1, {{"bias", 2, 1, 1}, {"", 0, 0, 0}}}
 };
 
 // Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.

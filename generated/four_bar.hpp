@@ -93,7 +93,7 @@ Eigen::Matrix<S, 4, 4> pose_C(const Eigen::Matrix<S, dof, 1>& q, const Params& p
     return H;
 }
 
-// the world position of point 'B_end'.
+// The world position of point 'B_end'.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_B_end(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -116,7 +116,7 @@ Eigen::Matrix<S, 3, 1> position_B_end(const Eigen::Matrix<S, dof, 1>& q, const P
     return x;
 }
 
-// the world position of point 'C_end'.
+// The world position of point 'C_end'.
 // ops: 2 mul, 1 add, 0 div, 1 sincos, 5 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_C_end(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -134,7 +134,7 @@ Eigen::Matrix<S, 3, 1> position_C_end(const Eigen::Matrix<S, dof, 1>& q, const P
     return x;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'B', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'B', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_B(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -154,7 +154,7 @@ Eigen::Matrix<S, 6, dof> jacobian_B(const Eigen::Matrix<S, dof, 1>& q, const Par
     return J;
 }
 
-// the geometric Jacobian of frame 'B' in its own coordinates.
+// The geometric Jacobian of frame 'B' in its own coordinates.
 // ops: 6 mul, 3 add, 0 div, 2 sincos, 8 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_B(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -204,7 +204,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_B(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'B', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'B', sharing all work.
 // ops: 2 mul, 1 add, 0 div, 2 sincos, 6 temporaries
 template <class S = double>
 void pose_and_jacobian_B(const Eigen::Matrix<S, dof, 1>& q,
@@ -231,7 +231,7 @@ void pose_and_jacobian_B(const Eigen::Matrix<S, dof, 1>& q,
          S(0), S(0), S(0);
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'C', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'C', world coordinates.
 // ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_C([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
@@ -246,7 +246,7 @@ Eigen::Matrix<S, 6, dof> jacobian_C([[maybe_unused]] const Eigen::Matrix<S, dof,
     return J;
 }
 
-// the geometric Jacobian of frame 'C' in its own coordinates.
+// The geometric Jacobian of frame 'C' in its own coordinates.
 // ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_C([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
@@ -277,7 +277,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_C([[maybe_unused]] const Eigen::Matrix<
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'C', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'C', sharing all work.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 void pose_and_jacobian_C(const Eigen::Matrix<S, dof, 1>& q,
@@ -300,7 +300,7 @@ void pose_and_jacobian_C(const Eigen::Matrix<S, dof, 1>& q,
          S(0), S(0), S(0);
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'B_end', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'B_end', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_B_end(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -361,7 +361,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_B_end(const Eigen::Matrix<S, dof, 1>& q
     return a;
 }
 
-// the position x and the Jacobian J of point 'B_end', sharing all work.
+// The position x and the Jacobian J of point 'B_end', sharing all work.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 void position_and_jacobian_B_end(const Eigen::Matrix<S, dof, 1>& q,
@@ -391,7 +391,7 @@ void position_and_jacobian_B_end(const Eigen::Matrix<S, dof, 1>& q,
          S(0), S(0), S(0);
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'C_end', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'C_end', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_C_end(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -437,7 +437,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_C_end(const Eigen::Matrix<S, dof, 1>& q
     return a;
 }
 
-// the position x and the Jacobian J of point 'C_end', sharing all work.
+// The position x and the Jacobian J of point 'C_end', sharing all work.
 // ops: 2 mul, 1 add, 0 div, 1 sincos, 5 temporaries
 template <class S = double>
 void position_and_jacobian_C_end(const Eigen::Matrix<S, dof, 1>& q,
@@ -666,7 +666,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

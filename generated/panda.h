@@ -28,6 +28,9 @@ typedef struct panda_params {
 } panda_params;
 static const panda_params panda_default_params = {0};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define PANDA_CONSTRAINT_COUNT 0
+
 // H_world^link1: the pose of frame 'link1' in world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries; column-major: H[row + 4*col].
 static inline void panda_pose_link1(const double q[7], double H[16], const panda_params* p) {
@@ -542,7 +545,7 @@ static inline void panda_pose_flange(const double q[7], double H[16], const pand
     H[15] = 1.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'flange', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'flange', world coordinates.
 // ops: 96 mul, 50 add, 0 div, 6 sincos, 88 temporaries; column-major: J[row + 6*col].
 static inline void panda_jacobian_flange(const double q[7], double J[42], const panda_params* p) {
     (void)p;
@@ -678,7 +681,7 @@ static inline void panda_jacobian_flange(const double q[7], double J[42], const 
     J[41] = -t40;
 }
 
-// the geometric Jacobian of frame 'flange' in its own coordinates.
+// The geometric Jacobian of frame 'flange' in its own coordinates.
 // ops: 210 mul, 122 add, 0 div, 7 sincos, 132 temporaries; column-major: J[row + 6*col].
 static inline void panda_body_jacobian_flange(const double q[7], double J[42], const panda_params* p) {
     (void)p;
@@ -1001,7 +1004,7 @@ static inline void panda_jacobian_dot_qdot_flange(const double q[7],
     a[5] = t107;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'flange', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'flange', sharing all work.
 // ops: 108 mul, 57 add, 0 div, 7 sincos, 97 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void panda_pose_and_jacobian_flange(const double q[7],
                                                   double H[16],
@@ -1165,7 +1168,7 @@ static inline void panda_pose_and_jacobian_flange(const double q[7],
     J[41] = -t40;
 }
 
-// the orientation of frame 'flange' as axis_angle (x, y, z, angle).
+// The orientation of frame 'flange' as axis_angle (x, y, z, angle).
 // ops: 148 mul, 64 add, 5 div, 7 sincos, 6 sqrt, 1 atan2, 37 select, 116 temporaries; column-major: angles[row +
 // 4*col].
 static inline void panda_orientation_flange_axis_angle(const double q[7],
@@ -1226,8 +1229,8 @@ static inline void panda_orientation_flange_axis_angle(const double q[7],
     const double t37 = sqrt(t28 + t33 - t29 + 1.0);
     const double t38 = sqrt(-t28 - t29 - t33 + 1.0);
     const double t39 = t28 - t29 - t33;
-    const double t40 = ((t33 > -t28) ? t33 : -t28);
-    const double t41 = ((t29 > t40) ? t29 : t40);
+    const double t40 = (t33 > -t28 ? t33 : -t28);
+    const double t41 = (t29 > t40 ? t29 : t40);
     const double t42 = 0.5*t35;
     const double t43 = 1.0/t36;
     const double t44 = t27 + t34;
@@ -1235,74 +1238,69 @@ static inline void panda_orientation_flange_axis_angle(const double q[7],
     const double t46 = t26 + t31;
     const double t47 = 1.0/t38;
     const double t48 = t30 - t32;
-    const double t49 = ((-t39 >= t41) ? t42
-        : ((t29 >= t40) ? 0.5*t43*t44 : ((t33 >= -t28) ? -0.5*t45*t46 : 0.5*t47*t48)));
+    const double t49 = (-t39 >= t41 ? t42 : (t29 >= t40 ? 0.5*t43*t44 : (t33 >= -t28 ? -0.5*t45*t46 : 0.5*t47*t48)));
     const double t50 = 1.0/t35;
     const double t51 = t30 + t32;
     const double t52 = 0.5*t37;
     const double t53 = t27 - t34;
-    const double t54 = ((-t39 >= t41) ? -0.5*t46*t50
-        : ((t29 >= t40) ? 0.5*t51*t43 : ((t33 >= -t28) ? t52 : -0.5*t47*t53)));
+    const double t54 = (-t39 >= t41 ? -0.5*t46*t50 : (t29 >= t40 ? 0.5*t51*t43 : (t33 >= -t28 ? t52 : -0.5*t47*t53)));
     const double t55 = 0.5*t36;
     const double t56 = t26 - t31;
-    const double t57 = ((-t39 >= t41) ? 0.5*t50*t44
-        : ((t29 >= t40) ? t55 : ((t33 >= -t28) ? 0.5*t45*t51 : -0.5*t47*t56)));
+    const double t57 = (-t39 >= t41 ? 0.5*t50*t44 : (t29 >= t40 ? t55 : (t33 >= -t28 ? 0.5*t45*t51 : -0.5*t47*t56)));
     const double t58 = 0.5*t38;
-    const double t59 = ((-t39 >= t41) ? 0.5*t48*t50
-        : ((t29 >= t40) ? -0.5*t56*t43 : ((t33 >= -t28) ? -0.5*t45*t53 : t58)));
-    const double t60 = sqrt((((t49 < 0.0) ? -t54 : t54)*((t49 < 0.0) ? -t54 : t54))
-        + (((t49 < 0.0) ? -t57 : t57)*((t49 < 0.0) ? -t57 : t57))
-        + (((t49 < 0.0) ? -t59 : t59)*((t49 < 0.0) ? -t59 : t59)));
+    const double t59 = (-t39 >= t41 ? 0.5*t48*t50 : (t29 >= t40 ? -0.5*t56*t43 : (t33 >= -t28 ? -0.5*t45*t53 : t58)));
+    const double t60 = sqrt(((t49 < 0.0 ? -t54 : t54)*(t49 < 0.0 ? -t54 : t54))
+        + ((t49 < 0.0 ? -t57 : t57)*(t49 < 0.0 ? -t57 : t57)) + ((t49 < 0.0 ? -t59 : t59)*(t49 < 0.0 ? -t59 : t59)));
     const double t61 = -0.5*t27*t47 + 0.5*t34*t47;
-    const double t62 = ((t33 >= -t28) ? t52 : t61);
+    const double t62 = (t33 >= -t28 ? t52 : t61);
     const double t63 = 0.5*t30*t43 + 0.5*t32*t43;
-    const double t64 = ((t29 >= t40) ? t63 : t62);
+    const double t64 = (t29 >= t40 ? t63 : t62);
     const double t65 = -0.5*t26*t50 - 0.5*t31*t50;
-    const double t66 = ((-t39 >= t41) ? t65 : t64);
+    const double t66 = (-t39 >= t41 ? t65 : t64);
     const double t67 = 0.5*t30*t47 - 0.5*t32*t47;
     const double t68 = -0.5*t26*t45 - 0.5*t31*t45;
-    const double t69 = ((t33 >= -t28) ? t68 : t67);
+    const double t69 = (t33 >= -t28 ? t68 : t67);
     const double t70 = 0.5*t27*t43 + 0.5*t34*t43;
-    const double t71 = ((t29 >= t40) ? t70 : t69);
-    const double t72 = ((-t39 >= t41) ? t42 : t71);
-    const double t73 = ((t72 < 0.0) ? -t66 : t66);
+    const double t71 = (t29 >= t40 ? t70 : t69);
+    const double t72 = (-t39 >= t41 ? t42 : t71);
+    const double t73 = (t72 < 0.0 ? -t66 : t66);
     const double t74 = (t73*t73);
     const double t75 = -0.5*t26*t47 + 0.5*t31*t47;
     const double t76 = 0.5*t30*t45 + 0.5*t32*t45;
-    const double t77 = ((t33 >= -t28) ? t76 : t75);
-    const double t78 = ((t29 >= t40) ? t55 : t77);
+    const double t77 = (t33 >= -t28 ? t76 : t75);
+    const double t78 = (t29 >= t40 ? t55 : t77);
     const double t79 = 0.5*t27*t50 + 0.5*t34*t50;
-    const double t80 = ((-t39 >= t41) ? t79 : t78);
-    const double t81 = ((t72 < 0.0) ? -t80 : t80);
+    const double t80 = (-t39 >= t41 ? t79 : t78);
+    const double t81 = (t72 < 0.0 ? -t80 : t80);
     const double t82 = (t81*t81);
     const double t83 = -0.5*t27*t45 + 0.5*t34*t45;
-    const double t84 = ((t33 >= -t28) ? t83 : t58);
+    const double t84 = (t33 >= -t28 ? t83 : t58);
     const double t85 = -0.5*t26*t43 + 0.5*t31*t43;
-    const double t86 = ((t29 >= t40) ? t85 : t84);
+    const double t86 = (t29 >= t40 ? t85 : t84);
     const double t87 = 0.5*t30*t50 - 0.5*t32*t50;
-    const double t88 = ((-t39 >= t41) ? t87 : t86);
-    const double t89 = ((t72 < 0.0) ? -t88 : t88);
+    const double t88 = (-t39 >= t41 ? t87 : t86);
+    const double t89 = (t72 < 0.0 ? -t88 : t88);
     const double t90 = (t89*t89);
     const double t91 = t82 + t90 + t74;
     const double t92 = 1.0/sqrt(t91);
     const double t93 = t81*t92;
-    const double t94 = ((t60 < 1e-12) ? 1.0 : t93);
+    const double t94 = (t60 < 1e-12 ? 1.0 : t93);
     const double t95 = t92*t73;
-    const double t96 = ((t60 < 1e-12) ? 0.0 : t95);
+    const double t96 = (t60 < 1e-12 ? 0.0 : t95);
     const double t97 = t89*t92;
-    const double t98 = ((t60 < 1e-12) ? 0.0 : t97);
-    const double t99 = ((t72 < 0.0) ? -t72 : t72);
+    const double t98 = (t60 < 1e-12 ? 0.0 : t97);
+    const double t99 = (t72 < 0.0 ? -t72 : t72);
     const double t100 = atan2(t60,t99);
     const double t101 = 2.0*t100;
-    const double t102 = ((t60 < 1e-12) ? 0.0 : t101);
+    const double t102 = (t60 < 1e-12 ? 0.0 : t101);
     angles[0] = t94;
     angles[1] = t96;
     angles[2] = t98;
     angles[3] = t102;
-    if (singular) *singular = (t60 < 1e-12);
+    if (singular) *singular = t60 < 1e-12;
 }
 
-// the orientation of frame 'flange' as zyx (phi, theta, psi).
+// The orientation of frame 'flange' as zyx (phi, theta, psi).
 // ops: 68 mul, 31 add, 0 div, 7 sincos, 1 sqrt, 4 atan2, 2 select, 55 temporaries; column-major: angles[row + 3*col].
 static inline void panda_orientation_flange_zyx(const double q[7],
                                                 double angles[3],
@@ -1360,14 +1358,14 @@ static inline void panda_orientation_flange_zyx(const double q[7],
     const double t35 = sqrt((t28*t28) + (t34*t34));
     const double t36 = atan2(t30,t29);
     const double t37 = atan2(-t32,t33);
-    const double t38 = ((t35 < 1e-12) ? t37 : t36);
+    const double t38 = (t35 < 1e-12 ? t37 : t36);
     const double t39 = atan2(-t31,t35);
     const double t40 = atan2(-t26*t30 + t27*t29,t29*t33 - t30*t32);
-    const double t41 = ((t35 < 1e-12) ? 0.0 : t40);
+    const double t41 = (t35 < 1e-12 ? 0.0 : t40);
     angles[0] = t38;
     angles[1] = t39;
     angles[2] = t41;
-    if (singular) *singular = (t35 < 1e-12);
+    if (singular) *singular = t35 < 1e-12;
 }
 
 // What this header contains: every kernel, in the order written.
@@ -1394,22 +1392,22 @@ typedef struct panda_kernel_info {
 
 #define PANDA_KERNEL_COUNT 14
 static const panda_kernel_info panda_kernels[PANDA_KERNEL_COUNT] = {
-    {"pose_link1", panda_kind_pose, "link1", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_link2", panda_kind_pose, "link2", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_link3", panda_kind_pose, "link3", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_link4", panda_kind_pose, "link4", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_link5", panda_kind_pose, "link5", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_link6", panda_kind_pose, "link6", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_link7", panda_kind_pose, "link7", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_flange", panda_kind_pose, "flange", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"jacobian_flange", panda_kind_jacobian, "flange", "", false, 1, {{"J", 6, 7, 1}, {0}}},
-    {"body_jacobian_flange", panda_kind_body_jacobian, "flange", "", false, 1, {{"J", 6, 7, 1}, {0}}},
-    {"jacobian_dot_qdot_flange", panda_kind_jacobian_dot_qdot, "flange", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_link1", panda_kind_pose, "link1", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_link2", panda_kind_pose, "link2", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_link3", panda_kind_pose, "link3", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_link4", panda_kind_pose, "link4", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_link5", panda_kind_pose, "link5", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_link6", panda_kind_pose, "link6", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_link7", panda_kind_pose, "link7", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_flange", panda_kind_pose, "flange", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_flange", panda_kind_jacobian, "flange", "", false, 1, {{"J", 6, 7, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_flange", panda_kind_body_jacobian, "flange", "", false, 1, {{"J", 6, 7, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_flange", panda_kind_jacobian_dot_qdot, "flange", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_flange", panda_kind_pose_and_jacobian, "flange", "", false, 2,
         {{"H", 4, 4, 1}, {"J", 6, 7, 1}}},
     {"orientation_flange_axis_angle", panda_kind_axis_angle, "flange", "axis_angle", false, 1,
-        {{"angles", 4, 1, 1}, {0}}},
-    {"orientation_flange_zyx", panda_kind_euler_angles, "flange", "zyx", false, 1, {{"angles", 3, 1, 1}, {0}}}
+        {{"angles", 4, 1, 1}, {"", 0, 0, 0}}},
+    {"orientation_flange_zyx", panda_kind_euler_angles, "flange", "zyx", false, 1, {{"angles", 3, 1, 1}, {"", 0, 0, 0}}}
 };
 
 // Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.

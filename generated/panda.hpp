@@ -482,7 +482,7 @@ Eigen::Matrix<S, 4, 4> pose_flange(const Eigen::Matrix<S, dof, 1>& q, [[maybe_un
     return H;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'flange', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'flange', world coordinates.
 // ops: 96 mul, 50 add, 0 div, 6 sincos, 88 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_flange(const Eigen::Matrix<S, dof, 1>& q,
@@ -587,7 +587,7 @@ Eigen::Matrix<S, 6, dof> jacobian_flange(const Eigen::Matrix<S, dof, 1>& q,
     return J;
 }
 
-// the geometric Jacobian of frame 'flange' in its own coordinates.
+// The geometric Jacobian of frame 'flange' in its own coordinates.
 // ops: 210 mul, 122 add, 0 div, 7 sincos, 132 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_flange(const Eigen::Matrix<S, dof, 1>& q,
@@ -882,7 +882,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_flange(const Eigen::Matrix<S, dof, 1>& 
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'flange', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'flange', sharing all work.
 // ops: 108 mul, 57 add, 0 div, 7 sincos, 97 temporaries
 template <class S = double>
 void pose_and_jacobian_flange(const Eigen::Matrix<S, dof, 1>& q,
@@ -1000,7 +1000,7 @@ void pose_and_jacobian_flange(const Eigen::Matrix<S, dof, 1>& q,
          S(1), S(0), c_joint2, -t13, t22, -t34, -t40;
 }
 
-// the orientation of frame 'flange' as axis_angle (x, y, z, angle).
+// The orientation of frame 'flange' as axis_angle (x, y, z, angle).
 // ops: 148 mul, 64 add, 5 div, 7 sincos, 6 sqrt, 1 atan2, 37 select, 116 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle(const Eigen::Matrix<S, dof, 1>& q,
@@ -1063,8 +1063,8 @@ Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle(const Eigen::Matrix<S, dof,
     const S t37 = sqrt(t28 + t33 - t29 + S(1));
     const S t38 = sqrt(-t28 - t29 - t33 + S(1));
     const S t39 = t28 - t29 - t33;
-    const S t40 = ((t33 > -t28) ? t33 : -t28);
-    const S t41 = ((t29 > t40) ? t29 : t40);
+    const S t40 = (t33 > -t28 ? t33 : -t28);
+    const S t41 = (t29 > t40 ? t29 : t40);
     const S t42 = S(0.5)*t35;
     const S t43 = S(1)/t36;
     const S t44 = t27 + t34;
@@ -1072,76 +1072,76 @@ Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle(const Eigen::Matrix<S, dof,
     const S t46 = t26 + t31;
     const S t47 = S(1)/t38;
     const S t48 = t30 - t32;
-    const S t49 = ((-t39 >= t41) ? t42
-        : ((t29 >= t40) ? S(0.5)*t43*t44 : ((t33 >= -t28) ? -S(0.5)*t45*t46 : S(0.5)*t47*t48)));
+    const S t49 = (-t39 >= t41 ? t42
+        : (t29 >= t40 ? S(0.5)*t43*t44 : (t33 >= -t28 ? -S(0.5)*t45*t46 : S(0.5)*t47*t48)));
     const S t50 = S(1)/t35;
     const S t51 = t30 + t32;
     const S t52 = S(0.5)*t37;
     const S t53 = t27 - t34;
-    const S t54 = ((-t39 >= t41) ? -S(0.5)*t46*t50
-        : ((t29 >= t40) ? S(0.5)*t51*t43 : ((t33 >= -t28) ? t52 : -S(0.5)*t47*t53)));
+    const S t54 = (-t39 >= t41 ? -S(0.5)*t46*t50
+        : (t29 >= t40 ? S(0.5)*t51*t43 : (t33 >= -t28 ? t52 : -S(0.5)*t47*t53)));
     const S t55 = S(0.5)*t36;
     const S t56 = t26 - t31;
-    const S t57 = ((-t39 >= t41) ? S(0.5)*t50*t44
-        : ((t29 >= t40) ? t55 : ((t33 >= -t28) ? S(0.5)*t45*t51 : -S(0.5)*t47*t56)));
+    const S t57 = (-t39 >= t41 ? S(0.5)*t50*t44
+        : (t29 >= t40 ? t55 : (t33 >= -t28 ? S(0.5)*t45*t51 : -S(0.5)*t47*t56)));
     const S t58 = S(0.5)*t38;
-    const S t59 = ((-t39 >= t41) ? S(0.5)*t48*t50
-        : ((t29 >= t40) ? -S(0.5)*t56*t43 : ((t33 >= -t28) ? -S(0.5)*t45*t53 : t58)));
-    const S t60 = sqrt((((t49 < S(0)) ? -t54 : t54)*((t49 < S(0)) ? -t54 : t54))
-        + (((t49 < S(0)) ? -t57 : t57)*((t49 < S(0)) ? -t57 : t57))
-        + (((t49 < S(0)) ? -t59 : t59)*((t49 < S(0)) ? -t59 : t59)));
+    const S t59 = (-t39 >= t41 ? S(0.5)*t48*t50
+        : (t29 >= t40 ? -S(0.5)*t56*t43 : (t33 >= -t28 ? -S(0.5)*t45*t53 : t58)));
+    const S t60 = sqrt(((t49 < S(0) ? -t54 : t54)*(t49 < S(0) ? -t54 : t54))
+        + ((t49 < S(0) ? -t57 : t57)*(t49 < S(0) ? -t57 : t57))
+        + ((t49 < S(0) ? -t59 : t59)*(t49 < S(0) ? -t59 : t59)));
     const S t61 = -S(0.5)*t27*t47 + S(0.5)*t34*t47;
-    const S t62 = ((t33 >= -t28) ? t52 : t61);
+    const S t62 = (t33 >= -t28 ? t52 : t61);
     const S t63 = S(0.5)*t30*t43 + S(0.5)*t32*t43;
-    const S t64 = ((t29 >= t40) ? t63 : t62);
+    const S t64 = (t29 >= t40 ? t63 : t62);
     const S t65 = -S(0.5)*t26*t50 - S(0.5)*t31*t50;
-    const S t66 = ((-t39 >= t41) ? t65 : t64);
+    const S t66 = (-t39 >= t41 ? t65 : t64);
     const S t67 = S(0.5)*t30*t47 - S(0.5)*t32*t47;
     const S t68 = -S(0.5)*t26*t45 - S(0.5)*t31*t45;
-    const S t69 = ((t33 >= -t28) ? t68 : t67);
+    const S t69 = (t33 >= -t28 ? t68 : t67);
     const S t70 = S(0.5)*t27*t43 + S(0.5)*t34*t43;
-    const S t71 = ((t29 >= t40) ? t70 : t69);
-    const S t72 = ((-t39 >= t41) ? t42 : t71);
-    const S t73 = ((t72 < S(0)) ? -t66 : t66);
+    const S t71 = (t29 >= t40 ? t70 : t69);
+    const S t72 = (-t39 >= t41 ? t42 : t71);
+    const S t73 = (t72 < S(0) ? -t66 : t66);
     const S t74 = (t73*t73);
     const S t75 = -S(0.5)*t26*t47 + S(0.5)*t31*t47;
     const S t76 = S(0.5)*t30*t45 + S(0.5)*t32*t45;
-    const S t77 = ((t33 >= -t28) ? t76 : t75);
-    const S t78 = ((t29 >= t40) ? t55 : t77);
+    const S t77 = (t33 >= -t28 ? t76 : t75);
+    const S t78 = (t29 >= t40 ? t55 : t77);
     const S t79 = S(0.5)*t27*t50 + S(0.5)*t34*t50;
-    const S t80 = ((-t39 >= t41) ? t79 : t78);
-    const S t81 = ((t72 < S(0)) ? -t80 : t80);
+    const S t80 = (-t39 >= t41 ? t79 : t78);
+    const S t81 = (t72 < S(0) ? -t80 : t80);
     const S t82 = (t81*t81);
     const S t83 = -S(0.5)*t27*t45 + S(0.5)*t34*t45;
-    const S t84 = ((t33 >= -t28) ? t83 : t58);
+    const S t84 = (t33 >= -t28 ? t83 : t58);
     const S t85 = -S(0.5)*t26*t43 + S(0.5)*t31*t43;
-    const S t86 = ((t29 >= t40) ? t85 : t84);
+    const S t86 = (t29 >= t40 ? t85 : t84);
     const S t87 = S(0.5)*t30*t50 - S(0.5)*t32*t50;
-    const S t88 = ((-t39 >= t41) ? t87 : t86);
-    const S t89 = ((t72 < S(0)) ? -t88 : t88);
+    const S t88 = (-t39 >= t41 ? t87 : t86);
+    const S t89 = (t72 < S(0) ? -t88 : t88);
     const S t90 = (t89*t89);
     const S t91 = t82 + t90 + t74;
     const S t92 = S(1)/sqrt(t91);
     const S t93 = t81*t92;
-    const S t94 = ((t60 < Eigen::NumTraits<S>::dummy_precision()) ? S(1) : t93);
+    const S t94 = (t60 < Eigen::NumTraits<S>::dummy_precision() ? S(1) : t93);
     const S t95 = t92*t73;
-    const S t96 = ((t60 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t95);
+    const S t96 = (t60 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t95);
     const S t97 = t89*t92;
-    const S t98 = ((t60 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t97);
-    const S t99 = ((t72 < S(0)) ? -t72 : t72);
+    const S t98 = (t60 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t97);
+    const S t99 = (t72 < S(0) ? -t72 : t72);
     const S t100 = atan2(t60,t99);
     const S t101 = S(2)*t100;
-    const S t102 = ((t60 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t101);
+    const S t102 = (t60 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t101);
     Eigen::Matrix<S, 4, 1> angles;
     angles << t94,
               t96,
               t98,
               t102;
-    if (singular) *singular = (t60 < Eigen::NumTraits<S>::dummy_precision());
+    if (singular) *singular = t60 < Eigen::NumTraits<S>::dummy_precision();
     return angles;
 }
 
-// the orientation of frame 'flange' as zyx (phi, theta, psi).
+// The orientation of frame 'flange' as zyx (phi, theta, psi).
 // ops: 68 mul, 31 add, 0 div, 7 sincos, 1 sqrt, 4 atan2, 2 select, 55 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> orientation_flange_zyx(const Eigen::Matrix<S, dof, 1>& q,
@@ -1202,15 +1202,15 @@ Eigen::Matrix<S, 3, 1> orientation_flange_zyx(const Eigen::Matrix<S, dof, 1>& q,
     const S t35 = sqrt((t28*t28) + (t34*t34));
     const S t36 = atan2(t30,t29);
     const S t37 = atan2(-t32,t33);
-    const S t38 = ((t35 < Eigen::NumTraits<S>::dummy_precision()) ? t37 : t36);
+    const S t38 = (t35 < Eigen::NumTraits<S>::dummy_precision() ? t37 : t36);
     const S t39 = atan2(-t31,t35);
     const S t40 = atan2(-t26*t30 + t27*t29,t29*t33 - t30*t32);
-    const S t41 = ((t35 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t40);
+    const S t41 = (t35 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t40);
     Eigen::Matrix<S, 3, 1> angles;
     angles << t38,
               t39,
               t41;
-    if (singular) *singular = (t35 < Eigen::NumTraits<S>::dummy_precision());
+    if (singular) *singular = t35 < Eigen::NumTraits<S>::dummy_precision();
     return angles;
 }
 
@@ -1262,7 +1262,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

@@ -173,7 +173,7 @@ static inline void parallelogram_pose_G4(const double q[4], double H[16], const 
     H[15] = 1.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'G4', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'G4', world coordinates.
 // ops: 8 mul, 12 add, 0 div, 4 sincos, 22 temporaries; column-major: J[row + 6*col].
 static inline void parallelogram_jacobian_G4(const double q[4], double J[24], const parallelogram_params* p) {
     if (!p) p = &parallelogram_default_params;
@@ -225,7 +225,7 @@ static inline void parallelogram_jacobian_G4(const double q[4], double J[24], co
     J[23] = 1.0;
 }
 
-// the geometric Jacobian of frame 'G4' in its own coordinates.
+// The geometric Jacobian of frame 'G4' in its own coordinates.
 // ops: 24 mul, 20 add, 0 div, 4 sincos, 30 temporaries; column-major: J[row + 6*col].
 static inline void parallelogram_body_jacobian_G4(const double q[4], double J[24], const parallelogram_params* p) {
     if (!p) p = &parallelogram_default_params;
@@ -335,7 +335,7 @@ static inline void parallelogram_jacobian_dot_qdot_G4(const double q[4],
     a[5] = 0.0;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'G4', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'G4', sharing all work.
 // ops: 8 mul, 12 add, 0 div, 4 sincos, 22 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void parallelogram_pose_and_jacobian_G4(const double q[4],
                                                       double H[16],
@@ -554,18 +554,19 @@ typedef struct parallelogram_kernel_info {
 
 #define PARALLELOGRAM_KERNEL_COUNT 11
 static const parallelogram_kernel_info parallelogram_kernels[PARALLELOGRAM_KERNEL_COUNT] = {
-    {"pose_G1", parallelogram_kind_pose, "G1", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_G2", parallelogram_kind_pose, "G2", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_G3", parallelogram_kind_pose, "G3", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_G4", parallelogram_kind_pose, "G4", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"jacobian_G4", parallelogram_kind_jacobian, "G4", "", false, 1, {{"J", 6, 4, 1}, {0}}},
-    {"body_jacobian_G4", parallelogram_kind_body_jacobian, "G4", "", false, 1, {{"J", 6, 4, 1}, {0}}},
-    {"jacobian_dot_qdot_G4", parallelogram_kind_jacobian_dot_qdot, "G4", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_G1", parallelogram_kind_pose, "G1", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_G2", parallelogram_kind_pose, "G2", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_G3", parallelogram_kind_pose, "G3", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_G4", parallelogram_kind_pose, "G4", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_G4", parallelogram_kind_jacobian, "G4", "", false, 1, {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_G4", parallelogram_kind_body_jacobian, "G4", "", false, 1, {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_G4", parallelogram_kind_jacobian_dot_qdot, "G4", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_G4", parallelogram_kind_pose_and_jacobian, "G4", "", false, 2,
         {{"H", 4, 4, 1}, {"J", 6, 4, 1}}},
-    {"constraints", parallelogram_kind_constraints, "", "", false, 1, {{"Phi", 2, 1, 1}, {0}}},
-    {"constraint_jacobian", parallelogram_kind_constraint_jacobian, "", "", false, 1, {{"Phi_q", 2, 4, 1}, {0}}},
-    {"constraint_bias", parallelogram_kind_constraint_bias, "", "", true, 1, {{"bias", 2, 1, 1}, {0}}}
+    {"constraints", parallelogram_kind_constraints, "", "", false, 1, {{"Phi", 2, 1, 1}, {"", 0, 0, 0}}},
+    {"constraint_jacobian", parallelogram_kind_constraint_jacobian, "", "", false, 1,
+        {{"Phi_q", 2, 4, 1}, {"", 0, 0, 0}}},
+    {"constraint_bias", parallelogram_kind_constraint_bias, "", "", true, 1, {{"bias", 2, 1, 1}, {"", 0, 0, 0}}}
 };
 
 // Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.

@@ -149,7 +149,7 @@ Eigen::Matrix<S, 4, 4> pose_G4(const Eigen::Matrix<S, dof, 1>& q, const Params& 
     return H;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'G4', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'G4', world coordinates.
 // ops: 8 mul, 12 add, 0 div, 4 sincos, 22 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_G4(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -187,7 +187,7 @@ Eigen::Matrix<S, 6, dof> jacobian_G4(const Eigen::Matrix<S, dof, 1>& q, const Pa
     return J;
 }
 
-// the geometric Jacobian of frame 'G4' in its own coordinates.
+// The geometric Jacobian of frame 'G4' in its own coordinates.
 // ops: 24 mul, 20 add, 0 div, 4 sincos, 30 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_G4(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -286,7 +286,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_G4(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'G4', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'G4', sharing all work.
 // ops: 8 mul, 12 add, 0 div, 4 sincos, 22 temporaries
 template <class S = double>
 void pose_and_jacobian_G4(const Eigen::Matrix<S, dof, 1>& q,
@@ -534,7 +534,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

@@ -26,6 +26,9 @@ typedef struct rotation_order_params {
 } rotation_order_params;
 static const rotation_order_params rotation_order_default_params = {0};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define ROTATION_ORDER_CONSTRAINT_COUNT 0
+
 // H_world^x_then_y: the pose of frame 'x_then_y' in world coordinates.
 // ops: 4 mul, 0 add, 0 div, 2 sincos, 8 temporaries; column-major: H[row + 4*col].
 static inline void rotation_order_pose_x_then_y(const double q[2], double H[16], const rotation_order_params* p) {
@@ -86,7 +89,7 @@ static inline void rotation_order_pose_y_then_x(const double q[2], double H[16],
     H[15] = 1.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'x_then_y', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'x_then_y', world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries; column-major: J[row + 6*col].
 static inline void rotation_order_jacobian_x_then_y(const double q[2], double J[12], const rotation_order_params* p) {
     (void)p;
@@ -106,7 +109,7 @@ static inline void rotation_order_jacobian_x_then_y(const double q[2], double J[
     J[11] = s_alpha;
 }
 
-// the geometric Jacobian of frame 'x_then_y' in its own coordinates.
+// The geometric Jacobian of frame 'x_then_y' in its own coordinates.
 // ops: 10 mul, 3 add, 0 div, 2 sincos, 11 temporaries; column-major: J[row + 6*col].
 static inline void rotation_order_body_jacobian_x_then_y(const double q[2],
                                                          double J[12],
@@ -156,7 +159,7 @@ static inline void rotation_order_jacobian_dot_qdot_x_then_y(const double q[2],
     a[5] = t2;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'x_then_y', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'x_then_y', sharing all work.
 // ops: 4 mul, 0 add, 0 div, 2 sincos, 8 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void rotation_order_pose_and_jacobian_x_then_y(const double q[2],
                                                              double H[16],
@@ -201,7 +204,7 @@ static inline void rotation_order_pose_and_jacobian_x_then_y(const double q[2],
     J[11] = s_alpha;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'y_then_x', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'y_then_x', world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries; column-major: J[row + 6*col].
 static inline void rotation_order_jacobian_y_then_x(const double q[2], double J[12], const rotation_order_params* p) {
     (void)p;
@@ -221,7 +224,7 @@ static inline void rotation_order_jacobian_y_then_x(const double q[2], double J[
     J[11] = 0.0;
 }
 
-// the geometric Jacobian of frame 'y_then_x' in its own coordinates.
+// The geometric Jacobian of frame 'y_then_x' in its own coordinates.
 // ops: 10 mul, 3 add, 0 div, 2 sincos, 11 temporaries; column-major: J[row + 6*col].
 static inline void rotation_order_body_jacobian_y_then_x(const double q[2],
                                                          double J[12],
@@ -271,7 +274,7 @@ static inline void rotation_order_jacobian_dot_qdot_y_then_x(const double q[2],
     a[5] = t2;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'y_then_x', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'y_then_x', sharing all work.
 // ops: 4 mul, 0 add, 0 div, 2 sincos, 8 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void rotation_order_pose_and_jacobian_y_then_x(const double q[2],
                                                              double H[16],
@@ -341,18 +344,20 @@ typedef struct rotation_order_kernel_info {
 
 #define ROTATION_ORDER_KERNEL_COUNT 10
 static const rotation_order_kernel_info rotation_order_kernels[ROTATION_ORDER_KERNEL_COUNT] = {
-    {"pose_x_then_y", rotation_order_kind_pose, "x_then_y", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_y_then_x", rotation_order_kind_pose, "y_then_x", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"jacobian_x_then_y", rotation_order_kind_jacobian, "x_then_y", "", false, 1, {{"J", 6, 2, 1}, {0}}},
-    {"body_jacobian_x_then_y", rotation_order_kind_body_jacobian, "x_then_y", "", false, 1, {{"J", 6, 2, 1}, {0}}},
+    {"pose_x_then_y", rotation_order_kind_pose, "x_then_y", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_y_then_x", rotation_order_kind_pose, "y_then_x", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_x_then_y", rotation_order_kind_jacobian, "x_then_y", "", false, 1, {{"J", 6, 2, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_x_then_y", rotation_order_kind_body_jacobian, "x_then_y", "", false, 1,
+        {{"J", 6, 2, 1}, {"", 0, 0, 0}}},
     {"jacobian_dot_qdot_x_then_y", rotation_order_kind_jacobian_dot_qdot, "x_then_y", "", true, 1,
-        {{"a", 6, 1, 1}, {0}}},
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_x_then_y", rotation_order_kind_pose_and_jacobian, "x_then_y", "", false, 2,
         {{"H", 4, 4, 1}, {"J", 6, 2, 1}}},
-    {"jacobian_y_then_x", rotation_order_kind_jacobian, "y_then_x", "", false, 1, {{"J", 6, 2, 1}, {0}}},
-    {"body_jacobian_y_then_x", rotation_order_kind_body_jacobian, "y_then_x", "", false, 1, {{"J", 6, 2, 1}, {0}}},
+    {"jacobian_y_then_x", rotation_order_kind_jacobian, "y_then_x", "", false, 1, {{"J", 6, 2, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_y_then_x", rotation_order_kind_body_jacobian, "y_then_x", "", false, 1,
+        {{"J", 6, 2, 1}, {"", 0, 0, 0}}},
     {"jacobian_dot_qdot_y_then_x", rotation_order_kind_jacobian_dot_qdot, "y_then_x", "", true, 1,
-        {{"a", 6, 1, 1}, {0}}},
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_y_then_x", rotation_order_kind_pose_and_jacobian, "y_then_x", "", false, 2,
         {{"H", 4, 4, 1}, {"J", 6, 2, 1}}}
 };

@@ -78,7 +78,7 @@ Eigen::Matrix<S, 4, 4> pose_y_then_x(const Eigen::Matrix<S, dof, 1>& q,
     return H;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'x_then_y', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'x_then_y', world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_x_then_y(const Eigen::Matrix<S, dof, 1>& q,
@@ -97,7 +97,7 @@ Eigen::Matrix<S, 6, dof> jacobian_x_then_y(const Eigen::Matrix<S, dof, 1>& q,
     return J;
 }
 
-// the geometric Jacobian of frame 'x_then_y' in its own coordinates.
+// The geometric Jacobian of frame 'x_then_y' in its own coordinates.
 // ops: 10 mul, 3 add, 0 div, 2 sincos, 11 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_x_then_y(const Eigen::Matrix<S, dof, 1>& q,
@@ -147,7 +147,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_x_then_y(const Eigen::Matrix<S, dof, 1>
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'x_then_y', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'x_then_y', sharing all work.
 // ops: 4 mul, 0 add, 0 div, 2 sincos, 8 temporaries
 template <class S = double>
 void pose_and_jacobian_x_then_y(const Eigen::Matrix<S, dof, 1>& q,
@@ -176,7 +176,7 @@ void pose_and_jacobian_x_then_y(const Eigen::Matrix<S, dof, 1>& q,
          S(0), s_alpha;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'y_then_x', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'y_then_x', world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_y_then_x(const Eigen::Matrix<S, dof, 1>& q,
@@ -195,7 +195,7 @@ Eigen::Matrix<S, 6, dof> jacobian_y_then_x(const Eigen::Matrix<S, dof, 1>& q,
     return J;
 }
 
-// the geometric Jacobian of frame 'y_then_x' in its own coordinates.
+// The geometric Jacobian of frame 'y_then_x' in its own coordinates.
 // ops: 10 mul, 3 add, 0 div, 2 sincos, 11 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_y_then_x(const Eigen::Matrix<S, dof, 1>& q,
@@ -245,7 +245,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_y_then_x(const Eigen::Matrix<S, dof, 1>
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'y_then_x', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'y_then_x', sharing all work.
 // ops: 4 mul, 0 add, 0 div, 2 sincos, 8 temporaries
 template <class S = double>
 void pose_and_jacobian_y_then_x(const Eigen::Matrix<S, dof, 1>& q,
@@ -318,7 +318,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

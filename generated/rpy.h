@@ -26,6 +26,9 @@ typedef struct rpy_params {
 } rpy_params;
 static const rpy_params rpy_default_params = {0};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define RPY_CONSTRAINT_COUNT 0
+
 // H_world^body: the pose of frame 'body' in world coordinates.
 // ops: 14 mul, 4 add, 0 div, 3 sincos, 16 temporaries; column-major: H[row + 4*col].
 static inline void rpy_pose_body(const double q[3], double H[16], const rpy_params* p) {
@@ -64,7 +67,7 @@ static inline void rpy_pose_body(const double q[3], double H[16], const rpy_para
     H[15] = 1.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'body', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'body', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 2 sincos, 6 temporaries; column-major: J[row + 6*col].
 static inline void rpy_jacobian_body(const double q[3], double J[18], const rpy_params* p) {
     (void)p;
@@ -94,7 +97,7 @@ static inline void rpy_jacobian_body(const double q[3], double J[18], const rpy_
     J[17] = -s_theta;
 }
 
-// the geometric Jacobian of frame 'body' in its own coordinates.
+// The geometric Jacobian of frame 'body' in its own coordinates.
 // ops: 29 mul, 13 add, 0 div, 3 sincos, 22 temporaries; column-major: J[row + 6*col].
 static inline void rpy_body_jacobian_body(const double q[3], double J[18], const rpy_params* p) {
     (void)p;
@@ -165,7 +168,7 @@ static inline void rpy_jacobian_dot_qdot_body(const double q[3], const double qd
     a[5] = t9;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'body', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'body', sharing all work.
 // ops: 14 mul, 4 add, 0 div, 3 sincos, 16 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void rpy_pose_and_jacobian_body(const double q[3], double H[16], double J[18], const rpy_params* p) {
     (void)p;
@@ -221,7 +224,7 @@ static inline void rpy_pose_and_jacobian_body(const double q[3], double H[16], d
     J[17] = -s_theta;
 }
 
-// the orientation of frame 'body' as rpy (roll, pitch, yaw).
+// The orientation of frame 'body' as rpy (roll, pitch, yaw).
 // ops: 20 mul, 7 add, 0 div, 3 sincos, 1 sqrt, 4 atan2, 2 select, 23 temporaries; column-major: angles[row + 3*col].
 static inline void rpy_orientation_body_rpy(const double q[3], double angles[3], const rpy_params* p, bool* singular) {
     (void)p;
@@ -243,15 +246,15 @@ static inline void rpy_orientation_body_rpy(const double q[3], double angles[3],
     const double t10 = c_theta*c_psi;
     const double t11 = sqrt((t10*t10) + (t7*t7));
     const double t12 = atan2(t8*t2 - t9*t1,t1*t6 - t2*t5);
-    const double t13 = ((t11 < 1e-12) ? 0.0 : t12);
+    const double t13 = (t11 < 1e-12 ? 0.0 : t12);
     const double t14 = atan2(s_theta,t11);
     const double t15 = atan2(t2,t1);
     const double t16 = atan2(-t5,t6);
-    const double t17 = ((t11 < 1e-12) ? t16 : t15);
+    const double t17 = (t11 < 1e-12 ? t16 : t15);
     angles[0] = t13;
     angles[1] = t14;
     angles[2] = t17;
-    if (singular) *singular = (t11 < 1e-12);
+    if (singular) *singular = t11 < 1e-12;
 }
 
 // What this header contains: every kernel, in the order written.
@@ -278,12 +281,12 @@ typedef struct rpy_kernel_info {
 
 #define RPY_KERNEL_COUNT 6
 static const rpy_kernel_info rpy_kernels[RPY_KERNEL_COUNT] = {
-    {"pose_body", rpy_kind_pose, "body", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"jacobian_body", rpy_kind_jacobian, "body", "", false, 1, {{"J", 6, 3, 1}, {0}}},
-    {"body_jacobian_body", rpy_kind_body_jacobian, "body", "", false, 1, {{"J", 6, 3, 1}, {0}}},
-    {"jacobian_dot_qdot_body", rpy_kind_jacobian_dot_qdot, "body", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_body", rpy_kind_pose, "body", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_body", rpy_kind_jacobian, "body", "", false, 1, {{"J", 6, 3, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_body", rpy_kind_body_jacobian, "body", "", false, 1, {{"J", 6, 3, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_body", rpy_kind_jacobian_dot_qdot, "body", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_body", rpy_kind_pose_and_jacobian, "body", "", false, 2, {{"H", 4, 4, 1}, {"J", 6, 3, 1}}},
-    {"orientation_body_rpy", rpy_kind_euler_angles, "body", "rpy", false, 1, {{"angles", 3, 1, 1}, {0}}}
+    {"orientation_body_rpy", rpy_kind_euler_angles, "body", "rpy", false, 1, {{"angles", 3, 1, 1}, {"", 0, 0, 0}}}
 };
 
 // Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.

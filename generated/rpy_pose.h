@@ -21,6 +21,9 @@ typedef struct rpy_pose_params {
 } rpy_pose_params;
 static const rpy_pose_params rpy_pose_default_params = {0};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define RPY_POSE_CONSTRAINT_COUNT 0
+
 // H_world^object: the pose of frame 'object' in world coordinates.
 // ops: 0 mul, 0 add, 0 div, 0 sincos, 0 temporaries; column-major: H[row + 4*col].
 static inline void rpy_pose_pose_object(const double* q, double H[16], const rpy_pose_params* p) {
@@ -44,7 +47,7 @@ static inline void rpy_pose_pose_object(const double* q, double H[16], const rpy
     H[15] = 1.0;
 }
 
-// the orientation of frame 'object' as rpy (roll, pitch, yaw).
+// The orientation of frame 'object' as rpy (roll, pitch, yaw).
 // ops: 2 mul, 0 add, 0 div, 0 sincos, 1 select, 1 temporaries; column-major: angles[row + 3*col].
 static inline void rpy_pose_orientation_object_rpy(const double* q,
                                                    double angles[3],
@@ -52,11 +55,11 @@ static inline void rpy_pose_orientation_object_rpy(const double* q,
                                                    bool* singular) {
     (void)q;
     (void)p;
-    const double t1 = ((0.0 < 1e-12) ? 1.5707963267948966 : 0.0);
+    const double t1 = (0.0 < 1e-12 ? 1.5707963267948966 : 0.0);
     angles[0] = 0.0;
     angles[1] = 1.5707963267948966;
     angles[2] = t1;
-    if (singular) *singular = (0.0 < 1e-12);
+    if (singular) *singular = 0.0 < 1e-12;
 }
 
 // What this header contains: every kernel, in the order written.
@@ -83,8 +86,9 @@ typedef struct rpy_pose_kernel_info {
 
 #define RPY_POSE_KERNEL_COUNT 2
 static const rpy_pose_kernel_info rpy_pose_kernels[RPY_POSE_KERNEL_COUNT] = {
-    {"pose_object", rpy_pose_kind_pose, "object", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"orientation_object_rpy", rpy_pose_kind_euler_angles, "object", "rpy", false, 1, {{"angles", 3, 1, 1}, {0}}}
+    {"pose_object", rpy_pose_kind_pose, "object", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"orientation_object_rpy", rpy_pose_kind_euler_angles, "object", "rpy", false, 1,
+        {{"angles", 3, 1, 1}, {"", 0, 0, 0}}}
 };
 
 // Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.

@@ -42,18 +42,18 @@ Eigen::Matrix<S, 4, 4> pose_object([[maybe_unused]] const Eigen::Matrix<S, dof, 
     return H;
 }
 
-// the orientation of frame 'object' as rpy (roll, pitch, yaw).
+// The orientation of frame 'object' as rpy (roll, pitch, yaw).
 // ops: 2 mul, 0 add, 0 div, 0 sincos, 1 select, 1 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> orientation_object_rpy([[maybe_unused]] const Eigen::Matrix<S, dof, 1>& q,
                                               [[maybe_unused]] const Params& p = {},
                                               bool* singular = nullptr) noexcept {
-    const S t1 = ((S(0) < Eigen::NumTraits<S>::dummy_precision()) ? S(1.5707963267948966) : S(0));
+    const S t1 = (S(0) < Eigen::NumTraits<S>::dummy_precision() ? S(1.5707963267948966) : S(0));
     Eigen::Matrix<S, 3, 1> angles;
     angles << S(0),
               S(1.5707963267948966),
               t1;
-    if (singular) *singular = (S(0) < Eigen::NumTraits<S>::dummy_precision());
+    if (singular) *singular = S(0) < Eigen::NumTraits<S>::dummy_precision();
     return angles;
 }
 
@@ -91,7 +91,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

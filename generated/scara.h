@@ -28,6 +28,9 @@ typedef struct scara_params {
 } scara_params;
 static const scara_params scara_default_params = {0.4, 0.325, 0.275};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define SCARA_CONSTRAINT_COUNT 0
+
 // H_world^inner: the pose of frame 'inner' in world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries; column-major: H[row + 4*col].
 static inline void scara_pose_inner(const double q[4], double H[16], const scara_params* p) {
@@ -149,7 +152,7 @@ static inline void scara_pose_tool(const double q[4], double H[16], const scara_
     H[15] = 1.0;
 }
 
-// the world position of point 'tcp'.
+// The world position of point 'tcp'.
 // ops: 6 mul, 10 add, 0 div, 3 sincos, 19 temporaries; column-major: x[row + 3*col].
 static inline void scara_position_tcp(const double q[4], double x[3], const scara_params* p) {
     if (!p) p = &scara_default_params;
@@ -177,7 +180,7 @@ static inline void scara_position_tcp(const double q[4], double x[3], const scar
     x[2] = t13;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'tool', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'tool', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: J[row + 6*col].
 static inline void scara_jacobian_tool(const double q[4], double J[24], const scara_params* p) {
     if (!p) p = &scara_default_params;
@@ -217,7 +220,7 @@ static inline void scara_jacobian_tool(const double q[4], double J[24], const sc
     J[23] = 1.0;
 }
 
-// the geometric Jacobian of frame 'tool' in its own coordinates.
+// The geometric Jacobian of frame 'tool' in its own coordinates.
 // ops: 12 mul, 9 add, 0 div, 3 sincos, 16 temporaries; column-major: J[row + 6*col].
 static inline void scara_body_jacobian_tool(const double q[4], double J[24], const scara_params* p) {
     if (!p) p = &scara_default_params;
@@ -295,7 +298,7 @@ static inline void scara_jacobian_dot_qdot_tool(const double q[4],
     a[5] = 0.0;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'tool', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'tool', sharing all work.
 // ops: 4 mul, 7 add, 0 div, 3 sincos, 14 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void scara_pose_and_jacobian_tool(const double q[4], double H[16], double J[24], const scara_params* p) {
     if (!p) p = &scara_default_params;
@@ -355,7 +358,7 @@ static inline void scara_pose_and_jacobian_tool(const double q[4], double H[16],
     J[23] = 1.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'tcp', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'tcp', world coordinates.
 // ops: 6 mul, 7 add, 0 div, 3 sincos, 16 temporaries; column-major: J[row + 6*col].
 static inline void scara_jacobian_tcp(const double q[4], double J[24], const scara_params* p) {
     if (!p) p = &scara_default_params;
@@ -442,7 +445,7 @@ static inline void scara_jacobian_dot_qdot_tcp(const double q[4],
     a[5] = 0.0;
 }
 
-// the position x and the Jacobian J of point 'tcp', sharing all work.
+// The position x and the Jacobian J of point 'tcp', sharing all work.
 // ops: 6 mul, 9 add, 0 div, 3 sincos, 18 temporaries; column-major: x[row + 3*col], J[row + 6*col].
 static inline void scara_position_and_jacobian_tcp(const double q[4],
                                                    double x[3],
@@ -520,17 +523,17 @@ typedef struct scara_kernel_info {
 
 #define SCARA_KERNEL_COUNT 12
 static const scara_kernel_info scara_kernels[SCARA_KERNEL_COUNT] = {
-    {"pose_inner", scara_kind_pose, "inner", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_outer", scara_kind_pose, "outer", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_quill", scara_kind_pose, "quill", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_tool", scara_kind_pose, "tool", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"position_tcp", scara_kind_position, "tcp", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"jacobian_tool", scara_kind_jacobian, "tool", "", false, 1, {{"J", 6, 4, 1}, {0}}},
-    {"body_jacobian_tool", scara_kind_body_jacobian, "tool", "", false, 1, {{"J", 6, 4, 1}, {0}}},
-    {"jacobian_dot_qdot_tool", scara_kind_jacobian_dot_qdot, "tool", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_inner", scara_kind_pose, "inner", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_outer", scara_kind_pose, "outer", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_quill", scara_kind_pose, "quill", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_tool", scara_kind_pose, "tool", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"position_tcp", scara_kind_position, "tcp", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"jacobian_tool", scara_kind_jacobian, "tool", "", false, 1, {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_tool", scara_kind_body_jacobian, "tool", "", false, 1, {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_tool", scara_kind_jacobian_dot_qdot, "tool", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_tool", scara_kind_pose_and_jacobian, "tool", "", false, 2, {{"H", 4, 4, 1}, {"J", 6, 4, 1}}},
-    {"jacobian_tcp", scara_kind_jacobian, "tcp", "", false, 1, {{"J", 6, 4, 1}, {0}}},
-    {"jacobian_dot_qdot_tcp", scara_kind_jacobian_dot_qdot, "tcp", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"jacobian_tcp", scara_kind_jacobian, "tcp", "", false, 1, {{"J", 6, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_tcp", scara_kind_jacobian_dot_qdot, "tcp", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"position_and_jacobian_tcp", scara_kind_position_and_jacobian, "tcp", "", false, 2,
         {{"x", 3, 1, 1}, {"J", 6, 4, 1}}}
 };

@@ -122,7 +122,7 @@ Eigen::Matrix<S, 4, 4> pose_tool(const Eigen::Matrix<S, dof, 1>& q, const Params
     return H;
 }
 
-// the world position of point 'tcp'.
+// The world position of point 'tcp'.
 // ops: 6 mul, 10 add, 0 div, 3 sincos, 19 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_tcp(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -154,7 +154,7 @@ Eigen::Matrix<S, 3, 1> position_tcp(const Eigen::Matrix<S, dof, 1>& q, const Par
     return x;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'tool', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'tool', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tool(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -180,7 +180,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tool(const Eigen::Matrix<S, dof, 1>& q, const 
     return J;
 }
 
-// the geometric Jacobian of frame 'tool' in its own coordinates.
+// The geometric Jacobian of frame 'tool' in its own coordinates.
 // ops: 12 mul, 9 add, 0 div, 3 sincos, 16 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tool(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -247,7 +247,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'tool', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'tool', sharing all work.
 // ops: 4 mul, 7 add, 0 div, 3 sincos, 14 temporaries
 template <class S = double>
 void pose_and_jacobian_tool(const Eigen::Matrix<S, dof, 1>& q,
@@ -282,7 +282,7 @@ void pose_and_jacobian_tool(const Eigen::Matrix<S, dof, 1>& q,
          S(1), S(1), S(0), S(1);
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'tcp', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'tcp', world coordinates.
 // ops: 6 mul, 7 add, 0 div, 3 sincos, 16 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tcp(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -358,7 +358,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tcp(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the position x and the Jacobian J of point 'tcp', sharing all work.
+// The position x and the Jacobian J of point 'tcp', sharing all work.
 // ops: 6 mul, 9 add, 0 div, 3 sincos, 18 temporaries
 template <class S = double>
 void position_and_jacobian_tcp(const Eigen::Matrix<S, dof, 1>& q,
@@ -441,7 +441,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

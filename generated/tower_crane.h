@@ -26,6 +26,9 @@ typedef struct tower_crane_params {
 } tower_crane_params;
 static const tower_crane_params tower_crane_default_params = {12.0};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define TOWER_CRANE_CONSTRAINT_COUNT 0
+
 // H_world^tower: the pose of frame 'tower' in world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries; column-major: H[row + 4*col].
 static inline void tower_crane_pose_tower(const double q[5], double H[16], const tower_crane_params* p) {
@@ -162,7 +165,7 @@ static inline void tower_crane_pose_load(const double q[5], double H[16], const 
     H[15] = 1.0;
 }
 
-// the world position of point 'hook'.
+// The world position of point 'hook'.
 // ops: 15 mul, 8 add, 0 div, 3 sincos, 25 temporaries; column-major: x[row + 3*col].
 static inline void tower_crane_position_hook(const double q[5], double x[3], const tower_crane_params* p) {
     if (!p) p = &tower_crane_default_params;
@@ -196,7 +199,7 @@ static inline void tower_crane_position_hook(const double q[5], double x[3], con
     x[2] = t19;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'load', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'load', world coordinates.
 // ops: 24 mul, 8 add, 0 div, 3 sincos, 26 temporaries; column-major: J[row + 6*col].
 static inline void tower_crane_jacobian_load(const double q[5], double J[30], const tower_crane_params* p) {
     (void)p;
@@ -258,7 +261,7 @@ static inline void tower_crane_jacobian_load(const double q[5], double J[30], co
     J[29] = 0.0;
 }
 
-// the geometric Jacobian of frame 'load' in its own coordinates.
+// The geometric Jacobian of frame 'load' in its own coordinates.
 // ops: 80 mul, 41 add, 0 div, 3 sincos, 49 temporaries; column-major: J[row + 6*col].
 static inline void tower_crane_body_jacobian_load(const double q[5], double J[30], const tower_crane_params* p) {
     (void)p;
@@ -396,7 +399,7 @@ static inline void tower_crane_jacobian_dot_qdot_load(const double q[5],
     a[5] = t23;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'load', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'load', sharing all work.
 // ops: 29 mul, 11 add, 0 div, 3 sincos, 30 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void tower_crane_pose_and_jacobian_load(const double q[5],
                                                       double H[16],
@@ -481,7 +484,7 @@ static inline void tower_crane_pose_and_jacobian_load(const double q[5],
     J[29] = 0.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'hook', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'hook', world coordinates.
 // ops: 27 mul, 11 add, 0 div, 3 sincos, 32 temporaries; column-major: J[row + 6*col].
 static inline void tower_crane_jacobian_hook(const double q[5], double J[30], const tower_crane_params* p) {
     (void)p;
@@ -611,7 +614,7 @@ static inline void tower_crane_jacobian_dot_qdot_hook(const double q[5],
     a[5] = t26;
 }
 
-// the position x and the Jacobian J of point 'hook', sharing all work.
+// The position x and the Jacobian J of point 'hook', sharing all work.
 // ops: 27 mul, 12 add, 0 div, 3 sincos, 33 temporaries; column-major: x[row + 3*col], J[row + 6*col].
 static inline void tower_crane_position_and_jacobian_hook(const double q[5],
                                                           double x[3],
@@ -711,18 +714,20 @@ typedef struct tower_crane_kernel_info {
 
 #define TOWER_CRANE_KERNEL_COUNT 12
 static const tower_crane_kernel_info tower_crane_kernels[TOWER_CRANE_KERNEL_COUNT] = {
-    {"pose_tower", tower_crane_kind_pose, "tower", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_trolley", tower_crane_kind_pose, "trolley", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_rope", tower_crane_kind_pose, "rope", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_load", tower_crane_kind_pose, "load", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"position_hook", tower_crane_kind_position, "hook", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"jacobian_load", tower_crane_kind_jacobian, "load", "", false, 1, {{"J", 6, 5, 1}, {0}}},
-    {"body_jacobian_load", tower_crane_kind_body_jacobian, "load", "", false, 1, {{"J", 6, 5, 1}, {0}}},
-    {"jacobian_dot_qdot_load", tower_crane_kind_jacobian_dot_qdot, "load", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_tower", tower_crane_kind_pose, "tower", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_trolley", tower_crane_kind_pose, "trolley", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_rope", tower_crane_kind_pose, "rope", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_load", tower_crane_kind_pose, "load", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"position_hook", tower_crane_kind_position, "hook", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"jacobian_load", tower_crane_kind_jacobian, "load", "", false, 1, {{"J", 6, 5, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_load", tower_crane_kind_body_jacobian, "load", "", false, 1, {{"J", 6, 5, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_load", tower_crane_kind_jacobian_dot_qdot, "load", "", true, 1,
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_load", tower_crane_kind_pose_and_jacobian, "load", "", false, 2,
         {{"H", 4, 4, 1}, {"J", 6, 5, 1}}},
-    {"jacobian_hook", tower_crane_kind_jacobian, "hook", "", false, 1, {{"J", 6, 5, 1}, {0}}},
-    {"jacobian_dot_qdot_hook", tower_crane_kind_jacobian_dot_qdot, "hook", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"jacobian_hook", tower_crane_kind_jacobian, "hook", "", false, 1, {{"J", 6, 5, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_hook", tower_crane_kind_jacobian_dot_qdot, "hook", "", true, 1,
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"position_and_jacobian_hook", tower_crane_kind_position_and_jacobian, "hook", "", false, 2,
         {{"x", 3, 1, 1}, {"J", 6, 5, 1}}}
 };

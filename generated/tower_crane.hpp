@@ -139,7 +139,7 @@ Eigen::Matrix<S, 4, 4> pose_load(const Eigen::Matrix<S, dof, 1>& q, const Params
     return H;
 }
 
-// the world position of point 'hook'.
+// The world position of point 'hook'.
 // ops: 15 mul, 8 add, 0 div, 3 sincos, 25 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_hook(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -177,7 +177,7 @@ Eigen::Matrix<S, 3, 1> position_hook(const Eigen::Matrix<S, dof, 1>& q, const Pa
     return x;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'load', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'load', world coordinates.
 // ops: 24 mul, 8 add, 0 div, 3 sincos, 26 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_load(const Eigen::Matrix<S, dof, 1>& q,
@@ -220,7 +220,7 @@ Eigen::Matrix<S, 6, dof> jacobian_load(const Eigen::Matrix<S, dof, 1>& q,
     return J;
 }
 
-// the geometric Jacobian of frame 'load' in its own coordinates.
+// The geometric Jacobian of frame 'load' in its own coordinates.
 // ops: 80 mul, 41 add, 0 div, 3 sincos, 49 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_load(const Eigen::Matrix<S, dof, 1>& q,
@@ -342,7 +342,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_load(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'load', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'load', sharing all work.
 // ops: 29 mul, 11 add, 0 div, 3 sincos, 30 temporaries
 template <class S = double>
 void pose_and_jacobian_load(const Eigen::Matrix<S, dof, 1>& q,
@@ -393,7 +393,7 @@ void pose_and_jacobian_load(const Eigen::Matrix<S, dof, 1>& q,
          S(1), S(0), S(0), s_phi2, S(0);
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'hook', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'hook', world coordinates.
 // ops: 27 mul, 11 add, 0 div, 3 sincos, 32 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_hook(const Eigen::Matrix<S, dof, 1>& q,
@@ -507,7 +507,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_hook(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the position x and the Jacobian J of point 'hook', sharing all work.
+// The position x and the Jacobian J of point 'hook', sharing all work.
 // ops: 27 mul, 12 add, 0 div, 3 sincos, 33 temporaries
 template <class S = double>
 void position_and_jacobian_hook(const Eigen::Matrix<S, dof, 1>& q,
@@ -605,7 +605,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

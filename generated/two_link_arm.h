@@ -29,6 +29,9 @@ typedef struct two_link_arm_params {
 } two_link_arm_params;
 static const two_link_arm_params two_link_arm_default_params = {1.0, 0.8, 0.5, 0.4};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define TWO_LINK_ARM_CONSTRAINT_COUNT 0
+
 // H_world^link1: the pose of frame 'link1' in world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries; column-major: H[row + 4*col].
 static inline void two_link_arm_pose_link1(const double q[2], double H[16], const two_link_arm_params* p) {
@@ -113,7 +116,7 @@ static inline void two_link_arm_pose_tip(const double q[2], double H[16], const 
     H[15] = 1.0;
 }
 
-// the world position of point 'com1'.
+// The world position of point 'com1'.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries; column-major: x[row + 3*col].
 static inline void two_link_arm_position_com1(const double q[2], double x[3], const two_link_arm_params* p) {
     if (!p) p = &two_link_arm_default_params;
@@ -126,7 +129,7 @@ static inline void two_link_arm_position_com1(const double q[2], double x[3], co
     x[2] = t2;
 }
 
-// the world position of point 'com2'.
+// The world position of point 'com2'.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: x[row + 3*col].
 static inline void two_link_arm_position_com2(const double q[2], double x[3], const two_link_arm_params* p) {
     if (!p) p = &two_link_arm_default_params;
@@ -145,7 +148,7 @@ static inline void two_link_arm_position_com2(const double q[2], double x[3], co
     x[2] = t6;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'tip', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'tip', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: J[row + 6*col].
 static inline void two_link_arm_jacobian_tip(const double q[2], double J[12], const two_link_arm_params* p) {
     if (!p) p = &two_link_arm_default_params;
@@ -173,7 +176,7 @@ static inline void two_link_arm_jacobian_tip(const double q[2], double J[12], co
     J[11] = 0.0;
 }
 
-// the geometric Jacobian of frame 'tip' in its own coordinates.
+// The geometric Jacobian of frame 'tip' in its own coordinates.
 // ops: 12 mul, 7 add, 0 div, 2 sincos, 14 temporaries; column-major: J[row + 6*col].
 static inline void two_link_arm_body_jacobian_tip(const double q[2], double J[12], const two_link_arm_params* p) {
     if (!p) p = &two_link_arm_default_params;
@@ -237,7 +240,7 @@ static inline void two_link_arm_jacobian_dot_qdot_tip(const double q[2],
     a[5] = 0.0;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'tip', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'tip', sharing all work.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void two_link_arm_pose_and_jacobian_tip(const double q[2],
                                                       double H[16],
@@ -284,7 +287,7 @@ static inline void two_link_arm_pose_and_jacobian_tip(const double q[2],
     J[11] = 0.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'com1', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'com1', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries; column-major: J[row + 6*col].
 static inline void two_link_arm_jacobian_com1(const double q[2], double J[12], const two_link_arm_params* p) {
     if (!p) p = &two_link_arm_default_params;
@@ -329,7 +332,7 @@ static inline void two_link_arm_jacobian_dot_qdot_com1(const double q[2],
     a[5] = 0.0;
 }
 
-// the position x and the Jacobian J of point 'com1', sharing all work.
+// The position x and the Jacobian J of point 'com1', sharing all work.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries; column-major: x[row + 3*col], J[row + 6*col].
 static inline void two_link_arm_position_and_jacobian_com1(const double q[2],
                                                            double x[3],
@@ -357,7 +360,7 @@ static inline void two_link_arm_position_and_jacobian_com1(const double q[2],
     J[11] = 0.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'com2', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'com2', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: J[row + 6*col].
 static inline void two_link_arm_jacobian_com2(const double q[2], double J[12], const two_link_arm_params* p) {
     if (!p) p = &two_link_arm_default_params;
@@ -417,7 +420,7 @@ static inline void two_link_arm_jacobian_dot_qdot_com2(const double q[2],
     a[5] = 0.0;
 }
 
-// the position x and the Jacobian J of point 'com2', sharing all work.
+// The position x and the Jacobian J of point 'com2', sharing all work.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries; column-major: x[row + 3*col], J[row + 6*col].
 static inline void two_link_arm_position_and_jacobian_com2(const double q[2],
                                                            double x[3],
@@ -476,22 +479,24 @@ typedef struct two_link_arm_kernel_info {
 
 #define TWO_LINK_ARM_KERNEL_COUNT 15
 static const two_link_arm_kernel_info two_link_arm_kernels[TWO_LINK_ARM_KERNEL_COUNT] = {
-    {"pose_link1", two_link_arm_kind_pose, "link1", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_link2", two_link_arm_kind_pose, "link2", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_tip", two_link_arm_kind_pose, "tip", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"position_com1", two_link_arm_kind_position, "com1", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"position_com2", two_link_arm_kind_position, "com2", "", false, 1, {{"x", 3, 1, 1}, {0}}},
-    {"jacobian_tip", two_link_arm_kind_jacobian, "tip", "", false, 1, {{"J", 6, 2, 1}, {0}}},
-    {"body_jacobian_tip", two_link_arm_kind_body_jacobian, "tip", "", false, 1, {{"J", 6, 2, 1}, {0}}},
-    {"jacobian_dot_qdot_tip", two_link_arm_kind_jacobian_dot_qdot, "tip", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_link1", two_link_arm_kind_pose, "link1", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_link2", two_link_arm_kind_pose, "link2", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_tip", two_link_arm_kind_pose, "tip", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"position_com1", two_link_arm_kind_position, "com1", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"position_com2", two_link_arm_kind_position, "com2", "", false, 1, {{"x", 3, 1, 1}, {"", 0, 0, 0}}},
+    {"jacobian_tip", two_link_arm_kind_jacobian, "tip", "", false, 1, {{"J", 6, 2, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_tip", two_link_arm_kind_body_jacobian, "tip", "", false, 1, {{"J", 6, 2, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_tip", two_link_arm_kind_jacobian_dot_qdot, "tip", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_tip", two_link_arm_kind_pose_and_jacobian, "tip", "", false, 2,
         {{"H", 4, 4, 1}, {"J", 6, 2, 1}}},
-    {"jacobian_com1", two_link_arm_kind_jacobian, "com1", "", false, 1, {{"J", 6, 2, 1}, {0}}},
-    {"jacobian_dot_qdot_com1", two_link_arm_kind_jacobian_dot_qdot, "com1", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"jacobian_com1", two_link_arm_kind_jacobian, "com1", "", false, 1, {{"J", 6, 2, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_com1", two_link_arm_kind_jacobian_dot_qdot, "com1", "", true, 1,
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"position_and_jacobian_com1", two_link_arm_kind_position_and_jacobian, "com1", "", false, 2,
         {{"x", 3, 1, 1}, {"J", 6, 2, 1}}},
-    {"jacobian_com2", two_link_arm_kind_jacobian, "com2", "", false, 1, {{"J", 6, 2, 1}, {0}}},
-    {"jacobian_dot_qdot_com2", two_link_arm_kind_jacobian_dot_qdot, "com2", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"jacobian_com2", two_link_arm_kind_jacobian, "com2", "", false, 1, {{"J", 6, 2, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_com2", two_link_arm_kind_jacobian_dot_qdot, "com2", "", true, 1,
+        {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"position_and_jacobian_com2", two_link_arm_kind_position_and_jacobian, "com2", "", false, 2,
         {{"x", 3, 1, 1}, {"J", 6, 2, 1}}}
 };

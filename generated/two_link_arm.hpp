@@ -96,7 +96,7 @@ Eigen::Matrix<S, 4, 4> pose_tip(const Eigen::Matrix<S, dof, 1>& q, const Params&
     return H;
 }
 
-// the world position of point 'com1'.
+// The world position of point 'com1'.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_com1(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -113,7 +113,7 @@ Eigen::Matrix<S, 3, 1> position_com1(const Eigen::Matrix<S, dof, 1>& q, const Pa
     return x;
 }
 
-// the world position of point 'com2'.
+// The world position of point 'com2'.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> position_com2(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -136,7 +136,7 @@ Eigen::Matrix<S, 3, 1> position_com2(const Eigen::Matrix<S, dof, 1>& q, const Pa
     return x;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'tip', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'tip', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tip(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -162,7 +162,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tip(const Eigen::Matrix<S, dof, 1>& q, const P
     return J;
 }
 
-// the geometric Jacobian of frame 'tip' in its own coordinates.
+// The geometric Jacobian of frame 'tip' in its own coordinates.
 // ops: 12 mul, 7 add, 0 div, 2 sincos, 14 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tip(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -227,7 +227,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tip(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'tip', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'tip', sharing all work.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 void pose_and_jacobian_tip(const Eigen::Matrix<S, dof, 1>& q,
@@ -258,7 +258,7 @@ void pose_and_jacobian_tip(const Eigen::Matrix<S, dof, 1>& q,
          S(0), S(0);
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'com1', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'com1', world coordinates.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_com1(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -304,7 +304,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com1(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the position x and the Jacobian J of point 'com1', sharing all work.
+// The position x and the Jacobian J of point 'com1', sharing all work.
 // ops: 2 mul, 0 add, 0 div, 1 sincos, 4 temporaries
 template <class S = double>
 void position_and_jacobian_com1(const Eigen::Matrix<S, dof, 1>& q,
@@ -328,7 +328,7 @@ void position_and_jacobian_com1(const Eigen::Matrix<S, dof, 1>& q,
          S(0), S(0);
 }
 
-// the geometric Jacobian [J_v; J_w] of point 'com2', world coordinates.
+// The geometric Jacobian [J_v; J_w] of point 'com2', world coordinates.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_com2(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
@@ -389,7 +389,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_com2(const Eigen::Matrix<S, dof, 1>& q,
     return a;
 }
 
-// the position x and the Jacobian J of point 'com2', sharing all work.
+// The position x and the Jacobian J of point 'com2', sharing all work.
 // ops: 4 mul, 3 add, 0 div, 2 sincos, 10 temporaries
 template <class S = double>
 void position_and_jacobian_com2(const Eigen::Matrix<S, dof, 1>& q,
@@ -468,7 +468,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

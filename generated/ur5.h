@@ -28,6 +28,9 @@ typedef struct ur5_params {
 } ur5_params;
 static const ur5_params ur5_default_params = {0};
 
+// Closed loops: the number of closure constraints (rows of Phi).
+#define UR5_CONSTRAINT_COUNT 0
+
 // H_world^shoulder: the pose of frame 'shoulder' in world coordinates.
 // ops: 0 mul, 0 add, 0 div, 1 sincos, 2 temporaries; column-major: H[row + 4*col].
 static inline void ur5_pose_shoulder(const double q[6], double H[16], const ur5_params* p) {
@@ -321,7 +324,7 @@ static inline void ur5_pose_tool0(const double q[6], double H[16], const ur5_par
     H[15] = 1.0;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'tool0', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'tool0', world coordinates.
 // ops: 43 mul, 22 add, 0 div, 5 sincos, 56 temporaries; column-major: J[row + 6*col].
 static inline void ur5_jacobian_tool0(const double q[6], double J[36], const ur5_params* p) {
     (void)p;
@@ -419,7 +422,7 @@ static inline void ur5_jacobian_tool0(const double q[6], double J[36], const ur5
     J[35] = t20;
 }
 
-// the geometric Jacobian of frame 'tool0' in its own coordinates.
+// The geometric Jacobian of frame 'tool0' in its own coordinates.
 // ops: 126 mul, 72 add, 0 div, 6 sincos, 91 temporaries; column-major: J[row + 6*col].
 static inline void ur5_body_jacobian_tool0(const double q[6], double J[36], const ur5_params* p) {
     (void)p;
@@ -656,7 +659,7 @@ static inline void ur5_jacobian_dot_qdot_tool0(const double q[6],
     a[5] = t70;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'tool0', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'tool0', sharing all work.
 // ops: 60 mul, 31 add, 0 div, 6 sincos, 68 temporaries; column-major: H[row + 4*col], J[row + 6*col].
 static inline void ur5_pose_and_jacobian_tool0(const double q[6], double H[16], double J[36], const ur5_params* p) {
     (void)p;
@@ -782,7 +785,7 @@ static inline void ur5_pose_and_jacobian_tool0(const double q[6], double H[16], 
     J[35] = t23;
 }
 
-// the orientation of frame 'tool0' as quaternion (w, x, y, z).
+// The orientation of frame 'tool0' as quaternion (w, x, y, z).
 // ops: 78 mul, 38 add, 4 div, 4 sincos, 4 sqrt, 18 select, 67 temporaries; column-major: angles[row + 4*col].
 static inline void ur5_orientation_tool0_quaternion(const double q[6], double angles[4], const ur5_params* p) {
     (void)p;
@@ -816,50 +819,50 @@ static inline void ur5_orientation_tool0_quaternion(const double q[6], double an
     const double t20 = sqrt(t15 - t10 - t11 + 1.0);
     const double t21 = 1.0/t20;
     const double t22 = 0.5*t8*t21 - 0.5*t13*t21;
-    const double t23 = ((t15 >= t10) ? t22 : t19);
+    const double t23 = (t15 >= t10 ? t22 : t19);
     const double t24 = sqrt(t11 - t10 - t15 + 1.0);
     const double t25 = 1.0/t24;
     const double t26 = -0.5*t9*t25 + 0.5*t16*t25;
-    const double t27 = ((t15 > t10) ? t15 : t10);
-    const double t28 = ((t11 >= t27) ? t26 : t23);
+    const double t27 = (t15 > t10 ? t15 : t10);
+    const double t28 = (t11 >= t27 ? t26 : t23);
     const double t29 = sqrt(t10 + t11 + t15 + 1.0);
     const double t30 = 0.5*t29;
     const double t31 = t10 + t11 + t15;
-    const double t32 = ((t11 > t27) ? t11 : t27);
-    const double t33 = ((t31 >= t32) ? t30 : t28);
-    const double t34 = ((t33 < 0.0) ? -t33 : t33);
+    const double t32 = (t11 > t27 ? t11 : t27);
+    const double t33 = (t31 >= t32 ? t30 : t28);
+    const double t34 = (t33 < 0.0 ? -t33 : t33);
     const double t35 = 0.5*t8*t18 + 0.5*t13*t18;
     const double t36 = 0.5*t12*t21 + 0.5*t14*t21;
-    const double t37 = ((t15 >= t10) ? t36 : t35);
+    const double t37 = (t15 >= t10 ? t36 : t35);
     const double t38 = 0.5*t24;
-    const double t39 = ((t11 >= t27) ? t38 : t37);
+    const double t39 = (t11 >= t27 ? t38 : t37);
     const double t40 = 1.0/t29;
     const double t41 = -0.5*t9*t40 + 0.5*t16*t40;
-    const double t42 = ((t31 >= t32) ? t41 : t39);
-    const double t43 = ((t33 < 0.0) ? -t42 : t42);
+    const double t42 = (t31 >= t32 ? t41 : t39);
+    const double t43 = (t33 < 0.0 ? -t42 : t42);
     const double t44 = 0.5*t9*t18 + 0.5*t16*t18;
     const double t45 = 0.5*t20;
-    const double t46 = ((t15 >= t10) ? t45 : t44);
+    const double t46 = (t15 >= t10 ? t45 : t44);
     const double t47 = 0.5*t12*t25 + 0.5*t14*t25;
-    const double t48 = ((t11 >= t27) ? t47 : t46);
+    const double t48 = (t11 >= t27 ? t47 : t46);
     const double t49 = 0.5*t8*t40 - 0.5*t13*t40;
-    const double t50 = ((t31 >= t32) ? t49 : t48);
-    const double t51 = ((t33 < 0.0) ? -t50 : t50);
+    const double t50 = (t31 >= t32 ? t49 : t48);
+    const double t51 = (t33 < 0.0 ? -t50 : t50);
     const double t52 = 0.5*t17;
     const double t53 = 0.5*t9*t21 + 0.5*t16*t21;
-    const double t54 = ((t15 >= t10) ? t53 : t52);
+    const double t54 = (t15 >= t10 ? t53 : t52);
     const double t55 = 0.5*t8*t25 + 0.5*t13*t25;
-    const double t56 = ((t11 >= t27) ? t55 : t54);
+    const double t56 = (t11 >= t27 ? t55 : t54);
     const double t57 = 0.5*t12*t40 - 0.5*t14*t40;
-    const double t58 = ((t31 >= t32) ? t57 : t56);
-    const double t59 = ((t33 < 0.0) ? -t58 : t58);
+    const double t58 = (t31 >= t32 ? t57 : t56);
+    const double t59 = (t33 < 0.0 ? -t58 : t58);
     angles[0] = t34;
     angles[1] = t43;
     angles[2] = t51;
     angles[3] = t59;
 }
 
-// the orientation of frame 'tool0' as xyz (phi, theta, psi).
+// The orientation of frame 'tool0' as xyz (phi, theta, psi).
 // ops: 32 mul, 15 add, 0 div, 4 sincos, 1 sqrt, 4 atan2, 2 select, 31 temporaries; column-major: angles[row + 3*col].
 static inline void ur5_orientation_tool0_xyz(const double q[6], double angles[3], const ur5_params* p, bool* singular) {
     (void)p;
@@ -890,14 +893,14 @@ static inline void ur5_orientation_tool0_xyz(const double q[6], double angles[3]
     const double t17 = sqrt((t11*t11) + (t14*t14));
     const double t18 = atan2(-t9,t10);
     const double t19 = atan2(t16,t15);
-    const double t20 = ((t17 < 1e-12) ? t19 : t18);
+    const double t20 = (t17 < 1e-12 ? t19 : t18);
     const double t21 = atan2(t8,t17);
     const double t22 = atan2(-t9*t13 + t10*t12,-t9*t16 + t10*t15);
-    const double t23 = ((t17 < 1e-12) ? 0.0 : t22);
+    const double t23 = (t17 < 1e-12 ? 0.0 : t22);
     angles[0] = t20;
     angles[1] = t21;
     angles[2] = t23;
-    if (singular) *singular = (t17 < 1e-12);
+    if (singular) *singular = t17 < 1e-12;
 }
 
 // What this header contains: every kernel, in the order written.
@@ -924,18 +927,19 @@ typedef struct ur5_kernel_info {
 
 #define UR5_KERNEL_COUNT 12
 static const ur5_kernel_info ur5_kernels[UR5_KERNEL_COUNT] = {
-    {"pose_shoulder", ur5_kind_pose, "shoulder", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_upper_arm", ur5_kind_pose, "upper_arm", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_forearm", ur5_kind_pose, "forearm", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_wrist_1", ur5_kind_pose, "wrist_1", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_wrist_2", ur5_kind_pose, "wrist_2", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"pose_tool0", ur5_kind_pose, "tool0", "", false, 1, {{"H", 4, 4, 1}, {0}}},
-    {"jacobian_tool0", ur5_kind_jacobian, "tool0", "", false, 1, {{"J", 6, 6, 1}, {0}}},
-    {"body_jacobian_tool0", ur5_kind_body_jacobian, "tool0", "", false, 1, {{"J", 6, 6, 1}, {0}}},
-    {"jacobian_dot_qdot_tool0", ur5_kind_jacobian_dot_qdot, "tool0", "", true, 1, {{"a", 6, 1, 1}, {0}}},
+    {"pose_shoulder", ur5_kind_pose, "shoulder", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_upper_arm", ur5_kind_pose, "upper_arm", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_forearm", ur5_kind_pose, "forearm", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_wrist_1", ur5_kind_pose, "wrist_1", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_wrist_2", ur5_kind_pose, "wrist_2", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"pose_tool0", ur5_kind_pose, "tool0", "", false, 1, {{"H", 4, 4, 1}, {"", 0, 0, 0}}},
+    {"jacobian_tool0", ur5_kind_jacobian, "tool0", "", false, 1, {{"J", 6, 6, 1}, {"", 0, 0, 0}}},
+    {"body_jacobian_tool0", ur5_kind_body_jacobian, "tool0", "", false, 1, {{"J", 6, 6, 1}, {"", 0, 0, 0}}},
+    {"jacobian_dot_qdot_tool0", ur5_kind_jacobian_dot_qdot, "tool0", "", true, 1, {{"a", 6, 1, 1}, {"", 0, 0, 0}}},
     {"pose_and_jacobian_tool0", ur5_kind_pose_and_jacobian, "tool0", "", false, 2, {{"H", 4, 4, 1}, {"J", 6, 6, 1}}},
-    {"orientation_tool0_quaternion", ur5_kind_quaternion, "tool0", "quaternion", false, 1, {{"angles", 4, 1, 1}, {0}}},
-    {"orientation_tool0_xyz", ur5_kind_euler_angles, "tool0", "xyz", false, 1, {{"angles", 3, 1, 1}, {0}}}
+    {"orientation_tool0_quaternion", ur5_kind_quaternion, "tool0", "quaternion", false, 1,
+        {{"angles", 4, 1, 1}, {"", 0, 0, 0}}},
+    {"orientation_tool0_xyz", ur5_kind_euler_angles, "tool0", "xyz", false, 1, {{"angles", 3, 1, 1}, {"", 0, 0, 0}}}
 };
 
 // Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.

@@ -279,7 +279,7 @@ Eigen::Matrix<S, 4, 4> pose_tool0(const Eigen::Matrix<S, dof, 1>& q, [[maybe_unu
     return H;
 }
 
-// the geometric Jacobian [J_v; J_w] of the origin of frame 'tool0', world coordinates.
+// The geometric Jacobian [J_v; J_w] of the origin of frame 'tool0', world coordinates.
 // ops: 43 mul, 22 add, 0 div, 5 sincos, 56 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> jacobian_tool0(const Eigen::Matrix<S, dof, 1>& q,
@@ -352,7 +352,7 @@ Eigen::Matrix<S, 6, dof> jacobian_tool0(const Eigen::Matrix<S, dof, 1>& q,
     return J;
 }
 
-// the geometric Jacobian of frame 'tool0' in its own coordinates.
+// The geometric Jacobian of frame 'tool0' in its own coordinates.
 // ops: 126 mul, 72 add, 0 div, 6 sincos, 91 temporaries
 template <class S = double>
 Eigen::Matrix<S, 6, dof> body_jacobian_tool0(const Eigen::Matrix<S, dof, 1>& q,
@@ -567,7 +567,7 @@ Eigen::Matrix<S, 6, 1> jacobian_dot_qdot_tool0(const Eigen::Matrix<S, dof, 1>& q
     return a;
 }
 
-// the pose H and the Jacobian J of the origin of frame 'tool0', sharing all work.
+// The pose H and the Jacobian J of the origin of frame 'tool0', sharing all work.
 // ops: 60 mul, 31 add, 0 div, 6 sincos, 68 temporaries
 template <class S = double>
 void pose_and_jacobian_tool0(const Eigen::Matrix<S, dof, 1>& q,
@@ -656,7 +656,7 @@ void pose_and_jacobian_tool0(const Eigen::Matrix<S, dof, 1>& q,
          S(1), S(0), S(0), S(0), -c_q234, t23;
 }
 
-// the orientation of frame 'tool0' as quaternion (w, x, y, z).
+// The orientation of frame 'tool0' as quaternion (w, x, y, z).
 // ops: 78 mul, 38 add, 4 div, 4 sincos, 4 sqrt, 18 select, 67 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion(const Eigen::Matrix<S, dof, 1>& q,
@@ -694,43 +694,43 @@ Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion(const Eigen::Matrix<S, dof, 
     const S t20 = sqrt(t15 - t10 - t11 + S(1));
     const S t21 = S(1)/t20;
     const S t22 = S(0.5)*t8*t21 - S(0.5)*t13*t21;
-    const S t23 = ((t15 >= t10) ? t22 : t19);
+    const S t23 = (t15 >= t10 ? t22 : t19);
     const S t24 = sqrt(t11 - t10 - t15 + S(1));
     const S t25 = S(1)/t24;
     const S t26 = -S(0.5)*t9*t25 + S(0.5)*t16*t25;
-    const S t27 = ((t15 > t10) ? t15 : t10);
-    const S t28 = ((t11 >= t27) ? t26 : t23);
+    const S t27 = (t15 > t10 ? t15 : t10);
+    const S t28 = (t11 >= t27 ? t26 : t23);
     const S t29 = sqrt(t10 + t11 + t15 + S(1));
     const S t30 = S(0.5)*t29;
     const S t31 = t10 + t11 + t15;
-    const S t32 = ((t11 > t27) ? t11 : t27);
-    const S t33 = ((t31 >= t32) ? t30 : t28);
-    const S t34 = ((t33 < S(0)) ? -t33 : t33);
+    const S t32 = (t11 > t27 ? t11 : t27);
+    const S t33 = (t31 >= t32 ? t30 : t28);
+    const S t34 = (t33 < S(0) ? -t33 : t33);
     const S t35 = S(0.5)*t8*t18 + S(0.5)*t13*t18;
     const S t36 = S(0.5)*t12*t21 + S(0.5)*t14*t21;
-    const S t37 = ((t15 >= t10) ? t36 : t35);
+    const S t37 = (t15 >= t10 ? t36 : t35);
     const S t38 = S(0.5)*t24;
-    const S t39 = ((t11 >= t27) ? t38 : t37);
+    const S t39 = (t11 >= t27 ? t38 : t37);
     const S t40 = S(1)/t29;
     const S t41 = -S(0.5)*t9*t40 + S(0.5)*t16*t40;
-    const S t42 = ((t31 >= t32) ? t41 : t39);
-    const S t43 = ((t33 < S(0)) ? -t42 : t42);
+    const S t42 = (t31 >= t32 ? t41 : t39);
+    const S t43 = (t33 < S(0) ? -t42 : t42);
     const S t44 = S(0.5)*t9*t18 + S(0.5)*t16*t18;
     const S t45 = S(0.5)*t20;
-    const S t46 = ((t15 >= t10) ? t45 : t44);
+    const S t46 = (t15 >= t10 ? t45 : t44);
     const S t47 = S(0.5)*t12*t25 + S(0.5)*t14*t25;
-    const S t48 = ((t11 >= t27) ? t47 : t46);
+    const S t48 = (t11 >= t27 ? t47 : t46);
     const S t49 = S(0.5)*t8*t40 - S(0.5)*t13*t40;
-    const S t50 = ((t31 >= t32) ? t49 : t48);
-    const S t51 = ((t33 < S(0)) ? -t50 : t50);
+    const S t50 = (t31 >= t32 ? t49 : t48);
+    const S t51 = (t33 < S(0) ? -t50 : t50);
     const S t52 = S(0.5)*t17;
     const S t53 = S(0.5)*t9*t21 + S(0.5)*t16*t21;
-    const S t54 = ((t15 >= t10) ? t53 : t52);
+    const S t54 = (t15 >= t10 ? t53 : t52);
     const S t55 = S(0.5)*t8*t25 + S(0.5)*t13*t25;
-    const S t56 = ((t11 >= t27) ? t55 : t54);
+    const S t56 = (t11 >= t27 ? t55 : t54);
     const S t57 = S(0.5)*t12*t40 - S(0.5)*t14*t40;
-    const S t58 = ((t31 >= t32) ? t57 : t56);
-    const S t59 = ((t33 < S(0)) ? -t58 : t58);
+    const S t58 = (t31 >= t32 ? t57 : t56);
+    const S t59 = (t33 < S(0) ? -t58 : t58);
     Eigen::Matrix<S, 4, 1> angles;
     angles << t34,
               t43,
@@ -739,7 +739,7 @@ Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion(const Eigen::Matrix<S, dof, 
     return angles;
 }
 
-// the orientation of frame 'tool0' as xyz (phi, theta, psi).
+// The orientation of frame 'tool0' as xyz (phi, theta, psi).
 // ops: 32 mul, 15 add, 0 div, 4 sincos, 1 sqrt, 4 atan2, 2 select, 31 temporaries
 template <class S = double>
 Eigen::Matrix<S, 3, 1> orientation_tool0_xyz(const Eigen::Matrix<S, dof, 1>& q,
@@ -776,15 +776,15 @@ Eigen::Matrix<S, 3, 1> orientation_tool0_xyz(const Eigen::Matrix<S, dof, 1>& q,
     const S t17 = sqrt((t11*t11) + (t14*t14));
     const S t18 = atan2(-t9,t10);
     const S t19 = atan2(t16,t15);
-    const S t20 = ((t17 < Eigen::NumTraits<S>::dummy_precision()) ? t19 : t18);
+    const S t20 = (t17 < Eigen::NumTraits<S>::dummy_precision() ? t19 : t18);
     const S t21 = atan2(t8,t17);
     const S t22 = atan2(-t9*t13 + t10*t12,-t9*t16 + t10*t15);
-    const S t23 = ((t17 < Eigen::NumTraits<S>::dummy_precision()) ? S(0) : t22);
+    const S t23 = (t17 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t22);
     Eigen::Matrix<S, 3, 1> angles;
     angles << t20,
               t21,
               t23;
-    if (singular) *singular = (t17 < Eigen::NumTraits<S>::dummy_precision());
+    if (singular) *singular = t17 < Eigen::NumTraits<S>::dummy_precision();
     return angles;
 }
 
@@ -834,7 +834,6 @@ struct KernelEntry {
 };
 
 // Every kernel of a kind, for choosing at run time.
-
 template <class S = double>
 using PoseFunction = Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept;
 template <class S = double>

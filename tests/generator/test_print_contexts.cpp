@@ -65,8 +65,8 @@ TEST_CASE("C: numbers as double literals, no S(...), powers and conditionals as 
     CHECK(to_c(pow(t, numeric(3, 2)), names) == "pow(t3, 1.5)");
     CHECK(to_c(sqrt(t), names) == "sqrt(t3)");
     CHECK(to_c(sqrt(ex(2)) / 2, names) == "0.7071067811865476");
-    CHECK(to_c(t <= 2, names) == "(t3 <= 2.0)");
-    CHECK(to_c(kingen::symbolic::select(t > h, t, 1), names) == "((t3 > p->h) ? t3 : 1.0)");
+    CHECK(to_c(t <= 2, names) == "t3 <= 2.0");  // alone; inside an expression it is parenthesised
+    CHECK(to_c(kingen::symbolic::select(t > h, t, 1), names) == "(t3 > p->h ? t3 : 1.0)");
 }
 
 namespace {

@@ -17,13 +17,13 @@ TEST_CASE("cos and sin of joint sums read as the lecture writes them; the rest i
     CHECK(names.at(t9) == "t3");
 }
 
-TEST_CASE("an angle that does not abbreviate to an identifier gets a numbered pair", "[names]") {
+TEST_CASE("an angle that does not abbreviate to an identifier gets a numbered pair, not read as a joint's", "[names]") {
     const GiNaC::symbol q1("q1"), q2("q2"), c0("c0"), s0("s0"), c1("c1"), s1("s1");
     ir::Kernel k;
     k.steps = {{c0, GiNaC::cos(q1 - q2)}, {s0, GiNaC::sin(q1 - q2)}, {c1, GiNaC::cos(2 * q1)}, {s1, GiNaC::sin(2 * q1)}};
     const emit::SymbolNames names = emit::temporary_names(k);
-    CHECK(names.at(c0) == "c1");
-    CHECK(names.at(s0) == "s1");
-    CHECK(names.at(c1) == "c2");
-    CHECK(names.at(s1) == "s2");
+    CHECK(names.at(c0) == "c_angle1");
+    CHECK(names.at(s0) == "s_angle1");
+    CHECK(names.at(c1) == "c_angle2");
+    CHECK(names.at(s1) == "s_angle2");
 }

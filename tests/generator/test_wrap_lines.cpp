@@ -24,5 +24,7 @@ TEST_CASE("comments break at a space and stay comments", "[wrap]") {
 
 TEST_CASE("a line without a break point stays whole, and every line of a text is wrapped", "[wrap]") {
     CHECK(wrap_lines("    abcdefghijklmnop;\n", 10) == "    abcdefghijklmnop;\n");
+    // Where no break fits, the first one past the width.
+    CHECK(wrap_lines("    abcdefghijklmnop, q;\n", 10) == "    abcdefghijklmnop,\n        q;\n");
     CHECK(wrap_lines("a + b\nc + d + e\n", 6) == "a + b\nc + d\n    + e\n");
 }

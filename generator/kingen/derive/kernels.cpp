@@ -114,7 +114,7 @@ ir::Kernel position_kernel(const model::Model& model, int point) {
     Walk w(model, motions_to_point(model, point));
     const Vec3& p = w.walker.position();
     const std::string& name = model.points[point].name;
-    return finish(model, ir::KernelKind::position, name, "the world position of point '" + name + "'", w.program,
+    return finish(model, ir::KernelKind::position, name, "The world position of point '" + name + "'", w.program,
                   {{p[0], p[1], p[2]}});
 }
 
@@ -122,7 +122,7 @@ ir::Kernel jacobian_kernel(const model::Model& model, const model::Target& t) {
     Walk w(model, motions_to(model, t));
     const Jacobian j = geometric_jacobian(w.program, w.walker.events(), model.dof());
     return finish(model, ir::KernelKind::jacobian, model.name_of(t),
-                  "the geometric Jacobian [J_v; J_w] of " + describe(model, t) + ", world coordinates", w.program,
+                  "The geometric Jacobian [J_v; J_w] of " + describe(model, t) + ", world coordinates", w.program,
                   {jacobian_entries(j, model.dof())});
 }
 
@@ -143,7 +143,7 @@ ir::Kernel body_jacobian_kernel(const model::Model& model, int frame) {
     }
     const std::string& name = model.frames[frame].name;
     return finish(model, ir::KernelKind::body_jacobian, name,
-                  "the geometric Jacobian of frame '" + name + "' in its own coordinates", w.program,
+                  "The geometric Jacobian of frame '" + name + "' in its own coordinates", w.program,
                   {jacobian_entries(body, model.dof())});
 }
 
@@ -160,12 +160,12 @@ ir::Kernel pose_and_jacobian_kernel(const model::Model& model, const model::Targ
     std::vector<GiNaC::ex> J = jacobian_entries(j, model.dof());
     if (t.kind == model::Target::Kind::point)
         return finish(model, ir::KernelKind::position_and_jacobian, model.name_of(t),
-                      "the position x and the Jacobian J of " + describe(model, t) + ", sharing all work", w.program,
+                      "The position x and the Jacobian J of " + describe(model, t) + ", sharing all work", w.program,
                       {{j.position[0], j.position[1], j.position[2]}, std::move(J)});
     Pose pose = w.walker.pose();
     pose.p = j.position;  // the Jacobian's suffix sums already add up to the position
     return finish(model, ir::KernelKind::pose_and_jacobian, model.name_of(t),
-                  "the pose H and the Jacobian J of " + describe(model, t) + ", sharing all work", w.program,
+                  "The pose H and the Jacobian J of " + describe(model, t) + ", sharing all work", w.program,
                   {pose_entries(pose), std::move(J)});
 }
 
@@ -223,7 +223,7 @@ ir::Kernel orientation_kernel(const model::Model& model, const model::Orientatio
     std::string list;
     for (const std::string& c : components(o.as)) list += (list.empty() ? "" : ", ") + c;
     ir::Kernel k = finish(model, orientation_kind(o.as), name,
-                          "the orientation of frame '" + name + "' as " + as + " (" + list + ")", w.program, {angles});
+                          "The orientation of frame '" + name + "' as " + as + " (" + list + ")", w.program, {angles});
     k.variant = as;
     k.flag = singular;
     return k;

@@ -36,6 +36,8 @@ std::string assignment(const ir::Output& o, const Language& language) {
 
 }  // namespace
 
+std::string c_name(const model::Model& model, const std::string& name) { return model.name + "_" + name; }
+
 std::vector<std::string> c_arguments(const model::Model& model, ir::KernelKind kind, bool named) {
     const ir::KindSignature& s = ir::signature(kind);
     std::vector<std::string> out;
@@ -61,7 +63,7 @@ std::string c_function(const model::Model& model, const ir::Kernel& k) {
     for (const ir::Output& o : k.outputs) body += assignment(o, language);
     if (ir::signature(k.kind).reports_singular)
         body += wrap_lines("    if (singular) *singular = " + (k.flag.is_zero() ? "false" : language.print(k.flag)) + ";\n");
-    const std::string head = fmt::format("static inline void {}_{}(", model.name, k.name());
+    const std::string head = "static inline void " + c_name(model, k.name()) + "(";
     std::string layout;
     for (const ir::Output& o : k.outputs)
         layout += fmt::format("{}{}[row + {}*col]", layout.empty() ? "" : ", ", o.name, o.rows);

@@ -15,4 +15,7 @@ std::vector<std::string> c_arguments(const model::Model& model, ir::KernelKind k
 
 std::string c_function(const model::Model& model, const ir::Kernel& kernel);
 
+// C has no namespaces: every name carries the chain's, ur5_pose_tool0, ur5_pose_kernels.
+std::string c_name(const model::Model& model, const std::string& name);
+
 }  // namespace kingen::emit

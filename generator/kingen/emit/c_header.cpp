@@ -63,7 +63,8 @@ std::string params(const model::Model& model) {
     }
     // C has no empty structs: a chain whose parameters are all fixed gets a placeholder member.
     if (members.empty()) members.push_back("    char none;  // every parameter is fixed\n");
-    std::string out = "\n// The spec's parameters; a kernel given p = NULL uses the spec's values, " + model.name + "_default_params.\n";
+    std::string out =
+        wrap_lines("\n// The spec's parameters; a kernel given p = NULL uses the spec's values, " + model.name + "_default_params.\n");
     out += "typedef struct " + model.name + "_params {\n";
     for (const std::string& m : members) out += m;
     out += "} " + model.name + "_params;\n";
@@ -73,8 +74,8 @@ std::string params(const model::Model& model) {
     return out;
 }
 
+// The constraint count for every chain (0 without loops), as in C++.
 std::string loops(const model::Model& model) {
-    if (model.loops.empty()) return "";
     std::string out = fmt::format("\n// Closed loops: the number of closure constraints (rows of Phi).\n#define {}_CONSTRAINT_COUNT {}\n",
                                   c_macro_prefix(model), model.constraint_count());
     if (model.independent.empty()) return out;

@@ -46,7 +46,7 @@ std::string descriptor(const model::Model& model, const ir::Kernel& k) {
     for (std::size_t i = 0; i < ir::max_output_count(); ++i) {
         outputs += i ? ", " : "";
         outputs += i < k.outputs.size() ? fmt::format("{{\"{}\", {}, {}, 1}}", k.outputs[i].name, k.outputs[i].rows, k.outputs[i].cols)
-                                        : "{0}";
+                                        : "{\"\", 0, 0, 0}";  // spelled out: C++ warns of missing fields
     }
     return fmt::format("    {{\"{}\", {}_kind_{}, \"{}\", \"{}\", {}, {}, {{{}}}}}", k.name(), model.name, ir::signature(k.kind).name,
                        k.target, k.variant, k.takes_velocity() ? "true" : "false", k.outputs.size(), outputs);
@@ -62,10 +62,10 @@ std::string table(const model::Model& model, ir::KernelKind kind, const std::vec
     const std::string count = c_macro_prefix(model) + "_" + upper(kind_name) + "_KERNEL_COUNT";
     out += fmt::format("#define {} {}\n", count, of_kind.size());
     if (of_kind.empty()) return out;  // C has no empty arrays: the count says there is no table
-    out += wrap_lines(fmt::format("static const {}_entry {}_kernels[] = {{", type, type));
+    out += wrap_lines(fmt::format("static const {}_entry {}[] = {{", type, c_name(model, ir::table_name(kind))));
     for (std::size_t i = 0; i < of_kind.size(); ++i)
-        out += fmt::format("{}\n    {{\"{}\", \"{}\", {}_{}}}", i ? "," : "", of_kind[i]->name(), of_kind[i]->target, model.name,
-                           of_kind[i]->name());
+        out += wrap_lines(fmt::format("{}\n    {{\"{}\", \"{}\", {}}}", i ? "," : "", of_kind[i]->name(), of_kind[i]->target,
+                                      c_name(model, of_kind[i]->name())));
     return out + "\n};\n";
 }
 

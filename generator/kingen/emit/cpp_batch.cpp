@@ -1,6 +1,7 @@
 #include "kingen/emit/cpp_batch.hpp"
 
 #include "kingen/emit/cpp_types.hpp"
+#include "kingen/emit/wrap_lines.hpp"
 #include "kingen/opt/op_count.hpp"
 
 #include <fmt/format.h>
@@ -40,14 +41,14 @@ std::string cpp_batch_function(const ir::Kernel& k) {
     const std::vector<ir::OutputSignature>& outputs = ir::signature(k.kind).outputs;
     const bool returns = outputs.size() == 1;
     const std::vector<std::string> arguments = batch_arguments(k.kind, true);
-    std::string out = fmt::format("// {} at q[0], ..., q[count - 1], into {}[0], ...: SIMD across configurations.\n",
-                                  k.name(), outputs[0].name) +
-                      signature("inline void " + k.name() + "_batch(", arguments, ") noexcept {\n");
+    std::string out = wrap_lines(fmt::format("// {} at q[0], ..., q[count - 1], into {}[0], ...: SIMD across configurations.\n",
+                                             k.name(), outputs[0].name)) +
+                      signature("inline void " + ir::batch_name(k.name()) + "(", arguments, ") noexcept {\n");
     out += "    for (std::size_t i = 0; i < count; i += detail::Batch::size) {\n"
            "        const std::size_t n = std::min<std::size_t>(detail::Batch::size, count - i);\n"
            "        const Eigen::Matrix<detail::Batch, dof, 1> lanes = detail::gather(q + i, n);\n";
     if (returns) {
-        out += fmt::format("        detail::scatter({}<detail::Batch>(lanes, p), {} + i, n);\n", k.name(), outputs[0].name);
+        out += wrap_lines(fmt::format("        detail::scatter({}<detail::Batch>(lanes, p), {} + i, n);\n", k.name(), outputs[0].name));
     } else {
         std::string call = k.name() + "<detail::Batch>(lanes";
         for (const ir::OutputSignature& o : outputs) {

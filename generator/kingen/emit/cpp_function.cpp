@@ -6,6 +6,7 @@
 #include "kingen/emit/print_contexts.hpp"
 #include "kingen/emit/wrap_lines.hpp"
 #include "kingen/opt/op_count.hpp"
+#include "kingen/symbolic/trig_call.hpp"
 
 #include <fmt/format.h>
 
@@ -33,7 +34,7 @@ std::string steps(const ir::Kernel& k, const Language& language, bool simd) {
     };
     std::string named;
     for (auto s = run.first; s != run.last; ++s) {
-        const bool sine = GiNaC::is_the_function<GiNaC::sin_SERIAL>(s->rhs);
+        const bool sine = symbolic::is_sin(s->rhs);
         named += language.declare(language.name(s->lhs), fmt::format("trig.{}[{}]", sine ? "s" : "c", index(s->rhs.op(0))));
     }
     std::string list;

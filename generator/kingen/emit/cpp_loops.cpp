@@ -1,5 +1,6 @@
 #include "kingen/emit/cpp_loops.hpp"
 
+#include "kingen/emit/wrap_lines.hpp"
 #include "kingen/ir/kernel_kind.hpp"
 
 #include <fmt/format.h>
@@ -49,7 +50,7 @@ std::string cpp_loop_projections(const model::Model& model) {
 // joints, -Phi_dep^-1 Phi_ind for the dependent ones. Phi_dep must be regular (no singular configuration).
 template <class S = double>
 Eigen::Matrix<S, dof, independent_count> joint_map(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {}) noexcept {
-    const Eigen::Matrix<S, constraint_count, dof> Phi_q = constraint_jacobian(q, p);
+    const Eigen::Matrix<S, constraint_count, dof> Phi_q = @constraint_jacobian@(q, p);
     Eigen::Matrix<S, constraint_count, dof - independent_count> dependent;
     Eigen::Matrix<S, constraint_count, independent_count> independent;
     for (int i = 0; i < dof - independent_count; ++i) dependent.col(i) = Phi_q.col(dependent_joints[i]);
@@ -73,15 +74,17 @@ Eigen::Matrix<S, dof - independent_count, 1> dependent_velocities(
     return dependent;
 }
 )";
+    const std::string jacobian_kernel = ir::kernel_name(ir::KernelKind::constraint_jacobian, "");
+    out.replace(out.find("@constraint_jacobian@"), std::string("@constraint_jacobian@").size(), jacobian_kernel);
     for (const model::Target& t : model.jacobians)
-        out += fmt::format(R"(
+        out += wrap_lines(fmt::format(R"(
 // The Jacobian of {0} with respect to the independent joints only: J_ind + J_dep (-Phi_dep^-1 Phi_ind).
 template <class S = double>
 Eigen::Matrix<S, 6, independent_count> independent_{1}(const Eigen::Matrix<S, dof, 1>& q,
     const Params& p = {{}}) noexcept {{
     return {1}(q, p) * joint_map(q, p);
 }}
-)", model.name_of(t), ir::kernel_name(ir::KernelKind::jacobian, model.name_of(t)));
+)", model.name_of(t), ir::kernel_name(ir::KernelKind::jacobian, model.name_of(t))));
     return out;
 }
 

@@ -65,30 +65,29 @@ struct KernelEntry {
 };
 )";
 
-// `entries` as the initializer of a table of KernelEntry: {name, target, &function}.
-std::string entries(const std::vector<const ir::Kernel*>& kernels, const std::string& function_suffix) {
+// `entries` as the initializer of a table of KernelEntry: {name, target, &function}, the function of the kernel
+// (`batch` false, for scalar type S) or its _batch twin.
+std::string entries(const std::vector<const ir::Kernel*>& kernels, bool batch) {
     std::string out;
     for (std::size_t i = 0; i < kernels.size(); ++i)
-        out += fmt::format("{}\n    {{\"{}\", \"{}\", &{}{}}}", i ? "," : "", kernels[i]->name(), kernels[i]->target,
-                           kernels[i]->name(), function_suffix);
+        out += wrap_lines(fmt::format("{}\n    {{\"{}\", \"{}\", &{}}}", i ? "," : "", kernels[i]->name(), kernels[i]->target,
+                                      batch ? ir::batch_name(kernels[i]->name()) : kernels[i]->name() + "<S>"));
     return out + (kernels.empty() ? "}};\n" : "\n}};\n");
 }
 
 std::string table(ir::KernelKind kind, const std::vector<const ir::Kernel*>& of_kind) {
-    const std::string type = cpp_function_type_name(kind), name = std::string(ir::signature(kind).name) + "_kernels";
-    std::string out = wrap_lines(fmt::format("\ntemplate <class S = double>\nusing {} = {};\n", type, cpp_function_type(kind)));
+    const std::string type = cpp_function_type_name(kind), name = ir::table_name(kind);
+    std::string out = wrap_lines(fmt::format("template <class S = double>\nusing {} = {};\n", type, cpp_function_type(kind)));
     return out + wrap_lines(fmt::format("template <class S = double>\ninline constexpr std::array<KernelEntry<{}<S>>, {}> {} = {{{{",
-                                        type, of_kind.size(), name) + entries(of_kind, "<S>"));
+                                        type, of_kind.size(), name) + entries(of_kind, false));
 }
 
 // --simd: the _batch functions of a kind, of the kernels that have one.
 std::string batch_table(ir::KernelKind kind, const std::vector<const ir::Kernel*>& batched) {
-    std::string type = cpp_function_type_name(kind);
-    type.replace(type.size() - std::string("Function").size(), std::string::npos, "BatchFunction");
-    const std::string name = std::string(ir::signature(kind).name) + "_batch_kernels";
+    const std::string type = cpp_function_type_name(kind, true), name = ir::table_name(kind, true);
     std::string out = wrap_lines(fmt::format("using {} = {};\n", type, cpp_batch_function_type(kind)));
     return out + wrap_lines(fmt::format("inline constexpr std::array<KernelEntry<{}>, {}> {} = {{{{", type, batched.size(), name) +
-                            entries(batched, "_batch"));
+                            entries(batched, true));
 }
 
 }  // namespace
@@ -103,7 +102,7 @@ std::string cpp_tables(const model::Model& model, const std::vector<ir::Kernel>&
                 of_kind.push_back(&k);
                 if (batchable(model, k)) batched.push_back(&k);
             }
-        out += table(kind, of_kind);
+        out += (kind == ir::all_kinds.front() ? "" : "\n") + table(kind, of_kind);
         if (simd && batchable_kind(kind)) out += batch_table(kind, batched);
     }
     return out;

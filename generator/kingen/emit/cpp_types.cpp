@@ -42,7 +42,7 @@ std::string cpp_function_type(ir::KernelKind kind) {
     return fmt::format("{}({}) noexcept", s.outputs.size() == 1 ? cpp_matrix_type(s.outputs[0]) : "void", list);
 }
 
-std::string cpp_function_type_name(ir::KernelKind kind) {
+std::string cpp_function_type_name(ir::KernelKind kind, bool batch) {
     std::string out;
     bool upper = true;
     for (char c : ir::signature(kind).name) {
@@ -53,7 +53,7 @@ std::string cpp_function_type_name(ir::KernelKind kind) {
         out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
         upper = false;
     }
-    return out + "Function";
+    return out + (batch ? "BatchFunction" : "Function");
 }
 
 std::string signature(const std::string& head, const std::vector<std::string>& arguments, const std::string& tail) {

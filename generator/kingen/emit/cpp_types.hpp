@@ -17,8 +17,9 @@ std::string cpp_matrix_type(const ir::OutputSignature& output, const std::string
 std::vector<std::string> cpp_arguments(ir::KernelKind kind, const std::string& scalar, bool named);
 // The function type of every kernel of `kind`: Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept
 std::string cpp_function_type(ir::KernelKind kind);
-// PoseFunction, JacobianDotQdotFunction: the alias of that type in generated code.
-std::string cpp_function_type_name(ir::KernelKind kind);
+// PoseFunction, JacobianDotQdotFunction: the alias of that type in generated code; with `batch`, PoseBatchFunction
+// for the kind's _batch functions.
+std::string cpp_function_type_name(ir::KernelKind kind, bool batch = false);
 
 // `head` and the arguments, one per line, aligned after the opening parenthesis; `tail` closes the list.
 std::string signature(const std::string& head, const std::vector<std::string>& arguments, const std::string& tail);

@@ -1,4 +1,4 @@
-// A constant as a double literal that reads as one in C and C++: 12.0, not 12 (which would be an int).
+// A constant of the spec (a parameter's value, a limit) as a double literal: 12.0, not 12 (which would be an int).
 #pragma once
 
 #include <ginac/ginac.h>

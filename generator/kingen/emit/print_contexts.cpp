@@ -32,6 +32,12 @@ print_c::print_c(std::ostream& os, const Names& n) : print_cpp(os, n) {}
 
 std::string shortest(double value) { return fmt::format("{}", value); }
 
+std::string double_literal(double value) {
+    std::string s = shortest(value);
+    if (s.find_first_of(".eni") == std::string::npos) s += ".0";  // neither 1.5, 1e-05, nan nor inf
+    return s;
+}
+
 namespace {
 
 // GiNaC's precedences: a sum inside a product or power needs parentheses, a product inside a power too.
@@ -226,11 +232,7 @@ struct CppNotation {
 // C99: C++'s hooks but for the literals, which must read as doubles ("2.0", not "2").
 struct CNotation : CppNotation {
     using context = print_c;
-    static std::string literal(double value) {
-        std::string s = shortest(value);
-        if (s.find_first_of(".eni") == std::string::npos) s += ".0";  // neither 1.5, 1e-05, nan nor inf
-        return s;
-    }
+    static std::string literal(double value) { return double_literal(value); }
 };
 
 // ---- The printing all formats share ----
@@ -358,12 +360,13 @@ const char* relation(const GiNaC::relational& r) {
     return " == ";
 }
 
-void print_cpp_relational(const GiNaC::relational& r, const print_cpp& c, unsigned) {
-    c.s << '(';
+// Parenthesised inside an expression; alone (a select's condition, a flag) it needs none.
+void print_cpp_relational(const GiNaC::relational& r, const print_cpp& c, unsigned level) {
+    if (level > 0) c.s << '(';
     r.lhs().print(c, sum_level);
     c.s << relation(r);
     r.rhs().print(c, sum_level);
-    c.s << ')';
+    if (level > 0) c.s << ')';
 }
 
 // GiNaC dispatches printing per (class, context) through a table filled once, here. A context without an entry

@@ -48,5 +48,7 @@ std::string to_c(const GiNaC::ex& e, const print_cpp::Names& names);
 
 // The shortest decimal that reads back as the same double ("0.425", "2", "1e-05").
 std::string shortest(double value);
+// The same as a double literal in C and C++: "2.0", not "2" (an int).
+std::string double_literal(double value);
 
 }  // namespace kingen::emit

@@ -15,7 +15,8 @@ SymbolNames temporary_names(const ir::Kernel& kernel) {
     const Abbreviations lecture = abbreviate(trig);
     SymbolNames names;
     std::set<std::string> taken;
-    // An angle that does not abbreviate to an identifier (q1 - q2) keeps a numbered name: c1 and s1 share it.
+    // An angle that does not abbreviate to an identifier (q1 - q2) gets a numbered name, c_angle1 and s_angle1,
+    // that cannot be read as the cosine of a joint q1.
     std::map<GiNaC::ex, int, GiNaC::ex_is_less> numbered_angles;
     int temporaries = 0;
     for (const ir::Step& s : kernel.steps) {
@@ -24,7 +25,7 @@ SymbolNames temporary_names(const ir::Kernel& kernel) {
             name = GiNaC::ex_to<GiNaC::symbol>(lecture.symbols.at(s.rhs)).get_name();
             if (!model::is_valid_name(name) || taken.count(name)) {
                 const auto angle = numbered_angles.emplace(s.rhs.op(0), static_cast<int>(numbered_angles.size()) + 1).first;
-                name = (symbolic::is_cos(s.rhs) ? "c" : "s") + std::to_string(angle->second);
+                name = (symbolic::is_cos(s.rhs) ? "c_angle" : "s_angle") + std::to_string(angle->second);
             }
         } else {
             name = "t" + std::to_string(++temporaries);

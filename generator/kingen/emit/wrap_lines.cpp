@@ -51,11 +51,13 @@ std::string wrap_line(std::string line, std::size_t width) {
     const std::string continuation(indent + 4, ' ');
     std::string out;
     while (line.size() > width) {
-        // Among the break points that fit, the outermost, and of those the last.
+        // Among the break points that fit, the outermost, and of those the last; else the first past the width.
         const Break* best = nullptr;
         std::vector<Break> candidates = breaks(line);
         for (const Break& b : candidates)
             if (b.at > continuation.size() && b.at <= width && (!best || b.depth <= best->depth)) best = &b;
+        for (const Break& b : candidates)
+            if (!best && b.at > width) best = &b;
         if (!best) break;
         out += line.substr(0, best->at) + "\n";
         line = continuation + line.substr(best->at + 1);

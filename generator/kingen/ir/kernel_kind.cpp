@@ -53,6 +53,12 @@ std::string kernel_name(KernelKind kind, const std::string& target, const std::s
     return s.has_target ? std::string(s.name) + "_" + target : std::string(s.name);
 }
 
+std::string table_name(KernelKind kind, bool batch) {
+    return std::string(signature(kind).name) + (batch ? "_batch_kernels" : "_kernels");
+}
+
+std::string batch_name(const std::string& kernel) { return kernel + "_batch"; }
+
 int size_of(const Extent& e, int dof_count, int constraint_count) {
     switch (e.of) {
     case Extent::Of::dof: return dof_count;

@@ -66,6 +66,12 @@ std::size_t max_output_count();
 // `variant` is the parametrisation of an orientation kernel, empty otherwise.
 std::string kernel_name(KernelKind kind, const std::string& target, const std::string& variant = {});
 
+// The table of every kernel of `kind` in generated code, pose_kernels; with `batch` that of their _batch twins,
+// pose_batch_kernels.
+std::string table_name(KernelKind kind, bool batch = false);
+// A kernel's twin over many configurations (--simd): pose_tool0_batch.
+std::string batch_name(const std::string& kernel);
+
 // The size of a dimension for a chain with `dof` joints and `constraints` closure rows.
 int size_of(const Extent& e, int dof, int constraints);
 
