@@ -9,7 +9,6 @@ set(spec_kinematics "")
 foreach(spec IN LISTS specs)
   get_filename_component(NAME ${spec} NAME_WE)  # the header and namespace kingen_add_kinematics names after the file
   set(SPEC ${spec})
-  kingen_test_spec_facts(${NAME})
   kingen_add_kinematics(kernels_${NAME} SPEC ${spec} OUTPUT_DIR ${generated_dir})
   configure_file(kernel_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/kernel_test_${NAME}.cpp @ONLY)
   list(APPEND spec_tests ${CMAKE_CURRENT_BINARY_DIR}/kernel_test_${NAME}.cpp)

@@ -80,10 +80,9 @@ void check_descriptor(const std::string& spec) {
     });
     // With the above: every kernel is in the table of its kind.
     CHECK(tabulated == kernels.size());
-    // The tables visited are those of every kind, in the generator's order (the loop kinds with loops only).
+    // The tables visited are those of every kind, in the generator's order.
     std::vector<std::string> all;
-    for (const ir::KernelKind kind : ir::all_kinds)
-        if (ir::signature(kind).has_target || !m.loops.empty()) all.emplace_back(ir::signature(kind).name);
+    for (const ir::KernelKind kind : ir::all_kinds) all.emplace_back(ir::signature(kind).name);
     CHECK(kinds == all);
 }
 

@@ -1,6 +1,6 @@
 # loop_tests: the runtime's closure constraints and assembly on the specs with loops, loaded through the
-# front end, and the generated constraint kernels of those specs (loop_specs, tests/CMakeLists.txt) held against
-# the runtime.
+# front end, and the generated constraint kernels of those specs held against the runtime.
+set(loop_specs delta five_bar four_bar parallelogram)  # the headers test_loop_kernels.cpp includes
 set(loop_kinematics "")
 foreach(name IN LISTS loop_specs)
   kingen_add_kinematics(loops_${name} SPEC ${PROJECT_SOURCE_DIR}/specs/${name}.yaml

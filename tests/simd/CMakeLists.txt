@@ -10,7 +10,6 @@ file(GLOB specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.yaml)
 foreach(spec IN LISTS specs)
   get_filename_component(NAME ${spec} NAME_WE)  # the scalar chain's, as tests/kernels names it
   set(SPEC ${spec})
-  kingen_test_spec_facts(${NAME})
   kingen_add_kinematics(simd_${NAME} SPEC ${spec} NAME ${NAME}_simd SIMD OUTPUT_DIR ${generated_dir})
   configure_file(simd_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/simd_test_${NAME}.cpp @ONLY)
   set(${NAME}_test ${CMAKE_CURRENT_BINARY_DIR}/simd_test_${NAME}.cpp)

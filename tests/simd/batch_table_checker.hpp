@@ -47,8 +47,7 @@ void check_batch_tables(const std::string& spec) {
     // The tables visited are those of every kind that can have _batch functions, in the generator's order.
     std::vector<std::string> all;
     for (const ir::KernelKind kind : ir::all_kinds)
-        if (emit::batchable_kind(kind) && (ir::signature(kind).has_target || !m.loops.empty()))
-            all.emplace_back(ir::signature(kind).name);
+        if (emit::batchable_kind(kind)) all.emplace_back(ir::signature(kind).name);
     CHECK(kinds == all);
 }
 

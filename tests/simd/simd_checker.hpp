@@ -176,36 +176,44 @@ void check_kernels(const std::string& spec) {
 
 // Every _batch function is as close to the exact value as its scalar kernel, for counts that fill no lane, part
 // of one batch, one batch, one and a part, and many: Batch the --simd header's batch tables, Exact and Scalar as
-// for check_kernels.
+// for check_kernels. A _batch function takes configurations, so a chain without joints has none: there every
+// _batch table must be empty.
 template <int dof, class Batch, class Exact, class Scalar>
 void check_batches(const std::string& spec) {
-    const model::Model m = model::load(spec);
-    kernel_tests::ConfigurationSampler sample(m);
-    for (const std::size_t count : {0, 1, 3, 4, 5, 8, 1001}) {
-        std::vector<Eigen::VectorXd> at(count);
-        std::vector<Eigen::Matrix<double, dof, 1>> q(count);
-        for (std::size_t i = 0; i < count; ++i) q[i] = at[i] = sample();
-        const Eigen::Matrix<double, dof, 1> no_rates = Eigen::Matrix<double, dof, 1>::Zero();
-        Worst worst;
-        int batches = 0;
-        kernel_tests::for_each_batch_table<Batch, Exact, Scalar>([&](const auto& batch, const auto& exact,
-                                                                     const auto& scalar) {
-            for (const auto& entry : batch.entries) {
-                INFO(entry.name << "_batch");
-                const std::size_t i = index_of(scalar, entry.name);
-                REQUIRE(i < scalar.entries.size());
-                const auto kernel = scalar_kernel(exact.entries[i].function, scalar.entries[i].function);
-                const std::vector<Eigen::VectorXd> out = call_batch(entry.function, q);
-                REQUIRE(out.size() == count);
-                for (std::size_t c = 0; c < count; ++c)
-                    worst.update(excess<dof>(out[c], kernel, q[c], no_rates), std::string(entry.name), at[c]);
-                ++batches;
-            }
+    if constexpr (dof == 0) {
+        kernel_tests::for_each_batch_table<Batch>([](const auto& batch) {
+            INFO("table " << batch.name << "_batch_kernels");
+            CHECK(batch.entries.empty());
         });
-        CHECK(batches > 0);
-        kernel_tests::report(m.name + ": " + std::to_string(batches) + " _batch functions at " + std::to_string(count) +
-                                 " configurations, error in units of the allowance",
-                             worst, 1.0);
+    } else {
+        const model::Model m = model::load(spec);
+        kernel_tests::ConfigurationSampler sample(m);
+        for (const std::size_t count : {0, 1, 3, 4, 5, 8, 1001}) {
+            std::vector<Eigen::VectorXd> at(count);
+            std::vector<Eigen::Matrix<double, dof, 1>> q(count);
+            for (std::size_t i = 0; i < count; ++i) q[i] = at[i] = sample();
+            const Eigen::Matrix<double, dof, 1> no_rates = Eigen::Matrix<double, dof, 1>::Zero();
+            Worst worst;
+            int batches = 0;
+            kernel_tests::for_each_batch_table<Batch, Exact, Scalar>([&](const auto& batch, const auto& exact,
+                                                                         const auto& scalar) {
+                for (const auto& entry : batch.entries) {
+                    INFO(entry.name << "_batch");
+                    const std::size_t i = index_of(scalar, entry.name);
+                    REQUIRE(i < scalar.entries.size());
+                    const auto kernel = scalar_kernel(exact.entries[i].function, scalar.entries[i].function);
+                    const std::vector<Eigen::VectorXd> out = call_batch(entry.function, q);
+                    REQUIRE(out.size() == count);
+                    for (std::size_t c = 0; c < count; ++c)
+                        worst.update(excess<dof>(out[c], kernel, q[c], no_rates), std::string(entry.name), at[c]);
+                    ++batches;
+                }
+            });
+            CHECK(batches > 0);
+            kernel_tests::report(m.name + ": " + std::to_string(batches) + " _batch functions at " +
+                                     std::to_string(count) + " configurations, error in units of the allowance",
+                                 worst, 1.0);
+        }
     }
 }
 
