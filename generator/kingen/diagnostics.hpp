@@ -78,9 +78,9 @@ namespace kingen {
     X(unknown_orientation, error, "unknown orientation '{}' (expected one of: {})")                                    \
     X(jacobian_without_joints, error, "a Jacobian needs joints; this chain has none")                                  \
     X(jacobian_of_world, error, "the Jacobian of 'world' is zero; name a moving frame")                                \
-    X(frame_and_point, error, "'{}' names both a frame and a point; rename one")                                       \
     X(jacobian_of_unknown, error, "Jacobian of unknown frame or point '{}'")                                           \
     /* loops: and independent: (model/build.cpp). */                                                                   \
+    X(loop_without_joints, error, "a loop needs joints to close; this chain has none")                                 \
     X(loop_unknown_end, error, "loop '{}' names unknown {} '{}'")                                                      \
     X(unknown_component, error, "unknown component '{}' (expected x, y, z, rx, ry or rz)")                             \
     X(orientation_component_needs_frames, error,                                                                       \

@@ -243,18 +243,6 @@ outputs:
                "the Jacobian of 'world' is zero; name a moving frame"),
         output(Diagnostic::jacobian_of_unknown, "{ jacobian: hand }", 17, "Jacobian of unknown frame or point 'hand'"),
         output(Diagnostic::not_a_mapping, "link", 5, "an output must be a mapping of keys to values"),
-        {Diagnostic::frame_and_point, "a frame and a point of one name", R"yaml(
-kingen: 1
-name: arm
-joints:
-  - { name: q, type: revolute }
-frames:
-  - { name: link, parent: world, transform: "Rz(q) Tx(1)" }
-points:
-  - { name: link, frame: link, at: [1, 0, 0] }
-outputs:
-  - { jacobian: link }    # <-
-)yaml", 10, 17, "'link' names both a frame and a point; rename one"},
         {Diagnostic::jacobian_without_joints, "a Jacobian of a chain without joints", R"yaml(
 kingen: 1
 name: arm
@@ -295,6 +283,15 @@ loops:
         loop(Diagnostic::missing_constrain, "{ name: c, frame: a, to: world }", 5,
              "loop 'c' needs 'constrain' (a list of x, y, z, rx, ry, rz)"),
         loop(Diagnostic::missing_key, "{ frame: a, to: world, constrain: [x] }", 5, "a loop needs 'name'"),
+        {Diagnostic::loop_without_joints, "a loop of a chain without joints", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: a, parent: world, transform: "Tx(1)" }
+loops:
+  - { name: c, frame: a, to: world, constrain: [x] }    # <-
+)yaml", 7, 13, "a loop needs joints to close; this chain has none"},
         loop(Diagnostic::not_a_list, "{ name: c, frame: a, to: world, constrain: x }", 48,
              "'constrain' of loop 'c' must be a list"),
         loop(Diagnostic::loop_unknown_end, "{ name: c, point: nib, to: world, constrain: [x] }", 23,
@@ -572,6 +569,15 @@ points:
   - { name: tip, frame: link, at: [0, 0, 1] }
   - { name: tip, frame: link, at: [0, 0, 2] }    # <-
 )yaml", 8, 13, "duplicate point name 'tip' (already declared at line 7)"},
+        {Diagnostic::duplicate_name, "a point named like a frame", R"yaml(
+kingen: 1
+name: arm
+joints: [{ name: q, type: revolute }]
+frames:
+  - { name: tip, parent: world, transform: "Rz(q)" }
+points:
+  - { name: tip, frame: tip, at: [1, 0, 0] }
+)yaml", 7, 13, "duplicate frame or point name 'tip' (already declared at line 5)"},
         }},
         {"the frame tree: unknown parents and cycles", {
         {Diagnostic::unknown_parent, "an unknown parent", R"yaml(

@@ -32,7 +32,7 @@ int generate(const GenerateOptions& o, std::ostream& out) {
     if (!o.name.empty()) m.name = o.name;
     const bool c = o.lang == "c";
     if (c && o.simd) throw Error("--simd writes C++: it cannot be combined with --lang c");
-    const std::string path = (std::filesystem::path(o.output_dir) / (m.name + (c ? ".h" : ".hpp"))).string();
+    const std::string path = (std::filesystem::path(o.output_dir) / (c ? emit::c_header_file(m) : emit::cpp_header_file(m))).string();
     if (o.list_outputs) {
         out << path << "\n";
         return 0;

@@ -10,6 +10,9 @@
 
 namespace kingen::emit {
 
+// The file it is written to: <model.name>.h.
+std::string c_header_file(const model::Model& model);
+
 // The whole header, byte-identical for identical input.
 std::string c_header(const model::Model& model, const std::vector<ir::Kernel>& kernels);
 

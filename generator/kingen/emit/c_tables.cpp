@@ -54,9 +54,8 @@ std::string descriptor(const model::Model& model, const ir::Kernel& k) {
 
 std::string table(const model::Model& model, ir::KernelKind kind, const std::vector<const ir::Kernel*>& of_kind) {
     const std::string kind_name(ir::signature(kind).name), type = model.name + "_" + kind_name;
-    std::string arguments;
-    for (const std::string& a : c_arguments(model, kind, false)) arguments += (arguments.empty() ? "" : ", ") + a;
-    std::string out = wrap_lines(fmt::format("\ntypedef void (*{}_function)({});\n", type, arguments));
+    std::string out =
+        wrap_lines(fmt::format("\ntypedef void (*{}_function)({});\n", type, fmt::join(c_arguments(model, kind, false), ", ")));
     out += fmt::format("typedef struct {0}_entry {{\n    const char* name;\n    const char* target;\n    {0}_function function;\n}} {0}_entry;\n",
                        type);
     const std::string count = c_macro_prefix(model) + "_" + upper(kind_name) + "_KERNEL_COUNT";

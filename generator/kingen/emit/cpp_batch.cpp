@@ -32,9 +32,7 @@ std::vector<std::string> batch_arguments(ir::KernelKind kind, bool named) {
 }  // namespace
 
 std::string cpp_batch_function_type(ir::KernelKind kind) {
-    std::string list;
-    for (const std::string& a : batch_arguments(kind, false)) list += (list.empty() ? "" : ", ") + a;
-    return "void(" + list + ") noexcept";
+    return fmt::format("void({}) noexcept", fmt::join(batch_arguments(kind, false), ", "));
 }
 
 std::string cpp_batch_function(const ir::Kernel& k) {

@@ -64,18 +64,16 @@ std::string usings(const std::string& body) {
     return out;
 }
 
+// The arguments as declared: unread inputs marked [[maybe_unused]], parameters and the flag with defaults.
 std::vector<std::string> arguments(const model::Model& model, const ir::Kernel& k) {
+    using Role = CppArgument::Role;
     const Reads r = reads(model, k);
-    std::vector<std::string> out = cpp_arguments(k.kind, "S", true);
-    const auto unused = [](bool used, std::string& argument) {
-        if (!used) argument = "[[maybe_unused]] " + argument;
-    };
-    unused(r.q, out[0]);
-    if (k.takes_velocity()) unused(r.qd, out[1]);
-    std::string& p = ir::signature(k.kind).reports_singular ? out[out.size() - 2] : out.back();
-    unused(r.p, p);
-    p += " = {}";
-    if (ir::signature(k.kind).reports_singular) out.back() += " = nullptr";
+    std::vector<std::string> out;
+    for (const CppArgument& a : cpp_arguments(k.kind, "S")) {
+        const bool unused = (a.role == Role::q && !r.q) || (a.role == Role::qd && !r.qd) || (a.role == Role::params && !r.p);
+        const char* fallback = a.role == Role::params ? " = {}" : (a.role == Role::singular ? " = nullptr" : "");
+        out.push_back((unused ? "[[maybe_unused]] " : "") + a.type + " " + a.name + fallback);
+    }
     return out;
 }
 

@@ -15,6 +15,9 @@ struct CppOptions {
     bool simd = false;
 };
 
+// The file it is written to: <model.name>.hpp.
+std::string cpp_header_file(const model::Model& model);
+
 // The whole header `<model.name>.hpp`, byte-identical for identical input.
 std::string cpp_header(const model::Model& model, const std::vector<ir::Kernel>& kernels, const CppOptions& options = {});
 

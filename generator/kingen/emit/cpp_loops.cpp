@@ -10,12 +10,6 @@
 namespace kingen::emit {
 namespace {
 
-std::string int_list(const std::vector<int>& v) {
-    std::string s;
-    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
-    return s;
-}
-
 std::vector<int> dependent_joints(const model::Model& model) {
     std::vector<int> out;
     for (int j = 0; j < model.dof(); ++j)
@@ -39,7 +33,7 @@ std::string cpp_loop_declarations(const model::Model& model) {
                        "inline constexpr int independent_count = {};\n"
                        "inline constexpr std::array<int, independent_count> independent_joints = {{{}}};\n"
                        "inline constexpr std::array<int, dof - independent_count> dependent_joints = {{{}}};\n",
-                       model.independent.size(), int_list(model.independent), int_list(dependent_joints(model)));
+                       model.independent.size(), fmt::join(model.independent, ", "), fmt::join(dependent_joints(model), ", "));
     return out;
 }
 

@@ -12,9 +12,9 @@ namespace kingen::emit {
 namespace {
 
 std::string kind_enum() {
-    std::string list;
-    for (ir::KernelKind kind : ir::all_kinds) list += (list.empty() ? "" : ", ") + std::string(ir::signature(kind).name);
-    return wrap_lines("enum class KernelKind { " + list + " };\n");
+    std::vector<std::string_view> names;
+    for (ir::KernelKind kind : ir::all_kinds) names.push_back(ir::signature(kind).name);
+    return wrap_lines(fmt::format("enum class KernelKind {{ {} }};\n", fmt::join(names, ", ")));
 }
 
 constexpr const char* descriptor_types = R"(

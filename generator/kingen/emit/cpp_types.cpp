@@ -21,24 +21,26 @@ std::string cpp_matrix_type(const ir::OutputSignature& o, const std::string& sca
     return fmt::format("Eigen::Matrix<{}, {}, {}>", scalar, cpp_extent(o.rows), cpp_extent(o.cols));
 }
 
-std::vector<std::string> cpp_arguments(ir::KernelKind kind, const std::string& scalar, bool named) {
+std::vector<CppArgument> cpp_arguments(ir::KernelKind kind, const std::string& scalar) {
+    using Role = CppArgument::Role;
     const ir::KindSignature& s = ir::signature(kind);
-    const auto name = [&](const std::string& n) { return named ? " " + n : std::string(); };
     const std::string joints = fmt::format("const Eigen::Matrix<{}, dof, 1>&", scalar);
-    std::vector<std::string> out;
-    for (ir::Input input : s.inputs) out.push_back(joints + name(input == ir::Input::q ? "q" : "qd"));
+    std::vector<CppArgument> out;
+    for (ir::Input input : s.inputs)
+        out.push_back(input == ir::Input::q ? CppArgument{Role::q, joints, "q"} : CppArgument{Role::qd, joints, "qd"});
     if (s.outputs.size() > 1)
-        for (const ir::OutputSignature& o : s.outputs) out.push_back(cpp_matrix_type(o, scalar) + "&" + name(std::string(o.name)));
-    out.push_back("const Params&" + name("p"));
-    if (s.reports_singular) out.push_back("bool*" + name("singular"));
+        for (const ir::OutputSignature& o : s.outputs)
+            out.push_back({Role::output, cpp_matrix_type(o, scalar) + "&", std::string(o.name)});
+    out.push_back({Role::params, "const Params&", "p"});
+    if (s.reports_singular) out.push_back({Role::singular, "bool*", "singular"});
     return out;
 }
 
 std::string cpp_function_type(ir::KernelKind kind) {
     const ir::KindSignature& s = ir::signature(kind);
-    const std::vector<std::string> arguments = cpp_arguments(kind, "S", false);
-    std::string list;
-    for (const std::string& a : arguments) list += (list.empty() ? "" : ", ") + a;
+    std::vector<std::string> types;
+    for (const CppArgument& a : cpp_arguments(kind, "S")) types.push_back(a.type);
+    const std::string list = fmt::format("{}", fmt::join(types, ", "));
     return fmt::format("{}({}) noexcept", s.outputs.size() == 1 ? cpp_matrix_type(s.outputs[0]) : "void", list);
 }
 

@@ -13,8 +13,14 @@ namespace kingen::emit {
 std::string cpp_extent(const ir::Extent& extent);
 // Eigen::Matrix<S, 6, dof>
 std::string cpp_matrix_type(const ir::OutputSignature& output, const std::string& scalar = "S");
-// The arguments of a kernel of `kind`, without names when `named` is false (function types).
-std::vector<std::string> cpp_arguments(ir::KernelKind kind, const std::string& scalar, bool named);
+// One argument of a kernel: what it is for, its type and its name.
+struct CppArgument {
+    enum class Role { q, qd, output, params, singular };
+    Role role;
+    std::string type, name;
+};
+// The arguments of every kernel of `kind`, in order.
+std::vector<CppArgument> cpp_arguments(ir::KernelKind kind, const std::string& scalar);
 // The function type of every kernel of `kind`: Eigen::Matrix<S, 4, 4>(const Eigen::Matrix<S, dof, 1>&, const Params&) noexcept
 std::string cpp_function_type(ir::KernelKind kind);
 // PoseFunction, JacobianDotQdotFunction: the alias of that type in generated code; with `batch`, PoseBatchFunction

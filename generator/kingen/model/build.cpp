@@ -185,6 +185,7 @@ private:
             checked_name(f.name, "frame name");
             if (f.name.value == "world") throw Error(f.name.where, Diagnostic::world_frame_name);
             declared.add(f.name);
+            targets_.add(f.name);
         }
         for (const PendingFrame& f : pending)
             if (f.parent.value != "world" && !declared.contains(f.parent.value))
@@ -213,6 +214,7 @@ private:
         for (const spec::Point& p : spec_.points) {
             checked_name(p.name, "point name");
             declared.add(p.name);
+            targets_.add(p.name);
             Point point{p.name.value, model_.frame_index(p.frame.value), {}};
             if (point.frame < 0) throw Error(p.frame.where, Diagnostic::point_in_unknown_frame, p.name.value, p.frame.value);
             for (int k = 0; k < 3; ++k) {
@@ -245,8 +247,6 @@ private:
             const spec::Text& name = *o.jacobian;
             if (model_.dof() == 0) throw Error(name.where, Diagnostic::jacobian_without_joints);
             if (name.value == "world") throw Error(name.where, Diagnostic::jacobian_of_world);
-            if (model_.frame_index(name.value) > 0 && model_.point_index(name.value) >= 0)
-                throw Error(name.where, Diagnostic::frame_and_point, name.value);
             const std::optional<Target> target = model_.find_target(name.value);
             if (!target) throw Error(name.where, Diagnostic::jacobian_of_unknown, name.value);
             model_.jacobians.push_back(*target);
@@ -270,6 +270,8 @@ private:
         for (const spec::Loop& l : spec_.loops) {
             checked_name(l.name, "loop name");
             declared.add(l.name);
+            // Without joints there is nothing to close it with, and Phi_q would have no columns.
+            if (model_.dof() == 0) throw Error(l.name.where, Diagnostic::loop_without_joints);
             Loop loop{l.name.value, endpoint(l.frame ? *l.frame : *l.point, l.point.has_value(), l.name.value),
                       endpoint(l.to ? *l.to : *l.to_point, l.to_point.has_value(), l.name.value), 0, {}};
             if (l.to) loop.expressed_in = loop.b.index;
@@ -326,6 +328,8 @@ private:
     const spec::Spec& spec_;
     Model model_;
     Declared symbols_{"parameter or joint"};
+    // Frames and points share the names of the kernels of their targets (jacobian_<name>).
+    Declared targets_{"frame or point"};
     GiNaC::symtab table_;
 };
 
