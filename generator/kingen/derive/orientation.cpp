@@ -82,49 +82,59 @@ std::string product_text(const Parametrisation& as) {
     return factor(as.axes[0], n[f]) + " " + factor(as.axes[1], n[1]) + " " + factor(as.axes[2], n[2 - f]);
 }
 
-Inverse inverse(const Parametrisation& as, const GiNaC::matrix& R) {
+namespace {
+
+Inverse quaternion_inverse(const GiNaC::matrix& R) {
     Inverse out;
-    if (as.kind == Kind::quaternion) {
-        out.regular = out.robust = quaternion(R);
-        out.distance = 1;
-        return out;
-    }
-    if (as.kind == Kind::axis_angle) {
-        const std::vector<ex> q = quaternion(R);
-        const ex n = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-        out.regular = out.robust = {q[1] / n, q[2] / n, q[3] / n, 2 * atan2(n, q[0])};
-        out.singular = {1, 0, 0, 0};
-        out.distance = n;
-        out.singular_set = "angle = 0: the axis is not determined (x axis chosen)";
-        return out;
-    }
-    const int i = as.axes[0], j = as.axes[1], m = 3 - i - j;
-    const int p = parity(i, j);
-    ex a, b, c;
+    out.regular = out.robust = quaternion(R);
+    out.distance = 1;
+    return out;
+}
+
+Inverse axis_angle_inverse(const GiNaC::matrix& R) {
+    Inverse out;
+    const std::vector<ex> q = quaternion(R);
+    const ex n = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    out.regular = out.robust = {q[1] / n, q[2] / n, q[3] / n, 2 * atan2(n, q[0])};
+    out.singular = {1, 0, 0, 0};
+    out.distance = n;
+    out.singular_set = "angle = 0: the axis is not determined (x axis chosen)";
+    return out;
+}
+
+// R_j(b) R_k(c) = R_{R_j(b) e_k}(c) R_j(b); on the singular set R_j(b) e_k = ±e_i, so R = R_i(a ± c) R_j(b)
+// and only a ± c is determined: the sign at the first and at the second value of b.
+std::string singular_set(const Parametrisation& as, int p) {
     const std::vector<std::string> n = components(as);
     const int f = first_angle(as);
     const std::string first = n[f], middle = n[1], last = n[2 - f];
-    // R_j(b) R_k(c) = R_{R_j(b) e_k}(c) R_j(b); on the singular set R_j(b) e_k = ±e_i, so R = R_i(a ± c) R_j(b)
-    // and only a ± c is determined: the sign at the first and at the second value of b.
     const auto determined = [&](const std::string& function, int sign0, const std::string& b0, int sign1,
                                 const std::string& b1) {
         const auto combination = [&](int sign) { return first + (sign > 0 ? " + " : " - ") + last; };
         return function + "(" + middle + ") = 0: only " + combination(sign0) + " (" + middle + " = " + b0 + ") or " +
                combination(sign1) + " (" + middle + " = " + b1 + ") is determined; " + last + " = 0 is chosen";
     };
+    if (as.proper()) return determined("sin", 1, "0", -1, "pi");  // R_j(0) e_i = e_i, R_j(pi) e_i = -e_i
+    return determined("cos", p, "pi/2", -p, "-pi/2");            // R_j(±pi/2) e_k = ±e_j × e_k = ±p e_i
+}
+
+Inverse euler_inverse(const Parametrisation& as, const GiNaC::matrix& R) {
+    Inverse out;
+    const int i = as.axes[0], j = as.axes[1], m = 3 - i - j;
+    const int p = parity(i, j);
+    ex a, b, c;
     if (as.proper()) {  // proper Euler angles: the middle angle's sine vanishes on the singular set
         out.distance = sqrt(R(i, j) * R(i, j) + R(i, m) * R(i, m));
         b = atan2(out.distance, R(i, i));
         a = atan2(R(j, i), -p * R(m, i));
         c = atan2(R(i, j), p * R(i, m));
-        out.singular_set = determined("sin", 1, "0", -1, "pi");  // R_j(0) e_i = e_i, R_j(pi) e_i = -e_i
     } else {  // Tait-Bryan angles: the middle angle's cosine vanishes
         out.distance = sqrt(R(i, i) * R(i, i) + R(i, j) * R(i, j));
         b = atan2(p * R(i, m), out.distance);
         a = atan2(-p * R(j, m), R(m, m));
         c = atan2(-p * R(i, j), R(i, i));
-        out.singular_set = determined("cos", p, "pi/2", -p, "-pi/2");  // R_j(±pi/2) e_k = ±e_j × e_k = ±p e_i
     }
+    out.singular_set = singular_set(as, p);
     // With the last angle 0, R = R_i(a) R_j(b), whose j-th column is R_i(a) e_j = cos(a) e_j + p sin(a) e_m.
     const ex a_singular = atan2(p * R(m, j), R(j, j));
     // Row j of X = R_i(a)^T R is a row of R_k(c) alone; with a = atan2(y, x) it is (x R[j] + p y R[m]) / r, and
@@ -142,6 +152,14 @@ Inverse inverse(const Parametrisation& as, const GiNaC::matrix& R) {
         out.singular = {a_singular, b, 0};
     }
     return out;
+}
+
+}  // namespace
+
+Inverse inverse(const Parametrisation& as, const GiNaC::matrix& R) {
+    if (as.kind == Kind::quaternion) return quaternion_inverse(R);
+    if (as.kind == Kind::axis_angle) return axis_angle_inverse(R);
+    return euler_inverse(as, R);
 }
 
 }  // namespace kingen::derive
