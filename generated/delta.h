@@ -1264,7 +1264,7 @@ static inline void delta_body_jacobian_platform(const double q[12], double J[72]
     const double t74 = t29*t45 + t30*t46 + t31*t47;
     const double t75 = t19*t45 + t20*t46 + t21*t47;
     const double t76 = t19*t29 + t20*t30 + t21*t31;
-    const double t77 = (t19*t19) + (t20*t20) + (t21*t21);
+    const double t77 = t19*t19 + t20*t20 + t21*t21;
     J[0] = t48;
     J[1] = t49;
     J[2] = t50;

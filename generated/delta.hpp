@@ -1051,7 +1051,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_platform(const Eigen::Matrix<S, dof, 1>& 
     const S t74 = t29*t45 + t30*t46 + t31*t47;
     const S t75 = t19*t45 + t20*t46 + t21*t47;
     const S t76 = t19*t29 + t20*t30 + t21*t31;
-    const S t77 = (t19*t19) + (t20*t20) + (t21*t21);
+    const S t77 = t19*t19 + t20*t20 + t21*t21;
     Eigen::Matrix<S, 6, dof> J;
     J << t48, S(0), S(0), t51, t54, S(0), S(0), S(0), S(0), t60, t66, t72,
          t49, S(0), S(0), t52, t56, S(0), S(0), S(0), S(0), t62, t68, t74,

@@ -122,7 +122,7 @@ static inline void euler_zyz_body_jacobian_body(const double q[3], double J[18],
     const double t13 = c_phi*t4 - s_phi*t3;
     const double t14 = c_theta*t7 + t3*t5 + t4*t6;
     const double t15 = c_theta*t10 + t8*t3 + t9*t4;
-    const double t16 = (c_theta*c_theta) + (t3*t3) + (t4*t4);
+    const double t16 = c_theta*c_theta + t3*t3 + t4*t4;
     J[0] = 0.0;
     J[1] = 0.0;
     J[2] = 0.0;
@@ -253,7 +253,7 @@ static inline void euler_zyz_orientation_body_zyz(const double q[3],
     const double t8 = -c_psi*s_phi - s_psi*t1;
     const double t9 = c_phi*c_psi - s_psi*t2;
     const double t10 = s_theta*s_psi;
-    const double t11 = sqrt((t10*t10) + (t7*t7));
+    const double t11 = sqrt(t10*t10 + t7*t7);
     const double t12 = atan2(t4,t3);
     const double t13 = atan2(-t8,t9);
     const double t14 = (t11 < 1e-12 ? t13 : t12);

@@ -113,7 +113,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_body(const Eigen::Matrix<S, dof, 1>& q,
     const S t13 = c_phi*t4 - s_phi*t3;
     const S t14 = c_theta*t7 + t3*t5 + t4*t6;
     const S t15 = c_theta*t10 + t8*t3 + t9*t4;
-    const S t16 = (c_theta*c_theta) + (t3*t3) + (t4*t4);
+    const S t16 = c_theta*c_theta + t3*t3 + t4*t4;
     Eigen::Matrix<S, 6, dof> J;
     J << S(0), S(0), S(0),
          S(0), S(0), S(0),
@@ -218,7 +218,7 @@ Eigen::Matrix<S, 3, 1> orientation_body_zyz(const Eigen::Matrix<S, dof, 1>& q,
     const S t8 = -c_psi*s_phi - s_psi*t1;
     const S t9 = c_phi*c_psi - s_psi*t2;
     const S t10 = s_theta*s_psi;
-    const S t11 = sqrt((t10*t10) + (t7*t7));
+    const S t11 = sqrt(t10*t10 + t7*t7);
     const S t12 = atan2(t4,t3);
     const S t13 = atan2(-t8,t9);
     const S t14 = (t11 < Eigen::NumTraits<S>::dummy_precision() ? t13 : t12);

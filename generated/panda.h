@@ -816,7 +816,7 @@ static inline void panda_body_jacobian_flange(const double q[7], double J[42], c
     const double t115 = t32*t38 + t33*t39 + t34*t40;
     const double t116 = -t77*t38 - t78*t39 - t79*t40;
     const double t117 = -t80*t38 - t81*t39 - t82*t40;
-    const double t118 = (t38*t38) + (t39*t39) + (t40*t40);
+    const double t118 = t38*t38 + t39*t39 + t40*t40;
     J[0] = t83;
     J[1] = t84;
     J[2] = t85;
@@ -1249,8 +1249,8 @@ static inline void panda_orientation_flange_axis_angle(const double q[7],
     const double t57 = (-t39 >= t41 ? 0.5*t50*t44 : (t29 >= t40 ? t55 : (t33 >= -t28 ? 0.5*t45*t51 : -0.5*t47*t56)));
     const double t58 = 0.5*t38;
     const double t59 = (-t39 >= t41 ? 0.5*t48*t50 : (t29 >= t40 ? -0.5*t56*t43 : (t33 >= -t28 ? -0.5*t45*t53 : t58)));
-    const double t60 = sqrt(((t49 < 0.0 ? -t54 : t54)*(t49 < 0.0 ? -t54 : t54))
-        + ((t49 < 0.0 ? -t57 : t57)*(t49 < 0.0 ? -t57 : t57)) + ((t49 < 0.0 ? -t59 : t59)*(t49 < 0.0 ? -t59 : t59)));
+    const double t60 = sqrt((t49 < 0.0 ? -t54 : t54)*(t49 < 0.0 ? -t54 : t54)
+        + (t49 < 0.0 ? -t57 : t57)*(t49 < 0.0 ? -t57 : t57) + (t49 < 0.0 ? -t59 : t59)*(t49 < 0.0 ? -t59 : t59));
     const double t61 = -0.5*t27*t47 + 0.5*t34*t47;
     const double t62 = (t33 >= -t28 ? t52 : t61);
     const double t63 = 0.5*t30*t43 + 0.5*t32*t43;
@@ -1264,7 +1264,7 @@ static inline void panda_orientation_flange_axis_angle(const double q[7],
     const double t71 = (t29 >= t40 ? t70 : t69);
     const double t72 = (-t39 >= t41 ? t42 : t71);
     const double t73 = (t72 < 0.0 ? -t66 : t66);
-    const double t74 = (t73*t73);
+    const double t74 = t73*t73;
     const double t75 = -0.5*t26*t47 + 0.5*t31*t47;
     const double t76 = 0.5*t30*t45 + 0.5*t32*t45;
     const double t77 = (t33 >= -t28 ? t76 : t75);
@@ -1272,7 +1272,7 @@ static inline void panda_orientation_flange_axis_angle(const double q[7],
     const double t79 = 0.5*t27*t50 + 0.5*t34*t50;
     const double t80 = (-t39 >= t41 ? t79 : t78);
     const double t81 = (t72 < 0.0 ? -t80 : t80);
-    const double t82 = (t81*t81);
+    const double t82 = t81*t81;
     const double t83 = -0.5*t27*t45 + 0.5*t34*t45;
     const double t84 = (t33 >= -t28 ? t83 : t58);
     const double t85 = -0.5*t26*t43 + 0.5*t31*t43;
@@ -1280,7 +1280,7 @@ static inline void panda_orientation_flange_axis_angle(const double q[7],
     const double t87 = 0.5*t30*t50 - 0.5*t32*t50;
     const double t88 = (-t39 >= t41 ? t87 : t86);
     const double t89 = (t72 < 0.0 ? -t88 : t88);
-    const double t90 = (t89*t89);
+    const double t90 = t89*t89;
     const double t91 = t82 + t90 + t74;
     const double t92 = 1.0/sqrt(t91);
     const double t93 = t81*t92;
@@ -1355,7 +1355,7 @@ static inline void panda_orientation_flange_zyx(const double q[7],
     const double t32 = -c_joint7*t20 - s_joint7*t23;
     const double t33 = -c_joint7*t21 - s_joint7*t24;
     const double t34 = -c_joint7*t22 - s_joint7*t25;
-    const double t35 = sqrt((t28*t28) + (t34*t34));
+    const double t35 = sqrt(t28*t28 + t34*t34);
     const double t36 = atan2(t30,t29);
     const double t37 = atan2(-t32,t33);
     const double t38 = (t35 < 1e-12 ? t37 : t36);

@@ -725,7 +725,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_flange(const Eigen::Matrix<S, dof, 1>& q,
     const S t115 = t32*t38 + t33*t39 + t34*t40;
     const S t116 = -t77*t38 - t78*t39 - t79*t40;
     const S t117 = -t80*t38 - t81*t39 - t82*t40;
-    const S t118 = (t38*t38) + (t39*t39) + (t40*t40);
+    const S t118 = t38*t38 + t39*t39 + t40*t40;
     Eigen::Matrix<S, 6, dof> J;
     J << t83, t86, t92, t98, t104, t110, S(0),
          t84, t88, t94, t100, t106, t112, S(0),
@@ -1087,9 +1087,8 @@ Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle(const Eigen::Matrix<S, dof,
     const S t58 = S(0.5)*t38;
     const S t59 = (-t39 >= t41 ? S(0.5)*t48*t50
         : (t29 >= t40 ? -S(0.5)*t56*t43 : (t33 >= -t28 ? -S(0.5)*t45*t53 : t58)));
-    const S t60 = sqrt(((t49 < S(0) ? -t54 : t54)*(t49 < S(0) ? -t54 : t54))
-        + ((t49 < S(0) ? -t57 : t57)*(t49 < S(0) ? -t57 : t57))
-        + ((t49 < S(0) ? -t59 : t59)*(t49 < S(0) ? -t59 : t59)));
+    const S t60 = sqrt((t49 < S(0) ? -t54 : t54)*(t49 < S(0) ? -t54 : t54)
+        + (t49 < S(0) ? -t57 : t57)*(t49 < S(0) ? -t57 : t57) + (t49 < S(0) ? -t59 : t59)*(t49 < S(0) ? -t59 : t59));
     const S t61 = -S(0.5)*t27*t47 + S(0.5)*t34*t47;
     const S t62 = (t33 >= -t28 ? t52 : t61);
     const S t63 = S(0.5)*t30*t43 + S(0.5)*t32*t43;
@@ -1103,7 +1102,7 @@ Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle(const Eigen::Matrix<S, dof,
     const S t71 = (t29 >= t40 ? t70 : t69);
     const S t72 = (-t39 >= t41 ? t42 : t71);
     const S t73 = (t72 < S(0) ? -t66 : t66);
-    const S t74 = (t73*t73);
+    const S t74 = t73*t73;
     const S t75 = -S(0.5)*t26*t47 + S(0.5)*t31*t47;
     const S t76 = S(0.5)*t30*t45 + S(0.5)*t32*t45;
     const S t77 = (t33 >= -t28 ? t76 : t75);
@@ -1111,7 +1110,7 @@ Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle(const Eigen::Matrix<S, dof,
     const S t79 = S(0.5)*t27*t50 + S(0.5)*t34*t50;
     const S t80 = (-t39 >= t41 ? t79 : t78);
     const S t81 = (t72 < S(0) ? -t80 : t80);
-    const S t82 = (t81*t81);
+    const S t82 = t81*t81;
     const S t83 = -S(0.5)*t27*t45 + S(0.5)*t34*t45;
     const S t84 = (t33 >= -t28 ? t83 : t58);
     const S t85 = -S(0.5)*t26*t43 + S(0.5)*t31*t43;
@@ -1119,7 +1118,7 @@ Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle(const Eigen::Matrix<S, dof,
     const S t87 = S(0.5)*t30*t50 - S(0.5)*t32*t50;
     const S t88 = (-t39 >= t41 ? t87 : t86);
     const S t89 = (t72 < S(0) ? -t88 : t88);
-    const S t90 = (t89*t89);
+    const S t90 = t89*t89;
     const S t91 = t82 + t90 + t74;
     const S t92 = S(1)/sqrt(t91);
     const S t93 = t81*t92;
@@ -1199,7 +1198,7 @@ Eigen::Matrix<S, 3, 1> orientation_flange_zyx(const Eigen::Matrix<S, dof, 1>& q,
     const S t32 = -c_joint7*t20 - s_joint7*t23;
     const S t33 = -c_joint7*t21 - s_joint7*t24;
     const S t34 = -c_joint7*t22 - s_joint7*t25;
-    const S t35 = sqrt((t28*t28) + (t34*t34));
+    const S t35 = sqrt(t28*t28 + t34*t34);
     const S t36 = atan2(t30,t29);
     const S t37 = atan2(-t32,t33);
     const S t38 = (t35 < Eigen::NumTraits<S>::dummy_precision() ? t37 : t36);

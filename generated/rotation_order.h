@@ -124,7 +124,7 @@ static inline void rotation_order_body_jacobian_x_then_y(const double q[2],
     const double t3 = -c_beta*s_alpha;
     const double t4 = c_alpha*c_beta;
     const double t5 = c_alpha*t1 + s_alpha*t2;
-    const double t6 = (c_alpha*c_alpha) + (s_alpha*s_alpha);
+    const double t6 = c_alpha*c_alpha + s_alpha*s_alpha;
     const double t7 = c_alpha*t3 + s_alpha*t4;
     J[0] = 0.0;
     J[1] = 0.0;
@@ -238,7 +238,7 @@ static inline void rotation_order_body_jacobian_y_then_x(const double q[2],
     const double t2 = c_beta*s_alpha;
     const double t3 = c_alpha*s_beta;
     const double t4 = c_beta*c_alpha;
-    const double t5 = (c_beta*c_beta) + (s_beta*s_beta);
+    const double t5 = c_beta*c_beta + s_beta*s_beta;
     const double t6 = c_beta*t1 - s_beta*t2;
     const double t7 = c_beta*t3 - s_beta*t4;
     J[0] = 0.0;

@@ -113,7 +113,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_x_then_y(const Eigen::Matrix<S, dof, 1>& 
     const S t3 = -c_beta*s_alpha;
     const S t4 = c_alpha*c_beta;
     const S t5 = c_alpha*t1 + s_alpha*t2;
-    const S t6 = (c_alpha*c_alpha) + (s_alpha*s_alpha);
+    const S t6 = c_alpha*c_alpha + s_alpha*s_alpha;
     const S t7 = c_alpha*t3 + s_alpha*t4;
     Eigen::Matrix<S, 6, dof> J;
     J << S(0), S(0),
@@ -210,7 +210,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_y_then_x(const Eigen::Matrix<S, dof, 1>& 
     const S t2 = c_beta*s_alpha;
     const S t3 = c_alpha*s_beta;
     const S t4 = c_beta*c_alpha;
-    const S t5 = (c_beta*c_beta) + (s_beta*s_beta);
+    const S t5 = c_beta*c_beta + s_beta*s_beta;
     const S t6 = c_beta*t1 - s_beta*t2;
     const S t7 = c_beta*t3 - s_beta*t4;
     Eigen::Matrix<S, 6, dof> J;

@@ -120,7 +120,7 @@ static inline void rpy_body_jacobian_body(const double q[3], double J[18], const
     const double t11 = c_phi*t2 - s_phi*t1;
     const double t12 = c_phi*t6 - s_phi*t5;
     const double t13 = c_phi*t9 - s_phi*t8;
-    const double t14 = (s_theta*s_theta) + (t1*t1) + (t2*t2);
+    const double t14 = s_theta*s_theta + t1*t1 + t2*t2;
     const double t15 = -s_theta*t7 + t1*t5 + t2*t6;
     const double t16 = -s_theta*t10 + t8*t1 + t9*t2;
     J[0] = 0.0;
@@ -244,7 +244,7 @@ static inline void rpy_orientation_body_rpy(const double q[3], double angles[3],
     const double t8 = c_psi*t3 + s_phi*s_psi;
     const double t9 = -c_phi*s_psi + c_psi*t4;
     const double t10 = c_theta*c_psi;
-    const double t11 = sqrt((t10*t10) + (t7*t7));
+    const double t11 = sqrt(t10*t10 + t7*t7);
     const double t12 = atan2(t8*t2 - t9*t1,t1*t6 - t2*t5);
     const double t13 = (t11 < 1e-12 ? 0.0 : t12);
     const double t14 = atan2(s_theta,t11);

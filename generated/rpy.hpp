@@ -111,7 +111,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_body(const Eigen::Matrix<S, dof, 1>& q,
     const S t11 = c_phi*t2 - s_phi*t1;
     const S t12 = c_phi*t6 - s_phi*t5;
     const S t13 = c_phi*t9 - s_phi*t8;
-    const S t14 = (s_theta*s_theta) + (t1*t1) + (t2*t2);
+    const S t14 = s_theta*s_theta + t1*t1 + t2*t2;
     const S t15 = -s_theta*t7 + t1*t5 + t2*t6;
     const S t16 = -s_theta*t10 + t8*t1 + t9*t2;
     Eigen::Matrix<S, 6, dof> J;
@@ -218,7 +218,7 @@ Eigen::Matrix<S, 3, 1> orientation_body_rpy(const Eigen::Matrix<S, dof, 1>& q,
     const S t8 = c_psi*t3 + s_phi*s_psi;
     const S t9 = -c_phi*s_psi + c_psi*t4;
     const S t10 = c_theta*c_psi;
-    const S t11 = sqrt((t10*t10) + (t7*t7));
+    const S t11 = sqrt(t10*t10 + t7*t7);
     const S t12 = atan2(t8*t2 - t9*t1,t1*t6 - t2*t5);
     const S t13 = (t11 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t12);
     const S t14 = atan2(s_theta,t11);

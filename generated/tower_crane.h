@@ -311,9 +311,9 @@ static inline void tower_crane_body_jacobian_load(const double q[5], double J[30
     const double t38 = t8*t16 + t9*t17 + t15*t7;
     const double t39 = s_phi2*t9 + t8*t6 + t5*t7;
     const double t40 = s_phi2*t17 + t15*t5 + t16*t6;
-    const double t41 = (s_phi2*s_phi2) + (t5*t5) + (t6*t6);
+    const double t41 = s_phi2*s_phi2 + t5*t5 + t6*t6;
     const double t42 = t8*t22 + t9*t23 + t21*t7;
-    const double t43 = (t8*t8) + (t9*t9) + (t7*t7);
+    const double t43 = t8*t8 + t9*t9 + t7*t7;
     J[0] = t24;
     J[1] = t25;
     J[2] = t26;

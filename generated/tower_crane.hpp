@@ -273,9 +273,9 @@ Eigen::Matrix<S, 6, dof> body_jacobian_load(const Eigen::Matrix<S, dof, 1>& q,
     const S t38 = t8*t16 + t9*t17 + t15*t7;
     const S t39 = s_phi2*t9 + t8*t6 + t5*t7;
     const S t40 = s_phi2*t17 + t15*t5 + t16*t6;
-    const S t41 = (s_phi2*s_phi2) + (t5*t5) + (t6*t6);
+    const S t41 = s_phi2*s_phi2 + t5*t5 + t6*t6;
     const S t42 = t8*t22 + t9*t23 + t21*t7;
-    const S t43 = (t8*t8) + (t9*t9) + (t7*t7);
+    const S t43 = t8*t8 + t9*t9 + t7*t7;
     Eigen::Matrix<S, 6, dof> J;
     J << t24, t27, t30, t36, t42,
          t25, t28, t32, t38, t43,

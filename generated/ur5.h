@@ -516,7 +516,7 @@ static inline void ur5_body_jacobian_tool0(const double q[6], double J[36], cons
     const double t76 = -c_q234*t23 - t13*t21 - t14*t22;
     const double t77 = t21*t50 + t22*t51 + t23*t52;
     const double t78 = t21*t53 + t22*t54 + t23*t55;
-    const double t79 = (t21*t21) + (t22*t22) + (t23*t23);
+    const double t79 = t21*t21 + t22*t22 + t23*t23;
     J[0] = t56;
     J[1] = t57;
     J[2] = t58;
@@ -890,7 +890,7 @@ static inline void ur5_orientation_tool0_xyz(const double q[6], double angles[3]
     const double t14 = c_q6*t3 - s_q6*t5;
     const double t15 = c_q6*t4 - s_q6*t6;
     const double t16 = c_q234*c_q6 - s_q6*t7;
-    const double t17 = sqrt((t11*t11) + (t14*t14));
+    const double t17 = sqrt(t11*t11 + t14*t14);
     const double t18 = atan2(-t9,t10);
     const double t19 = atan2(t16,t15);
     const double t20 = (t17 < 1e-12 ? t19 : t18);

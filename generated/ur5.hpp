@@ -449,7 +449,7 @@ Eigen::Matrix<S, 6, dof> body_jacobian_tool0(const Eigen::Matrix<S, dof, 1>& q,
     const S t76 = -c_q234*t23 - t13*t21 - t14*t22;
     const S t77 = t21*t50 + t22*t51 + t23*t52;
     const S t78 = t21*t53 + t22*t54 + t23*t55;
-    const S t79 = (t21*t21) + (t22*t22) + (t23*t23);
+    const S t79 = t21*t21 + t22*t22 + t23*t23;
     Eigen::Matrix<S, 6, dof> J;
     J << t56, t59, t65, t68, t71, S(0),
          t57, t61, t66, t69, t73, S(0),
@@ -773,7 +773,7 @@ Eigen::Matrix<S, 3, 1> orientation_tool0_xyz(const Eigen::Matrix<S, dof, 1>& q,
     const S t14 = c_q6*t3 - s_q6*t5;
     const S t15 = c_q6*t4 - s_q6*t6;
     const S t16 = c_q234*c_q6 - s_q6*t7;
-    const S t17 = sqrt((t11*t11) + (t14*t14));
+    const S t17 = sqrt(t11*t11 + t14*t14);
     const S t18 = atan2(-t9,t10);
     const S t19 = atan2(t16,t15);
     const S t20 = (t17 < Eigen::NumTraits<S>::dummy_precision() ? t19 : t18);

@@ -37,7 +37,8 @@ TEST_CASE("C++: constants as S(literal), symbols renamed, no pow(x, 2.0), no Pi"
     const print_cpp::Names names{{q0, "q[0]"}, {h, "S(p.h)"}};
     CHECK(to_cpp(ex(0.425) * cos(q0), names) == "S(0.425)*cos(q[0])");
     CHECK(to_cpp(h - t, names) == "S(p.h) - t3");
-    CHECK(to_cpp(pow(h, 2) + t, names) == "t3 + (S(p.h)*S(p.h))");
+    CHECK(to_cpp(pow(h, 2) + t, names) == "t3 + S(p.h)*S(p.h)");
+    CHECK(to_cpp(pow(h, 2) * t, names) == "t3*(S(p.h)*S(p.h))");  // in a product the square stays one factor
     CHECK(to_cpp(Pi / 2 * t, names) == "S(1.5707963267948966)*t3");
     CHECK(to_cpp(sqrt(ex(2)) / 2, names) == "S(0.7071067811865476)");
     CHECK(to_cpp(ex(-1), names) == "S(-1)");
@@ -60,7 +61,7 @@ TEST_CASE("C: numbers as double literals, no S(...), powers and conditionals as 
     CHECK(to_c(ex(1e-5) * t, names) == "1e-05*t3");
     CHECK(to_c(ex(-1), names) == "-1.0");
     CHECK(to_c(Pi / 2 * t, names) == "1.5707963267948966*t3");
-    CHECK(to_c(pow(h, 2) + t, names) == "t3 + (p->h*p->h)");
+    CHECK(to_c(pow(h, 2) + t, names) == "t3 + p->h*p->h");
     CHECK(to_c(pow(t, 5), names) == "pow(t3, 5.0)");
     CHECK(to_c(pow(t, numeric(3, 2)), names) == "pow(t3, 1.5)");
     CHECK(to_c(sqrt(t), names) == "sqrt(t3)");

@@ -153,15 +153,17 @@ void superscript(const GiNaC::ex& base, const GiNaC::ex& exponent, const GiNaC::
 }
 
 // C and C++ have no power operator: small integer powers multiplied out (exact, and cheaper than pow), others pow().
-void power_call(const GiNaC::ex& base, const GiNaC::ex& exponent, const GiNaC::print_context& c, unsigned) {
+// x^2 as x*x, parenthesised inside a product (a*(x*x) is not a*x*x in floating point), not in a sum.
+void power_call(const GiNaC::ex& base, const GiNaC::ex& exponent, const GiNaC::print_context& c, unsigned level) {
     if (GiNaC::is_a<GiNaC::numeric>(exponent) && exponent.info(GiNaC::info_flags::integer) &&
         GiNaC::ex_to<GiNaC::numeric>(exponent) <= 4) {
-        c.s << '(';
+        const bool parenthesise = level >= product_level;
+        if (parenthesise) c.s << '(';
         for (long i = 0; i < GiNaC::ex_to<GiNaC::numeric>(exponent).to_long(); ++i) {
             if (i) c.s << '*';
             base.print(c, product_level);
         }
-        c.s << ')';
+        if (parenthesise) c.s << ')';
     } else {
         c.s << "pow(";
         base.print(c, 0);
