@@ -56,6 +56,8 @@ namespace kingen {
     X(reserved_name, error, "{} '{}' is a reserved name in expressions")                                               \
     X(duplicate_name, error, "duplicate {} name '{}' (already declared at line {})")                                   \
     X(world_frame_name, error, "'world' is the implicit root frame; choose another name")                              \
+    X(reserved_namespace, error,                                                                                       \
+      "the chain name '{}' is a namespace the generated C++ header uses ({}); choose another name")                    \
     /* Joints, DH rows, frames and points (model/build.cpp). */                                                        \
     X(unknown_joint_type, error, "joint type must be 'revolute' or 'prismatic', not '{}'")                             \
     X(reversed_limits, error, "the lower limit of joint '{}' exceeds its upper limit")                                 \
@@ -90,6 +92,8 @@ namespace kingen {
     X(independent_unknown_joint, error, "'independent' names unknown joint '{}'")                                      \
     X(independent_twice, error, "joint '{}' is listed twice in 'independent'")                                         \
     X(independent_without_loops, error, "'independent' needs 'loops': without them every joint is independent")        \
+    /* The names of the generated header (emit/declared_names.cpp, by kingen generate). */                             \
+    X(name_collision, error, "{} '{}' would make {}, which is also the name of {}; rename the {}")                     \
     /* The independent joints at a regular configuration (cli/check.cpp). */                                           \
     X(no_square_partition, warning,                                                                                    \
       "{} independent joints leave {} dependent ones for {} constraints; no square partition")                         \

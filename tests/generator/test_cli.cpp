@@ -714,3 +714,36 @@ TEST_CASE("generate --lang c refuses --simd and unknown languages", "[cli][gener
     CHECK(unknown.exit_code == 1);
     CHECK_THAT(unknown.err, Catch::Contains("--lang"));
 }
+
+// ---- generate: no name declared twice ----
+
+TEST_CASE("every spec in specs/ generates as C++, C++ --simd and C", "[cli][generate][names]") {
+    const std::vector<std::vector<std::string>> variants = {{}, {"--simd"}, {"--lang", "c"}};
+    int count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(specs)) {
+        if (entry.path().extension() != ".yaml") continue;
+        ++count;
+        for (const std::vector<std::string>& variant : variants)
+            DYNAMIC_SECTION(entry.path().filename().string() << (variant.empty() ? "" : " " + variant.front())) {
+                const TempDir dir;
+                std::vector<std::string> arguments{"generate", entry.path().string(), "-o", dir.path().string()};
+                arguments.insert(arguments.end(), variant.begin(), variant.end());
+                ok(arguments);
+                CHECK(listing(dir.path()).size() == 1);
+            }
+    }
+    CHECK(count == 15);
+}
+
+TEST_CASE("generate rejects a frame whose kernel would be named like a table, and writes nothing", "[cli][generate][names][errors]") {
+    const TempDir dir;
+    write_file(dir / "arm.yaml", "kingen: 1\nname: arm\njoints:\n  - { name: q, type: revolute }\nframes:\n"
+                                 "  - { name: kernels, parent: world, transform: \"Rz(q) Tx(1)\" }\n");
+    const Run run = run_kingen({"generate", dir / "arm.yaml", "-o", dir / "out"});
+    CHECK(run.exit_code == 1);
+    CHECK(run.err == "kingen: " + (dir / "arm.yaml") + ":6:5: error: frame 'kernels' would make pose_kernels, which is also the name "
+                     "of a table of the generated header; rename the frame\n");
+    CHECK(!std::filesystem::exists(dir / "out"));
+    // Listing names the file without building the kernels: the collision is not looked for.
+    CHECK(ok({"generate", dir / "arm.yaml", "--list-outputs"}).out == "arm.hpp\n");
+}

@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -39,14 +40,19 @@ std::string replaced(std::string text, const std::string& placeholder, const std
     return text;
 }
 
-// A bad spec: loading it raises `id` (an error from spec::load or model::build, a warning from `kingen check`)
-// at exactly line:column, with a message containing `message`.
+// How a case reads its spec: model::load, or `kingen generate` (C++, C++ --simd or --lang c) for the errors
+// found only in the header it would write.
+enum class Through { load, generate, generate_simd, generate_c };
+
+// A bad spec: loading it raises `id` (an error from spec::load or model::build, a warning from `kingen check`,
+// or an error of `kingen generate`) at exactly line:column, with a message containing `message`.
 struct Case {
     Diagnostic id;
     std::string what;
     std::optional<std::string> yaml;  // the offending line is marked "# <-"; none: there is no such file
     int line, column;
     std::string message;
+    Through through = Through::load;
 };
 
 struct Group {
@@ -59,10 +65,24 @@ std::string position(const std::string& path, int line, int column) {
     return line == 0 ? path : path + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
-void expect_error(const Case& c, const std::string& path) {
+// `kingen generate` as the command line runs it, writing into `output`.
+void generate(const Case& c, const std::string& path, const std::string& output) {
+    std::vector<std::string> arguments{"generate", path, "-o", output};
+    if (c.through == Through::generate_simd) arguments.push_back("--simd");
+    if (c.through == Through::generate_c) arguments.insert(arguments.end(), {"--lang", "c"});
+    std::reverse(arguments.begin(), arguments.end());  // CLI11 takes them last first
+    CLI::App app;
+    int exit_code = 0;
+    cli::add_generate(app, exit_code);
+    app.parse(arguments);
+}
+
+void expect_error(const Case& c, const std::string& path, const std::string& output) {
     try {
-        model::load(path);
+        if (c.through == Through::load) model::load(path);
+        else generate(c, path, output);
     } catch (const Error& e) {
+        CHECK(!std::filesystem::exists(output));  // no partial output
         INFO("diagnostic: " << e.what());
         REQUIRE(e.diagnostic().has_value());
         CHECK(info(*e.diagnostic()).name == std::string(info(c.id).name));
@@ -98,7 +118,7 @@ void expect(const Case& c) {
     const std::string path = dir / file;
     if (c.yaml) write_file(path, without_leading_newline(*c.yaml));
     if (info(c.id).severity == Severity::warning) expect_warning(c, path);
-    else expect_error(c, path);
+    else expect_error(c, path, dir / "out");
 }
 
 // Columns inside a transform count from the first character after the opening quote (column 46 here).
@@ -860,6 +880,17 @@ points:
         }},
         {"names that are not valid C++ identifiers", name_cases()},
         {"reserved names", {
+        {Diagnostic::reserved_namespace, "the chain named std", R"yaml(
+kingen: 1
+name: std    # <-
+joints: []
+)yaml", 2, 7, "the chain name 'std' is a namespace the generated C++ header uses (std, Eigen, xsimd, detail); "
+              "choose another name"},
+        {Diagnostic::reserved_namespace, "the chain named detail", R"yaml(
+kingen: 1
+name: detail    # <-
+joints: []
+)yaml", 2, 7, "the chain name 'detail' is a namespace the generated C++ header uses"},
         {Diagnostic::world_frame_name, "'world' as a frame", R"yaml(
 kingen: 1
 name: arm
@@ -1015,6 +1046,75 @@ joints:
 frames:
   - { name: link, parent: world, transform: "Tz(s)" }
 )yaml", 6, 42, "the lower limit of joint 's' exceeds its upper limit"},
+        }},
+        {"names the generated header would declare twice", {
+        {Diagnostic::name_collision, "a frame named like a table (C++)", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: kernels, parent: world, transform: "Rz(q) Tx(1)" }    # <-
+)yaml", 6, 5, "frame 'kernels' would make pose_kernels, which is also the name of a table of the generated header; "
+               "rename the frame", Through::generate},
+        {Diagnostic::name_collision, "a frame named like a table (C)", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: kernels, parent: world, transform: "Rz(q) Tx(1)" }    # <-
+)yaml", 6, 5, "frame 'kernels' would make arm_pose_kernels, which is also the name of a table of the generated header",
+               Through::generate_c},
+        {Diagnostic::name_collision, "a frame named like another frame's kernel", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: and_jacobian_tool, parent: world, transform: "Rz(q) Ty(1)" }    # <-
+  - { name: tool, parent: world, transform: "Rz(q) Tx(1)" }
+)yaml", 6, 5, "frame 'and_jacobian_tool' would make pose_and_jacobian_tool, which is also the name of the "
+               "pose_and_jacobian kernel of frame 'tool'; rename the frame", Through::generate},
+        {Diagnostic::name_collision, "a frame named like another frame's _batch function (--simd)", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: x, parent: world, transform: "Rz(q) Ty(1)" }
+  - { name: x_batch, parent: world, transform: "Rz(q) Tx(1)" }    # <-
+)yaml", 7, 5, "frame 'x_batch' would make pose_x_batch, which is also the name of the _batch function of the pose "
+               "kernel of frame 'x'; rename the frame", Through::generate_simd},
+        {Diagnostic::name_collision, "a frame named like a _batch table (--simd)", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: batch_kernels, parent: world, transform: "Rz(q) Tx(1)" }    # <-
+)yaml", 6, 5, "frame 'batch_kernels' would make pose_batch_kernels, which is also the name of a table", Through::generate_simd},
+        {Diagnostic::name_collision, "a point named like a C typedef: entry", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Tx(1)" }
+points:
+  - { name: entry, frame: link, at: [0, 0, 1] }    # <-
+)yaml", 8, 13, "point 'entry' would make arm_position_entry, which is also the name of a type of the generated header; "
+                "rename the point", Through::generate_c},
+        {Diagnostic::name_collision, "a point named like a C typedef: function", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Tx(1)" }
+points:
+  - { name: function, frame: link, at: [0, 0, 1] }    # <-
+)yaml", 8, 13, "point 'function' would make arm_position_function, which is also the name of a type", Through::generate_c},
         }},
         {"outputs", output_cases()},
         {"loops and independent joints", loop_cases()},

@@ -5,6 +5,7 @@
 #include "kingen/derive/kernels.hpp"
 #include "kingen/emit/c_header.hpp"
 #include "kingen/emit/cpp_header.hpp"
+#include "kingen/emit/declared_names.hpp"
 #include "kingen/emit/write_files.hpp"
 #include "kingen/error.hpp"
 #include "kingen/model/build.hpp"
@@ -37,8 +38,12 @@ int generate(const GenerateOptions& o, std::ostream& out) {
         out << path << "\n";
         return 0;
     }
+    // Listing names files only: a name the header would declare twice is found here, after the kernels are
+    // built (whether a kernel has a _batch function depends on its optimised program), and before writing.
     std::vector<ir::Kernel> kernels;
     for (ir::Kernel& k : derive::all_kernels(m)) kernels.push_back(opt::optimise(std::move(k)));
+    const emit::HeaderLanguage language = c ? emit::HeaderLanguage::c : o.simd ? emit::HeaderLanguage::cpp_simd : emit::HeaderLanguage::cpp;
+    emit::check_declared_names(m, kernels, language);
     emit::write_files({{path, c ? emit::c_header(m, kernels) : emit::cpp_header(m, kernels, {o.simd})}});
     out << "wrote " << path << " (" << kernels.size() << (kernels.size() == 1 ? " function)\n" : " functions)\n");
     return 0;

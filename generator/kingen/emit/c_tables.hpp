@@ -2,6 +2,7 @@
 // target, output shapes) as in the C++ header, and per kind present a table of its functions.
 #pragma once
 
+#include "kingen/emit/table_names.hpp"
 #include "kingen/ir/kernel.hpp"
 #include "kingen/model/model.hpp"
 
@@ -11,8 +12,5 @@
 namespace kingen::emit {
 
 std::string c_tables(const model::Model& model, const std::vector<ir::Kernel>& kernels);
-
-// The chain's prefix for macros: UR5 for ur5.
-std::string c_macro_prefix(const model::Model& model);
 
 }  // namespace kingen::emit

@@ -61,6 +61,7 @@ public:
 
     Model build() {
         model_.name = checked_name(spec_.name, "the chain name");
+        chain_namespace();
         model_.description = spec_.description;
         model_.source = spec_.file;
         parameters();
@@ -79,6 +80,13 @@ private:
             throw Error(name.where, is_cpp_keyword(name.value) ? Diagnostic::keyword_identifier : Diagnostic::invalid_identifier,
                         what, name.value);
         return name.value;
+    }
+
+    // The chain's name is the generated C++ header's namespace: not one the header itself opens or uses.
+    void chain_namespace() const {
+        static const std::vector<std::string> used = {"std", "Eigen", "xsimd", "detail"};
+        if (std::find(used.begin(), used.end(), model_.name) != used.end())
+            throw Error(spec_.name.where, Diagnostic::reserved_namespace, model_.name, fmt::format("{}", fmt::join(used, ", ")));
     }
 
     // Parameters and joints share one namespace: both are names inside expressions.
@@ -215,7 +223,7 @@ private:
             checked_name(p.name, "point name");
             declared.add(p.name);
             targets_.add(p.name);
-            Point point{p.name.value, model_.frame_index(p.frame.value), {}};
+            Point point{p.name.value, model_.frame_index(p.frame.value), {}, p.name.where};
             if (point.frame < 0) throw Error(p.frame.where, Diagnostic::point_in_unknown_frame, p.name.value, p.frame.value);
             for (int k = 0; k < 3; ++k) {
                 point.at[k] = parser.parse(p.at[k]);

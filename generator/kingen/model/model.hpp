@@ -51,6 +51,7 @@ struct Point {
     std::string name;
     int frame = 0;
     Vec3 at;  // coordinates in `frame`
+    Location where;  // its name in the spec
 };
 
 // A frame origin or a point: what a Jacobian is taken of.

@@ -1,0 +1,29 @@
+// The fixed names of the generated headers' tables that depend on a kind or the chain.
+#include "kingen/emit/table_names.hpp"
+
+#include <cctype>
+
+namespace kingen::emit {
+namespace {
+
+std::string upper(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string kind_name(ir::KernelKind kind) { return std::string(ir::signature(kind).name); }
+
+}  // namespace
+
+std::string c_kind_constant(ir::KernelKind kind) { return "kind_" + kind_name(kind); }
+std::string c_function_type(ir::KernelKind kind) { return kind_name(kind) + "_function"; }
+std::string c_entry_type(ir::KernelKind kind) { return kind_name(kind) + "_entry"; }
+
+std::string c_macro_prefix(const model::Model& model) { return upper(model.name); }
+
+std::string c_kernel_count(const model::Model& model) { return c_macro_prefix(model) + "_KERNEL_COUNT"; }
+std::string c_kernel_count(const model::Model& model, ir::KernelKind kind) {
+    return c_macro_prefix(model) + "_" + upper(kind_name(kind)) + "_KERNEL_COUNT";
+}
+
+}  // namespace kingen::emit

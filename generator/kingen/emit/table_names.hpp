@@ -1,0 +1,33 @@
+// The fixed names of the tables at the end of a generated header, in C++ and C: stated here once for the
+// emitters that declare them and for declared_names, which checks that no kernel takes one of them.
+#pragma once
+
+#include "kingen/ir/kernel_kind.hpp"
+#include "kingen/model/model.hpp"
+
+#include <string>
+
+namespace kingen::emit {
+
+// C++, in the chain's namespace.
+inline constexpr const char* cpp_kind_enum = "KernelKind";
+inline constexpr const char* cpp_output_type = "KernelOutput";
+inline constexpr const char* cpp_info_type = "KernelInfo";
+inline constexpr const char* cpp_entry_type = "KernelEntry";
+// The descriptor of every kernel: `kernels` in C++, <chain>_kernels in C.
+inline constexpr const char* kernels_table = "kernels";
+
+// C, each after the chain's prefix (c_name): ur5_kernel_kind, ur5_kind_pose, ur5_pose_function, ...
+inline constexpr const char* c_kind_enum = "kernel_kind";
+inline constexpr const char* c_output_type = "kernel_output";
+inline constexpr const char* c_info_type = "kernel_info";
+std::string c_kind_constant(ir::KernelKind kind);       // kind_pose
+std::string c_function_type(ir::KernelKind kind);       // pose_function
+std::string c_entry_type(ir::KernelKind kind);          // pose_entry
+// The chain's prefix for macros: UR5 for ur5.
+std::string c_macro_prefix(const model::Model& model);
+// The macros of the kernel counts: UR5_KERNEL_COUNT, and per kind UR5_POSE_KERNEL_COUNT.
+std::string c_kernel_count(const model::Model& model);
+std::string c_kernel_count(const model::Model& model, ir::KernelKind kind);
+
+}  // namespace kingen::emit
