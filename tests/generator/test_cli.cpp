@@ -747,3 +747,11 @@ TEST_CASE("generate rejects a frame whose kernel would be named like a table, an
     // Listing names the file without building the kernels: the collision is not looked for.
     CHECK(ok({"generate", dir / "arm.yaml", "--list-outputs"}).out == "arm.hpp\n");
 }
+
+TEST_CASE("generate --name refuses a namespace the header uses", "[cli][generate][errors]") {
+    const TempDir dir;
+    const Run run = run_kingen({"generate", two_link_arm, "-o", dir.path().string(), "--name", "Eigen"});
+    CHECK(run.exit_code == 1);
+    CHECK_THAT(run.err, Catch::Contains("--name: 'Eigen' is a namespace the generated C++ header uses"));
+    CHECK(std::filesystem::is_empty(dir.path()));
+}

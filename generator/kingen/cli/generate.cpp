@@ -63,7 +63,8 @@ void add_generate(CLI::App& app, int& exit_code) {
                       "sin/cos of all angles by one vector call (SLEEF) and <kernel>_batch functions (xsimd)");
     command->add_option("--name", o->name, "name the header and namespace NAME instead of the spec's name:")
         ->check([](const std::string& s) {
-            return model::is_valid_name(s) ? std::string() : "'" + s + "' is not a valid C++ identifier";
+            if (!model::is_valid_name(s)) return "'" + s + "' is not a valid C++ identifier";
+            return model::is_reserved_namespace(s) ? "'" + s + "' is a namespace the generated C++ header uses" : std::string();
         });
     command->add_flag("--list-outputs", o->list_outputs,
                       "print the paths of the files generate would write, one per line, and write nothing");

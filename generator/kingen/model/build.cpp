@@ -84,9 +84,9 @@ private:
 
     // The chain's name is the generated C++ header's namespace: not one the header itself opens or uses.
     void chain_namespace() const {
-        static const std::vector<std::string> used = {"std", "Eigen", "xsimd", "detail"};
-        if (std::find(used.begin(), used.end(), model_.name) != used.end())
-            throw Error(spec_.name.where, Diagnostic::reserved_namespace, model_.name, fmt::format("{}", fmt::join(used, ", ")));
+        if (is_reserved_namespace(model_.name))
+            throw Error(spec_.name.where, Diagnostic::reserved_namespace, model_.name,
+                        fmt::format("{}", fmt::join(reserved_namespaces(), ", ")));
     }
 
     // Parameters and joints share one namespace: both are names inside expressions.

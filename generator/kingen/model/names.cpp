@@ -30,4 +30,14 @@ bool is_valid_name(const std::string& name) {
     return !is_cpp_keyword(name);
 }
 
+const std::vector<std::string>& reserved_namespaces() {
+    static const std::vector<std::string> used = {"std", "Eigen", "xsimd", "detail"};
+    return used;
+}
+
+bool is_reserved_namespace(const std::string& name) {
+    const std::vector<std::string>& used = reserved_namespaces();
+    return std::find(used.begin(), used.end(), name) != used.end();
+}
+
 }  // namespace kingen::model
