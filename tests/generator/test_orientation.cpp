@@ -127,6 +127,23 @@ TEST_CASE("quaternion (Shepperd, w >= 0) and axis-angle reproduce R", "[orientat
     }
 }
 
+TEST_CASE("quaternion and axis-angle of a rotation about one fixed axis: no division by an exact zero", "[orientation]") {
+    // Rz(phi): the x and y candidates' radicands 1 + R00 - R11 - R22 and 1 - R00 + R11 - R22 are exactly 0.
+    const symbol phi("phi");
+    const matrix R = orientation_product(named("zyz"), {phi, 0, 0});
+    const Parametrisation quaternion = named("quaternion"), axis_angle = named("axis_angle");
+    const kingen::derive::Inverse q = inverse(quaternion, R), aa = inverse(axis_angle, R);  // threw before
+    for (double a : {-3.0, -1.2, 0.4, 2.9}) {
+        const exmap at{{phi, a}};
+        CHECK(std::abs(value(q.regular[0].subs(at)) - std::cos(a / 2) * (std::cos(a / 2) < 0 ? -1 : 1)) < 1e-12);
+        CHECK(std::abs(value(q.regular[1].subs(at))) < 1e-12);
+        CHECK(std::abs(value(q.regular[2].subs(at))) < 1e-12);
+        CHECK(std::abs(std::abs(value(q.regular[3].subs(at))) - std::abs(std::sin(a / 2))) < 1e-12);
+        CHECK(std::abs(std::abs(value(aa.regular[2].subs(at))) - 1) < 1e-12);  // the axis is z
+        CHECK(std::abs(value(aa.regular[3].subs(at)) - std::abs(a)) < 1e-12);  // the angle, in [0, pi]
+    }
+}
+
 TEST_CASE("the robust last angle equals the textbook one, and stays exact 1e-9 from the singular set", "[orientation]") {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> angle(-3.1, 3.1);

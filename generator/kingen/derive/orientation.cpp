@@ -34,15 +34,29 @@ GiNaC::matrix elementary(int axis, const ex& angle) {
     return R;
 }
 
+// One of Shepperd's candidates: component `largest` is sqrt(radicand)/2, each other one its off-diagonal sum over
+// 4 times that. A radicand that is identically zero (a rotation about one fixed axis: 1 + R00 - R11 - R22 for Rz)
+// belongs to a component that is never the largest, whose square is at least 1/4: it is left zero rather than
+// divided by.
+std::vector<ex> candidate(const ex& radicand, int largest, const std::vector<ex>& sums) {
+    std::vector<ex> out(4, 0);
+    if (radicand.expand().is_zero()) return out;
+    const ex component = sqrt(radicand) / 2;
+    for (int n = 0, k = 0; n < 4; ++n) out[n] = n == largest ? component : sums[k++] / (4 * component);
+    return out;
+}
+
 // Shepperd's method: the largest of w, x, y, z is taken from the diagonal, the rest from off-diagonal sums,
 // so that no division is by a small number; w ≥ 0.
 std::vector<ex> quaternion(const GiNaC::matrix& R) {
     const ex t = R(0, 0) + R(1, 1) + R(2, 2);
+    const ex wx = R(2, 1) - R(1, 2), wy = R(0, 2) - R(2, 0), wz = R(1, 0) - R(0, 1);
+    const ex xy = R(0, 1) + R(1, 0), xz = R(0, 2) + R(2, 0), yz = R(1, 2) + R(2, 1);
     const std::vector<ex> candidates[4] = {
-        [&] { const ex w = sqrt(1 + t) / 2; return std::vector<ex>{w, (R(2, 1) - R(1, 2)) / (4 * w), (R(0, 2) - R(2, 0)) / (4 * w), (R(1, 0) - R(0, 1)) / (4 * w)}; }(),
-        [&] { const ex x = sqrt(1 + R(0, 0) - R(1, 1) - R(2, 2)) / 2; return std::vector<ex>{(R(2, 1) - R(1, 2)) / (4 * x), x, (R(0, 1) + R(1, 0)) / (4 * x), (R(0, 2) + R(2, 0)) / (4 * x)}; }(),
-        [&] { const ex y = sqrt(1 - R(0, 0) + R(1, 1) - R(2, 2)) / 2; return std::vector<ex>{(R(0, 2) - R(2, 0)) / (4 * y), (R(0, 1) + R(1, 0)) / (4 * y), y, (R(1, 2) + R(2, 1)) / (4 * y)}; }(),
-        [&] { const ex z = sqrt(1 - R(0, 0) - R(1, 1) + R(2, 2)) / 2; return std::vector<ex>{(R(1, 0) - R(0, 1)) / (4 * z), (R(0, 2) + R(2, 0)) / (4 * z), (R(1, 2) + R(2, 1)) / (4 * z), z}; }(),
+        candidate(1 + t, 0, {wx, wy, wz}),
+        candidate(1 + R(0, 0) - R(1, 1) - R(2, 2), 1, {wx, xy, xz}),
+        candidate(1 - R(0, 0) + R(1, 1) - R(2, 2), 2, {wy, xy, yz}),
+        candidate(1 - R(0, 0) - R(1, 1) + R(2, 2), 3, {wz, xz, yz}),
     };
     const ex largest_yz = select(R(1, 1) > R(2, 2), R(1, 1), R(2, 2));
     const ex largest = select(R(0, 0) > largest_yz, R(0, 0), largest_yz);
