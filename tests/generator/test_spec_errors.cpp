@@ -841,7 +841,7 @@ joints:
   - { name: q2, type: revolute }
 frames:
   - { name: link, parent: world, transform: "Rz(q2) Rz(q1*q2)" }    # <-
-)yaml", 7, 53, "joint 'q1' enters non-affinely in frame 'link' (as "},  // GiNaC may print q2*q1
+)yaml", 7, 53, "joint 'q1' enters non-affinely in frame 'link' (as q1*q2)"},
         {Diagnostic::nonaffine_joint, "1/q, which divides by zero only at q = 0", R"yaml(
 kingen: 1
 name: arm
@@ -849,7 +849,7 @@ joints:
   - { name: q, type: revolute }
 frames:
   - { name: link, parent: world, transform: "Rz(q) Rz(1/q)" }    # <-
-)yaml", 6, 52, "joint 'q' enters non-affinely in frame 'link' (as q^(-1))"},
+)yaml", 6, 52, "joint 'q' enters non-affinely in frame 'link' (as 1/q)"},
         {Diagnostic::joint_in_axis, "a joint in a rotation axis", R"yaml(
 kingen: 1
 name: arm

@@ -3,6 +3,8 @@
 // exactly or as the shortest decimal that reads back to the same double.
 #pragma once
 
+#include "kingen/symbolic/print_text.hpp"
+
 #include <ginac/ginac.h>
 
 #include <map>
@@ -10,12 +12,10 @@
 
 namespace kingen::emit {
 
-// Plain text in the lecture's notation: l1*cos(phi1) + l2*cos(phi1 + phi2).
-class print_text : public GiNaC::print_dflt {
-    GINAC_DECLARE_PRINT_CONTEXT(print_text, GiNaC::print_dflt)
-public:
-    explicit print_text(std::ostream& os);
-};
+// Plain text lives in symbolic/, so that the model's diagnostics quote expressions as the output prints them.
+using symbolic::print_text;
+using symbolic::shortest;
+using symbolic::to_text;
 
 // LaTeX: l_{1} \cos(\varphi_{1}) + ...
 class print_tex : public GiNaC::print_latex {
@@ -41,13 +41,10 @@ public:
     print_c(std::ostream& os, const Names& names);
 };
 
-std::string to_text(const GiNaC::ex& e);
 std::string to_tex(const GiNaC::ex& e);
 std::string to_cpp(const GiNaC::ex& e, const print_cpp::Names& names);
 std::string to_c(const GiNaC::ex& e, const print_cpp::Names& names);
 
-// The shortest decimal that reads back as the same double ("0.425", "2", "1e-05").
-std::string shortest(double value);
 // The same as a double literal in C and C++: "2.0", not "2" (an int).
 std::string double_literal(double value);
 

@@ -7,6 +7,7 @@
 #include "kingen/model/orientations.hpp"
 #include "kingen/model/transform.hpp"
 #include "kingen/spec/load.hpp"
+#include "kingen/symbolic/print_text.hpp"
 
 #include <algorithm>
 #include <map>
@@ -318,7 +319,7 @@ private:
                 const AffineForm form = affine_form(m.amount, model_.joints);
                 if (form.nonaffine_joint >= 0)
                     throw Error(m.where, Diagnostic::nonaffine_joint, model_.joints[form.nonaffine_joint].name, f.name,
-                                printed(m.amount));
+                                symbolic::to_text(m.amount));
                 for (const auto& [index, coefficient] : form.terms) {
                     const Joint& j = model_.joints[index];
                     const bool rotation = m.kind == Motion::Kind::rotation;

@@ -1,11 +1,11 @@
 #include "kingen/model/expression.hpp"
 
 #include "kingen/diagnostics.hpp"
+#include "kingen/symbolic/print_text.hpp"
 
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 
 namespace kingen::model {
 namespace {
@@ -92,12 +92,6 @@ std::vector<GiNaC::ex> affine_numbers(const GiNaC::ex& e) {
 
 }  // namespace
 
-std::string printed(const GiNaC::ex& e) {
-    std::ostringstream out;
-    out << e;
-    return out.str();
-}
-
 bool is_expression_builtin(const std::string& name) {
     // GiNaC's lexer reads these as literals whatever the symbol table says.
     return name == "pi" || name == "Pi" || name == "I" || name == "Euler" || name == "Catalan" ||
@@ -119,9 +113,9 @@ void ExpressionParser::check_value(const GiNaC::ex& e, const std::string& text, 
     }
     for (const GiNaC::ex& n : affine_numbers(value)) {
         if (!GiNaC::is_a<GiNaC::numeric>(n) || !n.info(GiNaC::info_flags::real))
-            throw Error(where, Diagnostic::not_real, text, printed(value));
+            throw Error(where, Diagnostic::not_real, text, symbolic::to_text(value));
         if (!std::isfinite(GiNaC::ex_to<GiNaC::numeric>(n).to_double()))
-            throw Error(where, Diagnostic::too_large, text, printed(value));
+            throw Error(where, Diagnostic::too_large, text, symbolic::to_text(value));
     }
 }
 

@@ -32,7 +32,4 @@ private:
 // Names an expression can use that are not the user's: reserved for spec names.
 bool is_expression_builtin(const std::string& name);
 
-// GiNaC's text of `e`, as diagnostics quote it.
-std::string printed(const GiNaC::ex& e);
-
 }  // namespace kingen::model

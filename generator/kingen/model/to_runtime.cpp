@@ -1,7 +1,7 @@
 #include "kingen/model/to_runtime.hpp"
 
 #include "kingen/model/affine.hpp"
-#include "kingen/model/expression.hpp"
+#include "kingen/symbolic/print_text.hpp"
 
 #include <cmath>
 
@@ -11,7 +11,7 @@ namespace {
 // The builder checked every expression at the parameters' defaults; other values (eval --param) can still fail.
 double number(const GiNaC::ex& e, const GiNaC::exmap& parameters) {
     const auto fail = [&] {
-        return Error("with the given parameter values, the spec expression " + printed(e) + " is not a finite real number");
+        return Error("with the given parameter values, the spec expression " + symbolic::to_text(e) + " is not a finite real number");
     };
     GiNaC::ex value;
     try {
