@@ -1,5 +1,6 @@
 // The kingen command line: each subcommand (check, print, generate, stats, eval) adds itself; errors become exit code 1.
 #include "kingen/cli/commands.hpp"
+#include "kingen/emit/write_files.hpp"
 #include "kingen/error.hpp"
 #include "kingen/version.hpp"
 
@@ -9,6 +10,7 @@
 
 int main(int argc, char** argv) {
     using namespace kingen;
+    emit::remove_temporaries_on_signals();  // an interrupted generate leaves no temporary behind
     CLI::App app{"kingen: symbolic kinematics of chains, and C++ generated from them"};
     app.set_version_flag("--version", std::string("kingen ") + version);
     app.require_subcommand(1);
