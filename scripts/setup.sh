@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake ninja-build pkg-config libginac-dev libyaml-cpp-dev libfmt-dev libeigen3-dev
-          libcli11-dev catch2 liborocos-kdl-dev liburdfdom-dev libsleef-dev libxsimd-dev)
+          libcli11-dev catch2 liborocos-kdl-dev liburdfdom-dev libsleef-dev libxsimd-dev
+          strace)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,6 +1,9 @@
 // Runs the built kingen binary (KINGEN_EXECUTABLE) for the CLI tests: exit code, stdout and stderr, and scratch directories.
 #pragma once
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,5 +78,49 @@ inline Run run_kingen(const std::vector<std::string>& arguments) {
     run.err = read_file(capture / "stderr");
     return run;
 }
+
+// A program (looked up in PATH) started without waiting for it; stdout and stderr go to files of its own.
+class Process {
+public:
+    explicit Process(const std::vector<std::string>& arguments) {
+        std::vector<char*> argv;
+        for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        const std::string out = capture_ / "stdout", err = capture_ / "stderr";
+        posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int failed = posix_spawnp(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        if (failed != 0) throw std::runtime_error("cannot start " + arguments[0]);
+    }
+    ~Process() {
+        if (status_ == -1) {
+            ::kill(pid_, SIGKILL);
+            ::waitpid(pid_, &status_, 0);
+        }
+    }
+    Process(const Process&) = delete;
+    Process& operator=(const Process&) = delete;
+
+    bool running() {
+        int status = 0;
+        if (status_ != -1 || ::waitpid(pid_, &status, WNOHANG) == 0) return status_ == -1;
+        status_ = status;
+        return false;
+    }
+    // The wait status (for WIFEXITED, WTERMSIG and the like).
+    int wait() {
+        if (status_ == -1) ::waitpid(pid_, &status_, 0);
+        return status_;
+    }
+    std::string err() const { return read_file(capture_ / "stderr"); }
+
+private:
+    TempDir capture_;
+    pid_t pid_ = -1;
+    int status_ = -1;
+};
 
 }  // namespace kingen::test

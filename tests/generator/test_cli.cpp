@@ -755,3 +755,141 @@ TEST_CASE("generate --name refuses a namespace the header uses", "[cli][generate
     CHECK_THAT(run.err, Catch::Contains("--name: 'Eigen' is a namespace the generated C++ header uses"));
     CHECK(std::filesystem::is_empty(dir.path()));
 }
+
+// ---- generate's writes: each run has a temporary of its own, and an interrupted run leaves none behind ----
+
+namespace {
+
+using kingen::test::Process;
+
+// The names in `dir` that are generate's temporaries: `.<file>.kingen-<pid>-<random>.tmp`.
+std::vector<std::string> temporaries(const std::filesystem::path& dir) {
+    std::vector<std::string> names;
+    for (const std::string& name : listing(dir))
+        if (name.front() == '.' && name.find(".kingen-") != std::string::npos) names.push_back(name);
+    return names;
+}
+
+// The one temporary a run has created in `dir`, once it has, or "" after 20 s.
+std::string await_temporary(const std::filesystem::path& dir, Process& run) {
+    for (int tick = 0; tick < 2000 && run.running(); ++tick) {
+        const std::vector<std::string> names = temporaries(dir);
+        if (!names.empty()) return names.front();
+        ::usleep(10000);
+    }
+    return "";
+}
+
+// kingen under strace, its first write (the generated file's) held for 3 s: the temporary exists, open, that long.
+std::vector<std::string> slowed_kingen(const std::vector<std::string>& arguments) {
+    std::vector<std::string> command = {"strace", "-f", "-qq", "-o", "/dev/null", "-e", "trace=write",
+                                        "-e", "inject=write:delay_enter=3000000:when=1", KINGEN_EXECUTABLE};
+    command.insert(command.end(), arguments.begin(), arguments.end());
+    return command;
+}
+
+// The pid in a temporary's name.
+pid_t writer_of(const std::string& temporary) {
+    const std::size_t at = temporary.find(".kingen-") + std::string(".kingen-").size();
+    return static_cast<pid_t>(std::stol(temporary.substr(at)));
+}
+
+// A pid no process has: a child's, once it has exited and been reaped.
+pid_t dead_pid() {
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    return child;
+}
+
+}  // namespace
+
+TEST_CASE("generate: two runs writing the same header at once leave one run's complete output", "[cli][generate][write]") {
+    const TempDir references, dir;
+    ok({"generate", two_link_arm, "-o", references.path().string(), "--simd"});
+    const std::string simd = read_file(references / "two_link_arm.hpp");
+    REQUIRE(!simd.empty());
+
+    Process first(slowed_kingen({"generate", two_link_arm, "-o", dir.path().string(), "--simd"}));
+    const std::string held = await_temporary(dir.path(), first);
+    INFO("stderr of the first run: " << first.err());
+    REQUIRE(!held.empty());
+    ok({"generate", two_link_arm, "-o", dir.path().string()});  // a different header to the same file, meanwhile
+    REQUIRE(first.running());  // so the second run really wrote while the first had its temporary open
+    CHECK(temporaries(dir.path()) == std::vector<std::string>{held});
+    const int status = first.wait();
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 0);
+    CHECK(read_file(dir / "two_link_arm.hpp") == simd);  // the first, renamed last, whole
+    CHECK(listing(dir.path()) == std::set<std::string>{"two_link_arm.hpp"});
+}
+
+TEST_CASE("generate never writes through a symbolic link planted at a temporary's name", "[cli][generate][write]") {
+    const TempDir dir, elsewhere, log;
+    write_file(elsewhere / "victim", "keep me\n");
+    // The fixed name earlier versions used, and the pattern's name without a pid or random part.
+    const std::vector<std::string> planted = {"tower_crane.hpp.kingen-tmp", ".tower_crane.hpp.kingen-tmp",
+                                              ".tower_crane.hpp.kingen-.tmp"};
+    for (const std::string& name : planted) std::filesystem::create_symlink(elsewhere / "victim", dir / name);
+
+    Process traced({"strace", "-f", "-qq", "-o", log / "openat", "-e", "trace=openat", KINGEN_EXECUTABLE, "generate",
+                    tower_crane, "-o", dir.path().string()});
+    const int status = traced.wait();
+    INFO("stderr: " << traced.err());
+    REQUIRE(WIFEXITED(status));
+    REQUIRE(WEXITSTATUS(status) == 0);
+    CHECK(read_file(elsewhere / "victim") == "keep me\n");
+    for (const std::string& name : planted) CHECK(std::filesystem::is_symlink(dir / name));
+    CHECK(listing(dir.path()).size() == planted.size() + 1);
+    CHECK_THAT(read_file(dir / "tower_crane.hpp"), Catch::Contains("namespace tower_crane"));
+
+    // The temporary it did use was created exclusively, refusing a link, so nothing planted there is ever followed.
+    std::istringstream calls(read_file(log / "openat"));
+    std::vector<std::string> opened;
+    for (std::string line; std::getline(calls, line);)
+        if (line.find("/.tower_crane.hpp.kingen-") != std::string::npos) opened.push_back(line);
+    REQUIRE(opened.size() == 1);
+    CHECK_THAT(opened.front(), Catch::Contains("O_CREAT") && Catch::Contains("O_EXCL") && Catch::Contains("O_NOFOLLOW"));
+}
+
+TEST_CASE("generate ended by SIGTERM or SIGINT while writing leaves no temporary and no file", "[cli][generate][write]") {
+    for (const int signal_number : {SIGTERM, SIGINT})
+        DYNAMIC_SECTION("signal " << signal_number) {
+            const TempDir dir;
+            Process run(slowed_kingen({"generate", tower_crane, "-o", dir.path().string()}));
+            const std::string held = await_temporary(dir.path(), run);
+            INFO("stderr: " << run.err());
+            REQUIRE(!held.empty());
+            REQUIRE(::kill(writer_of(held), signal_number) == 0);
+            const int status = run.wait();
+            // strace ends as its tracee did: by the signal, not by finishing the write.
+            REQUIRE(WIFSIGNALED(status));
+            CHECK(WTERMSIG(status) == signal_number);
+            CHECK(listing(dir.path()).empty());
+        }
+}
+
+TEST_CASE("generate removes the temporaries of its file that runs no longer alive left behind", "[cli][generate][write]") {
+    const TempDir dir;
+    const std::string dead = std::to_string(dead_pid()), alive = std::to_string(::getpid());
+    const std::string stale = ".tower_crane.hpp.kingen-" + dead + "-00c0ffee00c0ffee.tmp";
+    const std::string live = ".tower_crane.hpp.kingen-" + alive + "-00c0ffee00c0ffee.tmp";  // a writer still running
+    const std::string other = ".two_link_arm.hpp.kingen-" + dead + "-00c0ffee00c0ffee.tmp";  // another file's
+    for (const std::string& name : {stale, live, other}) write_file(dir / name, "half a hea");
+
+    ok({"generate", tower_crane, "-o", dir.path().string()});
+    CHECK(listing(dir.path()) == std::set<std::string>{"tower_crane.hpp", live, other});
+}
+
+TEST_CASE("generate removes the temporary a run killed by SIGKILL left behind", "[cli][generate][write]") {
+    const TempDir dir;
+    Process killed(slowed_kingen({"generate", tower_crane, "-o", dir.path().string()}));
+    const std::string held = await_temporary(dir.path(), killed);
+    REQUIRE(!held.empty());
+    REQUIRE(::kill(writer_of(held), SIGKILL) == 0);
+    killed.wait();
+    REQUIRE(temporaries(dir.path()) == std::vector<std::string>{held});  // SIGKILL cannot be handled
+
+    ok({"generate", tower_crane, "-o", dir.path().string()});
+    CHECK(listing(dir.path()) == std::set<std::string>{"tower_crane.hpp"});
+}
