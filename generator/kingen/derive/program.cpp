@@ -1,12 +1,13 @@
 #include "kingen/derive/program.hpp"
 
 #include "kingen/symbolic/constant.hpp"
+#include "kingen/symbolic/temporary.hpp"
 #include "kingen/derive/trig.hpp"
 
 namespace kingen::derive {
 
 GiNaC::symbol Program::fresh(const std::string& prefix) {
-    return GiNaC::symbol(prefix + std::to_string(count_++));
+    return symbolic::make_temporary(prefix + std::to_string(count_++));
 }
 
 GiNaC::ex Program::bind(const GiNaC::ex& value) {
@@ -26,7 +27,8 @@ std::pair<GiNaC::ex, GiNaC::ex> Program::cos_sin(const GiNaC::ex& angle) {
     auto known = trig_.find(split.base);
     if (known == trig_.end()) {
         const int index = count_++;
-        const GiNaC::symbol c("c" + std::to_string(index)), s("s" + std::to_string(index));
+        const GiNaC::symbol c = symbolic::make_temporary("c" + std::to_string(index));
+        const GiNaC::symbol s = symbolic::make_temporary("s" + std::to_string(index));
         steps_.push_back({c, GiNaC::cos(split.base)});
         steps_.push_back({s, GiNaC::sin(split.base)});
         known = trig_.emplace(split.base, std::make_pair(GiNaC::ex(c), GiNaC::ex(s))).first;

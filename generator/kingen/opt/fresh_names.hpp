@@ -2,6 +2,7 @@
 #pragma once
 
 #include "kingen/ir/kernel.hpp"
+#include "kingen/symbolic/temporary.hpp"
 
 #include <set>
 #include <string>
@@ -16,7 +17,7 @@ public:
     GiNaC::symbol next() {
         for (;;) {
             std::string name = "u" + std::to_string(count_++);
-            if (used_.insert(name).second) return GiNaC::symbol(name);
+            if (used_.insert(name).second) return symbolic::make_temporary(name);
         }
     }
 

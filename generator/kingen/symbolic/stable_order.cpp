@@ -1,4 +1,5 @@
 #include "kingen/symbolic/stable_order.hpp"
+#include "kingen/symbolic/temporary.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -30,6 +31,16 @@ int relation(const GiNaC::ex& r) {
 
 int compare_strings(const std::string& a, const std::string& b) { return a < b ? -1 : (b < a ? 1 : 0); }
 
+int compare_numbers(unsigned a, unsigned b) { return a < b ? -1 : (b < a ? 1 : 0); }
+
+// By name; a user's symbol and a temporary of one name (a parameter s0 and sin's s0): the user's first; two
+// distinct symbols that still tie: in creation order.
+int compare_symbols(const GiNaC::symbol& a, const GiNaC::symbol& b) {
+    if (const int c = compare_strings(a.get_name(), b.get_name())) return c;
+    if (const int c = compare_numbers(is_temporary(a), is_temporary(b))) return c;
+    return compare_numbers(serial(a), serial(b));
+}
+
 int compare_lists(const std::vector<GiNaC::ex>& a, const std::vector<GiNaC::ex>& b) {
     for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
         if (const int c = stable_compare(a[i], b[i])) return c;
@@ -54,7 +65,7 @@ std::vector<GiNaC::ex> sorted_operands(const GiNaC::ex& e) {
 int stable_compare(const GiNaC::ex& a, const GiNaC::ex& b) {
     if (const int r = rank(a) - rank(b)) return r < 0 ? -1 : 1;
     if (GiNaC::is_a<GiNaC::symbol>(a))
-        return compare_strings(GiNaC::ex_to<GiNaC::symbol>(a).get_name(), GiNaC::ex_to<GiNaC::symbol>(b).get_name());
+        return compare_symbols(GiNaC::ex_to<GiNaC::symbol>(a), GiNaC::ex_to<GiNaC::symbol>(b));
     if (GiNaC::is_a<GiNaC::numeric>(a)) {
         const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(a);
         const GiNaC::numeric& y = GiNaC::ex_to<GiNaC::numeric>(b);

@@ -8,7 +8,8 @@
 
 namespace kingen::symbolic {
 
-// <0, 0, >0 like strcmp. Symbols compare by name, numbers by value, sums and products by sorted operands.
+// <0, 0, >0 like strcmp. Symbols compare by name (ties: a user's before a temporary, then in creation order),
+// numbers by value, sums and products by sorted operands.
 int stable_compare(const GiNaC::ex& a, const GiNaC::ex& b);
 
 struct StableLess {
