@@ -100,3 +100,20 @@ TEST_CASE("every spec gives the same header in every process", "[determinism]") 
         CHECK(distinct_outputs(entry.path().string(), {}, large.count(entry.path().filename().string()) ? 5 : 20) == 1);
     }
 }
+
+// Closed forms too: GiNaC chooses the sign of a sum inside a product by hashes ((a - b)/2 or -(b - a)/2), and the
+// stable order compares such products in one canonical sign. The quaternion and axis-angle inverses, products of
+// such sums under sqrt and select, were where it showed.
+TEST_CASE("print gives the same text in every process", "[determinism]") {
+    const std::string ur5 = std::string(KINGEN_SPECS_DIR) + "/ur5.yaml";
+    for (const char* as : {"axis_angle", "quaternion", "zyz"})
+        DYNAMIC_SECTION(as) {
+            std::set<std::string> outputs;
+            for (int i = 0; i < 10; ++i) {
+                const kingen::test::Run run = run_kingen({"print", ur5, "--rotation", "tool0", "--as", as});
+                REQUIRE(run.exit_code == 0);
+                outputs.insert(run.out);
+            }
+            CHECK(outputs.size() == 1);
+        }
+}

@@ -53,7 +53,53 @@ std::vector<GiNaC::ex> operands(const GiNaC::ex& e) {
     return out;
 }
 
+GiNaC::numeric term_coefficient(const GiNaC::ex& term) {
+    if (GiNaC::is_a<GiNaC::numeric>(term)) return GiNaC::ex_to<GiNaC::numeric>(term);
+    if (GiNaC::is_a<GiNaC::mul>(term))
+        for (std::size_t i = 0; i < term.nops(); ++i)
+            if (GiNaC::is_a<GiNaC::numeric>(term.op(i))) return GiNaC::ex_to<GiNaC::numeric>(term.op(i));
+    return 1;
+}
+
+// A product's operands with every sum factor's sign chosen by leads_negative, the flips folded into its number:
+// the same whichever sign GiNaC gave the sums. A product without sum factors keeps its operands.
+std::vector<GiNaC::ex> signed_operands(const GiNaC::ex& product) {
+    std::vector<GiNaC::ex> out;
+    GiNaC::numeric sign = 1;
+    bool flipped = false;
+    for (std::size_t i = 0; i < product.nops(); ++i) {
+        const GiNaC::ex f = product.op(i);
+        if (GiNaC::is_a<GiNaC::add>(f) && leads_negative(f)) {
+            out.push_back((-f).expand());
+            sign = -sign;
+            flipped = true;
+        } else {
+            out.push_back(f);
+        }
+    }
+    if (!flipped) return out;
+    const auto number = std::find_if(out.begin(), out.end(), [](const GiNaC::ex& f) { return GiNaC::is_a<GiNaC::numeric>(f); });
+    if (number != out.end()) *number = *number * sign;
+    else if (sign.is_negative()) out.push_back(-1);
+    return out;
+}
+
 }  // namespace
+
+bool leads_negative(const GiNaC::ex& sum) {
+    GiNaC::ex first_unsigned;
+    bool first_negative = false;
+    for (const GiNaC::ex& term : sorted_operands(sum)) {
+        const GiNaC::numeric k = term_coefficient(term);
+        const bool negative = k.is_real() && k.is_negative();
+        const GiNaC::ex unsigned_term = negative ? (-term).expand() : term;
+        if (first_unsigned.is_zero() || stable_compare(unsigned_term, first_unsigned) < 0) {
+            first_unsigned = unsigned_term;
+            first_negative = negative;
+        }
+    }
+    return first_negative;
+}
 
 std::vector<GiNaC::ex> sorted_operands(const GiNaC::ex& e) {
     if (!GiNaC::is_a<GiNaC::add>(e) && !GiNaC::is_a<GiNaC::mul>(e)) return {e};
@@ -77,7 +123,13 @@ int stable_compare(const GiNaC::ex& a, const GiNaC::ex& b) {
         if (const int c = compare_strings(fa, fb)) return c;
         return compare_lists(operands(a), operands(b));
     }
-    if (GiNaC::is_a<GiNaC::add>(a) || GiNaC::is_a<GiNaC::mul>(a)) return compare_lists(sorted_operands(a), sorted_operands(b));
+    if (GiNaC::is_a<GiNaC::add>(a)) return compare_lists(sorted_operands(a), sorted_operands(b));
+    if (GiNaC::is_a<GiNaC::mul>(a)) {
+        std::vector<GiNaC::ex> x = signed_operands(a), y = signed_operands(b);
+        std::sort(x.begin(), x.end(), StableLess{});
+        std::sort(y.begin(), y.end(), StableLess{});
+        return compare_lists(x, y);
+    }
     if (GiNaC::is_a<GiNaC::power>(a)) return compare_lists(operands(a), operands(b));
     // GiNaC prints a relational's sides in hash order: compare them by structure instead.
     if (GiNaC::is_a<GiNaC::relational>(a)) {

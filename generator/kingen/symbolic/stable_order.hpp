@@ -19,4 +19,9 @@ struct StableLess {
 // The operands of a sum or product (or the expression itself otherwise) in stable order.
 std::vector<GiNaC::ex> sorted_operands(const GiNaC::ex& e);
 
+// Whether a sum's sign is to be flipped for a canonical form: decided by the term that comes first once signs
+// are ignored, so that a sum and its negation decide alike. GiNaC chooses the sign of a sum inside a product by
+// hashes: (a − b)/2 may come out as −(b − a)/2.
+bool leads_negative(const GiNaC::ex& sum);
+
 }  // namespace kingen::symbolic

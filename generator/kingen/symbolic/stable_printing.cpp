@@ -4,34 +4,6 @@
 #include <algorithm>
 
 namespace kingen::symbolic::printing {
-namespace {
-
-GiNaC::numeric term_coefficient(const GiNaC::ex& term) {
-    if (GiNaC::is_a<GiNaC::numeric>(term)) return GiNaC::ex_to<GiNaC::numeric>(term);
-    if (GiNaC::is_a<GiNaC::mul>(term))
-        for (std::size_t i = 0; i < term.nops(); ++i)
-            if (GiNaC::is_a<GiNaC::numeric>(term.op(i))) return GiNaC::ex_to<GiNaC::numeric>(term.op(i));
-    return 1;
-}
-
-// Whether the sum's sign should be flipped: decided by the term that comes first once signs are ignored,
-// so that a sum and its negation decide alike.
-bool leads_negative(const GiNaC::ex& sum) {
-    GiNaC::ex first_unsigned;
-    bool first_negative = false;
-    for (const GiNaC::ex& term : sorted_operands(sum)) {
-        const GiNaC::numeric k = term_coefficient(term);
-        const bool negative = k.is_real() && k.is_negative();
-        const GiNaC::ex unsigned_term = negative ? (-term).expand() : term;
-        if (first_unsigned.is_zero() || stable_compare(unsigned_term, first_unsigned) < 0) {
-            first_unsigned = unsigned_term;
-            first_negative = negative;
-        }
-    }
-    return first_negative;
-}
-
-}  // namespace
 
 Product product(const GiNaC::ex& term) {
     Product p;
