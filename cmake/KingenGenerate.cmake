@@ -12,7 +12,9 @@
 # whatever the spec's `name:` says: CMake never reads the spec (kingen may not be built yet when it configures),
 # and NAME lets one spec be generated twice. SIMD generates with --simd (one vector sincos per kernel,
 # <kernel>_batch functions) and links what that code needs: SLEEF (pkg-config sleef) and xsimd (find_package).
-# OPTIONS are passed to `kingen generate` verbatim. OUTPUT_DIR defaults to ${CMAKE_CURRENT_BINARY_DIR}/<target>.
+# OPTIONS are passed to `kingen generate` verbatim. OUTPUT_DIR defaults to ${CMAKE_CURRENT_BINARY_DIR}/<target>;
+# the target removes from it the header it wrote before once that header's name or place changes
+# (_kingen_prune_outputs).
 #
 # The same file serves three uses: this repository's own build, a project that includes kingen with
 # add_subdirectory() or FetchContent (both use the kingen::kingen alias of the built executable), and the
@@ -42,6 +44,31 @@ unset(_kingen_version_header)
 # Global, so that the function sees it from any directory, also that of a project including kingen with
 # add_subdirectory() (which does not see kingen's directory variables).
 set_property(GLOBAL PROPERTY KINGEN_GENERATED_FORMAT "${KINGEN_GENERATED_FORMAT}")
+
+# A target owns the files it writes into its OUTPUT_DIR, which other targets may share; two lists in its work dir
+# record them (absolute paths, one a line). <writing> lists what the current call writes and is rewritten at every
+# configure; the build copies it to <written> just before it writes them, so <written> lists only files the
+# target wrote. This removes those of <written> that are not among <outputs>, so that a consumer still including
+# one fails to compile instead of building against stale kinematics; a file the target did not write is never
+# removed. It runs at configure time: NAME, the spec's file name, LANGUAGE and OUTPUT_DIR, all that decides the
+# file names, are in the CMake call, so every change of them passes through a configure, whichever generator
+# builds and whether or not the target is built afterwards.
+function(_kingen_prune_outputs written writing outputs)
+  if(EXISTS "${written}")
+    file(STRINGS "${written}" previous)
+    set(kept "")
+    foreach(file IN LISTS previous)
+      if(file IN_LIST outputs)
+        string(APPEND kept "${file}\n")
+      else()
+        file(REMOVE "${file}")
+      endif()
+    endforeach()
+    file(WRITE "${written}" "${kept}")
+  endif()
+  list(JOIN outputs "\n" lines)
+  file(WRITE "${writing}" "${lines}\n")
+endfunction()
 
 function(kingen_add_kinematics target)
   cmake_parse_arguments(ARG "SIMD" "SPEC;NAME;LANGUAGE;OUTPUT_DIR" "OPTIONS" ${ARGN})
@@ -104,11 +131,16 @@ function(kingen_add_kinematics target)
   # no dependent (the byproduct keeps its time stamp; Ninja restats it).
   set(work_dir "${CMAKE_CURRENT_BINARY_DIR}/${target}.kingen")
   set(stamp "${work_dir}/${name}.stamp")
+  set(written "${work_dir}/outputs")
+  set(writing "${work_dir}/outputs.next")
+  _kingen_prune_outputs("${written}" "${writing}" "${header}")
   add_custom_command(
     OUTPUT "${stamp}"
     BYPRODUCTS "${header}"
     COMMAND kingen::kingen generate "${spec}" -o "${work_dir}" ${options}
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${output_dir}"
+    # Recorded before the copy, so that no header the target wrote goes unrecorded.
+    COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${writing}" "${written}"
     COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${work_dir}/${name}${extension}" "${header}"
     COMMAND "${CMAKE_COMMAND}" -E touch "${stamp}"
     # The target name orders the build in-tree; the file makes an imported (installed) kingen a
