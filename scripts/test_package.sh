@@ -5,7 +5,9 @@
 #     (find_package(kingen), kingen_add_kinematics with and without SIMD, kingen::runtime), and runs it;
 #  3. checks that the kernels are regenerated when the spec or the installed kingen changes, and that a
 #     build with nothing changed does nothing;
-#  4. configures examples/subproject (kingen through add_subdirectory) and checks its build plan (building
+#  4. renames a generated header in tests/package/rename and checks that the old one is gone: a consumer still
+#     including it fails to compile;
+#  5. configures examples/subproject (kingen through add_subdirectory) and checks its build plan (building
 #     it would build kingen a second time).
 # Exits non-zero at the first failure.
 set -euo pipefail
@@ -51,6 +53,28 @@ for changed in "$work/ur5.yaml" "$prefix/bin/kingen"; do
   ! grep -q "Building CXX" "$work/rebuild.log" || { cat "$work/rebuild.log"; fail "an unchanged header recompiled"; }
   echo "touching ${changed#"$work"/} regenerates ur5.hpp (unchanged, so nothing recompiles)"
 done
+
+echo "== tests/package/rename: renaming a header removes the old one"
+src=$work/rename-src  # a copy, so that the step can edit the call and the spec
+cp -r tests/package/rename "$src"
+cp specs/two_link_arm.yaml "$src/arm.yaml"
+ren=$work/rename
+cmake -S "$src" -B "$ren" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >"$work/rename.log" ||
+  { cat "$work/rename.log"; fail "configuring tests/package/rename"; }
+build_rename() { cmake --build "$ren" --target "$1" >"$work/rename.log" 2>&1; }
+build_rename uses_arm || { cat "$work/rename.log"; fail "building uses_arm"; }
+[ "$("$ren/uses_arm")" = "0.8 0.8" ] || fail "uses_arm printed $("$ren/uses_arm"), not the spec's l2 0.8 twice"
+echo "not kingen's" >"$ren/arm/notes.txt"  # a file no target wrote, in their shared include directory
+sed -i 's/NAME arm)/NAME arm2)/' "$src/CMakeLists.txt"
+sed -i 's/l2: 0.8 /l2: 0.9 /' "$src/arm.yaml"
+grep -q "NAME arm2)" "$src/CMakeLists.txt" && grep -q "l2: 0.9 " "$src/arm.yaml" || fail "editing the copy of tests/package/rename"
+! build_rename uses_arm || fail "uses_arm still compiles against the renamed header's old arm.hpp"
+grep -q "arm\.hpp: No such file" "$work/rename.log" || { cat "$work/rename.log"; fail "uses_arm failed, but not for want of arm.hpp"; }
+for f in arm2.hpp base.hpp notes.txt; do [ -e "$ren/arm/$f" ] || fail "renaming arm removed $f or did not write it"; done
+[ ! -e "$ren/arm/arm.hpp" ] || fail "arm.hpp is still in the include directory"
+build_rename uses_arm2 || { cat "$work/rename.log"; fail "building uses_arm2"; }
+[ "$("$ren/uses_arm2")" = "0.9 0.9" ] || fail "uses_arm2 printed $("$ren/uses_arm2"), not the new l2 0.9 twice"
+echo "renaming arm to arm2 removes arm.hpp and keeps base.hpp; a consumer of arm.hpp no longer compiles"
 
 echo "== examples/subproject: kingen through add_subdirectory (configure and build plan)"
 sub=$work/subproject
