@@ -1,6 +1,7 @@
 #include "kingen/emit/c_tables.hpp"
 
 #include "kingen/emit/c_function.hpp"
+#include "kingen/emit/table_names.hpp"
 #include "kingen/emit/wrap_lines.hpp"
 
 #include <fmt/format.h>
@@ -37,12 +38,7 @@ typedef struct {info} {{
 }
 
 std::string descriptor(const model::Model& model, const ir::Kernel& k) {
-    std::string outputs;
-    for (std::size_t i = 0; i < ir::max_output_count(); ++i) {
-        outputs += i ? ", " : "";
-        outputs += i < k.outputs.size() ? fmt::format("{{\"{}\", {}, {}, 1}}", k.outputs[i].name, k.outputs[i].rows, k.outputs[i].cols)
-                                        : "{\"\", 0, 0, 0}";  // spelled out: C++ warns of missing fields
-    }
+    const std::string outputs = descriptor_outputs(k, "{\"\", 0, 0, 0}");  // spelled out: C++ warns of missing fields
     return fmt::format("    {{\"{}\", {}, \"{}\", \"{}\", {}, {}, {{{}}}}}", k.name(), c_name(model, c_kind_constant(k.kind)), k.target,
                        k.variant, k.takes_velocity() ? "true" : "false", k.outputs.size(), outputs);
 }
@@ -72,12 +68,7 @@ std::string c_tables(const model::Model& model, const std::vector<ir::Kernel>& k
     for (std::size_t i = 0; i < kernels.size(); ++i)
         out += wrap_lines(descriptor(model, kernels[i]) + (i + 1 < kernels.size() ? ",\n" : "\n"));
     out += "};\n\n// Every kernel of a kind, for choosing at run time; a kind without kernels has a count of 0 and no table.\n";
-    for (ir::KernelKind kind : ir::all_kinds) {
-        std::vector<const ir::Kernel*> of_kind;
-        for (const ir::Kernel& k : kernels)
-            if (k.kind == kind) of_kind.push_back(&k);
-        out += table(model, kind, of_kind);
-    }
+    for (ir::KernelKind kind : ir::all_kinds) out += table(model, kind, ir::of_kind(kernels, kind));
     return out;
 }
 

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <iterator>
 
 namespace kingen::emit {
 namespace {
@@ -40,12 +41,7 @@ struct {info} {{
 }
 
 std::string descriptor(const ir::Kernel& k) {
-    std::string outputs;
-    for (std::size_t i = 0; i < ir::max_output_count(); ++i) {
-        outputs += i ? ", " : "";
-        outputs += i < k.outputs.size() ? fmt::format("{{\"{}\", {}, {}, 1}}", k.outputs[i].name, k.outputs[i].rows, k.outputs[i].cols)
-                                        : "{}";
-    }
+    const std::string outputs = descriptor_outputs(k, "{}");
     return fmt::format("    {{\"{}\", {}::{}, \"{}\", \"{}\", {}, {}, {{{{{}}}}}}}", k.name(), cpp_kind_enum,
                        ir::signature(k.kind).name, k.target, k.variant, k.takes_velocity() ? "true" : "false", k.outputs.size(), outputs);
 }
@@ -100,12 +96,10 @@ std::string cpp_tables(const model::Model& model, const std::vector<ir::Kernel>&
     std::string out = descriptors(kernels) + entry_type() + "\n// Every kernel of a kind, for choosing at run time";
     out += simd ? "; with its _batch function where it has one.\n" : ".\n";
     for (ir::KernelKind kind : ir::all_kinds) {
-        std::vector<const ir::Kernel*> of_kind, batched;
-        for (const ir::Kernel& k : kernels)
-            if (k.kind == kind) {
-                of_kind.push_back(&k);
-                if (batchable(model, k)) batched.push_back(&k);
-            }
+        const std::vector<const ir::Kernel*> of_kind = ir::of_kind(kernels, kind);
+        std::vector<const ir::Kernel*> batched;
+        std::copy_if(of_kind.begin(), of_kind.end(), std::back_inserter(batched),
+                     [&](const ir::Kernel* k) { return batchable(model, *k); });
         out += (kind == ir::all_kinds.front() ? "" : "\n") + table(kind, of_kind);
         if (simd && batchable_kind(kind)) out += batch_table(kind, batched);
     }

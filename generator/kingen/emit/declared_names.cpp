@@ -81,11 +81,7 @@ std::vector<DeclaredName> declared_names(const model::Model& model, const std::v
             header(c_name(model, c_entry_type(kind)), "a type");
             header(c_kernel_count(model, kind), "a macro");
             // C has no empty arrays: a kind without kernels has no table.
-            for (const ir::Kernel& k : kernels)
-                if (k.kind == kind) {
-                    header(c_name(model, ir::table_name(kind)), "a table");
-                    break;
-                }
+            if (!ir::of_kind(kernels, kind).empty()) header(c_name(model, ir::table_name(kind)), "a table");
             continue;
         }
         header(cpp_function_type_name(kind), "a type");

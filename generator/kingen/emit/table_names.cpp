@@ -1,7 +1,10 @@
 // The fixed names of the generated headers' tables that depend on a kind or the chain.
 #include "kingen/emit/table_names.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
+#include <vector>
 
 namespace kingen::emit {
 namespace {
@@ -24,6 +27,15 @@ std::string c_macro_prefix(const model::Model& model) { return upper(model.name)
 std::string c_kernel_count(const model::Model& model) { return c_macro_prefix(model) + "_KERNEL_COUNT"; }
 std::string c_kernel_count(const model::Model& model, ir::KernelKind kind) {
     return c_macro_prefix(model) + "_" + upper(kind_name(kind)) + "_KERNEL_COUNT";
+}
+
+std::string descriptor_outputs(const ir::Kernel& k, const std::string& empty) {
+    std::vector<std::string> outputs;
+    for (std::size_t i = 0; i < ir::max_output_count(); ++i)
+        outputs.push_back(i < k.outputs.size() ? fmt::format("{{\"{}\", {}, {}, 1}}", k.outputs[i].name, k.outputs[i].rows,
+                                                             k.outputs[i].cols)
+                                               : empty);
+    return fmt::format("{}", fmt::join(outputs, ", "));
 }
 
 }  // namespace kingen::emit

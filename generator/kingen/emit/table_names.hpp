@@ -2,7 +2,7 @@
 // emitters that declare them and for declared_names, which checks that no kernel takes one of them.
 #pragma once
 
-#include "kingen/ir/kernel_kind.hpp"
+#include "kingen/ir/kernel.hpp"
 #include "kingen/model/model.hpp"
 
 #include <string>
@@ -29,5 +29,9 @@ std::string c_macro_prefix(const model::Model& model);
 // The macros of the kernel counts: UR5_KERNEL_COUNT, and per kind UR5_POSE_KERNEL_COUNT.
 std::string c_kernel_count(const model::Model& model);
 std::string c_kernel_count(const model::Model& model, ir::KernelKind kind);
+
+// A descriptor's outputs, the same in both languages: {"H", 4, 4, 1}, ... up to ir::max_output_count(), the
+// slots a kernel does not use spelled `empty`.
+std::string descriptor_outputs(const ir::Kernel& kernel, const std::string& empty);
 
 }  // namespace kingen::emit

@@ -18,6 +18,13 @@ Output make_output(KernelKind kind, std::size_t index, int dof, int constraints,
     return out;
 }
 
+std::vector<const Kernel*> of_kind(const std::vector<Kernel>& kernels, KernelKind kind) {
+    std::vector<const Kernel*> out;
+    for (const Kernel& k : kernels)
+        if (k.kind == kind) out.push_back(&k);
+    return out;
+}
+
 const GiNaC::symbol& precision() {
     static const GiNaC::symbol eps("eps");
     return eps;

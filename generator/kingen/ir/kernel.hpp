@@ -33,6 +33,9 @@ struct Kernel {
 // Output `index` of a kernel of `kind` for a chain with `dof` joints and `constraints` closure rows.
 Output make_output(KernelKind kind, std::size_t index, int dof, int constraints, std::vector<GiNaC::ex> entries);
 
+// The kernels of `kind` among `kernels`, in order.
+std::vector<const Kernel*> of_kind(const std::vector<Kernel>& kernels, KernelKind kind);
+
 // The symbol for the working precision of the scalar type in guarded formulas (Eigen's dummy_precision).
 const GiNaC::symbol& precision();
 
