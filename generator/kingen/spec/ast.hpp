@@ -38,6 +38,18 @@ struct Joint {
     Text name;
     Text type;  // "revolute" or "prismatic"
     std::optional<Text> lower, upper;
+    std::optional<Text> velocity;   // the largest |q̇|
+    std::optional<Text> urdf_name;  // the name a robot description gives it, where that is not an identifier
+    Location where;
+};
+
+// A joint that follows another, q = multiplier * q_joint + offset (URDF <mimic>): a name in expressions, not a
+// degree of freedom.
+struct Mimic {
+    Text name;
+    Text joint;
+    std::optional<Text> multiplier, offset;  // 1 and 0 where left out
+    std::optional<Text> urdf_name;
     Location where;
 };
 
@@ -45,6 +57,8 @@ struct Frame {
     Text name;
     Text parent;
     Text transform;  // product of elementary transforms; empty means identity
+    std::optional<Text> urdf_name;  // the link's name in a robot description, where that is not an identifier
+    std::string comment;            // not read from YAML: what spec::to_yaml writes beside the frame
     Location where;
 };
 
@@ -88,8 +102,10 @@ struct Spec {
     std::string file;
     Text name;
     std::string description;
+    std::optional<Text> source;  // the robot description it was imported from, named in generated headers
     std::vector<Parameter> parameters;
     std::vector<Joint> joints;
+    std::vector<Mimic> mimic;
     std::vector<Frame> frames;
     std::vector<DhTable> dh;
     std::vector<Point> points;
