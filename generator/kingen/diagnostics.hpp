@@ -49,7 +49,7 @@ namespace kingen {
     X(missing_parenthesis, error, "missing ')' after the arguments of '{}'")                                           \
     X(unknown_transform, error, "unknown elementary transform '{}' (expected {})")                                     \
     X(wrong_arity, error, "{} takes {} argument{}, got {}")                                                            \
-    X(zero_rot_axis, error, "the axis of Rot is zero at the parameters' defaults")                                     \
+    X(zero_axis, error, "the axis of {} is zero at the parameters' defaults")                                          \
     /* Names (model/build.cpp). */                                                                                     \
     X(invalid_identifier, error, "{} '{}' is not a valid C++ identifier")                                              \
     X(keyword_identifier, error, "{} '{}' is not a valid C++ identifier (it is a C++ keyword)")                        \
@@ -61,6 +61,8 @@ namespace kingen {
     /* Joints, DH rows, frames and points (model/build.cpp). */                                                        \
     X(unknown_joint_type, error, "joint type must be 'revolute' or 'prismatic', not '{}'")                             \
     X(reversed_limits, error, "the lower limit of joint '{}' exceeds its upper limit")                                 \
+    X(nonpositive_velocity, error, "the velocity limit of joint '{}' must be positive")                                \
+    X(mimic_of_unknown_joint, error, "mimic joint '{}' follows '{}', which is not a joint declared in 'joints'")       \
     X(undeclared_joint, error, "joint '{}' is not declared in 'joints'")                                               \
     X(contradicting_row_type, error, "row type '{}' contradicts joint '{}', declared {}")                              \
     X(driven_row_value, error, "a {0} row's {1} is its joint plus 'offset'; remove '{1}'")                             \

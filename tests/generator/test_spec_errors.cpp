@@ -99,7 +99,7 @@ void expect_error(const Case& c, const std::string& path, const std::string& out
 void expect_warning(const Case& c, const std::string& path) {
     const WarningCollector collected;
     std::ostringstream summary;
-    CHECK(cli::check(path, summary) == 0);
+    CHECK(cli::check({path, {}}, summary) == 0);
     CHECK_THAT(summary.str(), Catch::StartsWith(path + ": ok\n"));
     REQUIRE(collected.warnings().size() == 1);
     const Warning& w = collected.warnings().front();
@@ -145,7 +145,7 @@ frames:
         {Diagnostic::unknown_function, "Rz(q) Tz(tan(len))", 55, "unknown function 'tan' (allowed: sin, cos, sqrt, deg)"},
         {Diagnostic::unknown_function, "Rz(q) Tz(exp(len))", 55, "unknown function 'exp'"},
         {Diagnostic::unknown_transform, "Rz(q) Rw(q)", 52,
-         "unknown elementary transform 'Rw' (expected Rx, Ry, Rz, Tx, Ty, Tz, T, Rot, RPY, DH or MDH)"},
+         "unknown elementary transform 'Rw' (expected Rx, Ry, Rz, Tx, Ty, Tz, T, Rot, Tu, RPY, DH or MDH)"},
         {Diagnostic::wrong_arity, "Rz(q) T(1, 2)", 52, "T takes 3 arguments, got 2"},
         {Diagnostic::wrong_arity, "Rz(q, 1)", 46, "Rz takes 1 argument, got 2"},
         {Diagnostic::wrong_arity, "Rz(q) Rot(0, 0, 1)", 52, "Rot takes 4 arguments, got 3"},
@@ -155,8 +155,9 @@ frames:
         {Diagnostic::expected_transform_name, "Rz(q) + Tz(len)", 52, "expected an elementary transform name, found '+'"},
         {Diagnostic::cannot_parse, "Rz(q) Tz(len +)", 55, "cannot parse expression 'len +'"},
         {Diagnostic::cannot_parse, "Rz(q) T(0,  len +, 0)", 58, "cannot parse expression 'len +'"},  // at its first character
-        {Diagnostic::zero_rot_axis, "Tz(1) Rot(0, 0, 0, q)", 52, "the axis of Rot is zero at the parameters' defaults"},
-        {Diagnostic::zero_rot_axis, "Tz(1) Rot(len - 0.5, 0, 0, q)", 52, "the axis of Rot is zero at the parameters' defaults"},
+        {Diagnostic::zero_axis, "Tz(1) Rot(0, 0, 0, q)", 52, "the axis of Rot is zero at the parameters' defaults"},
+        {Diagnostic::zero_axis, "Tz(1) Rot(len - 0.5, 0, 0, q)", 52, "the axis of Rot is zero at the parameters' defaults"},
+        {Diagnostic::zero_axis, "Rz(q) Tu(0, len - 0.5, 0, 1)", 52, "the axis of Tu is zero at the parameters' defaults"},
     };
     std::vector<Case> out;
     for (const TransformCase& c : cases)
@@ -429,7 +430,7 @@ joints:
   - { name: q, type: revolute, limit: [0, 1] }    # <-
 frames:
   - { name: link, parent: world, transform: "Rz(q)" }
-)yaml", 4, 32, "unknown key 'limit' in a joint (expected one of: name, type, limits)"},
+)yaml", 4, 32, "unknown key 'limit' in a joint (expected one of: name, type, limits, velocity, urdf_name)"},
         {Diagnostic::unknown_key, "in a frame", R"yaml(
 kingen: 1
 name: arm
@@ -437,7 +438,7 @@ joints:
   - { name: q, type: revolute }
 frames:
   - { name: link, parent: world, transfrom: "Rz(q)" }    # <-
-)yaml", 6, 34, "unknown key 'transfrom' in a frame (expected one of: name, parent, transform)"},
+)yaml", 6, 34, "unknown key 'transfrom' in a frame (expected one of: name, parent, transform, urdf_name)"},
         {Diagnostic::unknown_key, "in a DH table", R"yaml(
 kingen: 1
 name: arm
@@ -1046,6 +1047,49 @@ joints:
 frames:
   - { name: link, parent: world, transform: "Tz(s)" }
 )yaml", 6, 42, "the lower limit of joint 's' exceeds its upper limit"},
+        {Diagnostic::nonpositive_velocity, "a velocity limit of zero", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute, velocity: 0 }    # <-
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+)yaml", 4, 42, "the velocity limit of joint 'q' must be positive"},
+        }},
+        {"mimic joints", {
+        {Diagnostic::mimic_of_unknown_joint, "a mimic of a joint not declared", R"yaml(
+kingen: 1
+name: gripper
+joints:
+  - { name: left, type: prismatic }
+mimic:
+  - { name: right, joint: lft, multiplier: -1 }    # <-
+frames:
+  - { name: left_finger, parent: world, transform: "Ty(left)" }
+  - { name: right_finger, parent: world, transform: "Ty(right)" }
+)yaml", 6, 27, "mimic joint 'right' follows 'lft', which is not a joint declared in 'joints'"},
+        {Diagnostic::mimic_of_unknown_joint, "a mimic of a mimic", R"yaml(
+kingen: 1
+name: gripper
+joints:
+  - { name: left, type: prismatic }
+mimic:
+  - { name: right, joint: left }
+  - { name: third, joint: right }    # <-
+frames:
+  - { name: left_finger, parent: world, transform: "Ty(left)" }
+  - { name: right_finger, parent: world, transform: "Ty(right + third)" }
+)yaml", 7, 27, "mimic joint 'third' follows 'right', which is not a joint declared in 'joints'"},
+        {Diagnostic::duplicate_name, "a mimic named like a joint", R"yaml(
+kingen: 1
+name: gripper
+joints:
+  - { name: left, type: prismatic }
+mimic:
+  - { name: left, joint: left }    # <-
+frames:
+  - { name: left_finger, parent: world, transform: "Ty(left)" }
+)yaml", 6, 13, "duplicate parameter or joint name 'left' (already declared at line 4)"},
         }},
         {"names the generated header would declare twice", {
         {Diagnostic::name_collision, "a frame named like a table (C++)", R"yaml(

@@ -65,8 +65,17 @@ ir::Kernel finish(const model::Model& model, ir::KernelKind kind, std::string ta
     return k;
 }
 
+// "frame 'x'", and the link's name in the robot description where that differs (printable characters only: the
+// summary becomes a comment).
+std::string frame_named(const model::Frame& f) {
+    if (f.original_name == f.name) return "frame '" + f.name + "'";
+    std::string original;
+    for (const char c : f.original_name) original += c >= 0x20 && c < 0x7f ? c : '?';
+    return "frame '" + f.name + "' (link '" + original + "')";
+}
+
 std::string describe(const model::Model& model, const model::Target& t) {
-    return t.kind == model::Target::Kind::frame ? "the origin of frame '" + model.frames[t.index].name + "'"
+    return t.kind == model::Target::Kind::frame ? "the origin of " + frame_named(model.frames[t.index])
                                                 : "point '" + model.points[t.index].name + "'";
 }
 
@@ -106,7 +115,7 @@ ir::Kernel pose_kernel(const model::Model& model, int frame) {
     Walk w(model, motions_to_frame(model, frame));
     const std::string& name = model.frames[frame].name;
     return finish(model, ir::KernelKind::pose, name,
-                  "H_world^" + name + ": the pose of frame '" + name + "' in world coordinates", w.program,
+                  "H_world^" + name + ": the pose of " + frame_named(model.frames[frame]) + " in world coordinates", w.program,
                   {pose_entries(w.walker.pose())});
 }
 

@@ -2,6 +2,7 @@
 
 #include "kingen/emit/c_function.hpp"
 #include "kingen/emit/c_tables.hpp"
+#include "kingen/emit/joint_table.hpp"
 #include "kingen/emit/literal.hpp"
 #include "kingen/emit/wrap_lines.hpp"
 #include "kingen/version.hpp"
@@ -25,24 +26,27 @@ std::string preamble(const model::Model& model) {
     return out + fmt::format("#define {}_KINGEN_GENERATED_FORMAT {}\n", c_macro_prefix(model), generated_format);
 }
 
+// C has no empty arrays: a chain without joints has the count only, and so has one without mimic joints.
 std::string joints(const model::Model& model) {
-    const std::string dof = c_macro_prefix(model) + "_DOF";
+    const std::string prefix = c_macro_prefix(model), dof = prefix + "_DOF", n = model.name;
+    const JointTable t = joint_table(model, "INFINITY");
     std::string out = fmt::format("#define {} {}\n", dof, model.dof());
-    if (model.dof() == 0) return out;
-    std::vector<std::string> names, meaning, lower, upper;
-    const GiNaC::exmap defaults = model.parameter_values();
-    for (int i = 0; i < model.dof(); ++i) {
-        const model::Joint& j = model.joints[i];
-        names.push_back("\"" + j.name + "\"");
-        meaning.push_back(fmt::format("q[{}] = {}", i, j.name));
-        lower.push_back(j.limits ? double_literal(j.limits->first.subs(defaults)) : "-INFINITY");
-        upper.push_back(j.limits ? double_literal(j.limits->second.subs(defaults)) : "INFINITY");
+    if (model.dof() > 0) {
+        out += wrap_lines("// In every kernel: " + t.meaning + ".\n");
+        out += fmt::format("// {}\n", joint_names_note);
+        out += wrap_lines(fmt::format("static const char* const {}_joint_names[{}] = {{{}}};\n", n, dof, t.names));
+        out += fmt::format("// {}\n", limits_note);
+        out += wrap_lines(fmt::format("static const double {}_lower_limits[{}] = {{{}}};\n", n, dof, t.lower));
+        out += wrap_lines(fmt::format("static const double {}_upper_limits[{}] = {{{}}};\n", n, dof, t.upper));
+        out += wrap_lines(fmt::format("static const double {}_velocity_limits[{}] = {{{}}};\n", n, dof, t.velocity));
     }
-    out += wrap_lines("// In every kernel: " + fmt::format("{}", fmt::join(meaning, ", ")) + ".\n");
-    out += wrap_lines(fmt::format("static const char* const {}_joint_names[{}] = {{{}}};\n", model.name, dof, fmt::join(names, ", ")));
-    out += "// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.\n";
-    out += wrap_lines(fmt::format("static const double {}_lower_limits[{}] = {{{}}};\n", model.name, dof, fmt::join(lower, ", ")));
-    return out + wrap_lines(fmt::format("static const double {}_upper_limits[{}] = {{{}}};\n", model.name, dof, fmt::join(upper, ", ")));
+    out += fmt::format("\n// {}\n", mimic_note);
+    out += fmt::format("typedef struct {0}_mimic_joint {{\n    const char* name;\n    int master;  // q[master]\n"
+                       "    double multiplier;\n    double offset;\n}} {0}_mimic_joint;\n", n);
+    out += fmt::format("#define {}_MIMIC_JOINT_COUNT {}\n", prefix, t.mimics.size());
+    if (t.mimics.empty()) return out;
+    return out + fmt::format("static const {0}_mimic_joint {0}_mimic_joints[{1}] = {{\n    {{{2}}}\n}};\n", n,
+                             t.mimics.size(), fmt::join(t.mimics, "},\n    {"));
 }
 
 std::string params(const model::Model& model) {

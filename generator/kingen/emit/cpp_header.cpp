@@ -4,6 +4,7 @@
 #include "kingen/emit/cpp_function.hpp"
 #include "kingen/emit/cpp_loops.hpp"
 #include "kingen/emit/cpp_tables.hpp"
+#include "kingen/emit/joint_table.hpp"
 #include "kingen/emit/literal.hpp"
 #include "kingen/emit/simd_support.hpp"
 #include "kingen/emit/wrap_lines.hpp"
@@ -37,27 +38,22 @@ std::string format_guard(const model::Model& model) {
 }
 
 std::string joints(const model::Model& model) {
-    std::string names, meaning;
-    for (int i = 0; i < model.dof(); ++i) {
-        names += (i ? ", \"" : "\"") + model.joints[i].name + "\"";
-        meaning += fmt::format("{}q[{}] = {}", i ? ", " : "", i, model.joints[i].name);
-    }
+    const JointTable t = joint_table(model, "std::numeric_limits<double>::infinity()");
     std::string out = fmt::format("inline constexpr int dof = {};\n", model.dof());
-    if (model.dof() > 0) out += wrap_lines("// In every kernel: " + meaning + ".\n");
-    out += wrap_lines("inline constexpr std::array<std::string_view, dof> joint_names = {" + names + "};\n");
-    const GiNaC::exmap defaults = model.parameter_values();
-    const auto limits = [&](bool upper) {
-        std::string list;
-        for (int i = 0; i < model.dof(); ++i) {
-            const auto& l = model.joints[i].limits;
-            const std::string infinite = std::string(upper ? "" : "-") + "std::numeric_limits<double>::infinity()";
-            list += (i ? ", " : "") + (l ? double_literal(upper ? l->second.subs(defaults) : l->first.subs(defaults)) : infinite);
-        }
-        return list;
-    };
-    out += "// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.\n";
-    out += wrap_lines("inline constexpr std::array<double, dof> lower_limits = {" + limits(false) + "};\n");
-    out += wrap_lines("inline constexpr std::array<double, dof> upper_limits = {" + limits(true) + "};\n");
+    if (model.dof() > 0) out += wrap_lines("// In every kernel: " + t.meaning + ".\n");
+    out += fmt::format("// {}\n", joint_names_note);
+    out += wrap_lines("inline constexpr std::array<std::string_view, dof> joint_names = {" + t.names + "};\n");
+    out += fmt::format("// {}\n", limits_note);
+    out += wrap_lines("inline constexpr std::array<double, dof> lower_limits = {" + t.lower + "};\n");
+    out += wrap_lines("inline constexpr std::array<double, dof> upper_limits = {" + t.upper + "};\n");
+    out += wrap_lines("inline constexpr std::array<double, dof> velocity_limits = {" + t.velocity + "};\n");
+    out += fmt::format("\n// {}\n", mimic_note);
+    out += "struct MimicJoint {\n    std::string_view name;\n    int master;  // q[master]\n    double multiplier;\n"
+           "    double offset;\n};\n";
+    std::string entries;
+    for (const std::string& m : t.mimics) entries += "    {" + m + "},\n";
+    out += fmt::format("inline constexpr std::array<MimicJoint, {}> mimic_joints = {{{{{}}}}};\n", t.mimics.size(),
+                       entries.empty() ? "" : "\n" + entries);
     return out;
 }
 

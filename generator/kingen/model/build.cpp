@@ -37,7 +37,13 @@ struct PendingFrame {
     spec::Text name, parent;
     std::vector<Motion> motions;
     Location where;
+    std::string original_name;
 };
+
+// The name a robot description gives a joint or frame, where the spec records one.
+std::string original(const spec::Text& name, const std::optional<spec::Text>& urdf_name) {
+    return urdf_name ? urdf_name->value : name.value;
+}
 
 // GiNaC's TeX form of a name: greek letters as such, trailing digits as a subscript (phi1 -> \varphi_{1}).
 std::string tex_name(const std::string& name) {
@@ -64,9 +70,10 @@ public:
         model_.name = checked_name(spec_.name, "the chain name");
         chain_namespace();
         model_.description = spec_.description;
-        model_.source = spec_.file;
+        model_.source = spec_.source ? spec_.source->value : spec_.file;
         parameters();
         joints();
+        mimics();
         frames();
         points();
         joint_usage();
@@ -109,6 +116,7 @@ private:
             table_[param.name] = param.symbol;
             model_.parameters.push_back(param);
         }
+        parameter_table_ = table_;
     }
 
     void joints() {
@@ -117,6 +125,7 @@ private:
             declare_symbol(j.name, "joint");
             Joint joint;
             joint.name = j.name.value;
+            joint.original_name = original(j.name, j.urdf_name);
             joint.symbol = GiNaC::symbol(joint.name, tex_name(joint.name));
             joint.velocity = GiNaC::symbol(joint.name + "_dot", "\\dot{" + tex_name(joint.name) + "}");
             if (j.type.value == "revolute") joint.type = Joint::Type::revolute;
@@ -127,9 +136,29 @@ private:
                 if (with_parameters.at_defaults(joint.limits->first - joint.limits->second).evalf() > 0)
                     throw Error(j.lower->where, Diagnostic::reversed_limits, joint.name);
             }
+            if (j.velocity) {
+                joint.velocity_limit = with_parameters.parse(*j.velocity);
+                if (with_parameters.at_defaults(*joint.velocity_limit).evalf() <= 0)
+                    throw Error(j.velocity->where, Diagnostic::nonpositive_velocity, joint.name);
+            }
             model_.joints.push_back(joint);
         }
         for (const Joint& j : model_.joints) table_[j.name] = j.symbol;
+    }
+
+    // A mimic joint is a name for multiplier * q_master + offset wherever it appears.
+    void mimics() {
+        const ExpressionParser constants(parameter_table_, defaults());
+        for (const spec::Mimic& m : spec_.mimic) {
+            declare_symbol(m.name, "mimic joint");
+            int master = 0;
+            while (master < model_.dof() && model_.joints[master].name != m.joint.value) ++master;
+            if (master == model_.dof()) throw Error(m.joint.where, Diagnostic::mimic_of_unknown_joint, m.name.value, m.joint.value);
+            Mimic mimic{m.name.value, original(m.name, m.urdf_name), master, value(m.multiplier, constants, 1),
+                        value(m.offset, constants), m.where};
+            table_[mimic.name] = mimic.multiplier * model_.joints[master].symbol + mimic.offset;
+            model_.mimics.push_back(mimic);
+        }
     }
 
     GiNaC::exmap defaults() const { return model_.parameter_values(); }
@@ -154,6 +183,7 @@ private:
             f.name = r.frame ? *r.frame : spec::Text{"link" + std::to_string(i + 1), r.where, {}};
             f.parent = parent;
             f.where = r.where;
+            f.original_name = f.name.value;
             GiNaC::ex theta = value(r.theta, parser), d = value(r.d, parser);
             if (r.joint) {
                 const Joint* j = joint_named(*r.joint);
@@ -176,7 +206,8 @@ private:
             out.push_back(f);
         }
         if (t.tool) {
-            PendingFrame f{t.tool->name, parent, parse_transform(t.tool->transform, parser), t.tool->where};
+            PendingFrame f{t.tool->name, parent, parse_transform(t.tool->transform, parser), t.tool->where,
+                           original(t.tool->name, t.tool->urdf_name)};
             out.push_back(f);
         }
     }
@@ -187,7 +218,7 @@ private:
         const ExpressionParser parser = expressions();
         for (const spec::Frame& f : spec_.frames) {
             if (f.parent.value.empty()) throw Error(f.where, Diagnostic::missing_key, "frame '" + f.name.value + "'", "parent");
-            pending.push_back({f.name, f.parent, parse_transform(f.transform, parser), f.where});
+            pending.push_back({f.name, f.parent, parse_transform(f.transform, parser), f.where, original(f.name, f.urdf_name)});
         }
         Declared declared("frame");
         for (const PendingFrame& f : pending) {
@@ -201,14 +232,15 @@ private:
                 throw Error(f.parent.where, Diagnostic::unknown_parent, f.parent.value, f.name.value);
 
         // Parents before children, otherwise in declaration order; what cannot be placed lies on a cycle.
-        model_.frames.push_back({"world", -1, {}, {spec_.file, 0, 0}});
+        model_.frames.push_back({"world", "world", -1, {}, {spec_.file, 0, 0}});
         std::vector<bool> placed(pending.size(), false);
         for (bool progress = true; progress;) {
             progress = false;
             for (std::size_t i = 0; i < pending.size(); ++i) {
                 const int parent = model_.frame_index(pending[i].parent.value);
                 if (placed[i] || parent < 0) continue;
-                model_.frames.push_back({pending[i].name.value, parent, pending[i].motions, pending[i].where});
+                model_.frames.push_back({pending[i].name.value, pending[i].original_name, parent, pending[i].motions,
+                                         pending[i].where});
                 placed[i] = progress = true;
             }
         }
@@ -340,6 +372,7 @@ private:
     // Frames and points share the names of the kernels of their targets (jacobian_<name>).
     Declared targets_{"frame or point"};
     GiNaC::symtab table_;
+    GiNaC::symtab parameter_table_;  // the parameters only: what a mimic's multiplier and offset may use
 };
 
 }  // namespace

@@ -27,10 +27,22 @@ struct Motion {
 struct Joint {
     enum class Type { revolute, prismatic };
     std::string name;
+    std::string original_name;  // as the robot description writes it (`urdf_name:`), else name
     Type type = Type::revolute;
     GiNaC::symbol symbol;
     GiNaC::symbol velocity;  // q̇, in kernels that take joint velocities
     std::optional<std::pair<GiNaC::ex, GiNaC::ex>> limits;
+    std::optional<GiNaC::ex> velocity_limit;  // the largest |q̇|
+};
+
+// A joint that follows another, multiplier * q_master + offset: substituted where it appears, not a degree of
+// freedom.
+struct Mimic {
+    std::string name;
+    std::string original_name;
+    int master = 0;  // into Model::joints
+    GiNaC::ex multiplier, offset;
+    Location where;
 };
 
 struct Parameter {
@@ -42,6 +54,7 @@ struct Parameter {
 
 struct Frame {
     std::string name;
+    std::string original_name;     // the link's name in a robot description (`urdf_name:`), else name
     int parent = -1;               // -1 only for frames[0], "world"
     std::vector<Motion> motions;   // H_parent^this = product of motions, left to right
     Location where;
@@ -78,9 +91,10 @@ struct Loop {
 struct Model {
     std::string name;         // C++ identifier: namespace and file name of generated code
     std::string description;
-    std::string source;       // spec file it was built from
+    std::string source;       // the spec's `source:` (the robot description it came from), else the spec file
     std::vector<Parameter> parameters;
     std::vector<Joint> joints;
+    std::vector<Mimic> mimics;
     std::vector<Frame> frames;  // frames[0] is "world"; each parent precedes its children
     std::vector<Point> points;
     std::vector<Target> jacobians;  // from `outputs:`, or every leaf frame and point; none without joints

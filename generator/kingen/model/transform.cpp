@@ -83,7 +83,7 @@ std::vector<Motion> mdh(const GiNaC::ex& alpha, const GiNaC::ex& a, const GiNaC:
 static std::size_t arity(const std::string& n) {
     if (n.size() == 2 && (n[0] == 'R' || n[0] == 'T') && n[1] >= 'x' && n[1] <= 'z') return 1;
     if (n == "T" || n == "RPY") return 3;
-    if (n == "Rot" || n == "DH" || n == "MDH") return 4;
+    if (n == "Rot" || n == "Tu" || n == "DH" || n == "MDH") return 4;
     return 0;
 }
 
@@ -94,7 +94,7 @@ std::vector<Motion> parse_transform(const spec::Text& text, const ExpressionPars
         const std::string& n = f.name;
         const std::size_t expected = arity(n);
         if (expected == 0)
-            throw Error(f.where, Diagnostic::unknown_transform, n, "Rx, Ry, Rz, Tx, Ty, Tz, T, Rot, RPY, DH or MDH");
+            throw Error(f.where, Diagnostic::unknown_transform, n, "Rx, Ry, Rz, Tx, Ty, Tz, T, Rot, Tu, RPY, DH or MDH");
         if (f.arguments.size() != expected)
             throw Error(f.where, Diagnostic::wrong_arity, n, expected, expected == 1 ? "" : "s", f.arguments.size());
         std::vector<GiNaC::ex> x;
@@ -111,11 +111,12 @@ std::vector<Motion> parse_transform(const spec::Text& text, const ExpressionPars
             append(dh(x[0], x[1], x[2], x[3], f.where));
         } else if (n == "MDH") {
             append(mdh(x[0], x[1], x[2], x[3], f.where));
-        } else {  // Rot(ax, ay, az, angle): normalise the axis exactly
+        } else {  // Rot(ax, ay, az, angle) and Tu(ax, ay, az, distance): about or along the axis, normalised exactly
             const GiNaC::ex norm2 = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).expand();
-            if (expressions.at_defaults(norm2).is_zero()) throw Error(f.where, Diagnostic::zero_rot_axis);
+            if (expressions.at_defaults(norm2).is_zero()) throw Error(f.where, Diagnostic::zero_axis, n);
             const GiNaC::ex scale = norm2.is_equal(1) ? GiNaC::ex(1) : 1 / GiNaC::sqrt(norm2);
-            motions.push_back({Motion::Kind::rotation, {x[0] * scale, x[1] * scale, x[2] * scale}, x[3], f.where});
+            motions.push_back({n == "Rot" ? Motion::Kind::rotation : Motion::Kind::translation,
+                               {x[0] * scale, x[1] * scale, x[2] * scale}, x[3], f.where});
         }
     }
     return motions;

@@ -18,7 +18,7 @@ std::vector<Motion> dh(const GiNaC::ex& theta, const GiNaC::ex& d, const GiNaC::
 std::vector<Motion> mdh(const GiNaC::ex& alpha, const GiNaC::ex& a, const GiNaC::ex& theta, const GiNaC::ex& d,
                         const Location& where);
 
-// Parses a product of Rx Ry Rz Tx Ty Tz T Rot RPY DH MDH factors; an empty text is the identity.
+// Parses a product of Rx Ry Rz Tx Ty Tz T Rot Tu RPY DH MDH factors; an empty text is the identity.
 std::vector<Motion> parse_transform(const spec::Text& text, const ExpressionParser& expressions);
 
 }  // namespace kingen::model

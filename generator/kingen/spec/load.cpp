@@ -115,8 +115,8 @@ public:
         if (!root || root.IsNull()) throw Error({file_, 1, 1}, Diagnostic::empty_spec);
         require_map(root, "the spec");
         check_keys(root, "the spec",
-                   {"kingen", "name", "description", "parameters", "joints", "frames", "dh", "points", "outputs",
-                    "loops", "independent"});
+                   {"kingen", "name", "description", "source", "parameters", "joints", "mimic", "frames", "dh",
+                    "points", "outputs", "loops", "independent"});
         Spec out;
         out.file = file_;
         const Text version = required(root, "kingen", "the spec");
@@ -124,8 +124,10 @@ public:
             throw Error(version.where, Diagnostic::unsupported_format, version.value, format_version);
         out.name = required(root, "name", "the spec");
         if (const auto d = optional(root, "description", "the spec")) out.description = d->value;
+        out.source = optional(root, "source", "the spec");
         if (const YAML::Node node = root["parameters"]) parameters(node, out);
         if (const YAML::Node node = root["joints"]) joints(node, out);
+        if (const YAML::Node node = root["mimic"]) mimic(node, out);
         if (const YAML::Node node = root["frames"]) {
             require_sequence(node, "'frames'");
             for (const auto& f : node) out.frames.push_back(frame(f, "a frame"));
@@ -171,11 +173,14 @@ private:
         require_sequence(node, "'joints'");
         for (const auto& j : node) {
             require_map(j, "a joint");
-            check_keys(j, "a joint", {"name", "type", "limits"});
+            check_keys(j, "a joint", {"name", "type", "limits", "velocity", "urdf_name"});
             Joint joint;
             joint.where = at(j);
             joint.name = required(j, "name", "a joint");
-            joint.type = required(j, "type", "joint '" + joint.name.value + "'");
+            const std::string what = "joint '" + joint.name.value + "'";
+            joint.type = required(j, "type", what);
+            joint.velocity = optional(j, "velocity", what);
+            joint.urdf_name = optional(j, "urdf_name", what);
             if (const YAML::Node limits = j["limits"]) {
                 if (!limits.IsSequence() || limits.size() != 2)
                     fail(limits, Diagnostic::limits_not_a_pair, joint.name.value);
@@ -186,14 +191,33 @@ private:
         }
     }
 
+    void mimic(const YAML::Node& node, Spec& out) const {
+        if (node.IsNull()) return;
+        require_sequence(node, "'mimic'");
+        for (const auto& m : node) {
+            require_map(m, "a mimic joint");
+            check_keys(m, "a mimic joint", {"name", "joint", "multiplier", "offset", "urdf_name"});
+            Mimic mimic;
+            mimic.where = at(m);
+            mimic.name = required(m, "name", "a mimic joint");
+            const std::string what = "mimic joint '" + mimic.name.value + "'";
+            mimic.joint = required(m, "joint", what);
+            mimic.multiplier = optional(m, "multiplier", what);
+            mimic.offset = optional(m, "offset", what);
+            mimic.urdf_name = optional(m, "urdf_name", what);
+            out.mimic.push_back(mimic);
+        }
+    }
+
     Frame frame(const YAML::Node& f, const std::string& what) const {
         require_map(f, what);
-        check_keys(f, what, {"name", "parent", "transform"});
+        check_keys(f, what, {"name", "parent", "transform", "urdf_name"});
         Frame frame;
         frame.where = at(f);
         frame.name = required(f, "name", what);
         const std::string named = "frame '" + frame.name.value + "'";
         if (f["parent"]) frame.parent = required(f, "parent", named);
+        frame.urdf_name = optional(f, "urdf_name", named);
         if (const auto t = optional(f, "transform", named)) frame.transform = *t;
         else frame.transform.where = frame.where;
         return frame;
