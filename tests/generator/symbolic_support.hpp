@@ -1,7 +1,10 @@
-// Test support for symbolic results: model symbols by name, and equality up to trigonometric identities.
+// Test support for symbolic results: the specs and their kernels, model symbols by name, and equality up to
+// trigonometric identities.
 #pragma once
 
+#include "kingen/derive/kernels.hpp"
 #include "kingen/model/build.hpp"
+#include "kingen/opt/passes.hpp"
 
 #include <ginac/ginac.h>
 
@@ -20,6 +23,13 @@ inline std::vector<std::string> spec_files() {
     for (const auto& entry : std::filesystem::directory_iterator(KINGEN_SPECS_DIR))
         if (entry.path().extension() == ".yaml") out.push_back(entry.path().string());
     std::sort(out.begin(), out.end());
+    return out;
+}
+
+// Every kernel of the model, optimised: what `kingen generate` emits.
+inline std::vector<ir::Kernel> optimised_kernels(const model::Model& m) {
+    std::vector<ir::Kernel> out;
+    for (ir::Kernel& k : derive::all_kernels(m)) out.push_back(opt::optimise(std::move(k)));
     return out;
 }
 

@@ -1,10 +1,8 @@
 // The generated headers read well: no line over 120 columns, in C++ (scalar and --simd) and in C, for every spec;
 // arguments are marked unused only when unused.
-#include "kingen/derive/kernels.hpp"
 #include "kingen/emit/c_header.hpp"
 #include "kingen/emit/cpp_header.hpp"
 #include "kingen/emit/wrap_lines.hpp"
-#include "kingen/opt/passes.hpp"
 #include "symbolic_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -12,12 +10,6 @@
 #include <sstream>
 
 namespace {
-
-std::vector<kingen::ir::Kernel> optimised(const kingen::model::Model& m) {
-    std::vector<kingen::ir::Kernel> out;
-    for (kingen::ir::Kernel& k : kingen::derive::all_kernels(m)) out.push_back(kingen::opt::optimise(std::move(k)));
-    return out;
-}
 
 void check_widths(const std::string& header, const std::string& what) {
     std::istringstream in(header);
@@ -33,7 +25,7 @@ void check_widths(const std::string& header, const std::string& what) {
 TEST_CASE("no generated line is longer than 120 columns, every spec, every target", "[header]") {
     for (const std::string& spec : kingen::test::spec_files()) {
         const kingen::model::Model m = kingen::model::load(spec);
-        const std::vector<kingen::ir::Kernel> kernels = optimised(m);
+        const std::vector<kingen::ir::Kernel> kernels = kingen::test::optimised_kernels(m);
         check_widths(kingen::emit::cpp_header(m, kernels), spec + " (C++)");
         check_widths(kingen::emit::cpp_header(m, kernels, {true}), spec + " (C++, --simd)");
         check_widths(kingen::emit::c_header(m, kernels), spec + " (C)");
@@ -42,7 +34,7 @@ TEST_CASE("no generated line is longer than 120 columns, every spec, every targe
 
 TEST_CASE("[[maybe_unused]] only on arguments a kernel does not read", "[header]") {
     const kingen::model::Model m = kingen::test::spec_model("two_link_arm.yaml");
-    const std::string header = kingen::emit::cpp_header(m, optimised(m));
+    const std::string header = kingen::emit::cpp_header(m, kingen::test::optimised_kernels(m));
     // pose_link1 reads q[0] but no parameter; pose_tip reads both.
     CHECK_THAT(header, Catch::Contains("pose_link1(const Eigen::Matrix<S, dof, 1>& q, [[maybe_unused]] const Params& p = {})"));
     CHECK_THAT(header, Catch::Contains("pose_tip(const Eigen::Matrix<S, dof, 1>& q, const Params& p = {})"));
