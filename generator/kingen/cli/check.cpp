@@ -4,7 +4,7 @@
 #include "kingen/derive/kernels.hpp"
 #include "kingen/diagnostics.hpp"
 #include "kingen/model/build.hpp"
-#include "kingen/spec/load.hpp"
+#include "kingen/symbolic/print_text.hpp"
 
 #include <kingen/rt/singularity.hpp>
 
@@ -43,18 +43,21 @@ void mobility(const spec::Spec& s, const model::Model& m, std::ostream& out) {
 
 }  // namespace
 
-int check(const std::string& spec, std::ostream& out) {
-    const spec::Spec text = spec::load(spec);
+int check(const Input& input, std::ostream& out) {
+    const spec::Spec text = read(input);
     const model::Model m = model::build(text);
     int leaves = 0;
     for (int f = 1; f < static_cast<int>(m.frames.size()); ++f) leaves += m.is_leaf(f);
-    out << fmt::format("{}: ok\n", spec);
+    out << fmt::format("{}: ok\n", input.path);
     out << fmt::format("chain '{}'{}\n", m.name, m.description.empty() ? "" : ": " + m.description);
     std::string joints;
     for (const model::Joint& j : m.joints)
         joints += fmt::format("{}{} ({})", joints.empty() ? "" : ", ", j.name,
                               j.type == model::Joint::Type::revolute ? "revolute" : "prismatic");
     out << fmt::format("dof: {}{}\n", m.dof(), joints.empty() ? "" : " — " + joints);
+    for (const model::Mimic& mimic : m.mimics)
+        out << fmt::format("mimic: {} = {}\n", mimic.name,
+                           symbolic::to_text(mimic.multiplier * m.joints[mimic.master].symbol + mimic.offset));
     out << fmt::format("frames: {} besides world ({} leaf)\n", m.frames.size() - 1, leaves);
     out << fmt::format("points: {}\n", m.points.size());
     out << fmt::format("parameters: {}\n", m.parameters.size());
@@ -63,10 +66,10 @@ int check(const std::string& spec, std::ostream& out) {
 }
 
 void add_check(CLI::App& app, int& exit_code) {
-    const auto spec = std::make_shared<std::string>();
+    const auto input = std::make_shared<Input>();
     CLI::App* command = app.add_subcommand("check", "validate a spec and summarise it");
-    add_spec_argument(*command, *spec);
-    command->callback([spec, &exit_code] { exit_code = check(*spec, std::cout); });
+    add_input(*command, *input);
+    command->callback([input, &exit_code] { exit_code = check(*input, std::cout); });
 }
 
 }  // namespace kingen::cli

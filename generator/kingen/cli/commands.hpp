@@ -1,6 +1,8 @@
 // The `kingen` subcommands: each adds itself to the app, with its options and a callback that runs it.
 #pragma once
 
+#include "kingen/cli/input.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <iosfwd>
@@ -16,12 +18,9 @@ void add_generate(CLI::App& app, int& exit_code);
 void add_stats(CLI::App& app, int& exit_code);
 void add_eval(CLI::App& app, int& exit_code);
 
-// `kingen check SPEC`'s work: the summary on `out`, warnings through kingen's warning channel (stderr).
-int check(const std::string& spec, std::ostream& out);
+void add_import(CLI::App& app, int& exit_code);
 
-// The spec file, the first argument of every subcommand.
-inline void add_spec_argument(CLI::App& command, std::string& spec) {
-    command.add_option("spec", spec, "the spec file (YAML)")->required();
-}
+// `kingen check SPEC`'s work: the summary on `out`, warnings through kingen's warning channel (stderr).
+int check(const Input& input, std::ostream& out);
 
 }  // namespace kingen::cli

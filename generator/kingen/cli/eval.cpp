@@ -2,7 +2,6 @@
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/emit/print_contexts.hpp"
-#include "kingen/model/build.hpp"
 #include "kingen/model/to_runtime.hpp"
 
 #include <kingen/rt/forward_kinematics.hpp>
@@ -19,7 +18,7 @@ namespace kingen::cli {
 namespace {
 
 struct EvalOptions {
-    std::string spec;
+    Input input;
     std::string frame, point;          // exactly one of them
     bool jacobian = false;             // the Jacobian of the frame or point instead of its pose
     std::string q;                     // "v1,v2,..."
@@ -63,7 +62,7 @@ std::string rows(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 }
 
 int eval(const EvalOptions& o, std::ostream& out) {
-    const model::Model m = model::load(o.spec);
+    const model::Model m = load(o.input);
     if (o.frame.empty() == o.point.empty()) throw Error("give exactly one of --frame and --point");
     const int frame = o.frame.empty() ? -1 : m.frame_index(o.frame);
     const int point = o.point.empty() ? -1 : m.point_index(o.point);
@@ -107,7 +106,7 @@ int eval(const EvalOptions& o, std::ostream& out) {
 void add_eval(CLI::App& app, int& exit_code) {
     const auto o = std::make_shared<EvalOptions>();
     CLI::App* command = app.add_subcommand("eval", "evaluate numerically with the runtime (not generated code)");
-    add_spec_argument(*command, o->spec);
+    add_input(*command, o->input);
     command->add_option("--frame", o->frame, "frame F: print H_world^F");
     command->add_option("--point", o->point, "point P: print its world position");
     command->add_option("--q", o->q, "joint values v1,v2,... in spec order");

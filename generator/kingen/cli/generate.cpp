@@ -8,8 +8,6 @@
 #include "kingen/emit/declared_names.hpp"
 #include "kingen/emit/write_files.hpp"
 #include "kingen/error.hpp"
-#include "kingen/model/build.hpp"
-#include "kingen/model/names.hpp"
 #include "kingen/opt/passes.hpp"
 
 #include <filesystem>
@@ -20,7 +18,7 @@ namespace kingen::cli {
 namespace {
 
 struct GenerateOptions {
-    std::string spec;
+    Input input;
     std::string output_dir;
     std::string lang = "cpp";   // cpp | c
     bool simd = false;          // vector sin/cos and batch kernels (SLEEF, xsimd); C++ only
@@ -29,7 +27,7 @@ struct GenerateOptions {
 };
 
 int generate(const GenerateOptions& o, std::ostream& out) {
-    model::Model m = model::load(o.spec);
+    model::Model m = load(o.input);
     if (!o.name.empty()) m.name = o.name;
     const bool c = o.lang == "c";
     if (c && o.simd) throw Error("--simd writes C++: it cannot be combined with --lang c");
@@ -54,7 +52,7 @@ int generate(const GenerateOptions& o, std::ostream& out) {
 void add_generate(CLI::App& app, int& exit_code) {
     const auto o = std::make_shared<GenerateOptions>();
     CLI::App* command = app.add_subcommand("generate", "write the kernels as C++ (<name>.hpp) or C (<name>.h)");
-    add_spec_argument(*command, o->spec);
+    add_input(*command, o->input);
     CLI::Option* output =
         command->add_option("-o,--output", o->output_dir, "output directory (required unless --list-outputs)");
     command->add_option("--lang", o->lang, "cpp (default): Eigen templates; c: a C99 header with flat arrays")
@@ -62,10 +60,7 @@ void add_generate(CLI::App& app, int& exit_code) {
     command->add_flag("--simd", o->simd,
                       "sin/cos of all angles by one vector call (SLEEF) and <kernel>_batch functions (xsimd)");
     command->add_option("--name", o->name, "name the header and namespace NAME instead of the spec's name:")
-        ->check([](const std::string& s) {
-            if (!model::is_valid_name(s)) return "'" + s + "' is not a valid C++ identifier";
-            return model::is_reserved_namespace(s) ? "'" + s + "' is a namespace the generated C++ header uses" : std::string();
-        });
+        ->check(chain_name_problem);
     command->add_flag("--list-outputs", o->list_outputs,
                       "print the paths of the files generate would write, one per line, and write nothing");
     command->callback([o, output, &exit_code] {

@@ -7,7 +7,6 @@
 #include "kingen/emit/abbreviations.hpp"
 #include "kingen/emit/matrix_format.hpp"
 #include "kingen/emit/print_contexts.hpp"
-#include "kingen/model/build.hpp"
 #include "kingen/model/orientations.hpp"
 
 #include <iostream>
@@ -17,7 +16,7 @@ namespace kingen::cli {
 namespace {
 
 struct PrintOptions {
-    std::string spec;
+    Input input;
     std::vector<std::string> frames;  // empty: every frame
     std::string from = "world";
     std::string format = "text";      // text | latex
@@ -120,7 +119,7 @@ int print(const PrintOptions& o, std::ostream& out) {
     if (o.format != "text" && o.format != "latex") throw Error("--format must be 'text' or 'latex', not '" + o.format + "'");
     const emit::Format format = o.format == "latex" ? emit::Format::latex : emit::Format::text;
     const Titles title(format);
-    const model::Model m = model::load(o.spec);
+    const model::Model m = load(o.input);
 
     if (!o.rotation.empty()) {
         rotation(m, o, title, format, out);
@@ -176,7 +175,7 @@ int print(const PrintOptions& o, std::ostream& out) {
 void add_print(CLI::App& app, int& exit_code) {
     const auto o = std::make_shared<PrintOptions>();
     CLI::App* command = app.add_subcommand("print", "print symbolic homogeneous transforms H_world^F");
-    add_spec_argument(*command, o->spec);
+    add_input(*command, o->input);
     command->add_option("--frame", o->frames, "frame(s) to print (default: all, and all points)");
     command->add_option("--from", o->from, "reference frame G: print H_G^F (default: world)");
     command->add_option("--format", o->format, "text or latex")->check(CLI::IsMember({"text", "latex"}));

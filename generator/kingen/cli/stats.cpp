@@ -2,7 +2,6 @@
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/derive/kernels.hpp"
-#include "kingen/model/build.hpp"
 #include "kingen/opt/dead_code.hpp"
 #include "kingen/opt/op_count.hpp"
 #include "kingen/opt/passes.hpp"
@@ -17,13 +16,13 @@ namespace kingen::cli {
 namespace {
 
 struct StatsOptions {
-    std::string spec;
+    Input input;
     bool unoptimised = false;          // the kernels as derived, before the opt passes
 };
 
 // One row per kernel that `generate` writes, in the header's order, counted as the header's comments count.
 int stats(const StatsOptions& o, std::ostream& out) {
-    const model::Model m = model::load(o.spec);
+    const model::Model m = load(o.input);
     std::vector<std::pair<std::string, opt::OpCount>> rows;
     std::size_t width = 6;
     for (ir::Kernel& k : derive::all_kernels(m)) {
@@ -46,7 +45,7 @@ int stats(const StatsOptions& o, std::ostream& out) {
 void add_stats(CLI::App& app, int& exit_code) {
     const auto o = std::make_shared<StatsOptions>();
     CLI::App* command = app.add_subcommand("stats", "count the operations of every generated kernel");
-    add_spec_argument(*command, o->spec);
+    add_input(*command, o->input);
     command->add_flag("--unoptimised", o->unoptimised, "count the kernels as derived, before the opt passes");
     command->callback([o, &exit_code] { exit_code = stats(*o, std::cout); });
 }
