@@ -92,6 +92,20 @@ namespace kingen {
     X(independent_unknown_joint, error, "'independent' names unknown joint '{}'")                                      \
     X(independent_twice, error, "joint '{}' is listed twice in 'independent'")                                         \
     X(independent_without_loops, error, "'independent' needs 'loops': without them every joint is independent")        \
+    /* Robot descriptions (urdf/read.cpp). */                                                                          \
+    X(malformed_xml, error, "malformed XML: {}")                                                                       \
+    X(urdf_rejected, error, "urdfdom rejects the robot description: {}")                                               \
+    X(urdf_unknown_link, error, "joint '{}' names unknown {} link '{}'")                                               \
+    X(urdf_two_parents, error, "link '{}' is the child of joint '{}' (line {}) and of joint '{}'; a URDF is a tree")   \
+    X(urdf_cycle, error, "joint '{}' closes a cycle of links: {}")                                                     \
+    X(urdf_two_roots, error, "links '{}' (line {}) and '{}' both have no parent joint; a URDF has one root link")      \
+    X(urdf_mimic_unknown_joint, error, "mimic joint '{}' follows unknown joint '{}'")                                  \
+    X(urdf_mimic_not_free, error,                                                                                      \
+      "mimic joint '{}' follows joint '{}', which is {}; a mimic follows a moving joint of the selection")             \
+    X(urdf_zero_axis, error, "joint '{}' has a zero axis")                                                             \
+    X(urdf_unsupported_joint, error,                                                                                   \
+      "joint '{}' is {}; kingen reads revolute, continuous, prismatic and fixed joints")                               \
+    X(urdf_name_collision, error, "{} names '{}' (line {}) and '{}' both map to the identifier '{}'")                  \
     /* The names of the generated header (emit/declared_names.cpp, by kingen generate). */                             \
     X(name_collision, error, "{} '{}' would make {}, which is also the name of {}; rename the {}")                     \
     /* The independent joints at a regular configuration (cli/check.cpp). */                                           \
