@@ -6,6 +6,7 @@
 #include "kingen/model/build.hpp"
 #include "kingen/model/expression.hpp"
 #include "kingen/spec/load.hpp"
+#include "kingen/urdf/read.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -41,8 +42,9 @@ std::string replaced(std::string text, const std::string& placeholder, const std
 }
 
 // How a case reads its spec: model::load, or `kingen generate` (C++, C++ --simd or --lang c) for the errors
-// found only in the header it would write.
-enum class Through { load, generate, generate_simd, generate_c };
+// found only in the header it would write, or urdf::load then model::build for a robot description (the case's
+// text is then the URDF, written as test.urdf).
+enum class Through { load, generate, generate_simd, generate_c, urdf };
 
 // A bad spec: loading it raises `id` (an error from spec::load or model::build, a warning from `kingen check`,
 // or an error of `kingen generate`) at exactly line:column, with a message containing `message`.
@@ -80,6 +82,7 @@ void generate(const Case& c, const std::string& path, const std::string& output)
 void expect_error(const Case& c, const std::string& path, const std::string& output) {
     try {
         if (c.through == Through::load) model::load(path);
+        else if (c.through == Through::urdf) model::build(urdf::load(path));
         else generate(c, path, output);
     } catch (const Error& e) {
         CHECK(!std::filesystem::exists(output));  // no partial output
@@ -115,7 +118,7 @@ void expect_warning(const Case& c, const std::string& path) {
 // Through the front door: the spec is a file, read by model::load or by `kingen check`.
 void expect(const Case& c) {
     const TempDir dir;
-    const std::string path = dir / file;
+    const std::string path = dir / (c.through == Through::urdf ? "test.urdf" : file);
     if (c.yaml) write_file(path, without_leading_newline(*c.yaml));
     if (info(c.id).severity == Severity::warning) expect_warning(c, path);
     else expect_error(c, path, dir / "out");
@@ -369,6 +372,142 @@ independent: [INDEPENDENT]    # <-
         {Diagnostic::singular_partition, "a dependent joint that does not move the constraint",
          replaced(with, "INDEPENDENT", "q1"), 11, 15,
          "the independent joints make Phi_q of the dependent ones singular at a regular configuration"},
+    };
+}
+
+// Robot descriptions: each error at the element it is about (the line marked <!-- <- -->).
+std::vector<Case> urdf_cases() {
+    const std::string joint_of_type = R"xml(
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="free" type="TYPE">    <!-- <- -->
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+</robot>
+)xml";
+    const Through urdf = Through::urdf;
+    return {
+        {Diagnostic::malformed_xml, "an element left open", R"xml(
+<robot name="r">
+  <link name="a">
+</robot>    <!-- <- -->
+)xml", 3, 1, "malformed XML: Error reading end tag.", urdf},
+        {Diagnostic::urdf_rejected, "a revolute joint without <limit>", replaced(joint_of_type, "TYPE", "revolute"), 4, 3,
+         "urdfdom rejects the robot description: Joint [free] is of type REVOLUTE but it does not specify limits", urdf},
+        {Diagnostic::urdf_rejected, "no <robot> element, at the file", R"xml(
+<robt name="r"/>
+)xml", 0, 0, "urdfdom rejects the robot description: Could not find the 'robot' element in the xml file", urdf},
+        {Diagnostic::duplicate_name, "two links of one name", R"xml(
+<robot name="r">
+  <link name="a"/>
+  <link name="a"/>    <!-- <- -->
+</robot>
+)xml", 3, 3, "duplicate link name 'a' (already declared at line 2)", urdf},
+        {Diagnostic::urdf_unknown_link, "a joint's parent link does not exist", R"xml(
+<robot name="r">
+  <link name="a"/>
+  <joint name="j" type="fixed">
+    <parent link="nowhere"/>    <!-- <- -->
+    <child link="a"/>
+  </joint>
+</robot>
+)xml", 4, 5, "joint 'j' names unknown parent link 'nowhere'", urdf},
+        {Diagnostic::urdf_two_parents, "a link that is the child of two joints", R"xml(
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <link name="c"/>
+  <joint name="j1" type="fixed">
+    <parent link="a"/>
+    <child link="c"/>
+  </joint>
+  <joint name="j2" type="fixed">
+    <parent link="b"/>
+    <child link="c"/>    <!-- <- -->
+  </joint>
+</robot>
+)xml", 11, 5, "link 'c' is the child of joint 'j1' (line 5) and of joint 'j2'; a URDF is a tree", urdf},
+        {Diagnostic::urdf_cycle, "a cycle beside the tree", R"xml(
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <link name="c"/>
+  <joint name="j1" type="fixed">
+    <parent link="b"/>
+    <child link="c"/>
+  </joint>
+  <joint name="j2" type="fixed">    <!-- <- -->
+    <parent link="c"/>
+    <child link="b"/>
+  </joint>
+</robot>
+)xml", 9, 3, "joint 'j2' closes a cycle of links: b -> c -> b", urdf},
+        {Diagnostic::urdf_two_roots, "two links without a parent", R"xml(
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>    <!-- <- -->
+</robot>
+)xml", 3, 3, "links 'a' (line 2) and 'b' both have no parent joint; a URDF has one root link", urdf},
+        {Diagnostic::urdf_mimic_unknown_joint, "a mimic of a joint that does not exist", R"xml(
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="continuous">
+    <parent link="a"/>
+    <child link="b"/>
+    <mimic joint="ghost" multiplier="2"/>    <!-- <- -->
+  </joint>
+</robot>
+)xml", 7, 5, "mimic joint 'j' follows unknown joint 'ghost'", urdf},
+        {Diagnostic::urdf_mimic_not_free, "a mimic of a mimic", R"xml(
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <link name="c"/>
+  <link name="d"/>
+  <joint name="q" type="continuous">
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+  <joint name="m1" type="continuous">
+    <parent link="b"/>
+    <child link="c"/>
+    <mimic joint="q"/>
+  </joint>
+  <joint name="m2" type="continuous">
+    <parent link="c"/>
+    <child link="d"/>
+    <mimic joint="m1"/>    <!-- <- -->
+  </joint>
+</robot>
+)xml", 18, 5, "mimic joint 'm2' follows joint 'm1', which is a mimic joint itself", urdf},
+        {Diagnostic::urdf_zero_axis, "a zero axis", R"xml(
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="continuous">
+    <parent link="a"/>
+    <child link="b"/>
+    <axis xyz="0 0 0"/>    <!-- <- -->
+  </joint>
+</robot>
+)xml", 7, 5, "joint 'j' has a zero axis", urdf},
+        {Diagnostic::urdf_unsupported_joint, "a floating joint", replaced(joint_of_type, "TYPE", "floating"), 4, 3,
+         "joint 'free' is floating; kingen reads revolute, continuous, prismatic and fixed joints", urdf},
+        {Diagnostic::urdf_unsupported_joint, "a planar joint", replaced(joint_of_type, "TYPE", "planar"), 4, 3,
+         "joint 'free' is planar; kingen reads revolute, continuous, prismatic and fixed joints", urdf},
+        {Diagnostic::urdf_name_collision, "two link names that map to one identifier", R"xml(
+<robot name="r">
+  <link name="arm-1"/>
+  <link name="arm_1"/>    <!-- <- -->
+  <joint name="j" type="fixed">
+    <parent link="arm-1"/>
+    <child link="arm_1"/>
+  </joint>
+</robot>
+)xml", 3, 3, "link names 'arm-1' (line 2) and 'arm_1' both map to the identifier 'arm_1'", urdf},
     };
 }
 
@@ -1119,6 +1258,7 @@ points:
         {"outputs", output_cases()},
         {"loops and independent joints", loop_cases()},
         {"warnings of kingen check", warning_cases()},
+        {"robot descriptions (URDF)", urdf_cases()},
     };
     return groups;
 }

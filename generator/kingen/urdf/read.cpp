@@ -69,6 +69,7 @@ public:
     spec::Spec run(const TiXmlElement& robot, const Selection& selection) {
         select(selection);
         check_joints();
+        name_links();
         name_joints();
         spec::Spec spec;
         spec.file = file_;
@@ -159,6 +160,16 @@ private:
         if (why) throw Error(where, Diagnostic::urdf_mimic_not_free, tj.name, name, why);
     }
 
+    // In document order, so that a collision names the earlier link first.
+    void name_links() {
+        for (int l = 0; l < static_cast<int>(tree_.links.size()); ++l) {
+            const TreeLink& link = tree_.links[l];
+            if (!in_selection(l)) continue;
+            if (l == root_ && link.name == world) link_names_[l] = {world, std::nullopt};
+            else link_names_[l] = links_.add(link.name, *link.element);
+        }
+    }
+
     void name_joints() {
         for (int j : joints_in_selection())
             if (is_moving(joint(j).type)) joint_names_[j] = joints_.add(tree_.joints[j].name, *tree_.joints[j].element);
@@ -204,11 +215,9 @@ private:
 
     void add_frames(spec::Spec& spec, int link) {
         const TreeLink& l = tree_.links[link];
-        if (link == root_ && l.name == world) {
-            parent_names_[link] = world;
-        } else {
+        if (!(link == root_ && l.name == world)) {
             spec::Frame frame;
-            auto [name, urdf_name] = links_.add(l.name, *l.element);
+            const auto& [name, urdf_name] = link_names_.at(link);
             frame.name = text(name, *l.element);
             frame.urdf_name = urdf_name;
             if (link == root_) {
@@ -217,15 +226,13 @@ private:
                 frame.comment = "root link";
                 frame.where = at(*l.element);
             } else {
-                const int j = child_joint_of(link);
-                const TreeJoint& tj = tree_.joints[j];
-                frame.parent = text(parent_names_.at(tj.parent), *tj.element->FirstChildElement("parent"));
-                const TiXmlElement* origin = tj.element->FirstChildElement("origin");
-                frame.transform = text(transform(j), origin ? *origin : *tj.element);
-                frame.comment = "joint " + tj.name + " (" + tj.type + ")";
-                frame.where = at(*tj.element);
+                const TreeJoint& j = tree_.joints[child_joint_of(link)];
+                frame.parent = text(link_names_.at(j.parent).first, *j.element->FirstChildElement("parent"));
+                const TiXmlElement* origin = j.element->FirstChildElement("origin");
+                frame.transform = text(transform(child_joint_of(link)), origin ? *origin : *j.element);
+                frame.comment = "joint " + j.name + " (" + j.type + ")";
+                frame.where = at(*j.element);
             }
-            parent_names_[link] = name;
             spec.frames.push_back(frame);
         }
         for (int j : l.child_joints)
@@ -270,8 +277,9 @@ private:
     int root_ = -1;
     std::vector<bool> selected_;
     Identifiers links_, joints_;
-    std::map<int, std::pair<std::string, std::optional<spec::Text>>> joint_names_;  // moving joints: name, URDF name
-    std::map<int, std::string> parent_names_;                                       // link: its frame's name
+    using Name = std::pair<std::string, std::optional<spec::Text>>;  // the identifier, the URDF name if it differs
+    std::map<int, Name> link_names_;                                 // selected links: their frames' names
+    std::map<int, Name> joint_names_;                                // selected moving joints
 };
 
 }  // namespace
