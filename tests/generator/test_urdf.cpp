@@ -84,18 +84,29 @@ std::vector<std::string> joint_names(const spec::Spec& s) {
 
 std::string value(const std::optional<spec::Text>& text) { return text ? text->value : "(none)"; }
 
-// The message of the kingen::Error `read` throws, checked to carry no location.
-template <typename Read>
-std::string plain_error(Read read) {
+// The kingen::Error reading `text` throws.
+Error rejection(const std::string& text, const urdf::Selection& selection = {}) {
     try {
-        read();
+        urdf::parse(text, file, selection);
     } catch (const Error& e) {
-        CHECK(!e.diagnostic());
-        CHECK(e.where().line == 0);
-        return e.message();
+        return e;
     }
     FAIL("accepted");
-    return {};
+    throw;
+}
+
+// The message of an error without a location, as for command-line misuse.
+std::string plain_error(const urdf::Selection& selection) {
+    const Error e = rejection(arm, selection);
+    CHECK(!e.diagnostic());
+    CHECK(e.where().line == 0);
+    return e.message();
+}
+
+std::string replaced(std::string text, const std::string& placeholder, const std::string& by) {
+    for (std::size_t i = 0; (i = text.find(placeholder, i)) != std::string::npos; i += by.size())
+        text.replace(i, placeholder.size(), by);
+    return text;
 }
 
 }  // namespace
@@ -233,51 +244,46 @@ TEST_CASE("a selection keeps the links from its root to its tips", "[urdf]") {
         CHECK(s.mimic[0].name.value == "wheel_joint");
     }
     SECTION("a mimic whose master is left out is an error at its <mimic>") {
-        try {
-            urdf::parse(arm, file, {"", {"finger"}});
-            FAIL("accepted");
-        } catch (const Error& e) {
-            REQUIRE(e.diagnostic());
-            CHECK(*e.diagnostic() == Diagnostic::urdf_mimic_not_free);
-            CHECK(e.where().line == 38);
-            CHECK(e.where().column == 5);
-            CHECK(e.message() == "mimic joint 'pi' follows joint 'class', which is outside the selected links; a mimic "
-                                 "follows a moving joint of the selection");
-        }
+        const Error e = rejection(arm, {"", {"finger"}});
+        REQUIRE(e.diagnostic());
+        CHECK(*e.diagnostic() == Diagnostic::urdf_mimic_not_free);
+        CHECK(e.where().line == 38);
+        CHECK(e.where().column == 5);
+        CHECK(e.message() == "mimic joint 'pi' follows joint 'class', which is outside the selected links; a mimic "
+                             "follows a moving joint of the selection");
     }
     SECTION("links that are not there, or not below the root, are errors without a location") {
-        CHECK(plain_error([] { urdf::parse(arm, file, {"nope", {}}); }) ==
-              "unknown root link 'nope' in robots/arm.urdf");
-        CHECK(plain_error([] { urdf::parse(arm, file, {"", {"nope"}}); }) ==
-              "unknown tip link 'nope' in robots/arm.urdf");
-        CHECK(plain_error([] { urdf::parse(arm, file, {"link2", {"tool"}}); }) ==
-              "tip link 'tool' is not below the root link 'link2' in robots/arm.urdf");
+        CHECK(plain_error({"nope", {}}) == "unknown root link 'nope' in robots/arm.urdf");
+        CHECK(plain_error({"", {"nope"}}) == "unknown tip link 'nope' in robots/arm.urdf");
+        CHECK(plain_error({"link2", {"tool"}}) == "tip link 'tool' is not below the root link 'link2' in robots/arm.urdf");
     }
 }
 
-TEST_CASE("a mimic follows an independent moving joint", "[urdf]") {
+TEST_CASE("a mimic follows a moving joint, under a name of its own", "[urdf]") {
     const std::string text = R"xml(<robot name="r">
   <link name="a"/>
   <link name="b"/>
   <link name="c"/>
-  <joint name="fixed_one" type="fixed">
+  <joint name="FIRST" type="TYPE">
     <parent link="a"/>
     <child link="b"/>
   </joint>
-  <joint name="follower" type="revolute">
+  <joint name="q_1" type="continuous">
     <parent link="b"/>
     <child link="c"/>
-    <limit lower="-1" upper="1" effort="1" velocity="1"/>
-    <mimic joint="fixed_one"/>
+    <mimic joint="FIRST"/>
   </joint>
 </robot>
 )xml";
-    try {
-        urdf::parse(text, file);
-        FAIL("accepted");
-    } catch (const Error& e) {
-        CHECK(e.where().line == 13);
+    SECTION("a mimic of a fixed joint is an error at its <mimic>") {
+        const Error e = rejection(replaced(replaced(text, "FIRST", "fixed_one"), "TYPE", "fixed"));
+        CHECK(e.where().line == 12);
         CHECK_THAT(e.message(), Catch::Contains("follows joint 'fixed_one', which is not a moving joint"));
+    }
+    SECTION("a mimic's name may not map to a joint's identifier") {
+        const Error e = rejection(replaced(replaced(text, "FIRST", "q-1"), "TYPE", "continuous"));
+        CHECK(e.where().line == 9);
+        CHECK(e.message() == "joint names 'q-1' (line 5) and 'q_1' both map to the identifier 'q_1'");
     }
 }
 
@@ -337,31 +343,6 @@ TEST_CASE("URDF names become identifiers", "[urdf]") {
     CHECK(urdf::identifier("pi", NameKind::link) == "pi");
     CHECK(urdf::identifier("std", NameKind::robot) == "std_");
     CHECK(urdf::identifier("std", NameKind::link) == "std");
-}
-
-TEST_CASE("joints and mimic joints that map to one identifier are an error naming both", "[urdf]") {
-    const std::string text = R"xml(<robot name="r">
-  <link name="a"/>
-  <link name="b"/>
-  <link name="c"/>
-  <joint name="q-1" type="continuous">
-    <parent link="a"/>
-    <child link="b"/>
-  </joint>
-  <joint name="q_1" type="continuous">
-    <parent link="b"/>
-    <child link="c"/>
-    <mimic joint="q-1"/>
-  </joint>
-</robot>
-)xml";
-    try {
-        urdf::parse(text, file);
-        FAIL("accepted");
-    } catch (const Error& e) {
-        CHECK(e.where().line == 9);
-        CHECK(e.message() == "joint names 'q-1' (line 5) and 'q_1' both map to the identifier 'q_1'");
-    }
 }
 
 TEST_CASE("is_urdf: by extension, else by a first character '<'", "[urdf]") {

@@ -28,6 +28,13 @@ std::map<std::string, int> index(const std::vector<Item>& items, const char* kin
     return at;
 }
 
+template <typename Item>
+int named(const std::vector<Item>& items, const std::string& name) {
+    for (std::size_t i = 0; i < items.size(); ++i)
+        if (items[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
 class Reader {
 public:
     Reader(Tree& tree, const std::string& file) : tree_(tree), file_(file) {}
@@ -114,17 +121,9 @@ private:
 
 Location location(const std::string& file, const TiXmlBase& node) { return {file, node.Row(), node.Column(), false}; }
 
-int Tree::link(const std::string& name) const {
-    for (std::size_t i = 0; i < links.size(); ++i)
-        if (links[i].name == name) return static_cast<int>(i);
-    return -1;
-}
+int Tree::link(const std::string& name) const { return named(links, name); }
 
-int Tree::joint(const std::string& name) const {
-    for (std::size_t i = 0; i < joints.size(); ++i)
-        if (joints[i].name == name) return static_cast<int>(i);
-    return -1;
-}
+int Tree::joint(const std::string& name) const { return named(joints, name); }
 
 std::optional<Tree> read_tree(const TiXmlElement& robot, const std::string& file) {
     Tree tree;
