@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake ninja-build pkg-config libginac-dev libyaml-cpp-dev libfmt-dev libeigen3-dev
-          libcli11-dev catch2 liborocos-kdl-dev liburdfdom-dev libsleef-dev libxsimd-dev
+          libcli11-dev catch2 liborocos-kdl-dev liburdfdom-dev libsleef-dev libxsimd-dev libmujoco-dev
           strace)
 missing=()
 for p in "${packages[@]}"; do
