@@ -196,12 +196,15 @@ private:
         spec::Joint out;
         out.name = text(name, element);
         out.type = text(is_rotation(urdf.type) ? "revolute" : "prismatic", element);
+        // No joint moves within lower = upper or at velocity 0: files write those zeros (urdfdom's defaults too)
+        // for "not given", so they are read as such.
         if (const TiXmlElement* limit = element.FirstChildElement("limit")) {
-            if (urdf.type != Joint::CONTINUOUS) {
+            if (urdf.type != Joint::CONTINUOUS && urdf.limits->lower != urdf.limits->upper) {
                 out.lower = text(value_text(urdf.type, urdf.limits->lower), *limit);
                 out.upper = text(value_text(urdf.type, urdf.limits->upper), *limit);
             }
-            if (limit->Attribute("velocity")) out.velocity = text(decimal(urdf.limits->velocity), *limit);
+            if (limit->Attribute("velocity") && urdf.limits->velocity != 0)
+                out.velocity = text(decimal(urdf.limits->velocity), *limit);
         }
         out.urdf_name = urdf_name;
         out.where = at(element);
