@@ -1,7 +1,7 @@
-# kingen_add_kinematics(<target> SPEC <file.yaml> [NAME <name>] [LANGUAGE CXX|C] [SIMD] [OUTPUT_DIR <dir>]
-#                       [OPTIONS <flag>...])
+# kingen_add_kinematics(<target> SPEC <file.yaml|file.urdf> [ROOT <link>] [TIP <link>...] [NAME <name>]
+#                       [LANGUAGE CXX|C] [SIMD] [OUTPUT_DIR <dir>] [OPTIONS <flag>...])
 #
-# Generates <name>.hpp from the spec at build time (again whenever the spec or the kingen executable
+# Generates <name>.hpp from the spec, or from the robot description (URDF), at build time (again whenever the spec or the kingen executable
 # changes) and defines <target>, an INTERFACE library that puts the header on the include path, links
 # Eigen3::Eigen, requires C++17 and defines KINGEN_GENERATED_FORMAT to the header format this kingen
 # writes: a header from an incompatible kingen then fails to compile, asking to be regenerated.
@@ -12,6 +12,7 @@
 # whatever the spec's `name:` says: CMake never reads the spec (kingen may not be built yet when it configures),
 # and NAME lets one spec be generated twice. SIMD generates with --simd (one vector sincos per kernel,
 # <kernel>_batch functions) and links what that code needs: SLEEF (pkg-config sleef) and xsimd (find_package).
+# ROOT and TIP select a URDF's sub-tree (kingen generate --root, --tip).
 # OPTIONS are passed to `kingen generate` verbatim. OUTPUT_DIR defaults to ${CMAKE_CURRENT_BINARY_DIR}/<target>;
 # the target removes from it the header it wrote before once that header's name or place changes
 # (_kingen_prune_outputs).
@@ -71,7 +72,7 @@ function(_kingen_prune_outputs written writing outputs)
 endfunction()
 
 function(kingen_add_kinematics target)
-  cmake_parse_arguments(ARG "SIMD" "SPEC;NAME;LANGUAGE;OUTPUT_DIR" "OPTIONS" ${ARGN})
+  cmake_parse_arguments(ARG "SIMD" "SPEC;ROOT;NAME;LANGUAGE;OUTPUT_DIR" "TIP;OPTIONS" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "kingen_add_kinematics(${target}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -120,6 +121,12 @@ function(kingen_add_kinematics target)
   if(ARG_SIMD)
     list(APPEND options --simd)
   endif()
+  if(ARG_ROOT)
+    list(APPEND options --root "${ARG_ROOT}")
+  endif()
+  foreach(tip IN LISTS ARG_TIP)
+    list(APPEND options --tip "${tip}")
+  endforeach()
   if(ARG_LANGUAGE STREQUAL "C")
     list(APPEND options --lang c)
   endif()
