@@ -16,10 +16,21 @@
 #define BELT_ARM_KINGEN_GENERATED_FORMAT 2
 #define BELT_ARM_DOF 2
 // In every kernel: q[0] = q1, q[1] = q2.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const belt_arm_joint_names[BELT_ARM_DOF] = {"q1", "q2"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double belt_arm_lower_limits[BELT_ARM_DOF] = {-INFINITY, -INFINITY};
 static const double belt_arm_upper_limits[BELT_ARM_DOF] = {INFINITY, INFINITY};
+static const double belt_arm_velocity_limits[BELT_ARM_DOF] = {INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct belt_arm_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} belt_arm_mimic_joint;
+#define BELT_ARM_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, belt_arm_default_params.
 typedef struct belt_arm_params {

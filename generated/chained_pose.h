@@ -15,6 +15,15 @@
 #define CHAINED_POSE_KINGEN_GENERATED_FORMAT 2
 #define CHAINED_POSE_DOF 0
 
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct chained_pose_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} chained_pose_mimic_joint;
+#define CHAINED_POSE_MIMIC_JOINT_COUNT 0
+
 // The spec's parameters; a kernel given p = NULL uses the spec's values, chained_pose_default_params.
 typedef struct chained_pose_params {
     char none;  // every parameter is fixed

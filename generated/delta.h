@@ -17,13 +17,25 @@
 #define DELTA_DOF 12
 // In every kernel: q[0] = theta1, q[1] = theta2, q[2] = theta3, q[3] = beta1, q[4] = gamma1, q[5] = beta2, q[6] =
 // gamma2, q[7] = beta3, q[8] = gamma3, q[9] = s1, q[10] = s2, q[11] = s3.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const delta_joint_names[DELTA_DOF] = {"theta1", "theta2", "theta3", "beta1", "gamma1", "beta2",
     "gamma2", "beta3", "gamma3", "s1", "s2", "s3"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double delta_lower_limits[DELTA_DOF] = {-INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY,
     -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY};
 static const double delta_upper_limits[DELTA_DOF] = {INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY,
     INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY};
+static const double delta_velocity_limits[DELTA_DOF] = {INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY,
+    INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct delta_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} delta_mimic_joint;
+#define DELTA_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, delta_default_params.
 typedef struct delta_params {

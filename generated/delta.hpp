@@ -21,9 +21,10 @@ inline constexpr int kingen_generated_format = 2;
 inline constexpr int dof = 12;
 // In every kernel: q[0] = theta1, q[1] = theta2, q[2] = theta3, q[3] = beta1, q[4] = gamma1, q[5] = beta2, q[6] =
 // gamma2, q[7] = beta3, q[8] = gamma3, q[9] = s1, q[10] = s2, q[11] = s3.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 inline constexpr std::array<std::string_view, dof> joint_names = {"theta1", "theta2", "theta3", "beta1", "gamma1",
     "beta2", "gamma2", "beta3", "gamma3", "s1", "s2", "s3"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 inline constexpr std::array<double, dof> lower_limits = {-std::numeric_limits<double>::infinity(),
     -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
     -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
@@ -38,6 +39,22 @@ inline constexpr std::array<double, dof> upper_limits = {std::numeric_limits<dou
     std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
     std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
     std::numeric_limits<double>::infinity()};
+inline constexpr std::array<double, dof> velocity_limits = {std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity()};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+struct MimicJoint {
+    std::string_view name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+};
+inline constexpr std::array<MimicJoint, 0> mimic_joints = {{}};
 
 // The spec's parameters, defaulting to the spec's values.
 struct Params {

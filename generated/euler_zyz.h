@@ -15,10 +15,21 @@
 #define EULER_ZYZ_KINGEN_GENERATED_FORMAT 2
 #define EULER_ZYZ_DOF 3
 // In every kernel: q[0] = phi, q[1] = theta, q[2] = psi.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const euler_zyz_joint_names[EULER_ZYZ_DOF] = {"phi", "theta", "psi"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double euler_zyz_lower_limits[EULER_ZYZ_DOF] = {-INFINITY, -INFINITY, -INFINITY};
 static const double euler_zyz_upper_limits[EULER_ZYZ_DOF] = {INFINITY, INFINITY, INFINITY};
+static const double euler_zyz_velocity_limits[EULER_ZYZ_DOF] = {INFINITY, INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct euler_zyz_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} euler_zyz_mimic_joint;
+#define EULER_ZYZ_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, euler_zyz_default_params.
 typedef struct euler_zyz_params {

@@ -15,10 +15,21 @@
 #define FIVE_BAR_KINGEN_GENERATED_FORMAT 2
 #define FIVE_BAR_DOF 4
 // In every kernel: q[0] = q1, q[1] = q2, q[2] = q3, q[3] = q4.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const five_bar_joint_names[FIVE_BAR_DOF] = {"q1", "q2", "q3", "q4"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double five_bar_lower_limits[FIVE_BAR_DOF] = {-INFINITY, -INFINITY, -INFINITY, -INFINITY};
 static const double five_bar_upper_limits[FIVE_BAR_DOF] = {INFINITY, INFINITY, INFINITY, INFINITY};
+static const double five_bar_velocity_limits[FIVE_BAR_DOF] = {INFINITY, INFINITY, INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct five_bar_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} five_bar_mimic_joint;
+#define FIVE_BAR_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, five_bar_default_params.
 typedef struct five_bar_params {

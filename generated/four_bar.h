@@ -15,10 +15,21 @@
 #define FOUR_BAR_KINGEN_GENERATED_FORMAT 2
 #define FOUR_BAR_DOF 3
 // In every kernel: q[0] = q_WA, q[1] = q_AB, q[2] = q_WC.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const four_bar_joint_names[FOUR_BAR_DOF] = {"q_WA", "q_AB", "q_WC"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double four_bar_lower_limits[FOUR_BAR_DOF] = {-INFINITY, -INFINITY, -INFINITY};
 static const double four_bar_upper_limits[FOUR_BAR_DOF] = {INFINITY, INFINITY, INFINITY};
+static const double four_bar_velocity_limits[FOUR_BAR_DOF] = {INFINITY, INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct four_bar_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} four_bar_mimic_joint;
+#define FOUR_BAR_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, four_bar_default_params.
 typedef struct four_bar_params {

@@ -16,11 +16,23 @@
 #define PANDA_DOF 7
 // In every kernel: q[0] = joint1, q[1] = joint2, q[2] = joint3, q[3] = joint4, q[4] = joint5, q[5] = joint6, q[6] =
 // joint7.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const panda_joint_names[PANDA_DOF] = {"joint1", "joint2", "joint3", "joint4", "joint5", "joint6",
     "joint7"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double panda_lower_limits[PANDA_DOF] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
 static const double panda_upper_limits[PANDA_DOF] = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
+static const double panda_velocity_limits[PANDA_DOF] = {INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY,
+    INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct panda_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} panda_mimic_joint;
+#define PANDA_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, panda_default_params.
 typedef struct panda_params {

@@ -19,11 +19,25 @@ inline constexpr int kingen_generated_format = 2;
 inline constexpr int dof = 7;
 // In every kernel: q[0] = joint1, q[1] = joint2, q[2] = joint3, q[3] = joint4, q[4] = joint5, q[5] = joint6, q[6] =
 // joint7.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 inline constexpr std::array<std::string_view, dof> joint_names = {"joint1", "joint2", "joint3", "joint4", "joint5",
     "joint6", "joint7"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 inline constexpr std::array<double, dof> lower_limits = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
 inline constexpr std::array<double, dof> upper_limits = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
+inline constexpr std::array<double, dof> velocity_limits = {std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+struct MimicJoint {
+    std::string_view name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+};
+inline constexpr std::array<MimicJoint, 0> mimic_joints = {{}};
 
 // The spec's parameters, defaulting to the spec's values.
 struct Params {

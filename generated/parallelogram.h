@@ -15,10 +15,21 @@
 #define PARALLELOGRAM_KINGEN_GENERATED_FORMAT 2
 #define PARALLELOGRAM_DOF 4
 // In every kernel: q[0] = phi1, q[1] = phi2, q[2] = phi3, q[3] = phi4.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const parallelogram_joint_names[PARALLELOGRAM_DOF] = {"phi1", "phi2", "phi3", "phi4"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double parallelogram_lower_limits[PARALLELOGRAM_DOF] = {-INFINITY, -INFINITY, -INFINITY, -INFINITY};
 static const double parallelogram_upper_limits[PARALLELOGRAM_DOF] = {INFINITY, INFINITY, INFINITY, INFINITY};
+static const double parallelogram_velocity_limits[PARALLELOGRAM_DOF] = {INFINITY, INFINITY, INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct parallelogram_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} parallelogram_mimic_joint;
+#define PARALLELOGRAM_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, parallelogram_default_params.
 typedef struct parallelogram_params {

@@ -15,10 +15,21 @@
 #define ROTATION_ORDER_KINGEN_GENERATED_FORMAT 2
 #define ROTATION_ORDER_DOF 2
 // In every kernel: q[0] = alpha, q[1] = beta.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const rotation_order_joint_names[ROTATION_ORDER_DOF] = {"alpha", "beta"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double rotation_order_lower_limits[ROTATION_ORDER_DOF] = {-INFINITY, -INFINITY};
 static const double rotation_order_upper_limits[ROTATION_ORDER_DOF] = {INFINITY, INFINITY};
+static const double rotation_order_velocity_limits[ROTATION_ORDER_DOF] = {INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct rotation_order_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} rotation_order_mimic_joint;
+#define ROTATION_ORDER_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, rotation_order_default_params.
 typedef struct rotation_order_params {

@@ -15,10 +15,21 @@
 #define RPY_KINGEN_GENERATED_FORMAT 2
 #define RPY_DOF 3
 // In every kernel: q[0] = phi, q[1] = theta, q[2] = psi.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const rpy_joint_names[RPY_DOF] = {"phi", "theta", "psi"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double rpy_lower_limits[RPY_DOF] = {-INFINITY, -INFINITY, -INFINITY};
 static const double rpy_upper_limits[RPY_DOF] = {INFINITY, INFINITY, INFINITY};
+static const double rpy_velocity_limits[RPY_DOF] = {INFINITY, INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct rpy_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} rpy_mimic_joint;
+#define RPY_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, rpy_default_params.
 typedef struct rpy_params {

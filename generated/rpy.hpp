@@ -18,12 +18,24 @@ namespace rpy {
 inline constexpr int kingen_generated_format = 2;
 inline constexpr int dof = 3;
 // In every kernel: q[0] = phi, q[1] = theta, q[2] = psi.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 inline constexpr std::array<std::string_view, dof> joint_names = {"phi", "theta", "psi"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 inline constexpr std::array<double, dof> lower_limits = {-std::numeric_limits<double>::infinity(),
     -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
 inline constexpr std::array<double, dof> upper_limits = {std::numeric_limits<double>::infinity(),
     std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+inline constexpr std::array<double, dof> velocity_limits = {std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+struct MimicJoint {
+    std::string_view name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+};
+inline constexpr std::array<MimicJoint, 0> mimic_joints = {{}};
 
 // The spec's parameters, defaulting to the spec's values.
 struct Params {

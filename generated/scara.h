@@ -15,10 +15,21 @@
 #define SCARA_KINGEN_GENERATED_FORMAT 2
 #define SCARA_DOF 4
 // In every kernel: q[0] = theta1, q[1] = theta2, q[2] = d3, q[3] = theta4.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const scara_joint_names[SCARA_DOF] = {"theta1", "theta2", "d3", "theta4"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double scara_lower_limits[SCARA_DOF] = {-2.6, -2.5, 0.0, -6.28};
 static const double scara_upper_limits[SCARA_DOF] = {2.6, 2.5, 0.2, 6.28};
+static const double scara_velocity_limits[SCARA_DOF] = {INFINITY, INFINITY, INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct scara_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} scara_mimic_joint;
+#define SCARA_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, scara_default_params.
 typedef struct scara_params {

@@ -15,10 +15,21 @@
 #define TOWER_CRANE_KINGEN_GENERATED_FORMAT 2
 #define TOWER_CRANE_DOF 5
 // In every kernel: q[0] = phi1, q[1] = l1, q[2] = phi2, q[3] = phi3, q[4] = l2.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const tower_crane_joint_names[TOWER_CRANE_DOF] = {"phi1", "l1", "phi2", "phi3", "l2"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double tower_crane_lower_limits[TOWER_CRANE_DOF] = {-INFINITY, 0.0, -INFINITY, -INFINITY, -INFINITY};
 static const double tower_crane_upper_limits[TOWER_CRANE_DOF] = {INFINITY, 30.0, INFINITY, INFINITY, INFINITY};
+static const double tower_crane_velocity_limits[TOWER_CRANE_DOF] = {INFINITY, INFINITY, INFINITY, INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct tower_crane_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} tower_crane_mimic_joint;
+#define TOWER_CRANE_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, tower_crane_default_params.
 typedef struct tower_crane_params {

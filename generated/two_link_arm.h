@@ -15,10 +15,21 @@
 #define TWO_LINK_ARM_KINGEN_GENERATED_FORMAT 2
 #define TWO_LINK_ARM_DOF 2
 // In every kernel: q[0] = phi1, q[1] = phi2.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const two_link_arm_joint_names[TWO_LINK_ARM_DOF] = {"phi1", "phi2"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double two_link_arm_lower_limits[TWO_LINK_ARM_DOF] = {-INFINITY, -INFINITY};
 static const double two_link_arm_upper_limits[TWO_LINK_ARM_DOF] = {INFINITY, INFINITY};
+static const double two_link_arm_velocity_limits[TWO_LINK_ARM_DOF] = {INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct two_link_arm_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} two_link_arm_mimic_joint;
+#define TWO_LINK_ARM_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, two_link_arm_default_params.
 typedef struct two_link_arm_params {

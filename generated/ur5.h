@@ -15,12 +15,23 @@
 #define UR5_KINGEN_GENERATED_FORMAT 2
 #define UR5_DOF 6
 // In every kernel: q[0] = q1, q[1] = q2, q[2] = q3, q[3] = q4, q[4] = q5, q[5] = q6.
+// The joints' names as the spec writes them, or as the robot description it was imported from does.
 static const char* const ur5_joint_names[UR5_DOF] = {"q1", "q2", "q3", "q4", "q5", "q6"};
-// Joint limits from the spec (at the spec's parameter values); infinite where it gives none.
+// Joint limits from the spec (at the spec's parameter values), position and |velocity|; infinite where it gives none.
 static const double ur5_lower_limits[UR5_DOF] = {-6.283185307179586, -6.283185307179586, -3.141592653589793,
     -6.283185307179586, -6.283185307179586, -6.283185307179586};
 static const double ur5_upper_limits[UR5_DOF] = {6.283185307179586, 6.283185307179586, 3.141592653589793,
     6.283185307179586, 6.283185307179586, 6.283185307179586};
+static const double ur5_velocity_limits[UR5_DOF] = {INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY};
+
+// Mimic joints (URDF <mimic>), not degrees of freedom: each stands at multiplier * q[master] + offset.
+typedef struct ur5_mimic_joint {
+    const char* name;
+    int master;  // q[master]
+    double multiplier;
+    double offset;
+} ur5_mimic_joint;
+#define UR5_MIMIC_JOINT_COUNT 0
 
 // The spec's parameters; a kernel given p = NULL uses the spec's values, ur5_default_params.
 typedef struct ur5_params {
