@@ -37,7 +37,7 @@ TEST_CASE("check, print, eval and stats read a URDF", "[cli][urdf]") {
     CHECK(run_kingen({"stats", panda}).exit_code == 0);
 }
 
-TEST_CASE("--tip keeps the links from the root to the tip, --root starts the tree at a link", "[cli][urdf]") {
+TEST_CASE("tips keep the links from the root to each tip; a root starts the tree at a link", "[cli][urdf]") {
     const Run arm = run_kingen({"check", panda, "--tip", "panda_link8"});
     REQUIRE(arm.exit_code == 0);
     CHECK_THAT(dof_line(arm), Catch::StartsWith("dof: 7 — ") && !Catch::Contains("finger"));
@@ -54,7 +54,7 @@ TEST_CASE("--tip keeps the links from the root to the tip, --root starts the tre
     CHECK_THAT(hand.out, Catch::Contains("frames: 4 besides world (3 leaf)"));
 }
 
-TEST_CASE("--root and --tip must name links of the URDF, and belong to URDFs only", "[cli][urdf][errors]") {
+TEST_CASE("root and tips must name links of the URDF, and belong to URDFs only", "[cli][urdf][errors]") {
     const Run unknown = run_kingen({"check", panda, "--tip", "panda_link9"});
     CHECK(unknown.exit_code == 1);
     CHECK_THAT(unknown.err, Catch::Contains("panda_link9"));
