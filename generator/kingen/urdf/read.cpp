@@ -197,11 +197,13 @@ private:
         out.name = text(name, element);
         out.type = text(is_rotation(urdf.type) ? "revolute" : "prismatic", element);
         if (const TiXmlElement* limit = element.FirstChildElement("limit")) {
-            if (urdf.type != Joint::CONTINUOUS) {
+            // lower = upper (urdfdom's 0, 0 for attributes left out) and velocity 0 are how URDF files say
+            // nothing (the double pendulum writes both): not limits to honour.
+            if (urdf.type != Joint::CONTINUOUS && urdf.limits->lower != urdf.limits->upper) {
                 out.lower = text(value_text(urdf.type, urdf.limits->lower), *limit);
                 out.upper = text(value_text(urdf.type, urdf.limits->upper), *limit);
             }
-            if (limit->Attribute("velocity")) out.velocity = text(decimal(urdf.limits->velocity), *limit);
+            if (limit->Attribute("velocity") && urdf.limits->velocity != 0) out.velocity = text(decimal(urdf.limits->velocity), *limit);
         }
         out.urdf_name = urdf_name;
         out.where = at(element);

@@ -5,7 +5,8 @@
 //   its description "<robot name>, imported from <basename>".
 // - joints: every revolute, continuous and prismatic joint of the selection that is not a mimic, in the URDF's
 //   order (the one ROS lists joints in). Continuous joints are revolute without limits; revolute and prismatic
-//   joints take lower and upper from <limit>, and every joint with a <limit> its velocity.
+//   joints take lower and upper from <limit>, and every joint with a <limit> its velocity; lower = upper and
+//   velocity 0 are read as not given (no limits, no velocity limit).
 // - mimic: each mimic joint of the selection, following its master (an independent joint of the selection)
 //   with <mimic>'s multiplier and offset where written; the model substitutes multiplier * master + offset.
 // - frames: one per link, named after it, parents before children (depth first from the root, children in the
