@@ -74,12 +74,47 @@ Joint joint_of(const Robot& robot, const urdf::Joint& j) {
     return joint;
 }
 
+// The multiple of pi/12 within 1e-9 rad of an angle, or the angle itself.
+double exact_angle(double radians) {
+    const double step = pi / 12;
+    const double multiple = std::round(radians / step) * step;
+    return std::abs(radians - multiple) <= 1e-9 ? multiple : radians;
+}
+
+std::string exact_angles_text(const std::string& text) {
+    std::istringstream in(text);
+    std::ostringstream out;
+    out.precision(17);
+    double angle = 0;
+    for (const char* separator = ""; in >> angle; separator = " ") out << separator << exact_angle(angle);
+    return out.str();
+}
+
+// The robot's text with Angles::exact's angles rewritten (17 digits: the double itself).
+std::string with_exact_angles(const Robot& robot) {
+    TiXmlDocument document = parse_xml(robot);
+    for (TiXmlElement* joint = document.RootElement()->FirstChildElement("joint"); joint;
+         joint = joint->NextSiblingElement("joint")) {
+        TiXmlElement* origin = joint->FirstChildElement("origin");
+        if (const char* rpy = origin ? origin->Attribute("rpy") : nullptr)
+            origin->SetAttribute("rpy", exact_angles_text(rpy));
+        const std::string type = joint->Attribute("type") ? joint->Attribute("type") : "";
+        TiXmlElement* mimic = joint->FirstChildElement("mimic");
+        const char* offset = mimic ? mimic->Attribute("offset") : nullptr;
+        if (offset && (type == "revolute" || type == "continuous")) mimic->SetAttribute("offset", exact_angles_text(offset));
+    }
+    TiXmlPrinter printer;
+    document.Accept(&printer);
+    return printer.CStr();
+}
+
 }  // namespace
 
-Robot load_robot(const std::string& path) {
+Robot load_robot(const std::string& path, Angles angles) {
     Robot robot;
     robot.path = path;
     robot.xml = read_text(path);
+    if (angles == Angles::exact) robot.xml = with_exact_angles(robot);
     robot.model = urdf::parseURDF(robot.xml);
     if (!robot.model) fail(path, "urdfdom cannot read it");
     const TiXmlDocument document = parse_xml(robot);

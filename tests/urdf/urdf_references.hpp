@@ -40,7 +40,7 @@ struct Joint {
 // independent (q holds one value per independent joint, in that order).
 struct Robot {
     std::string path;
-    std::string xml;  // the file's text
+    std::string xml;  // the file's text, its angles rewritten for Angles::exact
     urdf::ModelInterfaceSharedPtr model;
     std::vector<std::string> links;         // every link, in document order
     std::vector<Joint> joints;              // non-fixed joints, in document order
@@ -54,8 +54,13 @@ struct Robot {
     std::pair<int, double> column(std::size_t joint) const;
 };
 
+// How the references read the file's angles: as written, or by kingen's exactness rule (urdf/exact_angle.hpp):
+// every joint origin's rpy angle, and every revolute mimic offset, within 1e-9 rad of a multiple of pi/12 as that
+// multiple (1.57079632679 as pi/2). The rule is restated here, so that the references depend on no kingen code.
+enum class Angles { as_written, exact };
+
 // Reads and checks a URDF file (throws std::runtime_error naming the file on failure).
-Robot load_robot(const std::string& path);
+Robot load_robot(const std::string& path, Angles angles = Angles::as_written);
 
 // Joint values uniformly within the limits of each independent joint (continuous, or an empty range: [-pi, pi]).
 Eigen::VectorXd random_configuration(const Robot& robot, std::mt19937_64& rng);
