@@ -22,3 +22,36 @@ target_link_libraries(urdf_reference_tests PRIVATE urdf_references kingen_catch_
 target_compile_definitions(urdf_reference_tests PRIVATE KINGEN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 target_compile_options(urdf_reference_tests PRIVATE -Wall -Wextra)
 catch_discover_tests(urdf_reference_tests)
+
+# Every vendored URDF against the header kingen generates from it (test_urdf_kernels.cpp.in, configured per
+# robot): every link's pose and every leaf's Jacobian against MuJoCo and KDL, the joints, mimic joints and limits
+# against the file. The header and its namespace are named after the file (ur5.urdf: ur5.hpp, namespace ur5).
+set(urdf_robots ur5 ur10 panda double_pendulum kuka_iiwa xarm6_with_gripper nao vision60)
+set(urdf_kernel_sources "")
+set(urdf_kinematics "")
+foreach(NAME IN LISTS urdf_robots)
+  set(URDF ${PROJECT_SOURCE_DIR}/tests/data/robots/${NAME}.urdf)
+  kingen_add_kinematics(urdf_${NAME} SPEC ${URDF} OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  configure_file(test_urdf_kernels.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/test_urdf_kernels_${NAME}.cpp @ONLY)
+  list(APPEND urdf_kernel_sources ${CMAKE_CURRENT_BINARY_DIR}/test_urdf_kernels_${NAME}.cpp)
+  list(APPEND urdf_kinematics urdf_${NAME})
+endforeach()
+# The maker's DH tables of specs/, named apart from the URDF headers, for test_urdf_dh.cpp.
+kingen_add_kinematics(urdf_dh_ur5 SPEC ${PROJECT_SOURCE_DIR}/specs/ur5.yaml NAME ur5_dh
+                      OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+kingen_add_kinematics(urdf_dh_panda SPEC ${PROJECT_SOURCE_DIR}/specs/panda.yaml NAME panda_dh
+                      OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+add_executable(urdf_kernel_tests ${urdf_kernel_sources} test_urdf_dh.cpp)
+target_include_directories(urdf_kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/kernels)
+target_link_libraries(urdf_kernel_tests PRIVATE ${urdf_kinematics} urdf_dh_ur5 urdf_dh_panda urdf_references
+                                                kingen_generator kingen_catch_main)
+target_compile_definitions(urdf_kernel_tests PRIVATE KINGEN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+target_compile_options(urdf_kernel_tests PRIVATE -Wall -Wextra)
+catch_discover_tests(urdf_kernel_tests)
+
+# kingen import loses nothing: generate on the imported spec equals generate on the URDF, byte for byte.
+add_test(NAME urdf_import_round_trip
+         COMMAND ${CMAKE_COMMAND} -DKINGEN=$<TARGET_FILE:kingen> -DROBOTS=${PROJECT_SOURCE_DIR}/tests/data/robots
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/import_round_trip
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_import_round_trip.cmake)
