@@ -67,22 +67,14 @@ TEST_CASE("root and tips must name links of the URDF, and belong to URDFs only",
     CHECK_THAT(yaml.err, Catch::Contains("--root and --tip select links of a URDF"));
 }
 
-TEST_CASE("import writes the spec; generate on it writes the URDF's header byte for byte", "[cli][urdf][import]") {
+TEST_CASE("import -o writes the spec file and says so", "[cli][urdf][import]") {
     const TempDir dir;
-    for (const char* robot : {"panda", "ur5", "xarm6_with_gripper", "vision60"}) {
-        const std::string urdf = robots + "/" + robot + ".urdf";
-        INFO(urdf);
-        const Run imported = run_kingen({"import", urdf, "-o", dir / "robot.yaml"});
-        REQUIRE(imported.exit_code == 0);
-        CHECK_THAT(read_file(dir / "robot.yaml"), Catch::StartsWith("# Imported by kingen "));
-        for (const char* lang : {"cpp", "c"}) {
-            REQUIRE(run_kingen({"generate", urdf, "-o", dir / "from_urdf", "--name", "robot", "--lang", lang}).exit_code == 0);
-            REQUIRE(run_kingen({"generate", dir / "robot.yaml", "-o", dir / "from_spec", "--name", "robot", "--lang", lang})
-                        .exit_code == 0);
-            const std::string header = std::string("robot") + (lang == std::string("c") ? ".h" : ".hpp");
-            CHECK(read_file(dir / ("from_spec/" + header)) == read_file(dir / ("from_urdf/" + header)));
-        }
-    }
+    const Run imported = run_kingen({"import", panda, "-o", dir / "panda.yaml"});
+    REQUIRE(imported.exit_code == 0);
+    CHECK(imported.out == "wrote " + dir / "panda.yaml" + " (8 joints, 13 frames)\n");
+    CHECK_THAT(read_file(dir / "panda.yaml"), Catch::StartsWith("# Imported by kingen "));
+    // That the spec generates the URDF's header byte for byte, for every vendored URDF: tests/urdf.
+    CHECK(run_kingen({"check", dir / "panda.yaml"}).exit_code == 0);
 }
 
 TEST_CASE("import without -o prints the spec, and refuses a kingen spec", "[cli][urdf][import]") {

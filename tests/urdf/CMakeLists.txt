@@ -41,10 +41,13 @@ kingen_add_kinematics(urdf_dh_ur5 SPEC ${PROJECT_SOURCE_DIR}/specs/ur5.yaml NAME
                       OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 kingen_add_kinematics(urdf_dh_panda SPEC ${PROJECT_SOURCE_DIR}/specs/panda.yaml NAME panda_dh
                       OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The Panda's arm alone, up to its flange: the sub-tree TIP selects (kingen generate --tip).
+kingen_add_kinematics(urdf_panda_arm SPEC ${PROJECT_SOURCE_DIR}/tests/data/robots/panda.urdf TIP panda_link8
+                      NAME panda_arm OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_executable(urdf_kernel_tests ${urdf_kernel_sources} test_urdf_dh.cpp)
 target_include_directories(urdf_kernel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/kernels)
-target_link_libraries(urdf_kernel_tests PRIVATE ${urdf_kinematics} urdf_dh_ur5 urdf_dh_panda urdf_references
+target_link_libraries(urdf_kernel_tests PRIVATE ${urdf_kinematics} urdf_dh_ur5 urdf_dh_panda urdf_panda_arm urdf_references
                                                 kingen_generator kingen_catch_main)
 target_compile_definitions(urdf_kernel_tests PRIVATE KINGEN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 target_compile_options(urdf_kernel_tests PRIVATE -Wall -Wextra)

@@ -1,6 +1,7 @@
 // The UR5 and Panda kernels kingen generates from their URDFs equal those from the makers' DH tables in specs/,
 // up to constant base and tool transforms: H_urdf(q) = B · H_dh(q) · T, and the Jacobians accordingly.
 #include "panda.hpp"
+#include "panda_arm.hpp"
 #include "panda_dh.hpp"
 #include "ur5.hpp"
 #include "ur5_dh.hpp"
@@ -108,6 +109,24 @@ TEST_CASE("panda.urdf equals specs/panda.yaml: panda_link<i> = DH link<i>, panda
     }
     WARN("panda: worst |URDF - DH|: poses of links 1-8 and the TCP " << worst_pose << ", TCP Jacobian "
                                                                       << worst_jacobian);
+    CHECK(worst_pose <= tolerance);
+    CHECK(worst_jacobian <= tolerance);
+}
+
+TEST_CASE("panda.urdf up to panda_link8 (TIP) is the DH table's arm: 7 joints, the flange a leaf with its Jacobian",
+          "[urdf][dh][panda]") {
+    static_assert(panda_arm::dof == 7 && panda_arm::mimic_joints.empty());
+    CHECK(panda_arm::joint_names.back() == "panda_joint7");
+    std::mt19937_64 rng(8);
+    std::uniform_real_distribution<double> angle(-pi, pi);
+    double worst_pose = 0, worst_jacobian = 0;
+    for (int n = 0; n < configurations; ++n) {
+        Eigen::Matrix<double, 7, 1> q;
+        for (int i = 0; i < 7; ++i) q[i] = angle(rng);
+        worst_pose = std::max(worst_pose, max_abs(panda_arm::pose_panda_link8(q) - panda_dh::pose_flange(q)));
+        worst_jacobian = std::max(worst_jacobian, max_abs(panda_arm::jacobian_panda_link8(q) - panda_dh::jacobian_flange(q)));
+    }
+    WARN("panda arm (TIP panda_link8): worst |URDF - DH| pose " << worst_pose << ", Jacobian " << worst_jacobian);
     CHECK(worst_pose <= tolerance);
     CHECK(worst_jacobian <= tolerance);
 }
