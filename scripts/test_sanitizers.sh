@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Builds kingen with AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer in build-asan/ (or
+# $KINGEN_ASAN_BUILD_DIR) and runs its subcommands, successful and failing, failing on any sanitizer report.
+# Not part of scripts/test.sh: it is a second full build of the generator.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${KINGEN_ASAN_BUILD_DIR:-build-asan}
+flags="-fsanitize=address,undefined -fno-omit-frame-pointer"
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DKINGEN_BUILD_TESTS=OFF -DKINGEN_BUILD_EXAMPLES=OFF -DKINGEN_BUILD_BENCH=OFF -DKINGEN_INSTALL=OFF >/dev/null
+cmake --build "$build" --target kingen -j"$(nproc)"
+kingen=$build/generator/kingen
+
+export ASAN_OPTIONS=detect_leaks=1:exitcode=99
+export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+printf 'kingen: 1\nname: bad\njoints: [ { name: q, type: wobbly } ]\n' >"$out/bad.yaml"
+
+failures=0
+# run EXPECTED_EXIT ARGS...: runs kingen, fails on a sanitizer report or an unexpected exit code.
+run() {
+    local expected=$1 code=0
+    shift
+    "$kingen" "$@" >"$out/stdout" 2>"$out/stderr" || code=$?
+    if grep -q -E 'Sanitizer|runtime error:' "$out/stderr" || [ "$code" -ne "$expected" ]; then
+        echo "FAIL (exit $code, expected $expected): kingen $*"
+        cat "$out/stderr"
+        failures=$((failures + 1))
+    else
+        echo "ok: kingen $*"
+    fi
+}
+
+for spec in ur5 panda two_link_arm four_bar delta; do
+    run 0 generate "specs/$spec.yaml" -o "$out"
+    run 0 generate "specs/$spec.yaml" -o "$out" --lang c
+    run 0 generate "specs/$spec.yaml" -o "$out" --simd
+    run 0 check "specs/$spec.yaml"
+    run 0 print "specs/$spec.yaml"
+    run 0 stats "specs/$spec.yaml"
+done
+run 0 eval specs/ur5.yaml --frame tool0 --q 0.1,0.2,0.3,0.4,0.5,0.6
+run 0 eval specs/ur5.yaml --frame tool0 --q 0.1,0.2,0.3,0.4,0.5,0.6 --jacobian --json
+run 0 print specs/two_link_arm.yaml --jacobian tip --abbrev
+run 0 generate specs/ur5.yaml --list-outputs
+run 0 --help
+run 0 --version
+run 1 check "$out/bad.yaml"
+run 1 generate "$out/bad.yaml" -o "$out"
+run 1 generate "$out/missing.yaml" -o "$out"
+run 1 eval specs/ur5.yaml --frame no_such_frame
+run 1 generate specs/ur5.yaml -o "$out" --lang fortran
+run 1 generate specs/ur5.yaml
+run 1 --no-such-option
+run 1
+
+if [ "$failures" -ne 0 ]; then
+    echo "$failures sanitizer run(s) failed"
+    exit 1
+fi
+echo "all sanitizer runs clean"
