@@ -52,8 +52,10 @@ run 1 check "$out/bad.yaml"
 run 1 generate "$out/bad.yaml" -o "$out"
 run 1 generate "$out/missing.yaml" -o "$out"
 run 1 eval specs/ur5.yaml --frame no_such_frame
+run 1 eval specs/ur5.yaml --frame tool0 --q 1,2
 run 1 generate specs/ur5.yaml -o "$out" --lang fortran
 run 1 generate specs/ur5.yaml
+run 1 generate specs/ur5.yaml -o /dev/null/x
 run 1 --no-such-option
 run 1
 
