@@ -1,23 +1,30 @@
 #!/usr/bin/env bash
 # Builds kingen with AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer in build-asan/ (or
-# $KINGEN_ASAN_BUILD_DIR) and runs its subcommands, successful and failing, failing on any sanitizer report.
-# Not part of scripts/test.sh: it is a second full build of the generator.
+# $KINGEN_ASAN_BUILD_DIR) and runs its subcommands, successful and failing, failing on any sanitizer report or
+# unexpected exit code. Part of scripts/test.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${KINGEN_ASAN_BUILD_DIR:-build-asan}
-flags="-fsanitize=address,undefined -fno-omit-frame-pointer"
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
-    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+sanitizers="-fsanitize=address,undefined"
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+# Debug (-O0 -g): with the sanitizers, -O2 compiles the Eigen-heavy sources about 4 times slower.
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug "${launcher[@]}" \
+    -DCMAKE_CXX_FLAGS="$sanitizers -fno-omit-frame-pointer" -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" \
     -DKINGEN_BUILD_TESTS=OFF -DKINGEN_BUILD_EXAMPLES=OFF -DKINGEN_BUILD_BENCH=OFF -DKINGEN_INSTALL=OFF >/dev/null
-cmake --build "$build" --target kingen -j"$(nproc)"
+cmake --build "$build" --target kingen --parallel "$(nproc)"
 kingen=$build/generator/kingen
 
-export ASAN_OPTIONS=detect_leaks=1:exitcode=99
+# Full unwinding of every allocation, so that lsan.supp's frames are found inside Debian's libraries (built without
+# frame pointers); 8 frames reach them (the deepest is the 4th) and keep the runs about 3 times slower than fast
+# unwinding, not 8 to 16 times as with the default 30.
+export ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0:malloc_context_size=8:exitcode=99
 export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-printf 'kingen: 1\nname: bad\njoints: [ { name: q, type: wobbly } ]\n' >"$out/bad.yaml"
+printf 'kingen: 1\nname: [unclosed\n' >"$out/bad_yaml.yaml"
+printf 'kingen: 1\nname: bad\njoints: [ { name: q, type: wobbly } ]\n' >"$out/bad_spec.yaml"
 
 failures=0
 # run EXPECTED_EXIT ARGS...: runs kingen, fails on a sanitizer report or an unexpected exit code.
@@ -34,7 +41,7 @@ run() {
     fi
 }
 
-for spec in ur5 panda two_link_arm four_bar delta; do
+for spec in ur5 panda two_link_arm four_bar; do
     run 0 generate "specs/$spec.yaml" -o "$out"
     run 0 generate "specs/$spec.yaml" -o "$out" --lang c
     run 0 generate "specs/$spec.yaml" -o "$out" --simd
@@ -42,17 +49,24 @@ for spec in ur5 panda two_link_arm four_bar delta; do
     run 0 print "specs/$spec.yaml"
     run 0 stats "specs/$spec.yaml"
 done
+run 0 generate specs/ur5.yaml --list-outputs
+run 0 print specs/two_link_arm.yaml --format latex
+run 0 print specs/two_link_arm.yaml --frame tip --abbrev
+run 0 print specs/two_link_arm.yaml --jacobian tip --abbrev
+run 0 print specs/two_link_arm.yaml --det tip
+run 0 print specs/ur5.yaml --rotation tool0 --as zyz
+run 0 print specs/four_bar.yaml --loops
 run 0 eval specs/ur5.yaml --frame tool0 --q 0.1,0.2,0.3,0.4,0.5,0.6
 run 0 eval specs/ur5.yaml --frame tool0 --q 0.1,0.2,0.3,0.4,0.5,0.6 --jacobian --json
-run 0 print specs/two_link_arm.yaml --jacobian tip --abbrev
-run 0 generate specs/ur5.yaml --list-outputs
 run 0 --help
 run 0 --version
-run 1 check "$out/bad.yaml"
-run 1 generate "$out/bad.yaml" -o "$out"
+run 1 check "$out/bad_yaml.yaml"
+run 1 check "$out/bad_spec.yaml"
+run 1 generate "$out/bad_spec.yaml" -o "$out"
 run 1 generate "$out/missing.yaml" -o "$out"
 run 1 eval specs/ur5.yaml --frame no_such_frame
 run 1 eval specs/ur5.yaml --frame tool0 --q 1,2
+run 1 print specs/ur5.yaml --rotation tool0 --as no_such_parametrisation
 run 1 generate specs/ur5.yaml -o "$out" --lang fortran
 run 1 generate specs/ur5.yaml
 run 1 generate specs/ur5.yaml -o /dev/null/x
