@@ -25,6 +25,13 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 printf 'kingen: 1\nname: [unclosed\n' >"$out/bad_yaml.yaml"
 printf 'kingen: 1\nname: bad\njoints: [ { name: q, type: wobbly } ]\n' >"$out/bad_spec.yaml"
+# divide_by_zero SPEC TRANSFORM: a spec whose only frame divides by zero at the parameters' defaults.
+divide_by_zero() {
+    printf 'kingen: 1\nname: bad\nparameters: { l: 1.0 }\njoints: [ { name: q, type: revolute } ]\n' >"$1"
+    printf 'frames: [ { name: a, parent: world, transform: "%s" } ]\n' "$2" >>"$1"
+}
+divide_by_zero "$out/literal_pole.yaml" "Rx(q) Tz(l/0)"
+divide_by_zero "$out/default_pole.yaml" "Rx(q) Tz(1/(l - 1))"
 
 failures=0
 # run EXPECTED_EXIT ARGS...: runs kingen, fails on a sanitizer report or an unexpected exit code.
@@ -63,6 +70,8 @@ run 0 --version
 run 1 check "$out/bad_yaml.yaml"
 run 1 check "$out/bad_spec.yaml"
 run 1 generate "$out/bad_spec.yaml" -o "$out"
+run 1 check "$out/literal_pole.yaml"
+run 1 generate "$out/default_pole.yaml" -o "$out"
 run 1 generate "$out/missing.yaml" -o "$out"
 run 1 eval specs/ur5.yaml --frame no_such_frame
 run 1 eval specs/ur5.yaml --frame tool0 --q 1,2
