@@ -25,7 +25,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 printf 'kingen: 1\nname: [unclosed\n' >"$out/bad_yaml.yaml"
 printf 'kingen: 1\nname: bad\njoints: [ { name: q, type: wobbly } ]\n' >"$out/bad_spec.yaml"
-# divide_by_zero SPEC TRANSFORM: a spec whose only frame divides by zero at the parameters' defaults.
+# divide_by_zero SPEC TRANSFORM: a spec whose one frame has TRANSFORM, which divides by zero.
 divide_by_zero() {
     printf 'kingen: 1\nname: bad\nparameters: { l: 1.0 }\njoints: [ { name: q, type: revolute } ]\n' >"$1"
     printf 'frames: [ { name: a, parent: world, transform: "%s" } ]\n' "$2" >>"$1"
