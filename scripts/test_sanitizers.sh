@@ -32,6 +32,11 @@ divide_by_zero() {
 }
 divide_by_zero "$out/literal_pole.yaml" "Rx(q) Tz(l/0)"
 divide_by_zero "$out/default_pole.yaml" "Rx(q) Tz(1/(l - 1))"
+# Robot descriptions kingen refuses: malformed XML, and one urdfdom rejects (a revolute joint without <limit>).
+printf '<robot name="r">\n  <link name="a">\n</robot>\n' >"$out/malformed.urdf"
+printf '<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint></robot>\n' \
+    >"$out/rejected.urdf"
+robots=tests/data/robots
 
 failures=0
 # run EXPECTED_EXIT ARGS...: runs kingen, fails on a sanitizer report or an unexpected exit code.
@@ -65,6 +70,12 @@ run 0 print specs/ur5.yaml --rotation tool0 --as zyz
 run 0 print specs/four_bar.yaml --loops
 run 0 eval specs/ur5.yaml --frame tool0 --q 0.1,0.2,0.3,0.4,0.5,0.6
 run 0 eval specs/ur5.yaml --frame tool0 --q 0.1,0.2,0.3,0.4,0.5,0.6 --jacobian --json
+run 0 generate $robots/panda.urdf -o "$out"
+run 0 generate $robots/xarm6_with_gripper.urdf -o "$out" --lang c
+run 0 generate $robots/panda.urdf -o "$out" --simd --tip panda_link8 --name panda_arm
+run 0 check $robots/nao.urdf
+run 0 import $robots/ur5.urdf -o "$out/ur5_imported.yaml"
+run 0 generate "$out/ur5_imported.yaml" -o "$out"
 run 0 --help
 run 0 --version
 run 1 check "$out/bad_yaml.yaml"
@@ -73,6 +84,9 @@ run 1 generate "$out/bad_spec.yaml" -o "$out"
 run 1 check "$out/literal_pole.yaml"
 run 1 generate "$out/default_pole.yaml" -o "$out"
 run 1 generate "$out/missing.yaml" -o "$out"
+run 1 check "$out/malformed.urdf"
+run 1 import "$out/rejected.urdf"
+run 1 check $robots/panda.urdf --tip no_such_link
 run 1 eval specs/ur5.yaml --frame no_such_frame
 run 1 eval specs/ur5.yaml --frame tool0 --q 1,2
 run 1 print specs/ur5.yaml --rotation tool0 --as no_such_parametrisation
