@@ -7,18 +7,41 @@
 #include "kingen/derive/kernels.hpp"
 #include "kingen/derive/trig.hpp"
 
+#include <limits>
+
 namespace kingen::derive {
 namespace {
 
-// The sink that keeps whole expressions instead of temporaries.
+constexpr std::size_t unbounded = std::numeric_limits<std::size_t>::max();
+
+// Thrown by a bounded sink when an expression outgrows its bound; the bounded functions turn it into nullopt.
+struct TooLarge {};
+
+// Whether `e` has more nodes than `budget`, which it uses up: it visits no more than budget + 1 of them.
+bool larger_than(const GiNaC::ex& e, std::size_t& budget) {
+    if (budget == 0) return true;
+    --budget;
+    for (std::size_t i = 0; i < e.nops(); ++i)
+        if (larger_than(e.op(i), budget)) return true;
+    return false;
+}
+
+// The sink that keeps whole expressions instead of temporaries, none larger than `max_size` nodes.
 class ClosedForm : public Sink {
 public:
-    explicit ClosedForm(std::vector<GiNaC::symbol> joints) : joints_(std::move(joints)) {}
-    GiNaC::ex bind(const GiNaC::ex& value) override { return simplify_trig(value, joints_); }
+    explicit ClosedForm(std::vector<GiNaC::symbol> joints, std::size_t max_size = unbounded)
+        : joints_(std::move(joints)), max_size_(max_size) {}
+    GiNaC::ex bind(const GiNaC::ex& value) override {
+        GiNaC::ex e = simplify_trig(value, joints_);
+        std::size_t budget = max_size_;
+        if (max_size_ != unbounded && larger_than(e, budget)) throw TooLarge{};
+        return e;
+    }
     std::pair<GiNaC::ex, GiNaC::ex> cos_sin(const GiNaC::ex& angle) override { return derive::cos_sin(angle, joints_); }
 
 private:
     std::vector<GiNaC::symbol> joints_;
+    std::size_t max_size_;
 };
 
 GiNaC::matrix homogeneous(const Pose& pose) {
@@ -31,11 +54,36 @@ GiNaC::matrix homogeneous(const Pose& pose) {
     return H;
 }
 
-GiNaC::matrix walk(const model::Model& model, const std::vector<model::Motion>& motions) {
-    ClosedForm sink(joint_symbols(model));
+GiNaC::matrix column(const Vec3& v) { return GiNaC::matrix(3, 1, GiNaC::lst{v[0], v[1], v[2]}); }
+
+GiNaC::matrix walk(Sink& sink, const model::Model& model, const std::vector<model::Motion>& motions) {
     ChainWalker walker(sink, joint_symbols(model));
     walker.apply_all(motions);
     return homogeneous(walker.pose());
+}
+
+GiNaC::matrix inverse_pose(const GiNaC::matrix& H, Sink& sink) {
+    GiNaC::matrix inv(4, 4);
+    for (unsigned i = 0; i < 3; ++i) {
+        GiNaC::ex d = 0;
+        for (unsigned j = 0; j < 3; ++j) {
+            inv(i, j) = H(j, i);
+            d -= H(j, i) * H(j, 3);
+        }
+        inv(i, 3) = sink.bind(d);
+    }
+    inv(3, 3) = 1;
+    return inv;
+}
+
+// The result of `f`, or nullopt when its sink gave up.
+template <class F>
+std::optional<GiNaC::matrix> unless_too_large(F f) {
+    try {
+        return f();
+    } catch (const TooLarge&) {
+        return std::nullopt;
+    }
 }
 
 // Motions from ancestor `from` down to `to`.
@@ -128,39 +176,98 @@ GiNaC::matrix closed_form_constraint_jacobian(const model::Model& model, const G
     return J;
 }
 
-GiNaC::matrix closed_form_pose(const model::Model& model, int frame) {
-    return walk(model, motions_to_frame(model, frame));
-}
+// Per frame, the walk up to and including its motions with its pose, or nullopt once it outgrew the bound.
+struct BoundedClosedForms::Tree {
+    struct Walked {
+        ChainWalker walker;
+        GiNaC::matrix pose;
+    };
 
-GiNaC::matrix closed_form_position(const model::Model& model, int point) {
-    const GiNaC::matrix H = walk(model, motions_to_point(model, point));
-    return GiNaC::matrix(3, 1, GiNaC::lst{H(0, 3), H(1, 3), H(2, 3)});
-}
+    Tree(const model::Model& m, std::size_t max_size)
+        : model(m), joints(joint_symbols(m)), sink(joints, max_size), walked(m.frames.size()), done(m.frames.size()) {}
 
-GiNaC::matrix inverse_pose(const GiNaC::matrix& H, const std::vector<GiNaC::symbol>& joints) {
-    GiNaC::matrix inv(4, 4);
-    for (unsigned i = 0; i < 3; ++i) {
-        GiNaC::ex d = 0;
-        for (unsigned j = 0; j < 3; ++j) {
-            inv(i, j) = H(j, i);
-            d -= H(j, i) * H(j, 3);
+    // Frames are walked on demand, parents first; `walked` never grows, so references into it stay valid.
+    const std::optional<Walked>& walk(int frame) {
+        if (done[frame]) return walked[frame];
+        done[frame] = true;
+        std::optional<ChainWalker> walker;
+        if (frame == 0) {
+            walker.emplace(sink, joints);
+        } else if (const std::optional<Walked>& parent = walk(model.frames[frame].parent)) {
+            walker.emplace(parent->walker);
+        } else {
+            return walked[frame];
         }
-        inv(i, 3) = simplify_trig(d, joints);
+        try {
+            walker->apply_all(model.frames[frame].motions);
+            GiNaC::matrix H = homogeneous(walker->pose());
+            walked[frame].emplace(Walked{std::move(*walker), std::move(H)});
+        } catch (const TooLarge&) {
+        }
+        return walked[frame];
     }
-    inv(3, 3) = 1;
-    return inv;
+
+    const model::Model& model;
+    std::vector<GiNaC::symbol> joints;
+    ClosedForm sink;
+    std::vector<std::optional<Walked>> walked;
+    std::vector<bool> done;
+};
+
+BoundedClosedForms::BoundedClosedForms(const model::Model& model, std::size_t max_size)
+    : tree_(std::make_unique<Tree>(model, max_size)) {}
+
+BoundedClosedForms::~BoundedClosedForms() = default;
+
+std::optional<GiNaC::matrix> BoundedClosedForms::pose(int frame) {
+    const std::optional<Tree::Walked>& w = tree_->walk(frame);
+    if (!w) return std::nullopt;
+    return w->pose;
+}
+
+std::optional<GiNaC::matrix> BoundedClosedForms::position(int point) {
+    const std::optional<Tree::Walked>& w = tree_->walk(tree_->model.points[point].frame);
+    if (!w) return std::nullopt;
+    ChainWalker walker = w->walker;
+    return unless_too_large([&] {
+        walker.apply_all(motions_from_frame(tree_->model, point));
+        return column(walker.position());
+    });
+}
+
+std::optional<GiNaC::matrix> bounded_closed_form_pose(const model::Model& model, int from, int to, std::size_t max_size) {
+    return unless_too_large([&] {
+        // Through the nearest common ancestor, so that the shared part of the chain never enters.
+        const int root = common_ancestor(model, from, to);
+        ClosedForm sink(joint_symbols(model), max_size);
+        const GiNaC::matrix product = inverse_pose(walk(sink, model, motions_between(model, root, from)), sink)
+                                          .mul(walk(sink, model, motions_between(model, root, to)));
+        GiNaC::matrix H(4, 4);
+        for (unsigned i = 0; i < 4; ++i)
+            for (unsigned j = 0; j < 4; ++j) H(i, j) = sink.bind(product(i, j));
+        return H;
+    });
+}
+
+GiNaC::matrix closed_form_pose(const model::Model& model, int frame) {
+    ClosedForm sink(joint_symbols(model));
+    return walk(sink, model, motions_to_frame(model, frame));
 }
 
 GiNaC::matrix closed_form_pose(const model::Model& model, int from, int to) {
-    // Through the nearest common ancestor, so that the shared part of the chain never enters.
-    const int root = common_ancestor(model, from, to);
-    const std::vector<GiNaC::symbol> joints = joint_symbols(model);
-    const GiNaC::matrix product = inverse_pose(walk(model, motions_between(model, root, from)), joints)
-                                      .mul(walk(model, motions_between(model, root, to)));
-    GiNaC::matrix H(4, 4);
-    for (unsigned i = 0; i < 4; ++i)
-        for (unsigned j = 0; j < 4; ++j) H(i, j) = simplify_trig(product(i, j), joints);
-    return H;
+    return *bounded_closed_form_pose(model, from, to, unbounded);
+}
+
+GiNaC::matrix closed_form_position(const model::Model& model, int point) {
+    ClosedForm sink(joint_symbols(model));
+    ChainWalker walker(sink, joint_symbols(model));
+    walker.apply_all(motions_to_point(model, point));
+    return column(walker.position());
+}
+
+GiNaC::matrix inverse_pose(const GiNaC::matrix& H, const std::vector<GiNaC::symbol>& joints) {
+    ClosedForm sink(joints);
+    return inverse_pose(H, sink);
 }
 
 }  // namespace kingen::derive

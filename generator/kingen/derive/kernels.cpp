@@ -100,10 +100,17 @@ std::vector<model::Motion> motions_to_frame(const model::Model& model, int frame
     return motions;
 }
 
-std::vector<model::Motion> motions_to_point(const model::Model& model, int point) {
+std::vector<model::Motion> motions_from_frame(const model::Model& model, int point) {
     const model::Point& p = model.points[point];
-    std::vector<model::Motion> motions = motions_to_frame(model, p.frame);
+    std::vector<model::Motion> motions;
     for (int k = 0; k < 3; ++k) motions.push_back(model::translation(k, p.at[k], model.frames[p.frame].where));
+    return motions;
+}
+
+std::vector<model::Motion> motions_to_point(const model::Model& model, int point) {
+    std::vector<model::Motion> motions = motions_to_frame(model, model.points[point].frame);
+    const std::vector<model::Motion> offset = motions_from_frame(model, point);
+    motions.insert(motions.end(), offset.begin(), offset.end());
     return motions;
 }
 

@@ -33,5 +33,7 @@ std::vector<ir::Kernel> all_kernels(const model::Model& model);
 std::vector<model::Motion> motions_to_frame(const model::Model& model, int frame);
 std::vector<model::Motion> motions_to_point(const model::Model& model, int point);
 std::vector<model::Motion> motions_to(const model::Model& model, const model::Target& target);
+// The translations from a point's frame to the point.
+std::vector<model::Motion> motions_from_frame(const model::Model& model, int point);
 
 }  // namespace kingen::derive
