@@ -11,6 +11,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace kingen::cli {
 namespace {
@@ -60,22 +61,71 @@ private:
     bool latex_;
 };
 
-using Items = std::vector<std::pair<std::string, GiNaC::matrix>>;
+struct Item {
+    std::string title;
+    GiNaC::matrix matrix;
+    std::string product;  // for a pose too large to print: the line that writes it as a product, then `matrix`
+};
+using Items = std::vector<Item>;
 
-Items poses(const model::Model& m, const PrintOptions& o, const Titles& title) {
+// `pose = first · second` and why, for a pose whose closed form exceeds the print bound.
+std::string product_line(const std::string& pose, const std::string& first, const std::string& second, emit::Format format) {
+    const std::string why = "(its closed form exceeds " + std::to_string(derive::print_size_bound) + " expression nodes)";
+    if (format == emit::Format::latex) return pose + " = " + first + " \\cdot " + second + " \\quad \\text{" + why + "}";
+    return pose + " = " + first + " · " + second + "   " + why;
+}
+
+bool is_ancestor(const model::Model& m, int ancestor, int frame) {
+    for (int f = frame; f >= 0; f = m.frames[f].parent)
+        if (f == ancestor) return true;
+    return false;
+}
+
+// H_G^F of the chosen frames (then, from world, every point's position) in closed form; a pose whose closed form
+// exceeds the bound is printed as H_G^parent · H_parent^F, so that the output grows linearly along the chain.
+Items poses(const model::Model& m, const PrintOptions& o, const Titles& title, emit::Format format) {
     const int from = frame_or_throw(m, o.from);
     std::vector<int> frames;
     for (const std::string& name : o.frames) frames.push_back(frame_or_throw(m, name));
     const bool all = frames.empty();
     if (all)
         for (int f = 1; f < static_cast<int>(m.frames.size()); ++f) frames.push_back(f);
+    derive::BoundedClosedForms from_world(m, derive::print_size_bound);
+    std::vector<bool> too_large(m.frames.size(), false);
+    const auto closed_form = [&](int f) -> std::optional<GiNaC::matrix> {
+        if (from == 0) return from_world.pose(f);
+        // Nearer to G a pose gets smaller again, so only a frame off G's path inherits its parent's verdict.
+        const int parent = m.frames[f].parent;
+        if (parent >= 0 && too_large[parent] && !is_ancestor(m, f, from)) return std::nullopt;
+        return derive::bounded_closed_form_pose(m, from, f, derive::print_size_bound);
+    };
+    const auto H = [&](int a, int b) { return title("H", m.frames[a].name, m.frames[b].name); };
     Items items;
-    for (int f : frames)
-        items.emplace_back(title("H", o.from, m.frames[f].name),
-                           from == 0 ? derive::closed_form_pose(m, f) : derive::closed_form_pose(m, from, f));
+    for (int f : frames) {
+        if (std::optional<GiNaC::matrix> pose = closed_form(f)) {
+            items.push_back({H(from, f), *pose, ""});
+            continue;
+        }
+        too_large[f] = true;
+        if (const int parent = m.frames[f].parent; parent >= 0) {
+            items.push_back({H(parent, f), derive::closed_form_pose(m, parent, f), product_line(H(from, f), H(from, parent), H(parent, f), format)});
+        } else {  // H_G^world, through G's parent
+            const int via = m.frames[from].parent;
+            items.push_back({H(from, via), derive::closed_form_pose(m, from, via), product_line(H(from, f), H(from, via), H(via, f), format)});
+        }
+    }
     if (all && from == 0)
-        for (int p = 0; p < static_cast<int>(m.points.size()); ++p)
-            items.emplace_back(title("p", "world", m.points[p].name), derive::closed_form_position(m, p));
+        for (int p = 0; p < static_cast<int>(m.points.size()); ++p) {
+            const model::Point& point = m.points[p];
+            const std::string name = title("p", "world", point.name);
+            if (std::optional<GiNaC::matrix> position = from_world.position(p)) {
+                items.push_back({name, *position, ""});
+                continue;
+            }
+            const std::string local = title("p", m.frames[point.frame].name, point.name);
+            items.push_back({local, GiNaC::matrix(3, 1, GiNaC::lst{point.at[0], point.at[1], point.at[2]}),
+                             product_line(name, H(0, point.frame), local, format)});
+        }
     return items;
 }
 
@@ -129,37 +179,37 @@ int print(const PrintOptions& o, std::ostream& out) {
     if (o.loops) {
         if (m.loops.empty()) throw Error("chain '" + m.name + "' has no loops");
         const GiNaC::matrix phi = derive::closed_form_constraints(m);
-        items.emplace_back(format == emit::Format::latex ? "\\Phi" : "Phi", phi);
-        items.emplace_back(format == emit::Format::latex ? "\\Phi_{q}" : "Phi_q", derive::closed_form_constraint_jacobian(m, phi));
+        items.push_back({format == emit::Format::latex ? "\\Phi" : "Phi", phi, ""});
+        items.push_back({format == emit::Format::latex ? "\\Phi_{q}" : "Phi_q", derive::closed_form_constraint_jacobian(m, phi), ""});
     } else if (!o.determinant.empty()) {
         const model::Target t = target_or_throw(m, o.determinant);
         const GiNaC::ex det = derive::closed_form_determinant(derive::closed_form_jacobian(m, t, false), derive::joint_symbols(m));
-        items.emplace_back(title("det J", "world", o.determinant), GiNaC::matrix(1, 1, GiNaC::lst{det}));
+        items.push_back({title("det J", "world", o.determinant), GiNaC::matrix(1, 1, GiNaC::lst{det}), ""});
     } else if (!o.jacobian.empty()) {
         const model::Target t = target_or_throw(m, o.jacobian);
         if (o.in != "world" && o.in != o.jacobian)
             throw Error("--in takes 'world' or the Jacobian's own frame '" + o.jacobian + "', not '" + o.in + "'");
-        items.emplace_back(title("J", o.in, o.jacobian), derive::closed_form_jacobian(m, t, o.in != "world"));
+        items.push_back({title("J", o.in, o.jacobian), derive::closed_form_jacobian(m, t, o.in != "world"), ""});
     } else {
-        items = poses(m, o, title);
+        items = poses(m, o, title, format);
     }
 
     emit::Abbreviations abbreviations;
     if (o.abbreviate) {
         std::vector<GiNaC::ex> entries;
-        for (const auto& [name, matrix] : items)
-            for (unsigned i = 0; i < matrix.nops(); ++i) entries.push_back(matrix.op(i));
+        for (const Item& item : items)
+            for (unsigned i = 0; i < item.matrix.nops(); ++i) entries.push_back(item.matrix.op(i));
         abbreviations = emit::abbreviate(entries);
-        for (auto& [name, matrix] : items) matrix = GiNaC::ex_to<GiNaC::matrix>(matrix.subs(abbreviations.symbols));
+        for (Item& item : items) item.matrix = GiNaC::ex_to<GiNaC::matrix>(item.matrix.subs(abbreviations.symbols));
     }
     for (std::size_t i = 0; i < items.size(); ++i) {
-        const GiNaC::matrix& matrix = items[i].second;
-        out << (i ? "\n" : "");
-        if (matrix.rows() == 1 && matrix.cols() == 1)  // a scalar
-            out << items[i].first << " = "
-                << (format == emit::Format::latex ? emit::to_tex(matrix(0, 0)) : emit::to_text(matrix(0, 0))) << "\n";
+        const Item& item = items[i];
+        out << (i ? "\n" : "") << item.product << (item.product.empty() ? "" : "\n");
+        if (item.matrix.rows() == 1 && item.matrix.cols() == 1)  // a scalar
+            out << item.title << " = "
+                << (format == emit::Format::latex ? emit::to_tex(item.matrix(0, 0)) : emit::to_text(item.matrix(0, 0))) << "\n";
         else
-            out << emit::format_matrix(items[i].first, matrix, format);
+            out << emit::format_matrix(item.title, item.matrix, format);
     }
     if (o.abbreviate && !abbreviations.functions.empty()) {
         const bool tex = format == emit::Format::latex;
