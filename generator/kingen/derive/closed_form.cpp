@@ -14,17 +14,26 @@ namespace {
 
 constexpr std::size_t unbounded = std::numeric_limits<std::size_t>::max();
 
+// Contracting a sum costs about the square of its expanded size, which can be many times the size of the result
+// (delta's H_lower2^F contracts 2859 nodes to 77 in 0.7 s; `print panda.urdf --from G` 15648 to 241 in 19 s), so
+// a bounded sink refuses a sum that expands to more than this many times its bound before contracting it.
+// 6 × 500 is above 2859, the largest among specs/.
+constexpr std::size_t expanded_factor = 6;
+
 // Thrown by a bounded sink when an expression outgrows its bound; the bounded functions turn it into nullopt.
 struct TooLarge {};
 
 // Whether `e` has more nodes than `budget`, which it uses up: it visits no more than budget + 1 of them.
-bool larger_than(const GiNaC::ex& e, std::size_t& budget) {
+bool exceeds(const GiNaC::ex& e, std::size_t& budget) {
     if (budget == 0) return true;
     --budget;
     for (std::size_t i = 0; i < e.nops(); ++i)
-        if (larger_than(e.op(i), budget)) return true;
+        if (exceeds(e.op(i), budget)) return true;
     return false;
 }
+
+// Whether `e` has more than `bound` nodes.
+bool larger_than(const GiNaC::ex& e, std::size_t bound) { return exceeds(e, bound); }
 
 // The sink that keeps whole expressions instead of temporaries, none larger than `max_size` nodes.
 class ClosedForm : public Sink {
@@ -32,9 +41,11 @@ public:
     explicit ClosedForm(std::vector<GiNaC::symbol> joints, std::size_t max_size = unbounded)
         : joints_(std::move(joints)), max_size_(max_size) {}
     GiNaC::ex bind(const GiNaC::ex& value) override {
-        GiNaC::ex e = simplify_trig(value, joints_);
-        std::size_t budget = max_size_;
-        if (max_size_ != unbounded && larger_than(e, budget)) throw TooLarge{};
+        if (max_size_ == unbounded) return simplify_trig(value, joints_);
+        const GiNaC::ex expanded = value.expand();  // simplify_trig expands first anyway
+        if (larger_than(expanded, expanded_factor * max_size_)) throw TooLarge{};
+        GiNaC::ex e = simplify_trig(expanded, joints_);
+        if (larger_than(e, max_size_)) throw TooLarge{};
         return e;
     }
     std::pair<GiNaC::ex, GiNaC::ex> cos_sin(const GiNaC::ex& angle) override { return derive::cos_sin(angle, joints_); }
