@@ -1,6 +1,7 @@
 # C headers (kingen generate --lang c) of every spec: compiled as C99 with every warning an error, and every kernel
-# compared with its C++ twin at 1000 configurations. Both are compiled without FMA contraction, so that the same
-# operations in the same order must give the same bits.
+# compared with its C++ twin at 1000 configurations and q = 0, neither raising a floating-point exception (and the
+# UR5 and Panda orientation kernels once with traps enabled). Both are compiled without FMA contraction, so that the
+# same operations in the same order must give the same bits.
 enable_language(C)
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(GLOB specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.yaml)
@@ -17,7 +18,7 @@ foreach(spec IN LISTS specs)
   list(APPEND sources ${CMAKE_CURRENT_BINARY_DIR}/c_kernels_${NAME}.c ${CMAKE_CURRENT_BINARY_DIR}/c_test_${NAME}.cpp)
   list(APPEND kinematics c_${NAME} kernels_${NAME})  # kernels_<name>: the C++ header, from tests/kernels
 endforeach()
-add_executable(c_tests ${sources})
+add_executable(c_tests ${sources} test_fp_traps.cpp)
 target_include_directories(c_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c_tests PRIVATE ${kinematics} kingen_catch_main)
 target_compile_options(c_tests PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -ffp-contract=off>)

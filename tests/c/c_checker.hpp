@@ -1,13 +1,17 @@
 // Generic check of one spec's C kernels against its C++ kernels, instantiated per spec by c_test.cpp.in: every
-// kernel of every kind table, at 1000 seeded configurations, output by output and bit for bit.
+// kernel of every kind table, at 1000 seeded configurations (every tenth axis-aligned) and q = 0, output by output and bit for bit, and
+// neither raising a floating-point exception that a controller running with traps enabled would die of.
 #pragma once
 
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
 
+#include <cfenv>
 #include <cstring>
 #include <random>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace kingen::c_tests {
@@ -16,6 +20,27 @@ namespace kingen::c_tests {
 using Evaluate = bool (*)(const char* name, const double* q, const double* qd, double* a, double* b, bool* singular);
 
 constexpr int configurations = 1000;
+
+// The exceptions that traps (feenableexcept) turn into SIGFPE in safety-rated code; underflow and inexact are
+// ordinary results.
+constexpr int trapped = FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW;
+
+// The trapped exceptions f() raises: the flags it sets, which is what a trap would fire on, without the signal.
+template <class F>
+int raised_by(F&& f) {
+    std::feclearexcept(FE_ALL_EXCEPT);
+    f();
+    return std::fetestexcept(trapped);
+}
+
+inline std::string exception_names(int flags) {
+    std::string out;
+    const std::pair<int, const char*> names[] = {{FE_INVALID, "FE_INVALID"}, {FE_DIVBYZERO, "FE_DIVBYZERO"},
+                                                 {FE_OVERFLOW, "FE_OVERFLOW"}};
+    for (const auto& [flag, name] : names)
+        if (flags & flag) out += (out.empty() ? "" : " ") + std::string(name);
+    return out;
+}
 
 // What one call of a C++ kernel gave: its outputs in Eigen's (column-major) order, and the singular flag.
 struct Result {
@@ -26,6 +51,13 @@ struct Result {
 template <class M>
 std::vector<double> flat(const M& m) {
     return {m.data(), m.data() + m.size()};
+}
+
+template <class M>
+std::string text(const M& m) {
+    std::ostringstream out;
+    out << m;
+    return out.str();
 }
 
 // Bit-identical, NaN included: the same operations in the same order give the same bits.
@@ -64,7 +96,8 @@ class Checker {
 public:
     explicit Checker(Evaluate c) : c_(c) {}
 
-    // Every entry of one kind's table: the C kernel exists and gives the C++ kernel's bits at every configuration.
+    // Every entry of one kind's table: the C kernel exists and gives the C++ kernel's bits at every configuration,
+    // and neither raises a trapped exception (the first configuration where one does is reported).
     template <class Table>
     void check(const Table& table) {
         using Q = Eigen::Matrix<double, dof, 1>;
@@ -73,16 +106,32 @@ public:
             INFO("kernel " << name);
             std::mt19937_64 rng(20261216);
             std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+            // Called through a volatile pointer: not inlined, so its arithmetic stays between clearing and testing.
+            auto* volatile cpp_kernel = entry.function;
             int identical = 0;
-            for (int n = 0; n < configurations; ++n) {
+            std::string raised;
+            for (int n = 0; n <= configurations; ++n) {
                 Q q, qd;
                 for (int j = 0; j < dof; ++j) q[j] = angle(rng), qd[j] = angle(rng);
-                const Result cpp = call<Params>(entry.function, q, qd);
-                Result c{std::vector<double>(cpp.a.size()), std::vector<double>(cpp.b.size()), false};
-                REQUIRE(c_(name.c_str(), q.data(), qd.data(), c.a.data(), c.b.empty() ? nullptr : c.b.data(), &c.singular));
+                // Every tenth an axis-aligned pose (home poses: multiples of pi/2), where entries of R are exact
+                // zeros and ±1, the last one q = 0.
+                if (n % 10 == 0) q = (q * (2 / 3.14159)).array().round() * (3.14159265358979323846 / 2);
+                if (n == configurations) q.setZero();
+                Result cpp, c;
+                const int cpp_raised = raised_by([&] { cpp = call<Params>(cpp_kernel, q, qd); });
+                c = {std::vector<double>(cpp.a.size()), std::vector<double>(cpp.b.size()), false};
+                bool found = false;
+                const int c_raised = raised_by([&] {
+                    found = c_(name.c_str(), q.data(), qd.data(), c.a.data(), c.b.empty() ? nullptr : c.b.data(), &c.singular);
+                });
+                REQUIRE(found);
                 identical += same_bits(cpp.a, c.a) && same_bits(cpp.b, c.b) && cpp.singular == c.singular;
+                if (raised.empty() && (cpp_raised || c_raised))
+                    raised = "C++: " + exception_names(cpp_raised) + ", C: " + exception_names(c_raised) + " at q = [" +
+                             text(q.transpose()) + "]";
             }
-            CHECK(identical == configurations);
+            CHECK(identical == configurations + 1);
+            CHECK(raised == "");
             ++kernels_;
         }
     }
