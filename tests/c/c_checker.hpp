@@ -97,9 +97,11 @@ public:
     explicit Checker(Evaluate c) : c_(c) {}
 
     // Every entry of one kind's table: the C kernel exists and gives the C++ kernel's bits at every configuration,
-    // and neither raises a trapped exception (the first configuration where one does is reported).
+    // and neither raises a trapped exception (the first configuration where one does is reported), except at the
+    // axis-aligned poses where `undefined_when_aligned`: there a loop's relative rotation can be by exactly pi,
+    // where its orientation rows are undefined (README, Closed loops).
     template <class Table>
-    void check(const Table& table) {
+    void check(const Table& table, bool undefined_when_aligned = false) {
         using Q = Eigen::Matrix<double, dof, 1>;
         for (const auto& entry : table) {
             const std::string name(entry.name);
@@ -115,7 +117,8 @@ public:
                 for (int j = 0; j < dof; ++j) q[j] = angle(rng), qd[j] = angle(rng);
                 // Every tenth an axis-aligned pose (home poses: multiples of pi/2), where entries of R are exact
                 // zeros and ±1, the last one q = 0.
-                if (n % 10 == 0) q = (q * (2 / 3.14159)).array().round() * (3.14159265358979323846 / 2);
+                const bool aligned = n % 10 == 0;
+                if (aligned) q = (q * (2 / 3.14159)).array().round() * (3.14159265358979323846 / 2);
                 if (n == configurations) q.setZero();
                 Result cpp, c;
                 const int cpp_raised = raised_by([&] { cpp = call<Params>(cpp_kernel, q, qd); });
@@ -126,7 +129,7 @@ public:
                 });
                 REQUIRE(found);
                 identical += same_bits(cpp.a, c.a) && same_bits(cpp.b, c.b) && cpp.singular == c.singular;
-                if (raised.empty() && (cpp_raised || c_raised))
+                if (raised.empty() && (cpp_raised || c_raised) && !(aligned && undefined_when_aligned))
                     raised = "C++: " + exception_names(cpp_raised) + ", C: " + exception_names(c_raised) + " at q = [" +
                              text(q.transpose()) + "]";
             }
