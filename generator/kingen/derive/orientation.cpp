@@ -34,39 +34,37 @@ GiNaC::matrix elementary(int axis, const ex& angle) {
     return R;
 }
 
-// One of Shepperd's candidates: component `largest` is sqrt(radicand)/2, each other one its off-diagonal sum over
-// 4 times that. A radicand that is identically zero (a rotation about one fixed axis: 1 + R00 - R11 - R22 for Rz)
-// belongs to a component that is never the largest, whose square is at least 1/4: it is left zero rather than
-// divided by.
-std::vector<ex> candidate(const ex& radicand, int largest, const std::vector<ex>& sums) {
-    std::vector<ex> out(4, 0);
-    if (radicand.expand().is_zero()) return out;
-    const ex component = sqrt(radicand) / 2;
-    for (int n = 0, k = 0; n < 4; ++n) out[n] = n == largest ? component : sums[k++] / (4 * component);
-    return out;
-}
-
-// Shepperd's method: the largest of w, x, y, z is taken from the diagonal, the rest from off-diagonal sums,
-// so that no division is by a small number; w ≥ 0.
+// Shepperd's method: the largest of w, x, y, z (say k) is taken from the diagonal, the rest from off-diagonal
+// sums, so that no division is by a small number; w ≥ 0. products[k][n] is 4 q_k q_n, a polynomial in R's
+// entries, and the largest square 4 q_k² ≥ 1 (the four sum to 4). Row k is chosen first and only its entries go
+// on: q = row / (2 sqrt(4 q_k²)), one square root and one division, never of another case's radicand, which can
+// be 0 or, by rounding, negative (straight-line code evaluates every operand of a select, and would raise
+// FE_INVALID or FE_DIVBYZERO there).
 std::vector<ex> quaternion(const GiNaC::matrix& R) {
     const ex t = R(0, 0) + R(1, 1) + R(2, 2);
     const ex wx = R(2, 1) - R(1, 2), wy = R(0, 2) - R(2, 0), wz = R(1, 0) - R(0, 1);
     const ex xy = R(0, 1) + R(1, 0), xz = R(0, 2) + R(2, 0), yz = R(1, 2) + R(2, 1);
-    const std::vector<ex> candidates[4] = {
-        candidate(1 + t, 0, {wx, wy, wz}),
-        candidate(1 + R(0, 0) - R(1, 1) - R(2, 2), 1, {wx, xy, xz}),
-        candidate(1 - R(0, 0) + R(1, 1) - R(2, 2), 2, {wy, xy, yz}),
-        candidate(1 - R(0, 0) - R(1, 1) + R(2, 2), 3, {wz, xz, yz}),
+    const ex products[4][4] = {
+        {1 + t, wx, wy, wz},
+        {wx, 1 + R(0, 0) - R(1, 1) - R(2, 2), xy, xz},
+        {wy, xy, 1 - R(0, 0) + R(1, 1) - R(2, 2), yz},
+        {wz, xz, yz, 1 - R(0, 0) - R(1, 1) + R(2, 2)},
     };
+    // 4w² − 4x² = 2 (t − R00) etc.: the squares are compared without computing them.
     const ex largest_yz = select(R(1, 1) > R(2, 2), R(1, 1), R(2, 2));
     const ex largest = select(R(0, 0) > largest_yz, R(0, 0), largest_yz);
-    std::vector<ex> q;
-    for (int n = 0; n < 4; ++n)
-        q.push_back(select(t >= largest, candidates[0][n],
-                           select(R(0, 0) >= largest_yz, candidates[1][n], select(R(1, 1) >= R(2, 2), candidates[2][n], candidates[3][n]))));
-    // Only the first candidate has w ≥ 0 by construction.
-    const ex negative = q[0] < 0;
-    for (ex& component : q) component = select(negative, -component, component);
+    const auto choose = [&](const ex& w, const ex& x, const ex& y, const ex& z) {
+        return select(t >= largest, w, select(R(0, 0) >= largest_yz, x, select(R(1, 1) >= R(2, 2), y, z)));
+    };
+    const auto row = [&](int n) { return choose(products[0][n], products[1][n], products[2][n], products[3][n]); };
+    const ex square = choose(products[0][0], products[1][1], products[2][2], products[3][3]);
+    // Only the w case has w ≥ 0 by construction; the others' sign follows row(0) = 4 w q_k. The sign goes into
+    // the one factor that every component shares.
+    const ex w_row = row(0);
+    const ex half_reciprocal = 1 / (2 * sqrt(square));
+    const ex scale = select(w_row < 0, -half_reciprocal, half_reciprocal);
+    std::vector<ex> q{w_row * scale};
+    for (int n = 1; n < 4; ++n) q.push_back(row(n) * scale);
     return q;
 }
 
@@ -109,7 +107,11 @@ Inverse axis_angle_inverse(const GiNaC::matrix& R) {
     Inverse out;
     const std::vector<ex> q = quaternion(R);
     const ex n = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    out.regular = out.robust = {q[1] / n, q[2] / n, q[3] / n, 2 * atan2(n, q[0])};
+    out.regular = {q[1] / n, q[2] / n, q[3] / n, 2 * atan2(n, q[0])};
+    // n is 0 at angle 0, where the kernel selects the singular convention; straight-line code still evaluates the
+    // regular axis, so it divides by 1 there rather than raise FE_INVALID. |q_i| ≤ n: no overflow for tiny n.
+    const ex divisor = select(n > 0, n, ex(1));
+    out.robust = {q[1] / divisor, q[2] / divisor, q[3] / divisor, out.regular[3]};
     out.singular = {1, 0, 0, 0};
     out.distance = n;
     out.singular_set = "angle = 0: the axis is not determined (x axis chosen)";

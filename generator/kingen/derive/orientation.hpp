@@ -26,7 +26,9 @@ std::string product_text(const Parametrisation& as);
 // angle's sin (proper Euler) or cos (Tait-Bryan, RPY) vanishes; there the last moving-axis angle is set to 0.
 struct Inverse {
     std::vector<GiNaC::ex> regular;   // the textbook atan2 formulas away from the singular set (Loesung 2.2, 2.3)
-    std::vector<GiNaC::ex> robust;    // the same, the last angle read from R_i(a)^T R instead: exact near the singular set
+    std::vector<GiNaC::ex> robust;    // what kernels evaluate: the same, the last angle read from R_i(a)^T R instead,
+                                      // exact near the singular set; the axis-angle axis divided by 1 on it, so
+                                      // that no operand raises a floating-point exception
     std::vector<GiNaC::ex> singular;  // the convention on the singular set (Euler, RPY); empty otherwise
     GiNaC::ex distance;               // |sin| or |cos| of the middle angle, ≥ 0; singular where it is 0
     std::string singular_set;         // e.g. "sin(theta) = 0", and what is determinable there
