@@ -1181,8 +1181,7 @@ static inline void panda_pose_and_jacobian_flange(const double q[7],
 }
 
 // The orientation of frame 'flange' as axis_angle (x, y, z, angle).
-// ops: 148 mul, 64 add, 5 div, 7 sincos, 6 sqrt, 1 atan2, 37 select, 116 temporaries; column-major: angles[row +
-// 4*col].
+// ops: 80 mul, 50 add, 3 div, 7 sincos, 3 sqrt, 1 atan2, 24 select, 95 temporaries; column-major: angles[row + 4*col].
 static inline void panda_orientation_flange_axis_angle(const double q[7],
                                                        double angles[4],
                                                        const panda_params* p,
@@ -1236,80 +1235,58 @@ static inline void panda_orientation_flange_axis_angle(const double q[7],
     const double t32 = -c_joint7*t20 - s_joint7*t23;
     const double t33 = -c_joint7*t21 - s_joint7*t24;
     const double t34 = -c_joint7*t22 - s_joint7*t25;
-    const double t35 = sqrt(t29 + t33 - t28 + 1.0);
-    const double t36 = sqrt(t28 + t29 - t33 + 1.0);
-    const double t37 = sqrt(t28 + t33 - t29 + 1.0);
-    const double t38 = sqrt(-t28 - t29 - t33 + 1.0);
-    const double t39 = t28 - t29 - t33;
-    const double t40 = (t33 > -t28 ? t33 : -t28);
-    const double t41 = (t29 > t40 ? t29 : t40);
-    const double t42 = 0.5*t35;
-    const double t43 = 1.0/t36;
-    const double t44 = t27 + t34;
-    const double t45 = 1.0/t37;
-    const double t46 = t26 + t31;
-    const double t47 = 1.0/t38;
+    const double t35 = t28 - t29 - t33;
+    const double t36 = (t33 > -t28 ? t33 : -t28);
+    const double t37 = (t29 > t36 ? t29 : t36);
+    const double t38 = t28 - t29 - t33 - 1.0;
+    const double t39 = t28 + t29 - t33 + 1.0;
+    const double t40 = t28 + t33 - t29 + 1.0;
+    const double t41 = t28 + t29 + t33 - 1.0;
+    const double t42 = (t33 >= -t28 ? t40 : -t41);
+    const double t43 = (t29 >= t36 ? t39 : t42);
+    const double t44 = (-t35 >= t37 ? -t38 : t43);
+    const double t45 = sqrt(t44);
+    const double t46 = t27 + t34;
+    const double t47 = t26 + t31;
     const double t48 = t30 - t32;
-    const double t49 = (-t39 >= t41 ? t42 : (t29 >= t40 ? 0.5*t43*t44 : (t33 >= -t28 ? -0.5*t45*t46 : 0.5*t47*t48)));
-    const double t50 = 1.0/t35;
-    const double t51 = t30 + t32;
-    const double t52 = 0.5*t37;
-    const double t53 = t27 - t34;
-    const double t54 = (-t39 >= t41 ? -0.5*t46*t50 : (t29 >= t40 ? 0.5*t51*t43 : (t33 >= -t28 ? t52 : -0.5*t47*t53)));
-    const double t55 = 0.5*t36;
-    const double t56 = t26 - t31;
-    const double t57 = (-t39 >= t41 ? 0.5*t50*t44 : (t29 >= t40 ? t55 : (t33 >= -t28 ? 0.5*t45*t51 : -0.5*t47*t56)));
-    const double t58 = 0.5*t38;
-    const double t59 = (-t39 >= t41 ? 0.5*t48*t50 : (t29 >= t40 ? -0.5*t56*t43 : (t33 >= -t28 ? -0.5*t45*t53 : t58)));
-    const double t60 = sqrt((t49 < 0.0 ? -t54 : t54)*(t49 < 0.0 ? -t54 : t54)
-        + (t49 < 0.0 ? -t57 : t57)*(t49 < 0.0 ? -t57 : t57) + (t49 < 0.0 ? -t59 : t59)*(t49 < 0.0 ? -t59 : t59));
-    const double t61 = -0.5*t27*t47 + 0.5*t34*t47;
-    const double t62 = (t33 >= -t28 ? t52 : t61);
-    const double t63 = 0.5*t30*t43 + 0.5*t32*t43;
-    const double t64 = (t29 >= t40 ? t63 : t62);
-    const double t65 = -0.5*t26*t50 - 0.5*t31*t50;
-    const double t66 = (-t39 >= t41 ? t65 : t64);
-    const double t67 = 0.5*t30*t47 - 0.5*t32*t47;
-    const double t68 = -0.5*t26*t45 - 0.5*t31*t45;
-    const double t69 = (t33 >= -t28 ? t68 : t67);
-    const double t70 = 0.5*t27*t43 + 0.5*t34*t43;
-    const double t71 = (t29 >= t40 ? t70 : t69);
-    const double t72 = (-t39 >= t41 ? t42 : t71);
-    const double t73 = (t72 < 0.0 ? -t66 : t66);
-    const double t74 = t73*t73;
-    const double t75 = -0.5*t26*t47 + 0.5*t31*t47;
-    const double t76 = 0.5*t30*t45 + 0.5*t32*t45;
-    const double t77 = (t33 >= -t28 ? t76 : t75);
-    const double t78 = (t29 >= t40 ? t55 : t77);
-    const double t79 = 0.5*t27*t50 + 0.5*t34*t50;
-    const double t80 = (-t39 >= t41 ? t79 : t78);
-    const double t81 = (t72 < 0.0 ? -t80 : t80);
-    const double t82 = t81*t81;
-    const double t83 = -0.5*t27*t45 + 0.5*t34*t45;
-    const double t84 = (t33 >= -t28 ? t83 : t58);
-    const double t85 = -0.5*t26*t43 + 0.5*t31*t43;
-    const double t86 = (t29 >= t40 ? t85 : t84);
-    const double t87 = 0.5*t30*t50 - 0.5*t32*t50;
-    const double t88 = (-t39 >= t41 ? t87 : t86);
-    const double t89 = (t72 < 0.0 ? -t88 : t88);
-    const double t90 = t89*t89;
-    const double t91 = t82 + t90 + t74;
-    const double t92 = 1.0/sqrt(t91);
-    const double t93 = t81*t92;
-    const double t94 = (t60 < 1e-12 ? 1.0 : t93);
-    const double t95 = t92*t73;
-    const double t96 = (t60 < 1e-12 ? 0.0 : t95);
-    const double t97 = t89*t92;
-    const double t98 = (t60 < 1e-12 ? 0.0 : t97);
-    const double t99 = (t72 < 0.0 ? -t72 : t72);
-    const double t100 = atan2(t60,t99);
-    const double t101 = 2.0*t100;
-    const double t102 = (t60 < 1e-12 ? 0.0 : t101);
-    angles[0] = t94;
-    angles[1] = t96;
-    angles[2] = t98;
-    angles[3] = t102;
-    if (singular) *singular = t60 < 1e-12;
+    const double t49 = 1.0/t45;
+    const double t50 = (t33 >= -t28 ? -t47 : t48);
+    const double t51 = (t29 >= t36 ? t46 : t50);
+    const double t52 = (-t35 >= t37 ? -t38 : t51);
+    const double t53 = (t52 < 0.0 ? -0.5*t49 : 0.5*t49)*(t52 < 0.0 ? -0.5*t49 : 0.5*t49);
+    const double t54 = t30 + t32;
+    const double t55 = t26 - t31;
+    const double t56 = t27 - t34;
+    const double t57 = (t33 >= -t28 ? -t56 : -t41);
+    const double t58 = (t33 >= -t28 ? t54 : -t55);
+    const double t59 = (t33 >= -t28 ? t40 : -t56);
+    const double t60 = (t29 >= t36 ? -t55 : t57);
+    const double t61 = (t29 >= t36 ? t39 : t58);
+    const double t62 = (t29 >= t36 ? t54 : t59);
+    const double t63 = (-t35 >= t37 ? t48 : t60);
+    const double t64 = (-t35 >= t37 ? t46 : t61);
+    const double t65 = (-t35 >= t37 ? -t47 : t62);
+    const double t66 = sqrt(t53*(t63*t63) + t53*(t64*t64) + t53*(t65*t65));
+    const double t67 = (t66 > 0.0 ? t66 : 1.0);
+    const double t68 = 1.0/t67;
+    const double t69 = 1.0/sqrt(t44);
+    const double t70 = 0.5*t69;
+    const double t71 = (t52 < 0.0 ? -t70 : t70);
+    const double t72 = t68*t71*t64;
+    const double t73 = (t66 < 1e-12 ? 1.0 : t72);
+    const double t74 = t68*t71*t65;
+    const double t75 = (t66 < 1e-12 ? 0.0 : t74);
+    const double t76 = t68*t71*t63;
+    const double t77 = (t66 < 1e-12 ? 0.0 : t76);
+    const double t78 = t71*t52;
+    const double t79 = atan2(t66,t78);
+    const double t80 = 2.0*t79;
+    const double t81 = (t66 < 1e-12 ? 0.0 : t80);
+    angles[0] = t73;
+    angles[1] = t75;
+    angles[2] = t77;
+    angles[3] = t81;
+    if (singular) *singular = t66 < 1e-12;
 }
 
 // The orientation of frame 'flange' as zyx (phi, theta, psi).

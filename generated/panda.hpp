@@ -1015,7 +1015,7 @@ void pose_and_jacobian_flange(const Eigen::Matrix<S, dof, 1>& q,
 }
 
 // The orientation of frame 'flange' as axis_angle (x, y, z, angle).
-// ops: 148 mul, 64 add, 5 div, 7 sincos, 6 sqrt, 1 atan2, 37 select, 116 temporaries
+// ops: 80 mul, 50 add, 3 div, 7 sincos, 3 sqrt, 1 atan2, 24 select, 95 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle(const Eigen::Matrix<S, dof, 1>& q,
                                                      [[maybe_unused]] const Params& p = {},
@@ -1072,85 +1072,59 @@ Eigen::Matrix<S, 4, 1> orientation_flange_axis_angle(const Eigen::Matrix<S, dof,
     const S t32 = -c_joint7*t20 - s_joint7*t23;
     const S t33 = -c_joint7*t21 - s_joint7*t24;
     const S t34 = -c_joint7*t22 - s_joint7*t25;
-    const S t35 = sqrt(t29 + t33 - t28 + S(1));
-    const S t36 = sqrt(t28 + t29 - t33 + S(1));
-    const S t37 = sqrt(t28 + t33 - t29 + S(1));
-    const S t38 = sqrt(-t28 - t29 - t33 + S(1));
-    const S t39 = t28 - t29 - t33;
-    const S t40 = (t33 > -t28 ? t33 : -t28);
-    const S t41 = (t29 > t40 ? t29 : t40);
-    const S t42 = S(0.5)*t35;
-    const S t43 = S(1)/t36;
-    const S t44 = t27 + t34;
-    const S t45 = S(1)/t37;
-    const S t46 = t26 + t31;
-    const S t47 = S(1)/t38;
+    const S t35 = t28 - t29 - t33;
+    const S t36 = (t33 > -t28 ? t33 : -t28);
+    const S t37 = (t29 > t36 ? t29 : t36);
+    const S t38 = t28 - t29 - t33 - S(1);
+    const S t39 = t28 + t29 - t33 + S(1);
+    const S t40 = t28 + t33 - t29 + S(1);
+    const S t41 = t28 + t29 + t33 - S(1);
+    const S t42 = (t33 >= -t28 ? t40 : -t41);
+    const S t43 = (t29 >= t36 ? t39 : t42);
+    const S t44 = (-t35 >= t37 ? -t38 : t43);
+    const S t45 = sqrt(t44);
+    const S t46 = t27 + t34;
+    const S t47 = t26 + t31;
     const S t48 = t30 - t32;
-    const S t49 = (-t39 >= t41 ? t42
-        : (t29 >= t40 ? S(0.5)*t43*t44 : (t33 >= -t28 ? -S(0.5)*t45*t46 : S(0.5)*t47*t48)));
-    const S t50 = S(1)/t35;
-    const S t51 = t30 + t32;
-    const S t52 = S(0.5)*t37;
-    const S t53 = t27 - t34;
-    const S t54 = (-t39 >= t41 ? -S(0.5)*t46*t50
-        : (t29 >= t40 ? S(0.5)*t51*t43 : (t33 >= -t28 ? t52 : -S(0.5)*t47*t53)));
-    const S t55 = S(0.5)*t36;
-    const S t56 = t26 - t31;
-    const S t57 = (-t39 >= t41 ? S(0.5)*t50*t44
-        : (t29 >= t40 ? t55 : (t33 >= -t28 ? S(0.5)*t45*t51 : -S(0.5)*t47*t56)));
-    const S t58 = S(0.5)*t38;
-    const S t59 = (-t39 >= t41 ? S(0.5)*t48*t50
-        : (t29 >= t40 ? -S(0.5)*t56*t43 : (t33 >= -t28 ? -S(0.5)*t45*t53 : t58)));
-    const S t60 = sqrt((t49 < S(0) ? -t54 : t54)*(t49 < S(0) ? -t54 : t54)
-        + (t49 < S(0) ? -t57 : t57)*(t49 < S(0) ? -t57 : t57) + (t49 < S(0) ? -t59 : t59)*(t49 < S(0) ? -t59 : t59));
-    const S t61 = -S(0.5)*t27*t47 + S(0.5)*t34*t47;
-    const S t62 = (t33 >= -t28 ? t52 : t61);
-    const S t63 = S(0.5)*t30*t43 + S(0.5)*t32*t43;
-    const S t64 = (t29 >= t40 ? t63 : t62);
-    const S t65 = -S(0.5)*t26*t50 - S(0.5)*t31*t50;
-    const S t66 = (-t39 >= t41 ? t65 : t64);
-    const S t67 = S(0.5)*t30*t47 - S(0.5)*t32*t47;
-    const S t68 = -S(0.5)*t26*t45 - S(0.5)*t31*t45;
-    const S t69 = (t33 >= -t28 ? t68 : t67);
-    const S t70 = S(0.5)*t27*t43 + S(0.5)*t34*t43;
-    const S t71 = (t29 >= t40 ? t70 : t69);
-    const S t72 = (-t39 >= t41 ? t42 : t71);
-    const S t73 = (t72 < S(0) ? -t66 : t66);
-    const S t74 = t73*t73;
-    const S t75 = -S(0.5)*t26*t47 + S(0.5)*t31*t47;
-    const S t76 = S(0.5)*t30*t45 + S(0.5)*t32*t45;
-    const S t77 = (t33 >= -t28 ? t76 : t75);
-    const S t78 = (t29 >= t40 ? t55 : t77);
-    const S t79 = S(0.5)*t27*t50 + S(0.5)*t34*t50;
-    const S t80 = (-t39 >= t41 ? t79 : t78);
-    const S t81 = (t72 < S(0) ? -t80 : t80);
-    const S t82 = t81*t81;
-    const S t83 = -S(0.5)*t27*t45 + S(0.5)*t34*t45;
-    const S t84 = (t33 >= -t28 ? t83 : t58);
-    const S t85 = -S(0.5)*t26*t43 + S(0.5)*t31*t43;
-    const S t86 = (t29 >= t40 ? t85 : t84);
-    const S t87 = S(0.5)*t30*t50 - S(0.5)*t32*t50;
-    const S t88 = (-t39 >= t41 ? t87 : t86);
-    const S t89 = (t72 < S(0) ? -t88 : t88);
-    const S t90 = t89*t89;
-    const S t91 = t82 + t90 + t74;
-    const S t92 = S(1)/sqrt(t91);
-    const S t93 = t81*t92;
-    const S t94 = (t60 < Eigen::NumTraits<S>::dummy_precision() ? S(1) : t93);
-    const S t95 = t92*t73;
-    const S t96 = (t60 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t95);
-    const S t97 = t89*t92;
-    const S t98 = (t60 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t97);
-    const S t99 = (t72 < S(0) ? -t72 : t72);
-    const S t100 = atan2(t60,t99);
-    const S t101 = S(2)*t100;
-    const S t102 = (t60 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t101);
+    const S t49 = S(1)/t45;
+    const S t50 = (t33 >= -t28 ? -t47 : t48);
+    const S t51 = (t29 >= t36 ? t46 : t50);
+    const S t52 = (-t35 >= t37 ? -t38 : t51);
+    const S t53 = (t52 < S(0) ? -S(0.5)*t49 : S(0.5)*t49)*(t52 < S(0) ? -S(0.5)*t49 : S(0.5)*t49);
+    const S t54 = t30 + t32;
+    const S t55 = t26 - t31;
+    const S t56 = t27 - t34;
+    const S t57 = (t33 >= -t28 ? -t56 : -t41);
+    const S t58 = (t33 >= -t28 ? t54 : -t55);
+    const S t59 = (t33 >= -t28 ? t40 : -t56);
+    const S t60 = (t29 >= t36 ? -t55 : t57);
+    const S t61 = (t29 >= t36 ? t39 : t58);
+    const S t62 = (t29 >= t36 ? t54 : t59);
+    const S t63 = (-t35 >= t37 ? t48 : t60);
+    const S t64 = (-t35 >= t37 ? t46 : t61);
+    const S t65 = (-t35 >= t37 ? -t47 : t62);
+    const S t66 = sqrt(t53*(t63*t63) + t53*(t64*t64) + t53*(t65*t65));
+    const S t67 = (t66 > S(0) ? t66 : S(1));
+    const S t68 = S(1)/t67;
+    const S t69 = S(1)/sqrt(t44);
+    const S t70 = S(0.5)*t69;
+    const S t71 = (t52 < S(0) ? -t70 : t70);
+    const S t72 = t68*t71*t64;
+    const S t73 = (t66 < Eigen::NumTraits<S>::dummy_precision() ? S(1) : t72);
+    const S t74 = t68*t71*t65;
+    const S t75 = (t66 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t74);
+    const S t76 = t68*t71*t63;
+    const S t77 = (t66 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t76);
+    const S t78 = t71*t52;
+    const S t79 = atan2(t66,t78);
+    const S t80 = S(2)*t79;
+    const S t81 = (t66 < Eigen::NumTraits<S>::dummy_precision() ? S(0) : t80);
     Eigen::Matrix<S, 4, 1> angles;
-    angles << t94,
-              t96,
-              t98,
-              t102;
-    if (singular) *singular = t60 < Eigen::NumTraits<S>::dummy_precision();
+    angles << t73,
+              t75,
+              t77,
+              t81;
+    if (singular) *singular = t66 < Eigen::NumTraits<S>::dummy_precision();
     return angles;
 }
 

@@ -797,7 +797,7 @@ static inline void ur5_pose_and_jacobian_tool0(const double q[6], double H[16], 
 }
 
 // The orientation of frame 'tool0' as quaternion (w, x, y, z).
-// ops: 78 mul, 38 add, 4 div, 4 sincos, 4 sqrt, 18 select, 67 temporaries; column-major: angles[row + 4*col].
+// ops: 31 mul, 32 add, 1 div, 4 sincos, 1 sqrt, 18 select, 59 temporaries; column-major: angles[row + 4*col].
 static inline void ur5_orientation_tool0_quaternion(const double q[6], double angles[4], const ur5_params* p) {
     (void)p;
     const double c_q1 = cos(q[0]);
@@ -824,53 +824,45 @@ static inline void ur5_orientation_tool0_quaternion(const double q[6], double an
     const double t14 = c_q6*t3 - s_q6*t5;
     const double t15 = c_q6*t4 - s_q6*t6;
     const double t16 = c_q234*c_q6 - s_q6*t7;
-    const double t17 = sqrt(t10 - t11 - t15 + 1.0);
-    const double t18 = 1.0/t17;
-    const double t19 = 0.5*t12*t18 - 0.5*t14*t18;
-    const double t20 = sqrt(t15 - t10 - t11 + 1.0);
-    const double t21 = 1.0/t20;
-    const double t22 = 0.5*t8*t21 - 0.5*t13*t21;
-    const double t23 = (t15 >= t10 ? t22 : t19);
-    const double t24 = sqrt(t11 - t10 - t15 + 1.0);
-    const double t25 = 1.0/t24;
-    const double t26 = -0.5*t9*t25 + 0.5*t16*t25;
-    const double t27 = (t15 > t10 ? t15 : t10);
-    const double t28 = (t11 >= t27 ? t26 : t23);
-    const double t29 = sqrt(t10 + t11 + t15 + 1.0);
-    const double t30 = 0.5*t29;
-    const double t31 = t10 + t11 + t15;
-    const double t32 = (t11 > t27 ? t11 : t27);
-    const double t33 = (t31 >= t32 ? t30 : t28);
-    const double t34 = (t33 < 0.0 ? -t33 : t33);
-    const double t35 = 0.5*t8*t18 + 0.5*t13*t18;
-    const double t36 = 0.5*t12*t21 + 0.5*t14*t21;
-    const double t37 = (t15 >= t10 ? t36 : t35);
-    const double t38 = 0.5*t24;
-    const double t39 = (t11 >= t27 ? t38 : t37);
-    const double t40 = 1.0/t29;
-    const double t41 = -0.5*t9*t40 + 0.5*t16*t40;
-    const double t42 = (t31 >= t32 ? t41 : t39);
-    const double t43 = (t33 < 0.0 ? -t42 : t42);
-    const double t44 = 0.5*t9*t18 + 0.5*t16*t18;
-    const double t45 = 0.5*t20;
-    const double t46 = (t15 >= t10 ? t45 : t44);
-    const double t47 = 0.5*t12*t25 + 0.5*t14*t25;
-    const double t48 = (t11 >= t27 ? t47 : t46);
-    const double t49 = 0.5*t8*t40 - 0.5*t13*t40;
-    const double t50 = (t31 >= t32 ? t49 : t48);
-    const double t51 = (t33 < 0.0 ? -t50 : t50);
-    const double t52 = 0.5*t17;
-    const double t53 = 0.5*t9*t21 + 0.5*t16*t21;
-    const double t54 = (t15 >= t10 ? t53 : t52);
-    const double t55 = 0.5*t8*t25 + 0.5*t13*t25;
-    const double t56 = (t11 >= t27 ? t55 : t54);
-    const double t57 = 0.5*t12*t40 - 0.5*t14*t40;
-    const double t58 = (t31 >= t32 ? t57 : t56);
-    const double t59 = (t33 < 0.0 ? -t58 : t58);
-    angles[0] = t34;
-    angles[1] = t43;
-    angles[2] = t51;
-    angles[3] = t59;
+    const double t17 = t10 - t11 - t15 + 1.0;
+    const double t18 = t15 - t10 - t11 + 1.0;
+    const double t19 = (t15 >= t10 ? t18 : t17);
+    const double t20 = t11 - t10 - t15 + 1.0;
+    const double t21 = (t15 > t10 ? t15 : t10);
+    const double t22 = (t11 >= t21 ? t20 : t19);
+    const double t23 = t10 + t11 + t15 + 1.0;
+    const double t24 = t10 + t11 + t15;
+    const double t25 = (t11 > t21 ? t11 : t21);
+    const double t26 = (t24 >= t25 ? t23 : t22);
+    const double t27 = 1.0/sqrt(t26);
+    const double t28 = 0.5*t27;
+    const double t29 = t12 - t14;
+    const double t30 = t8 - t13;
+    const double t31 = (t15 >= t10 ? t30 : t29);
+    const double t32 = t16 - t9;
+    const double t33 = (t11 >= t21 ? t32 : t31);
+    const double t34 = (t24 >= t25 ? t23 : t33);
+    const double t35 = (t34 < 0.0 ? -t28 : t28);
+    const double t36 = t34*t35;
+    const double t37 = t8 + t13;
+    const double t38 = t12 + t14;
+    const double t39 = (t15 >= t10 ? t38 : t37);
+    const double t40 = (t11 >= t21 ? t20 : t39);
+    const double t41 = (t24 >= t25 ? t32 : t40);
+    const double t42 = t35*t41;
+    const double t43 = t9 + t16;
+    const double t44 = (t15 >= t10 ? t18 : t43);
+    const double t45 = (t11 >= t21 ? t38 : t44);
+    const double t46 = (t24 >= t25 ? t30 : t45);
+    const double t47 = t35*t46;
+    const double t48 = (t15 >= t10 ? t43 : t17);
+    const double t49 = (t11 >= t21 ? t37 : t48);
+    const double t50 = (t24 >= t25 ? t29 : t49);
+    const double t51 = t35*t50;
+    angles[0] = t36;
+    angles[1] = t42;
+    angles[2] = t47;
+    angles[3] = t51;
 }
 
 // The orientation of frame 'tool0' as xyz (phi, theta, psi).

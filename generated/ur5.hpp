@@ -671,7 +671,7 @@ void pose_and_jacobian_tool0(const Eigen::Matrix<S, dof, 1>& q,
 }
 
 // The orientation of frame 'tool0' as quaternion (w, x, y, z).
-// ops: 78 mul, 38 add, 4 div, 4 sincos, 4 sqrt, 18 select, 67 temporaries
+// ops: 31 mul, 32 add, 1 div, 4 sincos, 1 sqrt, 18 select, 59 temporaries
 template <class S = double>
 Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion(const Eigen::Matrix<S, dof, 1>& q,
                                                     [[maybe_unused]] const Params& p = {}) noexcept {
@@ -702,54 +702,46 @@ Eigen::Matrix<S, 4, 1> orientation_tool0_quaternion(const Eigen::Matrix<S, dof, 
     const S t14 = c_q6*t3 - s_q6*t5;
     const S t15 = c_q6*t4 - s_q6*t6;
     const S t16 = c_q234*c_q6 - s_q6*t7;
-    const S t17 = sqrt(t10 - t11 - t15 + S(1));
-    const S t18 = S(1)/t17;
-    const S t19 = S(0.5)*t12*t18 - S(0.5)*t14*t18;
-    const S t20 = sqrt(t15 - t10 - t11 + S(1));
-    const S t21 = S(1)/t20;
-    const S t22 = S(0.5)*t8*t21 - S(0.5)*t13*t21;
-    const S t23 = (t15 >= t10 ? t22 : t19);
-    const S t24 = sqrt(t11 - t10 - t15 + S(1));
-    const S t25 = S(1)/t24;
-    const S t26 = -S(0.5)*t9*t25 + S(0.5)*t16*t25;
-    const S t27 = (t15 > t10 ? t15 : t10);
-    const S t28 = (t11 >= t27 ? t26 : t23);
-    const S t29 = sqrt(t10 + t11 + t15 + S(1));
-    const S t30 = S(0.5)*t29;
-    const S t31 = t10 + t11 + t15;
-    const S t32 = (t11 > t27 ? t11 : t27);
-    const S t33 = (t31 >= t32 ? t30 : t28);
-    const S t34 = (t33 < S(0) ? -t33 : t33);
-    const S t35 = S(0.5)*t8*t18 + S(0.5)*t13*t18;
-    const S t36 = S(0.5)*t12*t21 + S(0.5)*t14*t21;
-    const S t37 = (t15 >= t10 ? t36 : t35);
-    const S t38 = S(0.5)*t24;
-    const S t39 = (t11 >= t27 ? t38 : t37);
-    const S t40 = S(1)/t29;
-    const S t41 = -S(0.5)*t9*t40 + S(0.5)*t16*t40;
-    const S t42 = (t31 >= t32 ? t41 : t39);
-    const S t43 = (t33 < S(0) ? -t42 : t42);
-    const S t44 = S(0.5)*t9*t18 + S(0.5)*t16*t18;
-    const S t45 = S(0.5)*t20;
-    const S t46 = (t15 >= t10 ? t45 : t44);
-    const S t47 = S(0.5)*t12*t25 + S(0.5)*t14*t25;
-    const S t48 = (t11 >= t27 ? t47 : t46);
-    const S t49 = S(0.5)*t8*t40 - S(0.5)*t13*t40;
-    const S t50 = (t31 >= t32 ? t49 : t48);
-    const S t51 = (t33 < S(0) ? -t50 : t50);
-    const S t52 = S(0.5)*t17;
-    const S t53 = S(0.5)*t9*t21 + S(0.5)*t16*t21;
-    const S t54 = (t15 >= t10 ? t53 : t52);
-    const S t55 = S(0.5)*t8*t25 + S(0.5)*t13*t25;
-    const S t56 = (t11 >= t27 ? t55 : t54);
-    const S t57 = S(0.5)*t12*t40 - S(0.5)*t14*t40;
-    const S t58 = (t31 >= t32 ? t57 : t56);
-    const S t59 = (t33 < S(0) ? -t58 : t58);
+    const S t17 = t10 - t11 - t15 + S(1);
+    const S t18 = t15 - t10 - t11 + S(1);
+    const S t19 = (t15 >= t10 ? t18 : t17);
+    const S t20 = t11 - t10 - t15 + S(1);
+    const S t21 = (t15 > t10 ? t15 : t10);
+    const S t22 = (t11 >= t21 ? t20 : t19);
+    const S t23 = t10 + t11 + t15 + S(1);
+    const S t24 = t10 + t11 + t15;
+    const S t25 = (t11 > t21 ? t11 : t21);
+    const S t26 = (t24 >= t25 ? t23 : t22);
+    const S t27 = S(1)/sqrt(t26);
+    const S t28 = S(0.5)*t27;
+    const S t29 = t12 - t14;
+    const S t30 = t8 - t13;
+    const S t31 = (t15 >= t10 ? t30 : t29);
+    const S t32 = t16 - t9;
+    const S t33 = (t11 >= t21 ? t32 : t31);
+    const S t34 = (t24 >= t25 ? t23 : t33);
+    const S t35 = (t34 < S(0) ? -t28 : t28);
+    const S t36 = t34*t35;
+    const S t37 = t8 + t13;
+    const S t38 = t12 + t14;
+    const S t39 = (t15 >= t10 ? t38 : t37);
+    const S t40 = (t11 >= t21 ? t20 : t39);
+    const S t41 = (t24 >= t25 ? t32 : t40);
+    const S t42 = t35*t41;
+    const S t43 = t9 + t16;
+    const S t44 = (t15 >= t10 ? t18 : t43);
+    const S t45 = (t11 >= t21 ? t38 : t44);
+    const S t46 = (t24 >= t25 ? t30 : t45);
+    const S t47 = t35*t46;
+    const S t48 = (t15 >= t10 ? t43 : t17);
+    const S t49 = (t11 >= t21 ? t37 : t48);
+    const S t50 = (t24 >= t25 ? t29 : t49);
+    const S t51 = t35*t50;
     Eigen::Matrix<S, 4, 1> angles;
-    angles << t34,
-              t43,
-              t51,
-              t59;
+    angles << t36,
+              t42,
+              t47,
+              t51;
     return angles;
 }
 
