@@ -64,14 +64,27 @@ TEST_CASE("optimised kernels equal the unoptimised ones at random configurations
 }
 
 TEST_CASE("CSE gives a repeated radicand one sqrt and a repeated reciprocal one division", "[opt]") {
+    using namespace kingen;
+    const GiNaC::symbol x("x"), y("y"), t0("t0"), t1("t1"), t2("t2");
+    ir::Kernel k;
+    k.target = "shared";
+    k.steps = {{t0, GiNaC::sqrt(x) + x}, {t1, 2 * GiNaC::sqrt(x) / y}, {t2, x / y}};
+    k.outputs = {{"y", 3, 1, {t0, t1, t2}}};
+    const auto before = opt::count_ops(opt::remove_dead_code(k));
+    const auto after = opt::count_ops(opt::optimise(k));
+    CHECK(before.sqrt == 2);
+    CHECK(before.div == 2);
+    CHECK(after.sqrt == 1);
+    CHECK(after.div == 1);
+}
+
+TEST_CASE("Shepperd's quaternion takes one sqrt and one division: only the chosen case's", "[opt]") {
     const auto m = kingen::test::spec_model("ur5.yaml");
     const auto k = kingen::derive::orientation_kernel(m, m.orientations[0]);  // quaternion
     REQUIRE(k.name() == "orientation_tool0_quaternion");
-    const auto before = kingen::opt::count_ops(kingen::opt::remove_dead_code(k));
     const auto after = kingen::opt::count_ops(kingen::opt::optimise(k));
-    CHECK(before.sqrt > 4);
-    CHECK(after.sqrt == 4);  // Shepperd: one radicand per case
-    CHECK(after.div == 4);
+    CHECK(after.sqrt == 1);
+    CHECK(after.div == 1);
 }
 
 TEST_CASE("the passes are deterministic and idempotent", "[opt]") {
