@@ -16,6 +16,8 @@ namespace kingen {
     /* The file and its YAML structure (spec/load.cpp). */                                                             \
     X(cannot_open, error, "cannot open the spec file")                                                                 \
     X(invalid_yaml, error, "invalid YAML: {}")                                                                         \
+    X(tab_indentation, error, "tabs are not allowed for indentation in YAML; indent with spaces")                     \
+    X(second_document, error, "a second YAML document; a spec file holds one")                                      \
     X(empty_spec, error, "the spec is empty")                                                                          \
     X(unsupported_format, error, "unsupported spec format 'kingen: {}' (this kingen reads format {})")                 \
     X(not_a_mapping, error, "{} must be a mapping of keys to values")                                                  \
@@ -40,7 +42,13 @@ namespace kingen {
     X(function_as_value, error, "'{0}' is a function; write {0}(x)")                                                   \
     X(undefined_symbol, error, "undefined symbol '{}'")                                                                \
     X(cannot_parse, error, "cannot parse expression '{}': {}")                                                         \
+    X(too_deep, error, "the expression nests more than {} levels deep")                                               \
+    X(number_too_long, error, "the number '{}' is out of range: at most {} digits and a decimal exponent within +-{}")\
+    X(power_too_large, error, "'{}' is too large to compute exactly (a power of more than {} bits)")                   \
+    X(divides_by_zero_literally, error, "'{}' divides by zero")                                                        \
     X(divides_by_zero, error, "'{}' divides by zero at the parameters' defaults")                                      \
+    X(zero_to_the_zero, error, "'{}' is 0^0 at the parameters' defaults, which is undefined")                          \
+    X(vanishing_joint, error, "joint '{}' drops out of '{}' at the parameters' defaults: its coefficient is zero")      \
     X(not_real, error, "'{}' is {} at the parameters' defaults, not a real number")                                    \
     X(too_large, error, "'{}' is {} at the parameters' defaults, too large for a double")                              \
     /* Transform texts (model/transform.cpp). */                                                                       \
@@ -53,6 +61,7 @@ namespace kingen {
     /* Names (model/build.cpp). */                                                                                     \
     X(invalid_identifier, error, "{} '{}' is not a valid C++ identifier")                                              \
     X(keyword_identifier, error, "{} '{}' is not a valid C++ identifier (it is a C++ keyword)")                        \
+    X(c_reserved_name, error, "{} '{}' is reserved in C or C++ (a C keyword, main, or a name of the C library such as NAN or EOF)") \
     X(reserved_name, error, "{} '{}' is a reserved name in expressions")                                               \
     X(duplicate_name, error, "duplicate {} name '{}' (already declared at line {})")                                   \
     X(world_frame_name, error, "'world' is the implicit root frame; choose another name")                              \

@@ -3,10 +3,12 @@
 #include "cli_runner.hpp"
 #include "kingen/cli/commands.hpp"
 #include "kingen/diagnostics.hpp"
+#include "kingen/emit/banner.hpp"
 #include "kingen/model/build.hpp"
 #include "kingen/model/expression.hpp"
 #include "kingen/spec/load.hpp"
 #include "kingen/urdf/read.hpp"
+#include "kingen/version.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -166,6 +168,91 @@ frames:
     for (const TransformCase& c : cases)
         out.push_back({c.id, c.transform, replaced(frame_with, "TRANSFORM", c.transform), 8, c.column, c.message});
     return out;
+}
+
+// Expressions built to exhaust kingen: nesting, numbers and powers beyond their bounds, values that are not
+// real numbers (columns inside the transform count from 46, as in transform_cases).
+std::vector<Case> hostile_expression_cases() {
+    const std::string frame_with = R"yaml(
+kingen: 1
+name: arm
+parameters:
+  l: 1.0
+  k: 0
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) TRANSFORM" }    # <-
+)yaml";
+    const auto nested = [](const std::string& open, int n) {
+        std::string text;
+        for (int i = 0; i < n; ++i) text += open;
+        return text + "1" + std::string(static_cast<std::size_t>(n), ')');
+    };
+    const auto c = [&](Diagnostic id, const std::string& what, const std::string& transform, int column,
+                       const std::string& message) {
+        return Case{id, what, replaced(frame_with, "TRANSFORM", transform), 9, column, message};
+    };
+    const std::string deep = "the expression nests more than 200 levels deep";
+    return {
+        // The 201st parenthesis (column 55 + 200) passes the bound; GiNaC's parser never sees the text.
+        c(Diagnostic::too_deep, "10,000 nested parentheses", "Tz(" + nested("(", 10000) + ")", 255, deep),
+        c(Diagnostic::too_deep, "1,000,000 nested parentheses", "Tz(" + nested("(", 1000000) + ")", 255, deep),
+        c(Diagnostic::too_deep, "10,000 nested sin(...)", "Tz(" + nested("sin(", 10000) + ")", 858, deep),
+        c(Diagnostic::too_deep, "100,000 signs", "Tz(" + std::string(100000, '-') + "1)", 255, deep),
+        c(Diagnostic::number_too_long, "1e999999999999", "Tz(1e999999999999)", 55,
+          "the number '1e999999999999' is out of range: at most 1000 digits and a decimal exponent within +-1000"),
+        c(Diagnostic::number_too_long, "an exponent of -9223372036854775808", "Tz(1e-9223372036854775808)", 55,
+          "the number '1e-9223372036854775808' is out of range"),
+        c(Diagnostic::number_too_long, "1001 digits", "Tz(" + std::string(1001, '7') + ")", 55,
+          "the number '" + std::string(40, '7') + "...' is out of range"),
+        c(Diagnostic::power_too_large, "2^(2^64)", "Tz(2^(2^64))", 55,
+          "'2^(2^64)' is too large to compute exactly (a power of more than 100000 bits)"),
+        c(Diagnostic::too_large, "2^100000", "Tz(2^100000)", 55,
+          "'2^100000' is 9.9900209301438450794E30102 at the parameters' defaults, too large for a double"),
+        c(Diagnostic::not_real, "Tx(sqrt(-1))", "Tx(sqrt(-1))", 55,
+          "'sqrt(-1)' is I at the parameters' defaults, not a real number"),
+        c(Diagnostic::not_real, "(-8)^(1/3)", "Tx((-8)^(1/3))", 55,
+          "'(-8)^(1/3)' is 1.0+1.7320508075688772935*I at the parameters' defaults, not a real number"),
+        c(Diagnostic::divides_by_zero_literally, "l/0: a literal division by zero", "Tz(l/0)", 55, "'l/0' divides by zero"),
+        c(Diagnostic::zero_to_the_zero, "(l-1)^(l-1) with l: 1.0", "Tz((l-1)^(l-1))", 55,
+          "'(l-1)^(l-1)' is 0^0 at the parameters' defaults, which is undefined"),
+        c(Diagnostic::zero_to_the_zero, "a literal 0^0", "Tz(0^0)", 55, "'0^0' is 0^0"),
+        c(Diagnostic::vanishing_joint, "Rz(k*q) with k: 0", "Rz(k*q)", 55,
+          "joint 'q' drops out of 'k*q' at the parameters' defaults: its coefficient is zero"),
+        {Diagnostic::not_real, "Rz(q1 + sqrt(-1))", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q1, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q1 + sqrt(-1))" }    # <-
+)yaml", 6, 49, "'q1 + sqrt(-1)' is q1 + I at the parameters' defaults, not a real number"},
+        {Diagnostic::not_real, "a point at sqrt(-1)", R"yaml(
+kingen: 1
+name: arm
+joints: []
+frames:
+  - { name: link, parent: world }
+points:
+  - { name: tip, frame: link, at: [0, 0, "sqrt(-1)"] }    # <-
+)yaml", 7, 43, "'sqrt(-1)' is I at the parameters' defaults, not a real number"},
+        {Diagnostic::not_real, "limits [sqrt(-1), 1]", R"yaml(
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute, limits: [sqrt(-1), 1] }    # <-
+frames:
+  - { name: link, parent: world, transform: "Rz(q)" }
+)yaml", 4, 41, "'sqrt(-1)' is I at the parameters' defaults, not a real number"},
+        {Diagnostic::power_too_large, "a parameter 2^(2^64)", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  a: 2^(2^64)    # <-
+joints: []
+)yaml", 4, 6, "'2^(2^64)' is too large to compute exactly"},
+    };
 }
 
 // Every name becomes a C++ identifier in generated code; NAME is replaced by each bad name in turn.
@@ -526,6 +613,20 @@ kingen: 1
 name: arm
 joints: [ { name: q, type: revolute }
 )yaml", 4, 1, "invalid YAML: end of sequence flow not found"},  // yaml-cpp notices at the end of the text
+        {Diagnostic::second_document, "two documents in one file", R"yaml(
+kingen: 1
+name: arm
+joints: []
+---    # <-
+kingen: 1
+name: other
+)yaml", 4, 1, "a second YAML document; a spec file holds one"},
+        {Diagnostic::second_document, "an empty second document", "kingen: 1\nname: arm\njoints: []\n---\n", 4, 1,
+         "a second YAML document"},
+        {Diagnostic::tab_indentation, "a tab before a list entry", "kingen: 1\nname: arm\njoints:\n\t- { name: q, type: revolute }\n",
+         4, 1, "tabs are not allowed for indentation in YAML; indent with spaces"},
+        {Diagnostic::tab_indentation, "a tab after spaces before a key", "kingen: 1\nname: arm\nparameters:\n  a: 1\n \tb: 2\n",
+         5, 2, "tabs are not allowed for indentation in YAML"},
         {Diagnostic::empty_spec, "an empty document", R"yaml(
 # nothing here
 )yaml", 1, 1, "the spec is empty"},
@@ -863,13 +964,13 @@ joints:
 frames:
   - { name: link, parent: world, transform: "Rz(q) Tz(a)" }
 )yaml", 4, 6, "'sqrt(-1)' is I at the parameters' defaults, not a real number"},
-        {Diagnostic::divides_by_zero, "a parameter 1/0", R"yaml(
+        {Diagnostic::divides_by_zero_literally, "a parameter 1/0", R"yaml(
 kingen: 1
 name: arm
 parameters:
   a: 1/0    # <-
 joints: []
-)yaml", 4, 6, "'1/0' divides by zero at the parameters' defaults"},
+)yaml", 4, 6, "'1/0' divides by zero"},
         {Diagnostic::too_large, "a parameter beyond double", R"yaml(
 kingen: 1
 name: arm
@@ -931,6 +1032,7 @@ dh:
     - { joint: q, a: 1/a1 }    # <-
 )yaml", 10, 22, "'1/a1' divides by zero at the parameters' defaults"},
         }},
+        {"hostile expressions", hostile_expression_cases()},
         {"joint usage: declared, kind and affinity", {
         {Diagnostic::unused_joint, "a joint declared but unused", R"yaml(
 kingen: 1
@@ -1048,6 +1150,80 @@ dh:
   rows:
     - { joint: q, frame: world }    # <-
 )yaml", 8, 26, "'world' is the implicit root frame"},
+        {Diagnostic::c_reserved_name, "the chain named main", R"yaml(
+kingen: 1
+name: main    # <-
+joints: []
+)yaml", 2, 7, "the chain name 'main' is reserved in C or C++ (a C keyword, main, or a name of the C library such as "
+              "NAN or EOF)"},
+        {Diagnostic::c_reserved_name, "'NAN' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  NAN: 1.0    # <-
+joints: []
+)yaml", 4, 3, "parameter 'NAN' is reserved in C or C++"},
+        {Diagnostic::c_reserved_name, "'INFINITY' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  INFINITY: 1.0    # <-
+joints: []
+)yaml", 4, 3, "parameter 'INFINITY' is reserved in C or C++"},
+        {Diagnostic::c_reserved_name, "'EOF' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  EOF: 1.0    # <-
+joints: []
+)yaml", 4, 3, "parameter 'EOF' is reserved in C or C++"},
+        {Diagnostic::c_reserved_name, "'errno' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  errno: 1.0    # <-
+joints: []
+)yaml", 4, 3, "parameter 'errno' is reserved in C or C++"},
+        {Diagnostic::c_reserved_name, "'assert' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  assert: 1.0    # <-
+joints: []
+)yaml", 4, 3, "parameter 'assert' is reserved in C or C++"},
+        {Diagnostic::c_reserved_name, "'restrict' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  restrict: 1.0    # <-
+joints: []
+)yaml", 4, 3, "parameter 'restrict' is reserved in C or C++"},
+        {Diagnostic::c_reserved_name, "'M_PI' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  M_PI: 1.0    # <-
+joints: []
+)yaml", 4, 3, "parameter 'M_PI' is reserved in C or C++"},
+        {Diagnostic::c_reserved_name, "'EDOM' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  EDOM: 1.0    # <-
+joints: []
+)yaml", 4, 3, "parameter 'EDOM' is reserved in C or C++"},
+        {Diagnostic::c_reserved_name, "'INT_MAX' as a parameter", R"yaml(
+kingen: 1
+name: arm
+parameters:
+  INT_MAX: 1.0    # <-
+joints: []
+)yaml", 4, 3, "parameter 'INT_MAX' is reserved in C or C++"},
+        {Diagnostic::c_reserved_name, "the chain named stdout", R"yaml(
+kingen: 1
+name: stdout    # <-
+joints: []
+)yaml", 2, 7, "the chain name 'stdout' is reserved in C or C++"},
         {Diagnostic::reserved_name, "'pi' as a parameter", R"yaml(
 kingen: 1
 name: arm
@@ -1420,4 +1596,19 @@ dh:
         CHECK(m.frames[2].name == "link2");
         CHECK((m.frames[1].motions[0].amount - (m.joints[0].symbol + GiNaC::Pi / 2)).is_zero());
     }
+}
+
+TEST_CASE("descriptions and file names stay inside the banner's comments", "[spec][banner]") {
+    const auto banner_of = [](const std::string& description, const std::string& path) {
+        return emit::banner(model::build(spec::parse("kingen: 1\nname: arm\ndescription: \"" + description + "\"\njoints: []\n", path)));
+    };
+    const std::string version_line = "do not edit, regenerate instead.\n";
+    CHECK(banner_of("a line\\n#error injected", file) ==
+          "// Generated by kingen " + std::string(version) + " from test.yaml: " + version_line + "// a line\n// #error injected\n");
+    CHECK_THAT(banner_of("carriage\\r#error after CR\\r\\nnext", file), Catch::EndsWith("// carriage\n// #error after CR\n// next\n"));
+    CHECK_THAT(banner_of("ends in a backslash \\\\", file), Catch::EndsWith("// ends in a backslash \\ .\n"));
+    CHECK_THAT(banner_of("a trigraph ?" "?/", file), Catch::EndsWith("// a trigraph ?" "?/ .\n"));
+    CHECK_THAT(banner_of("a bell \\a and a NUL \\0", file), Catch::EndsWith("// a bell ? and a NUL ?\n"));
+    CHECK_THAT(banner_of("x", "dir/name\n#error x.yaml"), Catch::StartsWith("// Generated by kingen " + std::string(version) +
+                                                                            " from name\n// #error x.yaml: "));
 }

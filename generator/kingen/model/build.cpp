@@ -67,7 +67,7 @@ public:
     explicit Builder(const spec::Spec& s) : spec_(s) {}
 
     Model build() {
-        model_.name = checked_name(spec_.name, "the chain name");
+        model_.name = unprefixed_name(spec_.name, "the chain name");
         chain_namespace();
         model_.description = spec_.description;
         model_.source = spec_.source ? spec_.source->value : spec_.file;
@@ -87,6 +87,12 @@ private:
         if (!is_valid_name(name.value))
             throw Error(name.where, is_cpp_keyword(name.value) ? Diagnostic::keyword_identifier : Diagnostic::invalid_identifier,
                         what, name.value);
+        return name.value;
+    }
+
+    // The chain's name (a namespace) and the parameters' (members of Params) stand in the headers unprefixed.
+    std::string unprefixed_name(const spec::Text& name, const char* what) const {
+        if (is_c_reserved(checked_name(name, what))) throw Error(name.where, Diagnostic::c_reserved_name, what, name.value);
         return name.value;
     }
 
@@ -112,6 +118,7 @@ private:
         const ExpressionParser constants({});
         for (const spec::Parameter& p : spec_.parameters) {
             declare_symbol(p.name, "parameter");
+            unprefixed_name(p.name, "parameter");
             Parameter param{p.name.value, GiNaC::symbol(p.name.value, tex_name(p.name.value)), constants.parse(p.value), p.fixed};
             table_[param.name] = param.symbol;
             model_.parameters.push_back(param);

@@ -3,9 +3,13 @@
 #include "kingen/diagnostics.hpp"
 #include "kingen/symbolic/print_text.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
+#include <stdexcept>
+#include <vector>
 
 namespace kingen::model {
 namespace {
@@ -41,32 +45,91 @@ const GiNaC::prototype_table& allowed_functions() {
     return table;
 }
 
-// "0.425" -> "(425/1000)", "1e-3" -> "(1/1000)": decimals become exact rationals, so that arithmetic on
-// them cancels exactly and the emitted double is the correctly rounded value of what the user wrote.
-std::string exact_number(const std::string& token) {
+// Bounds on what an expression may ask GiNaC to build: its nesting (GiNaC's parser and evaluator recurse once
+// per level), the digits and decimal exponent of a number, and the size of an exact power.
+constexpr int max_depth = 200;
+constexpr std::size_t max_digits = 1000;
+constexpr long max_exponent = 1000;
+constexpr double max_power_bits = 100000;
+
+// Reads a decimal "0.425", "1e-3" as the exact rational it stands for, so that arithmetic on decimals cancels
+// exactly and the emitted double is the correctly rounded value of what the user wrote. None when malformed
+// (GiNaC's parser then reports it); throws when it is beyond the bounds above.
+std::optional<GiNaC::numeric> exact_number(const std::string& token, const Location& where) {
     std::string digits;
     long exponent = 0;
     std::size_t i = 0;
     bool point = false;
+    const auto too_long = [&] {
+        const std::string shown = token.size() > 40 ? token.substr(0, 40) + "..." : token;
+        return Error(where, Diagnostic::number_too_long, shown, max_digits, max_exponent);
+    };
     for (; i < token.size() && (std::isdigit(static_cast<unsigned char>(token[i])) || token[i] == '.'); ++i) {
         if (token[i] == '.') {
-            if (point) return token;  // malformed: let GiNaC's parser report it
+            if (point) return std::nullopt;
             point = true;
         } else {
+            if (digits.empty() && token[i] == '0') { if (point) --exponent; continue; }  // leading zeros
             digits += token[i];
             if (point) --exponent;
         }
     }
+    if (digits.size() > max_digits) throw too_long();
     if (i < token.size()) {
-        if (token[i] != 'e' && token[i] != 'E') return token;
-        char* end = nullptr;
-        exponent += std::strtol(token.c_str() + i + 1, &end, 10);
-        if (end != token.c_str() + token.size() || i + 1 == token.size()) return token;
+        if (token[i] != 'e' && token[i] != 'E') return std::nullopt;
+        std::size_t k = i + 1;
+        const bool negative = k < token.size() && token[k] == '-';
+        if (k < token.size() && (token[k] == '-' || token[k] == '+')) ++k;
+        if (k == token.size()) return std::nullopt;
+        long written = 0;  // saturates: only its being beyond the bound matters
+        for (; k < token.size(); ++k) {
+            if (!std::isdigit(static_cast<unsigned char>(token[k]))) return std::nullopt;
+            written = std::min(written * 10 + (token[k] - '0'), 10 * max_exponent);
+        }
+        exponent += negative ? -written : written;
     }
-    if (digits.empty()) return token;
-    const std::string power = "1" + std::string(static_cast<std::size_t>(exponent < 0 ? -exponent : exponent), '0');
-    return exponent < 0 ? "(" + digits + "/" + power + ")" : "(" + digits + power.substr(1) + ")";
+    if (digits.empty()) return i == 0 || (i == 1 && point) ? std::nullopt : std::optional<GiNaC::numeric>(0);
+    if (std::labs(exponent) > max_exponent) throw too_long();
+    const GiNaC::numeric scale = GiNaC::numeric(10).power(GiNaC::numeric(std::labs(exponent)));
+    const GiNaC::numeric value(digits.c_str());
+    return exponent < 0 ? value / scale : value * scale;
 }
+
+// The numbers of an expression are symbols while GiNaC parses it (so that it computes nothing); this puts
+// them back bottom-up, refusing an exact power too large to compute before GiNaC computes it.
+class PutNumbers : public GiNaC::map_function {
+public:
+    PutNumbers(const GiNaC::exmap& numbers, const std::string& text, const Location& where)
+        : numbers_(numbers), text_(text), where_(where) {}
+
+    GiNaC::ex operator()(const GiNaC::ex& e) override {
+        if (GiNaC::is_a<GiNaC::symbol>(e)) {
+            const auto n = numbers_.find(e);
+            return n == numbers_.end() ? e : n->second;
+        }
+        if (!GiNaC::is_a<GiNaC::power>(e)) return e.map(*this);
+        const GiNaC::ex base = (*this)(e.op(0)), exponent = (*this)(e.op(1));
+        if (GiNaC::is_a<GiNaC::numeric>(exponent) && bits(base) * std::ceil(std::abs(GiNaC::ex_to<GiNaC::numeric>(exponent).to_double())) > max_power_bits)
+            throw Error(where_, Diagnostic::power_too_large, text_, max_power_bits);
+        return GiNaC::pow(base, exponent);
+    }
+
+private:
+    // The size in bits of the largest exact number in `e`.
+    static double bits(const GiNaC::ex& e) {
+        double most = 0;
+        for (auto i = e.preorder_begin(); i != e.preorder_end(); ++i)
+            if (GiNaC::is_a<GiNaC::numeric>(*i) && i->info(GiNaC::info_flags::rational)) {
+                const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(*i);
+                most = std::max({most, n.numer().int_length() - 1.0, n.denom().int_length() - 1.0});
+            }
+        return most;
+    }
+
+    const GiNaC::exmap& numbers_;
+    const std::string& text_;
+    const Location& where_;
+};
 
 bool identifier_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
@@ -110,7 +173,13 @@ void ExpressionParser::check_value(const GiNaC::ex& e, const std::string& text, 
         value = at_defaults(e).evalf();
     } catch (const GiNaC::pole_error&) {
         throw Error(where, Diagnostic::divides_by_zero, text);
+    } catch (const std::domain_error&) {  // GiNaC's only one: 0^0
+        throw Error(where, Diagnostic::zero_to_the_zero, text);
     }
+    // A joint whose coefficient is zero there drives nothing.
+    for (auto i = e.preorder_begin(); i != e.preorder_end(); ++i)
+        if (GiNaC::is_a<GiNaC::symbol>(*i) && defaults_.count(*i) == 0 && !value.has(*i))
+            throw Error(where, Diagnostic::vanishing_joint, GiNaC::ex_to<GiNaC::symbol>(*i).get_name(), text);
     for (const GiNaC::ex& n : affine_numbers(value)) {
         if (!GiNaC::is_a<GiNaC::numeric>(n) || !n.info(GiNaC::info_flags::real))
             throw Error(where, Diagnostic::not_real, text, symbolic::to_text(value));
@@ -120,26 +189,63 @@ void ExpressionParser::check_value(const GiNaC::ex& e, const std::string& text, 
 }
 
 GiNaC::ex ExpressionParser::parse(const std::string& text, const Location& where) const {
-    // Check every name first, so that the error points at it rather than at the whole expression.
+    // Check every name and number first, so that the error points at it rather than at the whole expression.
     bool any = false;
-    std::string exact;  // `text` with its decimals written as rationals
+    std::string named;  // `text` with its numbers as the symbols of `numbers`
+    GiNaC::symtab symbols = symbols_;
+    GiNaC::exmap numbers;
+    // How deep GiNaC's parser will recurse: one level per open parenthesis and per sign before an operand.
+    std::vector<int> open;  // the depth inside each open parenthesis
+    int depth = 0;
+    bool operand_expected = true;
+    const auto deeper = [&](std::size_t i) {
+        if (++depth > max_depth) throw Error(where.shifted(static_cast<int>(i)), Diagnostic::too_deep, max_depth);
+    };
     for (std::size_t i = 0; i < text.size();) {
         const char c = text[i];
-        if (std::isspace(static_cast<unsigned char>(c))) { exact += text[i++]; continue; }
+        if (std::isspace(static_cast<unsigned char>(c))) { named += text[i++]; continue; }
         any = true;
         if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
             const std::size_t start = i;
             while (i < text.size() && (identifier_char(text[i]) || text[i] == '.' ||
                                        ((text[i] == '+' || text[i] == '-') && (text[i - 1] == 'e' || text[i - 1] == 'E'))))
                 ++i;
-            exact += exact_number(text.substr(start, i - start));
+            const std::string token = text.substr(start, i - start);
+            if (const auto value = exact_number(token, where.shifted(static_cast<int>(start)))) {
+                const std::string name = "n__" + std::to_string(numbers.size());  // "__": no spec name has it
+                const GiNaC::symbol number(name);
+                symbols[name] = number;
+                numbers[number] = *value;
+                named += name;
+            } else {
+                named += token;
+            }
+            operand_expected = false;
             continue;
         }
-        if (!identifier_start(c)) { exact += text[i++]; continue; }
+        if (!identifier_start(c)) {
+            if (c == '(') {
+                deeper(i);
+                open.push_back(depth);
+                operand_expected = true;
+            } else if (c == ')') {
+                if (!open.empty()) open.pop_back();
+                depth = open.empty() ? 0 : open.back();  // the operand, and the signs before it, are done
+                operand_expected = false;
+            } else if ((c == '-' || c == '+') && operand_expected) {
+                deeper(i);
+            } else {
+                depth = open.empty() ? 0 : open.back();  // the operand's signs are done
+                operand_expected = true;
+            }
+            named += text[i++];
+            continue;
+        }
         const std::size_t start = i;
         while (i < text.size() && identifier_char(text[i])) ++i;
         const std::string name = text.substr(start, i - start);
-        exact += name;
+        named += name;
+        operand_expected = false;
         std::size_t next = i;
         while (next < text.size() && std::isspace(static_cast<unsigned char>(text[next]))) ++next;
         const Location at = where.shifted(static_cast<int>(start));
@@ -159,12 +265,18 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Location& where
     const Location start = where.shifted(static_cast<int>(first));
     GiNaC::ex e;
     try {
-        GiNaC::parser reader(symbols_, true, allowed_functions());
-        e = reader(exact);
-    } catch (const GiNaC::pole_error&) {  // a literal 1/0
-        throw Error(start, Diagnostic::divides_by_zero, trimmed);
+        GiNaC::parser reader(symbols, true, allowed_functions());
+        e = reader(named);
     } catch (const std::exception& error) {
         throw Error(start, Diagnostic::cannot_parse, trimmed, error.what());
+    }
+    try {
+        PutNumbers put(numbers, trimmed, start);
+        e = put(e);
+    } catch (const GiNaC::pole_error&) {  // a literal 1/0
+        throw Error(start, Diagnostic::divides_by_zero_literally, trimmed);
+    } catch (const std::domain_error&) {  // GiNaC's only one: 0^0
+        throw Error(start, Diagnostic::zero_to_the_zero, trimmed);
     }
     check_value(e, trimmed, start);
     return e;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <iterator>
+#include <regex>
 
 namespace kingen::model {
 
@@ -28,6 +29,23 @@ bool is_valid_name(const std::string& name) {
     if (name.find("__") != std::string::npos) return false;
     if (name[0] == '_' && name.size() > 1 && std::isupper(static_cast<unsigned char>(name[1]))) return false;
     return !is_cpp_keyword(name);
+}
+
+bool is_c_reserved(const std::string& name) {
+    static const char* const names[] = {
+        "restrict", "NULL", "errno", "assert", "offsetof", "EOF", "BUFSIZ", "FILENAME_MAX", "FOPEN_MAX", "L_tmpnam",
+        "TMP_MAX", "stdin", "stdout", "stderr", "EXIT_SUCCESS", "EXIT_FAILURE", "RAND_MAX", "MB_CUR_MAX", "MB_LEN_MAX",
+        "CHAR_BIT", "CLOCKS_PER_SEC", "NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "MATH_ERRNO",
+        "MATH_ERREXCEPT", "math_errhandling", "isnan", "isinf", "isfinite", "isnormal", "signbit", "fpclassify",
+        "isgreater", "isgreaterequal", "isless", "islessequal", "islessgreater", "isunordered", "setjmp", "va_start",
+        "va_arg", "va_end", "va_copy", "complex", "imaginary", "NDEBUG", "main"};
+    if (std::find(std::begin(names), std::end(names), name) != std::end(names)) return true;
+    // The C library's macro families: errno values, limits, float.h, math.h, signals, locales, stdint.h, stdio.h.
+    static const std::regex families(
+        "E[0-9A-Z].*|(S?CHAR|UCHAR|SHRT|USHRT|INT|UINT|LONG|ULONG|LLONG|ULLONG|WCHAR|WINT|SIZE|PTRDIFF|SIG_ATOMIC)_(MAX|MIN)|"
+        "(FLT|DBL|LDBL|DECIMAL)_[A-Z0-9_]+|M_[A-Z0-9_]+|FP_[A-Z0-9_]+|SIG_?[A-Z].*|LC_[A-Z].*|U?INT[A-Z0-9_]*_(MAX|MIN|C)|"
+        "(PRI|SCN)[a-zX].*|SEEK_[A-Z]+");
+    return std::regex_match(name, families);
 }
 
 const std::vector<std::string>& reserved_namespaces() {

@@ -4,10 +4,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <initializer_list>
 #include <set>
 #include <sstream>
+#include <vector>
 
 namespace kingen::spec {
 namespace {
@@ -109,6 +111,14 @@ public:
         const YAML::Node value = map[key];
         if (!value) return std::nullopt;
         return text(value, "'" + std::string(key) + "' of " + what);
+    }
+
+    // At the "---" that starts `document`: the nearest at or before its first node.
+    [[noreturn]] void second_document(const YAML::Node& document) const {
+        const int last = static_cast<int>(lines_.size()) - 1;
+        int line = document.Mark().line < 0 ? last : std::min(document.Mark().line, last);
+        while (line > 0 && lines_[line].compare(0, 3, "---") != 0) --line;
+        throw Error({file_, line + 1, 1}, Diagnostic::second_document);
     }
 
     Spec spec(const YAML::Node& root) const {
@@ -332,17 +342,30 @@ private:
     std::vector<std::string> lines_;
 };
 
+// yaml-cpp's messages for a tab in indentation vary ("illegal block entry", "illegal tab when looking for
+// indentation"); name the tab when the line yaml-cpp stopped at is indented with one.
+Error yaml_error(const YAML::Exception& e, const std::string& text, const std::string& file) {
+    std::istringstream lines(text);
+    std::string line;
+    for (int n = 0; n <= e.mark.line && std::getline(lines, line); ++n) {}
+    const std::size_t tab = line.find('\t');
+    if (e.mark.line >= 0 && tab != std::string::npos && tab < line.find_first_not_of(" \t"))
+        return Error({file, e.mark.line + 1, static_cast<int>(tab) + 1}, Diagnostic::tab_indentation);
+    return Error({file, e.mark.line + 1, e.mark.column + 1}, Diagnostic::invalid_yaml, e.msg);
+}
+
 }  // namespace
 
 Spec parse(const std::string& text, const std::string& file) {
     const Reader reader(file, text);
-    YAML::Node root;
+    std::vector<YAML::Node> documents;
     try {
-        root = YAML::Load(text);
+        documents = YAML::LoadAll(text);
     } catch (const YAML::Exception& e) {
-        throw Error({file, e.mark.line + 1, e.mark.column + 1}, Diagnostic::invalid_yaml, e.msg);
+        throw yaml_error(e, text, file);
     }
-    return reader.spec(root);
+    if (documents.size() > 1) reader.second_document(documents[1]);
+    return reader.spec(documents.empty() ? YAML::Node() : documents.front());
 }
 
 Spec load(const std::string& path) {
