@@ -46,8 +46,7 @@ void mobility(const spec::Spec& s, const model::Model& m, std::ostream& out) {
 int check(const Input& input, std::ostream& out) {
     const spec::Spec text = read(input);
     const model::Model m = model::build(text);
-    int leaves = 0;
-    for (int f = 1; f < static_cast<int>(m.frames.size()); ++f) leaves += m.is_leaf(f);
+    const int leaves = static_cast<int>(m.leaves().size());
     out << fmt::format("{}: ok\n", input.path);
     out << fmt::format("chain '{}'{}\n", m.name, m.description.empty() ? "" : ": " + m.description);
     std::string joints;

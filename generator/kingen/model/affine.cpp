@@ -1,25 +1,48 @@
 #include "kingen/model/affine.hpp"
 
+#include "kingen/symbolic/constant.hpp"
+
+#include <algorithm>
+
 namespace kingen::model {
 
-AffineForm affine_form(const GiNaC::ex& amount, const std::vector<Joint>& joints) {
+JointSymbols::JointSymbols(const std::vector<Joint>& joints) {
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+        symbols_.push_back(joints[i].symbol);
+        index_.emplace(joints[i].symbol, static_cast<int>(i));
+    }
+}
+
+std::vector<int> JointSymbols::in(const GiNaC::ex& e) const {
+    symbolic::SymbolSet symbols;
+    symbolic::collect_symbols(e, symbols);
+    std::vector<int> out;
+    for (const GiNaC::ex& s : symbols)
+        if (const auto it = index_.find(s); it != index_.end()) out.push_back(it->second);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+AffineForm affine_form(const GiNaC::ex& amount, const JointSymbols& joints) {
     AffineForm form;
     const GiNaC::ex e = amount.expand();
     GiNaC::exmap at_zero;
-    for (const Joint& j : joints) at_zero[j.symbol] = 0;
-    for (std::size_t i = 0; i < joints.size(); ++i) {
-        if (!e.has(joints[i].symbol)) continue;
+    for (const int i : joints.in(e)) {
+        at_zero[joints.symbol(i)] = 0;
         // Affine in every joint exactly when the derivative is free of all joints.
-        const GiNaC::ex k = e.diff(joints[i].symbol).expand();
-        for (const Joint& j : joints)
-            if (k.has(j.symbol)) {
-                form.nonaffine_joint = static_cast<int>(i);
-                return form;
-            }
-        if (!k.is_zero()) form.terms.emplace_back(static_cast<int>(i), k);
+        const GiNaC::ex k = e.diff(joints.symbol(i)).expand();
+        if (!joints.in(k).empty()) {
+            form.nonaffine_joint = i;
+            return form;
+        }
+        if (!k.is_zero()) form.terms.emplace_back(i, k);
     }
     form.constant = e.subs(at_zero);
     return form;
+}
+
+AffineForm affine_form(const GiNaC::ex& amount, const std::vector<Joint>& joints) {
+    return affine_form(amount, JointSymbols(joints));
 }
 
 }  // namespace kingen::model

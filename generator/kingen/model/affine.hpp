@@ -3,6 +3,7 @@
 
 #include "kingen/model/model.hpp"
 
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -14,6 +15,20 @@ struct AffineForm {
     int nonaffine_joint = -1;                        // a joint that enters other than k·q, or -1
 };
 
+// The joints' symbols by index, so that finding the joints in an expression costs its size, not the dof.
+class JointSymbols {
+public:
+    explicit JointSymbols(const std::vector<Joint>& joints);
+    // Indices of the joints whose symbols occur in `e`, ascending.
+    std::vector<int> in(const GiNaC::ex& e) const;
+    const GiNaC::symbol& symbol(int joint) const { return symbols_[joint]; }
+
+private:
+    std::vector<GiNaC::symbol> symbols_;
+    std::map<GiNaC::ex, int, GiNaC::ex_is_less> index_;
+};
+
+AffineForm affine_form(const GiNaC::ex& amount, const JointSymbols& joints);
 AffineForm affine_form(const GiNaC::ex& amount, const std::vector<Joint>& joints);
 
 }  // namespace kingen::model

@@ -141,9 +141,17 @@ private:
                 if (with_parameters.at_defaults(*joint.velocity_limit).evalf() <= 0)
                     throw Error(j.velocity->where, Diagnostic::nonpositive_velocity, joint.name);
             }
+            joint_indices_.emplace(joint.name, model_.dof());
             model_.joints.push_back(joint);
         }
         for (const Joint& j : model_.joints) table_[j.name] = j.symbol;
+        joint_symbols_.emplace(model_.joints);
+    }
+
+    // The index of the joint called `name`, or -1.
+    int joint_index(const std::string& name) const {
+        const auto it = joint_indices_.find(name);
+        return it == joint_indices_.end() ? -1 : it->second;
     }
 
     // A mimic joint is a name for multiplier * q_master + offset wherever it appears.
@@ -151,9 +159,8 @@ private:
         const ExpressionParser constants(parameter_table_, defaults());
         for (const spec::Mimic& m : spec_.mimic) {
             declare_symbol(m.name, "mimic joint");
-            int master = 0;
-            while (master < model_.dof() && model_.joints[master].name != m.joint.value) ++master;
-            if (master == model_.dof()) throw Error(m.joint.where, Diagnostic::mimic_of_unknown_joint, m.name.value, m.joint.value);
+            const int master = joint_index(m.joint.value);
+            if (master < 0) throw Error(m.joint.where, Diagnostic::mimic_of_unknown_joint, m.name.value, m.joint.value);
             Mimic mimic{m.name.value, original(m.name, m.urdf_name), master, value(m.multiplier, constants, 1),
                         value(m.offset, constants), m.where};
             table_[mimic.name] = mimic.multiplier * model_.joints[master].symbol + mimic.offset;
@@ -164,9 +171,9 @@ private:
     GiNaC::exmap defaults() const { return model_.parameter_values(); }
 
     const Joint* joint_named(const spec::Text& name) const {
-        for (const Joint& j : model_.joints)
-            if (j.name == name.value) return &j;
-        throw Error(name.where, Diagnostic::undeclared_joint, name.value);
+        const int j = joint_index(name.value);
+        if (j < 0) throw Error(name.where, Diagnostic::undeclared_joint, name.value);
+        return &model_.joints[j];
     }
 
     // A DH row's value, or `fallback` where the row leaves it out.
@@ -233,14 +240,17 @@ private:
 
         // Parents before children, otherwise in declaration order; what cannot be placed lies on a cycle.
         model_.frames.push_back({"world", "world", -1, {}, {spec_.file, 0, 0}});
+        frame_indices_.emplace("world", 0);
         std::vector<bool> placed(pending.size(), false);
         for (bool progress = true; progress;) {
             progress = false;
             for (std::size_t i = 0; i < pending.size(); ++i) {
-                const int parent = model_.frame_index(pending[i].parent.value);
-                if (placed[i] || parent < 0) continue;
-                model_.frames.push_back({pending[i].name.value, pending[i].original_name, parent, pending[i].motions,
-                                         pending[i].where});
+                if (placed[i]) continue;
+                const auto parent = frame_indices_.find(pending[i].parent.value);
+                if (parent == frame_indices_.end()) continue;
+                frame_indices_.emplace(pending[i].name.value, static_cast<int>(model_.frames.size()));
+                model_.frames.push_back({pending[i].name.value, pending[i].original_name, parent->second,
+                                         pending[i].motions, pending[i].where});
                 placed[i] = progress = true;
             }
         }
@@ -256,12 +266,14 @@ private:
             checked_name(p.name, "point name");
             declared.add(p.name);
             targets_.add(p.name);
-            Point point{p.name.value, model_.frame_index(p.frame.value), {}, p.name.where};
-            if (point.frame < 0) throw Error(p.frame.where, Diagnostic::point_in_unknown_frame, p.name.value, p.frame.value);
+            const auto frame = frame_indices_.find(p.frame.value);
+            if (frame == frame_indices_.end())
+                throw Error(p.frame.where, Diagnostic::point_in_unknown_frame, p.name.value, p.frame.value);
+            Point point{p.name.value, frame->second, {}, p.name.where};
             for (int k = 0; k < 3; ++k) {
                 point.at[k] = parser.parse(p.at[k]);
-                for (const Joint& j : model_.joints)
-                    if (point.at[k].has(j.symbol)) throw Error(p.at[k].where, Diagnostic::point_on_joint, j.name);
+                if (const std::vector<int> joints = joint_symbols_->in(point.at[k]); !joints.empty())
+                    throw Error(p.at[k].where, Diagnostic::point_on_joint, model_.joints[joints.front()].name);
             }
             model_.points.push_back(point);
         }
@@ -270,8 +282,7 @@ private:
     void outputs() {
         if (!spec_.outputs) {
             if (model_.dof() == 0) return;
-            for (int f = 1; f < static_cast<int>(model_.frames.size()); ++f)
-                if (model_.is_leaf(f)) model_.jacobians.push_back({Target::Kind::frame, f});
+            for (const int f : model_.leaves()) model_.jacobians.push_back({Target::Kind::frame, f});
             for (int p = 0; p < static_cast<int>(model_.points.size()); ++p)
                 model_.jacobians.push_back({Target::Kind::point, p});
             return;
@@ -329,9 +340,8 @@ private:
             model_.loops.push_back(loop);
         }
         for (const spec::Text& name : spec_.independent) {
-            int j = 0;
-            while (j < model_.dof() && model_.joints[j].name != name.value) ++j;
-            if (j == model_.dof()) throw Error(name.where, Diagnostic::independent_unknown_joint, name.value);
+            const int j = joint_index(name.value);
+            if (j < 0) throw Error(name.where, Diagnostic::independent_unknown_joint, name.value);
             if (std::find(model_.independent.begin(), model_.independent.end(), j) != model_.independent.end())
                 throw Error(name.where, Diagnostic::independent_twice, name.value);
             model_.independent.push_back(j);
@@ -346,9 +356,9 @@ private:
         for (const Frame& f : model_.frames)
             for (const Motion& m : f.motions) {
                 for (int k = 0; k < 3; ++k)
-                    for (const Joint& j : model_.joints)
-                        if (m.axis[k].has(j.symbol)) throw Error(m.where, Diagnostic::joint_in_axis, j.name);
-                const AffineForm form = affine_form(m.amount, model_.joints);
+                    if (const std::vector<int> joints = joint_symbols_->in(m.axis[k]); !joints.empty())
+                        throw Error(m.where, Diagnostic::joint_in_axis, model_.joints[joints.front()].name);
+                const AffineForm form = affine_form(m.amount, *joint_symbols_);
                 if (form.nonaffine_joint >= 0)
                     throw Error(m.where, Diagnostic::nonaffine_joint, model_.joints[form.nonaffine_joint].name, f.name,
                                 symbolic::to_text(m.amount));
@@ -371,6 +381,8 @@ private:
     Declared symbols_{"parameter or joint"};
     // Frames and points share the names of the kernels of their targets (jacobian_<name>).
     Declared targets_{"frame or point"};
+    std::map<std::string, int> joint_indices_, frame_indices_;  // name -> index into model_.joints, model_.frames
+    std::optional<JointSymbols> joint_symbols_;                 // once the joints are read
     GiNaC::symtab table_;
     GiNaC::symtab parameter_table_;  // the parameters only: what a mimic's multiplier and offset may use
 };

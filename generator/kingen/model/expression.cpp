@@ -101,6 +101,7 @@ bool is_expression_builtin(const std::string& name) {
 ExpressionParser::ExpressionParser(GiNaC::symtab symbols, GiNaC::exmap defaults)
     : symbols_(std::move(symbols)), defaults_(std::move(defaults)) {
     symbols_["pi"] = GiNaC::Pi;
+    reader_ = std::make_shared<GiNaC::parser>(symbols_, true, allowed_functions());
 }
 
 // What is left free at the defaults are joints.
@@ -159,8 +160,7 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Location& where
     const Location start = where.shifted(static_cast<int>(first));
     GiNaC::ex e;
     try {
-        GiNaC::parser reader(symbols_, true, allowed_functions());
-        e = reader(exact);
+        e = (*reader_)(exact);
     } catch (const GiNaC::pole_error&) {  // a literal 1/0
         throw Error(start, Diagnostic::divides_by_zero, trimmed);
     } catch (const std::exception& error) {

@@ -5,6 +5,8 @@
 
 #include <ginac/ginac.h>
 
+#include <memory>
+
 namespace kingen::model {
 
 class ExpressionParser {
@@ -27,6 +29,9 @@ private:
 
     GiNaC::symtab symbols_;
     GiNaC::exmap defaults_;
+    // Made once: a parser copies its symbol table, which holds every joint and parameter. Strict, so parsing
+    // adds no symbols to it.
+    std::shared_ptr<GiNaC::parser> reader_;
 };
 
 // Names an expression can use that are not the user's: reserved for spec names.

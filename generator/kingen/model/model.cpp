@@ -16,8 +16,14 @@ int Model::point_index(const std::string& n) const {
     return -1;
 }
 
-bool Model::is_leaf(int frame) const {
-    return std::none_of(frames.begin(), frames.end(), [&](const Frame& f) { return f.parent == frame; });
+std::vector<int> Model::leaves() const {
+    std::vector<bool> parent(frames.size(), false);
+    for (const Frame& f : frames)
+        if (f.parent >= 0) parent[f.parent] = true;
+    std::vector<int> out;
+    for (std::size_t f = 1; f < frames.size(); ++f)
+        if (!parent[f]) out.push_back(static_cast<int>(f));
+    return out;
 }
 
 std::vector<int> Model::path_from_root(int frame) const {

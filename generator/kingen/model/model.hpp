@@ -110,7 +110,7 @@ struct Model {
     int dof() const { return static_cast<int>(joints.size()); }
     int frame_index(const std::string& name) const;  // -1 when unknown
     int point_index(const std::string& name) const;
-    bool is_leaf(int frame) const;  // no frame has it as parent
+    std::vector<int> leaves() const;  // the moving frames no frame has as parent, in order
     // Frames from the root to `frame` (world excluded, `frame` included).
     std::vector<int> path_from_root(int frame) const;
     // Index of the joint whose symbol is `s`, or -1.
