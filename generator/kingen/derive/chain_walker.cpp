@@ -29,8 +29,8 @@ void ChainWalker::apply_all(const std::vector<model::Motion>& motions) {
 std::vector<std::pair<int, GiNaC::ex>> ChainWalker::rates(const GiNaC::ex& amount) const {
     std::vector<std::pair<int, GiNaC::ex>> out;
     const GiNaC::ex e = amount.expand();
-    for (std::size_t i = 0; i < joints_.size(); ++i)
-        if (const GiNaC::ex k = e.coeff(joints_[i], 1); !k.is_zero()) out.emplace_back(static_cast<int>(i), k);
+    for (const int i : joints_.in(e))
+        if (const GiNaC::ex k = e.coeff(joints_.symbol(i), 1); !k.is_zero()) out.emplace_back(i, k);
     return out;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "kingen/derive/sink.hpp"
+#include "kingen/model/affine.hpp"
 #include "kingen/model/model.hpp"
 
 #include <array>
@@ -54,7 +55,7 @@ private:
     Vec3 in_world(const Vec3& local);  // current rotation × local vector
 
     Sink& sink_;
-    std::vector<GiNaC::symbol> joints_;
+    model::JointSymbols joints_;
     Mat3 base_;                       // rotation before the current run
     std::optional<Vec3> run_axis_;    // axis of the run of parallel rotations, if one is open
     GiNaC::ex run_angle_;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "kingen/derive/sink.hpp"
+#include "kingen/model/affine.hpp"
 #include "kingen/ir/step.hpp"
 
 #include <map>
@@ -23,7 +24,7 @@ public:
 private:
     GiNaC::symbol fresh(const std::string& prefix);
 
-    std::vector<GiNaC::symbol> joints_;
+    model::JointSymbols joints_;
     std::vector<ir::Step> steps_;
     std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> values_;                             // rhs -> temporary
     std::map<GiNaC::ex, std::pair<GiNaC::ex, GiNaC::ex>, GiNaC::ex_is_less> trig_;          // base -> (cos, sin)

@@ -2,11 +2,12 @@
 
 namespace kingen::derive {
 
-SplitAngle split_angle(const GiNaC::ex& angle, const std::vector<GiNaC::symbol>& joints) {
+SplitAngle split_angle(const GiNaC::ex& angle, const model::JointSymbols& joints) {
     SplitAngle out;
     const GiNaC::ex e = angle.expand();
+    const std::vector<int> present = joints.in(e);  // the others have coefficient 0
     GiNaC::exmap at_zero;
-    for (const GiNaC::symbol& q : joints) at_zero[q] = 0;
+    for (const int q : present) at_zero[joints.symbol(q)] = 0;
     const GiNaC::ex constant = e.subs(at_zero);
     // Only exact multiples of pi/2 come out: other constants stay inside the argument.
     const GiNaC::ex quarters = (constant / (GiNaC::Pi / 2)).expand();
@@ -16,8 +17,8 @@ SplitAngle split_angle(const GiNaC::ex& angle, const std::vector<GiNaC::symbol>&
         out.quarter = static_cast<int>(((k % 4) + 4) % 4);
         out.base = (e - constant).expand();
     }
-    for (const GiNaC::symbol& q : joints) {
-        const GiNaC::ex k = out.base.coeff(q, 1);
+    for (const int q : present) {
+        const GiNaC::ex k = out.base.coeff(joints.symbol(q), 1);
         if (k.is_zero()) continue;
         if (GiNaC::is_a<GiNaC::numeric>(k) && GiNaC::ex_to<GiNaC::numeric>(k).is_negative()) {
             out.sign = -1;
@@ -26,6 +27,10 @@ SplitAngle split_angle(const GiNaC::ex& angle, const std::vector<GiNaC::symbol>&
         break;
     }
     return out;
+}
+
+SplitAngle split_angle(const GiNaC::ex& angle, const std::vector<GiNaC::symbol>& joints) {
+    return split_angle(angle, model::JointSymbols(joints));
 }
 
 std::pair<GiNaC::ex, GiNaC::ex> rotate(const SplitAngle& split, const GiNaC::ex& cos_base, const GiNaC::ex& sin_base) {

@@ -2,6 +2,8 @@
 // cos(phi2 - pi/2) becomes sin(phi2) and shares one evaluation with every other use of phi2.
 #pragma once
 
+#include "kingen/model/affine.hpp"
+
 #include <ginac/ginac.h>
 
 #include <utility>
@@ -17,6 +19,7 @@ struct SplitAngle {
 };
 
 // `joints` orders the variables for the sign convention (first joint present gets a positive coefficient).
+SplitAngle split_angle(const GiNaC::ex& angle, const model::JointSymbols& joints);
 SplitAngle split_angle(const GiNaC::ex& angle, const std::vector<GiNaC::symbol>& joints);
 
 // (cos angle, sin angle) from (cos base, sin base).

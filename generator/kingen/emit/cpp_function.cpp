@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include <regex>
+#include <cctype>
 
 namespace kingen::emit {
 namespace {
@@ -56,11 +56,20 @@ std::string assignment(const ir::Output& o, const Language& language) {
     return out;
 }
 
+// Whether the body calls `f`: `f(` not preceded by a letter, digit or underscore (a plain search: a regex over
+// a body of a million lines takes seconds).
+bool calls(const std::string& body, const std::string& f) {
+    const std::string call = f + "(";
+    for (std::size_t at = body.find(call); at != std::string::npos; at = body.find(call, at + 1))
+        if (at == 0 || !(std::isalnum(static_cast<unsigned char>(body[at - 1])) || body[at - 1] == '_')) return true;
+    return false;
+}
+
 // `using std::cos;` and the like for the functions the body calls, so that other scalar types find theirs.
 std::string usings(const std::string& body) {
     std::string out;
     for (const char* f : {"atan2", "cos", "pow", "sin", "sqrt"})
-        if (std::regex_search(body, std::regex(std::string("\\b") + f + "\\("))) out += fmt::format("    using std::{};\n", f);
+        if (calls(body, f)) out += fmt::format("    using std::{};\n", f);
     return out;
 }
 

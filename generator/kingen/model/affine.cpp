@@ -6,11 +6,15 @@
 
 namespace kingen::model {
 
-JointSymbols::JointSymbols(const std::vector<Joint>& joints) {
-    for (std::size_t i = 0; i < joints.size(); ++i) {
-        symbols_.push_back(joints[i].symbol);
-        index_.emplace(joints[i].symbol, static_cast<int>(i));
+JointSymbols::JointSymbols(const std::vector<Joint>& joints) : JointSymbols(std::vector<GiNaC::symbol>()) {
+    for (const Joint& j : joints) {
+        index_.emplace(j.symbol, static_cast<int>(symbols_.size()));
+        symbols_.push_back(j.symbol);
     }
+}
+
+JointSymbols::JointSymbols(std::vector<GiNaC::symbol> joints) : symbols_(std::move(joints)) {
+    for (std::size_t i = 0; i < symbols_.size(); ++i) index_.emplace(symbols_[i], static_cast<int>(i));
 }
 
 std::vector<int> JointSymbols::in(const GiNaC::ex& e) const {

@@ -19,6 +19,7 @@ struct AffineForm {
 class JointSymbols {
 public:
     explicit JointSymbols(const std::vector<Joint>& joints);
+    explicit JointSymbols(std::vector<GiNaC::symbol> joints);
     // Indices of the joints whose symbols occur in `e`, ascending.
     std::vector<int> in(const GiNaC::ex& e) const;
     const GiNaC::symbol& symbol(int joint) const { return symbols_[joint]; }
