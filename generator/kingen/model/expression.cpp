@@ -164,6 +164,7 @@ bool is_expression_builtin(const std::string& name) {
 ExpressionParser::ExpressionParser(GiNaC::symtab symbols, GiNaC::exmap defaults)
     : symbols_(std::move(symbols)), defaults_(std::move(defaults)) {
     symbols_["pi"] = GiNaC::Pi;
+    reader_ = std::make_shared<GiNaC::parser>(symbols_, true, allowed_functions());
 }
 
 // What is left free at the defaults are joints.
@@ -192,7 +193,9 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Location& where
     // Check every name and number first, so that the error points at it rather than at the whole expression.
     bool any = false;
     std::string named;  // `text` with its numbers as the symbols of `numbers`
-    GiNaC::symtab symbols = symbols_;
+    // The parser's own table, built once (a copy per expression is quadratic); the numbers' placeholders n__<k> are
+    // overwritten by each parse, and no spec name can mention one.
+    GiNaC::symtab& symbols = reader_->get_syms();
     GiNaC::exmap numbers;
     // How deep GiNaC's parser will recurse: one level per open parenthesis and per sign before an operand.
     std::vector<int> open;  // the depth inside each open parenthesis
@@ -265,8 +268,7 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Location& where
     const Location start = where.shifted(static_cast<int>(first));
     GiNaC::ex e;
     try {
-        GiNaC::parser reader(symbols, true, allowed_functions());
-        e = reader(named);
+        e = (*reader_)(named);
     } catch (const std::exception& error) {
         throw Error(start, Diagnostic::cannot_parse, trimmed, error.what());
     }
