@@ -33,12 +33,6 @@ std::vector<int> Model::path_from_root(int frame) const {
     return path;
 }
 
-int Model::joint_index(const GiNaC::symbol& s) const {
-    for (std::size_t i = 0; i < joints.size(); ++i)
-        if (joints[i].symbol.is_equal(s)) return static_cast<int>(i);
-    return -1;
-}
-
 const std::string& Model::name_of(const Target& t) const {
     return t.kind == Target::Kind::frame ? frames[t.index].name : points[t.index].name;
 }

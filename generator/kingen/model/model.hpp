@@ -113,8 +113,6 @@ struct Model {
     std::vector<int> leaves() const;  // the moving frames no frame has as parent, in order
     // Frames from the root to `frame` (world excluded, `frame` included).
     std::vector<int> path_from_root(int frame) const;
-    // Index of the joint whose symbol is `s`, or -1.
-    int joint_index(const GiNaC::symbol& s) const;
     const std::string& name_of(const Target& t) const;
     // The moving frame or the point called `name` (frames first), if there is one.
     std::optional<Target> find_target(const std::string& name) const;
