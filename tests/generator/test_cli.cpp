@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -588,18 +589,28 @@ TEST_CASE("generate is deterministic: twice gives byte-identical files", "[cli][
         }
 }
 
-TEST_CASE("generate with a bad spec leaves the output directory untouched", "[cli][generate][errors]") {
+TEST_CASE("generate with a bad spec leaves the output directory untouched", "[cli][generate][errors][write]") {
     const TempDir dir, sources;
     ok({"generate", tower_crane, "-o", dir.path().string()});
     write_file(dir / "notes.txt", "keep me\n");
     const std::string before = read_file(dir / "tower_crane.hpp");
 
     const std::string spec = sources / "tower_crane.yaml";  // same chain name, so the same target file
-    write_file(spec, broken_crane);
-    const Run run = run_kingen({"generate", spec, "-o", dir.path().string()});
-    CHECK(run.exit_code == 1);
-    CHECK(run.out.empty());
-    CHECK(run.err == "kingen: " + spec + ":6:50: error: undefined symbol 'h'\n");
+    SECTION("an error in the spec, found while reading it") {
+        write_file(spec, broken_crane);
+        const Run run = run_kingen({"generate", spec, "-o", dir.path().string()});
+        CHECK(run.exit_code == 1);
+        CHECK(run.out.empty());
+        CHECK(run.err == "kingen: " + spec + ":6:50: error: undefined symbol 'h'\n");
+    }
+    SECTION("an error found once the kernels are built, just before writing") {
+        write_file(spec, "kingen: 1\nname: tower_crane\njoints:\n  - { name: q, type: revolute }\nframes:\n"
+                         "  - { name: kernels, parent: world, transform: \"Rz(q) Tx(1)\" }\n");
+        const Run run = run_kingen({"generate", spec, "-o", dir.path().string()});
+        CHECK(run.exit_code == 1);
+        CHECK(run.out.empty());
+        CHECK_THAT(run.err, Catch::StartsWith("kingen: " + spec + ":6:5: error: frame 'kernels' would make pose_kernels"));
+    }
     CHECK(listing(dir.path()) == std::set<std::string>{"notes.txt", "tower_crane.hpp"});
     CHECK(read_file(dir / "tower_crane.hpp") == before);
     CHECK(read_file(dir / "notes.txt") == "keep me\n");
@@ -671,6 +682,78 @@ TEST_CASE("generate --list-outputs fails on a bad spec as generate does", "[cli]
     CHECK(run.exit_code == 1);
     CHECK(run.out.empty());
     CHECK(run.err == "kingen: " + spec + ":6:50: error: undefined symbol 'h'\n");
+    CHECK(!std::filesystem::exists(dir / "out"));
+}
+
+// ---- generate --check: whether the files on disk are what generate writes, for CI ----
+
+TEST_CASE("generate --check passes when the header on disk is what generate writes, and writes nothing", "[cli][generate][check]") {
+    const TempDir dir;
+    for (const std::vector<std::string>& options : {std::vector<std::string>{}, {"--simd"}, {"--lang", "c"}}) {
+        std::vector<std::string> arguments = {"generate", two_link_arm, "-o", dir.path().string()};
+        arguments.insert(arguments.end(), options.begin(), options.end());
+        ok(arguments);
+    }
+    const std::set<std::string> files = listing(dir.path());
+    REQUIRE(files == std::set<std::string>{"two_link_arm.h", "two_link_arm.hpp"});  // the C++ one --simd's
+    const auto written = std::filesystem::last_write_time(dir / "two_link_arm.hpp");
+
+    CHECK(ok({"generate", two_link_arm, "-o", dir.path().string(), "--simd", "--check"}).out ==
+          (dir / "two_link_arm.hpp") + " is up to date\n");
+    CHECK(ok({"generate", two_link_arm, "-o", dir.path().string(), "--lang", "c", "--check"}).out ==
+          (dir / "two_link_arm.h") + " is up to date\n");
+    CHECK(listing(dir.path()) == files);
+    CHECK(std::filesystem::last_write_time(dir / "two_link_arm.hpp") == written);
+}
+
+TEST_CASE("generate --check fails naming a missing or out-of-date header, and writes nothing", "[cli][generate][check][errors]") {
+    const TempDir dir;
+    const std::string out = dir / "out", header = dir / "out/two_link_arm.hpp";
+    const std::vector<std::string> check = {"generate", two_link_arm, "-o", out, "--check"};
+    SECTION("no output directory") {
+        const Run run = run_kingen(check);
+        CHECK(run.exit_code == 1);
+        CHECK(run.out.empty());
+        CHECK(run.err == "kingen: " + header + ": error: missing; run generate without --check to write it\n");
+        CHECK(!std::filesystem::exists(out));
+    }
+    SECTION("a header that differs") {
+        ok({"generate", two_link_arm, "-o", out, "--simd"});  // another header under the same name
+        const std::string simd = read_file(header);
+        const Run run = run_kingen(check);
+        CHECK(run.exit_code == 1);
+        CHECK(run.out.empty());
+        CHECK(run.err == "kingen: " + header + ": error: out of date: it differs from what generate would write; "
+                         "run generate without --check to write it\n");
+        CHECK(read_file(header) == simd);
+        CHECK(listing(out) == std::set<std::string>{"two_link_arm.hpp"});
+    }
+    SECTION("a header one byte longer") {
+        ok({"generate", two_link_arm, "-o", out});
+        write_file(header, read_file(header) + "\n");
+        CHECK(run_kingen(check).exit_code == 1);
+        ok({"generate", two_link_arm, "-o", out});
+        ok(check);
+    }
+    SECTION("a directory where the header should be") {
+        std::filesystem::create_directories(header);
+        const Run run = run_kingen(check);
+        CHECK(run.exit_code == 1);
+        CHECK_THAT(run.err, Catch::StartsWith("kingen: " + header + ": error: missing;"));
+    }
+}
+
+TEST_CASE("generate --check fails on a bad spec as generate does, and cannot be combined with --list-outputs", "[cli][generate][check][errors]") {
+    const TempDir dir;
+    const std::string spec = dir / "broken.yaml";
+    write_file(spec, broken_crane);
+    const Run broken = run_kingen({"generate", spec, "-o", dir / "out", "--check"});
+    CHECK(broken.exit_code == 1);
+    CHECK(broken.err == "kingen: " + spec + ":6:50: error: undefined symbol 'h'\n");
+    const Run both = run_kingen({"generate", two_link_arm, "-o", dir / "out", "--check", "--list-outputs"});
+    CHECK(both.exit_code == 1);
+    CHECK(both.out.empty());
+    CHECK(both.err == "kingen: error: --list-outputs excludes --check\nrun 'kingen --help' for usage\n");
     CHECK(!std::filesystem::exists(dir / "out"));
 }
 
@@ -822,6 +905,33 @@ TEST_CASE("generate: two runs writing the same header at once leave one run's co
     CHECK(WEXITSTATUS(status) == 0);
     CHECK(read_file(dir / "two_link_arm.hpp") == simd);  // the first, renamed last, whole
     CHECK(listing(dir.path()) == std::set<std::string>{"two_link_arm.hpp"});
+}
+
+TEST_CASE("generate: 20 runs of two specs writing one header at once leave one complete header and no temporary", "[cli][generate][write]") {
+    const std::vector<std::string> sources = {two_link_arm, tower_crane};
+    std::set<std::string> outputs;  // what each spec's run writes as x.hpp
+    for (const std::string& spec : sources) {
+        const TempDir one;
+        ok({"generate", spec, "-o", one.path().string(), "--name", "x"});
+        outputs.insert(read_file(one / "x.hpp"));
+    }
+    REQUIRE(outputs.size() == 2);
+    for (int round = 0; round < 3; ++round)
+        DYNAMIC_SECTION("round " << round) {
+            const TempDir dir;
+            std::vector<std::unique_ptr<Process>> runs;
+            for (int i = 0; i < 20; ++i)
+                runs.push_back(std::make_unique<Process>(std::vector<std::string>{
+                    KINGEN_EXECUTABLE, "generate", sources[i % 2], "-o", dir.path().string(), "--name", "x"}));
+            for (const std::unique_ptr<Process>& run : runs) {
+                const int status = run->wait();
+                INFO("stderr: " << run->err());
+                REQUIRE(WIFEXITED(status));
+                CHECK(WEXITSTATUS(status) == 0);
+            }
+            CHECK(listing(dir.path()) == std::set<std::string>{"x.hpp"});
+            CHECK(outputs.count(read_file(dir / "x.hpp")) == 1);
+        }
 }
 
 TEST_CASE("generate never writes through a symbolic link planted at a temporary's name", "[cli][generate][write]") {

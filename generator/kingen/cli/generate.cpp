@@ -1,5 +1,5 @@
 // `kingen generate`: writes the kernels of a spec as C++ (<name>.hpp) or C (<name>.h), or with --list-outputs names
-// the files it would write.
+// the files it would write, or with --check compares them with the files on disk.
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/derive/kernels.hpp"
@@ -11,8 +11,10 @@
 #include "kingen/opt/passes.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace kingen::cli {
 namespace {
@@ -24,7 +26,17 @@ struct GenerateOptions {
     bool simd = false;          // vector sin/cos and batch kernels (SLEEF, xsimd); C++ only
     std::string name;           // header and namespace name instead of the spec's `name:`
     bool list_outputs = false;  // print the paths of the files it would write instead of writing them
+    bool check = false;         // compare the files it would write with those on disk instead of writing them
 };
+
+// Why the file on disk is not `f` byte for byte, or nothing when it is.
+std::string staleness(const emit::OutputFile& f) {
+    std::ifstream in(f.path, std::ios::binary);
+    if (!std::filesystem::is_regular_file(f.path) || !in) return "missing";
+    std::ostringstream on_disk;
+    on_disk << in.rdbuf();
+    return on_disk.str() == f.content ? "" : "out of date: it differs from what generate would write";
+}
 
 int generate(const GenerateOptions& o, std::ostream& out) {
     model::Model m = load(o.input);
@@ -42,7 +54,16 @@ int generate(const GenerateOptions& o, std::ostream& out) {
     for (ir::Kernel& k : derive::all_kernels(m)) kernels.push_back(opt::optimise(std::move(k)));
     const emit::HeaderLanguage language = c ? emit::HeaderLanguage::c : o.simd ? emit::HeaderLanguage::cpp_simd : emit::HeaderLanguage::cpp;
     emit::check_declared_names(m, kernels, language);
-    emit::write_files({{path, c ? emit::c_header(m, kernels) : emit::cpp_header(m, kernels, {o.simd})}});
+    const std::vector<emit::OutputFile> files = {
+        {path, c ? emit::c_header(m, kernels) : emit::cpp_header(m, kernels, {o.simd})}};
+    if (o.check) {
+        for (const emit::OutputFile& f : files)
+            if (const std::string why = staleness(f); !why.empty())
+                throw Error({f.path, 0, 0}, why + "; run generate without --check to write it");
+        for (const emit::OutputFile& f : files) out << f.path << " is up to date\n";
+        return 0;
+    }
+    emit::write_files(files);
     out << "wrote " << path << " (" << kernels.size() << (kernels.size() == 1 ? " function)\n" : " functions)\n");
     return 0;
 }
@@ -61,8 +82,12 @@ void add_generate(CLI::App& app, int& exit_code) {
                       "sin/cos of all angles by one vector call (SLEEF) and <kernel>_batch functions (xsimd)");
     command->add_option("--name", o->name, "name the header and namespace NAME instead of the spec's name:")
         ->check(chain_name_problem);
-    command->add_flag("--list-outputs", o->list_outputs,
-                      "print the paths of the files generate would write, one per line, and write nothing");
+    CLI::Option* list_outputs =
+        command->add_flag("--list-outputs", o->list_outputs,
+                          "print the paths of the files generate would write, one per line, and write nothing");
+    command->add_flag("--check", o->check,
+                      "write nothing; exit 1 naming a file generate would write that is missing or differs on disk")
+        ->excludes(list_outputs);
     command->callback([o, output, &exit_code] {
         // Listing needs no directory: without one, the paths are relative to the output directory.
         if (!o->list_outputs && output->count() == 0) throw CLI::RequiredError(output->get_name());
