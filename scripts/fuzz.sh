@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of fuzz/ with clang, AddressSanitizer and UndefinedBehaviorSanitizer in build-fuzz/
+# (or $KINGEN_FUZZ_BUILD_DIR) and runs them one after the other, SECONDS in all (default 60) split between them:
+# spec_fuzzer seeded with specs/ and the specs of tests/generator/test_spec_errors.cpp, urdf_fuzzer with
+# tests/data/robots/, then runs each corpus once more with LeakSanitizer. Fails on any finding: a crash, an input
+# taking over 10 s, a sanitizer report, an exception other than kingen::Error; the input is kept in
+# build-fuzz/findings/ (run `build-fuzz/spec_fuzzer FILE` to reproduce). Part of scripts/test.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+build=${KINGEN_FUZZ_BUILD_DIR:-build-fuzz}
+command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang++ (scripts/setup.sh installs it)"; exit 1; }
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S fuzz -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" >/dev/null
+cmake --build "$build" --target spec_fuzzer urdf_fuzzer --parallel "$(nproc)"
+
+# The seeds, fresh each run; what the fuzzers find joins $build/corpus/<fuzzer>/, kept between local runs.
+seeds=$build/seeds
+rm -rf "$seeds"
+mkdir -p "$seeds/spec_fuzzer" "$seeds/urdf_fuzzer" "$build/corpus/spec_fuzzer" "$build/corpus/urdf_fuzzer" "$build/findings"
+cp specs/*.yaml "$seeds/spec_fuzzer/"
+cp tests/data/robots/*.urdf "$seeds/urdf_fuzzer/"
+# Each R"yaml(...)yaml" literal of the diagnostics' tests, without the newline that opens it for layout.
+seeds=$seeds/spec_fuzzer perl -0777 -ne 'my $n = 0; while (/R"yaml\(\n?(.*?)\)yaml"/sg) {
+    open(my $f, ">", sprintf("%s/test_spec_errors_%03d.yaml", $ENV{seeds}, $n++)) or die "$!"; print $f $1 }' \
+    tests/generator/test_spec_errors.cpp
+
+# Fuzzing without leak checks: LeakSanitizer finds the libraries' known leaks (scripts/lsan.supp) only by unwinding
+# every allocation fully through Debian's libraries, which have no frame pointers, 5 times slower. So each
+# fuzzer's corpus is then run once more, with leak checks.
+export UBSAN_OPTIONS=print_stacktrace=1
+export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
+failed=0
+# run FUZZER WHAT ASAN_OPTIONS LIBFUZZER_OPTIONS...: fails the script on a finding, with the end of its log,
+# $build/FUZZER.WHAT.log.
+run() {
+    local fuzzer=$1 what=$2 code=0
+    local log=$build/$fuzzer.$what.log
+    # -timeout: an input over 10 s is a hang; -rss_limit_mb: a run over 2 GB is unbounded growth.
+    ASAN_OPTIONS=$3 "$build/$fuzzer" "${@:4}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+        -artifact_prefix="$build/findings/$fuzzer-" "$build/corpus/$fuzzer" "$seeds/$fuzzer" >"$log" 2>&1 || code=$?
+    local runs
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+    if [ "$code" -ne 0 ]; then
+        echo "FAIL: $fuzzer ($what, exit $code) after ${runs:-?} runs; the input is in $build/findings/:"
+        tail -n 60 "$log"
+        failed=1
+    else
+        echo "ok: $fuzzer ($what): $runs runs, no finding"
+    fi
+}
+for fuzzer in spec_fuzzer urdf_fuzzer; do
+    run $fuzzer fuzzing detect_leaks=0 -max_total_time=$((seconds / 2)) -dict="fuzz/${fuzzer%_fuzzer}.dict"
+    run $fuzzer leaks detect_leaks=1:fast_unwind_on_malloc=0:malloc_context_size=8 -runs=0
+done
+exit "$failed"
