@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ with clang, AddressSanitizer and UndefinedBehaviorSanitizer in build-fuzz/
 # (or $KINGEN_FUZZ_BUILD_DIR) and runs them one after the other, SECONDS in all (default 60) split between them:
-# spec_fuzzer seeded with specs/ and the specs of tests/generator/test_spec_errors.cpp, urdf_fuzzer with
+# spec_fuzzer seeded with specs/, fuzz/findings/ and the specs of tests/generator/test_spec_errors.cpp, urdf_fuzzer with
 # tests/data/robots/, then runs each corpus once more with LeakSanitizer. Fails on any finding: a crash, an input
 # taking over 10 s, a sanitizer report, an exception other than kingen::Error; the input is kept in
 # build-fuzz/findings/ (run `build-fuzz/spec_fuzzer FILE` to reproduce). Part of scripts/test.sh.
@@ -20,6 +20,7 @@ seeds=$build/seeds
 rm -rf "$seeds"
 mkdir -p "$seeds/spec_fuzzer" "$seeds/urdf_fuzzer" "$build/corpus/spec_fuzzer" "$build/corpus/urdf_fuzzer" "$build/findings"
 cp specs/*.yaml "$seeds/spec_fuzzer/"
+cp fuzz/findings/*.yaml "$seeds/spec_fuzzer/"  # what the fuzzer found before, fixed since
 cp tests/data/robots/*.urdf "$seeds/urdf_fuzzer/"
 # Each R"yaml(...)yaml" literal of the diagnostics' tests, without the newline that opens it for layout.
 seeds=$seeds/spec_fuzzer perl -0777 -ne 'my $n = 0; while (/R"yaml\(\n?(.*?)\)yaml"/sg) {

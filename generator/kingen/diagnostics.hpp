@@ -40,6 +40,7 @@ namespace kingen {
     X(empty_expression, error, "empty expression")                                                                     \
     X(unknown_function, error, "unknown function '{}' (allowed: {})")                                                  \
     X(function_as_value, error, "'{0}' is a function; write {0}(x)")                                                   \
+    X(function_arity, error, "'{0}' takes one argument: write {0}(x)")                                                 \
     X(undefined_symbol, error, "undefined symbol '{}'")                                                                \
     X(cannot_parse, error, "cannot parse expression '{}': {}")                                                         \
     X(too_deep, error, "the expression nests more than {} levels deep")                                               \

@@ -149,6 +149,9 @@ frames:
         {Diagnostic::undefined_symbol, "Rz(q) T(0, len2, 0)", 57, "undefined symbol 'len2'"},
         {Diagnostic::unknown_function, "Rz(q) Tz(tan(len))", 55, "unknown function 'tan' (allowed: sin, cos, sqrt, deg)"},
         {Diagnostic::unknown_function, "Rz(q) Tz(exp(len))", 55, "unknown function 'exp'"},
+        {Diagnostic::function_arity, "Rz(q) Tz(sin())", 55, "'sin' takes one argument: write sin(x)"},  // crashed GiNaC
+        {Diagnostic::function_arity, "Rz(q) Tz(deg( ))", 55, "'deg' takes one argument: write deg(x)"},
+        {Diagnostic::function_arity, "Rz(q) Tz(sqrt(len, 1))", 55, "'sqrt' takes one argument: write sqrt(x)"},
         {Diagnostic::unknown_transform, "Rz(q) Rw(q)", 52,
          "unknown elementary transform 'Rw' (expected Rx, Ry, Rz, Tx, Ty, Tz, T, Rot, Tu, RPY, DH or MDH)"},
         {Diagnostic::wrong_arity, "Rz(q) T(1, 2)", 52, "T takes 3 arguments, got 2"},

@@ -153,6 +153,21 @@ std::vector<GiNaC::ex> affine_numbers(const GiNaC::ex& e) {
     return numbers;
 }
 
+// Whether the call whose '(' is at `open` has exactly one argument: GiNaC's parser crashes on sin() and reports
+// sin(1, 2) with its internals.
+bool one_argument(const std::string& text, std::size_t open) {
+    int depth = 0;
+    bool any = false;
+    for (std::size_t i = open + 1; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '(') ++depth;
+        else if (c == ')' && depth-- == 0) return any;
+        else if (c == ',' && depth == 0) return false;
+        if (!std::isspace(static_cast<unsigned char>(c))) any = true;
+    }
+    return true;  // no closing parenthesis: GiNaC's parser reports that
+}
+
 }  // namespace
 
 bool is_expression_builtin(const std::string& name) {
@@ -254,6 +269,7 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Location& where
         const Location at = where.shifted(static_cast<int>(start));
         if (next < text.size() && text[next] == '(') {
             if (!is_function(name)) throw Error(at, Diagnostic::unknown_function, name, function_list());
+            if (!one_argument(text, next)) throw Error(at, Diagnostic::function_arity, name);
         } else if (is_function(name)) {
             throw Error(at, Diagnostic::function_as_value, name);
         } else if (symbols_.count(name) == 0) {

@@ -1,0 +1,4 @@
+kingen: 1
+name: angles
+parameters:
+  a: deg()
