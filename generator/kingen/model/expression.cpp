@@ -111,6 +111,10 @@ public:
         const GiNaC::ex base = (*this)(e.op(0)), exponent = (*this)(e.op(1));
         if (GiNaC::is_a<GiNaC::numeric>(exponent) && bits(base) * std::ceil(std::abs(GiNaC::ex_to<GiNaC::numeric>(exponent).to_double())) > max_power_bits)
             throw Error(where_, Diagnostic::power_too_large, text_, max_power_bits);
+        // GiNaC throws these from inside the power's construction and leaks it: refuse them first.
+        if (base.is_zero() && GiNaC::is_a<GiNaC::numeric>(exponent) && !GiNaC::ex_to<GiNaC::numeric>(exponent).is_positive())
+            throw exponent.is_zero() ? Error(where_, Diagnostic::zero_to_the_zero, text_)
+                                     : Error(where_, Diagnostic::divides_by_zero_literally, text_);
         return GiNaC::pow(base, exponent);
     }
 
