@@ -323,6 +323,18 @@ loops:
     return out;
 }
 
+// Names a header emits unprefixed (the chain's, the parameters' as Params members) that C or its library reserves.
+std::vector<Case> c_reserved_parameter_cases() {
+    std::vector<Case> out;
+    for (const char* name : {"NAN", "INFINITY", "EOF", "errno", "assert", "restrict", "M_PI", "EDOM", "INT_MAX"}) {
+        const std::string n = name;
+        out.push_back({Diagnostic::c_reserved_name, "'" + n + "' as a parameter",
+                       "\nkingen: 1\nname: arm\nparameters:\n  " + n + ": 1.0    # <-\njoints: []\n", 4, 3,
+                       "parameter '" + n + "' is reserved in C or C++"});
+    }
+    return out;
+}
+
 // A chain with a frame `link` (driven by q) and a point `tip` on it; OUTPUT is the output under test.
 std::vector<Case> output_cases() {
     const std::string with = R"yaml(
@@ -1124,6 +1136,7 @@ points:
 )yaml", 7, 25, "point 'tip' is in unknown frame 'hand'"},
         }},
         {"names that are not valid C++ identifiers", name_cases()},
+        {"names C or its library reserves, as parameters", c_reserved_parameter_cases()},
         {"reserved names", {
         {Diagnostic::reserved_namespace, "the chain named std", R"yaml(
 kingen: 1
@@ -1159,69 +1172,6 @@ name: main    # <-
 joints: []
 )yaml", 2, 7, "the chain name 'main' is reserved in C or C++ (a C keyword, main, or a name of the C library such as "
               "NAN or EOF)"},
-        {Diagnostic::c_reserved_name, "'NAN' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  NAN: 1.0    # <-
-joints: []
-)yaml", 4, 3, "parameter 'NAN' is reserved in C or C++"},
-        {Diagnostic::c_reserved_name, "'INFINITY' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  INFINITY: 1.0    # <-
-joints: []
-)yaml", 4, 3, "parameter 'INFINITY' is reserved in C or C++"},
-        {Diagnostic::c_reserved_name, "'EOF' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  EOF: 1.0    # <-
-joints: []
-)yaml", 4, 3, "parameter 'EOF' is reserved in C or C++"},
-        {Diagnostic::c_reserved_name, "'errno' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  errno: 1.0    # <-
-joints: []
-)yaml", 4, 3, "parameter 'errno' is reserved in C or C++"},
-        {Diagnostic::c_reserved_name, "'assert' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  assert: 1.0    # <-
-joints: []
-)yaml", 4, 3, "parameter 'assert' is reserved in C or C++"},
-        {Diagnostic::c_reserved_name, "'restrict' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  restrict: 1.0    # <-
-joints: []
-)yaml", 4, 3, "parameter 'restrict' is reserved in C or C++"},
-        {Diagnostic::c_reserved_name, "'M_PI' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  M_PI: 1.0    # <-
-joints: []
-)yaml", 4, 3, "parameter 'M_PI' is reserved in C or C++"},
-        {Diagnostic::c_reserved_name, "'EDOM' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  EDOM: 1.0    # <-
-joints: []
-)yaml", 4, 3, "parameter 'EDOM' is reserved in C or C++"},
-        {Diagnostic::c_reserved_name, "'INT_MAX' as a parameter", R"yaml(
-kingen: 1
-name: arm
-parameters:
-  INT_MAX: 1.0    # <-
-joints: []
-)yaml", 4, 3, "parameter 'INT_MAX' is reserved in C or C++"},
         {Diagnostic::c_reserved_name, "the chain named stdout", R"yaml(
 kingen: 1
 name: stdout    # <-
