@@ -44,6 +44,7 @@ namespace kingen {
     X(undefined_symbol, error, "undefined symbol '{}'")                                                                \
     X(cannot_parse, error, "cannot parse expression '{}': {}")                                                         \
     X(too_deep, error, "the expression nests more than {} levels deep")                                               \
+    X(malformed_number, error, "'{}' is not a number")                                                                 \
     X(number_too_long, error, "the number '{}' is out of range: at most {} digits and a decimal exponent within +-{}")\
     X(power_too_large, error, "'{}' is too large to compute exactly (a power of more than {} bits)")                   \
     X(divides_by_zero_literally, error, "'{}' divides by zero")                                                        \

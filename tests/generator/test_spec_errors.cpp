@@ -149,6 +149,10 @@ frames:
         {Diagnostic::undefined_symbol, "Rz(q) T(0, len2, 0)", 57, "undefined symbol 'len2'"},
         {Diagnostic::unknown_function, "Rz(q) Tz(tan(len))", 55, "unknown function 'tan' (allowed: sin, cos, sqrt, deg)"},
         {Diagnostic::unknown_function, "Rz(q) Tz(exp(len))", 55, "unknown function 'exp'"},
+        {Diagnostic::malformed_number, "Rz(q) Tz(1e-99999999999999999999.99)", 55,  // hung GiNaC's own reader
+         "'1e-99999999999999999999.99' is not a number"},
+        {Diagnostic::malformed_number, "Rz(q) Tz(2len)", 55, "'2len' is not a number"},
+        {Diagnostic::malformed_number, "Rz(q) Tz(1.2.3)", 55, "'1.2.3' is not a number"},
         {Diagnostic::function_arity, "Rz(q) Tz(sin())", 55, "'sin' takes one argument: write sin(x)"},  // crashed GiNaC
         {Diagnostic::function_arity, "Rz(q) Tz(deg( ))", 55, "'deg' takes one argument: write deg(x)"},
         {Diagnostic::function_arity, "Rz(q) Tz(sqrt(len, 1))", 55, "'sqrt' takes one argument: write sqrt(x)"},

@@ -53,8 +53,8 @@ constexpr long max_exponent = 1000;
 constexpr double max_power_bits = 100000;
 
 // Reads a decimal "0.425", "1e-3" as the exact rational it stands for, so that arithmetic on decimals cancels
-// exactly and the emitted double is the correctly rounded value of what the user wrote. None when malformed
-// (GiNaC's parser then reports it); throws when it is beyond the bounds above.
+// exactly and the emitted double is the correctly rounded value of what the user wrote. None when malformed;
+// throws when it is beyond the bounds above.
 std::optional<GiNaC::numeric> exact_number(const std::string& token, const Location& where) {
     std::string digits;
     long exponent = 0;
@@ -233,15 +233,14 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Location& where
                                        ((text[i] == '+' || text[i] == '-') && (text[i - 1] == 'e' || text[i - 1] == 'E'))))
                 ++i;
             const std::string token = text.substr(start, i - start);
-            if (const auto value = exact_number(token, where.shifted(static_cast<int>(start)))) {
-                const std::string name = "n__" + std::to_string(numbers.size());  // "__": no spec name has it
-                const GiNaC::symbol number(name);
-                symbols[name] = number;
-                numbers[number] = *value;
-                named += name;
-            } else {
-                named += token;
-            }
+            // GiNaC would read a malformed number by its own rules, without the bounds (1e-99999999999999.9).
+            const std::optional<GiNaC::numeric> value = exact_number(token, where.shifted(static_cast<int>(start)));
+            if (!value) throw Error(where.shifted(static_cast<int>(start)), Diagnostic::malformed_number, token);
+            const std::string name = "n__" + std::to_string(numbers.size());  // "__": no spec name has it
+            const GiNaC::symbol number(name);
+            symbols[name] = number;
+            numbers[number] = *value;
+            named += name;
             operand_expected = false;
             continue;
         }

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <initializer_list>
 #include <set>
@@ -114,13 +115,6 @@ public:
     }
 
     // At the "---" that starts `document`: the nearest at or before its first node.
-    [[noreturn]] void second_document(const YAML::Node& document) const {
-        const int last = static_cast<int>(lines_.size()) - 1;
-        int line = document.Mark().line < 0 ? last : std::min(document.Mark().line, last);
-        while (line > 0 && lines_[line].compare(0, 3, "---") != 0) --line;
-        throw Error({file_, line + 1, 1}, Diagnostic::second_document);
-    }
-
     Spec spec(const YAML::Node& root) const {
         if (!root || root.IsNull()) throw Error({file_, 1, 1}, Diagnostic::empty_spec);
         require_map(root, "the spec");
@@ -354,18 +348,47 @@ Error yaml_error(const YAML::Exception& e, const std::string& text, const std::s
     return Error({file, e.mark.line + 1, e.mark.column + 1}, Diagnostic::invalid_yaml, e.msg);
 }
 
+// The line (1-based) where a second document starts, or 0. A document starts only at a marker in column 1 ("---",
+// or content after "..."), which no scalar's text can hold, so the lines tell: yaml-cpp's LoadAll, which would,
+// runs out of memory on some malformed input that Load reads at once.
+int second_document_line(const std::string& text) {
+    std::istringstream lines(text);
+    bool content = false, ended = false;
+    int n = 0;
+    const auto marker = [](const std::string& line, const char* m) {
+        return line.compare(0, 3, m) == 0 && (line.size() == 3 || std::isspace(static_cast<unsigned char>(line[3])));
+    };
+    for (std::string line; std::getline(lines, line);) {
+        ++n;
+        const std::size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#' || (!content && line[0] == '%')) continue;
+        if (marker(line, "---")) {
+            if (content || ended) return n;
+            content = true;  // the first document's own start
+            continue;
+        }
+        if (marker(line, "...")) {
+            ended = true;
+            continue;
+        }
+        if (ended) return n;
+        content = true;
+    }
+    return 0;
+}
+
 }  // namespace
 
 Spec parse(const std::string& text, const std::string& file) {
     const Reader reader(file, text);
-    std::vector<YAML::Node> documents;
+    YAML::Node root;
     try {
-        documents = YAML::LoadAll(text);
+        root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
         throw yaml_error(e, text, file);
     }
-    if (documents.size() > 1) reader.second_document(documents[1]);
-    return reader.spec(documents.empty() ? YAML::Node() : documents.front());
+    if (const int line = second_document_line(text)) throw Error({file, line, 1}, Diagnostic::second_document);
+    return reader.spec(root);
 }
 
 Spec load(const std::string& path) {
