@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything and runs the whole test suite, then tests the installed
 # package from a controller project's side (scripts/test_package.sh), runs kingen under the sanitizers
-# (scripts/test_sanitizers.sh) and fuzzes its front ends for a minute (scripts/fuzz.sh). Builds in build/ (or
+# (scripts/test_sanitizers.sh) and fuzzes its front ends on a fixed set of inputs (scripts/fuzz.sh). Builds in build/ (or
 # $KINGEN_BUILD_DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
