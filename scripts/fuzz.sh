@@ -8,8 +8,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${KINGEN_FUZZ_BUILD_DIR:-build-fuzz}
-# Without SECONDS (what scripts/test.sh runs): each fuzzer takes 20,000 inputs from seed 1 and an empty corpus, the
-# same inputs on every machine (some 30 s each here), so that CI fails on a change of kingen, never by chance.
+# Without SECONDS (what scripts/test.sh runs): each fuzzer takes 20,000 inputs from seed 1 and an empty corpus (some
+# 30 s each here): a fixed budget and seed, not a time limit, so that a run depends neither on the machine's speed
+# nor on chance, and CI fails on a change of kingen.
 # With SECONDS: that long in all, from a random seed, growing $build/corpus/ between runs: to look further.
 if [ $# -gt 0 ]; then
     budget=(-max_total_time=$(($1 / 2)))

@@ -10,7 +10,7 @@ TEST_CASE("string_literal escapes quotes, backslashes, question marks and every 
     CHECK(string_literal("joint1-a1 l") == "\"joint1-a1 l\"");
     CHECK(string_literal("a\"b") == "\"a\\\"b\"");
     CHECK(string_literal("end\\") == "\"end\\\\\"");                   // a backslash cannot swallow the quote
-    CHECK(string_literal("??/") == "\"\\?\\?/\"");                      // no trigraph
+    CHECK(string_literal("?" "?/") == "\"\\?\\?/\"");                  // no trigraph (written apart: no warning)
     CHECK(string_literal("a\nb\r\t") == "\"a\\012b\\015\\011\"");        // no line break in the literal
     CHECK(string_literal("\xc3\xa9" "1") == "\"\\303\\2511\"");          // octal stops after 3 digits: 1 stays a 1
     CHECK(string_literal(std::string("a\0b", 3)) == "\"a\\000b\"");

@@ -17,7 +17,7 @@ std::string unspliced(const std::string& lines) {
         const std::size_t end = lines.find('\n', start);
         std::string line = lines.substr(start, end - start);
         line.erase(line.find_last_not_of(" \t") + 1);
-        if ((!line.empty() && line.back() == '\\') || (line.size() >= 3 && line.compare(line.size() - 3, 3, "??/") == 0))
+        if ((!line.empty() && line.back() == '\\') || (line.size() >= 3 && line.compare(line.size() - 3, 3, "?" "?/") == 0))
             line += " .";
         out += line + "\n";
         start = end == std::string::npos ? lines.size() : end + 1;
