@@ -1,6 +1,7 @@
 #include "kingen/model/affine.hpp"
 
 #include "kingen/symbolic/constant.hpp"
+#include "kingen/symbolic/temporary.hpp"
 
 #include <algorithm>
 
@@ -8,13 +9,13 @@ namespace kingen::model {
 
 JointSymbols::JointSymbols(const std::vector<Joint>& joints) : JointSymbols(std::vector<GiNaC::symbol>()) {
     for (const Joint& j : joints) {
-        index_.emplace(j.symbol, static_cast<int>(symbols_.size()));
+        index_.emplace(symbolic::serial(j.symbol), static_cast<int>(symbols_.size()));
         symbols_.push_back(j.symbol);
     }
 }
 
 JointSymbols::JointSymbols(std::vector<GiNaC::symbol> joints) : symbols_(std::move(joints)) {
-    for (std::size_t i = 0; i < symbols_.size(); ++i) index_.emplace(symbols_[i], static_cast<int>(i));
+    for (std::size_t i = 0; i < symbols_.size(); ++i) index_.emplace(symbolic::serial(symbols_[i]), static_cast<int>(i));
 }
 
 std::vector<int> JointSymbols::in(const GiNaC::ex& e) const {
@@ -22,7 +23,7 @@ std::vector<int> JointSymbols::in(const GiNaC::ex& e) const {
     symbolic::collect_symbols(e, symbols);
     std::vector<int> out;
     for (const GiNaC::ex& s : symbols)
-        if (const auto it = index_.find(s); it != index_.end()) out.push_back(it->second);
+        if (const auto it = index_.find(symbolic::serial(GiNaC::ex_to<GiNaC::symbol>(s))); it != index_.end()) out.push_back(it->second);
     std::sort(out.begin(), out.end());
     return out;
 }

@@ -3,7 +3,7 @@
 
 #include "kingen/model/model.hpp"
 
-#include <map>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -26,7 +26,7 @@ public:
 
 private:
     std::vector<GiNaC::symbol> symbols_;
-    std::map<GiNaC::ex, int, GiNaC::ex_is_less> index_;
+    std::unordered_map<unsigned, int> index_;  // symbolic::serial -> joint: built for every kernel, so cheaply
 };
 
 AffineForm affine_form(const GiNaC::ex& amount, const JointSymbols& joints);
