@@ -815,7 +815,7 @@ TEST_CASE("every spec in specs/ generates as C++, C++ --simd and C", "[cli][gene
                 CHECK(listing(dir.path()).size() == 1);
             }
     }
-    CHECK(count == 16);
+    CHECK(count == 17);
 }
 
 TEST_CASE("generate rejects a frame whose kernel would be named like a table, and writes nothing", "[cli][generate][names][errors]") {

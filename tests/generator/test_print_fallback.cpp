@@ -279,6 +279,7 @@ TEST_CASE("print --frame, --from, --format latex and --abbrev fall back alike", 
 TEST_CASE("every spec in specs/ prints in full closed form, from world and from each of its frames", "[cli][print][closed_form]") {
     for (const auto& entry : std::filesystem::directory_iterator(KINGEN_SPECS_DIR)) {
         if (entry.path().extension() != ".yaml") continue;
+        if (entry.path().stem() == "snake") continue;  // 20 joints in space on purpose: see the next case
         const std::string spec = entry.path().string();
         INFO(spec);
         const Run all = run_kingen({"print", spec});
@@ -291,6 +292,15 @@ TEST_CASE("every spec in specs/ prints in full closed form, from world and from 
             CHECK_THAT(relative.out, !Catch::Contains("exceeds"));
         }
     }
+}
+
+TEST_CASE("the snake prints its first seven frames in full and the deeper ones as products", "[cli][print][closed_form]") {
+    const Run all = run_kingen({"print", std::string(KINGEN_SPECS_DIR) + "/snake.yaml"});
+    REQUIRE(all.exit_code == 0);
+    CHECK_THAT(all.out, Catch::StartsWith("H_world^m1 =\n"));
+    CHECK_THAT(all.out, Catch::Contains("\nH_world^m7:\n"));  // wide: entry by entry
+    CHECK_THAT(all.out, Catch::Contains("\nH_world^m8 = H_world^m7 · H_m7^m8   (its closed form exceeds"));
+    CHECK_THAT(all.out, Catch::Contains("\nH_world^m20 = H_world^m19 · H_m19^m20   (its closed form exceeds"));
 }
 
 TEST_CASE("every vendored URDF prints; those whose angles snap to multiples of pi/12 in full", "[cli][print][urdf]") {

@@ -80,6 +80,23 @@ TEST_CASE("generate writes a pose kernel per frame and the leaf's Jacobians for 
     CHECK(header.find("jacobian_f39(") == std::string::npos);
 }
 
+// The function `name` of `header`, from its signature to its closing brace.
+std::string function_body(const std::string& header, const std::string& name) {
+    const std::size_t start = header.find(" " + name + "(");
+    REQUIRE(start != std::string::npos);
+    return header.substr(start, header.find("\n}\n", start) - start);
+}
+
+TEST_CASE("a frame deeper than 16 frames starts from its parent's pose kernel, so the header grows linearly", "[cli][scale]") {
+    const std::string short_chain = generated(serial_chain(100), "chain");
+    const std::string long_chain = generated(serial_chain(200), "chain");
+    CHECK(function_body(short_chain, "pose_f16").find("pose_f15(") == std::string::npos);
+    CHECK(function_body(short_chain, "pose_f17").find("const Eigen::Matrix<S, 4, 4> H_f16 = pose_f16(q, p);") != std::string::npos);
+    CHECK(function_body(long_chain, "pose_f200").find("H_f199 = pose_f199(q, p);") != std::string::npos);
+    // Twice the joints: twice the header, give or take the first 16 frames (written out, a square's worth).
+    CHECK(static_cast<double>(long_chain.size()) / short_chain.size() < 2.1);
+}
+
 TEST_CASE("generate writes one pose kernel for a frame of 2,000 factors", "[cli][scale]") {
     const std::string header = generated(many_factors(2000), "factors");
     CHECK(header.find("inline constexpr int dof = 1;") != std::string::npos);

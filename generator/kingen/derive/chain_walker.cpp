@@ -9,12 +9,17 @@ bool same(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-ChainWalker::ChainWalker(Sink& sink, std::vector<GiNaC::symbol> joints) : sink_(sink), joints_(std::move(joints)) {
+Pose Pose::identity() {
+    Pose out;
     for (int i = 0; i < 3; ++i) {
-        p_[i] = 0;
-        for (int j = 0; j < 3; ++j) base_[i][j] = i == j ? 1 : 0;
+        out.p[i] = 0;
+        for (int j = 0; j < 3; ++j) out.R[i][j] = i == j ? 1 : 0;
     }
+    return out;
 }
+
+ChainWalker::ChainWalker(Sink& sink, std::vector<GiNaC::symbol> joints, const Pose& start)
+    : sink_(sink), joints_(std::move(joints)), base_(start.R), p_(start.p) {}
 
 void ChainWalker::apply(const model::Motion& m) {
     if (m.amount.is_zero()) return;

@@ -20,6 +20,8 @@ using Mat3 = std::array<Vec3, 3>;  // [row][column]
 struct Pose {
     Mat3 R;
     Vec3 p;
+
+    static Pose identity();
 };
 
 // One motion as seen from the world: a rotation about `axis` through the current origin, or a
@@ -34,8 +36,8 @@ struct Event {
 
 class ChainWalker {
 public:
-    // `joints` in spec order: event rates refer to joints by index into it.
-    ChainWalker(Sink& sink, std::vector<GiNaC::symbol> joints);
+    // `joints` in spec order: event rates refer to joints by index into it. The walk begins at `start`.
+    ChainWalker(Sink& sink, std::vector<GiNaC::symbol> joints, const Pose& start = Pose::identity());
 
     void apply(const model::Motion& motion);
     void apply_all(const std::vector<model::Motion>& motions);

@@ -8,6 +8,7 @@
 #include "kingen/derive/program.hpp"
 #include "kingen/symbolic/select.hpp"
 #include "kingen/symbolic/stable_order.hpp"
+#include "kingen/symbolic/temporary.hpp"
 #include "kingen/model/transform.hpp"
 
 namespace kingen::derive {
@@ -29,8 +30,8 @@ struct Walk {
     Program program;
     ChainWalker walker;
 
-    Walk(const model::Model& model, const std::vector<model::Motion>& motions)
-        : program(joint_symbols(model)), walker(program, joint_symbols(model)) {
+    Walk(const model::Model& model, const std::vector<model::Motion>& motions, const Pose& start = Pose::identity())
+        : program(joint_symbols(model)), walker(program, joint_symbols(model), start) {
         walker.apply_all(fold_fixed(model, motions));
     }
 };
@@ -119,11 +120,27 @@ std::vector<model::Motion> motions_to(const model::Model& model, const model::Ta
 }
 
 ir::Kernel pose_kernel(const model::Model& model, int frame) {
-    Walk w(model, motions_to_frame(model, frame));
     const std::string& name = model.frames[frame].name;
-    return finish(model, ir::KernelKind::pose, name,
-                  "H_world^" + name + ": the pose of " + frame_named(model.frames[frame]) + " in world coordinates", w.program,
-                  {pose_entries(w.walker.pose())});
+    const std::string summary = "H_world^" + name + ": the pose of " + frame_named(model.frames[frame]) + " in world coordinates";
+    if (static_cast<int>(model.path_from_root(frame).size()) <= straight_line_depth) {
+        Walk w(model, motions_to_frame(model, frame));
+        return finish(model, ir::KernelKind::pose, name, summary, w.program, {pose_entries(w.walker.pose())});
+    }
+    // H_world^parent · H_parent^frame, H_world^parent from the parent's kernel.
+    const std::string& parent = model.frames[model.frames[frame].parent].name;
+    ir::Base base{ir::KernelKind::pose, parent, {}};
+    Pose start;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            base.entries.push_back(symbolic::make_temporary("H_world_" + parent + "_" + std::to_string(i) + std::to_string(j)));
+            if (i < 3) (j < 3 ? start.R[i][j] : start.p[i]) = base.entries.back();
+        }
+    Walk w(model, model.frames[frame].motions, start);
+    ir::Kernel k = finish(model, ir::KernelKind::pose, name,
+                          summary + ", H_world^" + parent + " (" + base.name() + ") times H_" + parent + "^" + name, w.program,
+                          {pose_entries(w.walker.pose())});
+    k.base = std::move(base);
+    return k;
 }
 
 ir::Kernel position_kernel(const model::Model& model, int point) {
@@ -307,7 +324,7 @@ ir::Kernel constraint_bias_kernel(const model::Model& model) {
 
 std::vector<ir::Kernel> all_kernels(const model::Model& model) {
     std::vector<ir::Kernel> out;
-    for (int f = 1; f < static_cast<int>(model.frames.size()); ++f) out.push_back(pose_kernel(model, f));
+    for (int f = 1; f < static_cast<int>(model.frames.size()); ++f) out.push_back(pose_kernel(model, f));  // parents first
     for (int p = 0; p < static_cast<int>(model.points.size()); ++p) out.push_back(position_kernel(model, p));
     for (const model::Target& t : model.jacobians) {
         out.push_back(jacobian_kernel(model, t));

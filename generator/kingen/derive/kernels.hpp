@@ -14,6 +14,10 @@ std::vector<GiNaC::symbol> joint_symbols(const model::Model& model);
 // Symbols standing for the joint velocities in kernels that take them.
 std::vector<GiNaC::symbol> velocity_symbols(const model::Model& model);
 
+// A frame at most this many frames from world (world not counted) has its pose kernel written out from world;
+// a deeper frame's starts from its parent's pose kernel: the deepest path of a vendored robot has 10 frames.
+inline constexpr int straight_line_depth = 16;
+
 ir::Kernel pose_kernel(const model::Model& model, int frame);      // H_world^frame
 ir::Kernel position_kernel(const model::Model& model, int point);  // p_world
 ir::Kernel jacobian_kernel(const model::Model& model, const model::Target& target);        // 6 × dof, world

@@ -34,6 +34,17 @@ std::string assignment(const ir::Output& o, const Language& language) {
     return out;
 }
 
+// `double H_f16[16]; chain_pose_f16(q, H_f16, p);` for a kernel that starts from another's result.
+std::string base_call(const model::Model& model, const ir::Kernel& k) {
+    if (!k.base) return {};
+    const ir::KindSignature& called = ir::signature(k.base->kind);
+    const std::string variable = base_variable(*k.base);
+    std::string arguments;
+    for (const ir::Input input : called.inputs) arguments += input == ir::Input::q ? "q, " : "qd, ";
+    return fmt::format("    double {0}[{1}];\n    {2}({3}{0}, p);\n", variable, length(model, called.outputs[0]),
+                       c_name(model, k.base->name()), arguments);
+}
+
 }  // namespace
 
 std::string c_name(const model::Model& model, const std::string& name) { return model.name + "_" + name; }
@@ -50,7 +61,7 @@ std::vector<std::string> c_arguments(const model::Model& model, ir::KernelKind k
 }
 
 std::string c_function(const model::Model& model, const ir::Kernel& k) {
-    const SymbolNames names = operand_names(model, k, {"p->{}", double_precision});
+    const SymbolNames names = operand_names(model, k, {"p->{}", double_precision, "{0}[{3}]"});
     const Language language{
         [](const std::string& name, const std::string& value) { return fmt::format("    const double {} = {};\n", name, value); },
         [&names](const GiNaC::ex& e) { return to_c(e, names); }, [&names](const GiNaC::symbol& t) { return names.at(t); }};
@@ -59,7 +70,7 @@ std::string c_function(const model::Model& model, const ir::Kernel& k) {
     if (!r.q) body += "    (void)q;\n";
     if (k.takes_velocity() && !r.qd) body += "    (void)qd;\n";
     body += r.p ? fmt::format("    if (!p) p = &{}_default_params;\n", model.name) : "    (void)p;\n";
-    body += declarations(k.steps.begin(), k.steps.end(), language);
+    body += base_call(model, k) + declarations(k.steps.begin(), k.steps.end(), language);
     for (const ir::Output& o : k.outputs) body += assignment(o, language);
     if (ir::signature(k.kind).reports_singular)
         body += wrap_lines("    if (singular) *singular = " + (k.flag.is_zero() ? "false" : language.print(k.flag)) + ";\n");
@@ -67,7 +78,7 @@ std::string c_function(const model::Model& model, const ir::Kernel& k) {
     std::string layout;
     for (const ir::Output& o : k.outputs)
         layout += fmt::format("{}{}[row + {}*col]", layout.empty() ? "" : ", ", o.name, o.rows);
-    return wrap_lines("// " + k.summary + ".\n// " + opt::ops_summary(opt::count_ops(k)) + "; column-major: " + layout + ".\n") +
+    return wrap_lines("// " + k.summary + ".\n// " + opt::ops_summary(k) + "; column-major: " + layout + ".\n") +
            signature(head, c_arguments(model, k.kind, true), ") {\n") + body + "}\n";
 }
 

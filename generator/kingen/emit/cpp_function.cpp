@@ -86,15 +86,25 @@ std::vector<std::string> arguments(const model::Model& model, const ir::Kernel& 
     return out;
 }
 
+// `const Eigen::Matrix<S, 4, 4> H_f16 = pose_f16(q, p);` for a kernel that starts from another's result.
+std::string base_call(const ir::Kernel& k) {
+    if (!k.base) return {};
+    const ir::KindSignature& called = ir::signature(k.base->kind);
+    std::string arguments;
+    for (const ir::Input input : called.inputs) arguments += input == ir::Input::q ? "q, " : "qd, ";
+    return fmt::format("    const {} {} = {}({}p);\n", cpp_matrix_type(called.outputs[0]), base_variable(*k.base), k.base->name(),
+                       arguments);
+}
+
 }  // namespace
 
 std::string cpp_function(const model::Model& model, const ir::Kernel& k, bool simd) {
     const SymbolNames names =
-        operand_names(model, k, {"S(p.{})", "Eigen::NumTraits<S>::dummy_precision()"});
+        operand_names(model, k, {"S(p.{})", "Eigen::NumTraits<S>::dummy_precision()", "{0}({1}, {2})"});
     const Language language = cpp_language(names);
     const ir::KindSignature& kind = ir::signature(k.kind);
     const bool returns = kind.outputs.size() == 1;
-    std::string body = steps(k, language, simd);
+    std::string body = base_call(k) + steps(k, language, simd);
     for (std::size_t i = 0; i < k.outputs.size(); ++i) {
         if (returns) body += fmt::format("    {} {};\n", cpp_matrix_type(kind.outputs[i]), k.outputs[i].name);
         body += assignment(k.outputs[i], language);
@@ -103,7 +113,7 @@ std::string cpp_function(const model::Model& model, const ir::Kernel& k, bool si
         body += wrap_lines("    if (singular) *singular = " + (k.flag.is_zero() ? "false" : language.print(k.flag)) + ";\n");
     if (returns) body += "    return " + k.outputs[0].name + ";\n";
     const std::string head = (returns ? cpp_matrix_type(kind.outputs[0]) : "void") + " " + k.name() + "(";
-    return wrap_lines("// " + k.summary + ".\n") + "// " + opt::ops_summary(opt::count_ops(k)) + "\ntemplate <class S = double>\n" +
+    return wrap_lines("// " + k.summary + ".\n") + "// " + opt::ops_summary(k) + "\ntemplate <class S = double>\n" +
            signature(head, arguments(model, k), ") noexcept {\n") + usings(body) + body + "}\n";
 }
 

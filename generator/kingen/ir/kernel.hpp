@@ -5,6 +5,7 @@
 #include "kingen/ir/kernel_kind.hpp"
 #include "kingen/ir/step.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,16 @@ struct Output {
     std::vector<GiNaC::ex> entries;  // row-major; each a constant or an operand
 };
 
+// Another kernel whose result a kernel starts from: a deep frame's pose kernel starts from its parent's pose
+// (derive::straight_line_depth), so that a long chain's header grows linearly, not quadratically, with its length.
+struct Base {
+    KernelKind kind = KernelKind::pose;
+    std::string target;                 // the called kernel's frame
+    std::vector<GiNaC::symbol> entries; // its result's entries, row-major: what the steps read
+
+    std::string name() const { return kernel_name(kind, target); }
+};
+
 struct Kernel {
     KernelKind kind = KernelKind::pose;
     std::string target;            // the frame or point; empty for the loop kernels
@@ -25,6 +36,7 @@ struct Kernel {
     std::vector<Step> steps;
     std::vector<Output> outputs;   // in the order of signature(kind).outputs
     GiNaC::ex flag;                // a relational reported through `bool* singular` (orientations), or empty
+    std::optional<Base> base;      // the kernel called first, if any
 
     std::string name() const { return kernel_name(kind, target, variant); }
     bool takes_velocity() const;

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <map>
 #include <vector>
 
 namespace kingen::opt {
@@ -97,15 +98,17 @@ OpCount count_ops(const ir::Kernel& k) {
     n.temporaries = static_cast<int>(k.steps.size());
     // cos(a) and sin(a) anywhere in the program are one sincos, and their argument is computed once.
     std::vector<bool> paired(k.steps.size(), false);
+    std::map<GiNaC::ex, std::vector<std::size_t>, GiNaC::ex_is_less> sines;  // angle -> its sin steps, lookup only
+    for (std::size_t j = k.steps.size(); j-- > 0;)
+        if (symbolic::is_sin(k.steps[j].rhs)) sines[k.steps[j].rhs.op(0)].push_back(j);  // the first one last
     for (std::size_t i = 0; i < k.steps.size(); ++i) {
         if (!symbolic::is_cos(k.steps[i].rhs)) continue;
-        for (std::size_t j = 0; j < k.steps.size(); ++j)
-            if (!paired[j] && symbolic::is_sin(k.steps[j].rhs) && k.steps[j].rhs.op(0).is_equal(k.steps[i].rhs.op(0))) {
-                paired[i] = paired[j] = true;
-                ++n.sincos;
-                count(k.steps[i].rhs.op(0), n);
-                break;
-            }
+        const auto sine = sines.find(k.steps[i].rhs.op(0));
+        if (sine == sines.end() || sine->second.empty()) continue;
+        paired[i] = paired[sine->second.back()] = true;
+        sine->second.pop_back();
+        ++n.sincos;
+        count(k.steps[i].rhs.op(0), n);
     }
     for (std::size_t i = 0; i < k.steps.size(); ++i)
         if (!paired[i]) count(k.steps[i].rhs, n);
@@ -123,6 +126,10 @@ std::string ops_summary(const OpCount& n) {
     if (n.atan2) s += fmt::format(", {} atan2", n.atan2);
     if (n.select) s += fmt::format(", {} select", n.select);
     return s + fmt::format(", {} temporaries", n.temporaries);
+}
+
+std::string ops_summary(const ir::Kernel& k) {
+    return ops_summary(count_ops(k)) + (k.base ? ", besides " + k.base->name() + "'s" : "");
 }
 
 }  // namespace kingen::opt

@@ -27,5 +27,7 @@ OpCount count_ops(const ir::Kernel& kernel);
 
 // "ops: 12 mul, 9 add, 0 div, 6 sincos, 31 temporaries", with sin, cos, sqrt, atan2, select where present.
 std::string ops_summary(const OpCount& count);
+// The kernel's, naming the kernel it calls first, whose operations are not counted.
+std::string ops_summary(const ir::Kernel& k);
 
 }  // namespace kingen::opt
