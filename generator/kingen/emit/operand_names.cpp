@@ -3,40 +3,35 @@
 #include "kingen/emit/operand_names.hpp"
 
 #include "kingen/symbolic/constant.hpp"
-#include "kingen/symbolic/temporary.hpp"
 
 #include <fmt/format.h>
-
-#include <unordered_set>
 
 namespace kingen::emit {
 namespace {
 
-// The serial numbers of the symbols the kernel reads.
-std::unordered_set<unsigned> used_serials(const ir::Kernel& kernel) {
-    symbolic::SymbolSet used;
-    for (const ir::Step& s : kernel.steps) symbolic::collect_symbols(s.rhs, used);
-    for (const ir::Output& o : kernel.outputs)
-        for (const GiNaC::ex& e : o.entries) symbolic::collect_symbols(e, used);
-    if (!kernel.flag.is_zero()) symbolic::collect_symbols(kernel.flag, used);
-    std::unordered_set<unsigned> out;
-    for (const GiNaC::ex& s : used) out.insert(symbolic::serial(GiNaC::ex_to<GiNaC::symbol>(s)));
-    return out;
-}
+using symbolic::contains;
 
-bool in(const std::unordered_set<unsigned>& used, const GiNaC::symbol& s) { return used.count(symbolic::serial(s)) > 0; }
+// The symbols the kernel reads.
+symbolic::SerialSet used_serials(const ir::Kernel& kernel) {
+    symbolic::SerialSet used;
+    for (const ir::Step& s : kernel.steps) symbolic::collect_serials(s.rhs, used);
+    for (const ir::Output& o : kernel.outputs)
+        for (const GiNaC::ex& e : o.entries) symbolic::collect_serials(e, used);
+    if (!kernel.flag.is_zero()) symbolic::collect_serials(kernel.flag, used);
+    return used;
+}
 
 }  // namespace
 
 SymbolNames operand_names(const model::Model& model, const ir::Kernel& kernel, const OperandSpelling& spelling) {
     SymbolNames names = temporary_names(kernel);
-    const std::unordered_set<unsigned> used = used_serials(kernel);
+    const symbolic::SerialSet used = used_serials(kernel);
     for (int i = 0; i < model.dof(); ++i) {
-        if (in(used, model.joints[i].symbol)) names[model.joints[i].symbol] = fmt::format("q[{}]", i);
-        if (in(used, model.joints[i].velocity)) names[model.joints[i].velocity] = fmt::format("qd[{}]", i);
+        if (contains(used, model.joints[i].symbol)) names[model.joints[i].symbol] = fmt::format("q[{}]", i);
+        if (contains(used, model.joints[i].velocity)) names[model.joints[i].velocity] = fmt::format("qd[{}]", i);
     }
     for (const model::Parameter& p : model.parameters)
-        if (in(used, p.symbol)) names[p.symbol] = fmt::format(fmt::runtime(spelling.parameter), p.name);
+        if (contains(used, p.symbol)) names[p.symbol] = fmt::format(fmt::runtime(spelling.parameter), p.name);
     names[ir::precision()] = spelling.precision;
     if (kernel.base) {
         const ir::OutputSignature& result = ir::signature(kernel.base->kind).outputs[0];
@@ -54,17 +49,17 @@ std::string base_variable(const ir::Base& base) {
 }
 
 Reads reads(const model::Model& model, const ir::Kernel& kernel) {
-    const std::unordered_set<unsigned> used = used_serials(kernel);
+    const symbolic::SerialSet used = used_serials(kernel);
     Reads r;
     if (kernel.base) {
         r.q = r.p = true;
         r.qd = ir::signature(kernel.base->kind).inputs.size() > 1;
     }
     for (const model::Joint& j : model.joints) {
-        r.q = r.q || in(used, j.symbol);
-        r.qd = r.qd || in(used, j.velocity);
+        r.q = r.q || contains(used, j.symbol);
+        r.qd = r.qd || contains(used, j.velocity);
     }
-    for (const model::Parameter& p : model.parameters) r.p = r.p || in(used, p.symbol);
+    for (const model::Parameter& p : model.parameters) r.p = r.p || contains(used, p.symbol);
     return r;
 }
 

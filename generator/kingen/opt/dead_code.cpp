@@ -4,17 +4,16 @@
 
 namespace kingen::opt {
 
-using symbolic::collect_symbols;
-using symbolic::SymbolSet;
+using symbolic::collect_serials;
 
 ir::Kernel remove_dead_code(ir::Kernel kernel) {
-    SymbolSet live;
+    symbolic::SerialSet live;
     for (const ir::Output& o : kernel.outputs)
-        for (const GiNaC::ex& e : o.entries) collect_symbols(e, live);
+        for (const GiNaC::ex& e : o.entries) collect_serials(e, live);
     std::vector<ir::Step> kept;
     for (auto it = kernel.steps.rbegin(); it != kernel.steps.rend(); ++it) {
-        if (!live.count(it->lhs)) continue;
-        collect_symbols(it->rhs, live);
+        if (!symbolic::contains(live, it->lhs)) continue;
+        collect_serials(it->rhs, live);
         kept.push_back(*it);
     }
     kernel.steps.assign(kept.rbegin(), kept.rend());

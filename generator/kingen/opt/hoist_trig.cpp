@@ -8,24 +8,22 @@ namespace kingen::opt {
 ir::Kernel hoist_trig(ir::Kernel kernel) {
     const std::vector<ir::Step>& steps = kernel.steps;
     // Forwards: which steps are, or depend on, a sin/cos; the independent sin/cos steps are hoisted.
-    symbolic::SymbolSet trig_dependent;
+    symbolic::SerialSet trig_dependent;
     std::vector<bool> hoisted(steps.size(), false);
     for (std::size_t i = 0; i < steps.size(); ++i) {
-        symbolic::SymbolSet uses;
-        symbolic::collect_symbols(steps[i].rhs, uses);
         bool dependent = false;
-        for (const GiNaC::ex& u : uses) dependent = dependent || trig_dependent.count(u);
+        symbolic::for_each_symbol(steps[i].rhs, [&](const GiNaC::symbol& u) { dependent = dependent || symbolic::contains(trig_dependent, u); });
         if (symbolic::is_trig(steps[i].rhs) && !dependent) hoisted[i] = true;
-        if (dependent || symbolic::is_trig(steps[i].rhs)) trig_dependent.insert(steps[i].lhs);
+        if (dependent || symbolic::is_trig(steps[i].rhs)) trig_dependent.insert(symbolic::serial(steps[i].lhs));
     }
     // Backwards: what the hoisted angles need (none of it depends on a sin/cos).
-    symbolic::SymbolSet needed;
+    symbolic::SerialSet needed;
     std::vector<bool> before(steps.size(), false);
     for (std::size_t i = steps.size(); i-- > 0;) {
-        if (hoisted[i]) symbolic::collect_symbols(steps[i].rhs, needed);
-        else if (needed.count(steps[i].lhs)) {
+        if (hoisted[i]) symbolic::collect_serials(steps[i].rhs, needed);
+        else if (symbolic::contains(needed, steps[i].lhs)) {
             before[i] = true;
-            symbolic::collect_symbols(steps[i].rhs, needed);
+            symbolic::collect_serials(steps[i].rhs, needed);
         }
     }
     std::vector<ir::Step> ordered;

@@ -46,6 +46,7 @@ ir::Kernel share_factors(ir::Kernel kernel) {
 
     // Candidates a = k·(x·y), grouped by (k, x) in the order of the steps: (step of a, the other factor y).
     std::vector<std::pair<GiNaC::ex, GiNaC::ex>> keys;  // (k, x), in order of first appearance
+    Index group_of;                                      // {k, x} -> its index in keys
     std::vector<std::vector<std::pair<std::size_t, GiNaC::ex>>> groups;
     std::vector<bool> taken(steps.size(), false);
     for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -55,13 +56,12 @@ ir::Kernel share_factors(ir::Kernel kernel) {
         if (b == defined.end() || uses[ks->second] != 1 || !product_of_two_symbols(steps[b->second].rhs)) continue;
         for (int f = 0; f < 2; ++f) {
             const GiNaC::ex x = steps[b->second].rhs.op(f), y = steps[b->second].rhs.op(1 - f);
-            std::size_t g = 0;
-            while (g < keys.size() && !(keys[g].first.is_equal(ks->first) && keys[g].second.is_equal(x))) ++g;
-            if (g == keys.size()) {
+            const auto [key, fresh] = group_of.emplace(GiNaC::lst{ks->first, x}, keys.size());
+            if (fresh) {
                 keys.emplace_back(ks->first, x);
                 groups.emplace_back();
             }
-            groups[g].emplace_back(i, y);
+            groups[key->second].emplace_back(i, y);
         }
     }
     FreshNames names(kernel);

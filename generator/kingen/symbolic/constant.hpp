@@ -1,9 +1,12 @@
 // Symbols in expressions: whether there are any (a constant), and which.
 #pragma once
 
+#include "kingen/symbolic/temporary.hpp"
+
 #include <ginac/ginac.h>
 
 #include <set>
+#include <unordered_set>
 
 namespace kingen::symbolic {
 
@@ -28,15 +31,31 @@ inline const GiNaC::epvector& pairs(const GiNaC::expairseq& e) {
 }
 }  // namespace detail
 
-// Adds every symbol in `e` to `out`.
-inline void collect_symbols(const GiNaC::ex& e, SymbolSet& out) {
+// Calls visit(symbol) for every occurrence of a symbol in `e`.
+template <class Visit>
+void for_each_symbol(const GiNaC::ex& e, const Visit& visit) {
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
-        out.insert(e);
+        visit(GiNaC::ex_to<GiNaC::symbol>(e));
     } else if (GiNaC::is_a<GiNaC::expairseq>(e)) {  // the coefficients are numbers
-        for (const GiNaC::expair& pair : detail::pairs(GiNaC::ex_to<GiNaC::expairseq>(e))) collect_symbols(pair.rest, out);
+        for (const GiNaC::expair& pair : detail::pairs(GiNaC::ex_to<GiNaC::expairseq>(e))) for_each_symbol(pair.rest, visit);
     } else {
-        for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
+        for (std::size_t i = 0; i < e.nops(); ++i) for_each_symbol(e.op(i), visit);
     }
 }
+
+// Adds every symbol in `e` to `out`.
+inline void collect_symbols(const GiNaC::ex& e, SymbolSet& out) {
+    for_each_symbol(e, [&](const GiNaC::symbol& s) { out.insert(s); });
+}
+
+// Symbols by serial number: the set the passes that run over every step of a kernel keep (dead code, trig
+// hoisting), where comparing expressions would cost more than the walk.
+using SerialSet = std::unordered_set<unsigned>;
+
+inline void collect_serials(const GiNaC::ex& e, SerialSet& out) {
+    for_each_symbol(e, [&](const GiNaC::symbol& s) { out.insert(serial(s)); });
+}
+
+inline bool contains(const SerialSet& set, const GiNaC::symbol& s) { return set.count(serial(s)) > 0; }
 
 }  // namespace kingen::symbolic

@@ -7,16 +7,33 @@
 namespace kingen::symbolic {
 namespace {
 
+// Whether e is exactly of class T, by GiNaC's registered class info: is_a<> is a dynamic_cast, and each of its
+// failed checks compares type names with strcmp (GiNaC's classes live in its shared library). The stable order
+// ranks both sides of every comparison, and comparisons are most of what the optimiser does.
+template <class T>
+bool is_exactly(const GiNaC::ex& e) {
+    return &GiNaC::ex_to<GiNaC::basic>(e).get_class_info() == &T::get_class_info_static();
+}
+
+enum Rank { symbol_rank, power_rank, function_rank, mul_rank, add_rank, numeric_rank, constant_rank, relational_rank, other_rank };
+
 int rank(const GiNaC::ex& e) {
-    if (GiNaC::is_a<GiNaC::symbol>(e)) return 0;
-    if (GiNaC::is_a<GiNaC::power>(e)) return 1;
-    if (GiNaC::is_a<GiNaC::function>(e)) return 2;
-    if (GiNaC::is_a<GiNaC::mul>(e)) return 3;
-    if (GiNaC::is_a<GiNaC::add>(e)) return 4;
-    if (GiNaC::is_a<GiNaC::numeric>(e)) return 5;
-    if (GiNaC::is_a<GiNaC::constant>(e)) return 6;
-    if (GiNaC::is_a<GiNaC::relational>(e)) return 7;
-    return 8;
+    if (is_exactly<GiNaC::symbol>(e)) return symbol_rank;
+    if (is_exactly<GiNaC::mul>(e)) return mul_rank;
+    if (is_exactly<GiNaC::add>(e)) return add_rank;
+    if (is_exactly<GiNaC::numeric>(e)) return numeric_rank;
+    if (is_exactly<GiNaC::power>(e)) return power_rank;
+    if (is_exactly<GiNaC::function>(e)) return function_rank;
+    // Subclasses (realsymbol, ...) and the rest.
+    if (GiNaC::is_a<GiNaC::symbol>(e)) return symbol_rank;
+    if (GiNaC::is_a<GiNaC::power>(e)) return power_rank;
+    if (GiNaC::is_a<GiNaC::function>(e)) return function_rank;
+    if (GiNaC::is_a<GiNaC::mul>(e)) return mul_rank;
+    if (GiNaC::is_a<GiNaC::add>(e)) return add_rank;
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return numeric_rank;
+    if (GiNaC::is_a<GiNaC::constant>(e)) return constant_rank;
+    if (GiNaC::is_a<GiNaC::relational>(e)) return relational_rank;
+    return other_rank;
 }
 
 // A relational's operator as a number (GiNaC exposes it only through info flags).
@@ -109,32 +126,34 @@ std::vector<GiNaC::ex> sorted_operands(const GiNaC::ex& e) {
 }
 
 int stable_compare(const GiNaC::ex& a, const GiNaC::ex& b) {
-    if (const int r = rank(a) - rank(b)) return r < 0 ? -1 : 1;
-    if (GiNaC::is_a<GiNaC::symbol>(a))
-        return compare_symbols(GiNaC::ex_to<GiNaC::symbol>(a), GiNaC::ex_to<GiNaC::symbol>(b));
-    if (GiNaC::is_a<GiNaC::numeric>(a)) {
+    const int kind = rank(a);
+    if (const int r = kind - rank(b)) return r < 0 ? -1 : 1;
+    switch (kind) {
+    case symbol_rank: return compare_symbols(GiNaC::ex_to<GiNaC::symbol>(a), GiNaC::ex_to<GiNaC::symbol>(b));
+    case numeric_rank: {
         const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(a);
         const GiNaC::numeric& y = GiNaC::ex_to<GiNaC::numeric>(b);
         return x.is_equal(y) ? 0 : (x < y ? -1 : 1);
     }
-    if (GiNaC::is_a<GiNaC::function>(a)) {
+    case function_rank: {
         const std::string fa = GiNaC::ex_to<GiNaC::function>(a).get_name();
         const std::string fb = GiNaC::ex_to<GiNaC::function>(b).get_name();
         if (const int c = compare_strings(fa, fb)) return c;
         return compare_lists(operands(a), operands(b));
     }
-    if (GiNaC::is_a<GiNaC::add>(a)) return compare_lists(sorted_operands(a), sorted_operands(b));
-    if (GiNaC::is_a<GiNaC::mul>(a)) {
+    case add_rank: return compare_lists(sorted_operands(a), sorted_operands(b));
+    case mul_rank: {
         std::vector<GiNaC::ex> x = signed_operands(a), y = signed_operands(b);
         std::sort(x.begin(), x.end(), StableLess{});
         std::sort(y.begin(), y.end(), StableLess{});
         return compare_lists(x, y);
     }
-    if (GiNaC::is_a<GiNaC::power>(a)) return compare_lists(operands(a), operands(b));
+    case power_rank: return compare_lists(operands(a), operands(b));
     // GiNaC prints a relational's sides in hash order: compare them by structure instead.
-    if (GiNaC::is_a<GiNaC::relational>(a)) {
+    case relational_rank:
         if (const int c = relation(a) - relation(b)) return c < 0 ? -1 : 1;
         return compare_lists(operands(a), operands(b));
+    default: break;
     }
     // Constants (Pi) and anything else: by their printed form, which has no term order to vary.
     std::ostringstream sa, sb;
