@@ -17,6 +17,7 @@ void add_print(CLI::App& app, int& exit_code);
 void add_generate(CLI::App& app, int& exit_code);
 void add_stats(CLI::App& app, int& exit_code);
 void add_eval(CLI::App& app, int& exit_code);
+void add_draw(CLI::App& app, int& exit_code);
 
 void add_import(CLI::App& app, int& exit_code);
 

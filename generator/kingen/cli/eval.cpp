@@ -1,6 +1,7 @@
 // `kingen eval`: a pose, position or Jacobian evaluated numerically by the runtime, as text or JSON.
 #include "kingen/cli/commands.hpp"
 
+#include "kingen/cli/joint_values.hpp"
 #include "kingen/emit/print_contexts.hpp"
 #include "kingen/model/to_runtime.hpp"
 
@@ -9,8 +10,6 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -25,25 +24,6 @@ struct EvalOptions {
     std::vector<std::string> params;   // "name=value"
     bool json = false;
 };
-
-double parse_number(const std::string& text, const std::string& what) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-        throw Error(what + " '" + text + "' is not a finite number");
-    return v;
-}
-
-std::vector<double> split_numbers(const std::string& text) {
-    std::vector<double> out;
-    if (text.empty()) return out;
-    for (std::size_t start = 0;;) {
-        const std::size_t comma = text.find(',', start);
-        out.push_back(parse_number(text.substr(start, comma - start), "joint value"));
-        if (comma == std::string::npos) return out;
-        start = comma + 1;
-    }
-}
 
 std::string row(const double* values, int n) {
     std::string s = "[";
@@ -75,10 +55,7 @@ int eval(const EvalOptions& o, std::ostream& out) {
         overrides[p.substr(0, eq)] = parse_number(p.substr(eq + 1), "parameter value");
     }
     const rt::Model runtime = model::to_runtime(m, model::parameter_values(m, overrides));
-    const std::vector<double> values = split_numbers(o.q);
-    if (static_cast<int>(values.size()) != m.dof())
-        throw Error(fmt::format("chain '{}' has {} joints, --q gave {} values", m.name, m.dof(), values.size()));
-    const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+    const Eigen::VectorXd q = joint_vector(o.q, m);
     const std::string& name = frame >= 0 ? o.frame : o.point;
     const std::string key = frame >= 0 ? "frame" : "point";
 
