@@ -7,6 +7,7 @@
 #include "kingen/emit/abbreviations.hpp"
 #include "kingen/emit/matrix_format.hpp"
 #include "kingen/emit/print_contexts.hpp"
+#include "kingen/emit/printed_poses.hpp"
 #include "kingen/model/orientations.hpp"
 
 #include <iostream>
@@ -75,14 +76,7 @@ std::string product_line(const std::string& pose, const std::string& first, cons
     return pose + " = " + first + " · " + second + "   " + why;
 }
 
-bool is_ancestor(const model::Model& m, int ancestor, int frame) {
-    for (int f = frame; f >= 0; f = m.frames[f].parent)
-        if (f == ancestor) return true;
-    return false;
-}
-
-// H_G^F of the chosen frames (then, from world, every point's position) in closed form; a pose whose closed form
-// exceeds the bound is printed as H_G^parent · H_parent^F, so that the output grows linearly along the chain.
+// H_G^F of the chosen frames (then, from world, every point's position), as emit::printed_poses gives them.
 Items poses(const model::Model& m, const PrintOptions& o, const Titles& title, emit::Format format) {
     const int from = frame_or_throw(m, o.from);
     std::vector<int> frames;
@@ -90,42 +84,13 @@ Items poses(const model::Model& m, const PrintOptions& o, const Titles& title, e
     const bool all = frames.empty();
     if (all)
         for (int f = 1; f < static_cast<int>(m.frames.size()); ++f) frames.push_back(f);
-    derive::BoundedClosedForms from_world(m, derive::print_size_bound);
-    std::vector<bool> too_large(m.frames.size(), false);
-    const auto closed_form = [&](int f) -> std::optional<GiNaC::matrix> {
-        if (from == 0) return from_world.pose(f);
-        // Nearer to G a pose gets smaller again, so only a frame off G's path inherits its parent's verdict.
-        const int parent = m.frames[f].parent;
-        if (parent >= 0 && too_large[parent] && !is_ancestor(m, f, from)) return std::nullopt;
-        return derive::bounded_closed_form_pose(m, from, f, derive::print_size_bound);
-    };
-    const auto H = [&](int a, int b) { return title("H", m.frames[a].name, m.frames[b].name); };
+    const auto named = [&](const emit::Title& t) { return title(t.symbol, t.lower, t.upper); };
     Items items;
-    for (int f : frames) {
-        if (std::optional<GiNaC::matrix> pose = closed_form(f)) {
-            items.push_back({H(from, f), *pose, ""});
-            continue;
-        }
-        too_large[f] = true;
-        if (const int parent = m.frames[f].parent; parent >= 0) {
-            items.push_back({H(parent, f), derive::closed_form_pose(m, parent, f), product_line(H(from, f), H(from, parent), H(parent, f), format)});
-        } else {  // H_G^world, through G's parent
-            const int via = m.frames[from].parent;
-            items.push_back({H(from, via), derive::closed_form_pose(m, from, via), product_line(H(from, f), H(from, via), H(via, f), format)});
-        }
+    for (const emit::PrintedPose& pose : emit::printed_poses(m, from, frames, all)) {
+        const std::string product =
+            pose.product ? product_line(named((*pose.product)[0]), named((*pose.product)[1]), named((*pose.product)[2]), format) : "";
+        items.push_back({named(pose.title), pose.matrix, product});
     }
-    if (all && from == 0)
-        for (int p = 0; p < static_cast<int>(m.points.size()); ++p) {
-            const model::Point& point = m.points[p];
-            const std::string name = title("p", "world", point.name);
-            if (std::optional<GiNaC::matrix> position = from_world.position(p)) {
-                items.push_back({name, *position, ""});
-                continue;
-            }
-            const std::string local = title("p", m.frames[point.frame].name, point.name);
-            items.push_back({local, GiNaC::matrix(3, 1, GiNaC::lst{point.at[0], point.at[1], point.at[2]}),
-                             product_line(name, H(0, point.frame), local, format)});
-        }
     return items;
 }
 

@@ -1,5 +1,6 @@
 #include "kingen/emit/matrix_format.hpp"
 
+#include "kingen/emit/mathml_context.hpp"
 #include "kingen/emit/print_contexts.hpp"
 
 #include <fmt/format.h>
@@ -21,7 +22,7 @@ std::string format_matrix(const std::string& title, const GiNaC::matrix& m, Form
     std::size_t widest = 0;
     for (unsigned i = 0; i < rows; ++i)
         for (unsigned j = 0; j < cols; ++j) {
-            cells[i][j] = format == Format::latex ? to_tex(m(i, j)) : to_text(m(i, j));
+            cells[i][j] = format == Format::latex ? to_tex(m(i, j)) : format == Format::mathml ? to_mathml(m(i, j)) : to_text(m(i, j));
             widest = std::max(widest, cells[i][j].size());
         }
     std::string out;
@@ -33,6 +34,15 @@ std::string format_matrix(const std::string& title, const GiNaC::matrix& m, Form
             out += i + 1 < rows ? " \\\\\n" : "\n";
         }
         return out + "\\end{bmatrix}\n";
+    }
+    if (format == Format::mathml) {
+        out = "<mrow>" + title + "<mo>=</mo><mrow><mo>[</mo><mtable>";
+        for (unsigned i = 0; i < rows; ++i) {
+            out += "\n<mtr>";
+            for (unsigned j = 0; j < cols; ++j) out += "<mtd>" + cells[i][j] + "</mtd>";
+            out += "</mtr>";
+        }
+        return out + "\n</mtable><mo>]</mo></mrow></mrow>";
     }
     if (widest > grid_width) {
         out = title + ":\n";

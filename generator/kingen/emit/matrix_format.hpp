@@ -1,4 +1,5 @@
-// Lays out symbolic matrices for `kingen print`: aligned text grids (entry lists when too wide), or LaTeX bmatrix.
+// Lays out symbolic matrices for `kingen print` and `kingen report`: aligned text grids (entry lists when too wide),
+// LaTeX bmatrix, or a MathML table in brackets.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -7,9 +8,10 @@
 
 namespace kingen::emit {
 
-enum class Format { text, latex };
+enum class Format { text, latex, mathml };
 
-// `title` is e.g. H_world^load (text) or H_{\mathrm{world}}^{\mathrm{load}} (LaTeX), chosen by the caller.
+// `title` is e.g. H_world^load (text), H_{\mathrm{world}}^{\mathrm{load}} (LaTeX) or MathML markup, chosen by the
+// caller; MathML is the content of a <math> element.
 std::string format_matrix(const std::string& title, const GiNaC::matrix& m, Format format);
 
 }  // namespace kingen::emit

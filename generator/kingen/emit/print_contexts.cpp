@@ -56,7 +56,7 @@ void power_call(const GiNaC::ex& base, const GiNaC::ex& exponent, const GiNaC::p
 }
 
 // LaTeX: l_{1} \cos(\varphi_{1}), \frac{3 x}{4}, \sqrt{a}, a^{2}, \pi.
-struct TexNotation {
+struct TexNotation : Punctuation {
     using context = print_tex;
     static constexpr bool exact = true;
     static std::string fraction(const GiNaC::numeric& n) {
@@ -78,7 +78,7 @@ struct TexNotation {
 };
 
 // C++ for a scalar type S: numbers as S(literal), so that they take the kernel's type.
-struct CppNotation {
+struct CppNotation : Punctuation {
     using context = print_cpp;
     static constexpr bool exact = false;
     static std::string literal(double value) { return "S(" + shortest(value) + ")"; }

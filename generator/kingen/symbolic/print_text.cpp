@@ -16,7 +16,7 @@ print_text::print_text(std::ostream& os) : GiNaC::print_dflt(os) {}
 
 namespace {
 
-struct TextNotation {
+struct TextNotation : printing::Punctuation {
     using context = print_text;
     static constexpr bool exact = true;
     static std::string fraction(const GiNaC::numeric& n) { return fmt::format("{}/{}", n.numer().to_long(), n.denom().to_long()); }

@@ -10,6 +10,8 @@
 // sqrt_open, sqrt_close   around a square root's argument
 // power(b, e, c, level)   b^e for exponents other than 1/2 and negative numbers (those are sqrt and quotients)
 // pi                      pi's name, or nullptr to write its value
+// open, close, plus, minus, negate, number(s): the parentheses, operators and a number's spelling s as written;
+//                         the plain formats take Punctuation's (as they are), MathML writes elements
 #pragma once
 
 #include "kingen/symbolic/print_text.hpp"
@@ -49,6 +51,12 @@ bool is_fraction(const GiNaC::numeric& n);
 
 // ---- What the formats write alike, used by their hook sets ----
 
+// The punctuation of the plain formats (text, LaTeX, code): "(", " + ", "-2" as they are.
+struct Punctuation {
+    static constexpr const char *open = "(", *close = ")", *plus = " + ", *minus = " - ", *negate = "-";
+    static const std::string& number(const std::string& spelling) { return spelling; }
+};
+
 using Printer = std::function<void()>;
 
 // numerator/denominator, the denominator in parentheses when it is a product.
@@ -83,20 +91,20 @@ void print_number(const GiNaC::numeric& n, const typename N::context& c, unsigne
     }
     const std::string s = spelling<N>(n);
     const bool parenthesise = level > sum_level && s.front() == '-';  // a*(-2), not a*-2
-    c.s << (parenthesise ? "(" : "") << s << (parenthesise ? ")" : "");
+    c.s << (parenthesise ? N::open : "") << N::number(s) << (parenthesise ? N::close : "");
 }
 
 template <class N>
 void print_sum(const GiNaC::add& a, const typename N::context& c, unsigned level) {
-    if (level >= sum_level) c.s << '(';
+    if (level >= sum_level) c.s << N::open;
     bool first = true;
     for (const GiNaC::ex& term : sorted_operands(a)) {
         if (first) term.print(c, sum_level);
-        else if (negative(term)) { c.s << " - "; (-term).print(c, sum_level); }
-        else { c.s << " + "; term.print(c, sum_level); }
+        else if (negative(term)) { c.s << N::minus; (-term).print(c, sum_level); }
+        else { c.s << N::plus; term.print(c, sum_level); }
         first = false;
     }
-    if (level >= sum_level) c.s << ')';
+    if (level >= sum_level) c.s << N::close;
 }
 
 template <class N>
@@ -119,9 +127,9 @@ void print_term(const GiNaC::ex& m, const typename N::context& c, unsigned level
         else
             numerator.push_back(f);
     }
-    if (level >= product_level) c.s << '(';
+    if (level >= product_level) c.s << N::open;
     if (k.is_negative()) {
-        c.s << '-';
+        c.s << N::negate;
         k = -k;
     }
     if (N::exact && is_fraction(k)) {
@@ -137,7 +145,7 @@ void print_term(const GiNaC::ex& m, const typename N::context& c, unsigned level
     };
     if (denominator.empty()) print_numerator();
     else N::quotient(c, print_numerator, [&] { print_factors<N>(denominator, c); }, denominator.size() > 1);
-    if (level >= product_level) c.s << ')';
+    if (level >= product_level) c.s << N::close;
 }
 
 template <class N>
