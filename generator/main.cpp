@@ -1,4 +1,4 @@
-// The kingen command line: each subcommand (check, print, generate, stats, eval, draw, import) adds itself; errors become exit code 1.
+// The kingen command line: each subcommand (check, print, generate, stats, eval, draw, report, import) adds itself; errors become exit code 1.
 #include "kingen/cli/commands.hpp"
 #include "kingen/emit/write_files.hpp"
 #include "kingen/error.hpp"
@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     cli::add_stats(app, exit_code);
     cli::add_eval(app, exit_code);
     cli::add_draw(app, exit_code);
+    cli::add_report(app, exit_code);
     cli::add_import(app, exit_code);
 
     try {

@@ -18,6 +18,7 @@ void add_generate(CLI::App& app, int& exit_code);
 void add_stats(CLI::App& app, int& exit_code);
 void add_eval(CLI::App& app, int& exit_code);
 void add_draw(CLI::App& app, int& exit_code);
+void add_report(CLI::App& app, int& exit_code);
 
 void add_import(CLI::App& app, int& exit_code);
 

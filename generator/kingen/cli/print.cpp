@@ -8,6 +8,7 @@
 #include "kingen/emit/matrix_format.hpp"
 #include "kingen/emit/print_contexts.hpp"
 #include "kingen/emit/printed_poses.hpp"
+#include "kingen/emit/rotation_symbols.hpp"
 #include "kingen/model/orientations.hpp"
 
 #include <iostream>
@@ -44,22 +45,15 @@ model::Target target_or_throw(const model::Model& m, const std::string& name) {
     return *t;
 }
 
-// A name as a LaTeX subscript or superscript: \mathrm{tool\_0}.
-std::string tex_name(std::string s) {
-    for (std::size_t i = 0; (i = s.find('_', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\_");
-    return "\\mathrm{" + s + "}";
-}
-
 class Titles {
 public:
-    explicit Titles(emit::Format f) : latex_(f == emit::Format::latex) {}
+    explicit Titles(emit::Format f) : format_(f) {}
     std::string operator()(const std::string& symbol, const std::string& lower, const std::string& upper) const {
-        if (latex_) return symbol + "_{" + tex_name(lower) + "}^{" + tex_name(upper) + "}";
-        return symbol + "_" + lower + "^" + upper;
+        return emit::written({symbol, lower, upper}, format_);
     }
 
 private:
-    bool latex_;
+    emit::Format format_;
 };
 
 struct Item {
@@ -71,7 +65,7 @@ using Items = std::vector<Item>;
 
 // `pose = first · second` and why, for a pose whose closed form exceeds the print bound.
 std::string product_line(const std::string& pose, const std::string& first, const std::string& second, emit::Format format) {
-    const std::string why = "(its closed form exceeds " + std::to_string(derive::print_size_bound) + " expression nodes)";
+    const std::string why = "(" + emit::product_reason() + ")";
     if (format == emit::Format::latex) return pose + " = " + first + " \\cdot " + second + " \\quad \\text{" + why + "}";
     return pose + " = " + first + " · " + second + "   " + why;
 }
@@ -105,16 +99,12 @@ void rotation(const model::Model& m, const PrintOptions& o, const Titles& title,
     const std::optional<model::Parametrisation> as = model::parse_parametrisation(o.as);
     if (!as) throw Error("--as: unknown orientation '" + o.as + "'");
     const std::vector<std::string> names = derive::components(*as);
-    GiNaC::matrix R(3, 3);
-    for (unsigned i = 0; i < 3; ++i)
-        for (unsigned j = 0; j < 3; ++j)
-            R(i, j) = GiNaC::symbol("R" + std::to_string(i + 1) + std::to_string(j + 1),
-                                    "R_{" + std::to_string(i + 1) + std::to_string(j + 1) + "}");
+    const GiNaC::matrix R = emit::rotation_entries();
     const auto line = [&](const std::string& name, const GiNaC::ex& e) { out << "  " << name << " = " << show(e, format) << "\n"; };
     const derive::Inverse inv = derive::inverse(*as, R);
     if (as->angles()) {
         std::vector<GiNaC::ex> angles;
-        for (const std::string& n : names) angles.push_back(GiNaC::symbol(n, n == "phi" ? "\\varphi" : (n == "theta" || n == "psi" ? "\\" + n : n)));
+        for (const std::string& n : names) angles.push_back(emit::angle_symbol(n));
         out << emit::format_matrix("R = " + derive::product_text(*as), derive::orientation_product(*as, angles), format) << "\n";
     }
     out << "inverse, with R = [R11 R12 R13; R21 R22 R23; R31 R32 R33]:\n";

@@ -1,10 +1,7 @@
 // `kingen stats`: the operation counts of every kernel that `generate` writes.
 #include "kingen/cli/commands.hpp"
 
-#include "kingen/derive/kernels.hpp"
-#include "kingen/opt/dead_code.hpp"
-#include "kingen/opt/op_count.hpp"
-#include "kingen/opt/passes.hpp"
+#include "kingen/opt/kernel_counts.hpp"
 
 #include <fmt/format.h>
 
@@ -23,14 +20,9 @@ struct StatsOptions {
 // One row per kernel that `generate` writes, in the header's order, counted as the header's comments count.
 int stats(const StatsOptions& o, std::ostream& out) {
     const model::Model m = load(o.input);
-    std::vector<std::pair<std::string, opt::OpCount>> rows;
+    const std::vector<std::pair<std::string, opt::OpCount>> rows = opt::kernel_counts(m, o.unoptimised);
     std::size_t width = 6;
-    for (ir::Kernel& k : derive::all_kernels(m)) {
-        // Unoptimised still drops dead steps: they would never reach the compiler's output either.
-        const ir::Kernel final = o.unoptimised ? opt::remove_dead_code(std::move(k)) : opt::optimise(std::move(k));
-        rows.emplace_back(final.name(), opt::count_ops(final));
-        width = std::max(width, rows.back().first.size());
-    }
+    for (const auto& row : rows) width = std::max(width, row.first.size());
     out << fmt::format("{}: {} kernels{}\n", m.name, rows.size(), o.unoptimised ? " (unoptimised)" : "");
     out << fmt::format("{:<{}} {:>5} {:>5} {:>4} {:>6} {:>4} {:>4} {:>4} {:>5} {:>6} {:>5}\n", "kernel", width, "add", "mul",
                        "div", "sincos", "sin", "cos", "sqrt", "atan2", "select", "temps");

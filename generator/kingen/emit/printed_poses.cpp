@@ -2,9 +2,16 @@
 #include "kingen/emit/printed_poses.hpp"
 
 #include "kingen/derive/closed_form.hpp"
+#include "kingen/emit/xml_text.hpp"
 
 namespace kingen::emit {
 namespace {
+
+// A name as a LaTeX subscript or superscript: \mathrm{tool\_0}.
+std::string tex_name(std::string s) {
+    for (std::size_t i = 0; (i = s.find('_', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\_");
+    return "\\mathrm{" + s + "}";
+}
 
 bool is_ancestor(const model::Model& m, int ancestor, int frame) {
     for (int f = frame; f >= 0; f = m.frames[f].parent)
@@ -13,6 +20,21 @@ bool is_ancestor(const model::Model& m, int ancestor, int frame) {
 }
 
 }  // namespace
+
+std::string written(const Title& t, Format format) {
+    switch (format) {
+        case Format::latex: return t.symbol + "_{" + tex_name(t.lower) + "}^{" + tex_name(t.upper) + "}";
+        case Format::mathml:
+            return "<msubsup><mi>" + xml_text(t.symbol) + "</mi><mtext>" + xml_text(t.lower) + "</mtext><mtext>" +
+                   xml_text(t.upper) + "</mtext></msubsup>";
+        case Format::text: break;
+    }
+    return t.symbol + "_" + t.lower + "^" + t.upper;
+}
+
+std::string product_reason() {
+    return "its closed form exceeds " + std::to_string(derive::print_size_bound) + " expression nodes";
+}
 
 std::vector<PrintedPose> printed_poses(const model::Model& m, int from, const std::vector<int>& frames, bool points) {
     derive::BoundedClosedForms from_world(m, derive::print_size_bound);

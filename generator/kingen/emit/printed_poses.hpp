@@ -4,6 +4,7 @@
 // the chain instead of expanding full products.
 #pragma once
 
+#include "kingen/emit/matrix_format.hpp"
 #include "kingen/model/model.hpp"
 
 #include <ginac/ginac.h>
@@ -27,6 +28,12 @@ struct PrintedPose {
     // closed form of the second.
     std::optional<std::array<Title, 3>> product;
 };
+
+// H_world^tool0 (text), H_{\mathrm{world}}^{\mathrm{tool\_0}} (LaTeX), <msubsup><mi>H</mi><mtext>world</mtext>... (MathML).
+std::string written(const Title& title, Format format);
+
+// Why a pose is shown as a product: "its closed form exceeds 500 expression nodes".
+std::string product_reason();
 
 // `frames` (indices, world excluded) from frame `from`; every point too when `points` (from world only).
 std::vector<PrintedPose> printed_poses(const model::Model& model, int from, const std::vector<int>& frames, bool points);
