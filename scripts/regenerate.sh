@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates generated/ (C++ and C) from every spec in specs/ with the kingen built in build/.
+# Regenerates generated/ (C++ and C) from every spec in specs/, and the pictures in docs/ (scripts/docs_pictures.sh),
+# with the kingen built in build/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kingen=${KINGEN:-build/generator/kingen}
@@ -9,3 +10,4 @@ for spec in specs/*.yaml; do
   "$kingen" generate "$spec" -o generated
   "$kingen" generate "$spec" -o generated --lang c
 done
+KINGEN="$kingen" scripts/docs_pictures.sh docs

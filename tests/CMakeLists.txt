@@ -20,3 +20,7 @@ add_test(NAME generated_is_fresh
          COMMAND ${CMAKE_COMMAND} -DKINGEN=$<TARGET_FILE:kingen> -DSPECS=${PROJECT_SOURCE_DIR}/specs
                  -DGENERATED=${PROJECT_SOURCE_DIR}/generated -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fresh
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
+add_test(NAME docs_pictures_are_fresh
+         COMMAND ${CMAKE_COMMAND} -DKINGEN=$<TARGET_FILE:kingen> -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/docs_pictures.sh
+                 -DDOCS=${PROJECT_SOURCE_DIR}/docs -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fresh_docs
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_docs.cmake)
