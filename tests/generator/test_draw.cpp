@@ -22,6 +22,8 @@ namespace {
 
 using kingen::test::by_class;
 using kingen::test::children;
+using kingen::test::line_end;
+using kingen::test::line_start;
 using kingen::test::number_attribute;
 using kingen::test::parse_xml;
 using kingen::test::read_file;
@@ -54,8 +56,6 @@ kingen::model::Model model_of(const std::string& path) {
     return kingen::model::build(kingen::urdf::is_urdf(path) ? kingen::urdf::load(path, {}) : kingen::spec::load(path));
 }
 
-Eigen::Vector2d start_of(const TiXmlElement& line) { return {number_attribute(line, "x1"), number_attribute(line, "y1")}; }
-Eigen::Vector2d end_of(const TiXmlElement& line) { return {number_attribute(line, "x2"), number_attribute(line, "y2")}; }
 
 // Draws `path` at the configurations (none: kingen's default, q = 0) in `view` and checks every triad against the
 // runtime.
@@ -82,12 +82,12 @@ void check_drawing(const std::string& path, std::vector<Eigen::VectorXd> qs, con
     // origin + scale * (right·p, -up·p).
     const TiXmlElement& bar = *by_class(svg, "scale-bar").front();
     const TiXmlElement& bar_line = *children(bar, "line").front();
-    const double scale = (end_of(bar_line) - start_of(bar_line)).norm() / number_attribute(bar, "data-length");
+    const double scale = (line_end(bar_line) - line_start(bar_line)).norm() / number_attribute(bar, "data-length");
     const TiXmlElement* world = nullptr;
     for (const TiXmlElement* t : triads)
         if (t->Attribute("data-frame") == std::string("world") && t->Attribute("data-configuration") == std::string("0")) world = t;
     REQUIRE(world != nullptr);
-    const Eigen::Vector2d origin = start_of(*children(*world, "line").front());
+    const Eigen::Vector2d origin = line_start(*children(*world, "line").front());
     const ViewAxes& axes = views.at(view);
     const auto project = [&](const Eigen::Vector3d& v) { return Eigen::Vector2d(axes.right.dot(v), -axes.up.dot(v)); };
 
@@ -106,9 +106,9 @@ void check_drawing(const std::string& path, std::vector<Eigen::VectorXd> qs, con
             const Eigen::Vector2d expected = origin + scale * project(data.poses[f].block<3, 1>(0, 3));
             const std::array<const char*, 3> colours = {"#d62728", "#2ca02c", "#1f77b4"};  // x red, y green, z blue
             for (int a = 0; a < 3; ++a) {
-                CHECK((start_of(*lines[a]) - expected).norm() < tolerance);
+                CHECK((line_start(*lines[a]) - expected).norm() < tolerance);
                 const Eigen::Vector2d axis = triad_length * project(data.poses[f].block<3, 1>(0, a));
-                CHECK((end_of(*lines[a]) - (expected + axis)).norm() < tolerance);
+                CHECK((line_end(*lines[a]) - (expected + axis)).norm() < tolerance);
                 CHECK(lines[a]->Attribute("stroke") == std::string(colours[a]));
             }
         }

@@ -14,6 +14,8 @@ namespace {
 
 using kingen::test::by_class;
 using kingen::test::children;
+using kingen::test::line_end;
+using kingen::test::line_start;
 using kingen::test::number_attribute;
 using kingen::test::parse_xml;
 using kingen::test::read_file;
@@ -25,9 +27,6 @@ const std::string specs = KINGEN_SPECS_DIR;
 const std::string two_link_arm = specs + "/two_link_arm.yaml";
 constexpr double l1 = 1.0, l2 = 0.8;  // specs/two_link_arm.yaml
 constexpr double pi = 3.141592653589793;
-
-Eigen::Vector2d start_of(const TiXmlElement& line) { return {number_attribute(line, "x1"), number_attribute(line, "y1")}; }
-Eigen::Vector2d end_of(const TiXmlElement& line) { return {number_attribute(line, "x2"), number_attribute(line, "y2")}; }
 
 }  // namespace
 
@@ -41,9 +40,9 @@ TEST_CASE("draw --workspace: the two-link arm reaches exactly its annulus, every
 
     const TiXmlElement& bar = *by_class(svg, "scale-bar").front();
     const TiXmlElement& bar_line = *children(bar, "line").front();
-    const double scale = (end_of(bar_line) - start_of(bar_line)).norm() / number_attribute(bar, "data-length");
+    const double scale = (line_end(bar_line) - line_start(bar_line)).norm() / number_attribute(bar, "data-length");
     const std::vector<const TiXmlElement*> cross = children(*by_class(svg, "origin").front(), "line");
-    const Eigen::Vector2d centre = 0.5 * (start_of(*cross[0]) + end_of(*cross[0]));
+    const Eigen::Vector2d centre = 0.5 * (line_start(*cross[0]) + line_end(*cross[0]));
     const double inner = std::abs(l1 - l2) * scale, outer = (l1 + l2) * scale;
 
     const TiXmlElement& map = *by_class(svg, "workspace").front();

@@ -2,6 +2,7 @@
 // its elements by tag and class, and numeric attributes.
 #pragma once
 
+#include <Eigen/Core>
 #include <tinyxml.h>
 
 #include <cstdlib>
@@ -39,6 +40,10 @@ inline double number_attribute(const TiXmlElement& e, const char* name) {
     if (text.empty() || *end != '\0') throw std::runtime_error(std::string("attribute ") + name + " = '" + text + "' is not a number");
     return value;
 }
+
+// A <line>'s ends.
+inline Eigen::Vector2d line_start(const TiXmlElement& line) { return {number_attribute(line, "x1"), number_attribute(line, "y1")}; }
+inline Eigen::Vector2d line_end(const TiXmlElement& line) { return {number_attribute(line, "x2"), number_attribute(line, "y2")}; }
 
 // Whether the element's class attribute lists `name`.
 inline bool has_class(const TiXmlElement& e, const std::string& name) {
