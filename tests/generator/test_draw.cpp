@@ -56,7 +56,6 @@ kingen::model::Model model_of(const std::string& path) {
     return kingen::model::build(kingen::urdf::is_urdf(path) ? kingen::urdf::load(path, {}) : kingen::spec::load(path));
 }
 
-
 // Draws `path` at the configurations (none: kingen's default, q = 0) in `view` and checks every triad against the
 // runtime.
 void check_drawing(const std::string& path, std::vector<Eigen::VectorXd> qs, const std::string& view) {
