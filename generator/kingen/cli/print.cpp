@@ -7,6 +7,8 @@
 #include "kingen/emit/abbreviations.hpp"
 #include "kingen/emit/matrix_format.hpp"
 #include "kingen/emit/print_contexts.hpp"
+#include "kingen/emit/printed_poses.hpp"
+#include "kingen/emit/rotation_symbols.hpp"
 #include "kingen/model/orientations.hpp"
 
 #include <iostream>
@@ -43,22 +45,15 @@ model::Target target_or_throw(const model::Model& m, const std::string& name) {
     return *t;
 }
 
-// A name as a LaTeX subscript or superscript: \mathrm{tool\_0}.
-std::string tex_name(std::string s) {
-    for (std::size_t i = 0; (i = s.find('_', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\_");
-    return "\\mathrm{" + s + "}";
-}
-
 class Titles {
 public:
-    explicit Titles(emit::Format f) : latex_(f == emit::Format::latex) {}
+    explicit Titles(emit::Format f) : format_(f) {}
     std::string operator()(const std::string& symbol, const std::string& lower, const std::string& upper) const {
-        if (latex_) return symbol + "_{" + tex_name(lower) + "}^{" + tex_name(upper) + "}";
-        return symbol + "_" + lower + "^" + upper;
+        return emit::written({symbol, lower, upper}, format_);
     }
 
 private:
-    bool latex_;
+    emit::Format format_;
 };
 
 struct Item {
@@ -70,19 +65,12 @@ using Items = std::vector<Item>;
 
 // `pose = first · second` and why, for a pose whose closed form exceeds the print bound.
 std::string product_line(const std::string& pose, const std::string& first, const std::string& second, emit::Format format) {
-    const std::string why = "(its closed form exceeds " + std::to_string(derive::print_size_bound) + " expression nodes)";
+    const std::string why = "(" + emit::product_reason() + ")";
     if (format == emit::Format::latex) return pose + " = " + first + " \\cdot " + second + " \\quad \\text{" + why + "}";
     return pose + " = " + first + " · " + second + "   " + why;
 }
 
-bool is_ancestor(const model::Model& m, int ancestor, int frame) {
-    for (int f = frame; f >= 0; f = m.frames[f].parent)
-        if (f == ancestor) return true;
-    return false;
-}
-
-// H_G^F of the chosen frames (then, from world, every point's position) in closed form; a pose whose closed form
-// exceeds the bound is printed as H_G^parent · H_parent^F, so that the output grows linearly along the chain.
+// H_G^F of the chosen frames (then, from world, every point's position), as emit::printed_poses gives them.
 Items poses(const model::Model& m, const PrintOptions& o, const Titles& title, emit::Format format) {
     const int from = frame_or_throw(m, o.from);
     std::vector<int> frames;
@@ -90,42 +78,13 @@ Items poses(const model::Model& m, const PrintOptions& o, const Titles& title, e
     const bool all = frames.empty();
     if (all)
         for (int f = 1; f < static_cast<int>(m.frames.size()); ++f) frames.push_back(f);
-    derive::BoundedClosedForms from_world(m, derive::print_size_bound);
-    std::vector<bool> too_large(m.frames.size(), false);
-    const auto closed_form = [&](int f) -> std::optional<GiNaC::matrix> {
-        if (from == 0) return from_world.pose(f);
-        // Nearer to G a pose gets smaller again, so only a frame off G's path inherits its parent's verdict.
-        const int parent = m.frames[f].parent;
-        if (parent >= 0 && too_large[parent] && !is_ancestor(m, f, from)) return std::nullopt;
-        return derive::bounded_closed_form_pose(m, from, f, derive::print_size_bound);
-    };
-    const auto H = [&](int a, int b) { return title("H", m.frames[a].name, m.frames[b].name); };
+    const auto named = [&](const emit::Title& t) { return title(t.symbol, t.lower, t.upper); };
     Items items;
-    for (int f : frames) {
-        if (std::optional<GiNaC::matrix> pose = closed_form(f)) {
-            items.push_back({H(from, f), *pose, ""});
-            continue;
-        }
-        too_large[f] = true;
-        if (const int parent = m.frames[f].parent; parent >= 0) {
-            items.push_back({H(parent, f), derive::closed_form_pose(m, parent, f), product_line(H(from, f), H(from, parent), H(parent, f), format)});
-        } else {  // H_G^world, through G's parent
-            const int via = m.frames[from].parent;
-            items.push_back({H(from, via), derive::closed_form_pose(m, from, via), product_line(H(from, f), H(from, via), H(via, f), format)});
-        }
+    for (const emit::PrintedPose& pose : emit::printed_poses(m, from, frames, all)) {
+        const std::string product =
+            pose.product ? product_line(named((*pose.product)[0]), named((*pose.product)[1]), named((*pose.product)[2]), format) : "";
+        items.push_back({named(pose.title), pose.matrix, product});
     }
-    if (all && from == 0)
-        for (int p = 0; p < static_cast<int>(m.points.size()); ++p) {
-            const model::Point& point = m.points[p];
-            const std::string name = title("p", "world", point.name);
-            if (std::optional<GiNaC::matrix> position = from_world.position(p)) {
-                items.push_back({name, *position, ""});
-                continue;
-            }
-            const std::string local = title("p", m.frames[point.frame].name, point.name);
-            items.push_back({local, GiNaC::matrix(3, 1, GiNaC::lst{point.at[0], point.at[1], point.at[2]}),
-                             product_line(name, H(0, point.frame), local, format)});
-        }
     return items;
 }
 
@@ -140,16 +99,12 @@ void rotation(const model::Model& m, const PrintOptions& o, const Titles& title,
     const std::optional<model::Parametrisation> as = model::parse_parametrisation(o.as);
     if (!as) throw Error("--as: unknown orientation '" + o.as + "'");
     const std::vector<std::string> names = derive::components(*as);
-    GiNaC::matrix R(3, 3);
-    for (unsigned i = 0; i < 3; ++i)
-        for (unsigned j = 0; j < 3; ++j)
-            R(i, j) = GiNaC::symbol("R" + std::to_string(i + 1) + std::to_string(j + 1),
-                                    "R_{" + std::to_string(i + 1) + std::to_string(j + 1) + "}");
+    const GiNaC::matrix R = emit::rotation_entries();
     const auto line = [&](const std::string& name, const GiNaC::ex& e) { out << "  " << name << " = " << show(e, format) << "\n"; };
     const derive::Inverse inv = derive::inverse(*as, R);
     if (as->angles()) {
         std::vector<GiNaC::ex> angles;
-        for (const std::string& n : names) angles.push_back(GiNaC::symbol(n, n == "phi" ? "\\varphi" : (n == "theta" || n == "psi" ? "\\" + n : n)));
+        for (const std::string& n : names) angles.push_back(emit::angle_symbol(n));
         out << emit::format_matrix("R = " + derive::product_text(*as), derive::orientation_product(*as, angles), format) << "\n";
     }
     out << "inverse, with R = [R11 R12 R13; R21 R22 R23; R31 R32 R33]:\n";
