@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Times `kingen check` and `kingen generate` (default outputs) on big synthetic specs, the table of README's
 # "Performance": chain N (N frames in series, each Rz/Ry(q_i) Tx(0.1)), tip N (one frame through N joints),
-# siblings N (N frames on world, a joint each), fixed N (Rz(q1), then N fixed Tx(0.1) frames in series).
+# siblings N (N frames on world, a joint each), fixed N (Rz(q1), then N fixed Tx(0.1) frames in series),
+# factors N (one frame: Rz(q1), then N - 1 fixed translations).
 # Usage: scripts/bench_scale.sh [N...] (default 10 100 1000 10000), with the kingen of build/ (or $KINGEN).
 # Each run is stopped after $KINGEN_SCALE_LIMIT seconds (default 60). Measures, never asserts.
 set -euo pipefail
@@ -42,6 +43,11 @@ spec() {  # spec SHAPE N: the spec on stdout
         joints 1; echo "frames:"
         echo "  - { name: f0, parent: world, transform: \"Rz(q1)\" }"
         for ((i = 1; i <= n; ++i)); do echo "  - { name: f$i, parent: f$((i - 1)), transform: \"Tx(0.1)\" }"; done ;;
+    factors)
+        joints 1; echo "frames:"
+        local transform="Rz(q1)"
+        for ((i = 2; i <= n; ++i)); do ((i % 2)) && transform+=" Tx(0.001)" || transform+=" Ty(0.001)"; done
+        echo "  - { name: tip, parent: world, transform: \"$transform\" }" ;;
     esac
 }
 # measure ARGS...: "seconds s, peak memory" of kingen ARGS, or "> limit s" when it was stopped.
@@ -56,7 +62,7 @@ measure() {
 
 printf '%-8s %-9s %-20s %-20s %s\n' N shape check generate "header"
 for n in "$@"; do
-    for shape in chain tip siblings fixed; do
+    for shape in chain tip siblings fixed factors; do
         spec "$shape" "$n" >"$work/big.yaml"
         checked=$(measure check "$work/big.yaml")
         rm -f "$work/big.hpp"

@@ -1,4 +1,5 @@
 #include "kingen/derive/contract_trig.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/symbolic/stable_order.hpp"
 #include "kingen/symbolic/trig_call.hpp"
@@ -15,8 +16,8 @@ using symbolic::is_sin;
 // The factors of a term, powers with integer exponents spelled out (c² = c·c), in stable order.
 std::vector<GiNaC::ex> factors(const GiNaC::ex& term) {
     std::vector<GiNaC::ex> out;
-    for (const GiNaC::ex& f : symbolic::sorted_operands(GiNaC::is_a<GiNaC::mul>(term) ? term : GiNaC::ex(term))) {
-        if (GiNaC::is_a<GiNaC::power>(f) && f.op(1).info(GiNaC::info_flags::posint) &&
+    for (const GiNaC::ex& f : symbolic::sorted_operands(symbolic::is_a<GiNaC::mul>(term) ? term : GiNaC::ex(term))) {
+        if (symbolic::is_a<GiNaC::power>(f) && f.op(1).info(GiNaC::info_flags::posint) &&
             (is_cos(f.op(0)) || is_sin(f.op(0)))) {
             for (long i = 0; i < GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long(); ++i) out.push_back(f.op(0));
         } else {
@@ -60,7 +61,7 @@ bool contract_once(std::vector<GiNaC::ex>& terms, const std::vector<GiNaC::symbo
 }
 
 std::vector<GiNaC::ex> sorted_terms(const GiNaC::ex& sum) {
-    return GiNaC::is_a<GiNaC::add>(sum) ? symbolic::sorted_operands(sum) : std::vector<GiNaC::ex>{sum};
+    return symbolic::is_a<GiNaC::add>(sum) ? symbolic::sorted_operands(sum) : std::vector<GiNaC::ex>{sum};
 }
 
 }  // namespace
@@ -85,7 +86,7 @@ GiNaC::ex simplify_trig(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& jo
                       .expand();
     }
     reduced = contract_trig(reduced, joints);
-    const auto terms = [](const GiNaC::ex& x) { return GiNaC::is_a<GiNaC::add>(x) ? x.nops() : 1; };
+    const auto terms = [](const GiNaC::ex& x) { return symbolic::is_a<GiNaC::add>(x) ? x.nops() : 1; };
     return terms(reduced) < terms(contracted) ? reduced : contracted;
 }
 

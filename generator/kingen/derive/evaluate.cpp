@@ -1,4 +1,5 @@
 #include "kingen/derive/evaluate.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include <cmath>
 
@@ -12,7 +13,7 @@ std::vector<double> evaluate(const ir::Kernel& kernel, const GiNaC::exmap& input
     for (const ir::Output& o : kernel.outputs)
         for (const GiNaC::ex& e : o.entries) {
             const GiNaC::ex v = e.subs(values).evalf();
-            out.push_back(GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : std::nan(""));
+            out.push_back(symbolic::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : std::nan(""));
         }
     return out;
 }

@@ -1,4 +1,5 @@
 #include "kingen/derive/kernels.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/derive/chain_walker.hpp"
 #include "kingen/derive/closure.hpp"
@@ -223,11 +224,11 @@ struct BindBranches : GiNaC::map_function {
         if (GiNaC::is_a<GiNaC::relational>(e)) return e.map(*this);
         if (is_ex_the_function(e, symbolic::select)) return program.bind(symbolic::select(e.op(0).map(*this), (*this)(e.op(1)), (*this)(e.op(2))));
         if (!e.has(symbolic::select(GiNaC::wild(0), GiNaC::wild(1), GiNaC::wild(2)))) return program.bind(e);
-        if (!GiNaC::is_a<GiNaC::add>(e) && !GiNaC::is_a<GiNaC::mul>(e)) return program.bind(e.map(*this));
+        if (!symbolic::is_a<GiNaC::add>(e) && !symbolic::is_a<GiNaC::mul>(e)) return program.bind(e.map(*this));
         // Temporaries are numbered in creation order: visit operands in stable order, not GiNaC's.
-        GiNaC::ex combined = GiNaC::is_a<GiNaC::add>(e) ? 0 : 1;
+        GiNaC::ex combined = symbolic::is_a<GiNaC::add>(e) ? 0 : 1;
         for (const GiNaC::ex& operand : symbolic::sorted_operands(e))
-            combined = GiNaC::is_a<GiNaC::add>(e) ? combined + (*this)(operand) : combined * (*this)(operand);
+            combined = symbolic::is_a<GiNaC::add>(e) ? combined + (*this)(operand) : combined * (*this)(operand);
         return program.bind(combined);
     }
 };

@@ -1,4 +1,5 @@
 #include "kingen/derive/trig.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 namespace kingen::derive {
 
@@ -12,7 +13,7 @@ SplitAngle split_angle(const GiNaC::ex& angle, const model::JointSymbols& joints
     // Only exact multiples of pi/2 come out: other constants stay inside the argument.
     const GiNaC::ex quarters = (constant / (GiNaC::Pi / 2)).expand();
     out.base = e;
-    if (GiNaC::is_a<GiNaC::numeric>(quarters) && GiNaC::ex_to<GiNaC::numeric>(quarters).is_integer()) {
+    if (symbolic::is_a<GiNaC::numeric>(quarters) && GiNaC::ex_to<GiNaC::numeric>(quarters).is_integer()) {
         const long k = GiNaC::ex_to<GiNaC::numeric>(quarters).to_long();
         out.quarter = static_cast<int>(((k % 4) + 4) % 4);
         out.base = (e - constant).expand();
@@ -20,7 +21,7 @@ SplitAngle split_angle(const GiNaC::ex& angle, const model::JointSymbols& joints
     for (const int q : present) {
         const GiNaC::ex k = out.base.coeff(joints.symbol(q), 1);
         if (k.is_zero()) continue;
-        if (GiNaC::is_a<GiNaC::numeric>(k) && GiNaC::ex_to<GiNaC::numeric>(k).is_negative()) {
+        if (symbolic::is_a<GiNaC::numeric>(k) && GiNaC::ex_to<GiNaC::numeric>(k).is_negative()) {
             out.sign = -1;
             out.base = (-out.base).expand();
         }

@@ -1,6 +1,7 @@
 // kingen's code and LaTeX print contexts: their hook sets for the printing all formats share
 // (symbolic/stable_printing.hpp), and what only code contexts print.
 #include "kingen/emit/print_contexts.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/symbolic/stable_printing.hpp"
 
@@ -37,7 +38,7 @@ using namespace symbolic::printing;
 // C and C++ have no power operator: small integer powers multiplied out (exact, and cheaper than pow), others pow().
 // x^2 as x*x, parenthesised inside a product (a*(x*x) is not a*x*x in floating point), not in a sum.
 void power_call(const GiNaC::ex& base, const GiNaC::ex& exponent, const GiNaC::print_context& c, unsigned level) {
-    if (GiNaC::is_a<GiNaC::numeric>(exponent) && exponent.info(GiNaC::info_flags::integer) &&
+    if (symbolic::is_a<GiNaC::numeric>(exponent) && exponent.info(GiNaC::info_flags::integer) &&
         GiNaC::ex_to<GiNaC::numeric>(exponent) <= 4) {
         const bool parenthesise = level >= product_level;
         if (parenthesise) c.s << '(';

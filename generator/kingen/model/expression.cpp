@@ -1,4 +1,5 @@
 #include "kingen/model/expression.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/diagnostics.hpp"
 #include "kingen/symbolic/print_text.hpp"
@@ -107,12 +108,12 @@ public:
             const auto n = numbers_.find(e);
             return n == numbers_.end() ? e : n->second;
         }
-        if (!GiNaC::is_a<GiNaC::power>(e)) return e.map(*this);
+        if (!symbolic::is_a<GiNaC::power>(e)) return e.map(*this);
         const GiNaC::ex base = (*this)(e.op(0)), exponent = (*this)(e.op(1));
-        if (GiNaC::is_a<GiNaC::numeric>(exponent) && bits(base) * std::ceil(std::abs(GiNaC::ex_to<GiNaC::numeric>(exponent).to_double())) > max_power_bits)
+        if (symbolic::is_a<GiNaC::numeric>(exponent) && bits(base) * std::ceil(std::abs(GiNaC::ex_to<GiNaC::numeric>(exponent).to_double())) > max_power_bits)
             throw Error(where_, Diagnostic::power_too_large, text_, max_power_bits);
         // GiNaC throws these from inside the power's construction and leaks it: refuse them first.
-        if (base.is_zero() && GiNaC::is_a<GiNaC::numeric>(exponent) && !GiNaC::ex_to<GiNaC::numeric>(exponent).is_positive())
+        if (base.is_zero() && symbolic::is_a<GiNaC::numeric>(exponent) && !GiNaC::ex_to<GiNaC::numeric>(exponent).is_positive())
             throw exponent.is_zero() ? Error(where_, Diagnostic::zero_to_the_zero, text_)
                                      : Error(where_, Diagnostic::divides_by_zero_literally, text_);
         return GiNaC::pow(base, exponent);
@@ -123,7 +124,7 @@ private:
     static double bits(const GiNaC::ex& e) {
         double most = 0;
         for (auto i = e.preorder_begin(); i != e.preorder_end(); ++i)
-            if (GiNaC::is_a<GiNaC::numeric>(*i) && i->info(GiNaC::info_flags::rational)) {
+            if (symbolic::is_a<GiNaC::numeric>(*i) && i->info(GiNaC::info_flags::rational)) {
                 const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(*i);
                 most = std::max({most, n.numer().int_length() - 1.0, n.denom().int_length() - 1.0});
             }
@@ -201,7 +202,7 @@ void ExpressionParser::check_value(const GiNaC::ex& e, const std::string& text, 
         if (GiNaC::is_a<GiNaC::symbol>(*i) && defaults_.count(*i) == 0 && !value.has(*i))
             throw Error(where, Diagnostic::vanishing_joint, GiNaC::ex_to<GiNaC::symbol>(*i).get_name(), text);
     for (const GiNaC::ex& n : affine_numbers(value)) {
-        if (!GiNaC::is_a<GiNaC::numeric>(n) || !n.info(GiNaC::info_flags::real))
+        if (!symbolic::is_a<GiNaC::numeric>(n) || !n.info(GiNaC::info_flags::real))
             throw Error(where, Diagnostic::not_real, text, symbolic::to_text(value));
         if (!std::isfinite(GiNaC::ex_to<GiNaC::numeric>(n).to_double()))
             throw Error(where, Diagnostic::too_large, text, symbolic::to_text(value));

@@ -1,4 +1,5 @@
 #include "kingen/model/to_runtime.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/model/affine.hpp"
 #include "kingen/symbolic/print_text.hpp"
@@ -19,7 +20,7 @@ double number(const GiNaC::ex& e, const GiNaC::exmap& parameters) {
     } catch (const GiNaC::pole_error&) {
         throw fail();
     }
-    if (!GiNaC::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_real()) throw fail();
+    if (!symbolic::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_real()) throw fail();
     const double number = GiNaC::ex_to<GiNaC::numeric>(value).to_double();
     if (!std::isfinite(number)) throw fail();
     return number;

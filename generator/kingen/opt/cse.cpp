@@ -1,4 +1,5 @@
 #include "kingen/opt/cse.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/opt/fresh_names.hpp"
 
@@ -14,14 +15,14 @@ namespace {
 using Lookup = std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less>;  // lookup only, never iterated
 
 bool half_integer_power(const GiNaC::ex& e) {
-    return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+    return symbolic::is_a<GiNaC::power>(e) && symbolic::is_a<GiNaC::numeric>(e.op(1)) &&
            GiNaC::ex_to<GiNaC::numeric>(e.op(1)).denom() == 2 && !ir::is_operand(e.op(0));
 }
 
 // Operands in an order that depends on structure and names only: GiNaC's own order of the operands of a sum
 // or product follows hashes, which change from run to run.
 std::vector<GiNaC::ex> operands(const GiNaC::ex& e) {
-    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) return symbolic::sorted_operands(e);
+    if (symbolic::is_a<GiNaC::add>(e) || symbolic::is_a<GiNaC::mul>(e)) return symbolic::sorted_operands(e);
     std::vector<GiNaC::ex> out;
     for (std::size_t i = 0; i < e.nops(); ++i) out.push_back(e.op(i));
     return out;
@@ -35,7 +36,7 @@ struct Canonical {
 };
 
 Canonical canonical(const GiNaC::ex& e) {
-    if (!GiNaC::is_a<GiNaC::add>(e)) return {e, 1};
+    if (!symbolic::is_a<GiNaC::add>(e)) return {e, 1};
     const GiNaC::ex negated = (-e).expand();
     return symbolic::stable_compare(negated, e) < 0 ? Canonical{negated, -1} : Canonical{e, 1};
 }

@@ -1,4 +1,5 @@
 #include "kingen/opt/fold_constants.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/symbolic/constant.hpp"
 #include "kingen/symbolic/select.hpp"
@@ -13,7 +14,7 @@ struct FoldSelect : GiNaC::map_function {
         if (m.op(1).is_equal(m.op(2))) return m.op(1);
         const GiNaC::ex& c = m.op(0);
         if (GiNaC::is_a<GiNaC::relational>(c) && symbolic::is_constant(c.op(0) - c.op(1)) &&
-            GiNaC::is_a<GiNaC::numeric>((c.op(0) - c.op(1)).evalf()))
+            symbolic::is_a<GiNaC::numeric>((c.op(0) - c.op(1)).evalf()))
             return static_cast<bool>(GiNaC::ex_to<GiNaC::relational>(c)) ? m.op(1) : m.op(2);
         return m;
     }

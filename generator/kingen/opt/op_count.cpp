@@ -1,4 +1,5 @@
 #include "kingen/opt/op_count.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/symbolic/select.hpp"
 #include "kingen/symbolic/trig_call.hpp"
@@ -24,7 +25,7 @@ void count_sum(const GiNaC::ex& e, OpCount& n) {
 
 // A factor x^k with a negative number k.
 bool is_divisor(const GiNaC::ex& f) {
-    return GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+    return symbolic::is_a<GiNaC::power>(f) && symbolic::is_a<GiNaC::numeric>(f.op(1)) &&
            GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative();
 }
 
@@ -63,7 +64,7 @@ void count_numeric_power(GiNaC::numeric k, OpCount& n) {
 
 void count_power(const GiNaC::ex& e, OpCount& n) {
     count(e.op(0), n);
-    if (!GiNaC::is_a<GiNaC::numeric>(e.op(1))) {  // a symbolic exponent: pow(), counted as a call
+    if (!symbolic::is_a<GiNaC::numeric>(e.op(1))) {  // a symbolic exponent: pow(), counted as a call
         ++n.mul;
         count(e.op(1), n);
         return;
@@ -83,10 +84,10 @@ void count_call(const GiNaC::ex& e, OpCount& n) {
 // Operations of one expression tree; symbols and numbers are free, and so are relations (both sides
 // counted) and any other container.
 void count(const GiNaC::ex& e, OpCount& n) {
-    if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) return;
-    if (GiNaC::is_a<GiNaC::add>(e)) return count_sum(e, n);
-    if (GiNaC::is_a<GiNaC::mul>(e)) return count_product(e, n);
-    if (GiNaC::is_a<GiNaC::power>(e)) return count_power(e, n);
+    if (GiNaC::is_a<GiNaC::symbol>(e) || symbolic::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) return;
+    if (symbolic::is_a<GiNaC::add>(e)) return count_sum(e, n);
+    if (symbolic::is_a<GiNaC::mul>(e)) return count_product(e, n);
+    if (symbolic::is_a<GiNaC::power>(e)) return count_power(e, n);
     if (GiNaC::is_a<GiNaC::function>(e)) return count_call(e, n);
     count_operands(e, n);
 }

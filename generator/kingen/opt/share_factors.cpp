@@ -1,4 +1,5 @@
 #include "kingen/opt/share_factors.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/symbolic/constant.hpp"
 #include "kingen/opt/fresh_names.hpp"
@@ -14,14 +15,14 @@ using Index = std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less>;  // lookup on
 
 // a = k·b with a number k and a temporary b: (k, b).
 std::optional<std::pair<GiNaC::ex, GiNaC::ex>> scaled(const GiNaC::ex& e) {
-    if (!GiNaC::is_a<GiNaC::mul>(e) || e.nops() != 2) return std::nullopt;
+    if (!symbolic::is_a<GiNaC::mul>(e) || e.nops() != 2) return std::nullopt;
     for (int i = 0; i < 2; ++i)
-        if (GiNaC::is_a<GiNaC::numeric>(e.op(i)) && GiNaC::is_a<GiNaC::symbol>(e.op(1 - i))) return std::make_pair(e.op(i), e.op(1 - i));
+        if (symbolic::is_a<GiNaC::numeric>(e.op(i)) && GiNaC::is_a<GiNaC::symbol>(e.op(1 - i))) return std::make_pair(e.op(i), e.op(1 - i));
     return std::nullopt;
 }
 
 bool product_of_two_symbols(const GiNaC::ex& e) {
-    return GiNaC::is_a<GiNaC::mul>(e) && e.nops() == 2 && GiNaC::is_a<GiNaC::symbol>(e.op(0)) &&
+    return symbolic::is_a<GiNaC::mul>(e) && e.nops() == 2 && GiNaC::is_a<GiNaC::symbol>(e.op(0)) &&
            GiNaC::is_a<GiNaC::symbol>(e.op(1)) && !e.op(0).is_equal(e.op(1));
 }
 

@@ -1,12 +1,13 @@
 #include "kingen/symbolic/select.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 namespace kingen::symbolic {
 namespace {
 
 // Decided as soon as the condition is: both sides numbers.
 GiNaC::ex select_eval(const GiNaC::ex& condition, const GiNaC::ex& a, const GiNaC::ex& b) {
-    if (GiNaC::is_a<GiNaC::relational>(condition) && GiNaC::is_a<GiNaC::numeric>(condition.lhs()) &&
-        GiNaC::is_a<GiNaC::numeric>(condition.rhs()))
+    if (GiNaC::is_a<GiNaC::relational>(condition) && symbolic::is_a<GiNaC::numeric>(condition.lhs()) &&
+        symbolic::is_a<GiNaC::numeric>(condition.rhs()))
         return static_cast<bool>(GiNaC::ex_to<GiNaC::relational>(condition)) ? a : b;
     return select(condition, a, b).hold();
 }

@@ -1,4 +1,5 @@
 #include "kingen/symbolic/stable_order.hpp"
+#include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/temporary.hpp"
 
 #include <algorithm>
@@ -7,16 +8,10 @@
 namespace kingen::symbolic {
 namespace {
 
-// Whether e is exactly of class T, by GiNaC's registered class info: is_a<> is a dynamic_cast, and each of its
-// failed checks compares type names with strcmp (GiNaC's classes live in its shared library). The stable order
-// ranks both sides of every comparison, and comparisons are most of what the optimiser does.
-template <class T>
-bool is_exactly(const GiNaC::ex& e) {
-    return &GiNaC::ex_to<GiNaC::basic>(e).get_class_info() == &T::get_class_info_static();
-}
-
 enum Rank { symbol_rank, power_rank, function_rank, mul_rank, add_rank, numeric_rank, constant_rank, relational_rank, other_rank };
 
+// The exact classes first, one pointer comparison each (see is_a.hpp): the stable order ranks both sides of
+// every comparison, and comparisons are most of what the optimiser does.
 int rank(const GiNaC::ex& e) {
     if (is_exactly<GiNaC::symbol>(e)) return symbol_rank;
     if (is_exactly<GiNaC::mul>(e)) return mul_rank;
@@ -24,13 +19,9 @@ int rank(const GiNaC::ex& e) {
     if (is_exactly<GiNaC::numeric>(e)) return numeric_rank;
     if (is_exactly<GiNaC::power>(e)) return power_rank;
     if (is_exactly<GiNaC::function>(e)) return function_rank;
-    // Subclasses (realsymbol, ...) and the rest.
+    // Subclasses (realsymbol, fderivative) and the rest.
     if (GiNaC::is_a<GiNaC::symbol>(e)) return symbol_rank;
-    if (GiNaC::is_a<GiNaC::power>(e)) return power_rank;
     if (GiNaC::is_a<GiNaC::function>(e)) return function_rank;
-    if (GiNaC::is_a<GiNaC::mul>(e)) return mul_rank;
-    if (GiNaC::is_a<GiNaC::add>(e)) return add_rank;
-    if (GiNaC::is_a<GiNaC::numeric>(e)) return numeric_rank;
     if (GiNaC::is_a<GiNaC::constant>(e)) return constant_rank;
     if (GiNaC::is_a<GiNaC::relational>(e)) return relational_rank;
     return other_rank;
@@ -71,10 +62,10 @@ std::vector<GiNaC::ex> operands(const GiNaC::ex& e) {
 }
 
 GiNaC::numeric term_coefficient(const GiNaC::ex& term) {
-    if (GiNaC::is_a<GiNaC::numeric>(term)) return GiNaC::ex_to<GiNaC::numeric>(term);
-    if (GiNaC::is_a<GiNaC::mul>(term))
+    if (symbolic::is_a<GiNaC::numeric>(term)) return GiNaC::ex_to<GiNaC::numeric>(term);
+    if (symbolic::is_a<GiNaC::mul>(term))
         for (std::size_t i = 0; i < term.nops(); ++i)
-            if (GiNaC::is_a<GiNaC::numeric>(term.op(i))) return GiNaC::ex_to<GiNaC::numeric>(term.op(i));
+            if (symbolic::is_a<GiNaC::numeric>(term.op(i))) return GiNaC::ex_to<GiNaC::numeric>(term.op(i));
     return 1;
 }
 
@@ -86,7 +77,7 @@ std::vector<GiNaC::ex> signed_operands(const GiNaC::ex& product) {
     bool flipped = false;
     for (std::size_t i = 0; i < product.nops(); ++i) {
         const GiNaC::ex f = product.op(i);
-        if (GiNaC::is_a<GiNaC::add>(f) && leads_negative(f)) {
+        if (symbolic::is_a<GiNaC::add>(f) && leads_negative(f)) {
             out.push_back((-f).expand());
             sign = -sign;
             flipped = true;
@@ -95,7 +86,7 @@ std::vector<GiNaC::ex> signed_operands(const GiNaC::ex& product) {
         }
     }
     if (!flipped) return out;
-    const auto number = std::find_if(out.begin(), out.end(), [](const GiNaC::ex& f) { return GiNaC::is_a<GiNaC::numeric>(f); });
+    const auto number = std::find_if(out.begin(), out.end(), [](const GiNaC::ex& f) { return symbolic::is_a<GiNaC::numeric>(f); });
     if (number != out.end()) *number = *number * sign;
     else if (sign.is_negative()) out.push_back(-1);
     return out;
@@ -119,7 +110,7 @@ bool leads_negative(const GiNaC::ex& sum) {
 }
 
 std::vector<GiNaC::ex> sorted_operands(const GiNaC::ex& e) {
-    if (!GiNaC::is_a<GiNaC::add>(e) && !GiNaC::is_a<GiNaC::mul>(e)) return {e};
+    if (!symbolic::is_a<GiNaC::add>(e) && !symbolic::is_a<GiNaC::mul>(e)) return {e};
     std::vector<GiNaC::ex> out = operands(e);
     std::sort(out.begin(), out.end(), StableLess{});
     return out;

@@ -1,5 +1,6 @@
 // The non-template part of the printing all print contexts share: signs, decimals and the common notations.
 #include "kingen/symbolic/stable_printing.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include <algorithm>
 
@@ -7,18 +8,18 @@ namespace kingen::symbolic::printing {
 
 Product product(const GiNaC::ex& term) {
     Product p;
-    if (GiNaC::is_a<GiNaC::numeric>(term)) {
+    if (symbolic::is_a<GiNaC::numeric>(term)) {
         p.coefficient = GiNaC::ex_to<GiNaC::numeric>(term);
         return p;
     }
-    for (const GiNaC::ex& f : GiNaC::is_a<GiNaC::mul>(term) ? sorted_operands(term) : std::vector<GiNaC::ex>{term}) {
-        if (GiNaC::is_a<GiNaC::numeric>(f)) {
+    for (const GiNaC::ex& f : symbolic::is_a<GiNaC::mul>(term) ? sorted_operands(term) : std::vector<GiNaC::ex>{term}) {
+        if (symbolic::is_a<GiNaC::numeric>(f)) {
             p.coefficient *= GiNaC::ex_to<GiNaC::numeric>(f);
             continue;
         }
-        const bool power = GiNaC::is_a<GiNaC::power>(f) && f.op(1).info(GiNaC::info_flags::integer);
+        const bool power = symbolic::is_a<GiNaC::power>(f) && f.op(1).info(GiNaC::info_flags::integer);
         const GiNaC::ex base = power ? f.op(0) : f;
-        if (GiNaC::is_a<GiNaC::add>(base) && leads_negative(base)) {
+        if (symbolic::is_a<GiNaC::add>(base) && leads_negative(base)) {
             const long n = power ? GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long() : 1;
             p.factors.push_back(power ? GiNaC::pow((-base).expand(), f.op(1)) : (-base).expand());
             if (n % 2 != 0) p.coefficient = -p.coefficient;

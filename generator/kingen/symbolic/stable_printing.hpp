@@ -15,6 +15,7 @@
 #pragma once
 
 #include "kingen/symbolic/print_text.hpp"
+#include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/stable_order.hpp"
 
 #include <ginac/ginac.h>
@@ -122,7 +123,7 @@ void print_term(const GiNaC::ex& m, const typename N::context& c, unsigned level
     GiNaC::numeric k = canonical.coefficient;
     std::vector<GiNaC::ex> numerator, denominator;
     for (const GiNaC::ex& f : canonical.factors) {
-        if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) && GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative())
+        if (symbolic::is_a<GiNaC::power>(f) && symbolic::is_a<GiNaC::numeric>(f.op(1)) && GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative())
             denominator.push_back(GiNaC::pow(f.op(0), -f.op(1)));
         else
             numerator.push_back(f);
@@ -154,7 +155,7 @@ void print_product(const GiNaC::mul& m, const typename N::context& c, unsigned l
 template <class N>
 void print_power(const GiNaC::power& p, const typename N::context& c, unsigned level) {
     const GiNaC::ex base = p.op(0), exponent = p.op(1);
-    if (GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<GiNaC::numeric>(exponent).is_negative()) {  // a lone reciprocal
+    if (symbolic::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<GiNaC::numeric>(exponent).is_negative()) {  // a lone reciprocal
         print_term<N>(p, c, level);
     } else if (exponent.is_equal(GiNaC::numeric(1, 2))) {
         c.s << N::sqrt_open;
