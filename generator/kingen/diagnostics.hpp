@@ -11,7 +11,8 @@ namespace kingen {
 // X(id, severity, message): the message is an fmt format whose {} take the arguments given where it is reported,
 //   throw Error(name.where, Diagnostic::undefined_symbol, name.value);
 //   warn(where, Diagnostic::singular_partition);
-// tests/generator/test_spec_errors.cpp has a case for each; a diagnostic without one fails that test.
+// tests/bad_specs/ (or tests/generator/test_spec_errors.cpp) has a case for each; a diagnostic without one fails
+// that test.
 #define KINGEN_DIAGNOSTICS(X)                                                                                          \
     /* The file and its YAML structure (spec/load.cpp). */                                                             \
     X(cannot_open, error, "cannot open the spec file")                                                                 \

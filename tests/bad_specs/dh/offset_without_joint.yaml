@@ -1,0 +1,9 @@
+# 'offset' without a joint
+# expect: row_key_needs_joint at 9:30: 'offset' needs a 'joint' in the same row
+kingen: 1
+name: arm
+joints: []
+dh:
+  convention: standard
+  rows:
+    - { frame: link, offset: 0.1 }    # <-

@@ -1,0 +1,12 @@
+# a loop without 'frame' or 'point'
+# expect: exactly_one_key at 12:5: loop 'c' needs exactly one of 'frame' and 'point'
+kingen: 1
+name: arm
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: a, parent: world, transform: "Rz(q) Tx(1)" }
+points:
+  - { name: tip, frame: a, at: [1, 0, 0] }
+loops:
+  - { name: c, to: world, constrain: [x] }    # <-

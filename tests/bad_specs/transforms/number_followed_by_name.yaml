@@ -1,0 +1,10 @@
+# a number followed by a name
+# expect: malformed_number at 10:55: '2len' is not a number
+kingen: 1
+name: arm
+parameters:
+  len: 0.5
+joints:
+  - { name: q, type: revolute }
+frames:
+  - { name: link, parent: world, transform: "Rz(q) Tz(2len)" }    # <-
