@@ -109,6 +109,7 @@ namespace kingen {
     /* Robot descriptions (urdf/read.cpp). */                                                                          \
     X(malformed_xml, error, "malformed XML: {}")                                                                       \
     X(urdf_rejected, error, "urdfdom rejects the robot description: {}")                                               \
+    X(urdf_missing_attribute, error, "{} needs the attribute '{}'")                                                    \
     X(urdf_unknown_link, error, "joint '{}' names unknown {} link '{}'")                                               \
     X(urdf_two_parents, error, "link '{}' is the child of joint '{}' (line {}) and of joint '{}'; a URDF is a tree")   \
     X(urdf_cycle, error, "joint '{}' closes a cycle of links: {}")                                                     \

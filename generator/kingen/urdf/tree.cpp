@@ -126,18 +126,22 @@ int Tree::link(const std::string& name) const { return named(links, name); }
 int Tree::joint(const std::string& name) const { return named(joints, name); }
 
 std::optional<Tree> read_tree(const TiXmlElement& robot, const std::string& file) {
+    // `element`'s attribute `name`, reported at `at` (`element` itself if it is there) as `what`'s when it is missing.
+    const auto required = [&](const TiXmlElement* element, const TiXmlElement& at, const std::string& what,
+                              const char* name) {
+        const char* value = attribute(element, name);
+        if (!value)
+            throw Error(location(file, element ? *element : at), Diagnostic::urdf_missing_attribute, what, name);
+        return value;
+    };
     Tree tree;
-    for (const TiXmlElement* e = robot.FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
-        const char* name = e->Attribute("name");
-        if (!name) return std::nullopt;
-        tree.links.push_back({name, e, -1, {}});
-    }
+    for (const TiXmlElement* e = robot.FirstChildElement("link"); e; e = e->NextSiblingElement("link"))
+        tree.links.push_back({required(e, *e, "a <link>", "name"), e, -1, {}});
     for (const TiXmlElement* e = robot.FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
-        const char* name = e->Attribute("name");
-        const char* type = e->Attribute("type");
-        if (!name || !type || !attribute(e->FirstChildElement("parent"), "link") ||
-            !attribute(e->FirstChildElement("child"), "link"))
-            return std::nullopt;
+        const std::string name = required(e, *e, "a <joint>", "name");
+        const std::string type = required(e, *e, "joint '" + name + "'", "type");
+        for (const char* end : {"parent", "child"})
+            required(e->FirstChildElement(end), *e, "the <" + std::string(end) + "> of joint '" + name + "'", "link");
         tree.joints.push_back({name, type, e, -1, -1});
     }
     if (tree.links.empty()) return std::nullopt;

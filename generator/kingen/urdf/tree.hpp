@@ -37,9 +37,10 @@ struct Tree {
     int joint(const std::string& name) const;
 };
 
-// The tree of the <robot> element. Throws kingen::Error at the offending element for a duplicate link or joint
-// name, a joint naming an unknown link, a link with two parent joints, a cycle and a second root. Nothing when
-// an element lacks what urdfdom requires of it (a name, a type, a parent or child link): urdfdom reports those.
+// The tree of the <robot> element. Throws kingen::Error at the offending element for a link or joint without its
+// name, type or parent or child link (urdfdom accepts a lone link without a name), a duplicate link or joint name,
+// a joint naming an unknown link, a link with two parent joints, a cycle and a second root. Nothing when there is
+// no link: urdfdom reports that.
 std::optional<Tree> read_tree(const TiXmlElement& robot, const std::string& file);
 
 }  // namespace kingen::urdf
