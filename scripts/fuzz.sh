@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ with clang, AddressSanitizer and UndefinedBehaviorSanitizer in build-fuzz/
 # (or $KINGEN_FUZZ_BUILD_DIR) and runs them one after the other (see below: a fixed set of inputs, or [SECONDS]):
-# spec_fuzzer seeded with specs/, fuzz/findings/ and the specs of tests/generator/test_spec_errors.cpp, urdf_fuzzer with
-# tests/data/robots/, then runs each corpus once more with LeakSanitizer. Fails on any finding: a crash, an input
-# taking over 10 s, a sanitizer report, an exception other than kingen::Error; the input is kept in
-# build-fuzz/findings/ (run `build-fuzz/spec_fuzzer FILE` to reproduce). Part of scripts/test.sh.
+# spec_fuzzer seeded with specs/, fuzz/findings/ and the specs of tests/bad_specs/, urdf_fuzzer with tests/data/robots/
+# and the robot descriptions of tests/bad_specs/, then runs each corpus once more with LeakSanitizer. Fails on any
+# finding: a crash, an input taking over 10 s, a sanitizer report, an exception other than kingen::Error; the input is
+# kept in build-fuzz/findings/ (run `build-fuzz/spec_fuzzer FILE` to reproduce). Part of scripts/test.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${KINGEN_FUZZ_BUILD_DIR:-build-fuzz}
@@ -33,10 +33,12 @@ mkdir -p "$seeds/spec_fuzzer" "$seeds/urdf_fuzzer" "$corpus/spec_fuzzer" "$corpu
 cp specs/*.yaml "$seeds/spec_fuzzer/"
 cp fuzz/findings/*.yaml "$seeds/spec_fuzzer/"  # what the fuzzer found before, fixed since
 cp tests/data/robots/*.urdf "$seeds/urdf_fuzzer/"
-# Each R"yaml(...)yaml" literal of the diagnostics' tests, without the newline that opens it for layout.
-seeds=$seeds/spec_fuzzer perl -0777 -ne 'my $n = 0; while (/R"yaml\(\n?(.*?)\)yaml"/sg) {
-    open(my $f, ">", sprintf("%s/test_spec_errors_%03d.yaml", $ENV{seeds}, $n++)) or die "$!"; print $f $1 }' \
-    tests/generator/test_spec_errors.cpp
+# The bad specs, named by their path (file names repeat across folders).
+while IFS= read -r spec; do
+    case $spec in *.urdf) fuzzer=urdf_fuzzer ;; *) fuzzer=spec_fuzzer ;; esac
+    relative=${spec#tests/}
+    cp "$spec" "$seeds/$fuzzer/${relative//\//_}"
+done < <(find tests/bad_specs -type f \( -name '*.yaml' -o -name '*.urdf' \))
 
 # Fuzzing without leak checks: LeakSanitizer finds the libraries' known leaks (scripts/lsan.supp) only by unwinding
 # every allocation fully through Debian's libraries, which have no frame pointers, 5 times slower. So each
