@@ -1,11 +1,15 @@
-// `kingen generate`: writes the kernels of a spec as C++ (<name>.hpp) or C (<name>.h), or with --list-outputs names
-// the files it would write, or with --check compares them with the files on disk.
+// `kingen generate`: writes the kernels of a spec as C++ (<name>.hpp), C (<name>.h) or a Python module (<name>.hpp,
+// <name>_py.cpp, <name>.pyi), or with --list-outputs names the files it would write, or with --check compares them
+// with the files on disk.
 #include "kingen/cli/commands.hpp"
 
 #include "kingen/derive/kernels.hpp"
 #include "kingen/emit/c_header.hpp"
 #include "kingen/emit/cpp_header.hpp"
 #include "kingen/emit/declared_names.hpp"
+#include "kingen/emit/python_api.hpp"
+#include "kingen/emit/python_module.hpp"
+#include "kingen/emit/python_stub.hpp"
 #include "kingen/emit/write_files.hpp"
 #include "kingen/error.hpp"
 #include "kingen/opt/passes.hpp"
@@ -22,8 +26,8 @@ namespace {
 struct GenerateOptions {
     Input input;
     std::string output_dir;
-    std::string lang = "cpp";   // cpp | c
-    bool simd = false;          // vector sin/cos and batch kernels (SLEEF, xsimd); C++ only
+    std::string lang = "cpp";   // cpp | c | python
+    bool simd = false;          // vector sin/cos and batch kernels (SLEEF, xsimd); C++ and Python only
     std::string name;           // header and namespace name instead of the spec's `name:`
     bool list_outputs = false;  // print the paths of the files it would write instead of writing them
     bool check = false;         // compare the files it would write with those on disk instead of writing them
@@ -38,14 +42,23 @@ std::string staleness(const emit::OutputFile& f) {
     return on_disk.str() == f.content ? "" : "out of date: it differs from what generate would write";
 }
 
+// The files of the language, in the order written: the header, and for Python the module's source and stub.
+std::vector<std::string> file_names(const model::Model& m, const std::string& lang) {
+    if (lang == "c") return {emit::c_header_file(m)};
+    if (lang == "python") return {emit::cpp_header_file(m), emit::python_module_file(m), emit::python_stub_file(m)};
+    return {emit::cpp_header_file(m)};
+}
+
 int generate(const GenerateOptions& o, std::ostream& out) {
     model::Model m = load(o.input);
     if (!o.name.empty()) m.name = o.name;
-    const bool c = o.lang == "c";
+    const bool c = o.lang == "c", python = o.lang == "python";
     if (c && o.simd) throw Error("--simd writes C++: it cannot be combined with --lang c");
-    const std::string path = (std::filesystem::path(o.output_dir) / (c ? emit::c_header_file(m) : emit::cpp_header_file(m))).string();
+    if (python) emit::check_python_module_name(m);
+    std::vector<std::string> paths;
+    for (const std::string& name : file_names(m, o.lang)) paths.push_back((std::filesystem::path(o.output_dir) / name).string());
     if (o.list_outputs) {
-        out << path << "\n";
+        for (const std::string& path : paths) out << path << "\n";
         return 0;
     }
     // Listing names files only: a name the header would declare twice is found here, after the kernels are
@@ -54,8 +67,11 @@ int generate(const GenerateOptions& o, std::ostream& out) {
     for (ir::Kernel& k : derive::all_kernels(m)) kernels.push_back(opt::optimise(std::move(k)));
     const emit::HeaderLanguage language = c ? emit::HeaderLanguage::c : o.simd ? emit::HeaderLanguage::cpp_simd : emit::HeaderLanguage::cpp;
     emit::check_declared_names(m, kernels, language);
-    const std::vector<emit::OutputFile> files = {
-        {path, c ? emit::c_header(m, kernels) : emit::cpp_header(m, kernels, {o.simd})}};
+    std::vector<emit::OutputFile> files = {{paths[0], c ? emit::c_header(m, kernels) : emit::cpp_header(m, kernels, {o.simd})}};
+    if (python) {
+        files.push_back({paths[1], emit::python_module(m, kernels, o.simd)});
+        files.push_back({paths[2], emit::python_stub(m, kernels, o.simd)});
+    }
     if (o.check) {
         for (const emit::OutputFile& f : files)
             if (const std::string why = staleness(f); !why.empty())
@@ -64,7 +80,9 @@ int generate(const GenerateOptions& o, std::ostream& out) {
         return 0;
     }
     emit::write_files(files);
-    out << "wrote " << path << " (" << kernels.size() << (kernels.size() == 1 ? " function)\n" : " functions)\n");
+    out << "wrote ";
+    for (std::size_t i = 0; i < paths.size(); ++i) out << (i ? ", " : "") << paths[i];
+    out << " (" << kernels.size() << (kernels.size() == 1 ? " function)\n" : " functions)\n");
     return 0;
 }
 
@@ -72,12 +90,15 @@ int generate(const GenerateOptions& o, std::ostream& out) {
 
 void add_generate(CLI::App& app, int& exit_code) {
     const auto o = std::make_shared<GenerateOptions>();
-    CLI::App* command = app.add_subcommand("generate", "write the kernels as C++ (<name>.hpp) or C (<name>.h)");
+    CLI::App* command =
+        app.add_subcommand("generate", "write the kernels as C++ (<name>.hpp), C (<name>.h) or a Python module (<name>_py.cpp)");
     add_input(*command, o->input);
     CLI::Option* output =
         command->add_option("-o,--output", o->output_dir, "output directory (required unless --list-outputs)");
-    command->add_option("--lang", o->lang, "cpp (default): Eigen templates; c: a C99 header with flat arrays")
-        ->check(CLI::IsMember({"cpp", "c"}));
+    command->add_option("--lang", o->lang,
+                        "cpp (default): Eigen templates; c: a C99 header with flat arrays; python: the C++ header, a "
+                        "pybind11 module over it for NumPy (<name>_py.cpp) and its stub (<name>.pyi)")
+        ->check(CLI::IsMember({"cpp", "c", "python"}));
     command->add_flag("--simd", o->simd,
                       "sin/cos of all angles by one vector call (SLEEF) and <kernel>_batch functions (xsimd)");
     command->add_option("--name", o->name, "name the header and namespace NAME instead of the spec's name:")

@@ -1,0 +1,164 @@
+#include "kingen/emit/python_module.hpp"
+
+#include "kingen/emit/banner.hpp"
+#include "kingen/emit/cpp_batch.hpp"
+#include "kingen/emit/cpp_header.hpp"
+#include "kingen/emit/cpp_types.hpp"
+#include "kingen/emit/literal.hpp"
+#include "kingen/emit/python_api.hpp"
+#include "kingen/emit/python_support.hpp"
+#include "kingen/emit/wrap_lines.hpp"
+
+#include <fmt/format.h>
+
+namespace kingen::emit {
+namespace {
+
+std::string includes(const model::Model& model) {
+    std::string out = fmt::format("#include \"{}\"\n\n#include <pybind11/numpy.h>\n#include <pybind11/pybind11.h>\n\n",
+                                  cpp_header_file(model));
+    for (const char* h : {"algorithm", "array", "cstddef", "cstdint", "cstring", "string", "string_view", "vector"})
+        out += fmt::format("#include <{}>\n", h);
+    return out;
+}
+
+// What the support code reads of the chain.
+std::string chain_facts(const model::Model& model) {
+    std::vector<std::string> kinds;
+    for (ir::KernelKind kind : ir::all_kinds) kinds.push_back(fmt::format("\"{}\"", ir::signature(kind).name));
+    return fmt::format("namespace chain = ::{0};\nconstexpr const char* module_name = \"{0}\";\n", model.name) +
+           "// The names of the header's KernelKind, in its order.\n" +
+           wrap_lines(fmt::format("constexpr const char* kind_names[] = {{{}}};\n", fmt::join(kinds, ", ")));
+}
+
+// The head of an evaluator (Evaluate), the arguments it does not read unnamed.
+std::string evaluator_head(const ir::Kernel& k, bool reads_qd, bool reads_singular) {
+    return signature("void " + k.name() + "(",
+                     {"const Joints* q", reads_qd ? "const Joints* qd" : "const Joints*", "double* const* out",
+                      reads_singular ? "bool* singular" : "bool*", "std::size_t count", "const Params& p"},
+                     ") {\n");
+}
+
+// k at each configuration in turn: its arguments by role, the results stored row-major.
+std::string evaluator(const ir::Kernel& k) {
+    using Role = CppArgument::Role;
+    const ir::KindSignature& s = ir::signature(k.kind);
+    const bool returns = s.outputs.size() == 1;
+    std::string locals, stores;
+    std::vector<std::string> arguments;
+    for (const CppArgument& a : cpp_arguments(k.kind, "double")) {
+        switch (a.role) {
+        case Role::q: arguments.push_back("q[i]"); break;
+        case Role::qd: arguments.push_back("qd[i]"); break;
+        case Role::params: arguments.push_back("p"); break;
+        case Role::singular: arguments.push_back("singular + i"); break;
+        case Role::output: arguments.push_back(a.name); break;
+        }
+    }
+    std::string call = fmt::format("chain::{}({})", k.name(), fmt::join(arguments, ", "));
+    if (returns) {
+        call = fmt::format("        store({}, out[0], i);\n", call);
+    } else {
+        call = "        " + call + ";\n";
+        for (std::size_t i = 0; i < s.outputs.size(); ++i) {
+            locals += fmt::format("    {} {};\n", cpp_matrix_type(s.outputs[i], "double"), s.outputs[i].name);
+            stores += fmt::format("        store({}, out[{}], i);\n", s.outputs[i].name, i);
+        }
+    }
+    return evaluator_head(k, k.takes_velocity(), s.reports_singular) + locals +
+           "    for (std::size_t i = 0; i < count; ++i) {\n" + wrap_lines(call) + stores + "    }\n}\n";
+}
+
+// k's _batch function, `chunk` configurations at a time into scratch matrices, then stored row-major.
+std::string batch_evaluator(const ir::Kernel& k) {
+    const ir::KindSignature& s = ir::signature(k.kind);
+    std::string scratch, stores;
+    std::vector<std::string> arguments = {"q + i"};
+    for (std::size_t i = 0; i < s.outputs.size(); ++i) {
+        const std::string name(s.outputs[i].name);
+        scratch += wrap_lines(fmt::format("    std::vector<{}> {}(std::min(count, chunk));\n", cpp_matrix_type(s.outputs[i], "double"), name));
+        arguments.push_back(name + ".data()");
+        stores += fmt::format("            store({}[j], out[{}], i + j);\n", name, i);
+    }
+    arguments.insert(arguments.end(), {"n", "p"});
+    return evaluator_head(k, false, false) + scratch + "    for (std::size_t i = 0; i < count; i += chunk) {\n" +
+           "        const std::size_t n = std::min(chunk, count - i);\n" +
+           wrap_lines(fmt::format("        chain::{}({});\n", ir::batch_name(k.name()), fmt::join(arguments, ", "))) +
+           "        for (std::size_t j = 0; j < n; ++j) {\n" + stores + "        }\n    }\n}\n";
+}
+
+// `text` as adjacent C++ string literals, one per line ending in its \n, each after the first indented by `indent`.
+std::string literal_lines(const std::string& text, std::size_t indent) {
+    std::string out;
+    for (std::size_t start = 0; start < text.size();) {
+        const std::size_t newline = text.find('\n', start);
+        const std::size_t end = newline == std::string::npos ? text.size() : newline;
+        std::string line = string_literal(text.substr(start, end - start));
+        if (newline != std::string::npos) line.insert(line.size() - 1, "\\n");
+        out += (start ? "\n" + std::string(indent, ' ') : "") + line;
+        start = end + 1;
+    }
+    return out.empty() ? "\"\"" : out;
+}
+
+// The Kernel of k for bind_kernels: its descriptor (k is kernels[index]), shapes, singular flag, evaluators, doc.
+std::string kernel_entry(const model::Model& model, const ir::Kernel& k, std::size_t index, bool batched) {
+    const ir::KindSignature& s = ir::signature(k.kind);
+    std::vector<std::string> shapes;
+    for (const ir::OutputSignature& o : s.outputs) {
+        const std::string shape = fmt::format("{}", fmt::join(python_shape(model, o), ", "));
+        shapes.push_back("{" + shape + "}");
+    }
+    const std::string batch = batched ? ir::batch_name(k.name()) : "";
+    const std::string head = wrap_lines(fmt::format(
+        "        {{kp::chain::kernels[{}], {{{}}}, {}, &kp::evaluate::{}, {}, {},\n", index, fmt::join(shapes, ", "),
+        s.reports_singular ? "true" : "false", k.name(), batched ? "&kp::batch::" + k.name() : "nullptr",
+        batched ? "\"" + batch + "\"" : "nullptr"));
+    return head + "         " + literal_lines(python_docstring(model, k, batch), 9) + "}";
+}
+
+std::string parameter_entries(const model::Model& model) {
+    std::vector<std::string> entries;
+    for (const model::Parameter& p : model.parameters)
+        if (!p.fixed)
+            entries.push_back(fmt::format("{{\"{}\", [](kp::Params& p) -> double& {{ return p.{}; }}}}", python_name(p.name), p.name));
+    std::string list;
+    for (const std::string& e : entries) list += "                       " + e + ",\n";
+    return (entries.empty() ? "    kp::bind_params(m, {},\n" : "    kp::bind_params(m, {\n" + list + "                   },\n") +
+           "                   " + literal_lines(python_params_docstring(model), 19) + ");\n";
+}
+
+std::string module_init(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd) {
+    std::string out = fmt::format("PYBIND11_MODULE({}, m) {{\n", model.name);
+    out += "    namespace kp = kingen_python;\n    pybind11::options options;\n    options.disable_function_signatures();\n";
+    out += "    m.doc() = " + literal_lines(python_module_docstring(model), 14) + ";\n";
+    out += "    kp::bind_constants(m);\n" + parameter_entries(model) + "    kp::bind_kernels(m, {\n";
+    for (std::size_t i = 0; i < kernels.size(); ++i)
+        out += kernel_entry(model, kernels[i], i, simd && batchable(model, kernels[i])) + (i + 1 < kernels.size() ? ",\n" : "\n");
+    return out + "    });\n}\n";
+}
+
+}  // namespace
+
+std::string python_module_file(const model::Model& model) { return model.name + "_py.cpp"; }
+
+std::string python_module(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd) {
+    std::string out = banner(model);
+    out += comment_lines(fmt::format("The Python module {0}: the kernels of {1} for NumPy arrays, through pybind11. "
+                                     "kingen_add_kinematics(... PYTHON) builds it.",
+                                     model.name, cpp_header_file(model)));
+    out += "\n" + includes(model) + "\nnamespace {\nnamespace kingen_python {\n\n" + chain_facts(model) + python_support();
+    out += "\n// Each kernel at `count` configurations, one after the other.\nnamespace evaluate {\n";
+    for (const ir::Kernel& k : kernels) out += "\n" + evaluator(k);
+    out += "\n}  // namespace evaluate\n";
+    if (simd) {
+        out += "\n// The kernels with a _batch function, through it.\nnamespace batch {\n";
+        for (const ir::Kernel& k : kernels)
+            if (batchable(model, k)) out += "\n" + batch_evaluator(k);
+        out += "\n}  // namespace batch\n";
+    }
+    out += "\n}  // namespace kingen_python\n}  // namespace\n\n";
+    return out + module_init(model, kernels, simd);
+}
+
+}  // namespace kingen::emit

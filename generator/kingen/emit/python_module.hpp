@@ -1,0 +1,21 @@
+// Emits the Python extension module `<name>_py.cpp` (kingen generate --lang python): a pybind11 binding of every
+// kernel of the C++ header <name>.hpp for NumPy arrays, one configuration or N at once, made from the kernels'
+// descriptors and signatures alone.
+#pragma once
+
+#include "kingen/ir/kernel.hpp"
+#include "kingen/model/model.hpp"
+
+#include <string>
+#include <vector>
+
+namespace kingen::emit {
+
+// The file it is written to: <model.name>_py.cpp.
+std::string python_module_file(const model::Model& model);
+
+// The whole source, byte-identical for identical input. With `simd` the header it includes was generated with
+// --simd, and N configurations go through the _batch functions where a kernel has one.
+std::string python_module(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd);
+
+}  // namespace kingen::emit

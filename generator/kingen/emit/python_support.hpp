@@ -1,0 +1,13 @@
+// The part of a generated Python binding that is the same for every chain: checking and converting NumPy arguments,
+// calling a kernel at one configuration or many without the GIL, Params, the module's attributes. It reads the chain
+// through `chain` (a namespace alias) and `module_name`, which the binding defines before it.
+#pragma once
+
+#include <string>
+
+namespace kingen::emit {
+
+// The C++ text, to stand inside namespace kingen_python.
+std::string python_support();
+
+}  // namespace kingen::emit
