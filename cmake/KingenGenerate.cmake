@@ -1,5 +1,6 @@
 # kingen_add_kinematics(<target> SPEC <file.yaml|file.urdf> [ROOT <link>] [TIP <link>...] [NAME <name>]
-#                       [LANGUAGE CXX|C] [SIMD] [OUTPUT_DIR <dir>] [OPTIONS <flag>...])
+#                       [LANGUAGE CXX|C] [SIMD] [PYTHON [PYTHON_INSTALL_DIR <dir>]] [OUTPUT_DIR <dir>]
+#                       [OPTIONS <flag>...])
 #
 # Generates <name>.hpp from the spec, or from the robot description (URDF), at build time (again whenever the spec or the kingen executable
 # changes) and defines <target>, an INTERFACE library that puts the header on the include path, links
@@ -12,6 +13,11 @@
 # whatever the spec's `name:` says: CMake never reads the spec (kingen may not be built yet when it configures),
 # and NAME lets one spec be generated twice. SIMD generates with --simd (one vector sincos per kernel,
 # <kernel>_batch functions) and links what that code needs: SLEEF (pkg-config sleef) and xsimd (find_package).
+# PYTHON generates the Python module instead (kingen generate --lang python: <name>.hpp, <name>_py.cpp and the
+# stub <name>.pyi) and makes <target> the extension module <name> (pybind11_add_module; needs pybind11 and Python 3
+# with its headers, found here unless the project found Python or Python3 itself), built into OUTPUT_DIR beside
+# its stub, so that PYTHONPATH=OUTPUT_DIR imports it. PYTHON_INSTALL_DIR installs module and stub into that
+# directory (relative to the install prefix), where PYTHONPATH=<prefix>/<dir> imports them.
 # ROOT and TIP select a URDF's sub-tree (kingen generate --root, --tip).
 # OPTIONS are passed to `kingen generate` verbatim. OUTPUT_DIR defaults to ${CMAKE_CURRENT_BINARY_DIR}/<target>;
 # the target removes from it the header it wrote before once that header's name or place changes
@@ -71,8 +77,50 @@ function(_kingen_prune_outputs written writing outputs)
   file(WRITE "${writing}" "${lines}\n")
 endfunction()
 
+# The extension module <name> from the generated <name>_py.cpp in <output_dir>, built there beside its stub.
+function(_kingen_add_python_module target name output_dir format simd install_dir)
+  if(NOT Python_FOUND AND NOT Python3_FOUND)
+    find_package(Python3 3.7 REQUIRED COMPONENTS Interpreter Development.Module)
+  endif()
+  if(NOT TARGET pybind11::module)
+    find_package(pybind11 2.6 CONFIG REQUIRED)
+  endif()
+  # NO_EXTRAS: no link-time optimisation, which cannot help a module of one translation unit and would compile it
+  # once more at every link.
+  pybind11_add_module(${target} MODULE NO_EXTRAS "${output_dir}/${name}_py.cpp")
+  add_dependencies(${target} ${target}_generate)
+  # Imported by its name: the file is <name> plus Python's extension suffix (.cpython-311-x86_64-linux-gnu.so).
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME "${name}" LIBRARY_OUTPUT_DIRECTORY "${output_dir}")
+  target_include_directories(${target} PRIVATE "${output_dir}")
+  target_compile_definitions(${target} PRIVATE KINGEN_GENERATED_FORMAT=${format})
+  target_compile_features(${target} PRIVATE cxx_std_17)
+  if(NOT TARGET Eigen3::Eigen)
+    find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  endif()
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen)
+  if(simd)
+    _kingen_link_simd(${target} PRIVATE)
+  endif()
+  if(install_dir)
+    install(TARGETS ${target} LIBRARY DESTINATION "${install_dir}")
+    install(FILES "${output_dir}/${name}.pyi" DESTINATION "${install_dir}")
+  endif()
+endfunction()
+
+# What --simd code needs: SLEEF and the xsimd headers.
+function(_kingen_link_simd target scope)
+  # xsimd is header-only; Debian's xsimd target also links an xtl it does not install, so only its headers.
+  find_package(xsimd REQUIRED)
+  if(NOT TARGET PkgConfig::SLEEF)
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+  endif()
+  target_include_directories(${target} ${scope} ${xsimd_INCLUDE_DIRS})
+  target_link_libraries(${target} ${scope} PkgConfig::SLEEF)
+endfunction()
+
 function(kingen_add_kinematics target)
-  cmake_parse_arguments(ARG "SIMD" "SPEC;ROOT;NAME;LANGUAGE;OUTPUT_DIR" "TIP;OPTIONS" ${ARGN})
+  cmake_parse_arguments(ARG "SIMD;PYTHON" "SPEC;ROOT;NAME;LANGUAGE;OUTPUT_DIR;PYTHON_INSTALL_DIR" "TIP;OPTIONS" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "kingen_add_kinematics(${target}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -91,6 +139,12 @@ function(kingen_add_kinematics target)
     endif()
   else()
     message(FATAL_ERROR "kingen_add_kinematics(${target}): LANGUAGE is CXX or C, not ${ARG_LANGUAGE}")
+  endif()
+  if(ARG_PYTHON AND NOT ARG_LANGUAGE STREQUAL "CXX")
+    message(FATAL_ERROR "kingen_add_kinematics(${target}): PYTHON binds the C++ header; it cannot be combined with LANGUAGE C")
+  endif()
+  if(ARG_PYTHON_INSTALL_DIR AND NOT ARG_PYTHON)
+    message(FATAL_ERROR "kingen_add_kinematics(${target}): PYTHON_INSTALL_DIR installs a Python module: give PYTHON")
   endif()
   if(NOT TARGET kingen::kingen)
     message(FATAL_ERROR "kingen_add_kinematics(${target}): no kingen::kingen target; "
@@ -130,32 +184,49 @@ function(kingen_add_kinematics target)
   if(ARG_LANGUAGE STREQUAL "C")
     list(APPEND options --lang c)
   endif()
+  if(ARG_PYTHON)
+    list(APPEND options --lang python)
+  endif()
   get_property(format GLOBAL PROPERTY KINGEN_GENERATED_FORMAT)
 
-  set(header "${output_dir}/${name}${extension}")
-  # kingen writes into a directory of the target's own; the header is copied only when its content changed,
-  # and the stamp records the run. So a spec edit or a new kingen that leaves the output as it was rebuilds
-  # no dependent (the byproduct keeps its time stamp; Ninja restats it).
+  # kingen writes into a directory of the target's own; each file is copied only when its content changed, and
+  # the stamp records the run. So a spec edit or a new kingen that leaves the output as it was rebuilds no
+  # dependent (the byproducts keep their time stamps; Ninja restats them).
   set(work_dir "${CMAKE_CURRENT_BINARY_DIR}/${target}.kingen")
   set(stamp "${work_dir}/${name}.stamp")
   set(written "${work_dir}/outputs")
   set(writing "${work_dir}/outputs.next")
-  _kingen_prune_outputs("${written}" "${writing}" "${header}")
+  set(generated "${name}${extension}")  # what kingen writes: the header, for PYTHON also the module and its stub
+  if(ARG_PYTHON)
+    list(APPEND generated "${name}_py.cpp" "${name}.pyi")
+  endif()
+  set(outputs "")
+  set(copies "")
+  foreach(file IN LISTS generated)
+    list(APPEND outputs "${output_dir}/${file}")
+    list(APPEND copies COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${work_dir}/${file}" "${output_dir}/${file}")
+  endforeach()
+  _kingen_prune_outputs("${written}" "${writing}" "${outputs}")
+  list(JOIN generated ", " comment)
   add_custom_command(
     OUTPUT "${stamp}"
-    BYPRODUCTS "${header}"
+    BYPRODUCTS ${outputs}
     COMMAND kingen::kingen generate "${spec}" -o "${work_dir}" ${options}
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${output_dir}"
-    # Recorded before the copy, so that no header the target wrote goes unrecorded.
+    # Recorded before the copy, so that no file the target wrote goes unrecorded.
     COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${writing}" "${written}"
-    COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${work_dir}/${name}${extension}" "${header}"
+    ${copies}
     COMMAND "${CMAKE_COMMAND}" -E touch "${stamp}"
     # The target name orders the build in-tree; the file makes an imported (installed) kingen a
     # dependency too.
     DEPENDS "${spec}" kingen::kingen "$<TARGET_FILE:kingen::kingen>"
-    COMMENT "kingen: generating ${name}${extension}"
+    COMMENT "kingen: generating ${comment}"
     VERBATIM)
   add_custom_target(${target}_generate DEPENDS "${stamp}")
+  if(ARG_PYTHON)
+    _kingen_add_python_module(${target} ${name} "${output_dir}" "${format}" "${ARG_SIMD}" "${ARG_PYTHON_INSTALL_DIR}")
+    return()
+  endif()
 
   add_library(${target} INTERFACE)
   # Dependencies of an interface library are followed by the targets that link it.
@@ -176,13 +247,6 @@ function(kingen_add_kinematics target)
   target_link_libraries(${target} INTERFACE Eigen3::Eigen)
   target_compile_features(${target} INTERFACE cxx_std_17)
   if(ARG_SIMD)
-    # xsimd is header-only; Debian's xsimd target also links an xtl it does not install, so only its headers.
-    find_package(xsimd REQUIRED)
-    if(NOT TARGET PkgConfig::SLEEF)
-      find_package(PkgConfig REQUIRED)
-      pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
-    endif()
-    target_include_directories(${target} INTERFACE ${xsimd_INCLUDE_DIRS})
-    target_link_libraries(${target} INTERFACE PkgConfig::SLEEF)
+    _kingen_link_simd(${target} INTERFACE)
   endif()
 endfunction()
