@@ -54,7 +54,7 @@ int generate(const GenerateOptions& o, std::ostream& out) {
     if (!o.name.empty()) m.name = o.name;
     const bool c = o.lang == "c", python = o.lang == "python";
     if (c && o.simd) throw Error("--simd writes C++: it cannot be combined with --lang c");
-    if (python) emit::check_python_module_name(m);
+    if (python) emit::check_python_names(m);
     std::vector<std::string> paths;
     for (const std::string& name : file_names(m, o.lang)) paths.push_back((std::filesystem::path(o.output_dir) / name).string());
     if (o.list_outputs) {

@@ -11,9 +11,10 @@
 
 namespace kingen::emit {
 
-// The module is named after the chain. Throws Error when Python cannot import a module of that name (a keyword)
-// or when it is a namespace the binding itself uses (pybind11, kingen_python).
-void check_python_module_name(const model::Model& model);
+// The module is named after the chain. Throws Error when Python cannot import a module of that name (a keyword),
+// when it is a namespace the binding itself uses (pybind11, kingen_python), or when two parameters have one Python
+// name (lambda and lambda_).
+void check_python_names(const model::Model& model);
 
 // A spec parameter's attribute of Params: its name, with '_' appended where that is a Python keyword (lambda_).
 std::string python_name(const std::string& identifier);

@@ -86,8 +86,9 @@ Configurations configurations(const Kernel& k, const char* name, py::handle valu
     const py::array a = py::array::ensure(value);
     if (!a || !casts_to_double(a.dtype())) {
         const bool array = py::isinstance<py::array>(value);
+        const std::string given = array ? "an array of " + std::string(py::str(a.dtype())) : type_name(value);
         throw py::type_error(name_of(k) + ": " + name + " must be float64, or of a type NumPy casts to it safely, of " +
-                             expected + "; not " + (array ? "an array of " + std::string(py::str(a.dtype())) : type_name(value)));
+                             expected + "; not " + given);
     }
     const std::vector<py::ssize_t> shape = shape_of(a);
     const bool batched = shape.size() == 2 && shape[1] == dof;
@@ -186,11 +187,13 @@ void bind_kernels(py::module_& m, const std::vector<Kernel>& kernels) {
     for (const Kernel& k : kernels) {
         const std::string name(k.info.name);
         if (k.info.takes_velocity)
-            m.def(name.c_str(), [k](py::handle q, py::handle qd, py::handle p) { return call(k, q, qd, p); }, py::arg("q"),
-                  py::arg("qd"), py::arg("p") = py::none(), k.doc);
+            m.def(
+                name.c_str(), [k](py::handle q, py::handle qd, py::handle p) { return call(k, q, qd, p); },
+                py::arg("q"), py::arg("qd"), py::arg("p") = py::none(), k.doc);
         else
-            m.def(name.c_str(), [k](py::handle q, py::handle p) { return call(k, q, py::none(), p); }, py::arg("q"),
-                  py::arg("p") = py::none(), k.doc);
+            m.def(
+                name.c_str(), [k](py::handle q, py::handle p) { return call(k, q, py::none(), p); }, py::arg("q"),
+                py::arg("p") = py::none(), k.doc);
         descriptors.append(descriptor(k));
     }
     m.attr("kernels") = descriptors;
@@ -210,13 +213,16 @@ void bind_params(py::module_& m, const std::vector<Parameter>& parameters, const
     for (const Parameter& p : parameters) names += (names.empty() ? "" : ", ") + std::string(p.name);
     py::class_<Params> c(m, "Params", py::module_local(), doc);
     c.def(py::init([parameters, names, type](const py::args& positional, const py::kwargs& values) {
-        if (!positional.empty()) throw py::type_error(type + " takes its parameters by name: " + type + "(" + names + ")");
+        if (!positional.empty())
+            throw py::type_error(type + " takes its parameters by name: " + type + "(" + names + ")");
         Params p;
         for (const auto& item : values) {
             const std::string name = py::str(item.first);
-            const auto at = std::find_if(parameters.begin(), parameters.end(), [&](const Parameter& q) { return name == q.name; });
+            const auto at = std::find_if(parameters.begin(), parameters.end(),
+                                         [&](const Parameter& q) { return name == q.name; });
             if (at == parameters.end())
-                throw py::type_error(type + " has no parameter '" + name + "'" + (names.empty() ? "" : "; it has " + names));
+                throw py::type_error(type + " has no parameter '" + name + "'" +
+                                     (names.empty() ? "" : "; it has " + names));
             try {
                 at->member(p) = item.second.cast<double>();
             } catch (const py::cast_error&) {
@@ -226,11 +232,14 @@ void bind_params(py::module_& m, const std::vector<Parameter>& parameters, const
         return p;
     }));
     for (const Parameter& p : parameters)
-        c.def_property(p.name, [p](Params& self) { return p.member(self); }, [p](Params& self, double value) { p.member(self) = value; });
+        c.def_property(
+            p.name, [p](Params& self) { return p.member(self); },
+            [p](Params& self, double value) { p.member(self) = value; });
     c.def("__repr__", [parameters, type](Params& self) {
         std::string out = type + "(";
         for (std::size_t i = 0; i < parameters.size(); ++i)
-            out += (i ? ", " : "") + std::string(parameters[i].name) + "=" + std::string(py::repr(py::float_(parameters[i].member(self))));
+            out += (i ? ", " : "") + std::string(parameters[i].name) + "=" +
+                   std::string(py::repr(py::float_(parameters[i].member(self))));
         return out + ")";
     });
 }
