@@ -14,6 +14,7 @@ add_subdirectory(orientation)
 add_subdirectory(simd)
 add_subdirectory(c)
 add_subdirectory(urdf)
+add_subdirectory(python)
 
 add_test(NAME generated_is_fresh
          COMMAND ${CMAKE_COMMAND} -DKINGEN=$<TARGET_FILE:kingen> -DSPECS=${PROJECT_SOURCE_DIR}/specs
