@@ -1,7 +1,8 @@
-// The generated headers read well: no line over 120 columns, in C++ (scalar and --simd) and in C, for every spec;
-// arguments are marked unused only when unused.
+// The generated headers read well: no line over 120 columns, in C++ (scalar and --simd), in C and in the Python
+// module's source, for every spec; arguments are marked unused only when unused.
 #include "kingen/emit/c_header.hpp"
 #include "kingen/emit/cpp_header.hpp"
+#include "kingen/emit/python_module.hpp"
 #include "kingen/emit/wrap_lines.hpp"
 #include "symbolic_support.hpp"
 
@@ -29,6 +30,8 @@ TEST_CASE("no generated line is longer than 120 columns, every spec, every targe
         check_widths(kingen::emit::cpp_header(m, kernels), spec + " (C++)");
         check_widths(kingen::emit::cpp_header(m, kernels, {true}), spec + " (C++, --simd)");
         check_widths(kingen::emit::c_header(m, kernels), spec + " (C)");
+        check_widths(kingen::emit::python_module(m, kernels, false), spec + " (Python)");
+        check_widths(kingen::emit::python_module(m, kernels, true), spec + " (Python, --simd)");
     }
 }
 
