@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake ninja-build pkg-config libginac-dev libyaml-cpp-dev libfmt-dev libeigen3-dev
           libcli11-dev catch2 liborocos-kdl-dev liburdfdom-dev libsleef-dev libxsimd-dev libmujoco-dev
-          strace clang libclang-rt-14-dev)
+          strace clang libclang-rt-14-dev pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -7,7 +7,9 @@
 #     build with nothing changed does nothing;
 #  4. renames a generated header in tests/package/rename and checks that the old one is gone: a consumer still
 #     including it fails to compile;
-#  5. configures examples/subproject (kingen through add_subdirectory) and checks its build plan (building
+#  5. builds the UR5's Python module in tests/package/python (kingen_add_kinematics PYTHON), installs it into a
+#     second prefix and imports it from there in a fresh interpreter;
+#  6. configures examples/subproject (kingen through add_subdirectory) and checks its build plan (building
 #     it would build kingen a second time).
 # Exits non-zero at the first failure.
 set -euo pipefail
@@ -75,6 +77,27 @@ for f in arm2.hpp base.hpp notes.txt; do [ -e "$ren/arm/$f" ] || fail "renaming 
 build_rename uses_arm2 || { cat "$work/rename.log"; fail "building uses_arm2"; }
 [ "$("$ren/uses_arm2")" = "0.9 0.9" ] || fail "uses_arm2 printed $("$ren/uses_arm2"), not the new l2 0.9 twice"
 echo "renaming arm to arm2 removes arm.hpp and keeps base.hpp; a consumer of arm.hpp no longer compiles"
+
+echo "== tests/package/python: the Python module, installed"
+# The interpreter kingen's own build used (FindPython3's record; it may not be the first python3 on PATH), else python3.
+python=$(sed -n 's/^_\{0,1\}Python3_EXECUTABLE:[^=]*=//p' "$build/CMakeCache.txt" | head -n 1)
+python=${python:-python3}
+pyb=$work/python
+cmake -S tests/package/python -B "$pyb" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" -DUR5_SPEC="$root/specs/ur5.yaml" \
+      -DPython3_EXECUTABLE="$(command -v "$python")" >"$work/python.log" ||
+  { cat "$work/python.log"; fail "configuring tests/package/python"; }
+cmake --build "$pyb" >"$work/python.log" || { cat "$work/python.log"; fail "building the Python module"; }
+cmake --install "$pyb" --prefix "$work/python-prefix" >"$work/python.log"
+site=$("$python" -c 'import sys; print("lib/python%d.%d/site-packages" % sys.version_info[:2])')
+site=$work/python-prefix/$site
+[ -f "$site/ur5.pyi" ] || fail "the install lacks $site/ur5.pyi"
+PYTHONPATH=$site "$python" -c "
+import numpy, ur5
+assert ur5.__file__.startswith('$site/ur5.'), ur5.__file__
+H, J = ur5.pose_and_jacobian_tool0(numpy.zeros((3, 6)))
+assert H.shape == (3, 4, 4) and J.shape == (3, 6, 6)
+print('import ur5 from', ur5.__file__.replace('$work/', ''), '- tool0 at q = 0:', H[0, :3, 3])
+" || fail "importing the installed module"
 
 echo "== examples/subproject: kingen through add_subdirectory (configure and build plan)"
 sub=$work/subproject
