@@ -5,6 +5,20 @@ include(Catch)
 add_library(kingen_catch_main STATIC catch_main.cpp)
 target_link_libraries(kingen_catch_main PUBLIC Catch2::Catch2)
 
+# The Python tests need an interpreter with NumPy and pytest: Debian's python3, for which scripts/setup.sh installs
+# them, may come after another python3 on PATH (pyenv, a virtualenv) that has neither. Without
+# -DPython3_EXECUTABLE, the first of these two that imports both is the one every test and module uses.
+if(NOT Python3_EXECUTABLE)
+  find_program(kingen_path_python3 NAMES python3)
+  foreach(candidate IN ITEMS ${kingen_path_python3} /usr/bin/python3)
+    execute_process(COMMAND ${candidate} -c "import numpy, pytest" RESULT_VARIABLE missing OUTPUT_QUIET ERROR_QUIET)
+    if(missing EQUAL 0)
+      set(Python3_EXECUTABLE ${candidate} CACHE FILEPATH "the Python 3 interpreter of the tests and modules")
+      break()
+    endif()
+  endforeach()
+endif()
+
 add_subdirectory(runtime)
 add_subdirectory(generator)
 add_subdirectory(kernels)
