@@ -262,7 +262,11 @@ AssemblyWorkspace::AssemblyWorkspace(const Model& model) : AssemblyWorkspace(mod
 AssemblyWorkspace::AssemblyWorkspace(const Model& model, std::vector<int> independent_joints)
     : independent(checked_independent(model, std::move(independent_joints))),
       dependent(complement(model.dof(), independent)),
-      loop(model) {
+      loop(model),
+      // Built here, not assigned: Eigen's LLT(size) leaves its status unset, which a move would read (UBSan).
+      llt(static_cast<Eigen::Index>(dependent.size())),
+      svd(static_cast<Eigen::Index>(dependent.size()), static_cast<Eigen::Index>(dependent.size()),
+          Eigen::ComputeFullU | Eigen::ComputeFullV) {
     const Eigen::Index m = constraint_count(model), dof = model.dof();
     const Eigen::Index k = static_cast<Eigen::Index>(dependent.size()),
                        n = static_cast<Eigen::Index>(independent.size());
@@ -275,8 +279,6 @@ AssemblyWorkspace::AssemblyWorkspace(const Model& model, std::vector<int> indepe
     gradient.resize(k);
     step.resize(k);
     q_trial.resize(dof);
-    llt = Eigen::LLT<Eigen::MatrixXd>(k);
-    svd = Eigen::JacobiSVD<Eigen::MatrixXd>(k, k, Eigen::ComputeFullU | Eigen::ComputeFullV);
     Phi_ind.resize(m, n);
     scaled.resize(k, n);
     G.resize(dof, n);
