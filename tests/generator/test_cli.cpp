@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -863,12 +864,24 @@ std::string await_temporary(const std::filesystem::path& dir, Process& run) {
     return "";
 }
 
-// kingen under strace, its first write (the generated file's) held for 3 s: the temporary exists, open, that long.
-std::vector<std::string> slowed_kingen(const std::vector<std::string>& arguments) {
-    std::vector<std::string> command = {"strace", "-f", "-qq", "-o", "/dev/null", "-e", "trace=write",
-                                        "-e", "inject=write:delay_enter=3000000:when=1", KINGEN_EXECUTABLE};
+// kingen with `arguments` under strace with `options`. LeakSanitizer cannot run under ptrace, so a kingen built
+// with it (scripts/test_sanitizers.sh) runs traced without leak checks, its other checks kept.
+std::vector<std::string> traced_kingen(const std::vector<std::string>& options,
+                                       const std::vector<std::string>& arguments) {
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const std::string without_leak_checks = (asan ? std::string(asan) + ":" : "") + "detect_leaks=0";
+    std::vector<std::string> command = {"strace", "-f", "-qq", "-E", "ASAN_OPTIONS=" + without_leak_checks};
+    command.insert(command.end(), options.begin(), options.end());
+    command.push_back(KINGEN_EXECUTABLE);
     command.insert(command.end(), arguments.begin(), arguments.end());
     return command;
+}
+
+// kingen under strace, its first fsync (the generated file's, before the rename) held for 3 s: the temporary
+// exists, open, that long. Not its first write: the sanitizers' runtime writes to a pipe of its own.
+std::vector<std::string> slowed_kingen(const std::vector<std::string>& arguments) {
+    return traced_kingen({"-o", "/dev/null", "-e", "trace=fsync", "-e", "inject=fsync:delay_enter=3000000:when=1"},
+                         arguments);
 }
 
 // The pid in a temporary's name.
@@ -942,8 +955,8 @@ TEST_CASE("generate never writes through a symbolic link planted at a temporary'
                                               ".tower_crane.hpp.kingen-.tmp"};
     for (const std::string& name : planted) std::filesystem::create_symlink(elsewhere / "victim", dir / name);
 
-    Process traced({"strace", "-f", "-qq", "-o", log / "openat", "-e", "trace=openat", KINGEN_EXECUTABLE, "generate",
-                    tower_crane, "-o", dir.path().string()});
+    Process traced(traced_kingen({"-o", log / "openat", "-e", "trace=openat"},
+                                 {"generate", tower_crane, "-o", dir.path().string()}));
     const int status = traced.wait();
     INFO("stderr: " << traced.err());
     REQUIRE(WIFEXITED(status));
