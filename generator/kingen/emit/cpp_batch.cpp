@@ -46,7 +46,8 @@ std::string cpp_batch_function(const ir::Kernel& k) {
            "        const std::size_t n = std::min<std::size_t>(detail::Batch::size, count - i);\n"
            "        const Eigen::Matrix<detail::Batch, dof, 1> lanes = detail::gather(q + i, n);\n";
     if (returns) {
-        out += wrap_lines(fmt::format("        detail::scatter({}<detail::Batch>(lanes, p), {} + i, n);\n", k.name(), outputs[0].name));
+        out += wrap_lines(fmt::format("        detail::scatter({}<detail::Batch>(lanes, p), {}[i].data(), n);\n", k.name(),
+                                      outputs[0].name));
     } else {
         std::string call = k.name() + "<detail::Batch>(lanes";
         for (const ir::OutputSignature& o : outputs) {
@@ -54,7 +55,7 @@ std::string cpp_batch_function(const ir::Kernel& k) {
             call += fmt::format(", {}_lanes", o.name);
         }
         out += "        " + call + ", p);\n";
-        for (const ir::OutputSignature& o : outputs) out += fmt::format("        detail::scatter({0}_lanes, {0} + i, n);\n", o.name);
+        for (const ir::OutputSignature& o : outputs) out += fmt::format("        detail::scatter({0}_lanes, {0}[i].data(), n);\n", o.name);
     }
     return out + "    }\n}\n";
 }

@@ -85,28 +85,30 @@ inline Eigen::Matrix<Batch, dof, 1> gather(const Eigen::Matrix<double, dof, 1>* 
     return out;
 }
 
-// Lane k of every entry of m into out[k], for k < n.
-template <int R, int C>
-void scatter(const Eigen::Matrix<Batch, R, C>& m, Eigen::Matrix<double, R, C>* out, std::size_t n) noexcept {
+// Lane k of every entry of m, in m's memory order, into out[k * R * C], ..., for k < n: into matrices m's type
+// holds in double, one after the other, or into any layout that is m's memory order (a transpose's is row-major).
+template <int R, int C, int Options>
+void scatter(const Eigen::Matrix<Batch, R, C, Options>& m, double* out, std::size_t n) noexcept {
+    constexpr int size = R * C;
     int e = 0;
 #if defined(__AVX__)
     if constexpr (Batch::size == 4) {
         // Four entries of four configurations at a time, transposed in registers.
-        for (; n == 4 && e + 4 <= R * C; e += 4) {
+        for (; n == 4 && e + 4 <= size; e += 4) {
             const __m256d v0 = m.data()[e], v1 = m.data()[e + 1], v2 = m.data()[e + 2], v3 = m.data()[e + 3];
             const __m256d low01 = _mm256_unpacklo_pd(v0, v1), high01 = _mm256_unpackhi_pd(v0, v1);
             const __m256d low23 = _mm256_unpacklo_pd(v2, v3), high23 = _mm256_unpackhi_pd(v2, v3);
-            _mm256_storeu_pd(out[0].data() + e, _mm256_permute2f128_pd(low01, low23, 0x20));
-            _mm256_storeu_pd(out[1].data() + e, _mm256_permute2f128_pd(high01, high23, 0x20));
-            _mm256_storeu_pd(out[2].data() + e, _mm256_permute2f128_pd(low01, low23, 0x31));
-            _mm256_storeu_pd(out[3].data() + e, _mm256_permute2f128_pd(high01, high23, 0x31));
+            _mm256_storeu_pd(out + e, _mm256_permute2f128_pd(low01, low23, 0x20));
+            _mm256_storeu_pd(out + size + e, _mm256_permute2f128_pd(high01, high23, 0x20));
+            _mm256_storeu_pd(out + 2 * size + e, _mm256_permute2f128_pd(low01, low23, 0x31));
+            _mm256_storeu_pd(out + 3 * size + e, _mm256_permute2f128_pd(high01, high23, 0x31));
         }
     }
 #endif
-    for (; e < R * C; ++e) {
+    for (; e < size; ++e) {
         alignas(alignment) double lane[Batch::size];
         m.data()[e].store_aligned(lane);
-        for (std::size_t k = 0; k < n; ++k) out[k].data()[e] = lane[k];
+        for (std::size_t k = 0; k < n; ++k) out[k * size + e] = lane[k];
     }
 }
 )";
