@@ -827,14 +827,15 @@ TEST_CASE("generate --lang python writes <name>.hpp, <name>_py.cpp and <name>.py
                            (dir / "two_link_arm.pyi") + " is up to date\n");
 }
 
-TEST_CASE("generate --lang python --simd binds the _batch functions", "[cli][generate][python]") {
+TEST_CASE("generate --lang python --simd evaluates N configurations as the _batch functions do", "[cli][generate][python]") {
     const TempDir dir;
     ok({"generate", two_link_arm, "-o", dir.path().string(), "--lang", "python", "--simd"});
     CHECK_THAT(read_file(dir / "two_link_arm.hpp"), Catch::Contains("inline void pose_tip_batch("));
     const std::string module = read_file(dir / "two_link_arm_py.cpp");
     CHECK_THAT(module, Catch::Contains("&kp::evaluate::pose_tip, &kp::batch::pose_tip, \"pose_tip_batch\","));
-    CHECK_THAT(module, Catch::Contains("        chain::pose_tip_batch(q + i, H.data(), n, p);\n"));
-    CHECK_THAT(read_file(dir / "two_link_arm.pyi"), Catch::Contains("computed by pose_tip_batch (SIMD across"));
+    CHECK_THAT(module, Catch::Contains("        scatter_rows(chain::pose_tip<Batch>(x, p), out[0], i, n);\n"));
+    CHECK_THAT(read_file(dir / "two_link_arm.pyi"), Catch::Contains("computed SIMD across configurations as\n"
+                                                                      "    pose_tip_batch computes them, without the GIL."));
 }
 
 TEST_CASE("generate --lang python refuses a module Python cannot import, and renames keyword parameters",
@@ -850,11 +851,14 @@ TEST_CASE("generate --lang python refuses a module Python cannot import, and ren
     CHECK(!std::filesystem::exists(dir / "out"));
     // As C++ both names are fine.
     ok({"generate", two_link_arm, "-o", dir / "cpp", "--name", "lambda"});
-    write_file(dir / "kw.yaml", "kingen: 1\nname: kw\nparameters:\n  lambda: 0.5\njoints:\n  - { name: q, type: revolute }\n"
-                                "frames:\n  - { name: a, parent: world, transform: \"Rz(q) Tx(lambda)\" }\n");
+    write_file(dir / "kw.yaml", "kingen: 1\nname: kw\nparameters:\n  lambda: 0.5\n  self: 2\njoints:\n"
+                                "  - { name: q, type: revolute }\nframes:\n"
+                                "  - { name: a, parent: world, transform: \"Rz(q) Tx(lambda*self)\" }\n");
     ok({"generate", dir / "kw.yaml", "-o", dir / "kw", "--lang", "python"});
-    CHECK_THAT(read_file(dir / "kw/kw_py.cpp"), Catch::Contains("{\"lambda_\", [](kp::Params& p) -> double& { return p.lambda; }}"));
-    CHECK_THAT(read_file(dir / "kw/kw.pyi"), Catch::Contains("    lambda_: float\n"));
+    CHECK_THAT(read_file(dir / "kw/kw_py.cpp"), Catch::Contains("{\"lambda_\", [](kp::Params& p) -> double& { return p.lambda; }}") &&
+                                                   Catch::Contains("{\"self_\", [](kp::Params& p) -> double& { return p.self; }}"));
+    CHECK_THAT(read_file(dir / "kw/kw.pyi"),
+               Catch::Contains("    def __init__(self, *, lambda_: float = 0.5, self_: float = 2.0) -> None: ...\n"));
     write_file(dir / "twice.yaml", "kingen: 1\nname: twice\nparameters:\n  lambda: 0.5\n  lambda_: 1\njoints:\n"
                                    "  - { name: q, type: revolute }\nframes:\n"
                                    "  - { name: a, parent: world, transform: \"Rz(q) Tx(lambda + lambda_)\" }\n");

@@ -83,7 +83,10 @@ void check_python_names(const model::Model& model) {
                                         python_name(model.parameters[i].name)));
 }
 
-std::string python_name(const std::string& identifier) { return is_keyword(identifier) ? identifier + "_" : identifier; }
+// `self` too: the stub's Params.__init__ takes it first.
+std::string python_name(const std::string& identifier) {
+    return is_keyword(identifier) || identifier == "self" ? identifier + "_" : identifier;
+}
 
 std::string python_text(const std::string& text) {
     std::string out;
@@ -145,7 +148,7 @@ std::string python_docstring(const model::Model& model, const ir::Kernel& k, con
     }
     out += fmt::format("Returns {}.\nFor N configurations: {}, ", joined(one, " and "), joined(each, " and "));
     out += batch.empty() ? "each computed in turn in C++ without the GIL."
-                         : "computed by " + batch + " (SIMD across configurations) without the GIL.";
+                         : "computed SIMD across configurations as " + batch + " computes them, without the GIL.";
     return wrapped(out);
 }
 

@@ -16,7 +16,8 @@ namespace kingen::emit {
 // name (lambda and lambda_).
 void check_python_names(const model::Model& model);
 
-// A spec parameter's attribute of Params: its name, with '_' appended where that is a Python keyword (lambda_).
+// A spec parameter's attribute of Params: its name, with '_' appended where that is a Python keyword (lambda_) or
+// `self`.
 std::string python_name(const std::string& identifier);
 
 // `text` as valid UTF-8, each byte that is not part of a valid sequence as '?': a Python str cannot hold it.

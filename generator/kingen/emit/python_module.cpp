@@ -69,22 +69,32 @@ std::string evaluator(const ir::Kernel& k) {
            "    for (std::size_t i = 0; i < count; ++i) {\n" + wrap_lines(call) + stores + "    }\n}\n";
 }
 
-// k's _batch function, `chunk` configurations at a time into scratch matrices, then stored row-major.
+// N configurations of k, detail::Batch::size at a time, through its detail::Batch instantiation (the body of its
+// _batch function), the results scattered row-major.
 std::string batch_evaluator(const ir::Kernel& k) {
+    using Role = CppArgument::Role;
     const ir::KindSignature& s = ir::signature(k.kind);
-    std::string scratch, stores;
-    std::vector<std::string> arguments = {"q + i"};
-    for (std::size_t i = 0; i < s.outputs.size(); ++i) {
-        const std::string name(s.outputs[i].name);
-        scratch += wrap_lines(fmt::format("    std::vector<{}> {}(std::min(count, chunk));\n", cpp_matrix_type(s.outputs[i], "double"), name));
-        arguments.push_back(name + ".data()");
-        stores += fmt::format("            store({}[j], out[{}], i + j);\n", name, i);
+    std::string locals, scatters;
+    std::vector<std::string> arguments;
+    for (const CppArgument& a : cpp_arguments(k.kind, "Batch")) {
+        if (a.role == Role::q) arguments.push_back("x");
+        if (a.role == Role::output) arguments.push_back(a.name);
+        if (a.role == Role::params) arguments.push_back("p");
     }
-    arguments.insert(arguments.end(), {"n", "p"});
-    return evaluator_head(k, false, false) + scratch + "    for (std::size_t i = 0; i < count; i += chunk) {\n" +
-           "        const std::size_t n = std::min(chunk, count - i);\n" +
-           wrap_lines(fmt::format("        chain::{}({});\n", ir::batch_name(k.name()), fmt::join(arguments, ", "))) +
-           "        for (std::size_t j = 0; j < n; ++j) {\n" + stores + "        }\n    }\n}\n";
+    std::string call = fmt::format("chain::{}<Batch>({})", k.name(), fmt::join(arguments, ", "));
+    if (s.outputs.size() == 1) {
+        call = fmt::format("        scatter_rows({}, out[0], i, n);\n", call);
+    } else {
+        call = "        " + call + ";\n";
+        for (std::size_t i = 0; i < s.outputs.size(); ++i) {
+            locals += fmt::format("        {} {};\n", cpp_matrix_type(s.outputs[i], "Batch"), s.outputs[i].name);
+            scatters += fmt::format("        scatter_rows({}, out[{}], i, n);\n", s.outputs[i].name, i);
+        }
+    }
+    return evaluator_head(k, false, false) + "    for (std::size_t i = 0; i < count; i += lanes) {\n" +
+           "        const std::size_t n = std::min(lanes, count - i);\n" +
+           "        const Eigen::Matrix<Batch, dof, 1> x = chain::detail::gather(q + i, n);\n" + locals +
+           wrap_lines(call) + scatters + "    }\n}\n";
 }
 
 // `text` as adjacent C++ string literals, one per line ending in its \n, each after the first indented by `indent`.
@@ -148,11 +158,12 @@ std::string python_module(const model::Model& model, const std::vector<ir::Kerne
                                      "kingen_add_kinematics(... PYTHON) builds it.",
                                      model.name, cpp_header_file(model)));
     out += "\n" + includes(model) + "\nnamespace {\nnamespace kingen_python {\n\n" + chain_facts(model) + python_support();
+    if (simd) out += python_batch_support();
     out += "\n// Each kernel at `count` configurations, one after the other.\nnamespace evaluate {\n";
     for (const ir::Kernel& k : kernels) out += "\n" + evaluator(k);
     out += "\n}  // namespace evaluate\n";
     if (simd) {
-        out += "\n// The kernels with a _batch function, through it.\nnamespace batch {\n";
+        out += "\n// The kernels with a _batch function, as it evaluates them.\nnamespace batch {\n";
         for (const ir::Kernel& k : kernels)
             if (batchable(model, k)) out += "\n" + batch_evaluator(k);
         out += "\n}  // namespace batch\n";

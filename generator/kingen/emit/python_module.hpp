@@ -15,7 +15,7 @@ namespace kingen::emit {
 std::string python_module_file(const model::Model& model);
 
 // The whole source, byte-identical for identical input. With `simd` the header it includes was generated with
-// --simd, and N configurations go through the _batch functions where a kernel has one.
+// --simd, and N configurations are computed SIMD across them, as the _batch functions do, where a kernel has one.
 std::string python_module(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd);
 
 }  // namespace kingen::emit

@@ -25,16 +25,13 @@ void store(const M& m, double* out, std::size_t i) {
         for (int c = 0; c < M::ColsAtCompileTime; ++c) *entry++ = m(r, c);
 }
 
-// Configurations per call of a _batch function, whose results wait in cache to be stored row-major.
-constexpr std::size_t chunk = 64;
-
 // One kernel as Python calls it.
 struct Kernel {
     const chain::KernelInfo& info;                 // the header's descriptor: name, kind, target, outputs
     std::vector<std::vector<py::ssize_t>> shapes;  // each result's shape at one configuration
     bool reports_singular;                         // one more result: the singular flag
     Evaluate evaluate;                             // by the kernel, one configuration after the other
-    Evaluate batch;                                // by its _batch function (--simd), or nullptr
+    Evaluate batch;                                // SIMD across configurations as its _batch function, or nullptr
     const char* batch_name;                        // that function's name, or nullptr
     const char* doc;
 };
@@ -81,24 +78,29 @@ struct Configurations {
 // Argument `name` of kernel k: converted (copied) unless a C-contiguous float64 array, where NumPy casts it to
 // float64 safely, else TypeError; of shape (dof,) or (N, dof), or with `like` of like's shape, else ValueError.
 Configurations configurations(const Kernel& k, const char* name, py::handle value, const Configurations* like) {
-    const std::string expected = like ? "q's shape, " + shape_text(shape_of(like->array))
-                                      : "shape " + shape_text({dof}) + " or (N, " + std::to_string(dof) + ")";
-    const py::array a = py::array::ensure(value);
+    using Doubles = decltype(Configurations::array);
+    const auto expected = [&] {
+        return like ? "q's shape, " + shape_text(shape_of(like->array))
+                    : "shape " + shape_text({dof}) + " or (N, " + std::to_string(dof) + ")";
+    };
+    const py::array a = Doubles::check_(value) ? py::reinterpret_borrow<py::array>(value) : py::array::ensure(value);
     if (!a || !casts_to_double(a.dtype())) {
         const bool array = py::isinstance<py::array>(value);
         const std::string given = array ? "an array of " + std::string(py::str(a.dtype())) : type_name(value);
         throw py::type_error(name_of(k) + ": " + name + " must be float64, or of a type NumPy casts to it safely, of " +
-                             expected + "; not " + given);
+                             expected() + "; not " + given);
     }
-    const std::vector<py::ssize_t> shape = shape_of(a);
-    const bool batched = shape.size() == 2 && shape[1] == dof;
-    if (like ? shape != shape_of(like->array) : !batched && shape != std::vector<py::ssize_t>{dof})
-        throw py::value_error(name_of(k) + ": " + name + " must have " + expected + ", not " + shape_text(shape));
+    const py::ssize_t rank = a.ndim(), rows = rank > 0 ? a.shape(0) : 0;
+    const bool batched = rank == 2 && a.shape(1) == dof;
+    const bool fits = like ? shape_of(a) == shape_of(like->array) : batched || (rank == 1 && rows == dof);
+    if (!fits)
+        throw py::value_error(name_of(k) + ": " + name + " must have " + expected() + ", not " +
+                              shape_text(shape_of(a)));
     Configurations c;
-    c.array = decltype(c.array)::ensure(a);
+    c.array = Doubles::check_(a) ? py::reinterpret_borrow<Doubles>(a) : Doubles::ensure(a);
     if (!c.array) throw py::error_already_set();
     c.batched = batched;
-    c.count = batched ? std::size_t(shape[0]) : 1;
+    c.count = batched ? std::size_t(rows) : 1;
     const double* data = c.array.data();
     if (dof == 0 || reinterpret_cast<std::uintptr_t>(data) % alignof(Joints) != 0) {
         c.copy.resize(c.count);
@@ -120,7 +122,7 @@ Params params(const Kernel& k, py::handle p) {
 }
 
 // The results of k at q (and qd): one array, or a tuple of them with the singular flag last. N configurations are
-// computed without the GIL, by the _batch function where there is one.
+// computed without the GIL, SIMD across them where the kernel has a _batch function.
 py::object call(const Kernel& k, py::handle q_value, py::handle qd_value, py::handle p_value) {
     const Params p = params(k, p_value);
     const Configurations q = configurations(k, "q", q_value, nullptr);
@@ -276,8 +278,27 @@ void bind_constants(py::module_& m) {
 }
 )support";
 
+// With --simd: N configurations through each kernel's detail::Batch instantiation, as its _batch function does it, but
+// scattered straight into NumPy's row-major arrays.
+constexpr const char* batch_support = R"support(
+using Batch = chain::detail::Batch;
+constexpr std::size_t lanes = Batch::size;
+
+// Lane k of every entry of m into configuration i + k of out, row-major, for k < n: the header's scatter of m's
+// transpose, whose memory order is m's row-major one.
+template <class M>
+void scatter_rows(const M& m, double* out, std::size_t i, std::size_t n) {
+    constexpr int rows = M::RowsAtCompileTime, cols = M::ColsAtCompileTime;
+    double* at = out + i * std::size_t(rows * cols);
+    if constexpr (cols == 1) chain::detail::scatter(m, at, n);
+    else chain::detail::scatter(Eigen::Matrix<Batch, cols, rows>(m.transpose()), at, n);
+}
+)support";
+
 }  // namespace
 
 std::string python_support() { return support; }
+
+std::string python_batch_support() { return batch_support; }
 
 }  // namespace kingen::emit

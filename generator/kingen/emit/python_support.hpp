@@ -9,5 +9,7 @@ namespace kingen::emit {
 
 // The C++ text, to stand inside namespace kingen_python.
 std::string python_support();
+// What a binding of a --simd header adds, after python_support(): evaluating N configurations by detail::Batch.
+std::string python_batch_support();
 
 }  // namespace kingen::emit
