@@ -1,6 +1,6 @@
 # Timings, not tests: kingen_bench (Google Benchmark) and kingen_callgrind_driver (for scripts/bench_callgrind.sh)
 # compare the generated UR5 and Panda kernels (scalar, and --simd with their batch functions) with KDL, kingen's
-# runtime and the n × sincos floor.
+# runtime and the n × sincos floor; bench/python_batch.py times the UR5's Python modules against kingen_batch_timer.
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
@@ -26,3 +26,19 @@ foreach(program kingen_bench kingen_callgrind_driver)
   # AVX-512 off: its frequency drop would skew the comparison on machines that have it.
   target_compile_options(${program} PRIVATE -O3 -march=native -mno-avx512f -Wall -Wextra)
 endforeach()
+
+# bench/python_batch.py: the UR5's Python modules ur5 and ur5_simd (kingen_add_kinematics PYTHON) in python/, and the
+# same batch function called from C++ (kingen_batch_timer), all built as kingen_bench is.
+find_package(Python3 3.7 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG)
+if(Python3_FOUND AND pybind11_FOUND)
+  kingen_add_kinematics(bench_ur5_python SPEC ${PROJECT_SOURCE_DIR}/specs/ur5.yaml NAME ur5 PYTHON
+                        OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/python)
+  kingen_add_kinematics(bench_ur5_simd_python SPEC ${PROJECT_SOURCE_DIR}/specs/ur5.yaml NAME ur5_simd SIMD PYTHON
+                        OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/python)
+  add_executable(kingen_batch_timer batch_timer.cpp)
+  target_link_libraries(kingen_batch_timer PRIVATE bench_ur5_kinematics bench_ur5_simd_kinematics)
+  foreach(program bench_ur5_python bench_ur5_simd_python kingen_batch_timer)
+    target_compile_options(${program} PRIVATE -O3 -march=native -mno-avx512f -Wall -Wextra)
+  endforeach()
+endif()
