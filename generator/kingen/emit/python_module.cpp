@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include <map>
+
 namespace kingen::emit {
 namespace {
 
@@ -39,62 +41,48 @@ std::string evaluator_head(const ir::Kernel& k, bool reads_qd, bool reads_singul
                      ") {\n");
 }
 
-// k at each configuration in turn: its arguments by role, the results stored row-major.
+// One evaluation of k in an evaluator's loop: `function` called with k's arguments in order, those of q, qd, p and
+// singular from `inputs`, the outputs in `scalar` (declared first where the kind writes several into reference
+// arguments), each result then put into out by `put(result, out[index], where)`.
+std::string evaluation(const ir::Kernel& k, const std::string& scalar, const std::string& function,
+                       const std::map<CppArgument::Role, std::string>& inputs, const std::string& put,
+                       const std::string& where) {
+    const ir::KindSignature& s = ir::signature(k.kind);
+    std::vector<std::string> arguments;
+    for (const CppArgument& a : cpp_arguments(k.kind, scalar)) {
+        if (a.role == CppArgument::Role::output) arguments.push_back(a.name);
+        else if (inputs.count(a.role)) arguments.push_back(inputs.at(a.role));
+    }
+    const std::string call = fmt::format("{}({})", function, fmt::join(arguments, ", "));
+    if (s.outputs.size() == 1) return wrap_lines(fmt::format("        {}({}, out[0], {});\n", put, call, where));
+    std::string locals, puts;
+    for (std::size_t i = 0; i < s.outputs.size(); ++i) {
+        locals += fmt::format("        {} {};\n", cpp_matrix_type(s.outputs[i], scalar), s.outputs[i].name);
+        puts += fmt::format("        {}({}, out[{}], {});\n", put, s.outputs[i].name, i, where);
+    }
+    return locals + wrap_lines("        " + call + ";\n") + puts;
+}
+
+// k at each configuration in turn, the results stored row-major.
 std::string evaluator(const ir::Kernel& k) {
     using Role = CppArgument::Role;
-    const ir::KindSignature& s = ir::signature(k.kind);
-    const bool returns = s.outputs.size() == 1;
-    std::string locals, stores;
-    std::vector<std::string> arguments;
-    for (const CppArgument& a : cpp_arguments(k.kind, "double")) {
-        switch (a.role) {
-        case Role::q: arguments.push_back("q[i]"); break;
-        case Role::qd: arguments.push_back("qd[i]"); break;
-        case Role::params: arguments.push_back("p"); break;
-        case Role::singular: arguments.push_back("singular + i"); break;
-        case Role::output: arguments.push_back(a.name); break;
-        }
-    }
-    std::string call = fmt::format("chain::{}({})", k.name(), fmt::join(arguments, ", "));
-    if (returns) {
-        call = fmt::format("        store({}, out[0], i);\n", call);
-    } else {
-        call = "        " + call + ";\n";
-        for (std::size_t i = 0; i < s.outputs.size(); ++i) {
-            locals += fmt::format("    {} {};\n", cpp_matrix_type(s.outputs[i], "double"), s.outputs[i].name);
-            stores += fmt::format("        store({}, out[{}], i);\n", s.outputs[i].name, i);
-        }
-    }
-    return evaluator_head(k, k.takes_velocity(), s.reports_singular) + locals +
-           "    for (std::size_t i = 0; i < count; ++i) {\n" + wrap_lines(call) + stores + "    }\n}\n";
+    const std::map<Role, std::string> inputs = {{Role::q, "q[i]"}, {Role::qd, "qd[i]"}, {Role::params, "p"},
+                                                {Role::singular, "singular + i"}};
+    return evaluator_head(k, k.takes_velocity(), ir::signature(k.kind).reports_singular) +
+           "    for (std::size_t i = 0; i < count; ++i) {\n" +
+           evaluation(k, "double", "chain::" + k.name(), inputs, "store", "i") + "    }\n}\n";
 }
 
 // N configurations of k, detail::Batch::size at a time, through its detail::Batch instantiation (the body of its
 // _batch function), the results scattered row-major.
 std::string batch_evaluator(const ir::Kernel& k) {
     using Role = CppArgument::Role;
-    const ir::KindSignature& s = ir::signature(k.kind);
-    std::string locals, scatters;
-    std::vector<std::string> arguments;
-    for (const CppArgument& a : cpp_arguments(k.kind, "Batch")) {
-        if (a.role == Role::q) arguments.push_back("x");
-        if (a.role == Role::output) arguments.push_back(a.name);
-        if (a.role == Role::params) arguments.push_back("p");
-    }
-    std::string call = fmt::format("chain::{}<Batch>({})", k.name(), fmt::join(arguments, ", "));
-    if (s.outputs.size() == 1) {
-        call = fmt::format("        scatter_rows({}, out[0], i, n);\n", call);
-    } else {
-        call = "        " + call + ";\n";
-        for (std::size_t i = 0; i < s.outputs.size(); ++i) {
-            locals += fmt::format("        {} {};\n", cpp_matrix_type(s.outputs[i], "Batch"), s.outputs[i].name);
-            scatters += fmt::format("        scatter_rows({}, out[{}], i, n);\n", s.outputs[i].name, i);
-        }
-    }
     return evaluator_head(k, false, false) + "    for (std::size_t i = 0; i < count; i += lanes) {\n" +
            "        const std::size_t n = std::min(lanes, count - i);\n" +
-           "        const Eigen::Matrix<Batch, dof, 1> x = chain::detail::gather(q + i, n);\n" + locals +
-           wrap_lines(call) + scatters + "    }\n}\n";
+           "        const Eigen::Matrix<Batch, dof, 1> x = chain::detail::gather(q + i, n);\n" +
+           evaluation(k, "Batch", "chain::" + k.name() + "<Batch>", {{Role::q, "x"}, {Role::params, "p"}}, "scatter_rows",
+                      "i, n") +
+           "    }\n}\n";
 }
 
 // `text` as adjacent C++ string literals, one per line ending in its \n, each after the first indented by `indent`.
