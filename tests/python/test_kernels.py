@@ -48,29 +48,23 @@ def test_single_calls_give_the_cpp_kernels_bits(name):
     assert differing == []
 
 
+def batched_differing(name, expected):
+    """The module's kernels whose results for all configurations at once are not expected(m, reference, k)."""
+    m = module(name)
+    reference = Reference(m)
+    return [k["name"] for k in m.kernels
+            if not all(map(same_bits, results(k, getattr(m, k["name"])(*reference.arguments(k))), expected(m, reference, k)))]
+
+
 @pytest.mark.parametrize("name", MODULES)
 def test_batched_calls_give_the_cpp_bits(name):
     """Without a _batch function, those of the kernel; with one, those of the C++ _batch function."""
-    m = module(name)
-    reference = Reference(m)
-    differing = []
-    for k in m.kernels:
-        batched = results(k, getattr(m, k["name"])(*reference.arguments(k)))
-        if not all(map(same_bits, batched, reference.results(k, batch=k["batch"] is not None))):
-            differing.append(k["name"])
-    assert differing == []
+    assert batched_differing(name, lambda m, reference, k: reference.results(k, batch=k["batch"] is not None)) == []
 
 
 @pytest.mark.parametrize("name", MODULES)
 def test_batched_calls_equal_a_python_loop(name):
-    m = module(name)
-    reference = Reference(m)
-    differing = []
-    for k in m.kernels:
-        batched = results(k, getattr(m, k["name"])(*reference.arguments(k)))
-        if not all(map(same_bits, batched, singles(m, reference, k))):
-            differing.append(k["name"])
-    assert differing == []
+    assert batched_differing(name, singles) == []
 
 
 @pytest.mark.parametrize("name", [n for n in MODULES if n.endswith("_simd")])
