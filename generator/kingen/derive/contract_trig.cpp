@@ -1,6 +1,6 @@
 #include "kingen/derive/contract_trig.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
+#include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/stable_order.hpp"
 #include "kingen/symbolic/trig_call.hpp"
 #include "kingen/derive/trig.hpp"

@@ -1,4 +1,5 @@
 #include "kingen/derive/evaluate.hpp"
+
 #include "kingen/symbolic/is_a.hpp"
 
 #include <cmath>

@@ -1,5 +1,4 @@
 #include "kingen/derive/kernels.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/derive/chain_walker.hpp"
 #include "kingen/derive/closure.hpp"
@@ -7,6 +6,7 @@
 #include "kingen/derive/jacobian.hpp"
 #include "kingen/derive/orientation.hpp"
 #include "kingen/derive/program.hpp"
+#include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/select.hpp"
 #include "kingen/symbolic/stable_order.hpp"
 #include "kingen/symbolic/temporary.hpp"

@@ -1,4 +1,5 @@
 #include "kingen/derive/trig.hpp"
+
 #include "kingen/symbolic/is_a.hpp"
 
 namespace kingen::derive {

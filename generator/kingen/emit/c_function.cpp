@@ -39,10 +39,8 @@ std::string base_call(const model::Model& model, const ir::Kernel& k) {
     if (!k.base) return {};
     const ir::KindSignature& called = ir::signature(k.base->kind);
     const std::string variable = base_variable(*k.base);
-    std::string arguments;
-    for (const ir::Input input : called.inputs) arguments += input == ir::Input::q ? "q, " : "qd, ";
     return fmt::format("    double {0}[{1}];\n    {2}({3}{0}, p);\n", variable, length(model, called.outputs[0]),
-                       c_name(model, k.base->name()), arguments);
+                       c_name(model, k.base->name()), base_inputs(*k.base));
 }
 
 }  // namespace

@@ -90,10 +90,8 @@ std::vector<std::string> arguments(const model::Model& model, const ir::Kernel& 
 std::string base_call(const ir::Kernel& k) {
     if (!k.base) return {};
     const ir::KindSignature& called = ir::signature(k.base->kind);
-    std::string arguments;
-    for (const ir::Input input : called.inputs) arguments += input == ir::Input::q ? "q, " : "qd, ";
     return fmt::format("    const {} {} = {}({}p);\n", cpp_matrix_type(called.outputs[0]), base_variable(*k.base), k.base->name(),
-                       arguments);
+                       base_inputs(*k.base));
 }
 
 }  // namespace

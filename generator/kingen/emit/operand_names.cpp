@@ -48,6 +48,12 @@ std::string base_variable(const ir::Base& base) {
     return std::string(ir::signature(base.kind).outputs[0].name) + "_" + base.target;
 }
 
+std::string base_inputs(const ir::Base& base) {
+    std::string out;
+    for (const ir::Input input : ir::signature(base.kind).inputs) out += input == ir::Input::q ? "q, " : "qd, ";
+    return out;
+}
+
 Reads reads(const model::Model& model, const ir::Kernel& kernel) {
     const symbolic::SerialSet used = used_serials(kernel);
     Reads r;

@@ -19,6 +19,8 @@ struct OperandSpelling {
 
 // The variable holding the result of the kernel a kernel calls first: H_f16 for pose_f16.
 std::string base_variable(const ir::Base& base);
+// The inputs passed on to that kernel, each followed by ", ": "q, ", or "q, qd, ".
+std::string base_inputs(const ir::Base& base);
 
 SymbolNames operand_names(const model::Model& model, const ir::Kernel& kernel, const OperandSpelling& spelling);
 

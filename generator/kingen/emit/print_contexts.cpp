@@ -1,8 +1,8 @@
 // kingen's code and LaTeX print contexts: their hook sets for the printing all formats share
 // (symbolic/stable_printing.hpp), and what only code contexts print.
 #include "kingen/emit/print_contexts.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
+#include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/stable_printing.hpp"
 
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 #include "kingen/ir/step.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/symbolic/constant.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 namespace kingen::ir {
 

@@ -1,7 +1,7 @@
 #include "kingen/model/expression.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/diagnostics.hpp"
+#include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/print_text.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #include "kingen/model/to_runtime.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/model/affine.hpp"
+#include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/print_text.hpp"
 
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "kingen/opt/cse.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/opt/fresh_names.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/symbolic/stable_order.hpp"
 #include "kingen/symbolic/trig_call.hpp"

@@ -1,7 +1,7 @@
 #include "kingen/opt/fold_constants.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/symbolic/constant.hpp"
+#include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/select.hpp"
 
 namespace kingen::opt {

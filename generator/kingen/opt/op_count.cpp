@@ -1,6 +1,6 @@
 #include "kingen/opt/op_count.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
+#include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/select.hpp"
 #include "kingen/symbolic/trig_call.hpp"
 

@@ -1,8 +1,8 @@
 #include "kingen/opt/share_factors.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
 #include "kingen/symbolic/constant.hpp"
 #include "kingen/opt/fresh_names.hpp"
+#include "kingen/symbolic/is_a.hpp"
 
 #include <map>
 #include <optional>

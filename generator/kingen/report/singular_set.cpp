@@ -1,8 +1,8 @@
 // Common factors of a sum's terms, found by exact comparison of their factors (no polynomial factorisation: the
 // factors are sines and cosines).
 #include "kingen/report/singular_set.hpp"
-#include "kingen/symbolic/is_a.hpp"
 
+#include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/stable_order.hpp"
 
 namespace kingen::report {

@@ -1,4 +1,5 @@
 #include "kingen/symbolic/select.hpp"
+
 #include "kingen/symbolic/is_a.hpp"
 
 namespace kingen::symbolic {

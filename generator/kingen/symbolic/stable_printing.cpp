@@ -1,5 +1,6 @@
 // The non-template part of the printing all print contexts share: signs, decimals and the common notations.
 #include "kingen/symbolic/stable_printing.hpp"
+
 #include "kingen/symbolic/is_a.hpp"
 
 #include <algorithm>

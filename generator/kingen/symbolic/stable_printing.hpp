@@ -14,8 +14,8 @@
 //                         the plain formats take Punctuation's (as they are), MathML writes elements
 #pragma once
 
-#include "kingen/symbolic/print_text.hpp"
 #include "kingen/symbolic/is_a.hpp"
+#include "kingen/symbolic/print_text.hpp"
 #include "kingen/symbolic/stable_order.hpp"
 
 #include <ginac/ginac.h>
