@@ -44,12 +44,19 @@ if(Python3_FOUND AND pybind11_FOUND)
 endif()
 
 # kingen_bench_ik: the closed-form IK kernels of tests/ik/ik_robots.hpp against their sqrt/atan2/sincos floor and
-# kingen's numeric IK on the same targets, compiled as kingen_bench is; the robots' kernels are generated from their
-# specs as the tests' are (tests/ik/ik_robot_kinematics.cmake).
+# kingen's numeric IK on the same targets, compiled as kingen_bench is; kingen_ik_callgrind_driver: the kernels and
+# their floors for scripts/bench_callgrind.sh. The robots' kernels are generated from their specs as the tests' are
+# (tests/ik/ik_robot_kinematics.cmake).
 include(${PROJECT_SOURCE_DIR}/tests/ik/ik_robot_kinematics.cmake)
 kingen_add_ik_robot_kinematics(bench_ik bench_ik_kinematics)
-add_executable(kingen_bench_ik bench_ik.cpp)
-target_include_directories(kingen_bench_ik PRIVATE ${PROJECT_SOURCE_DIR}/tests/ik)  # ik_robots.hpp
-target_link_libraries(kingen_bench_ik PRIVATE ${bench_ik_kinematics} kingen::runtime benchmark::benchmark)
-target_compile_definitions(kingen_bench_ik PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
-target_compile_options(kingen_bench_ik PRIVATE -O3 -march=native -mno-avx512f -Wall -Wextra)
+foreach(program kingen_bench_ik kingen_ik_callgrind_driver)
+  if(program STREQUAL kingen_bench_ik)
+    add_executable(${program} bench_ik.cpp)
+  else()
+    add_executable(${program} ik_callgrind_driver.cpp)
+  endif()
+  target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR}/tests/ik)  # ik_robots.hpp
+  target_link_libraries(${program} PRIVATE ${bench_ik_kinematics} kingen::runtime benchmark::benchmark)
+  target_compile_definitions(${program} PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+  target_compile_options(${program} PRIVATE -O3 -march=native -mno-avx512f -Wall -Wextra)
+endforeach()

@@ -1,57 +1,25 @@
-// Times the closed-form IK kernels of tests/ik/ik_robots.hpp (every solution, scalar double) on random reachable
-// targets, against the floor (the kernel's sqrt, atan2 and sincos calls alone, Robot::calls) and kingen's numeric IK
-// (kingen/rt/ik.hpp) on the same targets, from one start and with restarts; then prints each time per solve as a
-// ratio to the floor. Counters: solutions per solve, the numeric IK's success rate. Built by CMake, never run by the
-// test suite.
-#include "ik_robots.hpp"
+// Times the closed-form IK kernels of tests/ik/ik_robots.hpp (scalar double) on random reachable targets: with room
+// for one solution per branch and for every 2*pi variant, against the floor (the kernel's sqrt, atan2 and sincos
+// calls alone, Robot::calls) and kingen's numeric IK (kingen/rt/ik.hpp) on the same targets, from one start and with
+// restarts; then prints each time per solve as a ratio to the floor. Counters: solutions per solve, the numeric IK's
+// success rate. Built by CMake, never run by the test suite.
+#include "ik_targets.hpp"
 #include "ratio_reporter.hpp"
 
 #include "kingen/rt/ik.hpp"
 
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <random>
+#include <cstddef>
 #include <string>
 #include <tuple>
-#include <vector>
 
 namespace kb = kingen::bench;
 namespace ik = kingen::ik_test;
 
 namespace {
 
-constexpr int targets = 1000;
 constexpr int restarts = 100;  // as tests/ik/test_ik_generated.cpp gives the numeric IK
-
-// Poses of random configurations within the limits, their free joints, a random start for the numeric IK each,
-// and the floor's operands.
-template <class Robot>
-struct Targets {
-    std::vector<Eigen::Matrix4d> H;
-    std::vector<ik::Free<Robot>> free;
-    std::vector<ik::Q<Robot>> start;
-    std::vector<double> angle, unit;  // in [-pi, pi] and [0, 1], two per target
-
-    Targets() {
-        std::mt19937 engine(21);
-        std::uniform_real_distribution<double> a(-ik::pi, ik::pi), u(0, 1);
-        for (int i = 0; i < targets; ++i) {
-            const ik::Q<Robot> q = ik::random_configuration<Robot>(engine);
-            H.push_back(Robot::pose(q));
-            free.push_back(ik::free_values<Robot>(q));
-            start.push_back(ik::random_configuration<Robot>(engine));
-            for (int k = 0; k < 2; ++k) angle.push_back(a(engine)), unit.push_back(u(engine));
-        }
-    }
-
-    static const Targets& get() {
-        static const Targets t;
-        return t;
-    }
-};
 
 // Calls solve(target) on target 0, 1, ..., targets - 1, 0, ...
 template <class Solve>
@@ -60,52 +28,33 @@ void cycle(benchmark::State& state, Solve solve) {
     for (auto _ : state) {
         solve(i);
         benchmark::ClobberMemory();
-        i = i + 1 == targets ? 0 : i + 1;
+        i = i + 1 == kb::ik_targets ? 0 : i + 1;
     }
 }
 
-template <class Robot>
+// With room for N solutions: Robot::branches (one per branch, the "all eight solutions" of a 6R arm) or
+// Robot::max_solutions (every 2*pi variant the limits allow, about 230 for the UR5's +-2*pi limits).
+template <class Robot, std::size_t N>
 void closed_form(benchmark::State& state) {
-    const Targets<Robot>& t = Targets<Robot>::get();
-    std::array<ik::Q<Robot>, Robot::max_solutions> q;
-    std::array<typename Robot::Flags, Robot::max_solutions> flags;
-    benchmark::DoNotOptimize(&q);
-    benchmark::DoNotOptimize(&flags);
+    const auto& t = kb::IkTargets<Robot>::get();
+    kb::IkSolve<Robot, N> solve;
     long solutions = 0;
-    cycle(state, [&](int i) { solutions += Robot::ik(t.H[i], t.free[i], q, flags); });
+    cycle(state, [&](int i) { solutions += solve(t, i); });
     state.counters["solutions"] = benchmark::Counter(double(solutions), benchmark::Counter::kAvgIterations);
 }
 
-// Robot::calls independent calls on operands that vary with the target, each result stored.
 template <class Robot>
 void floor_calls(benchmark::State& state) {
-    constexpr ik::Calls calls = Robot::calls;
-    const Targets<Robot>& t = Targets<Robot>::get();
-    std::array<double, std::max(calls.sqrt, 1)> roots;
-    std::array<double, std::max(calls.atan2, 1)> angles;
-    std::array<double, std::max(calls.sincos, 1)> sines, cosines;
-    benchmark::DoNotOptimize(&roots);
-    benchmark::DoNotOptimize(&angles);
-    benchmark::DoNotOptimize(&sines);
-    benchmark::DoNotOptimize(&cosines);
-    cycle(state, [&](int i) {
-        const double* a = &t.angle[2 * i];
-        const double* u = &t.unit[2 * i];
-        for (int k = 0; k < calls.sqrt; ++k) roots[k] = std::sqrt(u[k & 1] + k);
-        for (int k = 0; k < calls.atan2; ++k) angles[k] = std::atan2(u[k & 1] - 0.5, u[~k & 1] + k);
-        for (int k = 0; k < calls.sincos; ++k) {
-            const double x = a[k & 1] + k;  // one argument, so that GCC fuses the pair into one sincos call
-            sines[k] = std::sin(x);
-            cosines[k] = std::cos(x);
-        }
-    });
+    const auto& t = kb::IkTargets<Robot>::get();
+    kb::IkFloor<Robot> floor;
+    cycle(state, [&](int i) { floor(t, i); });
 }
 
-// kingen's numeric IK from Targets::start (with restarts drawn within the limits): the pose, or the position where
+// kingen's numeric IK from IkTargets::start (with restarts drawn within the limits): the pose, or the position where
 // the kernel reads only that.
 template <class Robot>
 void numeric(benchmark::State& state, int restart_count) {
-    const Targets<Robot>& t = Targets<Robot>::get();
+    const auto& t = kb::IkTargets<Robot>::get();
     const auto limits = Robot::limits();
     kingen::rt::IkOptions options;
     options.restarts = restart_count;
@@ -133,7 +82,8 @@ void register_robot() {
         benchmark::RegisterBenchmark((robot + "/" + name).c_str(), benchmark);
     };
     add("floor", floor_calls<Robot>);
-    add("closed_form", closed_form<Robot>);
+    add("closed_form", closed_form<Robot, Robot::branches>);
+    add("closed_form_variants", closed_form<Robot, Robot::max_solutions>);
     add("numeric_one_start", [](benchmark::State& s) { numeric<Robot>(s, 0); });
     add("numeric_restarts", [](benchmark::State& s) { numeric<Robot>(s, restarts); });
 }

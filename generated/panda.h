@@ -1463,7 +1463,7 @@ static inline int panda_collect_ik_solutions(int branch_count,
 // 1 column 3; H' (A3 A4 A5 A6)^-1 = A1 A2, row 2 column 3
 //   joint3: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A4 A5 A6)^-1 = A1 A2 A3, row
 // 1 column 3; H' (A4 A5 A6)^-1 = A1 A2 A3, row 3 column 3; H' (A4 A5 A6)^-1 = A1 A2 A3, row 2 column 3
-// ops: 3519 mul, 1363 add, 23 div, 1 sincos, 27 sqrt, 34 atan2, 169 select, 909 temporaries
+// ops: 1940 mul, 907 add, 23 div, 1 sincos, 27 sqrt, 24 atan2, 174 select, 803 temporaries
 static inline int panda_ik_flange(const double H[16],
                                   const double free[1],
                                   double q[][7],
@@ -1473,1062 +1473,882 @@ static inline int panda_ik_flange(const double H[16],
     (void)p;
     const double c_joint7 = cos(free[0]);
     const double s_joint7 = sin(free[0]);
-    const double t1 = H[12]*H[12];
-    const double t2 = H[13]*H[13];
-    const double t3 = H[14]*H[14];
-    const double t4 = H[0]*H[0];
-    const double t5 = c_joint7*c_joint7;
-    const double t6 = H[4]*H[4];
-    const double t7 = s_joint7*s_joint7;
-    const double t8 = H[8]*H[8];
-    const double t9 = H[1]*H[1];
-    const double t10 = H[5]*H[5];
-    const double t11 = H[9]*H[9];
-    const double t12 = H[2]*H[2];
-    const double t13 = H[6]*H[6];
-    const double t14 = H[10]*H[10];
-    const double t15 = t1 + t2 + t3 - 0.015488*H[0]*H[4]*c_joint7*s_joint7 + 0.018832*H[0]*H[8]*c_joint7
-        - 0.176*H[0]*H[12]*c_joint7 - 0.018832*H[4]*H[8]*s_joint7 + 0.176*H[4]*H[12]*s_joint7 - 0.214*H[8]*H[12]
-        - 0.015488*H[1]*H[5]*c_joint7*s_joint7 + 0.018832*H[1]*H[9]*c_joint7 - 0.176*H[1]*H[13]*c_joint7
-        - 0.018832*H[5]*H[9]*s_joint7 + 0.176*H[5]*H[13]*s_joint7 - 0.214*H[9]*H[13]
-        - 0.015488*H[2]*H[6]*c_joint7*s_joint7 + 0.018832*H[2]*H[10]*c_joint7 - 0.176*H[2]*H[14]*c_joint7
-        + 0.058608*H[2]*c_joint7 - 0.018832*H[6]*H[10]*s_joint7 + 0.176*H[6]*H[14]*s_joint7 - 0.058608*H[6]*s_joint7
-        - 0.214*H[10]*H[14] + 0.071262*H[10] - 0.666*H[14] + 0.011449*t11 + 0.007744*t12*t5 + 0.007744*t13*t7
-        + 0.011449*t14 + 0.007744*t4*t5 + 0.007744*t5*t9 + 0.007744*t6*t7 + 0.007744*t7*t10 + 0.011449*t8 - 0.1500355;
-    const double t16 = t15*t15;
-    const double t17 = -t16 + 0.06581583470025;
-    const double t18 = 1e-12*1e-12;
-    const double t19 = 81.0*t18;
-    const double t20 = (0.06581583470025 <= t19 ? 1.0 : 0.0);
-    const double t21 = sqrt((t17 > 0.0 ? t17 : 0.0));
-    const double t22 = (t20 > 0.0 ? 1.0 : 0.06581583470025);
-    const double t23 = 0.2290755*t15;
-    const double t24 = t23 + 0.1155*t21;
-    const double t25 = -0.1155*t15;
-    const double t26 = t25 + 0.2290755*t21;
-    const double t27 = 1.0/t22;
-    const double t28 = (t20 > 0.0 ? 0.0 : t26*t27);
-    const double t29 = (t20 > 0.0 ? 1.0 : t24*t27);
-    const double t30 = atan2(t28,t29);
-    const double t31 = -0.0825*t29 - 0.316*t28 + 0.0825;
-    const double t32 = 0.088*H[0]*H[4]*t5 - 0.088*H[0]*H[4]*t7 + 0.107*H[0]*H[8]*s_joint7 - H[0]*H[12]*s_joint7
-        + 0.107*H[4]*H[8]*c_joint7 - H[4]*H[12]*c_joint7 + 0.088*H[1]*H[5]*t5 - 0.088*H[1]*H[5]*t7
+    const double t1 = H[0]*H[0];
+    const double t2 = c_joint7*c_joint7;
+    const double t3 = H[4]*H[4];
+    const double t4 = s_joint7*s_joint7;
+    const double t5 = H[1]*H[1];
+    const double t6 = H[5]*H[5];
+    const double t7 = H[2]*H[2];
+    const double t8 = H[6]*H[6];
+    const double t9 = H[12]*H[12] + H[13]*H[13] + H[14]*H[14] - 0.015488*H[0]*H[4]*c_joint7*s_joint7
+        + 0.018832*H[0]*H[8]*c_joint7 - 0.176*H[0]*H[12]*c_joint7 - 0.018832*H[4]*H[8]*s_joint7
+        + 0.176*H[4]*H[12]*s_joint7 - 0.214*H[8]*H[12] - 0.015488*H[1]*H[5]*c_joint7*s_joint7
+        + 0.018832*H[1]*H[9]*c_joint7 - 0.176*H[1]*H[13]*c_joint7 - 0.018832*H[5]*H[9]*s_joint7
+        + 0.176*H[5]*H[13]*s_joint7 - 0.214*H[9]*H[13] - 0.015488*H[2]*H[6]*c_joint7*s_joint7
+        + 0.018832*H[2]*H[10]*c_joint7 - 0.176*H[2]*H[14]*c_joint7 + 0.058608*H[2]*c_joint7
+        - 0.018832*H[6]*H[10]*s_joint7 + 0.176*H[6]*H[14]*s_joint7 - 0.058608*H[6]*s_joint7 - 0.214*H[10]*H[14]
+        + 0.071262*H[10] - 0.666*H[14] + 0.007744*t1*t2 + 0.007744*t2*t5 + 0.007744*t2*t7 + 0.007744*t3*t4
+        + 0.007744*t4*t6 + 0.007744*t4*t8 + 0.011449*(H[8]*H[8]) + 0.011449*(H[9]*H[9]) + 0.011449*(H[10]*H[10])
+        - 0.1500355;
+    const double t10 = t9*t9;
+    const double t11 = -t10 + 0.06581583470025;
+    const double t12 = 1e-12*1e-12;
+    const double t13 = 81.0*t12;
+    const double t14 = (0.06581583470025 <= t13 ? 1.0 : 0.0);
+    const double t15 = sqrt((t11 > 0.0 ? t11 : 0.0));
+    const double t16 = (t14 > 0.0 ? 1.0 : 0.06581583470025);
+    const double t17 = (t11 >= -658.1583470025*1e-12 ? 1.0 : 0.0);
+    const double t18 = t17 - t14*t17 + t14*(t10 <= t13 ? 1.0 : 0.0);
+    const double t19 = 0.2290755*t9;
+    const double t20 = t19 + 0.1155*t15;
+    const double t21 = -0.1155*t9;
+    const double t22 = t21 + 0.2290755*t15;
+    const double t23 = atan2(t22,t20);
+    const double t24 = 1.0/t16;
+    const double t25 = (t14 > 0.0 ? 0.0 : t22*t24);
+    const double t26 = (t14 > 0.0 ? 1.0 : t20*t24);
+    const double t27 = (t14 > 0.0 ? 0.0 : t23);
+    const double t28 = -0.316*t25 - 0.0825*t26 + 0.0825;
+    const double t29 = 0.088*H[0]*H[4]*t2 - 0.088*H[0]*H[4]*t4 + 0.107*H[0]*H[8]*s_joint7 - H[0]*H[12]*s_joint7
+        + 0.107*H[4]*H[8]*c_joint7 - H[4]*H[12]*c_joint7 + 0.088*H[1]*H[5]*t2 - 0.088*H[1]*H[5]*t4
         + 0.107*H[1]*H[9]*s_joint7 - H[1]*H[13]*s_joint7 + 0.107*H[5]*H[9]*c_joint7 - H[5]*H[13]*c_joint7
-        + 0.088*H[2]*H[6]*t5 - 0.088*H[2]*H[6]*t7 + 0.107*H[2]*H[10]*s_joint7 - H[2]*H[14]*s_joint7
+        + 0.088*H[2]*H[6]*t2 - 0.088*H[2]*H[6]*t4 + 0.107*H[2]*H[10]*s_joint7 - H[2]*H[14]*s_joint7
         + 0.333*H[2]*s_joint7 + 0.107*H[6]*H[10]*c_joint7 - H[6]*H[14]*c_joint7 + 0.333*H[6]*c_joint7
-        + 0.088*c_joint7*s_joint7*t12 - 0.088*c_joint7*s_joint7*t13 + 0.088*c_joint7*s_joint7*t4
-        - 0.088*c_joint7*s_joint7*t6 + 0.088*c_joint7*s_joint7*t9 - 0.088*c_joint7*s_joint7*t10;
-    const double t33 = t31*t31;
-    const double t34 = t32*t32;
-    const double t35 = t33 - t34;
-    const double t36 = 9.0*t18;
-    const double t37 = (t33 <= t36 ? 1.0 : 0.0);
-    const double t38 = sqrt((t35 > 0.0 ? t35 : 0.0));
-    const double t39 = (t37 > 0.0 ? 1.0 : t33);
-    const double t40 = -t31*t38;
-    const double t41 = t31*t32;
-    const double t42 = 1.0/t39;
-    const double t43 = (t37 > 0.0 ? 0.0 : t41*t42);
-    const double t44 = (t37 > 0.0 ? 1.0 : t40*t42);
-    const double t45 = atan2(t43,t44);
-    const double t46 = 0.316*t29 - 0.0825*t28 + 0.384;
-    const double t47 = -0.0825*t29*t44 - 0.316*t44*t28 + 0.0825*t44;
-    const double t48 = -H[8]*H[12] - H[9]*H[13] - H[10]*H[14] + 0.333*H[10] + 0.107;
-    const double t49 = -0.0825*c_joint7*t29*t44 - 0.316*c_joint7*t44*t28 + 0.0825*c_joint7*t44;
-    const double t50 = -0.384*c_joint7;
-    const double t51 = t50 - 0.316*c_joint7*t29 + 0.0825*c_joint7*t28;
-    const double t52 = -H[0]*H[12];
-    const double t53 = -H[1]*H[13];
-    const double t54 = -H[2]*H[14];
-    const double t55 = 0.333*H[2];
-    const double t56 = 0.088*c_joint7;
-    const double t57 = t52 + t53 + t54 + t55 + t56 + 0.0825*s_joint7*t29*t43 + 0.316*s_joint7*t43*t28
-        - 0.0825*s_joint7*t43;
-    const double t58 = 0.0825*s_joint7*t29*t44 + 0.316*s_joint7*t44*t28 - 0.0825*s_joint7*t44;
-    const double t59 = 0.384*s_joint7;
-    const double t60 = t59 + 0.316*s_joint7*t29 - 0.0825*s_joint7*t28;
-    const double t61 = -H[4]*H[12];
-    const double t62 = -H[5]*H[13];
-    const double t63 = -H[6]*H[14];
-    const double t64 = 0.333*H[6];
-    const double t65 = -0.088*s_joint7;
-    const double t66 = t61 + t62 + t63 + t64 + t65 + 0.0825*c_joint7*t29*t43 + 0.316*c_joint7*t43*t28
-        - 0.0825*c_joint7*t43;
-    const double t67 = t46*t46;
-    const double t68 = t67 + t49*t49 + t58*t58;
-    const double t69 = t46*t47 + t49*t51 + t58*t60;
-    const double t70 = t51*t51;
-    const double t71 = t60*t60;
-    const double t72 = t70 + t71 + t47*t47;
-    const double t73 = t46*t48;
-    const double t74 = t73 + t49*t57 + t58*t66;
-    const double t75 = t51*t57;
-    const double t76 = t60*t66;
-    const double t77 = t75 + t76 + t47*t48;
-    const double t78 = t68 + t72;
-    const double t79 = t68*t72 - t69*t69;
-    const double t80 = (t78 <= t36 ? 1.0 : 0.0) + (t79 <= 1e-12*(t78*t78) ? 1.0 : 0.0);
-    const double t81 = -t69*t77 + t72*t74;
-    const double t82 = t68*t77 - t69*t74;
-    const double t83 = (t80 > 0.0 ? 1.0 : sqrt(t81*t81 + t82*t82));
-    const double t84 = 1.0/t83;
-    const double t85 = (t80 > 0.0 ? 0.0 : t82*t84);
-    const double t86 = (t80 > 0.0 ? 1.0 : t81*t84);
-    const double t87 = atan2(t85,t86);
-    const double t88 = H[2]*s_joint7*t43*t28;
-    const double t89 = H[6]*c_joint7*t43*t28;
-    const double t90 = t88 + t89 + H[2]*c_joint7*t29*t85 + H[2]*c_joint7*t44*t86*t28 - H[6]*s_joint7*t29*t85
-        - H[6]*s_joint7*t44*t86*t28 - H[10]*t29*t86 + H[10]*t44*t85*t28;
-    const double t91 = H[2]*s_joint7*t29*t43;
-    const double t92 = H[6]*c_joint7*t29*t43;
-    const double t93 = t91 + t92 + H[2]*c_joint7*t29*t44*t86 - H[2]*c_joint7*t85*t28 - H[6]*s_joint7*t29*t44*t86
-        + H[6]*s_joint7*t85*t28 + H[10]*t29*t44*t85 + H[10]*t86*t28;
-    const double t94 = H[2]*c_joint7*t43*t86 - H[2]*s_joint7*t44 - H[6]*c_joint7*t44 - H[6]*s_joint7*t43*t86
-        + H[10]*t43*t85;
-    const double t95 = t93*t93 + t94*t94;
-    const double t96 = (1.0 <= t18 ? 1.0 : 0.0);
-    const double t97 = (t96 > 0.0 ? 0.0 : t90);
-    const double t98 = sqrt((t95 > 0.0 ? t95 : 0.0));
-    const double t99 = t97*t97;
-    const double t100 = sqrt(t99 + t98*t98);
-    const double t101 = (t100 > 0.0 ? t100 : 1.0);
-    const double t102 = 1.0/t101;
-    const double t103 = t97*t102;
-    const double t104 = t98*t102;
-    const double t105 = atan2(t104,t103);
-    const double t106 = H[0]*s_joint7*t43*t28;
-    const double t107 = H[4]*c_joint7*t43*t28;
-    const double t108 = t106 + t107 + H[0]*c_joint7*t29*t85 + H[0]*c_joint7*t44*t86*t28 - H[4]*s_joint7*t29*t85
-        - H[4]*s_joint7*t44*t86*t28 - H[8]*t29*t86 + H[8]*t44*t85*t28;
-    const double t109 = H[1]*s_joint7*t43*t28;
-    const double t110 = H[5]*c_joint7*t43*t28;
-    const double t111 = t109 + t110 + H[1]*c_joint7*t29*t85 + H[1]*c_joint7*t44*t86*t28 - H[5]*s_joint7*t29*t85
-        - H[5]*s_joint7*t44*t86*t28 - H[9]*t29*t86 + H[9]*t44*t85*t28;
-    const double t112 = t104*t104;
-    const double t113 = t104*t108;
-    const double t114 = t104*t111;
-    const double t115 = 2.0*t112;
-    const double t116 = t112*t112;
-    const double t117 = (t115 <= t18 ? 1.0 : 0.0) + (t116 <= 1e-12*(t115*t115) ? 1.0 : 0.0);
-    const double t118 = t112*t113;
-    const double t119 = t112*t114;
-    const double t120 = (t117 > 0.0 ? 1.0 : sqrt(t118*t118 + t119*t119));
-    const double t121 = 1.0/t120;
-    const double t122 = (t117 > 0.0 ? 0.0 : t119*t121);
-    const double t123 = (t117 > 0.0 ? 1.0 : t118*t121);
-    const double t124 = atan2(t122,t123);
-    const double t125 = t103*t123;
-    const double t126 = -H[0]*c_joint7*t43*t86 + H[0]*s_joint7*t44 + H[4]*c_joint7*t44 + H[4]*s_joint7*t43*t86
-        - H[8]*t43*t85;
-    const double t127 = t103*t122;
-    const double t128 = -H[1]*c_joint7*t43*t86 + H[1]*s_joint7*t44 + H[5]*c_joint7*t44 + H[5]*s_joint7*t43*t86
-        - H[9]*t43*t85;
-    const double t129 = t122*t122 + t123*t123;
-    const double t130 = t122*t125 - t123*t127;
-    const double t131 = t112 + t125*t125 + t127*t127;
-    const double t132 = t122*t126 - t123*t128;
-    const double t133 = t94*t104 + t125*t126 + t127*t128;
-    const double t134 = t129 + t131;
-    const double t135 = t129*t131 - t130*t130;
-    const double t136 = (t134 <= t18 ? 1.0 : 0.0) + (t135 <= 1e-12*(t134*t134) ? 1.0 : 0.0);
-    const double t137 = -t130*t133 + t131*t132;
-    const double t138 = t129*t133 - t130*t132;
-    const double t139 = (t136 > 0.0 ? 1.0 : sqrt(t137*t137 + t138*t138));
-    const double t140 = 1.0/t139;
-    const double t141 = (t136 > 0.0 ? 0.0 : t138*t140);
-    const double t142 = (t136 > 0.0 ? 1.0 : t137*t140);
-    const double t143 = atan2(t141,t142);
-    const double t144 = atan2(-t104,t103);
-    const double t145 = (t117 > 0.0 ? 0.0 : -t119*t121);
-    const double t146 = (t117 > 0.0 ? 1.0 : -t118*t121);
-    const double t147 = atan2(t145,t146);
-    const double t148 = t103*t146;
-    const double t149 = t103*t145;
-    const double t150 = t145*t145 + t146*t146;
-    const double t151 = t145*t148 - t146*t149;
-    const double t152 = t112 + t148*t148 + t149*t149;
-    const double t153 = t126*t145 - t128*t146;
-    const double t154 = -t94*t104 + t126*t148 + t128*t149;
-    const double t155 = t150 + t152;
-    const double t156 = t150*t152 - t151*t151;
-    const double t157 = (t155 <= t18 ? 1.0 : 0.0) + (t156 <= 1e-12*(t155*t155) ? 1.0 : 0.0);
-    const double t158 = t153*t152 - t154*t151;
-    const double t159 = -t153*t151 + t154*t150;
-    const double t160 = (t157 > 0.0 ? 1.0 : sqrt(t158*t158 + t159*t159));
-    const double t161 = 1.0/t160;
-    const double t162 = (t157 > 0.0 ? 0.0 : t159*t161);
-    const double t163 = (t157 > 0.0 ? 1.0 : t158*t161);
-    const double t164 = atan2(t162,t163);
-    const double t165 = (t37 > 0.0 ? 1.0 : -t40*t42);
-    const double t166 = atan2(t43,t165);
-    const double t167 = -0.0825*t29*t165 - 0.316*t165*t28 + 0.0825*t165;
-    const double t168 = -0.0825*c_joint7*t29*t165 - 0.316*c_joint7*t165*t28 + 0.0825*c_joint7*t165;
-    const double t169 = 0.0825*s_joint7*t29*t165 + 0.316*s_joint7*t165*t28 - 0.0825*s_joint7*t165;
-    const double t170 = t67 + t168*t168 + t169*t169;
-    const double t171 = t167*t46 + t168*t51 + t169*t60;
-    const double t172 = t70 + t71 + t167*t167;
-    const double t173 = t73 + t168*t57 + t169*t66;
-    const double t174 = t75 + t76 + t167*t48;
-    const double t175 = t170 + t172;
-    const double t176 = t170*t172 - t171*t171;
-    const double t177 = (t175 <= t36 ? 1.0 : 0.0) + (t176 <= 1e-12*(t175*t175) ? 1.0 : 0.0);
-    const double t178 = -t171*t174 + t172*t173;
-    const double t179 = t170*t174 - t171*t173;
-    const double t180 = (t177 > 0.0 ? 1.0 : sqrt(t178*t178 + t179*t179));
-    const double t181 = 1.0/t180;
-    const double t182 = (t177 > 0.0 ? 0.0 : t179*t181);
-    const double t183 = (t177 > 0.0 ? 1.0 : t178*t181);
-    const double t184 = atan2(t182,t183);
-    const double t185 = t88 + t89 + H[2]*c_joint7*t29*t182 + H[2]*c_joint7*t165*t183*t28 - H[6]*s_joint7*t29*t182
-        - H[6]*s_joint7*t165*t183*t28 - H[10]*t29*t183 + H[10]*t165*t182*t28;
-    const double t186 = t91 + t92 + H[2]*c_joint7*t29*t165*t183 - H[2]*c_joint7*t182*t28 - H[6]*s_joint7*t29*t165*t183
-        + H[6]*s_joint7*t182*t28 + H[10]*t29*t165*t182 + H[10]*t183*t28;
-    const double t187 = H[2]*c_joint7*t183*t43 - H[2]*s_joint7*t165 - H[6]*c_joint7*t165 - H[6]*s_joint7*t183*t43
-        + H[10]*t182*t43;
-    const double t188 = t186*t186 + t187*t187;
-    const double t189 = (t96 > 0.0 ? 0.0 : t185);
-    const double t190 = sqrt((t188 > 0.0 ? t188 : 0.0));
-    const double t191 = t189*t189;
-    const double t192 = sqrt(t191 + t190*t190);
-    const double t193 = (t192 > 0.0 ? t192 : 1.0);
-    const double t194 = 1.0/t193;
-    const double t195 = t189*t194;
-    const double t196 = t190*t194;
-    const double t197 = atan2(t196,t195);
-    const double t198 = t106 + t107 + H[0]*c_joint7*t29*t182 + H[0]*c_joint7*t165*t183*t28 - H[4]*s_joint7*t29*t182
-        - H[4]*s_joint7*t165*t183*t28 - H[8]*t29*t183 + H[8]*t165*t182*t28;
-    const double t199 = t109 + t110 + H[1]*c_joint7*t29*t182 + H[1]*c_joint7*t165*t183*t28 - H[5]*s_joint7*t29*t182
-        - H[5]*s_joint7*t165*t183*t28 - H[9]*t29*t183 + H[9]*t165*t182*t28;
-    const double t200 = t196*t196;
-    const double t201 = t196*t198;
-    const double t202 = t196*t199;
-    const double t203 = 2.0*t200;
-    const double t204 = t200*t200;
-    const double t205 = (t203 <= t18 ? 1.0 : 0.0) + (t204 <= 1e-12*(t203*t203) ? 1.0 : 0.0);
-    const double t206 = t200*t201;
-    const double t207 = t200*t202;
-    const double t208 = (t205 > 0.0 ? 1.0 : sqrt(t206*t206 + t207*t207));
-    const double t209 = 1.0/t208;
-    const double t210 = (t205 > 0.0 ? 0.0 : t207*t209);
-    const double t211 = (t205 > 0.0 ? 1.0 : t206*t209);
-    const double t212 = atan2(t210,t211);
-    const double t213 = t195*t211;
-    const double t214 = -H[0]*c_joint7*t183*t43 + H[0]*s_joint7*t165 + H[4]*c_joint7*t165 + H[4]*s_joint7*t183*t43
-        - H[8]*t182*t43;
-    const double t215 = t195*t210;
-    const double t216 = -H[1]*c_joint7*t183*t43 + H[1]*s_joint7*t165 + H[5]*c_joint7*t165 + H[5]*s_joint7*t183*t43
-        - H[9]*t182*t43;
-    const double t217 = t210*t210 + t211*t211;
-    const double t218 = t210*t213 - t211*t215;
-    const double t219 = t200 + t213*t213 + t215*t215;
-    const double t220 = t210*t214 - t211*t216;
-    const double t221 = t187*t196 + t213*t214 + t215*t216;
-    const double t222 = t217 + t219;
-    const double t223 = t217*t219 - t218*t218;
-    const double t224 = (t222 <= t18 ? 1.0 : 0.0) + (t223 <= 1e-12*(t222*t222) ? 1.0 : 0.0);
-    const double t225 = -t218*t221 + t219*t220;
-    const double t226 = t217*t221 - t218*t220;
-    const double t227 = (t224 > 0.0 ? 1.0 : sqrt(t225*t225 + t226*t226));
-    const double t228 = 1.0/t227;
-    const double t229 = (t224 > 0.0 ? 0.0 : t226*t228);
-    const double t230 = (t224 > 0.0 ? 1.0 : t225*t228);
-    const double t231 = atan2(t229,t230);
-    const double t232 = atan2(-t196,t195);
-    const double t233 = (t205 > 0.0 ? 0.0 : -t207*t209);
-    const double t234 = (t205 > 0.0 ? 1.0 : -t206*t209);
-    const double t235 = atan2(t233,t234);
-    const double t236 = t195*t234;
-    const double t237 = t195*t233;
-    const double t238 = t233*t233 + t234*t234;
-    const double t239 = t233*t236 - t234*t237;
-    const double t240 = t200 + t236*t236 + t237*t237;
-    const double t241 = t214*t233 - t216*t234;
-    const double t242 = -t187*t196 + t214*t236 + t216*t237;
-    const double t243 = t238 + t240;
-    const double t244 = t238*t240 - t239*t239;
-    const double t245 = (t243 <= t18 ? 1.0 : 0.0) + (t244 <= 1e-12*(t243*t243) ? 1.0 : 0.0);
-    const double t246 = -t239*t242 + t240*t241;
-    const double t247 = t238*t242 - t239*t241;
-    const double t248 = (t245 > 0.0 ? 1.0 : sqrt(t246*t246 + t247*t247));
-    const double t249 = 1.0/t248;
-    const double t250 = (t245 > 0.0 ? 0.0 : t247*t249);
-    const double t251 = (t245 > 0.0 ? 1.0 : t246*t249);
-    const double t252 = atan2(t250,t251);
-    const double t253 = t23 - 0.1155*t21;
-    const double t254 = t25 - 0.2290755*t21;
-    const double t255 = (t20 > 0.0 ? 0.0 : t254*t27);
-    const double t256 = (t20 > 0.0 ? 1.0 : t253*t27);
-    const double t257 = atan2(t255,t256);
-    const double t258 = -0.316*t255 - 0.0825*t256 + 0.0825;
-    const double t259 = t258*t258;
-    const double t260 = t259 - t34;
-    const double t261 = (t259 <= t36 ? 1.0 : 0.0);
-    const double t262 = sqrt((t260 > 0.0 ? t260 : 0.0));
-    const double t263 = (t261 > 0.0 ? 1.0 : t259);
-    const double t264 = -t258*t262;
-    const double t265 = t32*t258;
-    const double t266 = 1.0/t263;
-    const double t267 = (t261 > 0.0 ? 0.0 : t265*t266);
-    const double t268 = (t261 > 0.0 ? 1.0 : t264*t266);
-    const double t269 = atan2(t267,t268);
-    const double t270 = -0.0825*t255 + 0.316*t256 + 0.384;
-    const double t271 = -0.316*t255*t268 - 0.0825*t256*t268 + 0.0825*t268;
-    const double t272 = -0.316*c_joint7*t255*t268 - 0.0825*c_joint7*t256*t268 + 0.0825*c_joint7*t268;
-    const double t273 = t50 + 0.0825*c_joint7*t255 - 0.316*c_joint7*t256;
-    const double t274 = t52 + t53 + t54 + t55 + t56 + 0.316*s_joint7*t255*t267 + 0.0825*s_joint7*t256*t267
-        - 0.0825*s_joint7*t267;
-    const double t275 = 0.316*s_joint7*t255*t268 + 0.0825*s_joint7*t256*t268 - 0.0825*s_joint7*t268;
-    const double t276 = t59 - 0.0825*s_joint7*t255 + 0.316*s_joint7*t256;
-    const double t277 = t61 + t62 + t63 + t64 + t65 + 0.316*c_joint7*t255*t267 + 0.0825*c_joint7*t256*t267
-        - 0.0825*c_joint7*t267;
-    const double t278 = t270*t270;
-    const double t279 = t278 + t272*t272 + t275*t275;
-    const double t280 = t270*t271 + t272*t273 + t275*t276;
-    const double t281 = t273*t273;
-    const double t282 = t276*t276;
-    const double t283 = t281 + t282 + t271*t271;
-    const double t284 = t270*t48;
-    const double t285 = t284 + t272*t274 + t275*t277;
-    const double t286 = t273*t274;
-    const double t287 = t276*t277;
-    const double t288 = t286 + t287 + t271*t48;
-    const double t289 = t279 + t283;
-    const double t290 = t279*t283 - t280*t280;
-    const double t291 = (t289 <= t36 ? 1.0 : 0.0) + (t290 <= 1e-12*(t289*t289) ? 1.0 : 0.0);
-    const double t292 = -t280*t288 + t283*t285;
-    const double t293 = t279*t288 - t280*t285;
-    const double t294 = (t291 > 0.0 ? 1.0 : sqrt(t292*t292 + t293*t293));
-    const double t295 = 1.0/t294;
-    const double t296 = (t291 > 0.0 ? 0.0 : t293*t295);
-    const double t297 = (t291 > 0.0 ? 1.0 : t292*t295);
-    const double t298 = atan2(t296,t297);
-    const double t299 = H[2]*s_joint7*t255*t267;
-    const double t300 = H[6]*c_joint7*t255*t267;
-    const double t301 = t299 + t300 + H[2]*c_joint7*t255*t268*t297 + H[2]*c_joint7*t256*t296
-        - H[6]*s_joint7*t255*t268*t297 - H[6]*s_joint7*t256*t296 + H[10]*t255*t268*t296 - H[10]*t256*t297;
-    const double t302 = -H[2]*s_joint7*t256*t267;
-    const double t303 = -H[6]*c_joint7*t256*t267;
-    const double t304 = t302 + t303 + H[2]*c_joint7*t255*t296 - H[2]*c_joint7*t256*t268*t297 - H[6]*s_joint7*t255*t296
-        + H[6]*s_joint7*t256*t268*t297 - H[10]*t255*t297 - H[10]*t256*t268*t296;
-    const double t305 = H[2]*c_joint7*t267*t297 - H[2]*s_joint7*t268 - H[6]*c_joint7*t268 - H[6]*s_joint7*t267*t297
-        + H[10]*t267*t296;
-    const double t306 = t304*t304 + t305*t305;
-    const double t307 = (t96 > 0.0 ? 0.0 : t301);
-    const double t308 = sqrt((t306 > 0.0 ? t306 : 0.0));
-    const double t309 = t307*t307;
-    const double t310 = sqrt(t309 + t308*t308);
-    const double t311 = (t310 > 0.0 ? t310 : 1.0);
-    const double t312 = 1.0/t311;
-    const double t313 = t307*t312;
-    const double t314 = t308*t312;
-    const double t315 = atan2(t314,t313);
-    const double t316 = H[0]*s_joint7*t255*t267;
-    const double t317 = H[4]*c_joint7*t255*t267;
-    const double t318 = t316 + t317 + H[0]*c_joint7*t255*t268*t297 + H[0]*c_joint7*t256*t296
-        - H[4]*s_joint7*t255*t268*t297 - H[4]*s_joint7*t256*t296 + H[8]*t255*t268*t296 - H[8]*t256*t297;
-    const double t319 = H[1]*s_joint7*t255*t267;
-    const double t320 = H[5]*c_joint7*t255*t267;
-    const double t321 = t319 + t320 + H[1]*c_joint7*t255*t268*t297 + H[1]*c_joint7*t256*t296
-        - H[5]*s_joint7*t255*t268*t297 - H[5]*s_joint7*t256*t296 + H[9]*t255*t268*t296 - H[9]*t256*t297;
-    const double t322 = t314*t314;
-    const double t323 = t314*t318;
-    const double t324 = t314*t321;
-    const double t325 = 2.0*t322;
-    const double t326 = t322*t322;
-    const double t327 = (t325 <= t18 ? 1.0 : 0.0) + (t326 <= 1e-12*(t325*t325) ? 1.0 : 0.0);
-    const double t328 = t322*t323;
-    const double t329 = t322*t324;
-    const double t330 = (t327 > 0.0 ? 1.0 : sqrt(t328*t328 + t329*t329));
-    const double t331 = 1.0/t330;
-    const double t332 = (t327 > 0.0 ? 0.0 : t329*t331);
-    const double t333 = (t327 > 0.0 ? 1.0 : t328*t331);
-    const double t334 = atan2(t332,t333);
-    const double t335 = t313*t333;
-    const double t336 = -H[0]*c_joint7*t267*t297 + H[0]*s_joint7*t268 + H[4]*c_joint7*t268 + H[4]*s_joint7*t267*t297
-        - H[8]*t267*t296;
-    const double t337 = t313*t332;
-    const double t338 = -H[1]*c_joint7*t267*t297 + H[1]*s_joint7*t268 + H[5]*c_joint7*t268 + H[5]*s_joint7*t267*t297
-        - H[9]*t267*t296;
-    const double t339 = t332*t332 + t333*t333;
-    const double t340 = t332*t335 - t333*t337;
-    const double t341 = t322 + t335*t335 + t337*t337;
-    const double t342 = t332*t336 - t333*t338;
-    const double t343 = t305*t314 + t335*t336 + t337*t338;
-    const double t344 = t339 + t341;
-    const double t345 = t339*t341 - t340*t340;
-    const double t346 = (t344 <= t18 ? 1.0 : 0.0) + (t345 <= 1e-12*(t344*t344) ? 1.0 : 0.0);
-    const double t347 = -t340*t343 + t341*t342;
-    const double t348 = t339*t343 - t340*t342;
-    const double t349 = (t346 > 0.0 ? 1.0 : sqrt(t347*t347 + t348*t348));
-    const double t350 = 1.0/t349;
-    const double t351 = (t346 > 0.0 ? 0.0 : t348*t350);
-    const double t352 = (t346 > 0.0 ? 1.0 : t347*t350);
-    const double t353 = atan2(t351,t352);
-    const double t354 = atan2(-t314,t313);
-    const double t355 = (t327 > 0.0 ? 0.0 : -t329*t331);
-    const double t356 = (t327 > 0.0 ? 1.0 : -t328*t331);
-    const double t357 = atan2(t355,t356);
-    const double t358 = t313*t356;
-    const double t359 = t313*t355;
-    const double t360 = t355*t355 + t356*t356;
-    const double t361 = t355*t358 - t356*t359;
-    const double t362 = t322 + t358*t358 + t359*t359;
-    const double t363 = t336*t355 - t338*t356;
-    const double t364 = -t305*t314 + t336*t358 + t338*t359;
-    const double t365 = t360 + t362;
-    const double t366 = t360*t362 - t361*t361;
-    const double t367 = (t365 <= t18 ? 1.0 : 0.0) + (t366 <= 1e-12*(t365*t365) ? 1.0 : 0.0);
-    const double t368 = -t361*t364 + t362*t363;
-    const double t369 = t360*t364 - t361*t363;
-    const double t370 = (t367 > 0.0 ? 1.0 : sqrt(t368*t368 + t369*t369));
-    const double t371 = 1.0/t370;
-    const double t372 = (t367 > 0.0 ? 0.0 : t369*t371);
-    const double t373 = (t367 > 0.0 ? 1.0 : t368*t371);
-    const double t374 = atan2(t372,t373);
-    const double t375 = (t261 > 0.0 ? 1.0 : -t264*t266);
-    const double t376 = atan2(t267,t375);
-    const double t377 = -0.316*t255*t375 - 0.0825*t256*t375 + 0.0825*t375;
-    const double t378 = -0.316*c_joint7*t255*t375 - 0.0825*c_joint7*t256*t375 + 0.0825*c_joint7*t375;
-    const double t379 = 0.316*s_joint7*t255*t375 + 0.0825*s_joint7*t256*t375 - 0.0825*s_joint7*t375;
-    const double t380 = t278 + t378*t378 + t379*t379;
-    const double t381 = t270*t377 + t273*t378 + t276*t379;
-    const double t382 = t281 + t282 + t377*t377;
-    const double t383 = t284 + t274*t378 + t277*t379;
-    const double t384 = t286 + t287 + t48*t377;
-    const double t385 = t380 + t382;
-    const double t386 = t380*t382 - t381*t381;
-    const double t387 = (t385 <= t36 ? 1.0 : 0.0) + (t386 <= 1e-12*(t385*t385) ? 1.0 : 0.0);
-    const double t388 = -t381*t384 + t382*t383;
-    const double t389 = t380*t384 - t381*t383;
-    const double t390 = (t387 > 0.0 ? 1.0 : sqrt(t388*t388 + t389*t389));
-    const double t391 = 1.0/t390;
-    const double t392 = (t387 > 0.0 ? 0.0 : t389*t391);
-    const double t393 = (t387 > 0.0 ? 1.0 : t388*t391);
-    const double t394 = atan2(t392,t393);
-    const double t395 = t299 + t300 + H[2]*c_joint7*t255*t375*t393 + H[2]*c_joint7*t256*t392
-        - H[6]*s_joint7*t255*t375*t393 - H[6]*s_joint7*t256*t392 + H[10]*t255*t375*t392 - H[10]*t256*t393;
-    const double t396 = t302 + t303 + H[2]*c_joint7*t255*t392 - H[2]*c_joint7*t256*t375*t393 - H[6]*s_joint7*t255*t392
-        + H[6]*s_joint7*t256*t375*t393 - H[10]*t255*t393 - H[10]*t256*t375*t392;
-    const double t397 = H[2]*c_joint7*t267*t393 - H[2]*s_joint7*t375 - H[6]*c_joint7*t375 - H[6]*s_joint7*t267*t393
-        + H[10]*t267*t392;
-    const double t398 = t396*t396 + t397*t397;
-    const double t399 = (t96 > 0.0 ? 0.0 : t395);
-    const double t400 = sqrt((t398 > 0.0 ? t398 : 0.0));
-    const double t401 = t399*t399;
-    const double t402 = sqrt(t401 + t400*t400);
-    const double t403 = (t402 > 0.0 ? t402 : 1.0);
-    const double t404 = 1.0/t403;
-    const double t405 = t399*t404;
-    const double t406 = t400*t404;
-    const double t407 = atan2(t406,t405);
-    const double t408 = t316 + t317 + H[0]*c_joint7*t255*t375*t393 + H[0]*c_joint7*t256*t392
-        - H[4]*s_joint7*t255*t375*t393 - H[4]*s_joint7*t256*t392 + H[8]*t255*t375*t392 - H[8]*t256*t393;
-    const double t409 = t319 + t320 + H[1]*c_joint7*t255*t375*t393 + H[1]*c_joint7*t256*t392
-        - H[5]*s_joint7*t255*t375*t393 - H[5]*s_joint7*t256*t392 + H[9]*t255*t375*t392 - H[9]*t256*t393;
-    const double t410 = t406*t406;
-    const double t411 = t406*t408;
-    const double t412 = t406*t409;
-    const double t413 = 2.0*t410;
-    const double t414 = t410*t410;
-    const double t415 = (t413 <= t18 ? 1.0 : 0.0) + (t414 <= 1e-12*(t413*t413) ? 1.0 : 0.0);
-    const double t416 = t410*t411;
-    const double t417 = t410*t412;
-    const double t418 = (t415 > 0.0 ? 1.0 : sqrt(t416*t416 + t417*t417));
-    const double t419 = 1.0/t418;
-    const double t420 = (t415 > 0.0 ? 0.0 : t417*t419);
-    const double t421 = (t415 > 0.0 ? 1.0 : t416*t419);
-    const double t422 = atan2(t420,t421);
-    const double t423 = t405*t421;
-    const double t424 = -H[0]*c_joint7*t267*t393 + H[0]*s_joint7*t375 + H[4]*c_joint7*t375 + H[4]*s_joint7*t267*t393
-        - H[8]*t267*t392;
-    const double t425 = t405*t420;
-    const double t426 = -H[1]*c_joint7*t267*t393 + H[1]*s_joint7*t375 + H[5]*c_joint7*t375 + H[5]*s_joint7*t267*t393
-        - H[9]*t267*t392;
-    const double t427 = t420*t420 + t421*t421;
-    const double t428 = t420*t423 - t421*t425;
-    const double t429 = t410 + t423*t423 + t425*t425;
-    const double t430 = t420*t424 - t421*t426;
-    const double t431 = t397*t406 + t423*t424 + t425*t426;
-    const double t432 = t427 + t429;
-    const double t433 = t427*t429 - t428*t428;
-    const double t434 = (t432 <= t18 ? 1.0 : 0.0) + (t433 <= 1e-12*(t432*t432) ? 1.0 : 0.0);
-    const double t435 = -t428*t431 + t429*t430;
-    const double t436 = t427*t431 - t428*t430;
-    const double t437 = (t434 > 0.0 ? 1.0 : sqrt(t435*t435 + t436*t436));
-    const double t438 = 1.0/t437;
-    const double t439 = (t434 > 0.0 ? 0.0 : t436*t438);
-    const double t440 = (t434 > 0.0 ? 1.0 : t435*t438);
-    const double t441 = atan2(t439,t440);
-    const double t442 = atan2(-t406,t405);
-    const double t443 = (t415 > 0.0 ? 0.0 : -t417*t419);
-    const double t444 = (t415 > 0.0 ? 1.0 : -t416*t419);
-    const double t445 = atan2(t443,t444);
-    const double t446 = t405*t444;
-    const double t447 = t405*t443;
-    const double t448 = t443*t443 + t444*t444;
-    const double t449 = t443*t446 - t444*t447;
-    const double t450 = t410 + t446*t446 + t447*t447;
-    const double t451 = t424*t443 - t426*t444;
-    const double t452 = -t397*t406 + t424*t446 + t426*t447;
-    const double t453 = t448 + t450;
-    const double t454 = t448*t450 - t449*t449;
-    const double t455 = (t453 <= t18 ? 1.0 : 0.0) + (t454 <= 1e-12*(t453*t453) ? 1.0 : 0.0);
-    const double t456 = -t449*t452 + t450*t451;
-    const double t457 = t448*t452 - t449*t451;
-    const double t458 = (t455 > 0.0 ? 1.0 : sqrt(t456*t456 + t457*t457));
-    const double t459 = 1.0/t458;
-    const double t460 = (t455 > 0.0 ? 0.0 : t457*t459);
-    const double t461 = (t455 > 0.0 ? 1.0 : t456*t459);
-    const double t462 = atan2(t460,t461);
-    const double t463 = t104*t123;
-    const double t464 = t104*t122;
-    const double t465 = -t122*t141 + t125*t142;
-    const double t466 = t122*t142 + t125*t141;
-    const double t467 = 0.316*t463 - 0.0825*t122*t141 + 0.0825*t125*t142;
-    const double t468 = t123*t141 + t127*t142;
-    const double t469 = -t123*t142 + t127*t141;
-    const double t470 = 0.316*t464 + 0.0825*t123*t141 + 0.0825*t127*t142;
-    const double t471 = -t104*t142;
-    const double t472 = -t104*t141;
-    const double t473 = 0.316*t103;
-    const double t474 = t473 - 0.0825*t104*t142 + 0.333;
-    const double t475 = t29*t465 + t463*t28;
-    const double t476 = t29*t463 - t465*t28;
-    const double t477 = t467 - 0.0825*t29*t465 - 0.0825*t463*t28;
-    const double t478 = t29*t468 + t464*t28;
-    const double t479 = t29*t464 - t468*t28;
-    const double t480 = t470 - 0.0825*t29*t468 - 0.0825*t464*t28;
-    const double t481 = t103*t28;
-    const double t482 = t481 + t29*t471;
-    const double t483 = t29*t103;
-    const double t484 = t483 - t471*t28;
-    const double t485 = -0.0825*t103*t28;
-    const double t486 = t474 + t485 - 0.0825*t29*t471;
-    const double t487 = -t43*t466 + t44*t475;
-    const double t488 = t43*t475 + t44*t466;
-    const double t489 = t477 + 0.384*t476;
-    const double t490 = -t43*t469 + t44*t478;
-    const double t491 = t43*t478 + t44*t469;
-    const double t492 = t480 + 0.384*t479;
-    const double t493 = -t43*t472 + t44*t482;
-    const double t494 = t43*t482 + t44*t472;
-    const double t495 = t486 + 0.384*t484;
-    const double t496 = t476*t85 + t487*t86;
-    const double t497 = c_joint7*t496 + s_joint7*t488;
-    const double t498 = c_joint7*t488 - s_joint7*t496;
-    const double t499 = -t476*t86 + t487*t85;
-    const double t500 = t489 + 0.088*t476*t85 - 0.107*t476*t86 + 0.107*t487*t85 + 0.088*t487*t86;
-    const double t501 = t479*t85 + t490*t86;
-    const double t502 = c_joint7*t501 + s_joint7*t491;
-    const double t503 = c_joint7*t491 - s_joint7*t501;
-    const double t504 = -t479*t86 + t490*t85;
-    const double t505 = t492 + 0.088*t479*t85 - 0.107*t479*t86 + 0.107*t490*t85 + 0.088*t490*t86;
-    const double t506 = t484*t85 + t493*t86;
-    const double t507 = c_joint7*t506 + s_joint7*t494;
-    const double t508 = c_joint7*t494 - s_joint7*t506;
-    const double t509 = -t484*t86 + t493*t85;
-    const double t510 = t495 + 0.088*t484*t85 - 0.107*t484*t86 + 0.107*t493*t85 + 0.088*t493*t86;
-    const double t511 = t1 + t2 + t3 + t500*t500 + t505*t505 + t510*t510 - 2.0*H[12]*t500 - 2.0*H[13]*t505
-        - 2.0*H[14]*t510;
-    const double t512 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t497*t497 + t498*t498 + t499*t499 + t502*t502
-        + t503*t503 + t504*t504 + t507*t507 + t508*t508 + t509*t509 - 2.0*H[0]*t497 - 2.0*H[4]*t498 - 2.0*H[8]*t499
-        - 2.0*H[1]*t502 - 2.0*H[5]*t503 - 2.0*H[9]*t504 - 2.0*H[2]*t507 - 2.0*H[6]*t508 - 2.0*H[10]*t509;
-    const double t513 = 9000000000000.0*t18;
-    const double t514 = (t511 <= t513 ? 1.0 : 0.0);
-    const double t515 = 1000000000000.0*t18;
-    const double t516 = (t512 <= t515 ? 1.0 : 0.0);
-    const double t517 = (t34 <= t36 ? 1.0 : 0.0);
-    const double t518 = (t16 <= t19 ? 1.0 : 0.0);
-    const double t519 = 10000.0*1e-12 + 1.0;
-    const double t520 = (t99 <= t519 ? 1.0 : 0.0);
-    const double t521 = (t100 > 0.0 ? 1.0 : 0.0);
-    const double t522 = -10000.0*1e-12;
-    const double t523 = (t95 >= t522 ? 1.0 : 0.0);
-    const double t524 = (t17 >= -658.1583470025*1e-12 ? 1.0 : 0.0);
-    const double t525 = (t35 >= -10000.0*1e-12*t33 ? 1.0 : 0.0);
-    const double t526 = -t37*t20*t96*t520*t521*t523*t524*t525*t514*t516 + t37*t20*t96*t520*t521*t523*t524*t514*t516*t517
-        + t37*t20*t96*t520*t521*t523*t525*t514*t516*t518 - t37*t20*t96*t520*t521*t523*t514*t516*t517*t518
-        + t37*t20*t520*t521*t523*t524*t525*t514*t516 - t37*t20*t520*t521*t523*t524*t514*t516*t517
-        - t37*t20*t520*t521*t523*t525*t514*t516*t518 + t37*t20*t520*t521*t523*t514*t516*t517*t518
-        + t37*t96*t520*t521*t523*t524*t525*t514*t516 - t37*t96*t520*t521*t523*t524*t514*t516*t517
-        - t37*t520*t521*t523*t524*t525*t514*t516 + t37*t520*t521*t523*t524*t514*t516*t517
-        + t20*t96*t520*t521*t523*t524*t525*t514*t516 - t20*t96*t520*t521*t523*t525*t514*t516*t518
-        - t20*t520*t521*t523*t524*t525*t514*t516 + t20*t520*t521*t523*t525*t514*t516*t518
-        - t96*t520*t521*t523*t524*t525*t514*t516 + t520*t521*t523*t524*t525*t514*t516;
-    const double t527 = (t80 > 0.0 ? 1.0 : 0.0);
-    const double t528 = (t117 > 0.0 ? 1.0 : 0.0);
-    const double t529 = t37 + t20 + t527 + t528 + (t136 > 0.0 ? 1.0 : 0.0);
-    const double t530 = -t104*t146;
-    const double t531 = -t104*t145;
-    const double t532 = -t162*t145 + t163*t148;
-    const double t533 = t162*t148 + t163*t145;
-    const double t534 = -0.0825*t162*t145 + 0.0825*t163*t148 + 0.316*t530;
-    const double t535 = t162*t146 + t163*t149;
-    const double t536 = t162*t149 - t163*t146;
-    const double t537 = 0.0825*t162*t146 + 0.0825*t163*t149 + 0.316*t531;
-    const double t538 = t163*t104;
-    const double t539 = t162*t104;
-    const double t540 = t473 + 0.0825*t163*t104 + 0.333;
-    const double t541 = t29*t532 + t530*t28;
-    const double t542 = t29*t530 - t532*t28;
-    const double t543 = t534 - 0.0825*t29*t532 - 0.0825*t530*t28;
-    const double t544 = t29*t535 + t531*t28;
-    const double t545 = t29*t531 - t535*t28;
-    const double t546 = t537 - 0.0825*t29*t535 - 0.0825*t531*t28;
-    const double t547 = t481 + t29*t538;
-    const double t548 = t483 - t538*t28;
-    const double t549 = t540 + t485 - 0.0825*t29*t538;
-    const double t550 = -t43*t533 + t44*t541;
-    const double t551 = t43*t541 + t44*t533;
-    const double t552 = t543 + 0.384*t542;
-    const double t553 = -t43*t536 + t44*t544;
-    const double t554 = t43*t544 + t44*t536;
-    const double t555 = t546 + 0.384*t545;
-    const double t556 = -t43*t539 + t44*t547;
-    const double t557 = t43*t547 + t44*t539;
-    const double t558 = t549 + 0.384*t548;
-    const double t559 = t542*t85 + t550*t86;
-    const double t560 = c_joint7*t559 + s_joint7*t551;
-    const double t561 = c_joint7*t551 - s_joint7*t559;
-    const double t562 = -t542*t86 + t85*t550;
-    const double t563 = t552 + 0.088*t542*t85 - 0.107*t542*t86 + 0.107*t85*t550 + 0.088*t550*t86;
-    const double t564 = t545*t85 + t553*t86;
-    const double t565 = c_joint7*t564 + s_joint7*t554;
-    const double t566 = c_joint7*t554 - s_joint7*t564;
-    const double t567 = -t545*t86 + t85*t553;
-    const double t568 = t555 + 0.088*t545*t85 - 0.107*t545*t86 + 0.107*t85*t553 + 0.088*t553*t86;
-    const double t569 = t85*t548 + t86*t556;
-    const double t570 = c_joint7*t569 + s_joint7*t557;
-    const double t571 = c_joint7*t557 - s_joint7*t569;
-    const double t572 = t85*t556 - t548*t86;
-    const double t573 = t558 + 0.088*t85*t548 + 0.107*t85*t556 - 0.107*t548*t86 + 0.088*t86*t556;
-    const double t574 = t1 + t2 + t3 + t563*t563 + t568*t568 + t573*t573 - 2.0*H[12]*t563 - 2.0*H[13]*t568
-        - 2.0*H[14]*t573;
-    const double t575 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t560*t560 + t561*t561 + t562*t562 + t565*t565
-        + t566*t566 + t567*t567 + t570*t570 + t571*t571 + t572*t572 - 2.0*H[0]*t560 - 2.0*H[4]*t561 - 2.0*H[8]*t562
-        - 2.0*H[1]*t565 - 2.0*H[5]*t566 - 2.0*H[9]*t567 - 2.0*H[2]*t570 - 2.0*H[6]*t571 - 2.0*H[10]*t572;
-    const double t576 = (t574 <= t513 ? 1.0 : 0.0);
-    const double t577 = (t575 <= t515 ? 1.0 : 0.0);
-    const double t578 = -t37*t20*t96*t520*t521*t523*t524*t525*t576*t577 + t37*t20*t96*t520*t521*t523*t524*t576*t577*t517
-        + t37*t20*t96*t520*t521*t523*t525*t576*t577*t518 - t37*t20*t96*t520*t521*t523*t576*t577*t517*t518
-        + t37*t20*t520*t521*t523*t524*t525*t576*t577 - t37*t20*t520*t521*t523*t524*t576*t577*t517
-        - t37*t20*t520*t521*t523*t525*t576*t577*t518 + t37*t20*t520*t521*t523*t576*t577*t517*t518
-        + t37*t96*t520*t521*t523*t524*t525*t576*t577 - t37*t96*t520*t521*t523*t524*t576*t577*t517
-        - t37*t520*t521*t523*t524*t525*t576*t577 + t37*t520*t521*t523*t524*t576*t577*t517
-        + t20*t96*t520*t521*t523*t524*t525*t576*t577 - t20*t96*t520*t521*t523*t525*t576*t577*t518
-        - t20*t520*t521*t523*t524*t525*t576*t577 + t20*t520*t521*t523*t525*t576*t577*t518
-        - t96*t520*t521*t523*t524*t525*t576*t577 + t520*t521*t523*t524*t525*t576*t577;
-    const double t579 = t37 + t20 + t527 + t528 + (t157 > 0.0 ? 1.0 : 0.0);
-    const double t580 = t196*t211;
-    const double t581 = t196*t210;
-    const double t582 = -t210*t229 + t213*t230;
-    const double t583 = t210*t230 + t213*t229;
-    const double t584 = -0.0825*t210*t229 + 0.0825*t213*t230 + 0.316*t580;
-    const double t585 = t211*t229 + t215*t230;
-    const double t586 = -t211*t230 + t215*t229;
-    const double t587 = 0.0825*t211*t229 + 0.0825*t215*t230 + 0.316*t581;
-    const double t588 = -t196*t230;
-    const double t589 = -t196*t229;
-    const double t590 = 0.316*t195;
-    const double t591 = t590 - 0.0825*t196*t230 + 0.333;
-    const double t592 = t29*t582 + t580*t28;
-    const double t593 = t29*t580 - t582*t28;
-    const double t594 = t584 - 0.0825*t29*t582 - 0.0825*t580*t28;
-    const double t595 = t29*t585 + t581*t28;
-    const double t596 = t29*t581 - t585*t28;
-    const double t597 = t587 - 0.0825*t29*t585 - 0.0825*t581*t28;
-    const double t598 = t195*t28;
-    const double t599 = t598 + t29*t588;
-    const double t600 = t29*t195;
-    const double t601 = t600 - t588*t28;
-    const double t602 = -0.0825*t195*t28;
-    const double t603 = t591 + t602 - 0.0825*t29*t588;
-    const double t604 = t165*t592 - t43*t583;
-    const double t605 = t165*t583 + t43*t592;
-    const double t606 = t594 + 0.384*t593;
-    const double t607 = t165*t595 - t43*t586;
-    const double t608 = t165*t586 + t43*t595;
-    const double t609 = t597 + 0.384*t596;
-    const double t610 = t165*t599 - t43*t589;
-    const double t611 = t165*t589 + t43*t599;
-    const double t612 = t603 + 0.384*t601;
-    const double t613 = t182*t593 + t183*t604;
-    const double t614 = c_joint7*t613 + s_joint7*t605;
-    const double t615 = c_joint7*t605 - s_joint7*t613;
-    const double t616 = t182*t604 - t183*t593;
-    const double t617 = t606 + 0.088*t182*t593 + 0.107*t182*t604 - 0.107*t183*t593 + 0.088*t183*t604;
-    const double t618 = t182*t596 + t183*t607;
-    const double t619 = c_joint7*t618 + s_joint7*t608;
-    const double t620 = c_joint7*t608 - s_joint7*t618;
-    const double t621 = t182*t607 - t183*t596;
-    const double t622 = t609 + 0.088*t182*t596 + 0.107*t182*t607 - 0.107*t183*t596 + 0.088*t183*t607;
-    const double t623 = t182*t601 + t183*t610;
-    const double t624 = c_joint7*t623 + s_joint7*t611;
-    const double t625 = c_joint7*t611 - s_joint7*t623;
-    const double t626 = t182*t610 - t183*t601;
-    const double t627 = t612 + 0.088*t182*t601 + 0.107*t182*t610 - 0.107*t183*t601 + 0.088*t183*t610;
-    const double t628 = t1 + t2 + t3 + t617*t617 + t622*t622 + t627*t627 - 2.0*H[12]*t617 - 2.0*H[13]*t622
-        - 2.0*H[14]*t627;
-    const double t629 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t614*t614 + t615*t615 + t616*t616 + t619*t619
-        + t620*t620 + t621*t621 + t624*t624 + t625*t625 + t626*t626 - 2.0*H[0]*t614 - 2.0*H[4]*t615 - 2.0*H[8]*t616
-        - 2.0*H[1]*t619 - 2.0*H[5]*t620 - 2.0*H[9]*t621 - 2.0*H[2]*t624 - 2.0*H[6]*t625 - 2.0*H[10]*t626;
-    const double t630 = (t628 <= t513 ? 1.0 : 0.0);
-    const double t631 = (t629 <= t515 ? 1.0 : 0.0);
-    const double t632 = (t191 <= t519 ? 1.0 : 0.0);
-    const double t633 = (t192 > 0.0 ? 1.0 : 0.0);
-    const double t634 = (t188 >= t522 ? 1.0 : 0.0);
-    const double t635 = -t37*t20*t96*t524*t525*t630*t631*t632*t633*t634 + t37*t20*t96*t524*t630*t631*t632*t633*t634*t517
-        + t37*t20*t96*t525*t630*t631*t632*t633*t634*t518 - t37*t20*t96*t630*t631*t632*t633*t634*t517*t518
-        + t37*t20*t524*t525*t630*t631*t632*t633*t634 - t37*t20*t524*t630*t631*t632*t633*t634*t517
-        - t37*t20*t525*t630*t631*t632*t633*t634*t518 + t37*t20*t630*t631*t632*t633*t634*t517*t518
-        + t37*t96*t524*t525*t630*t631*t632*t633*t634 - t37*t96*t524*t630*t631*t632*t633*t634*t517
-        - t37*t524*t525*t630*t631*t632*t633*t634 + t37*t524*t630*t631*t632*t633*t634*t517
-        + t20*t96*t524*t525*t630*t631*t632*t633*t634 - t20*t96*t525*t630*t631*t632*t633*t634*t518
-        - t20*t524*t525*t630*t631*t632*t633*t634 + t20*t525*t630*t631*t632*t633*t634*t518
-        - t96*t524*t525*t630*t631*t632*t633*t634 + t524*t525*t630*t631*t632*t633*t634;
-    const double t636 = (t177 > 0.0 ? 1.0 : 0.0);
-    const double t637 = (t205 > 0.0 ? 1.0 : 0.0);
-    const double t638 = t37 + t20 + t636 + t637 + (t224 > 0.0 ? 1.0 : 0.0);
-    const double t639 = -t196*t234;
-    const double t640 = -t196*t233;
-    const double t641 = -t233*t250 + t236*t251;
-    const double t642 = t233*t251 + t236*t250;
-    const double t643 = -0.0825*t233*t250 + 0.0825*t236*t251 + 0.316*t639;
-    const double t644 = t234*t250 + t237*t251;
-    const double t645 = -t234*t251 + t237*t250;
-    const double t646 = 0.0825*t234*t250 + 0.0825*t237*t251 + 0.316*t640;
-    const double t647 = t196*t251;
-    const double t648 = t196*t250;
-    const double t649 = t590 + 0.0825*t196*t251 + 0.333;
-    const double t650 = t29*t641 + t639*t28;
-    const double t651 = t29*t639 - t641*t28;
-    const double t652 = t643 - 0.0825*t29*t641 - 0.0825*t639*t28;
-    const double t653 = t29*t644 + t640*t28;
-    const double t654 = t29*t640 - t644*t28;
-    const double t655 = t646 - 0.0825*t29*t644 - 0.0825*t640*t28;
-    const double t656 = t598 + t29*t647;
-    const double t657 = t600 - t647*t28;
-    const double t658 = t649 + t602 - 0.0825*t29*t647;
-    const double t659 = t165*t650 - t43*t642;
-    const double t660 = t165*t642 + t43*t650;
-    const double t661 = t652 + 0.384*t651;
-    const double t662 = t165*t653 - t43*t645;
-    const double t663 = t165*t645 + t43*t653;
-    const double t664 = t655 + 0.384*t654;
-    const double t665 = t165*t656 - t43*t648;
-    const double t666 = t165*t648 + t43*t656;
-    const double t667 = t658 + 0.384*t657;
-    const double t668 = t182*t651 + t183*t659;
-    const double t669 = c_joint7*t668 + s_joint7*t660;
-    const double t670 = c_joint7*t660 - s_joint7*t668;
-    const double t671 = t182*t659 - t183*t651;
-    const double t672 = t661 + 0.088*t182*t651 + 0.107*t182*t659 - 0.107*t183*t651 + 0.088*t183*t659;
-    const double t673 = t182*t654 + t183*t662;
-    const double t674 = c_joint7*t673 + s_joint7*t663;
-    const double t675 = c_joint7*t663 - s_joint7*t673;
-    const double t676 = t182*t662 - t183*t654;
-    const double t677 = t664 + 0.088*t182*t654 + 0.107*t182*t662 - 0.107*t183*t654 + 0.088*t183*t662;
-    const double t678 = t182*t657 + t183*t665;
-    const double t679 = c_joint7*t678 + s_joint7*t666;
-    const double t680 = c_joint7*t666 - s_joint7*t678;
-    const double t681 = t182*t665 - t183*t657;
-    const double t682 = t667 + 0.088*t182*t657 + 0.107*t182*t665 - 0.107*t183*t657 + 0.088*t183*t665;
-    const double t683 = t1 + t2 + t3 + t672*t672 + t677*t677 + t682*t682 - 2.0*H[12]*t672 - 2.0*H[13]*t677
-        - 2.0*H[14]*t682;
-    const double t684 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t669*t669 + t670*t670 + t671*t671 + t674*t674
-        + t675*t675 + t676*t676 + t679*t679 + t680*t680 + t681*t681 - 2.0*H[0]*t669 - 2.0*H[4]*t670 - 2.0*H[8]*t671
-        - 2.0*H[1]*t674 - 2.0*H[5]*t675 - 2.0*H[9]*t676 - 2.0*H[2]*t679 - 2.0*H[6]*t680 - 2.0*H[10]*t681;
-    const double t685 = (t683 <= t513 ? 1.0 : 0.0);
-    const double t686 = (t684 <= t515 ? 1.0 : 0.0);
-    const double t687 = -t37*t20*t96*t524*t525*t632*t633*t634*t685*t686 + t37*t20*t96*t524*t632*t633*t634*t685*t686*t517
-        + t37*t20*t96*t525*t632*t633*t634*t685*t686*t518 - t37*t20*t96*t632*t633*t634*t685*t686*t517*t518
-        + t37*t20*t524*t525*t632*t633*t634*t685*t686 - t37*t20*t524*t632*t633*t634*t685*t686*t517
-        - t37*t20*t525*t632*t633*t634*t685*t686*t518 + t37*t20*t632*t633*t634*t685*t686*t517*t518
-        + t37*t96*t524*t525*t632*t633*t634*t685*t686 - t37*t96*t524*t632*t633*t634*t685*t686*t517
-        - t37*t524*t525*t632*t633*t634*t685*t686 + t37*t524*t632*t633*t634*t685*t686*t517
-        + t20*t96*t524*t525*t632*t633*t634*t685*t686 - t20*t96*t525*t632*t633*t634*t685*t686*t518
-        - t20*t524*t525*t632*t633*t634*t685*t686 + t20*t525*t632*t633*t634*t685*t686*t518
-        - t96*t524*t525*t632*t633*t634*t685*t686 + t524*t525*t632*t633*t634*t685*t686;
-    const double t688 = t37 + t20 + t636 + t637 + (t245 > 0.0 ? 1.0 : 0.0);
-    const double t689 = t314*t333;
-    const double t690 = t314*t332;
-    const double t691 = -t332*t351 + t335*t352;
-    const double t692 = t332*t352 + t335*t351;
-    const double t693 = -0.0825*t332*t351 + 0.0825*t335*t352 + 0.316*t689;
-    const double t694 = t333*t351 + t337*t352;
-    const double t695 = -t333*t352 + t337*t351;
-    const double t696 = 0.0825*t333*t351 + 0.0825*t337*t352 + 0.316*t690;
-    const double t697 = -t314*t352;
-    const double t698 = -t314*t351;
-    const double t699 = 0.316*t313;
-    const double t700 = t699 - 0.0825*t314*t352 + 0.333;
-    const double t701 = t255*t689 + t256*t691;
-    const double t702 = -t255*t691 + t256*t689;
-    const double t703 = t693 - 0.0825*t255*t689 - 0.0825*t256*t691;
-    const double t704 = t255*t690 + t256*t694;
-    const double t705 = -t255*t694 + t256*t690;
-    const double t706 = t696 - 0.0825*t255*t690 - 0.0825*t256*t694;
-    const double t707 = t255*t313;
-    const double t708 = t707 + t256*t697;
-    const double t709 = t256*t313;
-    const double t710 = t709 - t255*t697;
-    const double t711 = -0.0825*t255*t313;
-    const double t712 = t700 + t711 - 0.0825*t256*t697;
-    const double t713 = -t267*t692 + t268*t701;
-    const double t714 = t267*t701 + t268*t692;
-    const double t715 = t703 + 0.384*t702;
-    const double t716 = -t267*t695 + t268*t704;
-    const double t717 = t267*t704 + t268*t695;
-    const double t718 = t706 + 0.384*t705;
-    const double t719 = -t267*t698 + t268*t708;
-    const double t720 = t267*t708 + t268*t698;
-    const double t721 = t712 + 0.384*t710;
-    const double t722 = t296*t702 + t297*t713;
-    const double t723 = c_joint7*t722 + s_joint7*t714;
-    const double t724 = c_joint7*t714 - s_joint7*t722;
-    const double t725 = t296*t713 - t297*t702;
-    const double t726 = t715 + 0.088*t296*t702 + 0.107*t296*t713 - 0.107*t297*t702 + 0.088*t297*t713;
-    const double t727 = t296*t705 + t297*t716;
-    const double t728 = c_joint7*t727 + s_joint7*t717;
-    const double t729 = c_joint7*t717 - s_joint7*t727;
-    const double t730 = t296*t716 - t297*t705;
-    const double t731 = t718 + 0.088*t296*t705 + 0.107*t296*t716 - 0.107*t297*t705 + 0.088*t297*t716;
-    const double t732 = t296*t710 + t297*t719;
-    const double t733 = c_joint7*t732 + s_joint7*t720;
-    const double t734 = c_joint7*t720 - s_joint7*t732;
-    const double t735 = t296*t719 - t297*t710;
-    const double t736 = t721 + 0.088*t296*t710 + 0.107*t296*t719 - 0.107*t297*t710 + 0.088*t297*t719;
-    const double t737 = t1 + t2 + t3 + t726*t726 + t731*t731 + t736*t736 - 2.0*H[12]*t726 - 2.0*H[13]*t731
-        - 2.0*H[14]*t736;
-    const double t738 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t723*t723 + t724*t724 + t725*t725 + t728*t728
-        + t729*t729 + t730*t730 + t733*t733 + t734*t734 + t735*t735 - 2.0*H[0]*t723 - 2.0*H[4]*t724 - 2.0*H[8]*t725
-        - 2.0*H[1]*t728 - 2.0*H[5]*t729 - 2.0*H[9]*t730 - 2.0*H[2]*t733 - 2.0*H[6]*t734 - 2.0*H[10]*t735;
-    const double t739 = (t737 <= t513 ? 1.0 : 0.0);
-    const double t740 = (t738 <= t515 ? 1.0 : 0.0);
-    const double t741 = (t309 <= t519 ? 1.0 : 0.0);
-    const double t742 = (t310 > 0.0 ? 1.0 : 0.0);
-    const double t743 = (t306 >= t522 ? 1.0 : 0.0);
-    const double t744 = (t260 >= -10000.0*1e-12*t259 ? 1.0 : 0.0);
-    const double t745 = -t261*t20*t96*t524*t739*t740*t741*t742*t743*t744
-        + t261*t20*t96*t524*t739*t740*t741*t742*t743*t517 + t261*t20*t96*t739*t740*t741*t742*t743*t744*t518
-        - t261*t20*t96*t739*t740*t741*t742*t743*t517*t518 + t261*t20*t524*t739*t740*t741*t742*t743*t744
-        - t261*t20*t524*t739*t740*t741*t742*t743*t517 - t261*t20*t739*t740*t741*t742*t743*t744*t518
-        + t261*t20*t739*t740*t741*t742*t743*t517*t518 + t261*t96*t524*t739*t740*t741*t742*t743*t744
-        - t261*t96*t524*t739*t740*t741*t742*t743*t517 - t261*t524*t739*t740*t741*t742*t743*t744
-        + t261*t524*t739*t740*t741*t742*t743*t517 + t20*t96*t524*t739*t740*t741*t742*t743*t744
-        - t20*t96*t739*t740*t741*t742*t743*t744*t518 - t20*t524*t739*t740*t741*t742*t743*t744
-        + t20*t739*t740*t741*t742*t743*t744*t518 - t96*t524*t739*t740*t741*t742*t743*t744
-        + t524*t739*t740*t741*t742*t743*t744;
-    const double t746 = (t291 > 0.0 ? 1.0 : 0.0);
-    const double t747 = (t327 > 0.0 ? 1.0 : 0.0);
-    const double t748 = t261 + t20 + t746 + t747 + (t346 > 0.0 ? 1.0 : 0.0);
-    const double t749 = -t314*t356;
-    const double t750 = -t314*t355;
-    const double t751 = -t355*t372 + t358*t373;
-    const double t752 = t355*t373 + t358*t372;
-    const double t753 = -0.0825*t355*t372 + 0.0825*t358*t373 + 0.316*t749;
-    const double t754 = t356*t372 + t359*t373;
-    const double t755 = -t356*t373 + t359*t372;
-    const double t756 = 0.0825*t356*t372 + 0.0825*t359*t373 + 0.316*t750;
-    const double t757 = t314*t373;
-    const double t758 = t314*t372;
-    const double t759 = t699 + 0.0825*t314*t373 + 0.333;
-    const double t760 = t255*t749 + t256*t751;
-    const double t761 = -t255*t751 + t256*t749;
-    const double t762 = t753 - 0.0825*t255*t749 - 0.0825*t256*t751;
-    const double t763 = t255*t750 + t256*t754;
-    const double t764 = -t255*t754 + t256*t750;
-    const double t765 = t756 - 0.0825*t255*t750 - 0.0825*t256*t754;
-    const double t766 = t707 + t256*t757;
-    const double t767 = t709 - t255*t757;
-    const double t768 = t759 + t711 - 0.0825*t256*t757;
-    const double t769 = -t267*t752 + t268*t760;
-    const double t770 = t267*t760 + t268*t752;
-    const double t771 = t762 + 0.384*t761;
-    const double t772 = -t267*t755 + t268*t763;
-    const double t773 = t267*t763 + t268*t755;
-    const double t774 = t765 + 0.384*t764;
-    const double t775 = -t267*t758 + t268*t766;
-    const double t776 = t267*t766 + t268*t758;
-    const double t777 = t768 + 0.384*t767;
-    const double t778 = t296*t761 + t297*t769;
-    const double t779 = c_joint7*t778 + s_joint7*t770;
-    const double t780 = c_joint7*t770 - s_joint7*t778;
-    const double t781 = t296*t769 - t297*t761;
-    const double t782 = t771 + 0.088*t296*t761 + 0.107*t296*t769 - 0.107*t297*t761 + 0.088*t297*t769;
-    const double t783 = t296*t764 + t297*t772;
-    const double t784 = c_joint7*t783 + s_joint7*t773;
-    const double t785 = c_joint7*t773 - s_joint7*t783;
-    const double t786 = t296*t772 - t297*t764;
-    const double t787 = t774 + 0.088*t296*t764 + 0.107*t296*t772 - 0.107*t297*t764 + 0.088*t297*t772;
-    const double t788 = t296*t767 + t297*t775;
-    const double t789 = c_joint7*t788 + s_joint7*t776;
-    const double t790 = c_joint7*t776 - s_joint7*t788;
-    const double t791 = t296*t775 - t297*t767;
-    const double t792 = t777 + 0.088*t296*t767 + 0.107*t296*t775 - 0.107*t297*t767 + 0.088*t297*t775;
-    const double t793 = t1 + t2 + t3 + t782*t782 + t787*t787 + t792*t792 - 2.0*H[12]*t782 - 2.0*H[13]*t787
-        - 2.0*H[14]*t792;
-    const double t794 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t779*t779 + t780*t780 + t781*t781 + t784*t784
-        + t785*t785 + t786*t786 + t789*t789 + t790*t790 + t791*t791 - 2.0*H[0]*t779 - 2.0*H[4]*t780 - 2.0*H[8]*t781
-        - 2.0*H[1]*t784 - 2.0*H[5]*t785 - 2.0*H[9]*t786 - 2.0*H[2]*t789 - 2.0*H[6]*t790 - 2.0*H[10]*t791;
-    const double t795 = (t793 <= t513 ? 1.0 : 0.0);
-    const double t796 = (t794 <= t515 ? 1.0 : 0.0);
-    const double t797 = -t261*t20*t96*t524*t741*t742*t743*t744*t795*t796
-        + t261*t20*t96*t524*t741*t742*t743*t795*t796*t517 + t261*t20*t96*t741*t742*t743*t744*t795*t796*t518
-        - t261*t20*t96*t741*t742*t743*t795*t796*t517*t518 + t261*t20*t524*t741*t742*t743*t744*t795*t796
-        - t261*t20*t524*t741*t742*t743*t795*t796*t517 - t261*t20*t741*t742*t743*t744*t795*t796*t518
-        + t261*t20*t741*t742*t743*t795*t796*t517*t518 + t261*t96*t524*t741*t742*t743*t744*t795*t796
-        - t261*t96*t524*t741*t742*t743*t795*t796*t517 - t261*t524*t741*t742*t743*t744*t795*t796
-        + t261*t524*t741*t742*t743*t795*t796*t517 + t20*t96*t524*t741*t742*t743*t744*t795*t796
-        - t20*t96*t741*t742*t743*t744*t795*t796*t518 - t20*t524*t741*t742*t743*t744*t795*t796
-        + t20*t741*t742*t743*t744*t795*t796*t518 - t96*t524*t741*t742*t743*t744*t795*t796
-        + t524*t741*t742*t743*t744*t795*t796;
-    const double t798 = t261 + t20 + t746 + t747 + (t367 > 0.0 ? 1.0 : 0.0);
-    const double t799 = t406*t421;
-    const double t800 = t406*t420;
-    const double t801 = -t420*t439 + t423*t440;
-    const double t802 = t420*t440 + t423*t439;
-    const double t803 = -0.0825*t420*t439 + 0.0825*t423*t440 + 0.316*t799;
-    const double t804 = t421*t439 + t425*t440;
-    const double t805 = -t421*t440 + t425*t439;
-    const double t806 = 0.0825*t421*t439 + 0.0825*t425*t440 + 0.316*t800;
-    const double t807 = -t406*t440;
-    const double t808 = -t406*t439;
-    const double t809 = 0.316*t405;
-    const double t810 = t809 - 0.0825*t406*t440 + 0.333;
-    const double t811 = t255*t799 + t256*t801;
-    const double t812 = -t255*t801 + t256*t799;
-    const double t813 = t803 - 0.0825*t255*t799 - 0.0825*t256*t801;
-    const double t814 = t255*t800 + t256*t804;
-    const double t815 = -t255*t804 + t256*t800;
-    const double t816 = t806 - 0.0825*t255*t800 - 0.0825*t256*t804;
-    const double t817 = t255*t405;
-    const double t818 = t817 + t256*t807;
-    const double t819 = t256*t405;
-    const double t820 = t819 - t255*t807;
-    const double t821 = -0.0825*t255*t405;
-    const double t822 = t810 + t821 - 0.0825*t256*t807;
-    const double t823 = -t267*t802 + t375*t811;
-    const double t824 = t267*t811 + t375*t802;
-    const double t825 = t813 + 0.384*t812;
-    const double t826 = -t267*t805 + t375*t814;
-    const double t827 = t267*t814 + t375*t805;
-    const double t828 = t816 + 0.384*t815;
-    const double t829 = -t267*t808 + t375*t818;
-    const double t830 = t267*t818 + t375*t808;
-    const double t831 = t822 + 0.384*t820;
-    const double t832 = t392*t812 + t393*t823;
-    const double t833 = c_joint7*t832 + s_joint7*t824;
-    const double t834 = c_joint7*t824 - s_joint7*t832;
-    const double t835 = t392*t823 - t393*t812;
-    const double t836 = t825 + 0.088*t392*t812 + 0.107*t392*t823 - 0.107*t393*t812 + 0.088*t393*t823;
-    const double t837 = t392*t815 + t393*t826;
-    const double t838 = c_joint7*t837 + s_joint7*t827;
-    const double t839 = c_joint7*t827 - s_joint7*t837;
-    const double t840 = t392*t826 - t393*t815;
-    const double t841 = t828 + 0.088*t392*t815 + 0.107*t392*t826 - 0.107*t393*t815 + 0.088*t393*t826;
-    const double t842 = t392*t820 + t393*t829;
-    const double t843 = c_joint7*t842 + s_joint7*t830;
-    const double t844 = c_joint7*t830 - s_joint7*t842;
-    const double t845 = t392*t829 - t393*t820;
-    const double t846 = t831 + 0.088*t392*t820 + 0.107*t392*t829 - 0.107*t393*t820 + 0.088*t393*t829;
-    const double t847 = t1 + t2 + t3 + t836*t836 + t841*t841 + t846*t846 - 2.0*H[12]*t836 - 2.0*H[13]*t841
-        - 2.0*H[14]*t846;
-    const double t848 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t833*t833 + t834*t834 + t835*t835 + t838*t838
-        + t839*t839 + t840*t840 + t843*t843 + t844*t844 + t845*t845 - 2.0*H[0]*t833 - 2.0*H[4]*t834 - 2.0*H[8]*t835
-        - 2.0*H[1]*t838 - 2.0*H[5]*t839 - 2.0*H[9]*t840 - 2.0*H[2]*t843 - 2.0*H[6]*t844 - 2.0*H[10]*t845;
-    const double t849 = (t847 <= t513 ? 1.0 : 0.0);
-    const double t850 = (t848 <= t515 ? 1.0 : 0.0);
-    const double t851 = (t401 <= t519 ? 1.0 : 0.0);
-    const double t852 = (t402 > 0.0 ? 1.0 : 0.0);
-    const double t853 = (t398 >= t522 ? 1.0 : 0.0);
-    const double t854 = -t261*t20*t96*t524*t744*t849*t850*t851*t852*t853
-        + t261*t20*t96*t524*t849*t850*t851*t852*t853*t517 + t261*t20*t96*t744*t849*t850*t851*t852*t853*t518
-        - t261*t20*t96*t849*t850*t851*t852*t853*t517*t518 + t261*t20*t524*t744*t849*t850*t851*t852*t853
-        - t261*t20*t524*t849*t850*t851*t852*t853*t517 - t261*t20*t744*t849*t850*t851*t852*t853*t518
-        + t261*t20*t849*t850*t851*t852*t853*t517*t518 + t261*t96*t524*t744*t849*t850*t851*t852*t853
-        - t261*t96*t524*t849*t850*t851*t852*t853*t517 - t261*t524*t744*t849*t850*t851*t852*t853
-        + t261*t524*t849*t850*t851*t852*t853*t517 + t20*t96*t524*t744*t849*t850*t851*t852*t853
-        - t20*t96*t744*t849*t850*t851*t852*t853*t518 - t20*t524*t744*t849*t850*t851*t852*t853
-        + t20*t744*t849*t850*t851*t852*t853*t518 - t96*t524*t744*t849*t850*t851*t852*t853
-        + t524*t744*t849*t850*t851*t852*t853;
-    const double t855 = (t387 > 0.0 ? 1.0 : 0.0);
-    const double t856 = (t415 > 0.0 ? 1.0 : 0.0);
-    const double t857 = t261 + t20 + t855 + t856 + (t434 > 0.0 ? 1.0 : 0.0);
-    const double t858 = -t406*t444;
-    const double t859 = -t406*t443;
-    const double t860 = -t443*t460 + t446*t461;
-    const double t861 = t443*t461 + t446*t460;
-    const double t862 = -0.0825*t443*t460 + 0.0825*t446*t461 + 0.316*t858;
-    const double t863 = t444*t460 + t447*t461;
-    const double t864 = -t444*t461 + t447*t460;
-    const double t865 = 0.0825*t444*t460 + 0.0825*t447*t461 + 0.316*t859;
-    const double t866 = t406*t461;
-    const double t867 = t406*t460;
-    const double t868 = t809 + 0.0825*t406*t461 + 0.333;
-    const double t869 = t255*t858 + t256*t860;
-    const double t870 = -t255*t860 + t256*t858;
-    const double t871 = t862 - 0.0825*t255*t858 - 0.0825*t256*t860;
-    const double t872 = t255*t859 + t256*t863;
-    const double t873 = -t255*t863 + t256*t859;
-    const double t874 = t865 - 0.0825*t255*t859 - 0.0825*t256*t863;
-    const double t875 = t817 + t256*t866;
-    const double t876 = t819 - t255*t866;
-    const double t877 = t868 + t821 - 0.0825*t256*t866;
-    const double t878 = -t267*t861 + t375*t869;
-    const double t879 = t267*t869 + t375*t861;
-    const double t880 = t871 + 0.384*t870;
-    const double t881 = -t267*t864 + t375*t872;
-    const double t882 = t267*t872 + t375*t864;
-    const double t883 = t874 + 0.384*t873;
-    const double t884 = -t267*t867 + t375*t875;
-    const double t885 = t267*t875 + t375*t867;
-    const double t886 = t877 + 0.384*t876;
-    const double t887 = t392*t870 + t393*t878;
-    const double t888 = c_joint7*t887 + s_joint7*t879;
-    const double t889 = c_joint7*t879 - s_joint7*t887;
-    const double t890 = t392*t878 - t393*t870;
-    const double t891 = t880 + 0.088*t392*t870 + 0.107*t392*t878 - 0.107*t393*t870 + 0.088*t393*t878;
-    const double t892 = t392*t873 + t393*t881;
-    const double t893 = c_joint7*t892 + s_joint7*t882;
-    const double t894 = c_joint7*t882 - s_joint7*t892;
-    const double t895 = t392*t881 - t393*t873;
-    const double t896 = t883 + 0.088*t392*t873 + 0.107*t392*t881 - 0.107*t393*t873 + 0.088*t393*t881;
-    const double t897 = t392*t876 + t393*t884;
-    const double t898 = c_joint7*t897 + s_joint7*t885;
-    const double t899 = c_joint7*t885 - s_joint7*t897;
-    const double t900 = t392*t884 - t393*t876;
-    const double t901 = t886 + 0.088*t392*t876 + 0.107*t392*t884 - 0.107*t393*t876 + 0.088*t393*t884;
-    const double t902 = t1 + t2 + t3 + t891*t891 + t896*t896 + t901*t901 - 2.0*H[12]*t891 - 2.0*H[13]*t896
-        - 2.0*H[14]*t901;
-    const double t903 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t888*t888 + t889*t889 + t890*t890 + t893*t893
-        + t894*t894 + t895*t895 + t898*t898 + t899*t899 + t900*t900 - 2.0*H[0]*t888 - 2.0*H[4]*t889 - 2.0*H[8]*t890
-        - 2.0*H[1]*t893 - 2.0*H[5]*t894 - 2.0*H[9]*t895 - 2.0*H[2]*t898 - 2.0*H[6]*t899 - 2.0*H[10]*t900;
-    const double t904 = (t902 <= t513 ? 1.0 : 0.0);
-    const double t905 = (t903 <= t515 ? 1.0 : 0.0);
-    const double t906 = -t261*t20*t96*t524*t744*t851*t852*t853*t904*t905
-        + t261*t20*t96*t524*t851*t852*t853*t904*t905*t517 + t261*t20*t96*t744*t851*t852*t853*t904*t905*t518
-        - t261*t20*t96*t851*t852*t853*t904*t905*t517*t518 + t261*t20*t524*t744*t851*t852*t853*t904*t905
-        - t261*t20*t524*t851*t852*t853*t904*t905*t517 - t261*t20*t744*t851*t852*t853*t904*t905*t518
-        + t261*t20*t851*t852*t853*t904*t905*t517*t518 + t261*t96*t524*t744*t851*t852*t853*t904*t905
-        - t261*t96*t524*t851*t852*t853*t904*t905*t517 - t261*t524*t744*t851*t852*t853*t904*t905
-        + t261*t524*t851*t852*t853*t904*t905*t517 + t20*t96*t524*t744*t851*t852*t853*t904*t905
-        - t20*t96*t744*t851*t852*t853*t904*t905*t518 - t20*t524*t744*t851*t852*t853*t904*t905
-        + t20*t744*t851*t852*t853*t904*t905*t518 - t96*t524*t744*t851*t852*t853*t904*t905
-        + t524*t744*t851*t852*t853*t904*t905;
-    const double t907 = t261 + t20 + t855 + t856 + (t455 > 0.0 ? 1.0 : 0.0);
+        + 0.088*c_joint7*s_joint7*t1 - 0.088*c_joint7*s_joint7*t3 + 0.088*c_joint7*s_joint7*t5
+        - 0.088*c_joint7*s_joint7*t6 + 0.088*c_joint7*s_joint7*t7 - 0.088*c_joint7*s_joint7*t8;
+    const double t30 = t28*t28;
+    const double t31 = t29*t29;
+    const double t32 = t30 - t31;
+    const double t33 = 9.0*t12;
+    const double t34 = (t30 <= t33 ? 1.0 : 0.0);
+    const double t35 = sqrt((t32 > 0.0 ? t32 : 0.0));
+    const double t36 = (t34 > 0.0 ? 1.0 : t30);
+    const double t37 = (t32 >= -10000.0*1e-12*t30 ? 1.0 : 0.0);
+    const double t38 = (t31 <= t33 ? 1.0 : 0.0);
+    const double t39 = t37 - t34*t37 + t34*t38;
+    const double t40 = t39*t18;
+    const double t41 = t34 + t14;
+    const double t42 = -t28*t35;
+    const double t43 = t28*t29;
+    const double t44 = atan2(t43,t42);
+    const double t45 = 1.0/t36;
+    const double t46 = (t34 > 0.0 ? 0.0 : t43*t45);
+    const double t47 = (t34 > 0.0 ? 1.0 : t42*t45);
+    const double t48 = (t34 > 0.0 ? 0.0 : t44);
+    const double t49 = -0.0825*t25 + 0.316*t26 + 0.384;
+    const double t50 = -0.316*t25*t47 - 0.0825*t26*t47 + 0.0825*t47;
+    const double t51 = -H[8]*H[12] - H[9]*H[13] - H[10]*H[14] + 0.333*H[10] + 0.107;
+    const double t52 = -0.316*c_joint7*t25*t47 - 0.0825*c_joint7*t26*t47 + 0.0825*c_joint7*t47;
+    const double t53 = -0.384*c_joint7;
+    const double t54 = t53 + 0.0825*c_joint7*t25 - 0.316*c_joint7*t26;
+    const double t55 = -H[0]*H[12];
+    const double t56 = -H[1]*H[13];
+    const double t57 = -H[2]*H[14];
+    const double t58 = 0.333*H[2];
+    const double t59 = 0.088*c_joint7;
+    const double t60 = t55 + t56 + t57 + t58 + t59 + 0.316*s_joint7*t25*t46 + 0.0825*s_joint7*t26*t46
+        - 0.0825*s_joint7*t46;
+    const double t61 = 0.316*s_joint7*t25*t47 + 0.0825*s_joint7*t26*t47 - 0.0825*s_joint7*t47;
+    const double t62 = 0.384*s_joint7;
+    const double t63 = t62 - 0.0825*s_joint7*t25 + 0.316*s_joint7*t26;
+    const double t64 = -H[4]*H[12];
+    const double t65 = -H[5]*H[13];
+    const double t66 = -H[6]*H[14];
+    const double t67 = 0.333*H[6];
+    const double t68 = -0.088*s_joint7;
+    const double t69 = t64 + t65 + t66 + t67 + t68 + 0.316*c_joint7*t25*t46 + 0.0825*c_joint7*t26*t46
+        - 0.0825*c_joint7*t46;
+    const double t70 = t49*t49;
+    const double t71 = t70 + t52*t52 + t61*t61;
+    const double t72 = t54*t54;
+    const double t73 = t63*t63;
+    const double t74 = t72 + t73 + t50*t50;
+    const double t75 = t49*t51;
+    const double t76 = t75 + t52*t60 + t61*t69;
+    const double t77 = t54*t60;
+    const double t78 = t63*t69;
+    const double t79 = t77 + t78 + t50*t51;
+    const double t80 = t71 + t74;
+    const double t81 = t71*t74;
+    const double t82 = (t80 <= t33 ? 1.0 : 0.0) + (t81 <= 1e-12*(t80*t80) ? 1.0 : 0.0);
+    const double t83 = t74*t76;
+    const double t84 = t71*t79;
+    const double t85 = (t82 > 0.0 ? 1.0 : sqrt(t83*t83 + t84*t84));
+    const double t86 = t41 + (t82 > 0.0 ? 1.0 : 0.0);
+    const double t87 = atan2(t84,t83);
+    const double t88 = 1.0/t85;
+    const double t89 = t83*t88;
+    const double t90 = t84*t88;
+    const double t91 = (t82 > 0.0 ? 0.0 : t90);
+    const double t92 = (t82 > 0.0 ? 1.0 : t89);
+    const double t93 = (t82 > 0.0 ? 0.0 : t87);
+    const double t94 = H[2]*s_joint7*t25*t46;
+    const double t95 = H[6]*c_joint7*t25*t46;
+    const double t96 = t94 + t95 + H[2]*c_joint7*t25*t47*t92 + H[2]*c_joint7*t26*t91 - H[6]*s_joint7*t25*t47*t92
+        - H[6]*s_joint7*t26*t91 + H[10]*t25*t47*t91 - H[10]*t26*t92;
+    const double t97 = -H[2]*s_joint7*t26*t46;
+    const double t98 = -H[6]*c_joint7*t26*t46;
+    const double t99 = t97 + t98 + H[2]*c_joint7*t25*t91 - H[2]*c_joint7*t26*t47*t92 - H[6]*s_joint7*t25*t91
+        + H[6]*s_joint7*t26*t47*t92 - H[10]*t25*t92 - H[10]*t26*t47*t91;
+    const double t100 = H[2]*c_joint7*t46*t92 - H[2]*s_joint7*t47 - H[6]*c_joint7*t47 - H[6]*s_joint7*t46*t92
+        + H[10]*t46*t91;
+    const double t101 = t99*t99 + t100*t100;
+    const double t102 = (1.0 <= t12 ? 1.0 : 0.0);
+    const double t103 = (t102 > 0.0 ? 0.0 : t96);
+    const double t104 = sqrt((t101 > 0.0 ? t101 : 0.0));
+    const double t105 = t103*t103;
+    const double t106 = sqrt(t105 + t104*t104);
+    const double t107 = (t106 > 0.0 ? t106 : 1.0);
+    const double t108 = 10000.0*1e-12 + 1.0;
+    const double t109 = (t105 <= t108 ? 1.0 : 0.0);
+    const double t110 = (t106 > 0.0 ? 1.0 : 0.0);
+    const double t111 = -10000.0*1e-12;
+    const double t112 = (t101 >= t111 ? 1.0 : 0.0);
+    const double t113 = -t102*t109*t110*t112 + t109*t110*t112;
+    const double t114 = t40*t113;
+    const double t115 = atan2(t104,t103);
+    const double t116 = 1.0/t107;
+    const double t117 = t104*t116;
+    const double t118 = t103*t116;
+    const double t119 = H[0]*s_joint7*t25*t46;
+    const double t120 = H[4]*c_joint7*t25*t46;
+    const double t121 = t119 + t120 + H[0]*c_joint7*t25*t47*t92 + H[0]*c_joint7*t26*t91 - H[4]*s_joint7*t25*t47*t92
+        - H[4]*s_joint7*t26*t91 + H[8]*t25*t47*t91 - H[8]*t26*t92;
+    const double t122 = H[1]*s_joint7*t25*t46;
+    const double t123 = H[5]*c_joint7*t25*t46;
+    const double t124 = t122 + t123 + H[1]*c_joint7*t25*t47*t92 + H[1]*c_joint7*t26*t91 - H[5]*s_joint7*t25*t47*t92
+        - H[5]*s_joint7*t26*t91 + H[9]*t25*t47*t91 - H[9]*t26*t92;
+    const double t125 = t117*t117;
+    const double t126 = t117*t121;
+    const double t127 = t117*t124;
+    const double t128 = 2.0*t125;
+    const double t129 = t125*t125;
+    const double t130 = (t128 <= t12 ? 1.0 : 0.0) + (t129 <= 1e-12*(t128*t128) ? 1.0 : 0.0);
+    const double t131 = (t130 > 0.0 ? 1.0 : sqrt(t126*t126 + t127*t127));
+    const double t132 = t86 + (t130 > 0.0 ? 1.0 : 0.0);
+    const double t133 = atan2(t127,t126);
+    const double t134 = 1.0/t131;
+    const double t135 = t126*t134;
+    const double t136 = t127*t134;
+    const double t137 = (t130 > 0.0 ? 0.0 : t136);
+    const double t138 = (t130 > 0.0 ? 1.0 : t135);
+    const double t139 = (t130 > 0.0 ? 0.0 : t133);
+    const double t140 = t118*t138;
+    const double t141 = -H[0]*c_joint7*t46*t92 + H[0]*s_joint7*t47 + H[4]*c_joint7*t47 + H[4]*s_joint7*t46*t92
+        - H[8]*t46*t91;
+    const double t142 = t118*t137;
+    const double t143 = -H[1]*c_joint7*t46*t92 + H[1]*s_joint7*t47 + H[5]*c_joint7*t47 + H[5]*s_joint7*t46*t92
+        - H[9]*t46*t91;
+    const double t144 = t137*t141 - t138*t143;
+    const double t145 = t100*t117 + t140*t141 + t142*t143;
+    const double t146 = (1.0 <= 4.0*1e-12 ? 1.0 : 0.0) + (2.0 <= t12 ? 1.0 : 0.0);
+    const double t147 = (t146 > 0.0 ? 1.0 : sqrt(t144*t144 + t145*t145));
+    const double t148 = (t146 > 0.0 ? 1.0 : 0.0);
+    const double t149 = t132 + t148;
+    const double t150 = atan2(t145,t144);
+    const double t151 = 1.0/t147;
+    const double t152 = t144*t151;
+    const double t153 = t145*t151;
+    const double t154 = (t146 > 0.0 ? 0.0 : t153);
+    const double t155 = (t146 > 0.0 ? 1.0 : t152);
+    const double t156 = (t146 > 0.0 ? 0.0 : t150);
+    const double t157 = (t130 > 0.0 ? 0.0 : -t136);
+    const double t158 = (t130 > 0.0 ? 1.0 : -t135);
+    const double t159 = -3.141592653589793;
+    const double t160 = (t130 > 0.0 ? 0.0 : t133 + t159);
+    const double t161 = t158*t118;
+    const double t162 = t157*t118;
+    const double t163 = t157*t141 - t158*t143;
+    const double t164 = t161*t141 + t162*t143 - t100*t117;
+    const double t165 = (t146 > 0.0 ? 1.0 : sqrt(t163*t163 + t164*t164));
+    const double t166 = atan2(t164,t163);
+    const double t167 = 1.0/t165;
+    const double t168 = t163*t167;
+    const double t169 = t164*t167;
+    const double t170 = (t146 > 0.0 ? 0.0 : t169);
+    const double t171 = (t146 > 0.0 ? 1.0 : t168);
+    const double t172 = (t146 > 0.0 ? 0.0 : t166);
+    const double t173 = (t34 > 0.0 ? 1.0 : -t42*t45);
+    const double t174 = (t34 > 0.0 ? 0.0 : -t44 + 3.141592653589793);
+    const double t175 = -0.316*t25*t173 - 0.0825*t173*t26 + 0.0825*t173;
+    const double t176 = -0.316*c_joint7*t25*t173 - 0.0825*c_joint7*t173*t26 + 0.0825*c_joint7*t173;
+    const double t177 = 0.316*s_joint7*t25*t173 + 0.0825*s_joint7*t173*t26 - 0.0825*s_joint7*t173;
+    const double t178 = t70 + t176*t176 + t177*t177;
+    const double t179 = t72 + t73 + t175*t175;
+    const double t180 = t75 + t176*t60 + t177*t69;
+    const double t181 = t77 + t78 + t175*t51;
+    const double t182 = t178 + t179;
+    const double t183 = t178*t179;
+    const double t184 = (t182 <= t33 ? 1.0 : 0.0) + (t183 <= 1e-12*(t182*t182) ? 1.0 : 0.0);
+    const double t185 = t179*t180;
+    const double t186 = t178*t181;
+    const double t187 = (t184 > 0.0 ? 1.0 : sqrt(t185*t185 + t186*t186));
+    const double t188 = t41 + (t184 > 0.0 ? 1.0 : 0.0);
+    const double t189 = atan2(t186,t185);
+    const double t190 = 1.0/t187;
+    const double t191 = t185*t190;
+    const double t192 = t186*t190;
+    const double t193 = (t184 > 0.0 ? 0.0 : t192);
+    const double t194 = (t184 > 0.0 ? 1.0 : t191);
+    const double t195 = (t184 > 0.0 ? 0.0 : t189);
+    const double t196 = t94 + t95 + H[2]*c_joint7*t25*t173*t194 + H[2]*c_joint7*t26*t193 - H[6]*s_joint7*t25*t173*t194
+        - H[6]*s_joint7*t26*t193 + H[10]*t25*t173*t193 - H[10]*t26*t194;
+    const double t197 = t97 + t98 + H[2]*c_joint7*t25*t193 - H[2]*c_joint7*t173*t26*t194 - H[6]*s_joint7*t25*t193
+        + H[6]*s_joint7*t173*t26*t194 - H[10]*t25*t194 - H[10]*t173*t26*t193;
+    const double t198 = H[2]*c_joint7*t194*t46 - H[2]*s_joint7*t173 - H[6]*c_joint7*t173 - H[6]*s_joint7*t194*t46
+        + H[10]*t193*t46;
+    const double t199 = t197*t197 + t198*t198;
+    const double t200 = (t102 > 0.0 ? 0.0 : t196);
+    const double t201 = sqrt((t199 > 0.0 ? t199 : 0.0));
+    const double t202 = t200*t200;
+    const double t203 = sqrt(t202 + t201*t201);
+    const double t204 = (t203 > 0.0 ? t203 : 1.0);
+    const double t205 = (t202 <= t108 ? 1.0 : 0.0);
+    const double t206 = (t203 > 0.0 ? 1.0 : 0.0);
+    const double t207 = (t199 >= t111 ? 1.0 : 0.0);
+    const double t208 = -t102*t205*t206*t207 + t205*t206*t207;
+    const double t209 = t208*t40;
+    const double t210 = atan2(t201,t200);
+    const double t211 = 1.0/t204;
+    const double t212 = t201*t211;
+    const double t213 = t200*t211;
+    const double t214 = t119 + t120 + H[0]*c_joint7*t25*t173*t194 + H[0]*c_joint7*t26*t193 - H[4]*s_joint7*t25*t173*t194
+        - H[4]*s_joint7*t26*t193 + H[8]*t25*t173*t193 - H[8]*t26*t194;
+    const double t215 = t122 + t123 + H[1]*c_joint7*t25*t173*t194 + H[1]*c_joint7*t26*t193 - H[5]*s_joint7*t25*t173*t194
+        - H[5]*s_joint7*t26*t193 + H[9]*t25*t173*t193 - H[9]*t26*t194;
+    const double t216 = t212*t212;
+    const double t217 = t212*t214;
+    const double t218 = t212*t215;
+    const double t219 = 2.0*t216;
+    const double t220 = t216*t216;
+    const double t221 = (t219 <= t12 ? 1.0 : 0.0) + (t220 <= 1e-12*(t219*t219) ? 1.0 : 0.0);
+    const double t222 = (t221 > 0.0 ? 1.0 : sqrt(t217*t217 + t218*t218));
+    const double t223 = t188 + (t221 > 0.0 ? 1.0 : 0.0);
+    const double t224 = atan2(t218,t217);
+    const double t225 = 1.0/t222;
+    const double t226 = t217*t225;
+    const double t227 = t218*t225;
+    const double t228 = (t221 > 0.0 ? 0.0 : t227);
+    const double t229 = (t221 > 0.0 ? 1.0 : t226);
+    const double t230 = (t221 > 0.0 ? 0.0 : t224);
+    const double t231 = t213*t229;
+    const double t232 = -H[0]*c_joint7*t194*t46 + H[0]*s_joint7*t173 + H[4]*c_joint7*t173 + H[4]*s_joint7*t194*t46
+        - H[8]*t193*t46;
+    const double t233 = t213*t228;
+    const double t234 = -H[1]*c_joint7*t194*t46 + H[1]*s_joint7*t173 + H[5]*c_joint7*t173 + H[5]*s_joint7*t194*t46
+        - H[9]*t193*t46;
+    const double t235 = t228*t232 - t229*t234;
+    const double t236 = t198*t212 + t231*t232 + t233*t234;
+    const double t237 = (t146 > 0.0 ? 1.0 : sqrt(t235*t235 + t236*t236));
+    const double t238 = t223 + t148;
+    const double t239 = atan2(t236,t235);
+    const double t240 = 1.0/t237;
+    const double t241 = t235*t240;
+    const double t242 = t236*t240;
+    const double t243 = (t146 > 0.0 ? 0.0 : t242);
+    const double t244 = (t146 > 0.0 ? 1.0 : t241);
+    const double t245 = (t146 > 0.0 ? 0.0 : t239);
+    const double t246 = (t221 > 0.0 ? 0.0 : -t227);
+    const double t247 = (t221 > 0.0 ? 1.0 : -t226);
+    const double t248 = (t221 > 0.0 ? 0.0 : t224 + t159);
+    const double t249 = t213*t247;
+    const double t250 = t213*t246;
+    const double t251 = t232*t246 - t234*t247;
+    const double t252 = -t198*t212 + t232*t249 + t234*t250;
+    const double t253 = (t146 > 0.0 ? 1.0 : sqrt(t251*t251 + t252*t252));
+    const double t254 = atan2(t252,t251);
+    const double t255 = 1.0/t253;
+    const double t256 = t251*t255;
+    const double t257 = t252*t255;
+    const double t258 = (t146 > 0.0 ? 0.0 : t257);
+    const double t259 = (t146 > 0.0 ? 1.0 : t256);
+    const double t260 = (t146 > 0.0 ? 0.0 : t254);
+    const double t261 = t19 - 0.1155*t15;
+    const double t262 = t21 - 0.2290755*t15;
+    const double t263 = atan2(t262,t261);
+    const double t264 = (t14 > 0.0 ? 0.0 : t262*t24);
+    const double t265 = (t14 > 0.0 ? 1.0 : t261*t24);
+    const double t266 = (t14 > 0.0 ? 0.0 : t263);
+    const double t267 = -0.316*t264 - 0.0825*t265 + 0.0825;
+    const double t268 = t267*t267;
+    const double t269 = t268 - t31;
+    const double t270 = (t268 <= t33 ? 1.0 : 0.0);
+    const double t271 = sqrt((t269 > 0.0 ? t269 : 0.0));
+    const double t272 = (t270 > 0.0 ? 1.0 : t268);
+    const double t273 = (t269 >= -10000.0*1e-12*t268 ? 1.0 : 0.0);
+    const double t274 = t273 + t270*t38 - t270*t273;
+    const double t275 = t274*t18;
+    const double t276 = t270 + t14;
+    const double t277 = -t267*t271;
+    const double t278 = t29*t267;
+    const double t279 = atan2(t278,t277);
+    const double t280 = 1.0/t272;
+    const double t281 = (t270 > 0.0 ? 0.0 : t278*t280);
+    const double t282 = (t270 > 0.0 ? 1.0 : t277*t280);
+    const double t283 = (t270 > 0.0 ? 0.0 : t279);
+    const double t284 = -0.0825*t264 + 0.316*t265 + 0.384;
+    const double t285 = -0.316*t264*t282 - 0.0825*t265*t282 + 0.0825*t282;
+    const double t286 = -0.316*c_joint7*t264*t282 - 0.0825*c_joint7*t265*t282 + 0.0825*c_joint7*t282;
+    const double t287 = t53 + 0.0825*c_joint7*t264 - 0.316*c_joint7*t265;
+    const double t288 = t55 + t56 + t57 + t58 + t59 + 0.316*s_joint7*t264*t281 + 0.0825*s_joint7*t265*t281
+        - 0.0825*s_joint7*t281;
+    const double t289 = 0.316*s_joint7*t264*t282 + 0.0825*s_joint7*t265*t282 - 0.0825*s_joint7*t282;
+    const double t290 = t62 - 0.0825*s_joint7*t264 + 0.316*s_joint7*t265;
+    const double t291 = t64 + t65 + t66 + t67 + t68 + 0.316*c_joint7*t264*t281 + 0.0825*c_joint7*t265*t281
+        - 0.0825*c_joint7*t281;
+    const double t292 = t284*t284;
+    const double t293 = t292 + t286*t286 + t289*t289;
+    const double t294 = t287*t287;
+    const double t295 = t290*t290;
+    const double t296 = t294 + t295 + t285*t285;
+    const double t297 = t284*t51;
+    const double t298 = t297 + t286*t288 + t289*t291;
+    const double t299 = t287*t288;
+    const double t300 = t290*t291;
+    const double t301 = t299 + t300 + t285*t51;
+    const double t302 = t293 + t296;
+    const double t303 = t293*t296;
+    const double t304 = (t302 <= t33 ? 1.0 : 0.0) + (t303 <= 1e-12*(t302*t302) ? 1.0 : 0.0);
+    const double t305 = t296*t298;
+    const double t306 = t293*t301;
+    const double t307 = (t304 > 0.0 ? 1.0 : sqrt(t305*t305 + t306*t306));
+    const double t308 = t276 + (t304 > 0.0 ? 1.0 : 0.0);
+    const double t309 = atan2(t306,t305);
+    const double t310 = 1.0/t307;
+    const double t311 = t305*t310;
+    const double t312 = t306*t310;
+    const double t313 = (t304 > 0.0 ? 0.0 : t312);
+    const double t314 = (t304 > 0.0 ? 1.0 : t311);
+    const double t315 = (t304 > 0.0 ? 0.0 : t309);
+    const double t316 = H[2]*s_joint7*t264*t281;
+    const double t317 = H[6]*c_joint7*t264*t281;
+    const double t318 = t316 + t317 + H[2]*c_joint7*t264*t282*t314 + H[2]*c_joint7*t265*t313
+        - H[6]*s_joint7*t264*t282*t314 - H[6]*s_joint7*t265*t313 + H[10]*t264*t282*t313 - H[10]*t265*t314;
+    const double t319 = -H[2]*s_joint7*t265*t281;
+    const double t320 = -H[6]*c_joint7*t265*t281;
+    const double t321 = t319 + t320 + H[2]*c_joint7*t264*t313 - H[2]*c_joint7*t265*t282*t314 - H[6]*s_joint7*t264*t313
+        + H[6]*s_joint7*t265*t282*t314 - H[10]*t264*t314 - H[10]*t265*t282*t313;
+    const double t322 = H[2]*c_joint7*t281*t314 - H[2]*s_joint7*t282 - H[6]*c_joint7*t282 - H[6]*s_joint7*t281*t314
+        + H[10]*t281*t313;
+    const double t323 = t321*t321 + t322*t322;
+    const double t324 = (t102 > 0.0 ? 0.0 : t318);
+    const double t325 = sqrt((t323 > 0.0 ? t323 : 0.0));
+    const double t326 = t324*t324;
+    const double t327 = sqrt(t326 + t325*t325);
+    const double t328 = (t327 > 0.0 ? t327 : 1.0);
+    const double t329 = (t326 <= t108 ? 1.0 : 0.0);
+    const double t330 = (t327 > 0.0 ? 1.0 : 0.0);
+    const double t331 = (t323 >= t111 ? 1.0 : 0.0);
+    const double t332 = -t102*t329*t330*t331 + t329*t330*t331;
+    const double t333 = t275*t332;
+    const double t334 = atan2(t325,t324);
+    const double t335 = 1.0/t328;
+    const double t336 = t325*t335;
+    const double t337 = t324*t335;
+    const double t338 = H[0]*s_joint7*t264*t281;
+    const double t339 = H[4]*c_joint7*t264*t281;
+    const double t340 = t338 + t339 + H[0]*c_joint7*t264*t282*t314 + H[0]*c_joint7*t265*t313
+        - H[4]*s_joint7*t264*t282*t314 - H[4]*s_joint7*t265*t313 + H[8]*t264*t282*t313 - H[8]*t265*t314;
+    const double t341 = H[1]*s_joint7*t264*t281;
+    const double t342 = H[5]*c_joint7*t264*t281;
+    const double t343 = t341 + t342 + H[1]*c_joint7*t264*t282*t314 + H[1]*c_joint7*t265*t313
+        - H[5]*s_joint7*t264*t282*t314 - H[5]*s_joint7*t265*t313 + H[9]*t264*t282*t313 - H[9]*t265*t314;
+    const double t344 = t336*t336;
+    const double t345 = t336*t340;
+    const double t346 = t336*t343;
+    const double t347 = 2.0*t344;
+    const double t348 = t344*t344;
+    const double t349 = (t347 <= t12 ? 1.0 : 0.0) + (t348 <= 1e-12*(t347*t347) ? 1.0 : 0.0);
+    const double t350 = (t349 > 0.0 ? 1.0 : sqrt(t345*t345 + t346*t346));
+    const double t351 = t308 + (t349 > 0.0 ? 1.0 : 0.0);
+    const double t352 = atan2(t346,t345);
+    const double t353 = 1.0/t350;
+    const double t354 = t345*t353;
+    const double t355 = t346*t353;
+    const double t356 = (t349 > 0.0 ? 0.0 : t355);
+    const double t357 = (t349 > 0.0 ? 1.0 : t354);
+    const double t358 = (t349 > 0.0 ? 0.0 : t352);
+    const double t359 = t337*t357;
+    const double t360 = -H[0]*c_joint7*t281*t314 + H[0]*s_joint7*t282 + H[4]*c_joint7*t282 + H[4]*s_joint7*t281*t314
+        - H[8]*t281*t313;
+    const double t361 = t337*t356;
+    const double t362 = -H[1]*c_joint7*t281*t314 + H[1]*s_joint7*t282 + H[5]*c_joint7*t282 + H[5]*s_joint7*t281*t314
+        - H[9]*t281*t313;
+    const double t363 = t356*t360 - t357*t362;
+    const double t364 = t322*t336 + t359*t360 + t361*t362;
+    const double t365 = (t146 > 0.0 ? 1.0 : sqrt(t363*t363 + t364*t364));
+    const double t366 = t351 + t148;
+    const double t367 = atan2(t364,t363);
+    const double t368 = 1.0/t365;
+    const double t369 = t363*t368;
+    const double t370 = t364*t368;
+    const double t371 = (t146 > 0.0 ? 0.0 : t370);
+    const double t372 = (t146 > 0.0 ? 1.0 : t369);
+    const double t373 = (t146 > 0.0 ? 0.0 : t367);
+    const double t374 = (t349 > 0.0 ? 0.0 : -t355);
+    const double t375 = (t349 > 0.0 ? 1.0 : -t354);
+    const double t376 = (t349 > 0.0 ? 0.0 : t352 + t159);
+    const double t377 = t337*t375;
+    const double t378 = t337*t374;
+    const double t379 = t360*t374 - t362*t375;
+    const double t380 = -t322*t336 + t360*t377 + t362*t378;
+    const double t381 = (t146 > 0.0 ? 1.0 : sqrt(t379*t379 + t380*t380));
+    const double t382 = atan2(t380,t379);
+    const double t383 = 1.0/t381;
+    const double t384 = t379*t383;
+    const double t385 = t380*t383;
+    const double t386 = (t146 > 0.0 ? 0.0 : t385);
+    const double t387 = (t146 > 0.0 ? 1.0 : t384);
+    const double t388 = (t146 > 0.0 ? 0.0 : t382);
+    const double t389 = (t270 > 0.0 ? 1.0 : -t277*t280);
+    const double t390 = (t270 > 0.0 ? 0.0 : -t279 + 3.141592653589793);
+    const double t391 = -0.316*t264*t389 - 0.0825*t265*t389 + 0.0825*t389;
+    const double t392 = -0.316*c_joint7*t264*t389 - 0.0825*c_joint7*t265*t389 + 0.0825*c_joint7*t389;
+    const double t393 = 0.316*s_joint7*t264*t389 + 0.0825*s_joint7*t265*t389 - 0.0825*s_joint7*t389;
+    const double t394 = t292 + t392*t392 + t393*t393;
+    const double t395 = t294 + t295 + t391*t391;
+    const double t396 = t297 + t288*t392 + t291*t393;
+    const double t397 = t299 + t300 + t391*t51;
+    const double t398 = t394 + t395;
+    const double t399 = t394*t395;
+    const double t400 = (t398 <= t33 ? 1.0 : 0.0) + (t399 <= 1e-12*(t398*t398) ? 1.0 : 0.0);
+    const double t401 = t395*t396;
+    const double t402 = t394*t397;
+    const double t403 = (t400 > 0.0 ? 1.0 : sqrt(t401*t401 + t402*t402));
+    const double t404 = t276 + (t400 > 0.0 ? 1.0 : 0.0);
+    const double t405 = atan2(t402,t401);
+    const double t406 = 1.0/t403;
+    const double t407 = t401*t406;
+    const double t408 = t402*t406;
+    const double t409 = (t400 > 0.0 ? 0.0 : t408);
+    const double t410 = (t400 > 0.0 ? 1.0 : t407);
+    const double t411 = (t400 > 0.0 ? 0.0 : t405);
+    const double t412 = t316 + t317 + H[2]*c_joint7*t264*t389*t410 + H[2]*c_joint7*t265*t409
+        - H[6]*s_joint7*t264*t389*t410 - H[6]*s_joint7*t265*t409 + H[10]*t264*t389*t409 - H[10]*t265*t410;
+    const double t413 = t319 + t320 + H[2]*c_joint7*t264*t409 - H[2]*c_joint7*t265*t389*t410 - H[6]*s_joint7*t264*t409
+        + H[6]*s_joint7*t265*t389*t410 - H[10]*t264*t410 - H[10]*t265*t389*t409;
+    const double t414 = H[2]*c_joint7*t281*t410 - H[2]*s_joint7*t389 - H[6]*c_joint7*t389 - H[6]*s_joint7*t281*t410
+        + H[10]*t281*t409;
+    const double t415 = t413*t413 + t414*t414;
+    const double t416 = (t102 > 0.0 ? 0.0 : t412);
+    const double t417 = sqrt((t415 > 0.0 ? t415 : 0.0));
+    const double t418 = t416*t416;
+    const double t419 = sqrt(t418 + t417*t417);
+    const double t420 = (t419 > 0.0 ? t419 : 1.0);
+    const double t421 = (t418 <= t108 ? 1.0 : 0.0);
+    const double t422 = (t419 > 0.0 ? 1.0 : 0.0);
+    const double t423 = (t415 >= t111 ? 1.0 : 0.0);
+    const double t424 = -t102*t421*t422*t423 + t421*t422*t423;
+    const double t425 = t275*t424;
+    const double t426 = atan2(t417,t416);
+    const double t427 = 1.0/t420;
+    const double t428 = t417*t427;
+    const double t429 = t416*t427;
+    const double t430 = t338 + t339 + H[0]*c_joint7*t264*t389*t410 + H[0]*c_joint7*t265*t409
+        - H[4]*s_joint7*t264*t389*t410 - H[4]*s_joint7*t265*t409 + H[8]*t264*t389*t409 - H[8]*t265*t410;
+    const double t431 = t341 + t342 + H[1]*c_joint7*t264*t389*t410 + H[1]*c_joint7*t265*t409
+        - H[5]*s_joint7*t264*t389*t410 - H[5]*s_joint7*t265*t409 + H[9]*t264*t389*t409 - H[9]*t265*t410;
+    const double t432 = t428*t428;
+    const double t433 = t428*t430;
+    const double t434 = t428*t431;
+    const double t435 = 2.0*t432;
+    const double t436 = t432*t432;
+    const double t437 = (t435 <= t12 ? 1.0 : 0.0) + (t436 <= 1e-12*(t435*t435) ? 1.0 : 0.0);
+    const double t438 = (t437 > 0.0 ? 1.0 : sqrt(t433*t433 + t434*t434));
+    const double t439 = t404 + (t437 > 0.0 ? 1.0 : 0.0);
+    const double t440 = atan2(t434,t433);
+    const double t441 = 1.0/t438;
+    const double t442 = t433*t441;
+    const double t443 = t434*t441;
+    const double t444 = (t437 > 0.0 ? 0.0 : t443);
+    const double t445 = (t437 > 0.0 ? 1.0 : t442);
+    const double t446 = (t437 > 0.0 ? 0.0 : t440);
+    const double t447 = t429*t445;
+    const double t448 = -H[0]*c_joint7*t281*t410 + H[0]*s_joint7*t389 + H[4]*c_joint7*t389 + H[4]*s_joint7*t281*t410
+        - H[8]*t281*t409;
+    const double t449 = t429*t444;
+    const double t450 = -H[1]*c_joint7*t281*t410 + H[1]*s_joint7*t389 + H[5]*c_joint7*t389 + H[5]*s_joint7*t281*t410
+        - H[9]*t281*t409;
+    const double t451 = t444*t448 - t445*t450;
+    const double t452 = t414*t428 + t447*t448 + t449*t450;
+    const double t453 = (t146 > 0.0 ? 1.0 : sqrt(t451*t451 + t452*t452));
+    const double t454 = t439 + t148;
+    const double t455 = atan2(t452,t451);
+    const double t456 = 1.0/t453;
+    const double t457 = t451*t456;
+    const double t458 = t452*t456;
+    const double t459 = (t146 > 0.0 ? 0.0 : t458);
+    const double t460 = (t146 > 0.0 ? 1.0 : t457);
+    const double t461 = (t146 > 0.0 ? 0.0 : t455);
+    const double t462 = (t437 > 0.0 ? 0.0 : -t443);
+    const double t463 = (t437 > 0.0 ? 1.0 : -t442);
+    const double t464 = (t437 > 0.0 ? 0.0 : t440 + t159);
+    const double t465 = t429*t463;
+    const double t466 = t429*t462;
+    const double t467 = t448*t462 - t450*t463;
+    const double t468 = -t414*t428 + t448*t465 + t450*t466;
+    const double t469 = (t146 > 0.0 ? 1.0 : sqrt(t467*t467 + t468*t468));
+    const double t470 = atan2(t468,t467);
+    const double t471 = 1.0/t469;
+    const double t472 = t467*t471;
+    const double t473 = t468*t471;
+    const double t474 = (t146 > 0.0 ? 0.0 : t473);
+    const double t475 = (t146 > 0.0 ? 1.0 : t472);
+    const double t476 = (t146 > 0.0 ? 0.0 : t470);
+    const double t477 = H[0]*c_joint7*t92 - H[4]*s_joint7*t92 + H[8]*t91;
+    const double t478 = H[0]*c_joint7*t91 - H[4]*s_joint7*t91 - H[8]*t92;
+    const double t479 = H[0]*s_joint7 + H[4]*c_joint7;
+    const double t480 = t91*t91;
+    const double t481 = t92*t92;
+    const double t482 = c_joint7*t480 + c_joint7*t481;
+    const double t483 = s_joint7*t480 + s_joint7*t481;
+    const double t484 = t480 + t481;
+    const double t485 = H[12] - 0.088*H[0]*t482 + 0.088*H[4]*t483 - 0.107*H[8]*t484;
+    const double t486 = H[1]*c_joint7*t92 - H[5]*s_joint7*t92 + H[9]*t91;
+    const double t487 = H[1]*c_joint7*t91 - H[5]*s_joint7*t91 - H[9]*t92;
+    const double t488 = H[1]*s_joint7 + H[5]*c_joint7;
+    const double t489 = H[13] - 0.088*H[1]*t482 + 0.088*H[5]*t483 - 0.107*H[9]*t484;
+    const double t490 = H[2]*c_joint7*t92 - H[6]*s_joint7*t92 + H[10]*t91;
+    const double t491 = H[2]*c_joint7*t91 - H[6]*s_joint7*t91 - H[10]*t92;
+    const double t492 = H[2]*s_joint7 + H[6]*c_joint7;
+    const double t493 = H[14] - 0.088*H[2]*t482 + 0.088*H[6]*t483 - 0.107*H[10]*t484;
+    const double t494 = t46*t479;
+    const double t495 = t494 + t47*t477;
+    const double t496 = t46*t477 - t47*t479;
+    const double t497 = t485 - 0.384*t478;
+    const double t498 = t46*t488;
+    const double t499 = t498 + t47*t486;
+    const double t500 = t46*t486 - t47*t488;
+    const double t501 = t489 - 0.384*t487;
+    const double t502 = t46*t492;
+    const double t503 = t502 + t47*t490;
+    const double t504 = t46*t490 - t47*t492;
+    const double t505 = t493 - 0.384*t491;
+    const double t506 = -t25*t478 + t26*t495;
+    const double t507 = t25*t495 + t26*t478;
+    const double t508 = t25*t25 + t26*t26;
+    const double t509 = t497 + 0.0825*t495*t508;
+    const double t510 = -t25*t487 + t26*t499;
+    const double t511 = t25*t499 + t26*t487;
+    const double t512 = t501 + 0.0825*t499*t508;
+    const double t513 = -t25*t491 + t26*t503;
+    const double t514 = t25*t503 + t26*t491;
+    const double t515 = t505 + 0.0825*t503*t508;
+    const double t516 = -t496*t154 + t506*t155;
+    const double t517 = t496*t155 + t506*t154;
+    const double t518 = t154*t154 + t155*t155;
+    const double t519 = -0.316*t507;
+    const double t520 = t509 + t519 - 0.0825*t506*t518;
+    const double t521 = -t500*t154 + t510*t155;
+    const double t522 = t500*t155 + t510*t154;
+    const double t523 = -0.316*t511;
+    const double t524 = t512 + t523 - 0.0825*t510*t518;
+    const double t525 = -t504*t154 + t513*t155;
+    const double t526 = t504*t155 + t513*t154;
+    const double t527 = -0.316*t514;
+    const double t528 = t515 + t527 - 0.0825*t513*t518;
+    const double t529 = t507*t117 + t516*t118;
+    const double t530 = -t507*t118;
+    const double t531 = t530 + t516*t117;
+    const double t532 = t511*t117 + t521*t118;
+    const double t533 = -t511*t118;
+    const double t534 = t533 + t521*t117;
+    const double t535 = t514*t117 + t525*t118;
+    const double t536 = -t514*t118;
+    const double t537 = t536 + t525*t117;
+    const double t538 = t520*t520 + t524*t524 + t528*t528 - 0.666*t528 + 0.110889;
+    const double t539 = t517*t517 + t522*t522 + t526*t526 + t529*t529 + t531*t531 + t532*t532 + t534*t534 + t535*t535
+        + t537*t537 + 2.0*t517*t137 - 2.0*t522*t138 - 2.0*t529*t138 - 2.0*t532*t137 + 2.0*t537 + 2.0*(t137*t137)
+        + 2.0*(t138*t138) + 1.0;
+    const double t540 = 9000000000000.0*t12;
+    const double t541 = 1000000000000.0*t12;
+    const double t542 = (t538 <= t540 ? 1.0 : 0.0)*(t539 <= t541 ? 1.0 : 0.0);
+    const double t543 = t542*t114;
+    const double t544 = -t170*t496 + t171*t506;
+    const double t545 = t170*t506 + t171*t496;
+    const double t546 = t170*t170 + t171*t171;
+    const double t547 = t509 + t519 - 0.0825*t506*t546;
+    const double t548 = -t170*t500 + t171*t510;
+    const double t549 = t170*t510 + t171*t500;
+    const double t550 = t512 + t523 - 0.0825*t510*t546;
+    const double t551 = -t170*t504 + t171*t513;
+    const double t552 = t170*t513 + t171*t504;
+    const double t553 = t515 + t527 - 0.0825*t513*t546;
+    const double t554 = -t507*t117 + t544*t118;
+    const double t555 = t530 - t544*t117;
+    const double t556 = -t511*t117 + t548*t118;
+    const double t557 = t533 - t548*t117;
+    const double t558 = -t514*t117 + t551*t118;
+    const double t559 = t536 - t551*t117;
+    const double t560 = t547*t547 + t550*t550 + t553*t553 - 0.666*t553 + 0.110889;
+    const double t561 = t545*t545 + t549*t549 + t552*t552 + t554*t554 + t555*t555 + t556*t556 + t557*t557 + t558*t558
+        + t559*t559 + 2.0*t157*t545 - 2.0*t157*t556 - 2.0*t158*t549 - 2.0*t158*t554 + 2.0*t559 + 2.0*(t157*t157)
+        + 2.0*(t158*t158) + 1.0;
+    const double t562 = (t560 <= t540 ? 1.0 : 0.0)*(t561 <= t541 ? 1.0 : 0.0);
+    const double t563 = t562*t114;
+    const double t564 = H[0]*c_joint7*t194 - H[4]*s_joint7*t194 + H[8]*t193;
+    const double t565 = H[0]*c_joint7*t193 - H[4]*s_joint7*t193 - H[8]*t194;
+    const double t566 = t193*t193;
+    const double t567 = t194*t194;
+    const double t568 = c_joint7*t566 + c_joint7*t567;
+    const double t569 = s_joint7*t566 + s_joint7*t567;
+    const double t570 = t566 + t567;
+    const double t571 = H[12] - 0.088*H[0]*t568 + 0.088*H[4]*t569 - 0.107*H[8]*t570;
+    const double t572 = H[1]*c_joint7*t194 - H[5]*s_joint7*t194 + H[9]*t193;
+    const double t573 = H[1]*c_joint7*t193 - H[5]*s_joint7*t193 - H[9]*t194;
+    const double t574 = H[13] - 0.088*H[1]*t568 + 0.088*H[5]*t569 - 0.107*H[9]*t570;
+    const double t575 = H[2]*c_joint7*t194 - H[6]*s_joint7*t194 + H[10]*t193;
+    const double t576 = H[2]*c_joint7*t193 - H[6]*s_joint7*t193 - H[10]*t194;
+    const double t577 = H[14] - 0.088*H[2]*t568 + 0.088*H[6]*t569 - 0.107*H[10]*t570;
+    const double t578 = t494 + t173*t564;
+    const double t579 = -t173*t479 + t46*t564;
+    const double t580 = t571 - 0.384*t565;
+    const double t581 = t498 + t173*t572;
+    const double t582 = -t173*t488 + t46*t572;
+    const double t583 = t574 - 0.384*t573;
+    const double t584 = t502 + t173*t575;
+    const double t585 = -t173*t492 + t46*t575;
+    const double t586 = t577 - 0.384*t576;
+    const double t587 = -t25*t565 + t26*t578;
+    const double t588 = t25*t578 + t26*t565;
+    const double t589 = t580 + 0.0825*t508*t578;
+    const double t590 = -t25*t573 + t26*t581;
+    const double t591 = t25*t581 + t26*t573;
+    const double t592 = t583 + 0.0825*t508*t581;
+    const double t593 = -t25*t576 + t26*t584;
+    const double t594 = t25*t584 + t26*t576;
+    const double t595 = t586 + 0.0825*t508*t584;
+    const double t596 = -t243*t579 + t244*t587;
+    const double t597 = t243*t587 + t244*t579;
+    const double t598 = t243*t243 + t244*t244;
+    const double t599 = -0.316*t588;
+    const double t600 = t589 + t599 - 0.0825*t587*t598;
+    const double t601 = -t243*t582 + t244*t590;
+    const double t602 = t243*t590 + t244*t582;
+    const double t603 = -0.316*t591;
+    const double t604 = t592 + t603 - 0.0825*t590*t598;
+    const double t605 = -t243*t585 + t244*t593;
+    const double t606 = t243*t593 + t244*t585;
+    const double t607 = -0.316*t594;
+    const double t608 = t595 + t607 - 0.0825*t593*t598;
+    const double t609 = t212*t588 + t213*t596;
+    const double t610 = -t213*t588;
+    const double t611 = t610 + t212*t596;
+    const double t612 = t212*t591 + t213*t601;
+    const double t613 = -t213*t591;
+    const double t614 = t613 + t212*t601;
+    const double t615 = t212*t594 + t213*t605;
+    const double t616 = -t213*t594;
+    const double t617 = t616 + t212*t605;
+    const double t618 = t600*t600 + t604*t604 + t608*t608 - 0.666*t608 + 0.110889;
+    const double t619 = t597*t597 + t602*t602 + t606*t606 + t609*t609 + t611*t611 + t612*t612 + t614*t614 + t615*t615
+        + t617*t617 + 2.0*t228*t597 - 2.0*t228*t612 - 2.0*t229*t602 - 2.0*t229*t609 + 2.0*t617 + 2.0*(t228*t228)
+        + 2.0*(t229*t229) + 1.0;
+    const double t620 = (t618 <= t540 ? 1.0 : 0.0)*(t619 <= t541 ? 1.0 : 0.0);
+    const double t621 = t209*t620;
+    const double t622 = -t258*t579 + t259*t587;
+    const double t623 = t258*t587 + t259*t579;
+    const double t624 = t258*t258 + t259*t259;
+    const double t625 = t589 + t599 - 0.0825*t587*t624;
+    const double t626 = -t258*t582 + t259*t590;
+    const double t627 = t258*t590 + t259*t582;
+    const double t628 = t592 + t603 - 0.0825*t590*t624;
+    const double t629 = -t258*t585 + t259*t593;
+    const double t630 = t258*t593 + t259*t585;
+    const double t631 = t595 + t607 - 0.0825*t593*t624;
+    const double t632 = -t212*t588 + t213*t622;
+    const double t633 = t610 - t212*t622;
+    const double t634 = -t212*t591 + t213*t626;
+    const double t635 = t613 - t212*t626;
+    const double t636 = -t212*t594 + t213*t629;
+    const double t637 = t616 - t212*t629;
+    const double t638 = t625*t625 + t628*t628 + t631*t631 - 0.666*t631 + 0.110889;
+    const double t639 = t623*t623 + t627*t627 + t630*t630 + t632*t632 + t633*t633 + t634*t634 + t635*t635 + t636*t636
+        + t637*t637 + 2.0*t246*t623 - 2.0*t246*t634 - 2.0*t247*t627 - 2.0*t247*t632 + 2.0*t637 + 2.0*(t246*t246)
+        + 2.0*(t247*t247) + 1.0;
+    const double t640 = (t638 <= t540 ? 1.0 : 0.0)*(t639 <= t541 ? 1.0 : 0.0);
+    const double t641 = t209*t640;
+    const double t642 = H[0]*c_joint7*t314 - H[4]*s_joint7*t314 + H[8]*t313;
+    const double t643 = H[0]*c_joint7*t313 - H[4]*s_joint7*t313 - H[8]*t314;
+    const double t644 = t313*t313;
+    const double t645 = t314*t314;
+    const double t646 = c_joint7*t644 + c_joint7*t645;
+    const double t647 = s_joint7*t644 + s_joint7*t645;
+    const double t648 = t644 + t645;
+    const double t649 = H[12] - 0.088*H[0]*t646 + 0.088*H[4]*t647 - 0.107*H[8]*t648;
+    const double t650 = H[1]*c_joint7*t314 - H[5]*s_joint7*t314 + H[9]*t313;
+    const double t651 = H[1]*c_joint7*t313 - H[5]*s_joint7*t313 - H[9]*t314;
+    const double t652 = H[13] - 0.088*H[1]*t646 + 0.088*H[5]*t647 - 0.107*H[9]*t648;
+    const double t653 = H[2]*c_joint7*t314 - H[6]*s_joint7*t314 + H[10]*t313;
+    const double t654 = H[2]*c_joint7*t313 - H[6]*s_joint7*t313 - H[10]*t314;
+    const double t655 = H[14] - 0.088*H[2]*t646 + 0.088*H[6]*t647 - 0.107*H[10]*t648;
+    const double t656 = t281*t479;
+    const double t657 = t656 + t282*t642;
+    const double t658 = t281*t642 - t282*t479;
+    const double t659 = t649 - 0.384*t643;
+    const double t660 = t281*t488;
+    const double t661 = t660 + t282*t650;
+    const double t662 = t281*t650 - t282*t488;
+    const double t663 = t652 - 0.384*t651;
+    const double t664 = t281*t492;
+    const double t665 = t664 + t282*t653;
+    const double t666 = t281*t653 - t282*t492;
+    const double t667 = t655 - 0.384*t654;
+    const double t668 = -t264*t643 + t265*t657;
+    const double t669 = t264*t657 + t265*t643;
+    const double t670 = t264*t264 + t265*t265;
+    const double t671 = t659 + 0.0825*t657*t670;
+    const double t672 = -t264*t651 + t265*t661;
+    const double t673 = t264*t661 + t265*t651;
+    const double t674 = t663 + 0.0825*t661*t670;
+    const double t675 = -t264*t654 + t265*t665;
+    const double t676 = t264*t665 + t265*t654;
+    const double t677 = t667 + 0.0825*t665*t670;
+    const double t678 = -t371*t658 + t372*t668;
+    const double t679 = t371*t668 + t372*t658;
+    const double t680 = t371*t371 + t372*t372;
+    const double t681 = -0.316*t669;
+    const double t682 = t671 + t681 - 0.0825*t668*t680;
+    const double t683 = -t371*t662 + t372*t672;
+    const double t684 = t371*t672 + t372*t662;
+    const double t685 = -0.316*t673;
+    const double t686 = t674 + t685 - 0.0825*t672*t680;
+    const double t687 = -t371*t666 + t372*t675;
+    const double t688 = t371*t675 + t372*t666;
+    const double t689 = -0.316*t676;
+    const double t690 = t677 + t689 - 0.0825*t675*t680;
+    const double t691 = t336*t669 + t337*t678;
+    const double t692 = -t337*t669;
+    const double t693 = t692 + t336*t678;
+    const double t694 = t336*t673 + t337*t683;
+    const double t695 = -t337*t673;
+    const double t696 = t695 + t336*t683;
+    const double t697 = t336*t676 + t337*t687;
+    const double t698 = -t337*t676;
+    const double t699 = t698 + t336*t687;
+    const double t700 = t682*t682 + t686*t686 + t690*t690 - 0.666*t690 + 0.110889;
+    const double t701 = t679*t679 + t684*t684 + t688*t688 + t691*t691 + t693*t693 + t694*t694 + t696*t696 + t697*t697
+        + t699*t699 + 2.0*t356*t679 - 2.0*t356*t694 - 2.0*t357*t684 - 2.0*t357*t691 + 2.0*t699 + 2.0*(t356*t356)
+        + 2.0*(t357*t357) + 1.0;
+    const double t702 = (t700 <= t540 ? 1.0 : 0.0)*(t701 <= t541 ? 1.0 : 0.0);
+    const double t703 = t333*t702;
+    const double t704 = -t386*t658 + t387*t668;
+    const double t705 = t386*t668 + t387*t658;
+    const double t706 = t386*t386 + t387*t387;
+    const double t707 = t671 + t681 - 0.0825*t668*t706;
+    const double t708 = -t386*t662 + t387*t672;
+    const double t709 = t386*t672 + t387*t662;
+    const double t710 = t674 + t685 - 0.0825*t672*t706;
+    const double t711 = -t386*t666 + t387*t675;
+    const double t712 = t386*t675 + t387*t666;
+    const double t713 = t677 + t689 - 0.0825*t675*t706;
+    const double t714 = -t336*t669 + t337*t704;
+    const double t715 = t692 - t336*t704;
+    const double t716 = -t336*t673 + t337*t708;
+    const double t717 = t695 - t336*t708;
+    const double t718 = -t336*t676 + t337*t711;
+    const double t719 = t698 - t336*t711;
+    const double t720 = t707*t707 + t710*t710 + t713*t713 - 0.666*t713 + 0.110889;
+    const double t721 = t705*t705 + t709*t709 + t712*t712 + t714*t714 + t715*t715 + t716*t716 + t717*t717 + t718*t718
+        + t719*t719 + 2.0*t374*t705 - 2.0*t374*t716 - 2.0*t375*t709 - 2.0*t375*t714 + 2.0*t719 + 2.0*(t374*t374)
+        + 2.0*(t375*t375) + 1.0;
+    const double t722 = (t720 <= t540 ? 1.0 : 0.0)*(t721 <= t541 ? 1.0 : 0.0);
+    const double t723 = t333*t722;
+    const double t724 = H[0]*c_joint7*t410 - H[4]*s_joint7*t410 + H[8]*t409;
+    const double t725 = H[0]*c_joint7*t409 - H[4]*s_joint7*t409 - H[8]*t410;
+    const double t726 = t409*t409;
+    const double t727 = t410*t410;
+    const double t728 = c_joint7*t726 + c_joint7*t727;
+    const double t729 = s_joint7*t726 + s_joint7*t727;
+    const double t730 = t726 + t727;
+    const double t731 = H[12] - 0.088*H[0]*t728 + 0.088*H[4]*t729 - 0.107*H[8]*t730;
+    const double t732 = H[1]*c_joint7*t410 - H[5]*s_joint7*t410 + H[9]*t409;
+    const double t733 = H[1]*c_joint7*t409 - H[5]*s_joint7*t409 - H[9]*t410;
+    const double t734 = H[13] - 0.088*H[1]*t728 + 0.088*H[5]*t729 - 0.107*H[9]*t730;
+    const double t735 = H[2]*c_joint7*t410 - H[6]*s_joint7*t410 + H[10]*t409;
+    const double t736 = H[2]*c_joint7*t409 - H[6]*s_joint7*t409 - H[10]*t410;
+    const double t737 = H[14] - 0.088*H[2]*t728 + 0.088*H[6]*t729 - 0.107*H[10]*t730;
+    const double t738 = t656 + t389*t724;
+    const double t739 = t281*t724 - t389*t479;
+    const double t740 = t731 - 0.384*t725;
+    const double t741 = t660 + t389*t732;
+    const double t742 = t281*t732 - t389*t488;
+    const double t743 = t734 - 0.384*t733;
+    const double t744 = t664 + t389*t735;
+    const double t745 = t281*t735 - t389*t492;
+    const double t746 = t737 - 0.384*t736;
+    const double t747 = -t264*t725 + t265*t738;
+    const double t748 = t264*t738 + t265*t725;
+    const double t749 = t740 + 0.0825*t670*t738;
+    const double t750 = -t264*t733 + t265*t741;
+    const double t751 = t264*t741 + t265*t733;
+    const double t752 = t743 + 0.0825*t670*t741;
+    const double t753 = -t264*t736 + t265*t744;
+    const double t754 = t264*t744 + t265*t736;
+    const double t755 = t746 + 0.0825*t670*t744;
+    const double t756 = -t459*t739 + t460*t747;
+    const double t757 = t459*t747 + t460*t739;
+    const double t758 = t459*t459 + t460*t460;
+    const double t759 = -0.316*t748;
+    const double t760 = t749 + t759 - 0.0825*t747*t758;
+    const double t761 = -t459*t742 + t460*t750;
+    const double t762 = t459*t750 + t460*t742;
+    const double t763 = -0.316*t751;
+    const double t764 = t752 + t763 - 0.0825*t750*t758;
+    const double t765 = -t459*t745 + t460*t753;
+    const double t766 = t459*t753 + t460*t745;
+    const double t767 = -0.316*t754;
+    const double t768 = t755 + t767 - 0.0825*t753*t758;
+    const double t769 = t428*t748 + t429*t756;
+    const double t770 = -t429*t748;
+    const double t771 = t770 + t428*t756;
+    const double t772 = t428*t751 + t429*t761;
+    const double t773 = -t429*t751;
+    const double t774 = t773 + t428*t761;
+    const double t775 = t428*t754 + t429*t765;
+    const double t776 = -t429*t754;
+    const double t777 = t776 + t428*t765;
+    const double t778 = t760*t760 + t764*t764 + t768*t768 - 0.666*t768 + 0.110889;
+    const double t779 = t757*t757 + t762*t762 + t766*t766 + t769*t769 + t771*t771 + t772*t772 + t774*t774 + t775*t775
+        + t777*t777 + 2.0*t444*t757 - 2.0*t444*t772 - 2.0*t445*t762 - 2.0*t445*t769 + 2.0*t777 + 2.0*(t444*t444)
+        + 2.0*(t445*t445) + 1.0;
+    const double t780 = (t778 <= t540 ? 1.0 : 0.0)*(t779 <= t541 ? 1.0 : 0.0);
+    const double t781 = t425*t780;
+    const double t782 = -t474*t739 + t475*t747;
+    const double t783 = t474*t747 + t475*t739;
+    const double t784 = t474*t474 + t475*t475;
+    const double t785 = t749 + t759 - 0.0825*t747*t784;
+    const double t786 = -t474*t742 + t475*t750;
+    const double t787 = t474*t750 + t475*t742;
+    const double t788 = t752 + t763 - 0.0825*t750*t784;
+    const double t789 = -t474*t745 + t475*t753;
+    const double t790 = t474*t753 + t475*t745;
+    const double t791 = t755 + t767 - 0.0825*t753*t784;
+    const double t792 = -t428*t748 + t429*t782;
+    const double t793 = t770 - t428*t782;
+    const double t794 = -t428*t751 + t429*t786;
+    const double t795 = t773 - t428*t786;
+    const double t796 = -t428*t754 + t429*t789;
+    const double t797 = t776 - t428*t789;
+    const double t798 = t785*t785 + t788*t788 + t791*t791 - 0.666*t791 + 0.110889;
+    const double t799 = t783*t783 + t787*t787 + t790*t790 + t792*t792 + t793*t793 + t794*t794 + t795*t795 + t796*t796
+        + t797*t797 + 2.0*t462*t783 - 2.0*t462*t794 - 2.0*t463*t787 - 2.0*t463*t792 + 2.0*t797 + 2.0*(t462*t462)
+        + 2.0*(t463*t463) + 1.0;
+    const double t800 = (t798 <= t540 ? 1.0 : 0.0)*(t799 <= t541 ? 1.0 : 0.0);
+    const double t801 = t425*t800;
     double branches[8][7] = {
-        {t124, t105, t143, t30, t45, t87, free[0]},
-        {t147, t144, t164, t30, t45, t87, free[0]},
-        {t212, t197, t231, t30, t166, t184, free[0]},
-        {t235, t232, t252, t30, t166, t184, free[0]},
-        {t334, t315, t353, t257, t269, t298, free[0]},
-        {t357, t354, t374, t257, t269, t298, free[0]},
-        {t422, t407, t441, t257, t376, t394, free[0]},
-        {t445, t442, t462, t257, t376, t394, free[0]}
+        {t139, t115, t156, t27, t48, t93, free[0]},
+        {t160, -t115, t172, t27, t48, t93, free[0]},
+        {t230, t210, t245, t27, t174, t195, free[0]},
+        {t248, -t210, t260, t27, t174, t195, free[0]},
+        {t358, t334, t373, t266, t283, t315, free[0]},
+        {t376, -t334, t388, t266, t283, t315, free[0]},
+        {t446, t426, t461, t266, t390, t411, free[0]},
+        {t464, -t426, t476, t266, t390, t411, free[0]}
     };
-    const bool valid[8] = {t526 > 0, t578 > 0, t635 > 0, t687 > 0, t745 > 0, t797 > 0, t854 > 0, t906 > 0};
-    bool singular[8] = {t529 > 0, t579 > 0, t638 > 0, t688 > 0, t748 > 0, t798 > 0, t857 > 0, t907 > 0};
+    const bool valid[8] = {t543 > 0, t563 > 0, t621 > 0, t641 > 0, t703 > 0, t723 > 0, t781 > 0, t801 > 0};
+    bool singular[8] = {t149 > 0, t149 > 0, t238 > 0, t238 > 0, t366 > 0, t366 > 0, t454 > 0, t454 > 0};
     static const double period[7] = {6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586,
         6.283185307179586, 6.283185307179586, 0.0};
     return panda_collect_ik_solutions(8, branches, valid, singular, period, q, flags, capacity);

@@ -1208,12 +1208,22 @@ struct IkFlags {
 
 namespace detail {
 
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign, which the processor would mispredict (one factor of
+// -1, 0 or 1: GCC turns a product with one 0-or-1 flag back into a branch).
+template <class S>
+S principal(S x, double period, int rounds) noexcept {
+    for (int i = 0; i < rounds; ++i) x -= S(period) * S(int(x > S(period / 2)) - int(!(x > S(-period / 2))));
+    return x;
+}
+
 // Shifts x by whole periods into (-period/2, period/2], then, where that is outside [lower, upper], by the
 // fewest periods into it: false where no shift fits.
 template <class S>
 bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     using std::ceil;
-    x -= S(period) * ceil((x - S(period / 2)) / S(period));
+    const S half(period / 2);
+    if (!(x > -half && x <= half)) x -= S(period) * ceil((x - half) / S(period));
     if (x < S(lower)) x += S(period) * ceil((S(lower) - x) / S(period));
     else if (x > S(upper)) x -= S(period) * ceil((x - S(upper)) / S(period));
     return !(x < S(lower) || x > S(upper));
@@ -1229,11 +1239,16 @@ bool clamp_into(S& x, double lower, double upper) noexcept {
     return true;
 }
 
-// The valid branches as solutions: each joint with a period wrapped into the limits, others checked against
-// them, branches that coincide written once; then every other 2*pi variant the limits allow. Writes at most N;
-// returns how many it wrote.
+// A joint's value into its limits: wrapped where the joint has a period, else checked and clamped.
+template <class S>
+bool fit_into(S& x, double period, double lower, double upper) noexcept {
+    return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
+}
+
+// The valid branches (their joints already fit_into the limits) as solutions, branches that coincide written once;
+// then every other 2*pi variant the limits allow. Writes at most N; returns how many it wrote.
 template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
-int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branches, const std::array<bool, Branches>& valid,
+int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
                          const std::array<bool, Branches>& singular, const std::array<double, Dof>& period,
                          const std::array<double, Dof>& lower, const std::array<double, Dof>& upper,
                          std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q, std::array<IkFlags, N>& flags) noexcept {
@@ -1242,46 +1257,44 @@ int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branch
     using std::ceil;
     using std::floor;
     constexpr int B = int(Branches), D = int(Dof);
-    std::array<Eigen::Matrix<S, D, 1>, Branches> principal;
-    std::array<bool, Branches> flagged{};
-    int kept = 0;
-    for (int b = 0; b < B; ++b) {
+    std::array<int, Branches> kept_rows{};
+    std::array<bool, Branches> kept_row{};
+    int kept = 0, n = 0;
+    for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
         if (!valid[b]) continue;
-        Eigen::Matrix<S, D, 1> x = branches.row(b).transpose();
-        bool fits = true;
-        for (int j = 0; j < D && fits; ++j)
-            fits = period[j] > 0 ? wrap_into(x[j], period[j], lower[j], upper[j]) : clamp_into(x[j], lower[j], upper[j]);
+        const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+        // The largest joint difference between row b and each row, a column at a time (vectorised, no branch on
+        // where two rows first differ, which the processor would mispredict).
+        Eigen::Array<S, int(Branches), 1> distance = (x.col(0).array() - x(b, 0)).abs();
+        for (int j = 1; j < D; ++j) distance = distance.max((x.col(j).array() - x(b, j)).abs());
         bool seen = false;
-        for (int k = 0; k < kept && fits && !seen; ++k)
-            seen = (principal[k] - x).cwiseAbs().maxCoeff() <= Eigen::NumTraits<S>::dummy_precision() * (1 + x.cwiseAbs().maxCoeff());
-        if (!fits || seen) continue;
-        principal[kept] = x;
-        flagged[kept++] = singular[b];
-    }
-    int n = 0;
-    for (int k = 0; k < kept && n < static_cast<int>(N); ++k, ++n) {
-        q[n] = principal[k];
-        flags[n] = IkFlags{flagged[k]};
+        for (int k = 0; k < b; ++k) seen = seen | (kept_row[k] & (distance[k] <= tolerance));
+        if (seen) continue;
+        kept_row[b] = true;
+        kept_rows[kept++] = b;
+        q[n] = x.row(b).transpose();
+        flags[n++] = IkFlags{singular[b]};
     }
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < static_cast<int>(N); ++k) {
         std::array<int, Dof> first{}, count{}, digit{};
         for (int j = 0; j < D; ++j) {
             const bool shifts = period[j] > 0 && abs(lower[j]) < 1e300 && abs(upper[j]) < 1e300;
-            first[j] = shifts ? static_cast<int>(ceil((lower[j] - double(principal[k][j])) / period[j])) : 0;
-            count[j] = shifts ? static_cast<int>(floor((upper[j] - double(principal[k][j])) / period[j])) - first[j] + 1 : 1;
+            const double principal = double(x(kept_rows[k], j));
+            first[j] = shifts ? static_cast<int>(ceil((lower[j] - principal) / period[j])) : 0;
+            count[j] = shifts ? static_cast<int>(floor((upper[j] - principal) / period[j])) - first[j] + 1 : 1;
         }
         for (bool more = true; more && n < static_cast<int>(N);) {
             bool zero = true;
-            Eigen::Matrix<S, D, 1> x = principal[k];
+            Eigen::Matrix<S, D, 1> v = x.row(kept_rows[k]).transpose();
             for (int i = 0; i < D; ++i) {
                 const int m = first[i] + digit[i];
                 zero = zero && m == 0;
-                x[i] += S(m * period[i]);
+                v[i] += S(m * period[i]);
             }
             if (!zero) {
-                q[n] = x;
-                flags[n++] = IkFlags{flagged[k]};
+                q[n] = v;
+                flags[n++] = IkFlags{singular[kept_rows[k]]};
             }
             int j = 0;
             while (j < D && ++digit[j] == count[j]) digit[j++] = 0;
@@ -1316,7 +1329,7 @@ inline constexpr int ik_flange_max_solutions = 8;
 // 1 column 3; H' (A3 A4 A5 A6)^-1 = A1 A2, row 2 column 3
 //   joint3: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A4 A5 A6)^-1 = A1 A2 A3, row
 // 1 column 3; H' (A4 A5 A6)^-1 = A1 A2 A3, row 3 column 3; H' (A4 A5 A6)^-1 = A1 A2 A3, row 2 column 3
-// ops: 3519 mul, 1363 add, 23 div, 1 sincos, 27 sqrt, 34 atan2, 169 select, 909 temporaries
+// ops: 1940 mul, 907 add, 23 div, 1 sincos, 27 sqrt, 24 atan2, 174 select, 803 temporaries
 template <class S, std::size_t N>
 int ik_flange(const Eigen::Matrix<S, 4, 4>& H,
               const Eigen::Matrix<S, 1, 1>& free,
@@ -1329,1088 +1342,971 @@ int ik_flange(const Eigen::Matrix<S, 4, 4>& H,
     using std::sqrt;
     const S c_joint7 = cos(free[0]);
     const S s_joint7 = sin(free[0]);
-    const S t1 = H(0, 3)*H(0, 3);
-    const S t2 = H(1, 3)*H(1, 3);
-    const S t3 = H(2, 3)*H(2, 3);
-    const S t4 = H(0, 0)*H(0, 0);
-    const S t5 = c_joint7*c_joint7;
-    const S t6 = H(0, 1)*H(0, 1);
-    const S t7 = s_joint7*s_joint7;
-    const S t8 = H(0, 2)*H(0, 2);
-    const S t9 = H(1, 0)*H(1, 0);
-    const S t10 = H(1, 1)*H(1, 1);
-    const S t11 = H(1, 2)*H(1, 2);
-    const S t12 = H(2, 0)*H(2, 0);
-    const S t13 = H(2, 1)*H(2, 1);
-    const S t14 = H(2, 2)*H(2, 2);
-    const S t15 = t1 + t2 + t3 - S(0.015488)*H(0, 0)*H(0, 1)*c_joint7*s_joint7 + S(0.018832)*H(0, 0)*H(0, 2)*c_joint7
-        - S(0.176)*H(0, 0)*H(0, 3)*c_joint7 - S(0.018832)*H(0, 1)*H(0, 2)*s_joint7 + S(0.176)*H(0, 1)*H(0, 3)*s_joint7
-        - S(0.214)*H(0, 2)*H(0, 3) - S(0.015488)*H(1, 0)*H(1, 1)*c_joint7*s_joint7
-        + S(0.018832)*H(1, 0)*H(1, 2)*c_joint7 - S(0.176)*H(1, 0)*H(1, 3)*c_joint7
-        - S(0.018832)*H(1, 1)*H(1, 2)*s_joint7 + S(0.176)*H(1, 1)*H(1, 3)*s_joint7 - S(0.214)*H(1, 2)*H(1, 3)
-        - S(0.015488)*H(2, 0)*H(2, 1)*c_joint7*s_joint7 + S(0.018832)*H(2, 0)*H(2, 2)*c_joint7
-        - S(0.176)*H(2, 0)*H(2, 3)*c_joint7 + S(0.058608)*H(2, 0)*c_joint7 - S(0.018832)*H(2, 1)*H(2, 2)*s_joint7
-        + S(0.176)*H(2, 1)*H(2, 3)*s_joint7 - S(0.058608)*H(2, 1)*s_joint7 - S(0.214)*H(2, 2)*H(2, 3)
-        + S(0.071262)*H(2, 2) - S(0.666)*H(2, 3) + S(0.011449)*t11 + S(0.007744)*t12*t5 + S(0.007744)*t13*t7
-        + S(0.011449)*t14 + S(0.007744)*t4*t5 + S(0.007744)*t5*t9 + S(0.007744)*t6*t7 + S(0.007744)*t7*t10
-        + S(0.011449)*t8 - S(0.1500355);
-    const S t16 = t15*t15;
-    const S t17 = -t16 + S(0.06581583470025);
-    const S t18 = Eigen::NumTraits<S>::dummy_precision()*Eigen::NumTraits<S>::dummy_precision();
-    const S t19 = S(81)*t18;
-    const S t20 = (S(0.06581583470025) <= t19 ? S(1) : S(0));
-    const S t21 = sqrt((t17 > S(0) ? t17 : S(0)));
-    const S t22 = (t20 > S(0) ? S(1) : S(0.06581583470025));
-    const S t23 = S(0.2290755)*t15;
-    const S t24 = t23 + S(0.1155)*t21;
-    const S t25 = -S(0.1155)*t15;
-    const S t26 = t25 + S(0.2290755)*t21;
-    const S t27 = S(1)/t22;
-    const S t28 = (t20 > S(0) ? S(0) : t26*t27);
-    const S t29 = (t20 > S(0) ? S(1) : t24*t27);
-    const S t30 = atan2(t28,t29);
-    const S t31 = -S(0.0825)*t29 - S(0.316)*t28 + S(0.0825);
-    const S t32 = S(0.088)*H(0, 0)*H(0, 1)*t5 - S(0.088)*H(0, 0)*H(0, 1)*t7 + S(0.107)*H(0, 0)*H(0, 2)*s_joint7
+    const S t1 = H(0, 0)*H(0, 0);
+    const S t2 = c_joint7*c_joint7;
+    const S t3 = H(0, 1)*H(0, 1);
+    const S t4 = s_joint7*s_joint7;
+    const S t5 = H(1, 0)*H(1, 0);
+    const S t6 = H(1, 1)*H(1, 1);
+    const S t7 = H(2, 0)*H(2, 0);
+    const S t8 = H(2, 1)*H(2, 1);
+    const S t9 = H(0, 3)*H(0, 3) + H(1, 3)*H(1, 3) + H(2, 3)*H(2, 3) - S(0.015488)*H(0, 0)*H(0, 1)*c_joint7*s_joint7
+        + S(0.018832)*H(0, 0)*H(0, 2)*c_joint7 - S(0.176)*H(0, 0)*H(0, 3)*c_joint7
+        - S(0.018832)*H(0, 1)*H(0, 2)*s_joint7 + S(0.176)*H(0, 1)*H(0, 3)*s_joint7 - S(0.214)*H(0, 2)*H(0, 3)
+        - S(0.015488)*H(1, 0)*H(1, 1)*c_joint7*s_joint7 + S(0.018832)*H(1, 0)*H(1, 2)*c_joint7
+        - S(0.176)*H(1, 0)*H(1, 3)*c_joint7 - S(0.018832)*H(1, 1)*H(1, 2)*s_joint7 + S(0.176)*H(1, 1)*H(1, 3)*s_joint7
+        - S(0.214)*H(1, 2)*H(1, 3) - S(0.015488)*H(2, 0)*H(2, 1)*c_joint7*s_joint7
+        + S(0.018832)*H(2, 0)*H(2, 2)*c_joint7 - S(0.176)*H(2, 0)*H(2, 3)*c_joint7 + S(0.058608)*H(2, 0)*c_joint7
+        - S(0.018832)*H(2, 1)*H(2, 2)*s_joint7 + S(0.176)*H(2, 1)*H(2, 3)*s_joint7 - S(0.058608)*H(2, 1)*s_joint7
+        - S(0.214)*H(2, 2)*H(2, 3) + S(0.071262)*H(2, 2) - S(0.666)*H(2, 3) + S(0.007744)*t1*t2 + S(0.007744)*t2*t5
+        + S(0.007744)*t2*t7 + S(0.007744)*t3*t4 + S(0.007744)*t4*t6 + S(0.007744)*t4*t8 + S(0.011449)*(H(0, 2)*H(0, 2))
+        + S(0.011449)*(H(1, 2)*H(1, 2)) + S(0.011449)*(H(2, 2)*H(2, 2)) - S(0.1500355);
+    const S t10 = t9*t9;
+    const S t11 = -t10 + S(0.06581583470025);
+    const S t12 = Eigen::NumTraits<S>::dummy_precision()*Eigen::NumTraits<S>::dummy_precision();
+    const S t13 = S(81)*t12;
+    const S t14 = (S(0.06581583470025) <= t13 ? S(1) : S(0));
+    const S t15 = sqrt((t11 > S(0) ? t11 : S(0)));
+    const S t16 = (t14 > S(0) ? S(1) : S(0.06581583470025));
+    const S t17 = (t11 >= -S(658.1583470025)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0));
+    const S t18 = t17 - t14*t17 + t14*(t10 <= t13 ? S(1) : S(0));
+    const S t19 = S(0.2290755)*t9;
+    const S t20 = t19 + S(0.1155)*t15;
+    const S t21 = -S(0.1155)*t9;
+    const S t22 = t21 + S(0.2290755)*t15;
+    const S t23 = atan2(t22,t20);
+    const S t24 = S(1)/t16;
+    const S t25 = (t14 > S(0) ? S(0) : t22*t24);
+    const S t26 = (t14 > S(0) ? S(1) : t20*t24);
+    const S t27 = (t14 > S(0) ? S(0) : t23);
+    const S t28 = -S(0.316)*t25 - S(0.0825)*t26 + S(0.0825);
+    const S t29 = S(0.088)*H(0, 0)*H(0, 1)*t2 - S(0.088)*H(0, 0)*H(0, 1)*t4 + S(0.107)*H(0, 0)*H(0, 2)*s_joint7
         - H(0, 0)*H(0, 3)*s_joint7 + S(0.107)*H(0, 1)*H(0, 2)*c_joint7 - H(0, 1)*H(0, 3)*c_joint7
-        + S(0.088)*H(1, 0)*H(1, 1)*t5 - S(0.088)*H(1, 0)*H(1, 1)*t7 + S(0.107)*H(1, 0)*H(1, 2)*s_joint7
+        + S(0.088)*H(1, 0)*H(1, 1)*t2 - S(0.088)*H(1, 0)*H(1, 1)*t4 + S(0.107)*H(1, 0)*H(1, 2)*s_joint7
         - H(1, 0)*H(1, 3)*s_joint7 + S(0.107)*H(1, 1)*H(1, 2)*c_joint7 - H(1, 1)*H(1, 3)*c_joint7
-        + S(0.088)*H(2, 0)*H(2, 1)*t5 - S(0.088)*H(2, 0)*H(2, 1)*t7 + S(0.107)*H(2, 0)*H(2, 2)*s_joint7
+        + S(0.088)*H(2, 0)*H(2, 1)*t2 - S(0.088)*H(2, 0)*H(2, 1)*t4 + S(0.107)*H(2, 0)*H(2, 2)*s_joint7
         - H(2, 0)*H(2, 3)*s_joint7 + S(0.333)*H(2, 0)*s_joint7 + S(0.107)*H(2, 1)*H(2, 2)*c_joint7
-        - H(2, 1)*H(2, 3)*c_joint7 + S(0.333)*H(2, 1)*c_joint7 + S(0.088)*c_joint7*s_joint7*t12
-        - S(0.088)*c_joint7*s_joint7*t13 + S(0.088)*c_joint7*s_joint7*t4 - S(0.088)*c_joint7*s_joint7*t6
-        + S(0.088)*c_joint7*s_joint7*t9 - S(0.088)*c_joint7*s_joint7*t10;
-    const S t33 = t31*t31;
-    const S t34 = t32*t32;
-    const S t35 = t33 - t34;
-    const S t36 = S(9)*t18;
-    const S t37 = (t33 <= t36 ? S(1) : S(0));
-    const S t38 = sqrt((t35 > S(0) ? t35 : S(0)));
-    const S t39 = (t37 > S(0) ? S(1) : t33);
-    const S t40 = -t31*t38;
-    const S t41 = t31*t32;
-    const S t42 = S(1)/t39;
-    const S t43 = (t37 > S(0) ? S(0) : t41*t42);
-    const S t44 = (t37 > S(0) ? S(1) : t40*t42);
-    const S t45 = atan2(t43,t44);
-    const S t46 = S(0.316)*t29 - S(0.0825)*t28 + S(0.384);
-    const S t47 = -S(0.0825)*t29*t44 - S(0.316)*t44*t28 + S(0.0825)*t44;
-    const S t48 = -H(0, 2)*H(0, 3) - H(1, 2)*H(1, 3) - H(2, 2)*H(2, 3) + S(0.333)*H(2, 2) + S(0.107);
-    const S t49 = -S(0.0825)*c_joint7*t29*t44 - S(0.316)*c_joint7*t44*t28 + S(0.0825)*c_joint7*t44;
-    const S t50 = -S(0.384)*c_joint7;
-    const S t51 = t50 - S(0.316)*c_joint7*t29 + S(0.0825)*c_joint7*t28;
-    const S t52 = -H(0, 0)*H(0, 3);
-    const S t53 = -H(1, 0)*H(1, 3);
-    const S t54 = -H(2, 0)*H(2, 3);
-    const S t55 = S(0.333)*H(2, 0);
-    const S t56 = S(0.088)*c_joint7;
-    const S t57 = t52 + t53 + t54 + t55 + t56 + S(0.0825)*s_joint7*t29*t43 + S(0.316)*s_joint7*t43*t28
-        - S(0.0825)*s_joint7*t43;
-    const S t58 = S(0.0825)*s_joint7*t29*t44 + S(0.316)*s_joint7*t44*t28 - S(0.0825)*s_joint7*t44;
-    const S t59 = S(0.384)*s_joint7;
-    const S t60 = t59 + S(0.316)*s_joint7*t29 - S(0.0825)*s_joint7*t28;
-    const S t61 = -H(0, 1)*H(0, 3);
-    const S t62 = -H(1, 1)*H(1, 3);
-    const S t63 = -H(2, 1)*H(2, 3);
-    const S t64 = S(0.333)*H(2, 1);
-    const S t65 = -S(0.088)*s_joint7;
-    const S t66 = t61 + t62 + t63 + t64 + t65 + S(0.0825)*c_joint7*t29*t43 + S(0.316)*c_joint7*t43*t28
-        - S(0.0825)*c_joint7*t43;
-    const S t67 = t46*t46;
-    const S t68 = t67 + t49*t49 + t58*t58;
-    const S t69 = t46*t47 + t49*t51 + t58*t60;
-    const S t70 = t51*t51;
-    const S t71 = t60*t60;
-    const S t72 = t70 + t71 + t47*t47;
-    const S t73 = t46*t48;
-    const S t74 = t73 + t49*t57 + t58*t66;
-    const S t75 = t51*t57;
-    const S t76 = t60*t66;
-    const S t77 = t75 + t76 + t47*t48;
-    const S t78 = t68 + t72;
-    const S t79 = t68*t72 - t69*t69;
-    const S t80 = (t78 <= t36 ? S(1) : S(0)) + (t79 <= Eigen::NumTraits<S>::dummy_precision()*(t78*t78) ? S(1) : S(0));
-    const S t81 = -t69*t77 + t72*t74;
-    const S t82 = t68*t77 - t69*t74;
-    const S t83 = (t80 > S(0) ? S(1) : sqrt(t81*t81 + t82*t82));
-    const S t84 = S(1)/t83;
-    const S t85 = (t80 > S(0) ? S(0) : t82*t84);
-    const S t86 = (t80 > S(0) ? S(1) : t81*t84);
-    const S t87 = atan2(t85,t86);
-    const S t88 = H(2, 0)*s_joint7*t43*t28;
-    const S t89 = H(2, 1)*c_joint7*t43*t28;
-    const S t90 = t88 + t89 + H(2, 0)*c_joint7*t29*t85 + H(2, 0)*c_joint7*t44*t86*t28 - H(2, 1)*s_joint7*t29*t85
-        - H(2, 1)*s_joint7*t44*t86*t28 - H(2, 2)*t29*t86 + H(2, 2)*t44*t85*t28;
-    const S t91 = H(2, 0)*s_joint7*t29*t43;
-    const S t92 = H(2, 1)*c_joint7*t29*t43;
-    const S t93 = t91 + t92 + H(2, 0)*c_joint7*t29*t44*t86 - H(2, 0)*c_joint7*t85*t28 - H(2, 1)*s_joint7*t29*t44*t86
-        + H(2, 1)*s_joint7*t85*t28 + H(2, 2)*t29*t44*t85 + H(2, 2)*t86*t28;
-    const S t94 = H(2, 0)*c_joint7*t43*t86 - H(2, 0)*s_joint7*t44 - H(2, 1)*c_joint7*t44 - H(2, 1)*s_joint7*t43*t86
-        + H(2, 2)*t43*t85;
-    const S t95 = t93*t93 + t94*t94;
-    const S t96 = (S(1) <= t18 ? S(1) : S(0));
-    const S t97 = (t96 > S(0) ? S(0) : t90);
-    const S t98 = sqrt((t95 > S(0) ? t95 : S(0)));
-    const S t99 = t97*t97;
-    const S t100 = sqrt(t99 + t98*t98);
-    const S t101 = (t100 > S(0) ? t100 : S(1));
-    const S t102 = S(1)/t101;
-    const S t103 = t97*t102;
-    const S t104 = t98*t102;
-    const S t105 = atan2(t104,t103);
-    const S t106 = H(0, 0)*s_joint7*t43*t28;
-    const S t107 = H(0, 1)*c_joint7*t43*t28;
-    const S t108 = t106 + t107 + H(0, 0)*c_joint7*t29*t85 + H(0, 0)*c_joint7*t44*t86*t28 - H(0, 1)*s_joint7*t29*t85
-        - H(0, 1)*s_joint7*t44*t86*t28 - H(0, 2)*t29*t86 + H(0, 2)*t44*t85*t28;
-    const S t109 = H(1, 0)*s_joint7*t43*t28;
-    const S t110 = H(1, 1)*c_joint7*t43*t28;
-    const S t111 = t109 + t110 + H(1, 0)*c_joint7*t29*t85 + H(1, 0)*c_joint7*t44*t86*t28 - H(1, 1)*s_joint7*t29*t85
-        - H(1, 1)*s_joint7*t44*t86*t28 - H(1, 2)*t29*t86 + H(1, 2)*t44*t85*t28;
-    const S t112 = t104*t104;
-    const S t113 = t104*t108;
-    const S t114 = t104*t111;
-    const S t115 = S(2)*t112;
-    const S t116 = t112*t112;
-    const S t117 = (t115 <= t18 ? S(1) : S(0))
-        + (t116 <= Eigen::NumTraits<S>::dummy_precision()*(t115*t115) ? S(1) : S(0));
-    const S t118 = t112*t113;
-    const S t119 = t112*t114;
-    const S t120 = (t117 > S(0) ? S(1) : sqrt(t118*t118 + t119*t119));
-    const S t121 = S(1)/t120;
-    const S t122 = (t117 > S(0) ? S(0) : t119*t121);
-    const S t123 = (t117 > S(0) ? S(1) : t118*t121);
-    const S t124 = atan2(t122,t123);
-    const S t125 = t103*t123;
-    const S t126 = -H(0, 0)*c_joint7*t43*t86 + H(0, 0)*s_joint7*t44 + H(0, 1)*c_joint7*t44 + H(0, 1)*s_joint7*t43*t86
-        - H(0, 2)*t43*t85;
-    const S t127 = t103*t122;
-    const S t128 = -H(1, 0)*c_joint7*t43*t86 + H(1, 0)*s_joint7*t44 + H(1, 1)*c_joint7*t44 + H(1, 1)*s_joint7*t43*t86
-        - H(1, 2)*t43*t85;
-    const S t129 = t122*t122 + t123*t123;
-    const S t130 = t122*t125 - t123*t127;
-    const S t131 = t112 + t125*t125 + t127*t127;
-    const S t132 = t122*t126 - t123*t128;
-    const S t133 = t94*t104 + t125*t126 + t127*t128;
-    const S t134 = t129 + t131;
-    const S t135 = t129*t131 - t130*t130;
-    const S t136 = (t134 <= t18 ? S(1) : S(0))
-        + (t135 <= Eigen::NumTraits<S>::dummy_precision()*(t134*t134) ? S(1) : S(0));
-    const S t137 = -t130*t133 + t131*t132;
-    const S t138 = t129*t133 - t130*t132;
-    const S t139 = (t136 > S(0) ? S(1) : sqrt(t137*t137 + t138*t138));
-    const S t140 = S(1)/t139;
-    const S t141 = (t136 > S(0) ? S(0) : t138*t140);
-    const S t142 = (t136 > S(0) ? S(1) : t137*t140);
-    const S t143 = atan2(t141,t142);
-    const S t144 = atan2(-t104,t103);
-    const S t145 = (t117 > S(0) ? S(0) : -t119*t121);
-    const S t146 = (t117 > S(0) ? S(1) : -t118*t121);
-    const S t147 = atan2(t145,t146);
-    const S t148 = t103*t146;
-    const S t149 = t103*t145;
-    const S t150 = t145*t145 + t146*t146;
-    const S t151 = t145*t148 - t146*t149;
-    const S t152 = t112 + t148*t148 + t149*t149;
-    const S t153 = t126*t145 - t128*t146;
-    const S t154 = -t94*t104 + t126*t148 + t128*t149;
-    const S t155 = t150 + t152;
-    const S t156 = t150*t152 - t151*t151;
-    const S t157 = (t155 <= t18 ? S(1) : S(0))
-        + (t156 <= Eigen::NumTraits<S>::dummy_precision()*(t155*t155) ? S(1) : S(0));
-    const S t158 = t153*t152 - t154*t151;
-    const S t159 = -t153*t151 + t154*t150;
-    const S t160 = (t157 > S(0) ? S(1) : sqrt(t158*t158 + t159*t159));
-    const S t161 = S(1)/t160;
-    const S t162 = (t157 > S(0) ? S(0) : t159*t161);
-    const S t163 = (t157 > S(0) ? S(1) : t158*t161);
-    const S t164 = atan2(t162,t163);
-    const S t165 = (t37 > S(0) ? S(1) : -t40*t42);
-    const S t166 = atan2(t43,t165);
-    const S t167 = -S(0.0825)*t29*t165 - S(0.316)*t165*t28 + S(0.0825)*t165;
-    const S t168 = -S(0.0825)*c_joint7*t29*t165 - S(0.316)*c_joint7*t165*t28 + S(0.0825)*c_joint7*t165;
-    const S t169 = S(0.0825)*s_joint7*t29*t165 + S(0.316)*s_joint7*t165*t28 - S(0.0825)*s_joint7*t165;
-    const S t170 = t67 + t168*t168 + t169*t169;
-    const S t171 = t167*t46 + t168*t51 + t169*t60;
-    const S t172 = t70 + t71 + t167*t167;
-    const S t173 = t73 + t168*t57 + t169*t66;
-    const S t174 = t75 + t76 + t167*t48;
-    const S t175 = t170 + t172;
-    const S t176 = t170*t172 - t171*t171;
-    const S t177 = (t175 <= t36 ? S(1) : S(0))
-        + (t176 <= Eigen::NumTraits<S>::dummy_precision()*(t175*t175) ? S(1) : S(0));
-    const S t178 = -t171*t174 + t172*t173;
-    const S t179 = t170*t174 - t171*t173;
-    const S t180 = (t177 > S(0) ? S(1) : sqrt(t178*t178 + t179*t179));
-    const S t181 = S(1)/t180;
-    const S t182 = (t177 > S(0) ? S(0) : t179*t181);
-    const S t183 = (t177 > S(0) ? S(1) : t178*t181);
-    const S t184 = atan2(t182,t183);
-    const S t185 = t88 + t89 + H(2, 0)*c_joint7*t29*t182 + H(2, 0)*c_joint7*t165*t183*t28 - H(2, 1)*s_joint7*t29*t182
-        - H(2, 1)*s_joint7*t165*t183*t28 - H(2, 2)*t29*t183 + H(2, 2)*t165*t182*t28;
-    const S t186 = t91 + t92 + H(2, 0)*c_joint7*t29*t165*t183 - H(2, 0)*c_joint7*t182*t28
-        - H(2, 1)*s_joint7*t29*t165*t183 + H(2, 1)*s_joint7*t182*t28 + H(2, 2)*t29*t165*t182 + H(2, 2)*t183*t28;
-    const S t187 = H(2, 0)*c_joint7*t183*t43 - H(2, 0)*s_joint7*t165 - H(2, 1)*c_joint7*t165 - H(2, 1)*s_joint7*t183*t43
-        + H(2, 2)*t182*t43;
-    const S t188 = t186*t186 + t187*t187;
-    const S t189 = (t96 > S(0) ? S(0) : t185);
-    const S t190 = sqrt((t188 > S(0) ? t188 : S(0)));
-    const S t191 = t189*t189;
-    const S t192 = sqrt(t191 + t190*t190);
-    const S t193 = (t192 > S(0) ? t192 : S(1));
-    const S t194 = S(1)/t193;
-    const S t195 = t189*t194;
-    const S t196 = t190*t194;
-    const S t197 = atan2(t196,t195);
-    const S t198 = t106 + t107 + H(0, 0)*c_joint7*t29*t182 + H(0, 0)*c_joint7*t165*t183*t28 - H(0, 1)*s_joint7*t29*t182
-        - H(0, 1)*s_joint7*t165*t183*t28 - H(0, 2)*t29*t183 + H(0, 2)*t165*t182*t28;
-    const S t199 = t109 + t110 + H(1, 0)*c_joint7*t29*t182 + H(1, 0)*c_joint7*t165*t183*t28 - H(1, 1)*s_joint7*t29*t182
-        - H(1, 1)*s_joint7*t165*t183*t28 - H(1, 2)*t29*t183 + H(1, 2)*t165*t182*t28;
-    const S t200 = t196*t196;
-    const S t201 = t196*t198;
-    const S t202 = t196*t199;
-    const S t203 = S(2)*t200;
-    const S t204 = t200*t200;
-    const S t205 = (t203 <= t18 ? S(1) : S(0))
-        + (t204 <= Eigen::NumTraits<S>::dummy_precision()*(t203*t203) ? S(1) : S(0));
-    const S t206 = t200*t201;
-    const S t207 = t200*t202;
-    const S t208 = (t205 > S(0) ? S(1) : sqrt(t206*t206 + t207*t207));
-    const S t209 = S(1)/t208;
-    const S t210 = (t205 > S(0) ? S(0) : t207*t209);
-    const S t211 = (t205 > S(0) ? S(1) : t206*t209);
-    const S t212 = atan2(t210,t211);
-    const S t213 = t195*t211;
-    const S t214 = -H(0, 0)*c_joint7*t183*t43 + H(0, 0)*s_joint7*t165 + H(0, 1)*c_joint7*t165
-        + H(0, 1)*s_joint7*t183*t43 - H(0, 2)*t182*t43;
-    const S t215 = t195*t210;
-    const S t216 = -H(1, 0)*c_joint7*t183*t43 + H(1, 0)*s_joint7*t165 + H(1, 1)*c_joint7*t165
-        + H(1, 1)*s_joint7*t183*t43 - H(1, 2)*t182*t43;
-    const S t217 = t210*t210 + t211*t211;
-    const S t218 = t210*t213 - t211*t215;
-    const S t219 = t200 + t213*t213 + t215*t215;
-    const S t220 = t210*t214 - t211*t216;
-    const S t221 = t187*t196 + t213*t214 + t215*t216;
-    const S t222 = t217 + t219;
-    const S t223 = t217*t219 - t218*t218;
-    const S t224 = (t222 <= t18 ? S(1) : S(0))
-        + (t223 <= Eigen::NumTraits<S>::dummy_precision()*(t222*t222) ? S(1) : S(0));
-    const S t225 = -t218*t221 + t219*t220;
-    const S t226 = t217*t221 - t218*t220;
-    const S t227 = (t224 > S(0) ? S(1) : sqrt(t225*t225 + t226*t226));
-    const S t228 = S(1)/t227;
-    const S t229 = (t224 > S(0) ? S(0) : t226*t228);
-    const S t230 = (t224 > S(0) ? S(1) : t225*t228);
-    const S t231 = atan2(t229,t230);
-    const S t232 = atan2(-t196,t195);
-    const S t233 = (t205 > S(0) ? S(0) : -t207*t209);
-    const S t234 = (t205 > S(0) ? S(1) : -t206*t209);
-    const S t235 = atan2(t233,t234);
-    const S t236 = t195*t234;
-    const S t237 = t195*t233;
-    const S t238 = t233*t233 + t234*t234;
-    const S t239 = t233*t236 - t234*t237;
-    const S t240 = t200 + t236*t236 + t237*t237;
-    const S t241 = t214*t233 - t216*t234;
-    const S t242 = -t187*t196 + t214*t236 + t216*t237;
-    const S t243 = t238 + t240;
-    const S t244 = t238*t240 - t239*t239;
-    const S t245 = (t243 <= t18 ? S(1) : S(0))
-        + (t244 <= Eigen::NumTraits<S>::dummy_precision()*(t243*t243) ? S(1) : S(0));
-    const S t246 = -t239*t242 + t240*t241;
-    const S t247 = t238*t242 - t239*t241;
-    const S t248 = (t245 > S(0) ? S(1) : sqrt(t246*t246 + t247*t247));
-    const S t249 = S(1)/t248;
-    const S t250 = (t245 > S(0) ? S(0) : t247*t249);
-    const S t251 = (t245 > S(0) ? S(1) : t246*t249);
-    const S t252 = atan2(t250,t251);
-    const S t253 = t23 - S(0.1155)*t21;
-    const S t254 = t25 - S(0.2290755)*t21;
-    const S t255 = (t20 > S(0) ? S(0) : t254*t27);
-    const S t256 = (t20 > S(0) ? S(1) : t253*t27);
-    const S t257 = atan2(t255,t256);
-    const S t258 = -S(0.316)*t255 - S(0.0825)*t256 + S(0.0825);
-    const S t259 = t258*t258;
-    const S t260 = t259 - t34;
-    const S t261 = (t259 <= t36 ? S(1) : S(0));
-    const S t262 = sqrt((t260 > S(0) ? t260 : S(0)));
-    const S t263 = (t261 > S(0) ? S(1) : t259);
-    const S t264 = -t258*t262;
-    const S t265 = t32*t258;
-    const S t266 = S(1)/t263;
-    const S t267 = (t261 > S(0) ? S(0) : t265*t266);
-    const S t268 = (t261 > S(0) ? S(1) : t264*t266);
-    const S t269 = atan2(t267,t268);
-    const S t270 = -S(0.0825)*t255 + S(0.316)*t256 + S(0.384);
-    const S t271 = -S(0.316)*t255*t268 - S(0.0825)*t256*t268 + S(0.0825)*t268;
-    const S t272 = -S(0.316)*c_joint7*t255*t268 - S(0.0825)*c_joint7*t256*t268 + S(0.0825)*c_joint7*t268;
-    const S t273 = t50 + S(0.0825)*c_joint7*t255 - S(0.316)*c_joint7*t256;
-    const S t274 = t52 + t53 + t54 + t55 + t56 + S(0.316)*s_joint7*t255*t267 + S(0.0825)*s_joint7*t256*t267
-        - S(0.0825)*s_joint7*t267;
-    const S t275 = S(0.316)*s_joint7*t255*t268 + S(0.0825)*s_joint7*t256*t268 - S(0.0825)*s_joint7*t268;
-    const S t276 = t59 - S(0.0825)*s_joint7*t255 + S(0.316)*s_joint7*t256;
-    const S t277 = t61 + t62 + t63 + t64 + t65 + S(0.316)*c_joint7*t255*t267 + S(0.0825)*c_joint7*t256*t267
-        - S(0.0825)*c_joint7*t267;
-    const S t278 = t270*t270;
-    const S t279 = t278 + t272*t272 + t275*t275;
-    const S t280 = t270*t271 + t272*t273 + t275*t276;
-    const S t281 = t273*t273;
-    const S t282 = t276*t276;
-    const S t283 = t281 + t282 + t271*t271;
-    const S t284 = t270*t48;
-    const S t285 = t284 + t272*t274 + t275*t277;
-    const S t286 = t273*t274;
-    const S t287 = t276*t277;
-    const S t288 = t286 + t287 + t271*t48;
-    const S t289 = t279 + t283;
-    const S t290 = t279*t283 - t280*t280;
-    const S t291 = (t289 <= t36 ? S(1) : S(0))
-        + (t290 <= Eigen::NumTraits<S>::dummy_precision()*(t289*t289) ? S(1) : S(0));
-    const S t292 = -t280*t288 + t283*t285;
-    const S t293 = t279*t288 - t280*t285;
-    const S t294 = (t291 > S(0) ? S(1) : sqrt(t292*t292 + t293*t293));
-    const S t295 = S(1)/t294;
-    const S t296 = (t291 > S(0) ? S(0) : t293*t295);
-    const S t297 = (t291 > S(0) ? S(1) : t292*t295);
-    const S t298 = atan2(t296,t297);
-    const S t299 = H(2, 0)*s_joint7*t255*t267;
-    const S t300 = H(2, 1)*c_joint7*t255*t267;
-    const S t301 = t299 + t300 + H(2, 0)*c_joint7*t255*t268*t297 + H(2, 0)*c_joint7*t256*t296
-        - H(2, 1)*s_joint7*t255*t268*t297 - H(2, 1)*s_joint7*t256*t296 + H(2, 2)*t255*t268*t296 - H(2, 2)*t256*t297;
-    const S t302 = -H(2, 0)*s_joint7*t256*t267;
-    const S t303 = -H(2, 1)*c_joint7*t256*t267;
-    const S t304 = t302 + t303 + H(2, 0)*c_joint7*t255*t296 - H(2, 0)*c_joint7*t256*t268*t297
-        - H(2, 1)*s_joint7*t255*t296 + H(2, 1)*s_joint7*t256*t268*t297 - H(2, 2)*t255*t297 - H(2, 2)*t256*t268*t296;
-    const S t305 = H(2, 0)*c_joint7*t267*t297 - H(2, 0)*s_joint7*t268 - H(2, 1)*c_joint7*t268
-        - H(2, 1)*s_joint7*t267*t297 + H(2, 2)*t267*t296;
-    const S t306 = t304*t304 + t305*t305;
-    const S t307 = (t96 > S(0) ? S(0) : t301);
-    const S t308 = sqrt((t306 > S(0) ? t306 : S(0)));
-    const S t309 = t307*t307;
-    const S t310 = sqrt(t309 + t308*t308);
-    const S t311 = (t310 > S(0) ? t310 : S(1));
-    const S t312 = S(1)/t311;
-    const S t313 = t307*t312;
-    const S t314 = t308*t312;
-    const S t315 = atan2(t314,t313);
-    const S t316 = H(0, 0)*s_joint7*t255*t267;
-    const S t317 = H(0, 1)*c_joint7*t255*t267;
-    const S t318 = t316 + t317 + H(0, 0)*c_joint7*t255*t268*t297 + H(0, 0)*c_joint7*t256*t296
-        - H(0, 1)*s_joint7*t255*t268*t297 - H(0, 1)*s_joint7*t256*t296 + H(0, 2)*t255*t268*t296 - H(0, 2)*t256*t297;
-    const S t319 = H(1, 0)*s_joint7*t255*t267;
-    const S t320 = H(1, 1)*c_joint7*t255*t267;
-    const S t321 = t319 + t320 + H(1, 0)*c_joint7*t255*t268*t297 + H(1, 0)*c_joint7*t256*t296
-        - H(1, 1)*s_joint7*t255*t268*t297 - H(1, 1)*s_joint7*t256*t296 + H(1, 2)*t255*t268*t296 - H(1, 2)*t256*t297;
-    const S t322 = t314*t314;
-    const S t323 = t314*t318;
-    const S t324 = t314*t321;
-    const S t325 = S(2)*t322;
-    const S t326 = t322*t322;
-    const S t327 = (t325 <= t18 ? S(1) : S(0))
-        + (t326 <= Eigen::NumTraits<S>::dummy_precision()*(t325*t325) ? S(1) : S(0));
-    const S t328 = t322*t323;
-    const S t329 = t322*t324;
-    const S t330 = (t327 > S(0) ? S(1) : sqrt(t328*t328 + t329*t329));
-    const S t331 = S(1)/t330;
-    const S t332 = (t327 > S(0) ? S(0) : t329*t331);
-    const S t333 = (t327 > S(0) ? S(1) : t328*t331);
-    const S t334 = atan2(t332,t333);
-    const S t335 = t313*t333;
-    const S t336 = -H(0, 0)*c_joint7*t267*t297 + H(0, 0)*s_joint7*t268 + H(0, 1)*c_joint7*t268
-        + H(0, 1)*s_joint7*t267*t297 - H(0, 2)*t267*t296;
-    const S t337 = t313*t332;
-    const S t338 = -H(1, 0)*c_joint7*t267*t297 + H(1, 0)*s_joint7*t268 + H(1, 1)*c_joint7*t268
-        + H(1, 1)*s_joint7*t267*t297 - H(1, 2)*t267*t296;
-    const S t339 = t332*t332 + t333*t333;
-    const S t340 = t332*t335 - t333*t337;
-    const S t341 = t322 + t335*t335 + t337*t337;
-    const S t342 = t332*t336 - t333*t338;
-    const S t343 = t305*t314 + t335*t336 + t337*t338;
-    const S t344 = t339 + t341;
-    const S t345 = t339*t341 - t340*t340;
-    const S t346 = (t344 <= t18 ? S(1) : S(0))
-        + (t345 <= Eigen::NumTraits<S>::dummy_precision()*(t344*t344) ? S(1) : S(0));
-    const S t347 = -t340*t343 + t341*t342;
-    const S t348 = t339*t343 - t340*t342;
-    const S t349 = (t346 > S(0) ? S(1) : sqrt(t347*t347 + t348*t348));
-    const S t350 = S(1)/t349;
-    const S t351 = (t346 > S(0) ? S(0) : t348*t350);
-    const S t352 = (t346 > S(0) ? S(1) : t347*t350);
-    const S t353 = atan2(t351,t352);
-    const S t354 = atan2(-t314,t313);
-    const S t355 = (t327 > S(0) ? S(0) : -t329*t331);
-    const S t356 = (t327 > S(0) ? S(1) : -t328*t331);
-    const S t357 = atan2(t355,t356);
-    const S t358 = t313*t356;
-    const S t359 = t313*t355;
-    const S t360 = t355*t355 + t356*t356;
-    const S t361 = t355*t358 - t356*t359;
-    const S t362 = t322 + t358*t358 + t359*t359;
-    const S t363 = t336*t355 - t338*t356;
-    const S t364 = -t305*t314 + t336*t358 + t338*t359;
-    const S t365 = t360 + t362;
-    const S t366 = t360*t362 - t361*t361;
-    const S t367 = (t365 <= t18 ? S(1) : S(0))
-        + (t366 <= Eigen::NumTraits<S>::dummy_precision()*(t365*t365) ? S(1) : S(0));
-    const S t368 = -t361*t364 + t362*t363;
-    const S t369 = t360*t364 - t361*t363;
-    const S t370 = (t367 > S(0) ? S(1) : sqrt(t368*t368 + t369*t369));
-    const S t371 = S(1)/t370;
-    const S t372 = (t367 > S(0) ? S(0) : t369*t371);
-    const S t373 = (t367 > S(0) ? S(1) : t368*t371);
-    const S t374 = atan2(t372,t373);
-    const S t375 = (t261 > S(0) ? S(1) : -t264*t266);
-    const S t376 = atan2(t267,t375);
-    const S t377 = -S(0.316)*t255*t375 - S(0.0825)*t256*t375 + S(0.0825)*t375;
-    const S t378 = -S(0.316)*c_joint7*t255*t375 - S(0.0825)*c_joint7*t256*t375 + S(0.0825)*c_joint7*t375;
-    const S t379 = S(0.316)*s_joint7*t255*t375 + S(0.0825)*s_joint7*t256*t375 - S(0.0825)*s_joint7*t375;
-    const S t380 = t278 + t378*t378 + t379*t379;
-    const S t381 = t270*t377 + t273*t378 + t276*t379;
-    const S t382 = t281 + t282 + t377*t377;
-    const S t383 = t284 + t274*t378 + t277*t379;
-    const S t384 = t286 + t287 + t48*t377;
-    const S t385 = t380 + t382;
-    const S t386 = t380*t382 - t381*t381;
-    const S t387 = (t385 <= t36 ? S(1) : S(0))
-        + (t386 <= Eigen::NumTraits<S>::dummy_precision()*(t385*t385) ? S(1) : S(0));
-    const S t388 = -t381*t384 + t382*t383;
-    const S t389 = t380*t384 - t381*t383;
-    const S t390 = (t387 > S(0) ? S(1) : sqrt(t388*t388 + t389*t389));
-    const S t391 = S(1)/t390;
-    const S t392 = (t387 > S(0) ? S(0) : t389*t391);
-    const S t393 = (t387 > S(0) ? S(1) : t388*t391);
-    const S t394 = atan2(t392,t393);
-    const S t395 = t299 + t300 + H(2, 0)*c_joint7*t255*t375*t393 + H(2, 0)*c_joint7*t256*t392
-        - H(2, 1)*s_joint7*t255*t375*t393 - H(2, 1)*s_joint7*t256*t392 + H(2, 2)*t255*t375*t392 - H(2, 2)*t256*t393;
-    const S t396 = t302 + t303 + H(2, 0)*c_joint7*t255*t392 - H(2, 0)*c_joint7*t256*t375*t393
-        - H(2, 1)*s_joint7*t255*t392 + H(2, 1)*s_joint7*t256*t375*t393 - H(2, 2)*t255*t393 - H(2, 2)*t256*t375*t392;
-    const S t397 = H(2, 0)*c_joint7*t267*t393 - H(2, 0)*s_joint7*t375 - H(2, 1)*c_joint7*t375
-        - H(2, 1)*s_joint7*t267*t393 + H(2, 2)*t267*t392;
-    const S t398 = t396*t396 + t397*t397;
-    const S t399 = (t96 > S(0) ? S(0) : t395);
-    const S t400 = sqrt((t398 > S(0) ? t398 : S(0)));
-    const S t401 = t399*t399;
-    const S t402 = sqrt(t401 + t400*t400);
-    const S t403 = (t402 > S(0) ? t402 : S(1));
-    const S t404 = S(1)/t403;
-    const S t405 = t399*t404;
-    const S t406 = t400*t404;
-    const S t407 = atan2(t406,t405);
-    const S t408 = t316 + t317 + H(0, 0)*c_joint7*t255*t375*t393 + H(0, 0)*c_joint7*t256*t392
-        - H(0, 1)*s_joint7*t255*t375*t393 - H(0, 1)*s_joint7*t256*t392 + H(0, 2)*t255*t375*t392 - H(0, 2)*t256*t393;
-    const S t409 = t319 + t320 + H(1, 0)*c_joint7*t255*t375*t393 + H(1, 0)*c_joint7*t256*t392
-        - H(1, 1)*s_joint7*t255*t375*t393 - H(1, 1)*s_joint7*t256*t392 + H(1, 2)*t255*t375*t392 - H(1, 2)*t256*t393;
-    const S t410 = t406*t406;
-    const S t411 = t406*t408;
-    const S t412 = t406*t409;
-    const S t413 = S(2)*t410;
-    const S t414 = t410*t410;
-    const S t415 = (t413 <= t18 ? S(1) : S(0))
-        + (t414 <= Eigen::NumTraits<S>::dummy_precision()*(t413*t413) ? S(1) : S(0));
-    const S t416 = t410*t411;
-    const S t417 = t410*t412;
-    const S t418 = (t415 > S(0) ? S(1) : sqrt(t416*t416 + t417*t417));
-    const S t419 = S(1)/t418;
-    const S t420 = (t415 > S(0) ? S(0) : t417*t419);
-    const S t421 = (t415 > S(0) ? S(1) : t416*t419);
-    const S t422 = atan2(t420,t421);
-    const S t423 = t405*t421;
-    const S t424 = -H(0, 0)*c_joint7*t267*t393 + H(0, 0)*s_joint7*t375 + H(0, 1)*c_joint7*t375
-        + H(0, 1)*s_joint7*t267*t393 - H(0, 2)*t267*t392;
-    const S t425 = t405*t420;
-    const S t426 = -H(1, 0)*c_joint7*t267*t393 + H(1, 0)*s_joint7*t375 + H(1, 1)*c_joint7*t375
-        + H(1, 1)*s_joint7*t267*t393 - H(1, 2)*t267*t392;
-    const S t427 = t420*t420 + t421*t421;
-    const S t428 = t420*t423 - t421*t425;
-    const S t429 = t410 + t423*t423 + t425*t425;
-    const S t430 = t420*t424 - t421*t426;
-    const S t431 = t397*t406 + t423*t424 + t425*t426;
-    const S t432 = t427 + t429;
-    const S t433 = t427*t429 - t428*t428;
-    const S t434 = (t432 <= t18 ? S(1) : S(0))
-        + (t433 <= Eigen::NumTraits<S>::dummy_precision()*(t432*t432) ? S(1) : S(0));
-    const S t435 = -t428*t431 + t429*t430;
-    const S t436 = t427*t431 - t428*t430;
-    const S t437 = (t434 > S(0) ? S(1) : sqrt(t435*t435 + t436*t436));
-    const S t438 = S(1)/t437;
-    const S t439 = (t434 > S(0) ? S(0) : t436*t438);
-    const S t440 = (t434 > S(0) ? S(1) : t435*t438);
-    const S t441 = atan2(t439,t440);
-    const S t442 = atan2(-t406,t405);
-    const S t443 = (t415 > S(0) ? S(0) : -t417*t419);
-    const S t444 = (t415 > S(0) ? S(1) : -t416*t419);
-    const S t445 = atan2(t443,t444);
-    const S t446 = t405*t444;
-    const S t447 = t405*t443;
-    const S t448 = t443*t443 + t444*t444;
-    const S t449 = t443*t446 - t444*t447;
-    const S t450 = t410 + t446*t446 + t447*t447;
-    const S t451 = t424*t443 - t426*t444;
-    const S t452 = -t397*t406 + t424*t446 + t426*t447;
-    const S t453 = t448 + t450;
-    const S t454 = t448*t450 - t449*t449;
-    const S t455 = (t453 <= t18 ? S(1) : S(0))
-        + (t454 <= Eigen::NumTraits<S>::dummy_precision()*(t453*t453) ? S(1) : S(0));
-    const S t456 = -t449*t452 + t450*t451;
-    const S t457 = t448*t452 - t449*t451;
-    const S t458 = (t455 > S(0) ? S(1) : sqrt(t456*t456 + t457*t457));
-    const S t459 = S(1)/t458;
-    const S t460 = (t455 > S(0) ? S(0) : t457*t459);
-    const S t461 = (t455 > S(0) ? S(1) : t456*t459);
-    const S t462 = atan2(t460,t461);
-    const S t463 = t104*t123;
-    const S t464 = t104*t122;
-    const S t465 = -t122*t141 + t125*t142;
-    const S t466 = t122*t142 + t125*t141;
-    const S t467 = S(0.316)*t463 - S(0.0825)*t122*t141 + S(0.0825)*t125*t142;
-    const S t468 = t123*t141 + t127*t142;
-    const S t469 = -t123*t142 + t127*t141;
-    const S t470 = S(0.316)*t464 + S(0.0825)*t123*t141 + S(0.0825)*t127*t142;
-    const S t471 = -t104*t142;
-    const S t472 = -t104*t141;
-    const S t473 = S(0.316)*t103;
-    const S t474 = t473 - S(0.0825)*t104*t142 + S(0.333);
-    const S t475 = t29*t465 + t463*t28;
-    const S t476 = t29*t463 - t465*t28;
-    const S t477 = t467 - S(0.0825)*t29*t465 - S(0.0825)*t463*t28;
-    const S t478 = t29*t468 + t464*t28;
-    const S t479 = t29*t464 - t468*t28;
-    const S t480 = t470 - S(0.0825)*t29*t468 - S(0.0825)*t464*t28;
-    const S t481 = t103*t28;
-    const S t482 = t481 + t29*t471;
-    const S t483 = t29*t103;
-    const S t484 = t483 - t471*t28;
-    const S t485 = -S(0.0825)*t103*t28;
-    const S t486 = t474 + t485 - S(0.0825)*t29*t471;
-    const S t487 = -t43*t466 + t44*t475;
-    const S t488 = t43*t475 + t44*t466;
-    const S t489 = t477 + S(0.384)*t476;
-    const S t490 = -t43*t469 + t44*t478;
-    const S t491 = t43*t478 + t44*t469;
-    const S t492 = t480 + S(0.384)*t479;
-    const S t493 = -t43*t472 + t44*t482;
-    const S t494 = t43*t482 + t44*t472;
-    const S t495 = t486 + S(0.384)*t484;
-    const S t496 = t476*t85 + t487*t86;
-    const S t497 = c_joint7*t496 + s_joint7*t488;
-    const S t498 = c_joint7*t488 - s_joint7*t496;
-    const S t499 = -t476*t86 + t487*t85;
-    const S t500 = t489 + S(0.088)*t476*t85 - S(0.107)*t476*t86 + S(0.107)*t487*t85 + S(0.088)*t487*t86;
-    const S t501 = t479*t85 + t490*t86;
-    const S t502 = c_joint7*t501 + s_joint7*t491;
-    const S t503 = c_joint7*t491 - s_joint7*t501;
-    const S t504 = -t479*t86 + t490*t85;
-    const S t505 = t492 + S(0.088)*t479*t85 - S(0.107)*t479*t86 + S(0.107)*t490*t85 + S(0.088)*t490*t86;
-    const S t506 = t484*t85 + t493*t86;
-    const S t507 = c_joint7*t506 + s_joint7*t494;
-    const S t508 = c_joint7*t494 - s_joint7*t506;
-    const S t509 = -t484*t86 + t493*t85;
-    const S t510 = t495 + S(0.088)*t484*t85 - S(0.107)*t484*t86 + S(0.107)*t493*t85 + S(0.088)*t493*t86;
-    const S t511 = t1 + t2 + t3 + t500*t500 + t505*t505 + t510*t510 - S(2)*H(0, 3)*t500 - S(2)*H(1, 3)*t505
-        - S(2)*H(2, 3)*t510;
-    const S t512 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t497*t497 + t498*t498 + t499*t499 + t502*t502
-        + t503*t503 + t504*t504 + t507*t507 + t508*t508 + t509*t509 - S(2)*H(0, 0)*t497 - S(2)*H(0, 1)*t498
-        - S(2)*H(0, 2)*t499 - S(2)*H(1, 0)*t502 - S(2)*H(1, 1)*t503 - S(2)*H(1, 2)*t504 - S(2)*H(2, 0)*t507
-        - S(2)*H(2, 1)*t508 - S(2)*H(2, 2)*t509;
-    const S t513 = S(9000000000000)*t18;
-    const S t514 = (t511 <= t513 ? S(1) : S(0));
-    const S t515 = S(1000000000000)*t18;
-    const S t516 = (t512 <= t515 ? S(1) : S(0));
-    const S t517 = (t34 <= t36 ? S(1) : S(0));
-    const S t518 = (t16 <= t19 ? S(1) : S(0));
-    const S t519 = S(10000)*Eigen::NumTraits<S>::dummy_precision() + S(1);
-    const S t520 = (t99 <= t519 ? S(1) : S(0));
-    const S t521 = (t100 > S(0) ? S(1) : S(0));
-    const S t522 = -S(10000)*Eigen::NumTraits<S>::dummy_precision();
-    const S t523 = (t95 >= t522 ? S(1) : S(0));
-    const S t524 = (t17 >= -S(658.1583470025)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0));
-    const S t525 = (t35 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t33 ? S(1) : S(0));
-    const S t526 = -t37*t20*t96*t520*t521*t523*t524*t525*t514*t516 + t37*t20*t96*t520*t521*t523*t524*t514*t516*t517
-        + t37*t20*t96*t520*t521*t523*t525*t514*t516*t518 - t37*t20*t96*t520*t521*t523*t514*t516*t517*t518
-        + t37*t20*t520*t521*t523*t524*t525*t514*t516 - t37*t20*t520*t521*t523*t524*t514*t516*t517
-        - t37*t20*t520*t521*t523*t525*t514*t516*t518 + t37*t20*t520*t521*t523*t514*t516*t517*t518
-        + t37*t96*t520*t521*t523*t524*t525*t514*t516 - t37*t96*t520*t521*t523*t524*t514*t516*t517
-        - t37*t520*t521*t523*t524*t525*t514*t516 + t37*t520*t521*t523*t524*t514*t516*t517
-        + t20*t96*t520*t521*t523*t524*t525*t514*t516 - t20*t96*t520*t521*t523*t525*t514*t516*t518
-        - t20*t520*t521*t523*t524*t525*t514*t516 + t20*t520*t521*t523*t525*t514*t516*t518
-        - t96*t520*t521*t523*t524*t525*t514*t516 + t520*t521*t523*t524*t525*t514*t516;
-    const S t527 = (t80 > S(0) ? S(1) : S(0));
-    const S t528 = (t117 > S(0) ? S(1) : S(0));
-    const S t529 = t37 + t20 + t527 + t528 + (t136 > S(0) ? S(1) : S(0));
-    const S t530 = -t104*t146;
-    const S t531 = -t104*t145;
-    const S t532 = -t162*t145 + t163*t148;
-    const S t533 = t162*t148 + t163*t145;
-    const S t534 = -S(0.0825)*t162*t145 + S(0.0825)*t163*t148 + S(0.316)*t530;
-    const S t535 = t162*t146 + t163*t149;
-    const S t536 = t162*t149 - t163*t146;
-    const S t537 = S(0.0825)*t162*t146 + S(0.0825)*t163*t149 + S(0.316)*t531;
-    const S t538 = t163*t104;
-    const S t539 = t162*t104;
-    const S t540 = t473 + S(0.0825)*t163*t104 + S(0.333);
-    const S t541 = t29*t532 + t530*t28;
-    const S t542 = t29*t530 - t532*t28;
-    const S t543 = t534 - S(0.0825)*t29*t532 - S(0.0825)*t530*t28;
-    const S t544 = t29*t535 + t531*t28;
-    const S t545 = t29*t531 - t535*t28;
-    const S t546 = t537 - S(0.0825)*t29*t535 - S(0.0825)*t531*t28;
-    const S t547 = t481 + t29*t538;
-    const S t548 = t483 - t538*t28;
-    const S t549 = t540 + t485 - S(0.0825)*t29*t538;
-    const S t550 = -t43*t533 + t44*t541;
-    const S t551 = t43*t541 + t44*t533;
-    const S t552 = t543 + S(0.384)*t542;
-    const S t553 = -t43*t536 + t44*t544;
-    const S t554 = t43*t544 + t44*t536;
-    const S t555 = t546 + S(0.384)*t545;
-    const S t556 = -t43*t539 + t44*t547;
-    const S t557 = t43*t547 + t44*t539;
-    const S t558 = t549 + S(0.384)*t548;
-    const S t559 = t542*t85 + t550*t86;
-    const S t560 = c_joint7*t559 + s_joint7*t551;
-    const S t561 = c_joint7*t551 - s_joint7*t559;
-    const S t562 = -t542*t86 + t85*t550;
-    const S t563 = t552 + S(0.088)*t542*t85 - S(0.107)*t542*t86 + S(0.107)*t85*t550 + S(0.088)*t550*t86;
-    const S t564 = t545*t85 + t553*t86;
-    const S t565 = c_joint7*t564 + s_joint7*t554;
-    const S t566 = c_joint7*t554 - s_joint7*t564;
-    const S t567 = -t545*t86 + t85*t553;
-    const S t568 = t555 + S(0.088)*t545*t85 - S(0.107)*t545*t86 + S(0.107)*t85*t553 + S(0.088)*t553*t86;
-    const S t569 = t85*t548 + t86*t556;
-    const S t570 = c_joint7*t569 + s_joint7*t557;
-    const S t571 = c_joint7*t557 - s_joint7*t569;
-    const S t572 = t85*t556 - t548*t86;
-    const S t573 = t558 + S(0.088)*t85*t548 + S(0.107)*t85*t556 - S(0.107)*t548*t86 + S(0.088)*t86*t556;
-    const S t574 = t1 + t2 + t3 + t563*t563 + t568*t568 + t573*t573 - S(2)*H(0, 3)*t563 - S(2)*H(1, 3)*t568
-        - S(2)*H(2, 3)*t573;
-    const S t575 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t560*t560 + t561*t561 + t562*t562 + t565*t565
-        + t566*t566 + t567*t567 + t570*t570 + t571*t571 + t572*t572 - S(2)*H(0, 0)*t560 - S(2)*H(0, 1)*t561
-        - S(2)*H(0, 2)*t562 - S(2)*H(1, 0)*t565 - S(2)*H(1, 1)*t566 - S(2)*H(1, 2)*t567 - S(2)*H(2, 0)*t570
-        - S(2)*H(2, 1)*t571 - S(2)*H(2, 2)*t572;
-    const S t576 = (t574 <= t513 ? S(1) : S(0));
-    const S t577 = (t575 <= t515 ? S(1) : S(0));
-    const S t578 = -t37*t20*t96*t520*t521*t523*t524*t525*t576*t577 + t37*t20*t96*t520*t521*t523*t524*t576*t577*t517
-        + t37*t20*t96*t520*t521*t523*t525*t576*t577*t518 - t37*t20*t96*t520*t521*t523*t576*t577*t517*t518
-        + t37*t20*t520*t521*t523*t524*t525*t576*t577 - t37*t20*t520*t521*t523*t524*t576*t577*t517
-        - t37*t20*t520*t521*t523*t525*t576*t577*t518 + t37*t20*t520*t521*t523*t576*t577*t517*t518
-        + t37*t96*t520*t521*t523*t524*t525*t576*t577 - t37*t96*t520*t521*t523*t524*t576*t577*t517
-        - t37*t520*t521*t523*t524*t525*t576*t577 + t37*t520*t521*t523*t524*t576*t577*t517
-        + t20*t96*t520*t521*t523*t524*t525*t576*t577 - t20*t96*t520*t521*t523*t525*t576*t577*t518
-        - t20*t520*t521*t523*t524*t525*t576*t577 + t20*t520*t521*t523*t525*t576*t577*t518
-        - t96*t520*t521*t523*t524*t525*t576*t577 + t520*t521*t523*t524*t525*t576*t577;
-    const S t579 = t37 + t20 + t527 + t528 + (t157 > S(0) ? S(1) : S(0));
-    const S t580 = t196*t211;
-    const S t581 = t196*t210;
-    const S t582 = -t210*t229 + t213*t230;
-    const S t583 = t210*t230 + t213*t229;
-    const S t584 = -S(0.0825)*t210*t229 + S(0.0825)*t213*t230 + S(0.316)*t580;
-    const S t585 = t211*t229 + t215*t230;
-    const S t586 = -t211*t230 + t215*t229;
-    const S t587 = S(0.0825)*t211*t229 + S(0.0825)*t215*t230 + S(0.316)*t581;
-    const S t588 = -t196*t230;
-    const S t589 = -t196*t229;
-    const S t590 = S(0.316)*t195;
-    const S t591 = t590 - S(0.0825)*t196*t230 + S(0.333);
-    const S t592 = t29*t582 + t580*t28;
-    const S t593 = t29*t580 - t582*t28;
-    const S t594 = t584 - S(0.0825)*t29*t582 - S(0.0825)*t580*t28;
-    const S t595 = t29*t585 + t581*t28;
-    const S t596 = t29*t581 - t585*t28;
-    const S t597 = t587 - S(0.0825)*t29*t585 - S(0.0825)*t581*t28;
-    const S t598 = t195*t28;
-    const S t599 = t598 + t29*t588;
-    const S t600 = t29*t195;
-    const S t601 = t600 - t588*t28;
-    const S t602 = -S(0.0825)*t195*t28;
-    const S t603 = t591 + t602 - S(0.0825)*t29*t588;
-    const S t604 = t165*t592 - t43*t583;
-    const S t605 = t165*t583 + t43*t592;
-    const S t606 = t594 + S(0.384)*t593;
-    const S t607 = t165*t595 - t43*t586;
-    const S t608 = t165*t586 + t43*t595;
-    const S t609 = t597 + S(0.384)*t596;
-    const S t610 = t165*t599 - t43*t589;
-    const S t611 = t165*t589 + t43*t599;
-    const S t612 = t603 + S(0.384)*t601;
-    const S t613 = t182*t593 + t183*t604;
-    const S t614 = c_joint7*t613 + s_joint7*t605;
-    const S t615 = c_joint7*t605 - s_joint7*t613;
-    const S t616 = t182*t604 - t183*t593;
-    const S t617 = t606 + S(0.088)*t182*t593 + S(0.107)*t182*t604 - S(0.107)*t183*t593 + S(0.088)*t183*t604;
-    const S t618 = t182*t596 + t183*t607;
-    const S t619 = c_joint7*t618 + s_joint7*t608;
-    const S t620 = c_joint7*t608 - s_joint7*t618;
-    const S t621 = t182*t607 - t183*t596;
-    const S t622 = t609 + S(0.088)*t182*t596 + S(0.107)*t182*t607 - S(0.107)*t183*t596 + S(0.088)*t183*t607;
-    const S t623 = t182*t601 + t183*t610;
-    const S t624 = c_joint7*t623 + s_joint7*t611;
-    const S t625 = c_joint7*t611 - s_joint7*t623;
-    const S t626 = t182*t610 - t183*t601;
-    const S t627 = t612 + S(0.088)*t182*t601 + S(0.107)*t182*t610 - S(0.107)*t183*t601 + S(0.088)*t183*t610;
-    const S t628 = t1 + t2 + t3 + t617*t617 + t622*t622 + t627*t627 - S(2)*H(0, 3)*t617 - S(2)*H(1, 3)*t622
-        - S(2)*H(2, 3)*t627;
-    const S t629 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t614*t614 + t615*t615 + t616*t616 + t619*t619
-        + t620*t620 + t621*t621 + t624*t624 + t625*t625 + t626*t626 - S(2)*H(0, 0)*t614 - S(2)*H(0, 1)*t615
-        - S(2)*H(0, 2)*t616 - S(2)*H(1, 0)*t619 - S(2)*H(1, 1)*t620 - S(2)*H(1, 2)*t621 - S(2)*H(2, 0)*t624
-        - S(2)*H(2, 1)*t625 - S(2)*H(2, 2)*t626;
-    const S t630 = (t628 <= t513 ? S(1) : S(0));
-    const S t631 = (t629 <= t515 ? S(1) : S(0));
-    const S t632 = (t191 <= t519 ? S(1) : S(0));
-    const S t633 = (t192 > S(0) ? S(1) : S(0));
-    const S t634 = (t188 >= t522 ? S(1) : S(0));
-    const S t635 = -t37*t20*t96*t524*t525*t630*t631*t632*t633*t634 + t37*t20*t96*t524*t630*t631*t632*t633*t634*t517
-        + t37*t20*t96*t525*t630*t631*t632*t633*t634*t518 - t37*t20*t96*t630*t631*t632*t633*t634*t517*t518
-        + t37*t20*t524*t525*t630*t631*t632*t633*t634 - t37*t20*t524*t630*t631*t632*t633*t634*t517
-        - t37*t20*t525*t630*t631*t632*t633*t634*t518 + t37*t20*t630*t631*t632*t633*t634*t517*t518
-        + t37*t96*t524*t525*t630*t631*t632*t633*t634 - t37*t96*t524*t630*t631*t632*t633*t634*t517
-        - t37*t524*t525*t630*t631*t632*t633*t634 + t37*t524*t630*t631*t632*t633*t634*t517
-        + t20*t96*t524*t525*t630*t631*t632*t633*t634 - t20*t96*t525*t630*t631*t632*t633*t634*t518
-        - t20*t524*t525*t630*t631*t632*t633*t634 + t20*t525*t630*t631*t632*t633*t634*t518
-        - t96*t524*t525*t630*t631*t632*t633*t634 + t524*t525*t630*t631*t632*t633*t634;
-    const S t636 = (t177 > S(0) ? S(1) : S(0));
-    const S t637 = (t205 > S(0) ? S(1) : S(0));
-    const S t638 = t37 + t20 + t636 + t637 + (t224 > S(0) ? S(1) : S(0));
-    const S t639 = -t196*t234;
-    const S t640 = -t196*t233;
-    const S t641 = -t233*t250 + t236*t251;
-    const S t642 = t233*t251 + t236*t250;
-    const S t643 = -S(0.0825)*t233*t250 + S(0.0825)*t236*t251 + S(0.316)*t639;
-    const S t644 = t234*t250 + t237*t251;
-    const S t645 = -t234*t251 + t237*t250;
-    const S t646 = S(0.0825)*t234*t250 + S(0.0825)*t237*t251 + S(0.316)*t640;
-    const S t647 = t196*t251;
-    const S t648 = t196*t250;
-    const S t649 = t590 + S(0.0825)*t196*t251 + S(0.333);
-    const S t650 = t29*t641 + t639*t28;
-    const S t651 = t29*t639 - t641*t28;
-    const S t652 = t643 - S(0.0825)*t29*t641 - S(0.0825)*t639*t28;
-    const S t653 = t29*t644 + t640*t28;
-    const S t654 = t29*t640 - t644*t28;
-    const S t655 = t646 - S(0.0825)*t29*t644 - S(0.0825)*t640*t28;
-    const S t656 = t598 + t29*t647;
-    const S t657 = t600 - t647*t28;
-    const S t658 = t649 + t602 - S(0.0825)*t29*t647;
-    const S t659 = t165*t650 - t43*t642;
-    const S t660 = t165*t642 + t43*t650;
-    const S t661 = t652 + S(0.384)*t651;
-    const S t662 = t165*t653 - t43*t645;
-    const S t663 = t165*t645 + t43*t653;
-    const S t664 = t655 + S(0.384)*t654;
-    const S t665 = t165*t656 - t43*t648;
-    const S t666 = t165*t648 + t43*t656;
-    const S t667 = t658 + S(0.384)*t657;
-    const S t668 = t182*t651 + t183*t659;
-    const S t669 = c_joint7*t668 + s_joint7*t660;
-    const S t670 = c_joint7*t660 - s_joint7*t668;
-    const S t671 = t182*t659 - t183*t651;
-    const S t672 = t661 + S(0.088)*t182*t651 + S(0.107)*t182*t659 - S(0.107)*t183*t651 + S(0.088)*t183*t659;
-    const S t673 = t182*t654 + t183*t662;
-    const S t674 = c_joint7*t673 + s_joint7*t663;
-    const S t675 = c_joint7*t663 - s_joint7*t673;
-    const S t676 = t182*t662 - t183*t654;
-    const S t677 = t664 + S(0.088)*t182*t654 + S(0.107)*t182*t662 - S(0.107)*t183*t654 + S(0.088)*t183*t662;
-    const S t678 = t182*t657 + t183*t665;
-    const S t679 = c_joint7*t678 + s_joint7*t666;
-    const S t680 = c_joint7*t666 - s_joint7*t678;
-    const S t681 = t182*t665 - t183*t657;
-    const S t682 = t667 + S(0.088)*t182*t657 + S(0.107)*t182*t665 - S(0.107)*t183*t657 + S(0.088)*t183*t665;
-    const S t683 = t1 + t2 + t3 + t672*t672 + t677*t677 + t682*t682 - S(2)*H(0, 3)*t672 - S(2)*H(1, 3)*t677
-        - S(2)*H(2, 3)*t682;
-    const S t684 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t669*t669 + t670*t670 + t671*t671 + t674*t674
-        + t675*t675 + t676*t676 + t679*t679 + t680*t680 + t681*t681 - S(2)*H(0, 0)*t669 - S(2)*H(0, 1)*t670
-        - S(2)*H(0, 2)*t671 - S(2)*H(1, 0)*t674 - S(2)*H(1, 1)*t675 - S(2)*H(1, 2)*t676 - S(2)*H(2, 0)*t679
-        - S(2)*H(2, 1)*t680 - S(2)*H(2, 2)*t681;
-    const S t685 = (t683 <= t513 ? S(1) : S(0));
-    const S t686 = (t684 <= t515 ? S(1) : S(0));
-    const S t687 = -t37*t20*t96*t524*t525*t632*t633*t634*t685*t686 + t37*t20*t96*t524*t632*t633*t634*t685*t686*t517
-        + t37*t20*t96*t525*t632*t633*t634*t685*t686*t518 - t37*t20*t96*t632*t633*t634*t685*t686*t517*t518
-        + t37*t20*t524*t525*t632*t633*t634*t685*t686 - t37*t20*t524*t632*t633*t634*t685*t686*t517
-        - t37*t20*t525*t632*t633*t634*t685*t686*t518 + t37*t20*t632*t633*t634*t685*t686*t517*t518
-        + t37*t96*t524*t525*t632*t633*t634*t685*t686 - t37*t96*t524*t632*t633*t634*t685*t686*t517
-        - t37*t524*t525*t632*t633*t634*t685*t686 + t37*t524*t632*t633*t634*t685*t686*t517
-        + t20*t96*t524*t525*t632*t633*t634*t685*t686 - t20*t96*t525*t632*t633*t634*t685*t686*t518
-        - t20*t524*t525*t632*t633*t634*t685*t686 + t20*t525*t632*t633*t634*t685*t686*t518
-        - t96*t524*t525*t632*t633*t634*t685*t686 + t524*t525*t632*t633*t634*t685*t686;
-    const S t688 = t37 + t20 + t636 + t637 + (t245 > S(0) ? S(1) : S(0));
-    const S t689 = t314*t333;
-    const S t690 = t314*t332;
-    const S t691 = -t332*t351 + t335*t352;
-    const S t692 = t332*t352 + t335*t351;
-    const S t693 = -S(0.0825)*t332*t351 + S(0.0825)*t335*t352 + S(0.316)*t689;
-    const S t694 = t333*t351 + t337*t352;
-    const S t695 = -t333*t352 + t337*t351;
-    const S t696 = S(0.0825)*t333*t351 + S(0.0825)*t337*t352 + S(0.316)*t690;
-    const S t697 = -t314*t352;
-    const S t698 = -t314*t351;
-    const S t699 = S(0.316)*t313;
-    const S t700 = t699 - S(0.0825)*t314*t352 + S(0.333);
-    const S t701 = t255*t689 + t256*t691;
-    const S t702 = -t255*t691 + t256*t689;
-    const S t703 = t693 - S(0.0825)*t255*t689 - S(0.0825)*t256*t691;
-    const S t704 = t255*t690 + t256*t694;
-    const S t705 = -t255*t694 + t256*t690;
-    const S t706 = t696 - S(0.0825)*t255*t690 - S(0.0825)*t256*t694;
-    const S t707 = t255*t313;
-    const S t708 = t707 + t256*t697;
-    const S t709 = t256*t313;
-    const S t710 = t709 - t255*t697;
-    const S t711 = -S(0.0825)*t255*t313;
-    const S t712 = t700 + t711 - S(0.0825)*t256*t697;
-    const S t713 = -t267*t692 + t268*t701;
-    const S t714 = t267*t701 + t268*t692;
-    const S t715 = t703 + S(0.384)*t702;
-    const S t716 = -t267*t695 + t268*t704;
-    const S t717 = t267*t704 + t268*t695;
-    const S t718 = t706 + S(0.384)*t705;
-    const S t719 = -t267*t698 + t268*t708;
-    const S t720 = t267*t708 + t268*t698;
-    const S t721 = t712 + S(0.384)*t710;
-    const S t722 = t296*t702 + t297*t713;
-    const S t723 = c_joint7*t722 + s_joint7*t714;
-    const S t724 = c_joint7*t714 - s_joint7*t722;
-    const S t725 = t296*t713 - t297*t702;
-    const S t726 = t715 + S(0.088)*t296*t702 + S(0.107)*t296*t713 - S(0.107)*t297*t702 + S(0.088)*t297*t713;
-    const S t727 = t296*t705 + t297*t716;
-    const S t728 = c_joint7*t727 + s_joint7*t717;
-    const S t729 = c_joint7*t717 - s_joint7*t727;
-    const S t730 = t296*t716 - t297*t705;
-    const S t731 = t718 + S(0.088)*t296*t705 + S(0.107)*t296*t716 - S(0.107)*t297*t705 + S(0.088)*t297*t716;
-    const S t732 = t296*t710 + t297*t719;
-    const S t733 = c_joint7*t732 + s_joint7*t720;
-    const S t734 = c_joint7*t720 - s_joint7*t732;
-    const S t735 = t296*t719 - t297*t710;
-    const S t736 = t721 + S(0.088)*t296*t710 + S(0.107)*t296*t719 - S(0.107)*t297*t710 + S(0.088)*t297*t719;
-    const S t737 = t1 + t2 + t3 + t726*t726 + t731*t731 + t736*t736 - S(2)*H(0, 3)*t726 - S(2)*H(1, 3)*t731
-        - S(2)*H(2, 3)*t736;
-    const S t738 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t723*t723 + t724*t724 + t725*t725 + t728*t728
-        + t729*t729 + t730*t730 + t733*t733 + t734*t734 + t735*t735 - S(2)*H(0, 0)*t723 - S(2)*H(0, 1)*t724
-        - S(2)*H(0, 2)*t725 - S(2)*H(1, 0)*t728 - S(2)*H(1, 1)*t729 - S(2)*H(1, 2)*t730 - S(2)*H(2, 0)*t733
-        - S(2)*H(2, 1)*t734 - S(2)*H(2, 2)*t735;
-    const S t739 = (t737 <= t513 ? S(1) : S(0));
-    const S t740 = (t738 <= t515 ? S(1) : S(0));
-    const S t741 = (t309 <= t519 ? S(1) : S(0));
-    const S t742 = (t310 > S(0) ? S(1) : S(0));
-    const S t743 = (t306 >= t522 ? S(1) : S(0));
-    const S t744 = (t260 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t259 ? S(1) : S(0));
-    const S t745 = -t261*t20*t96*t524*t739*t740*t741*t742*t743*t744 + t261*t20*t96*t524*t739*t740*t741*t742*t743*t517
-        + t261*t20*t96*t739*t740*t741*t742*t743*t744*t518 - t261*t20*t96*t739*t740*t741*t742*t743*t517*t518
-        + t261*t20*t524*t739*t740*t741*t742*t743*t744 - t261*t20*t524*t739*t740*t741*t742*t743*t517
-        - t261*t20*t739*t740*t741*t742*t743*t744*t518 + t261*t20*t739*t740*t741*t742*t743*t517*t518
-        + t261*t96*t524*t739*t740*t741*t742*t743*t744 - t261*t96*t524*t739*t740*t741*t742*t743*t517
-        - t261*t524*t739*t740*t741*t742*t743*t744 + t261*t524*t739*t740*t741*t742*t743*t517
-        + t20*t96*t524*t739*t740*t741*t742*t743*t744 - t20*t96*t739*t740*t741*t742*t743*t744*t518
-        - t20*t524*t739*t740*t741*t742*t743*t744 + t20*t739*t740*t741*t742*t743*t744*t518
-        - t96*t524*t739*t740*t741*t742*t743*t744 + t524*t739*t740*t741*t742*t743*t744;
-    const S t746 = (t291 > S(0) ? S(1) : S(0));
-    const S t747 = (t327 > S(0) ? S(1) : S(0));
-    const S t748 = t261 + t20 + t746 + t747 + (t346 > S(0) ? S(1) : S(0));
-    const S t749 = -t314*t356;
-    const S t750 = -t314*t355;
-    const S t751 = -t355*t372 + t358*t373;
-    const S t752 = t355*t373 + t358*t372;
-    const S t753 = -S(0.0825)*t355*t372 + S(0.0825)*t358*t373 + S(0.316)*t749;
-    const S t754 = t356*t372 + t359*t373;
-    const S t755 = -t356*t373 + t359*t372;
-    const S t756 = S(0.0825)*t356*t372 + S(0.0825)*t359*t373 + S(0.316)*t750;
-    const S t757 = t314*t373;
-    const S t758 = t314*t372;
-    const S t759 = t699 + S(0.0825)*t314*t373 + S(0.333);
-    const S t760 = t255*t749 + t256*t751;
-    const S t761 = -t255*t751 + t256*t749;
-    const S t762 = t753 - S(0.0825)*t255*t749 - S(0.0825)*t256*t751;
-    const S t763 = t255*t750 + t256*t754;
-    const S t764 = -t255*t754 + t256*t750;
-    const S t765 = t756 - S(0.0825)*t255*t750 - S(0.0825)*t256*t754;
-    const S t766 = t707 + t256*t757;
-    const S t767 = t709 - t255*t757;
-    const S t768 = t759 + t711 - S(0.0825)*t256*t757;
-    const S t769 = -t267*t752 + t268*t760;
-    const S t770 = t267*t760 + t268*t752;
-    const S t771 = t762 + S(0.384)*t761;
-    const S t772 = -t267*t755 + t268*t763;
-    const S t773 = t267*t763 + t268*t755;
-    const S t774 = t765 + S(0.384)*t764;
-    const S t775 = -t267*t758 + t268*t766;
-    const S t776 = t267*t766 + t268*t758;
-    const S t777 = t768 + S(0.384)*t767;
-    const S t778 = t296*t761 + t297*t769;
-    const S t779 = c_joint7*t778 + s_joint7*t770;
-    const S t780 = c_joint7*t770 - s_joint7*t778;
-    const S t781 = t296*t769 - t297*t761;
-    const S t782 = t771 + S(0.088)*t296*t761 + S(0.107)*t296*t769 - S(0.107)*t297*t761 + S(0.088)*t297*t769;
-    const S t783 = t296*t764 + t297*t772;
-    const S t784 = c_joint7*t783 + s_joint7*t773;
-    const S t785 = c_joint7*t773 - s_joint7*t783;
-    const S t786 = t296*t772 - t297*t764;
-    const S t787 = t774 + S(0.088)*t296*t764 + S(0.107)*t296*t772 - S(0.107)*t297*t764 + S(0.088)*t297*t772;
-    const S t788 = t296*t767 + t297*t775;
-    const S t789 = c_joint7*t788 + s_joint7*t776;
-    const S t790 = c_joint7*t776 - s_joint7*t788;
-    const S t791 = t296*t775 - t297*t767;
-    const S t792 = t777 + S(0.088)*t296*t767 + S(0.107)*t296*t775 - S(0.107)*t297*t767 + S(0.088)*t297*t775;
-    const S t793 = t1 + t2 + t3 + t782*t782 + t787*t787 + t792*t792 - S(2)*H(0, 3)*t782 - S(2)*H(1, 3)*t787
-        - S(2)*H(2, 3)*t792;
-    const S t794 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t779*t779 + t780*t780 + t781*t781 + t784*t784
-        + t785*t785 + t786*t786 + t789*t789 + t790*t790 + t791*t791 - S(2)*H(0, 0)*t779 - S(2)*H(0, 1)*t780
-        - S(2)*H(0, 2)*t781 - S(2)*H(1, 0)*t784 - S(2)*H(1, 1)*t785 - S(2)*H(1, 2)*t786 - S(2)*H(2, 0)*t789
-        - S(2)*H(2, 1)*t790 - S(2)*H(2, 2)*t791;
-    const S t795 = (t793 <= t513 ? S(1) : S(0));
-    const S t796 = (t794 <= t515 ? S(1) : S(0));
-    const S t797 = -t261*t20*t96*t524*t741*t742*t743*t744*t795*t796 + t261*t20*t96*t524*t741*t742*t743*t795*t796*t517
-        + t261*t20*t96*t741*t742*t743*t744*t795*t796*t518 - t261*t20*t96*t741*t742*t743*t795*t796*t517*t518
-        + t261*t20*t524*t741*t742*t743*t744*t795*t796 - t261*t20*t524*t741*t742*t743*t795*t796*t517
-        - t261*t20*t741*t742*t743*t744*t795*t796*t518 + t261*t20*t741*t742*t743*t795*t796*t517*t518
-        + t261*t96*t524*t741*t742*t743*t744*t795*t796 - t261*t96*t524*t741*t742*t743*t795*t796*t517
-        - t261*t524*t741*t742*t743*t744*t795*t796 + t261*t524*t741*t742*t743*t795*t796*t517
-        + t20*t96*t524*t741*t742*t743*t744*t795*t796 - t20*t96*t741*t742*t743*t744*t795*t796*t518
-        - t20*t524*t741*t742*t743*t744*t795*t796 + t20*t741*t742*t743*t744*t795*t796*t518
-        - t96*t524*t741*t742*t743*t744*t795*t796 + t524*t741*t742*t743*t744*t795*t796;
-    const S t798 = t261 + t20 + t746 + t747 + (t367 > S(0) ? S(1) : S(0));
-    const S t799 = t406*t421;
-    const S t800 = t406*t420;
-    const S t801 = -t420*t439 + t423*t440;
-    const S t802 = t420*t440 + t423*t439;
-    const S t803 = -S(0.0825)*t420*t439 + S(0.0825)*t423*t440 + S(0.316)*t799;
-    const S t804 = t421*t439 + t425*t440;
-    const S t805 = -t421*t440 + t425*t439;
-    const S t806 = S(0.0825)*t421*t439 + S(0.0825)*t425*t440 + S(0.316)*t800;
-    const S t807 = -t406*t440;
-    const S t808 = -t406*t439;
-    const S t809 = S(0.316)*t405;
-    const S t810 = t809 - S(0.0825)*t406*t440 + S(0.333);
-    const S t811 = t255*t799 + t256*t801;
-    const S t812 = -t255*t801 + t256*t799;
-    const S t813 = t803 - S(0.0825)*t255*t799 - S(0.0825)*t256*t801;
-    const S t814 = t255*t800 + t256*t804;
-    const S t815 = -t255*t804 + t256*t800;
-    const S t816 = t806 - S(0.0825)*t255*t800 - S(0.0825)*t256*t804;
-    const S t817 = t255*t405;
-    const S t818 = t817 + t256*t807;
-    const S t819 = t256*t405;
-    const S t820 = t819 - t255*t807;
-    const S t821 = -S(0.0825)*t255*t405;
-    const S t822 = t810 + t821 - S(0.0825)*t256*t807;
-    const S t823 = -t267*t802 + t375*t811;
-    const S t824 = t267*t811 + t375*t802;
-    const S t825 = t813 + S(0.384)*t812;
-    const S t826 = -t267*t805 + t375*t814;
-    const S t827 = t267*t814 + t375*t805;
-    const S t828 = t816 + S(0.384)*t815;
-    const S t829 = -t267*t808 + t375*t818;
-    const S t830 = t267*t818 + t375*t808;
-    const S t831 = t822 + S(0.384)*t820;
-    const S t832 = t392*t812 + t393*t823;
-    const S t833 = c_joint7*t832 + s_joint7*t824;
-    const S t834 = c_joint7*t824 - s_joint7*t832;
-    const S t835 = t392*t823 - t393*t812;
-    const S t836 = t825 + S(0.088)*t392*t812 + S(0.107)*t392*t823 - S(0.107)*t393*t812 + S(0.088)*t393*t823;
-    const S t837 = t392*t815 + t393*t826;
-    const S t838 = c_joint7*t837 + s_joint7*t827;
-    const S t839 = c_joint7*t827 - s_joint7*t837;
-    const S t840 = t392*t826 - t393*t815;
-    const S t841 = t828 + S(0.088)*t392*t815 + S(0.107)*t392*t826 - S(0.107)*t393*t815 + S(0.088)*t393*t826;
-    const S t842 = t392*t820 + t393*t829;
-    const S t843 = c_joint7*t842 + s_joint7*t830;
-    const S t844 = c_joint7*t830 - s_joint7*t842;
-    const S t845 = t392*t829 - t393*t820;
-    const S t846 = t831 + S(0.088)*t392*t820 + S(0.107)*t392*t829 - S(0.107)*t393*t820 + S(0.088)*t393*t829;
-    const S t847 = t1 + t2 + t3 + t836*t836 + t841*t841 + t846*t846 - S(2)*H(0, 3)*t836 - S(2)*H(1, 3)*t841
-        - S(2)*H(2, 3)*t846;
-    const S t848 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t833*t833 + t834*t834 + t835*t835 + t838*t838
-        + t839*t839 + t840*t840 + t843*t843 + t844*t844 + t845*t845 - S(2)*H(0, 0)*t833 - S(2)*H(0, 1)*t834
-        - S(2)*H(0, 2)*t835 - S(2)*H(1, 0)*t838 - S(2)*H(1, 1)*t839 - S(2)*H(1, 2)*t840 - S(2)*H(2, 0)*t843
-        - S(2)*H(2, 1)*t844 - S(2)*H(2, 2)*t845;
-    const S t849 = (t847 <= t513 ? S(1) : S(0));
-    const S t850 = (t848 <= t515 ? S(1) : S(0));
-    const S t851 = (t401 <= t519 ? S(1) : S(0));
-    const S t852 = (t402 > S(0) ? S(1) : S(0));
-    const S t853 = (t398 >= t522 ? S(1) : S(0));
-    const S t854 = -t261*t20*t96*t524*t744*t849*t850*t851*t852*t853 + t261*t20*t96*t524*t849*t850*t851*t852*t853*t517
-        + t261*t20*t96*t744*t849*t850*t851*t852*t853*t518 - t261*t20*t96*t849*t850*t851*t852*t853*t517*t518
-        + t261*t20*t524*t744*t849*t850*t851*t852*t853 - t261*t20*t524*t849*t850*t851*t852*t853*t517
-        - t261*t20*t744*t849*t850*t851*t852*t853*t518 + t261*t20*t849*t850*t851*t852*t853*t517*t518
-        + t261*t96*t524*t744*t849*t850*t851*t852*t853 - t261*t96*t524*t849*t850*t851*t852*t853*t517
-        - t261*t524*t744*t849*t850*t851*t852*t853 + t261*t524*t849*t850*t851*t852*t853*t517
-        + t20*t96*t524*t744*t849*t850*t851*t852*t853 - t20*t96*t744*t849*t850*t851*t852*t853*t518
-        - t20*t524*t744*t849*t850*t851*t852*t853 + t20*t744*t849*t850*t851*t852*t853*t518
-        - t96*t524*t744*t849*t850*t851*t852*t853 + t524*t744*t849*t850*t851*t852*t853;
-    const S t855 = (t387 > S(0) ? S(1) : S(0));
-    const S t856 = (t415 > S(0) ? S(1) : S(0));
-    const S t857 = t261 + t20 + t855 + t856 + (t434 > S(0) ? S(1) : S(0));
-    const S t858 = -t406*t444;
-    const S t859 = -t406*t443;
-    const S t860 = -t443*t460 + t446*t461;
-    const S t861 = t443*t461 + t446*t460;
-    const S t862 = -S(0.0825)*t443*t460 + S(0.0825)*t446*t461 + S(0.316)*t858;
-    const S t863 = t444*t460 + t447*t461;
-    const S t864 = -t444*t461 + t447*t460;
-    const S t865 = S(0.0825)*t444*t460 + S(0.0825)*t447*t461 + S(0.316)*t859;
-    const S t866 = t406*t461;
-    const S t867 = t406*t460;
-    const S t868 = t809 + S(0.0825)*t406*t461 + S(0.333);
-    const S t869 = t255*t858 + t256*t860;
-    const S t870 = -t255*t860 + t256*t858;
-    const S t871 = t862 - S(0.0825)*t255*t858 - S(0.0825)*t256*t860;
-    const S t872 = t255*t859 + t256*t863;
-    const S t873 = -t255*t863 + t256*t859;
-    const S t874 = t865 - S(0.0825)*t255*t859 - S(0.0825)*t256*t863;
-    const S t875 = t817 + t256*t866;
-    const S t876 = t819 - t255*t866;
-    const S t877 = t868 + t821 - S(0.0825)*t256*t866;
-    const S t878 = -t267*t861 + t375*t869;
-    const S t879 = t267*t869 + t375*t861;
-    const S t880 = t871 + S(0.384)*t870;
-    const S t881 = -t267*t864 + t375*t872;
-    const S t882 = t267*t872 + t375*t864;
-    const S t883 = t874 + S(0.384)*t873;
-    const S t884 = -t267*t867 + t375*t875;
-    const S t885 = t267*t875 + t375*t867;
-    const S t886 = t877 + S(0.384)*t876;
-    const S t887 = t392*t870 + t393*t878;
-    const S t888 = c_joint7*t887 + s_joint7*t879;
-    const S t889 = c_joint7*t879 - s_joint7*t887;
-    const S t890 = t392*t878 - t393*t870;
-    const S t891 = t880 + S(0.088)*t392*t870 + S(0.107)*t392*t878 - S(0.107)*t393*t870 + S(0.088)*t393*t878;
-    const S t892 = t392*t873 + t393*t881;
-    const S t893 = c_joint7*t892 + s_joint7*t882;
-    const S t894 = c_joint7*t882 - s_joint7*t892;
-    const S t895 = t392*t881 - t393*t873;
-    const S t896 = t883 + S(0.088)*t392*t873 + S(0.107)*t392*t881 - S(0.107)*t393*t873 + S(0.088)*t393*t881;
-    const S t897 = t392*t876 + t393*t884;
-    const S t898 = c_joint7*t897 + s_joint7*t885;
-    const S t899 = c_joint7*t885 - s_joint7*t897;
-    const S t900 = t392*t884 - t393*t876;
-    const S t901 = t886 + S(0.088)*t392*t876 + S(0.107)*t392*t884 - S(0.107)*t393*t876 + S(0.088)*t393*t884;
-    const S t902 = t1 + t2 + t3 + t891*t891 + t896*t896 + t901*t901 - S(2)*H(0, 3)*t891 - S(2)*H(1, 3)*t896
-        - S(2)*H(2, 3)*t901;
-    const S t903 = t11 + t12 + t13 + t14 + t4 + t6 + t8 + t9 + t10 + t888*t888 + t889*t889 + t890*t890 + t893*t893
-        + t894*t894 + t895*t895 + t898*t898 + t899*t899 + t900*t900 - S(2)*H(0, 0)*t888 - S(2)*H(0, 1)*t889
-        - S(2)*H(0, 2)*t890 - S(2)*H(1, 0)*t893 - S(2)*H(1, 1)*t894 - S(2)*H(1, 2)*t895 - S(2)*H(2, 0)*t898
-        - S(2)*H(2, 1)*t899 - S(2)*H(2, 2)*t900;
-    const S t904 = (t902 <= t513 ? S(1) : S(0));
-    const S t905 = (t903 <= t515 ? S(1) : S(0));
-    const S t906 = -t261*t20*t96*t524*t744*t851*t852*t853*t904*t905 + t261*t20*t96*t524*t851*t852*t853*t904*t905*t517
-        + t261*t20*t96*t744*t851*t852*t853*t904*t905*t518 - t261*t20*t96*t851*t852*t853*t904*t905*t517*t518
-        + t261*t20*t524*t744*t851*t852*t853*t904*t905 - t261*t20*t524*t851*t852*t853*t904*t905*t517
-        - t261*t20*t744*t851*t852*t853*t904*t905*t518 + t261*t20*t851*t852*t853*t904*t905*t517*t518
-        + t261*t96*t524*t744*t851*t852*t853*t904*t905 - t261*t96*t524*t851*t852*t853*t904*t905*t517
-        - t261*t524*t744*t851*t852*t853*t904*t905 + t261*t524*t851*t852*t853*t904*t905*t517
-        + t20*t96*t524*t744*t851*t852*t853*t904*t905 - t20*t96*t744*t851*t852*t853*t904*t905*t518
-        - t20*t524*t744*t851*t852*t853*t904*t905 + t20*t744*t851*t852*t853*t904*t905*t518
-        - t96*t524*t744*t851*t852*t853*t904*t905 + t524*t744*t851*t852*t853*t904*t905;
-    const S t907 = t261 + t20 + t855 + t856 + (t455 > S(0) ? S(1) : S(0));
-    Eigen::Matrix<S, 8, dof> branches;
-    branches << t124, t105, t143, t30, t45, t87, free[0],
-                t147, t144, t164, t30, t45, t87, free[0],
-                t212, t197, t231, t30, t166, t184, free[0],
-                t235, t232, t252, t30, t166, t184, free[0],
-                t334, t315, t353, t257, t269, t298, free[0],
-                t357, t354, t374, t257, t269, t298, free[0],
-                t422, t407, t441, t257, t376, t394, free[0],
-                t445, t442, t462, t257, t376, t394, free[0];
-    const std::array<bool, 8> valid = {t526 > 0, t578 > 0, t635 > 0, t687 > 0, t745 > 0, t797 > 0, t854 > 0, t906 > 0};
-    const std::array<bool, 8> singular = {t529 > 0, t579 > 0, t638 > 0, t688 > 0, t748 > 0, t798 > 0, t857 > 0,
-        t907 > 0};
+        - H(2, 1)*H(2, 3)*c_joint7 + S(0.333)*H(2, 1)*c_joint7 + S(0.088)*c_joint7*s_joint7*t1
+        - S(0.088)*c_joint7*s_joint7*t3 + S(0.088)*c_joint7*s_joint7*t5 - S(0.088)*c_joint7*s_joint7*t6
+        + S(0.088)*c_joint7*s_joint7*t7 - S(0.088)*c_joint7*s_joint7*t8;
+    const S t30 = t28*t28;
+    const S t31 = t29*t29;
+    const S t32 = t30 - t31;
+    const S t33 = S(9)*t12;
+    const S t34 = (t30 <= t33 ? S(1) : S(0));
+    const S t35 = sqrt((t32 > S(0) ? t32 : S(0)));
+    const S t36 = (t34 > S(0) ? S(1) : t30);
+    const S t37 = (t32 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t30 ? S(1) : S(0));
+    const S t38 = (t31 <= t33 ? S(1) : S(0));
+    const S t39 = t37 - t34*t37 + t34*t38;
+    const S t40 = t39*t18;
+    const S t41 = t34 + t14;
+    const S t42 = -t28*t35;
+    const S t43 = t28*t29;
+    const S t44 = atan2(t43,t42);
+    const S t45 = S(1)/t36;
+    const S t46 = (t34 > S(0) ? S(0) : t43*t45);
+    const S t47 = (t34 > S(0) ? S(1) : t42*t45);
+    const S t48 = (t34 > S(0) ? S(0) : t44);
+    const S t49 = -S(0.0825)*t25 + S(0.316)*t26 + S(0.384);
+    const S t50 = -S(0.316)*t25*t47 - S(0.0825)*t26*t47 + S(0.0825)*t47;
+    const S t51 = -H(0, 2)*H(0, 3) - H(1, 2)*H(1, 3) - H(2, 2)*H(2, 3) + S(0.333)*H(2, 2) + S(0.107);
+    const S t52 = -S(0.316)*c_joint7*t25*t47 - S(0.0825)*c_joint7*t26*t47 + S(0.0825)*c_joint7*t47;
+    const S t53 = -S(0.384)*c_joint7;
+    const S t54 = t53 + S(0.0825)*c_joint7*t25 - S(0.316)*c_joint7*t26;
+    const S t55 = -H(0, 0)*H(0, 3);
+    const S t56 = -H(1, 0)*H(1, 3);
+    const S t57 = -H(2, 0)*H(2, 3);
+    const S t58 = S(0.333)*H(2, 0);
+    const S t59 = S(0.088)*c_joint7;
+    const S t60 = t55 + t56 + t57 + t58 + t59 + S(0.316)*s_joint7*t25*t46 + S(0.0825)*s_joint7*t26*t46
+        - S(0.0825)*s_joint7*t46;
+    const S t61 = S(0.316)*s_joint7*t25*t47 + S(0.0825)*s_joint7*t26*t47 - S(0.0825)*s_joint7*t47;
+    const S t62 = S(0.384)*s_joint7;
+    const S t63 = t62 - S(0.0825)*s_joint7*t25 + S(0.316)*s_joint7*t26;
+    const S t64 = -H(0, 1)*H(0, 3);
+    const S t65 = -H(1, 1)*H(1, 3);
+    const S t66 = -H(2, 1)*H(2, 3);
+    const S t67 = S(0.333)*H(2, 1);
+    const S t68 = -S(0.088)*s_joint7;
+    const S t69 = t64 + t65 + t66 + t67 + t68 + S(0.316)*c_joint7*t25*t46 + S(0.0825)*c_joint7*t26*t46
+        - S(0.0825)*c_joint7*t46;
+    const S t70 = t49*t49;
+    const S t71 = t70 + t52*t52 + t61*t61;
+    const S t72 = t54*t54;
+    const S t73 = t63*t63;
+    const S t74 = t72 + t73 + t50*t50;
+    const S t75 = t49*t51;
+    const S t76 = t75 + t52*t60 + t61*t69;
+    const S t77 = t54*t60;
+    const S t78 = t63*t69;
+    const S t79 = t77 + t78 + t50*t51;
+    const S t80 = t71 + t74;
+    const S t81 = t71*t74;
+    const S t82 = (t80 <= t33 ? S(1) : S(0)) + (t81 <= Eigen::NumTraits<S>::dummy_precision()*(t80*t80) ? S(1) : S(0));
+    const S t83 = t74*t76;
+    const S t84 = t71*t79;
+    const S t85 = (t82 > S(0) ? S(1) : sqrt(t83*t83 + t84*t84));
+    const S t86 = t41 + (t82 > S(0) ? S(1) : S(0));
+    const S t87 = atan2(t84,t83);
+    const S t88 = S(1)/t85;
+    const S t89 = t83*t88;
+    const S t90 = t84*t88;
+    const S t91 = (t82 > S(0) ? S(0) : t90);
+    const S t92 = (t82 > S(0) ? S(1) : t89);
+    const S t93 = (t82 > S(0) ? S(0) : t87);
+    const S t94 = H(2, 0)*s_joint7*t25*t46;
+    const S t95 = H(2, 1)*c_joint7*t25*t46;
+    const S t96 = t94 + t95 + H(2, 0)*c_joint7*t25*t47*t92 + H(2, 0)*c_joint7*t26*t91 - H(2, 1)*s_joint7*t25*t47*t92
+        - H(2, 1)*s_joint7*t26*t91 + H(2, 2)*t25*t47*t91 - H(2, 2)*t26*t92;
+    const S t97 = -H(2, 0)*s_joint7*t26*t46;
+    const S t98 = -H(2, 1)*c_joint7*t26*t46;
+    const S t99 = t97 + t98 + H(2, 0)*c_joint7*t25*t91 - H(2, 0)*c_joint7*t26*t47*t92 - H(2, 1)*s_joint7*t25*t91
+        + H(2, 1)*s_joint7*t26*t47*t92 - H(2, 2)*t25*t92 - H(2, 2)*t26*t47*t91;
+    const S t100 = H(2, 0)*c_joint7*t46*t92 - H(2, 0)*s_joint7*t47 - H(2, 1)*c_joint7*t47 - H(2, 1)*s_joint7*t46*t92
+        + H(2, 2)*t46*t91;
+    const S t101 = t99*t99 + t100*t100;
+    const S t102 = (S(1) <= t12 ? S(1) : S(0));
+    const S t103 = (t102 > S(0) ? S(0) : t96);
+    const S t104 = sqrt((t101 > S(0) ? t101 : S(0)));
+    const S t105 = t103*t103;
+    const S t106 = sqrt(t105 + t104*t104);
+    const S t107 = (t106 > S(0) ? t106 : S(1));
+    const S t108 = S(10000)*Eigen::NumTraits<S>::dummy_precision() + S(1);
+    const S t109 = (t105 <= t108 ? S(1) : S(0));
+    const S t110 = (t106 > S(0) ? S(1) : S(0));
+    const S t111 = -S(10000)*Eigen::NumTraits<S>::dummy_precision();
+    const S t112 = (t101 >= t111 ? S(1) : S(0));
+    const S t113 = -t102*t109*t110*t112 + t109*t110*t112;
+    const S t114 = t40*t113;
+    const S t115 = atan2(t104,t103);
+    const S t116 = S(1)/t107;
+    const S t117 = t104*t116;
+    const S t118 = t103*t116;
+    const S t119 = H(0, 0)*s_joint7*t25*t46;
+    const S t120 = H(0, 1)*c_joint7*t25*t46;
+    const S t121 = t119 + t120 + H(0, 0)*c_joint7*t25*t47*t92 + H(0, 0)*c_joint7*t26*t91 - H(0, 1)*s_joint7*t25*t47*t92
+        - H(0, 1)*s_joint7*t26*t91 + H(0, 2)*t25*t47*t91 - H(0, 2)*t26*t92;
+    const S t122 = H(1, 0)*s_joint7*t25*t46;
+    const S t123 = H(1, 1)*c_joint7*t25*t46;
+    const S t124 = t122 + t123 + H(1, 0)*c_joint7*t25*t47*t92 + H(1, 0)*c_joint7*t26*t91 - H(1, 1)*s_joint7*t25*t47*t92
+        - H(1, 1)*s_joint7*t26*t91 + H(1, 2)*t25*t47*t91 - H(1, 2)*t26*t92;
+    const S t125 = t117*t117;
+    const S t126 = t117*t121;
+    const S t127 = t117*t124;
+    const S t128 = S(2)*t125;
+    const S t129 = t125*t125;
+    const S t130 = (t128 <= t12 ? S(1) : S(0))
+        + (t129 <= Eigen::NumTraits<S>::dummy_precision()*(t128*t128) ? S(1) : S(0));
+    const S t131 = (t130 > S(0) ? S(1) : sqrt(t126*t126 + t127*t127));
+    const S t132 = t86 + (t130 > S(0) ? S(1) : S(0));
+    const S t133 = atan2(t127,t126);
+    const S t134 = S(1)/t131;
+    const S t135 = t126*t134;
+    const S t136 = t127*t134;
+    const S t137 = (t130 > S(0) ? S(0) : t136);
+    const S t138 = (t130 > S(0) ? S(1) : t135);
+    const S t139 = (t130 > S(0) ? S(0) : t133);
+    const S t140 = t118*t138;
+    const S t141 = -H(0, 0)*c_joint7*t46*t92 + H(0, 0)*s_joint7*t47 + H(0, 1)*c_joint7*t47 + H(0, 1)*s_joint7*t46*t92
+        - H(0, 2)*t46*t91;
+    const S t142 = t118*t137;
+    const S t143 = -H(1, 0)*c_joint7*t46*t92 + H(1, 0)*s_joint7*t47 + H(1, 1)*c_joint7*t47 + H(1, 1)*s_joint7*t46*t92
+        - H(1, 2)*t46*t91;
+    const S t144 = t137*t141 - t138*t143;
+    const S t145 = t100*t117 + t140*t141 + t142*t143;
+    const S t146 = (S(1) <= S(4)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0)) + (S(2) <= t12 ? S(1) : S(0));
+    const S t147 = (t146 > S(0) ? S(1) : sqrt(t144*t144 + t145*t145));
+    const S t148 = (t146 > S(0) ? S(1) : S(0));
+    const S t149 = t132 + t148;
+    const S t150 = atan2(t145,t144);
+    const S t151 = S(1)/t147;
+    const S t152 = t144*t151;
+    const S t153 = t145*t151;
+    const S t154 = (t146 > S(0) ? S(0) : t153);
+    const S t155 = (t146 > S(0) ? S(1) : t152);
+    const S t156 = (t146 > S(0) ? S(0) : t150);
+    const S t157 = (t130 > S(0) ? S(0) : -t136);
+    const S t158 = (t130 > S(0) ? S(1) : -t135);
+    const S t159 = S(-3.141592653589793);
+    const S t160 = (t130 > S(0) ? S(0) : t133 + t159);
+    const S t161 = t158*t118;
+    const S t162 = t157*t118;
+    const S t163 = t157*t141 - t158*t143;
+    const S t164 = t161*t141 + t162*t143 - t100*t117;
+    const S t165 = (t146 > S(0) ? S(1) : sqrt(t163*t163 + t164*t164));
+    const S t166 = atan2(t164,t163);
+    const S t167 = S(1)/t165;
+    const S t168 = t163*t167;
+    const S t169 = t164*t167;
+    const S t170 = (t146 > S(0) ? S(0) : t169);
+    const S t171 = (t146 > S(0) ? S(1) : t168);
+    const S t172 = (t146 > S(0) ? S(0) : t166);
+    const S t173 = (t34 > S(0) ? S(1) : -t42*t45);
+    const S t174 = (t34 > S(0) ? S(0) : -t44 + S(3.141592653589793));
+    const S t175 = -S(0.316)*t25*t173 - S(0.0825)*t173*t26 + S(0.0825)*t173;
+    const S t176 = -S(0.316)*c_joint7*t25*t173 - S(0.0825)*c_joint7*t173*t26 + S(0.0825)*c_joint7*t173;
+    const S t177 = S(0.316)*s_joint7*t25*t173 + S(0.0825)*s_joint7*t173*t26 - S(0.0825)*s_joint7*t173;
+    const S t178 = t70 + t176*t176 + t177*t177;
+    const S t179 = t72 + t73 + t175*t175;
+    const S t180 = t75 + t176*t60 + t177*t69;
+    const S t181 = t77 + t78 + t175*t51;
+    const S t182 = t178 + t179;
+    const S t183 = t178*t179;
+    const S t184 = (t182 <= t33 ? S(1) : S(0))
+        + (t183 <= Eigen::NumTraits<S>::dummy_precision()*(t182*t182) ? S(1) : S(0));
+    const S t185 = t179*t180;
+    const S t186 = t178*t181;
+    const S t187 = (t184 > S(0) ? S(1) : sqrt(t185*t185 + t186*t186));
+    const S t188 = t41 + (t184 > S(0) ? S(1) : S(0));
+    const S t189 = atan2(t186,t185);
+    const S t190 = S(1)/t187;
+    const S t191 = t185*t190;
+    const S t192 = t186*t190;
+    const S t193 = (t184 > S(0) ? S(0) : t192);
+    const S t194 = (t184 > S(0) ? S(1) : t191);
+    const S t195 = (t184 > S(0) ? S(0) : t189);
+    const S t196 = t94 + t95 + H(2, 0)*c_joint7*t25*t173*t194 + H(2, 0)*c_joint7*t26*t193
+        - H(2, 1)*s_joint7*t25*t173*t194 - H(2, 1)*s_joint7*t26*t193 + H(2, 2)*t25*t173*t193 - H(2, 2)*t26*t194;
+    const S t197 = t97 + t98 + H(2, 0)*c_joint7*t25*t193 - H(2, 0)*c_joint7*t173*t26*t194 - H(2, 1)*s_joint7*t25*t193
+        + H(2, 1)*s_joint7*t173*t26*t194 - H(2, 2)*t25*t194 - H(2, 2)*t173*t26*t193;
+    const S t198 = H(2, 0)*c_joint7*t194*t46 - H(2, 0)*s_joint7*t173 - H(2, 1)*c_joint7*t173 - H(2, 1)*s_joint7*t194*t46
+        + H(2, 2)*t193*t46;
+    const S t199 = t197*t197 + t198*t198;
+    const S t200 = (t102 > S(0) ? S(0) : t196);
+    const S t201 = sqrt((t199 > S(0) ? t199 : S(0)));
+    const S t202 = t200*t200;
+    const S t203 = sqrt(t202 + t201*t201);
+    const S t204 = (t203 > S(0) ? t203 : S(1));
+    const S t205 = (t202 <= t108 ? S(1) : S(0));
+    const S t206 = (t203 > S(0) ? S(1) : S(0));
+    const S t207 = (t199 >= t111 ? S(1) : S(0));
+    const S t208 = -t102*t205*t206*t207 + t205*t206*t207;
+    const S t209 = t208*t40;
+    const S t210 = atan2(t201,t200);
+    const S t211 = S(1)/t204;
+    const S t212 = t201*t211;
+    const S t213 = t200*t211;
+    const S t214 = t119 + t120 + H(0, 0)*c_joint7*t25*t173*t194 + H(0, 0)*c_joint7*t26*t193
+        - H(0, 1)*s_joint7*t25*t173*t194 - H(0, 1)*s_joint7*t26*t193 + H(0, 2)*t25*t173*t193 - H(0, 2)*t26*t194;
+    const S t215 = t122 + t123 + H(1, 0)*c_joint7*t25*t173*t194 + H(1, 0)*c_joint7*t26*t193
+        - H(1, 1)*s_joint7*t25*t173*t194 - H(1, 1)*s_joint7*t26*t193 + H(1, 2)*t25*t173*t193 - H(1, 2)*t26*t194;
+    const S t216 = t212*t212;
+    const S t217 = t212*t214;
+    const S t218 = t212*t215;
+    const S t219 = S(2)*t216;
+    const S t220 = t216*t216;
+    const S t221 = (t219 <= t12 ? S(1) : S(0))
+        + (t220 <= Eigen::NumTraits<S>::dummy_precision()*(t219*t219) ? S(1) : S(0));
+    const S t222 = (t221 > S(0) ? S(1) : sqrt(t217*t217 + t218*t218));
+    const S t223 = t188 + (t221 > S(0) ? S(1) : S(0));
+    const S t224 = atan2(t218,t217);
+    const S t225 = S(1)/t222;
+    const S t226 = t217*t225;
+    const S t227 = t218*t225;
+    const S t228 = (t221 > S(0) ? S(0) : t227);
+    const S t229 = (t221 > S(0) ? S(1) : t226);
+    const S t230 = (t221 > S(0) ? S(0) : t224);
+    const S t231 = t213*t229;
+    const S t232 = -H(0, 0)*c_joint7*t194*t46 + H(0, 0)*s_joint7*t173 + H(0, 1)*c_joint7*t173
+        + H(0, 1)*s_joint7*t194*t46 - H(0, 2)*t193*t46;
+    const S t233 = t213*t228;
+    const S t234 = -H(1, 0)*c_joint7*t194*t46 + H(1, 0)*s_joint7*t173 + H(1, 1)*c_joint7*t173
+        + H(1, 1)*s_joint7*t194*t46 - H(1, 2)*t193*t46;
+    const S t235 = t228*t232 - t229*t234;
+    const S t236 = t198*t212 + t231*t232 + t233*t234;
+    const S t237 = (t146 > S(0) ? S(1) : sqrt(t235*t235 + t236*t236));
+    const S t238 = t223 + t148;
+    const S t239 = atan2(t236,t235);
+    const S t240 = S(1)/t237;
+    const S t241 = t235*t240;
+    const S t242 = t236*t240;
+    const S t243 = (t146 > S(0) ? S(0) : t242);
+    const S t244 = (t146 > S(0) ? S(1) : t241);
+    const S t245 = (t146 > S(0) ? S(0) : t239);
+    const S t246 = (t221 > S(0) ? S(0) : -t227);
+    const S t247 = (t221 > S(0) ? S(1) : -t226);
+    const S t248 = (t221 > S(0) ? S(0) : t224 + t159);
+    const S t249 = t213*t247;
+    const S t250 = t213*t246;
+    const S t251 = t232*t246 - t234*t247;
+    const S t252 = -t198*t212 + t232*t249 + t234*t250;
+    const S t253 = (t146 > S(0) ? S(1) : sqrt(t251*t251 + t252*t252));
+    const S t254 = atan2(t252,t251);
+    const S t255 = S(1)/t253;
+    const S t256 = t251*t255;
+    const S t257 = t252*t255;
+    const S t258 = (t146 > S(0) ? S(0) : t257);
+    const S t259 = (t146 > S(0) ? S(1) : t256);
+    const S t260 = (t146 > S(0) ? S(0) : t254);
+    const S t261 = t19 - S(0.1155)*t15;
+    const S t262 = t21 - S(0.2290755)*t15;
+    const S t263 = atan2(t262,t261);
+    const S t264 = (t14 > S(0) ? S(0) : t262*t24);
+    const S t265 = (t14 > S(0) ? S(1) : t261*t24);
+    const S t266 = (t14 > S(0) ? S(0) : t263);
+    const S t267 = -S(0.316)*t264 - S(0.0825)*t265 + S(0.0825);
+    const S t268 = t267*t267;
+    const S t269 = t268 - t31;
+    const S t270 = (t268 <= t33 ? S(1) : S(0));
+    const S t271 = sqrt((t269 > S(0) ? t269 : S(0)));
+    const S t272 = (t270 > S(0) ? S(1) : t268);
+    const S t273 = (t269 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t268 ? S(1) : S(0));
+    const S t274 = t273 + t270*t38 - t270*t273;
+    const S t275 = t274*t18;
+    const S t276 = t270 + t14;
+    const S t277 = -t267*t271;
+    const S t278 = t29*t267;
+    const S t279 = atan2(t278,t277);
+    const S t280 = S(1)/t272;
+    const S t281 = (t270 > S(0) ? S(0) : t278*t280);
+    const S t282 = (t270 > S(0) ? S(1) : t277*t280);
+    const S t283 = (t270 > S(0) ? S(0) : t279);
+    const S t284 = -S(0.0825)*t264 + S(0.316)*t265 + S(0.384);
+    const S t285 = -S(0.316)*t264*t282 - S(0.0825)*t265*t282 + S(0.0825)*t282;
+    const S t286 = -S(0.316)*c_joint7*t264*t282 - S(0.0825)*c_joint7*t265*t282 + S(0.0825)*c_joint7*t282;
+    const S t287 = t53 + S(0.0825)*c_joint7*t264 - S(0.316)*c_joint7*t265;
+    const S t288 = t55 + t56 + t57 + t58 + t59 + S(0.316)*s_joint7*t264*t281 + S(0.0825)*s_joint7*t265*t281
+        - S(0.0825)*s_joint7*t281;
+    const S t289 = S(0.316)*s_joint7*t264*t282 + S(0.0825)*s_joint7*t265*t282 - S(0.0825)*s_joint7*t282;
+    const S t290 = t62 - S(0.0825)*s_joint7*t264 + S(0.316)*s_joint7*t265;
+    const S t291 = t64 + t65 + t66 + t67 + t68 + S(0.316)*c_joint7*t264*t281 + S(0.0825)*c_joint7*t265*t281
+        - S(0.0825)*c_joint7*t281;
+    const S t292 = t284*t284;
+    const S t293 = t292 + t286*t286 + t289*t289;
+    const S t294 = t287*t287;
+    const S t295 = t290*t290;
+    const S t296 = t294 + t295 + t285*t285;
+    const S t297 = t284*t51;
+    const S t298 = t297 + t286*t288 + t289*t291;
+    const S t299 = t287*t288;
+    const S t300 = t290*t291;
+    const S t301 = t299 + t300 + t285*t51;
+    const S t302 = t293 + t296;
+    const S t303 = t293*t296;
+    const S t304 = (t302 <= t33 ? S(1) : S(0))
+        + (t303 <= Eigen::NumTraits<S>::dummy_precision()*(t302*t302) ? S(1) : S(0));
+    const S t305 = t296*t298;
+    const S t306 = t293*t301;
+    const S t307 = (t304 > S(0) ? S(1) : sqrt(t305*t305 + t306*t306));
+    const S t308 = t276 + (t304 > S(0) ? S(1) : S(0));
+    const S t309 = atan2(t306,t305);
+    const S t310 = S(1)/t307;
+    const S t311 = t305*t310;
+    const S t312 = t306*t310;
+    const S t313 = (t304 > S(0) ? S(0) : t312);
+    const S t314 = (t304 > S(0) ? S(1) : t311);
+    const S t315 = (t304 > S(0) ? S(0) : t309);
+    const S t316 = H(2, 0)*s_joint7*t264*t281;
+    const S t317 = H(2, 1)*c_joint7*t264*t281;
+    const S t318 = t316 + t317 + H(2, 0)*c_joint7*t264*t282*t314 + H(2, 0)*c_joint7*t265*t313
+        - H(2, 1)*s_joint7*t264*t282*t314 - H(2, 1)*s_joint7*t265*t313 + H(2, 2)*t264*t282*t313 - H(2, 2)*t265*t314;
+    const S t319 = -H(2, 0)*s_joint7*t265*t281;
+    const S t320 = -H(2, 1)*c_joint7*t265*t281;
+    const S t321 = t319 + t320 + H(2, 0)*c_joint7*t264*t313 - H(2, 0)*c_joint7*t265*t282*t314
+        - H(2, 1)*s_joint7*t264*t313 + H(2, 1)*s_joint7*t265*t282*t314 - H(2, 2)*t264*t314 - H(2, 2)*t265*t282*t313;
+    const S t322 = H(2, 0)*c_joint7*t281*t314 - H(2, 0)*s_joint7*t282 - H(2, 1)*c_joint7*t282
+        - H(2, 1)*s_joint7*t281*t314 + H(2, 2)*t281*t313;
+    const S t323 = t321*t321 + t322*t322;
+    const S t324 = (t102 > S(0) ? S(0) : t318);
+    const S t325 = sqrt((t323 > S(0) ? t323 : S(0)));
+    const S t326 = t324*t324;
+    const S t327 = sqrt(t326 + t325*t325);
+    const S t328 = (t327 > S(0) ? t327 : S(1));
+    const S t329 = (t326 <= t108 ? S(1) : S(0));
+    const S t330 = (t327 > S(0) ? S(1) : S(0));
+    const S t331 = (t323 >= t111 ? S(1) : S(0));
+    const S t332 = -t102*t329*t330*t331 + t329*t330*t331;
+    const S t333 = t275*t332;
+    const S t334 = atan2(t325,t324);
+    const S t335 = S(1)/t328;
+    const S t336 = t325*t335;
+    const S t337 = t324*t335;
+    const S t338 = H(0, 0)*s_joint7*t264*t281;
+    const S t339 = H(0, 1)*c_joint7*t264*t281;
+    const S t340 = t338 + t339 + H(0, 0)*c_joint7*t264*t282*t314 + H(0, 0)*c_joint7*t265*t313
+        - H(0, 1)*s_joint7*t264*t282*t314 - H(0, 1)*s_joint7*t265*t313 + H(0, 2)*t264*t282*t313 - H(0, 2)*t265*t314;
+    const S t341 = H(1, 0)*s_joint7*t264*t281;
+    const S t342 = H(1, 1)*c_joint7*t264*t281;
+    const S t343 = t341 + t342 + H(1, 0)*c_joint7*t264*t282*t314 + H(1, 0)*c_joint7*t265*t313
+        - H(1, 1)*s_joint7*t264*t282*t314 - H(1, 1)*s_joint7*t265*t313 + H(1, 2)*t264*t282*t313 - H(1, 2)*t265*t314;
+    const S t344 = t336*t336;
+    const S t345 = t336*t340;
+    const S t346 = t336*t343;
+    const S t347 = S(2)*t344;
+    const S t348 = t344*t344;
+    const S t349 = (t347 <= t12 ? S(1) : S(0))
+        + (t348 <= Eigen::NumTraits<S>::dummy_precision()*(t347*t347) ? S(1) : S(0));
+    const S t350 = (t349 > S(0) ? S(1) : sqrt(t345*t345 + t346*t346));
+    const S t351 = t308 + (t349 > S(0) ? S(1) : S(0));
+    const S t352 = atan2(t346,t345);
+    const S t353 = S(1)/t350;
+    const S t354 = t345*t353;
+    const S t355 = t346*t353;
+    const S t356 = (t349 > S(0) ? S(0) : t355);
+    const S t357 = (t349 > S(0) ? S(1) : t354);
+    const S t358 = (t349 > S(0) ? S(0) : t352);
+    const S t359 = t337*t357;
+    const S t360 = -H(0, 0)*c_joint7*t281*t314 + H(0, 0)*s_joint7*t282 + H(0, 1)*c_joint7*t282
+        + H(0, 1)*s_joint7*t281*t314 - H(0, 2)*t281*t313;
+    const S t361 = t337*t356;
+    const S t362 = -H(1, 0)*c_joint7*t281*t314 + H(1, 0)*s_joint7*t282 + H(1, 1)*c_joint7*t282
+        + H(1, 1)*s_joint7*t281*t314 - H(1, 2)*t281*t313;
+    const S t363 = t356*t360 - t357*t362;
+    const S t364 = t322*t336 + t359*t360 + t361*t362;
+    const S t365 = (t146 > S(0) ? S(1) : sqrt(t363*t363 + t364*t364));
+    const S t366 = t351 + t148;
+    const S t367 = atan2(t364,t363);
+    const S t368 = S(1)/t365;
+    const S t369 = t363*t368;
+    const S t370 = t364*t368;
+    const S t371 = (t146 > S(0) ? S(0) : t370);
+    const S t372 = (t146 > S(0) ? S(1) : t369);
+    const S t373 = (t146 > S(0) ? S(0) : t367);
+    const S t374 = (t349 > S(0) ? S(0) : -t355);
+    const S t375 = (t349 > S(0) ? S(1) : -t354);
+    const S t376 = (t349 > S(0) ? S(0) : t352 + t159);
+    const S t377 = t337*t375;
+    const S t378 = t337*t374;
+    const S t379 = t360*t374 - t362*t375;
+    const S t380 = -t322*t336 + t360*t377 + t362*t378;
+    const S t381 = (t146 > S(0) ? S(1) : sqrt(t379*t379 + t380*t380));
+    const S t382 = atan2(t380,t379);
+    const S t383 = S(1)/t381;
+    const S t384 = t379*t383;
+    const S t385 = t380*t383;
+    const S t386 = (t146 > S(0) ? S(0) : t385);
+    const S t387 = (t146 > S(0) ? S(1) : t384);
+    const S t388 = (t146 > S(0) ? S(0) : t382);
+    const S t389 = (t270 > S(0) ? S(1) : -t277*t280);
+    const S t390 = (t270 > S(0) ? S(0) : -t279 + S(3.141592653589793));
+    const S t391 = -S(0.316)*t264*t389 - S(0.0825)*t265*t389 + S(0.0825)*t389;
+    const S t392 = -S(0.316)*c_joint7*t264*t389 - S(0.0825)*c_joint7*t265*t389 + S(0.0825)*c_joint7*t389;
+    const S t393 = S(0.316)*s_joint7*t264*t389 + S(0.0825)*s_joint7*t265*t389 - S(0.0825)*s_joint7*t389;
+    const S t394 = t292 + t392*t392 + t393*t393;
+    const S t395 = t294 + t295 + t391*t391;
+    const S t396 = t297 + t288*t392 + t291*t393;
+    const S t397 = t299 + t300 + t391*t51;
+    const S t398 = t394 + t395;
+    const S t399 = t394*t395;
+    const S t400 = (t398 <= t33 ? S(1) : S(0))
+        + (t399 <= Eigen::NumTraits<S>::dummy_precision()*(t398*t398) ? S(1) : S(0));
+    const S t401 = t395*t396;
+    const S t402 = t394*t397;
+    const S t403 = (t400 > S(0) ? S(1) : sqrt(t401*t401 + t402*t402));
+    const S t404 = t276 + (t400 > S(0) ? S(1) : S(0));
+    const S t405 = atan2(t402,t401);
+    const S t406 = S(1)/t403;
+    const S t407 = t401*t406;
+    const S t408 = t402*t406;
+    const S t409 = (t400 > S(0) ? S(0) : t408);
+    const S t410 = (t400 > S(0) ? S(1) : t407);
+    const S t411 = (t400 > S(0) ? S(0) : t405);
+    const S t412 = t316 + t317 + H(2, 0)*c_joint7*t264*t389*t410 + H(2, 0)*c_joint7*t265*t409
+        - H(2, 1)*s_joint7*t264*t389*t410 - H(2, 1)*s_joint7*t265*t409 + H(2, 2)*t264*t389*t409 - H(2, 2)*t265*t410;
+    const S t413 = t319 + t320 + H(2, 0)*c_joint7*t264*t409 - H(2, 0)*c_joint7*t265*t389*t410
+        - H(2, 1)*s_joint7*t264*t409 + H(2, 1)*s_joint7*t265*t389*t410 - H(2, 2)*t264*t410 - H(2, 2)*t265*t389*t409;
+    const S t414 = H(2, 0)*c_joint7*t281*t410 - H(2, 0)*s_joint7*t389 - H(2, 1)*c_joint7*t389
+        - H(2, 1)*s_joint7*t281*t410 + H(2, 2)*t281*t409;
+    const S t415 = t413*t413 + t414*t414;
+    const S t416 = (t102 > S(0) ? S(0) : t412);
+    const S t417 = sqrt((t415 > S(0) ? t415 : S(0)));
+    const S t418 = t416*t416;
+    const S t419 = sqrt(t418 + t417*t417);
+    const S t420 = (t419 > S(0) ? t419 : S(1));
+    const S t421 = (t418 <= t108 ? S(1) : S(0));
+    const S t422 = (t419 > S(0) ? S(1) : S(0));
+    const S t423 = (t415 >= t111 ? S(1) : S(0));
+    const S t424 = -t102*t421*t422*t423 + t421*t422*t423;
+    const S t425 = t275*t424;
+    const S t426 = atan2(t417,t416);
+    const S t427 = S(1)/t420;
+    const S t428 = t417*t427;
+    const S t429 = t416*t427;
+    const S t430 = t338 + t339 + H(0, 0)*c_joint7*t264*t389*t410 + H(0, 0)*c_joint7*t265*t409
+        - H(0, 1)*s_joint7*t264*t389*t410 - H(0, 1)*s_joint7*t265*t409 + H(0, 2)*t264*t389*t409 - H(0, 2)*t265*t410;
+    const S t431 = t341 + t342 + H(1, 0)*c_joint7*t264*t389*t410 + H(1, 0)*c_joint7*t265*t409
+        - H(1, 1)*s_joint7*t264*t389*t410 - H(1, 1)*s_joint7*t265*t409 + H(1, 2)*t264*t389*t409 - H(1, 2)*t265*t410;
+    const S t432 = t428*t428;
+    const S t433 = t428*t430;
+    const S t434 = t428*t431;
+    const S t435 = S(2)*t432;
+    const S t436 = t432*t432;
+    const S t437 = (t435 <= t12 ? S(1) : S(0))
+        + (t436 <= Eigen::NumTraits<S>::dummy_precision()*(t435*t435) ? S(1) : S(0));
+    const S t438 = (t437 > S(0) ? S(1) : sqrt(t433*t433 + t434*t434));
+    const S t439 = t404 + (t437 > S(0) ? S(1) : S(0));
+    const S t440 = atan2(t434,t433);
+    const S t441 = S(1)/t438;
+    const S t442 = t433*t441;
+    const S t443 = t434*t441;
+    const S t444 = (t437 > S(0) ? S(0) : t443);
+    const S t445 = (t437 > S(0) ? S(1) : t442);
+    const S t446 = (t437 > S(0) ? S(0) : t440);
+    const S t447 = t429*t445;
+    const S t448 = -H(0, 0)*c_joint7*t281*t410 + H(0, 0)*s_joint7*t389 + H(0, 1)*c_joint7*t389
+        + H(0, 1)*s_joint7*t281*t410 - H(0, 2)*t281*t409;
+    const S t449 = t429*t444;
+    const S t450 = -H(1, 0)*c_joint7*t281*t410 + H(1, 0)*s_joint7*t389 + H(1, 1)*c_joint7*t389
+        + H(1, 1)*s_joint7*t281*t410 - H(1, 2)*t281*t409;
+    const S t451 = t444*t448 - t445*t450;
+    const S t452 = t414*t428 + t447*t448 + t449*t450;
+    const S t453 = (t146 > S(0) ? S(1) : sqrt(t451*t451 + t452*t452));
+    const S t454 = t439 + t148;
+    const S t455 = atan2(t452,t451);
+    const S t456 = S(1)/t453;
+    const S t457 = t451*t456;
+    const S t458 = t452*t456;
+    const S t459 = (t146 > S(0) ? S(0) : t458);
+    const S t460 = (t146 > S(0) ? S(1) : t457);
+    const S t461 = (t146 > S(0) ? S(0) : t455);
+    const S t462 = (t437 > S(0) ? S(0) : -t443);
+    const S t463 = (t437 > S(0) ? S(1) : -t442);
+    const S t464 = (t437 > S(0) ? S(0) : t440 + t159);
+    const S t465 = t429*t463;
+    const S t466 = t429*t462;
+    const S t467 = t448*t462 - t450*t463;
+    const S t468 = -t414*t428 + t448*t465 + t450*t466;
+    const S t469 = (t146 > S(0) ? S(1) : sqrt(t467*t467 + t468*t468));
+    const S t470 = atan2(t468,t467);
+    const S t471 = S(1)/t469;
+    const S t472 = t467*t471;
+    const S t473 = t468*t471;
+    const S t474 = (t146 > S(0) ? S(0) : t473);
+    const S t475 = (t146 > S(0) ? S(1) : t472);
+    const S t476 = (t146 > S(0) ? S(0) : t470);
+    const S t477 = H(0, 0)*c_joint7*t92 - H(0, 1)*s_joint7*t92 + H(0, 2)*t91;
+    const S t478 = H(0, 0)*c_joint7*t91 - H(0, 1)*s_joint7*t91 - H(0, 2)*t92;
+    const S t479 = H(0, 0)*s_joint7 + H(0, 1)*c_joint7;
+    const S t480 = t91*t91;
+    const S t481 = t92*t92;
+    const S t482 = c_joint7*t480 + c_joint7*t481;
+    const S t483 = s_joint7*t480 + s_joint7*t481;
+    const S t484 = t480 + t481;
+    const S t485 = H(0, 3) - S(0.088)*H(0, 0)*t482 + S(0.088)*H(0, 1)*t483 - S(0.107)*H(0, 2)*t484;
+    const S t486 = H(1, 0)*c_joint7*t92 - H(1, 1)*s_joint7*t92 + H(1, 2)*t91;
+    const S t487 = H(1, 0)*c_joint7*t91 - H(1, 1)*s_joint7*t91 - H(1, 2)*t92;
+    const S t488 = H(1, 0)*s_joint7 + H(1, 1)*c_joint7;
+    const S t489 = H(1, 3) - S(0.088)*H(1, 0)*t482 + S(0.088)*H(1, 1)*t483 - S(0.107)*H(1, 2)*t484;
+    const S t490 = H(2, 0)*c_joint7*t92 - H(2, 1)*s_joint7*t92 + H(2, 2)*t91;
+    const S t491 = H(2, 0)*c_joint7*t91 - H(2, 1)*s_joint7*t91 - H(2, 2)*t92;
+    const S t492 = H(2, 0)*s_joint7 + H(2, 1)*c_joint7;
+    const S t493 = H(2, 3) - S(0.088)*H(2, 0)*t482 + S(0.088)*H(2, 1)*t483 - S(0.107)*H(2, 2)*t484;
+    const S t494 = t46*t479;
+    const S t495 = t494 + t47*t477;
+    const S t496 = t46*t477 - t47*t479;
+    const S t497 = t485 - S(0.384)*t478;
+    const S t498 = t46*t488;
+    const S t499 = t498 + t47*t486;
+    const S t500 = t46*t486 - t47*t488;
+    const S t501 = t489 - S(0.384)*t487;
+    const S t502 = t46*t492;
+    const S t503 = t502 + t47*t490;
+    const S t504 = t46*t490 - t47*t492;
+    const S t505 = t493 - S(0.384)*t491;
+    const S t506 = -t25*t478 + t26*t495;
+    const S t507 = t25*t495 + t26*t478;
+    const S t508 = t25*t25 + t26*t26;
+    const S t509 = t497 + S(0.0825)*t495*t508;
+    const S t510 = -t25*t487 + t26*t499;
+    const S t511 = t25*t499 + t26*t487;
+    const S t512 = t501 + S(0.0825)*t499*t508;
+    const S t513 = -t25*t491 + t26*t503;
+    const S t514 = t25*t503 + t26*t491;
+    const S t515 = t505 + S(0.0825)*t503*t508;
+    const S t516 = -t496*t154 + t506*t155;
+    const S t517 = t496*t155 + t506*t154;
+    const S t518 = t154*t154 + t155*t155;
+    const S t519 = -S(0.316)*t507;
+    const S t520 = t509 + t519 - S(0.0825)*t506*t518;
+    const S t521 = -t500*t154 + t510*t155;
+    const S t522 = t500*t155 + t510*t154;
+    const S t523 = -S(0.316)*t511;
+    const S t524 = t512 + t523 - S(0.0825)*t510*t518;
+    const S t525 = -t504*t154 + t513*t155;
+    const S t526 = t504*t155 + t513*t154;
+    const S t527 = -S(0.316)*t514;
+    const S t528 = t515 + t527 - S(0.0825)*t513*t518;
+    const S t529 = t507*t117 + t516*t118;
+    const S t530 = -t507*t118;
+    const S t531 = t530 + t516*t117;
+    const S t532 = t511*t117 + t521*t118;
+    const S t533 = -t511*t118;
+    const S t534 = t533 + t521*t117;
+    const S t535 = t514*t117 + t525*t118;
+    const S t536 = -t514*t118;
+    const S t537 = t536 + t525*t117;
+    const S t538 = t520*t520 + t524*t524 + t528*t528 - S(0.666)*t528 + S(0.110889);
+    const S t539 = t517*t517 + t522*t522 + t526*t526 + t529*t529 + t531*t531 + t532*t532 + t534*t534 + t535*t535
+        + t537*t537 + S(2)*t517*t137 - S(2)*t522*t138 - S(2)*t529*t138 - S(2)*t532*t137 + S(2)*t537 + S(2)*(t137*t137)
+        + S(2)*(t138*t138) + S(1);
+    const S t540 = S(9000000000000)*t12;
+    const S t541 = S(1000000000000)*t12;
+    const S t542 = (t538 <= t540 ? S(1) : S(0))*(t539 <= t541 ? S(1) : S(0));
+    const S t543 = t542*t114;
+    const S t544 = -t170*t496 + t171*t506;
+    const S t545 = t170*t506 + t171*t496;
+    const S t546 = t170*t170 + t171*t171;
+    const S t547 = t509 + t519 - S(0.0825)*t506*t546;
+    const S t548 = -t170*t500 + t171*t510;
+    const S t549 = t170*t510 + t171*t500;
+    const S t550 = t512 + t523 - S(0.0825)*t510*t546;
+    const S t551 = -t170*t504 + t171*t513;
+    const S t552 = t170*t513 + t171*t504;
+    const S t553 = t515 + t527 - S(0.0825)*t513*t546;
+    const S t554 = -t507*t117 + t544*t118;
+    const S t555 = t530 - t544*t117;
+    const S t556 = -t511*t117 + t548*t118;
+    const S t557 = t533 - t548*t117;
+    const S t558 = -t514*t117 + t551*t118;
+    const S t559 = t536 - t551*t117;
+    const S t560 = t547*t547 + t550*t550 + t553*t553 - S(0.666)*t553 + S(0.110889);
+    const S t561 = t545*t545 + t549*t549 + t552*t552 + t554*t554 + t555*t555 + t556*t556 + t557*t557 + t558*t558
+        + t559*t559 + S(2)*t157*t545 - S(2)*t157*t556 - S(2)*t158*t549 - S(2)*t158*t554 + S(2)*t559 + S(2)*(t157*t157)
+        + S(2)*(t158*t158) + S(1);
+    const S t562 = (t560 <= t540 ? S(1) : S(0))*(t561 <= t541 ? S(1) : S(0));
+    const S t563 = t562*t114;
+    const S t564 = H(0, 0)*c_joint7*t194 - H(0, 1)*s_joint7*t194 + H(0, 2)*t193;
+    const S t565 = H(0, 0)*c_joint7*t193 - H(0, 1)*s_joint7*t193 - H(0, 2)*t194;
+    const S t566 = t193*t193;
+    const S t567 = t194*t194;
+    const S t568 = c_joint7*t566 + c_joint7*t567;
+    const S t569 = s_joint7*t566 + s_joint7*t567;
+    const S t570 = t566 + t567;
+    const S t571 = H(0, 3) - S(0.088)*H(0, 0)*t568 + S(0.088)*H(0, 1)*t569 - S(0.107)*H(0, 2)*t570;
+    const S t572 = H(1, 0)*c_joint7*t194 - H(1, 1)*s_joint7*t194 + H(1, 2)*t193;
+    const S t573 = H(1, 0)*c_joint7*t193 - H(1, 1)*s_joint7*t193 - H(1, 2)*t194;
+    const S t574 = H(1, 3) - S(0.088)*H(1, 0)*t568 + S(0.088)*H(1, 1)*t569 - S(0.107)*H(1, 2)*t570;
+    const S t575 = H(2, 0)*c_joint7*t194 - H(2, 1)*s_joint7*t194 + H(2, 2)*t193;
+    const S t576 = H(2, 0)*c_joint7*t193 - H(2, 1)*s_joint7*t193 - H(2, 2)*t194;
+    const S t577 = H(2, 3) - S(0.088)*H(2, 0)*t568 + S(0.088)*H(2, 1)*t569 - S(0.107)*H(2, 2)*t570;
+    const S t578 = t494 + t173*t564;
+    const S t579 = -t173*t479 + t46*t564;
+    const S t580 = t571 - S(0.384)*t565;
+    const S t581 = t498 + t173*t572;
+    const S t582 = -t173*t488 + t46*t572;
+    const S t583 = t574 - S(0.384)*t573;
+    const S t584 = t502 + t173*t575;
+    const S t585 = -t173*t492 + t46*t575;
+    const S t586 = t577 - S(0.384)*t576;
+    const S t587 = -t25*t565 + t26*t578;
+    const S t588 = t25*t578 + t26*t565;
+    const S t589 = t580 + S(0.0825)*t508*t578;
+    const S t590 = -t25*t573 + t26*t581;
+    const S t591 = t25*t581 + t26*t573;
+    const S t592 = t583 + S(0.0825)*t508*t581;
+    const S t593 = -t25*t576 + t26*t584;
+    const S t594 = t25*t584 + t26*t576;
+    const S t595 = t586 + S(0.0825)*t508*t584;
+    const S t596 = -t243*t579 + t244*t587;
+    const S t597 = t243*t587 + t244*t579;
+    const S t598 = t243*t243 + t244*t244;
+    const S t599 = -S(0.316)*t588;
+    const S t600 = t589 + t599 - S(0.0825)*t587*t598;
+    const S t601 = -t243*t582 + t244*t590;
+    const S t602 = t243*t590 + t244*t582;
+    const S t603 = -S(0.316)*t591;
+    const S t604 = t592 + t603 - S(0.0825)*t590*t598;
+    const S t605 = -t243*t585 + t244*t593;
+    const S t606 = t243*t593 + t244*t585;
+    const S t607 = -S(0.316)*t594;
+    const S t608 = t595 + t607 - S(0.0825)*t593*t598;
+    const S t609 = t212*t588 + t213*t596;
+    const S t610 = -t213*t588;
+    const S t611 = t610 + t212*t596;
+    const S t612 = t212*t591 + t213*t601;
+    const S t613 = -t213*t591;
+    const S t614 = t613 + t212*t601;
+    const S t615 = t212*t594 + t213*t605;
+    const S t616 = -t213*t594;
+    const S t617 = t616 + t212*t605;
+    const S t618 = t600*t600 + t604*t604 + t608*t608 - S(0.666)*t608 + S(0.110889);
+    const S t619 = t597*t597 + t602*t602 + t606*t606 + t609*t609 + t611*t611 + t612*t612 + t614*t614 + t615*t615
+        + t617*t617 + S(2)*t228*t597 - S(2)*t228*t612 - S(2)*t229*t602 - S(2)*t229*t609 + S(2)*t617 + S(2)*(t228*t228)
+        + S(2)*(t229*t229) + S(1);
+    const S t620 = (t618 <= t540 ? S(1) : S(0))*(t619 <= t541 ? S(1) : S(0));
+    const S t621 = t209*t620;
+    const S t622 = -t258*t579 + t259*t587;
+    const S t623 = t258*t587 + t259*t579;
+    const S t624 = t258*t258 + t259*t259;
+    const S t625 = t589 + t599 - S(0.0825)*t587*t624;
+    const S t626 = -t258*t582 + t259*t590;
+    const S t627 = t258*t590 + t259*t582;
+    const S t628 = t592 + t603 - S(0.0825)*t590*t624;
+    const S t629 = -t258*t585 + t259*t593;
+    const S t630 = t258*t593 + t259*t585;
+    const S t631 = t595 + t607 - S(0.0825)*t593*t624;
+    const S t632 = -t212*t588 + t213*t622;
+    const S t633 = t610 - t212*t622;
+    const S t634 = -t212*t591 + t213*t626;
+    const S t635 = t613 - t212*t626;
+    const S t636 = -t212*t594 + t213*t629;
+    const S t637 = t616 - t212*t629;
+    const S t638 = t625*t625 + t628*t628 + t631*t631 - S(0.666)*t631 + S(0.110889);
+    const S t639 = t623*t623 + t627*t627 + t630*t630 + t632*t632 + t633*t633 + t634*t634 + t635*t635 + t636*t636
+        + t637*t637 + S(2)*t246*t623 - S(2)*t246*t634 - S(2)*t247*t627 - S(2)*t247*t632 + S(2)*t637 + S(2)*(t246*t246)
+        + S(2)*(t247*t247) + S(1);
+    const S t640 = (t638 <= t540 ? S(1) : S(0))*(t639 <= t541 ? S(1) : S(0));
+    const S t641 = t209*t640;
+    const S t642 = H(0, 0)*c_joint7*t314 - H(0, 1)*s_joint7*t314 + H(0, 2)*t313;
+    const S t643 = H(0, 0)*c_joint7*t313 - H(0, 1)*s_joint7*t313 - H(0, 2)*t314;
+    const S t644 = t313*t313;
+    const S t645 = t314*t314;
+    const S t646 = c_joint7*t644 + c_joint7*t645;
+    const S t647 = s_joint7*t644 + s_joint7*t645;
+    const S t648 = t644 + t645;
+    const S t649 = H(0, 3) - S(0.088)*H(0, 0)*t646 + S(0.088)*H(0, 1)*t647 - S(0.107)*H(0, 2)*t648;
+    const S t650 = H(1, 0)*c_joint7*t314 - H(1, 1)*s_joint7*t314 + H(1, 2)*t313;
+    const S t651 = H(1, 0)*c_joint7*t313 - H(1, 1)*s_joint7*t313 - H(1, 2)*t314;
+    const S t652 = H(1, 3) - S(0.088)*H(1, 0)*t646 + S(0.088)*H(1, 1)*t647 - S(0.107)*H(1, 2)*t648;
+    const S t653 = H(2, 0)*c_joint7*t314 - H(2, 1)*s_joint7*t314 + H(2, 2)*t313;
+    const S t654 = H(2, 0)*c_joint7*t313 - H(2, 1)*s_joint7*t313 - H(2, 2)*t314;
+    const S t655 = H(2, 3) - S(0.088)*H(2, 0)*t646 + S(0.088)*H(2, 1)*t647 - S(0.107)*H(2, 2)*t648;
+    const S t656 = t281*t479;
+    const S t657 = t656 + t282*t642;
+    const S t658 = t281*t642 - t282*t479;
+    const S t659 = t649 - S(0.384)*t643;
+    const S t660 = t281*t488;
+    const S t661 = t660 + t282*t650;
+    const S t662 = t281*t650 - t282*t488;
+    const S t663 = t652 - S(0.384)*t651;
+    const S t664 = t281*t492;
+    const S t665 = t664 + t282*t653;
+    const S t666 = t281*t653 - t282*t492;
+    const S t667 = t655 - S(0.384)*t654;
+    const S t668 = -t264*t643 + t265*t657;
+    const S t669 = t264*t657 + t265*t643;
+    const S t670 = t264*t264 + t265*t265;
+    const S t671 = t659 + S(0.0825)*t657*t670;
+    const S t672 = -t264*t651 + t265*t661;
+    const S t673 = t264*t661 + t265*t651;
+    const S t674 = t663 + S(0.0825)*t661*t670;
+    const S t675 = -t264*t654 + t265*t665;
+    const S t676 = t264*t665 + t265*t654;
+    const S t677 = t667 + S(0.0825)*t665*t670;
+    const S t678 = -t371*t658 + t372*t668;
+    const S t679 = t371*t668 + t372*t658;
+    const S t680 = t371*t371 + t372*t372;
+    const S t681 = -S(0.316)*t669;
+    const S t682 = t671 + t681 - S(0.0825)*t668*t680;
+    const S t683 = -t371*t662 + t372*t672;
+    const S t684 = t371*t672 + t372*t662;
+    const S t685 = -S(0.316)*t673;
+    const S t686 = t674 + t685 - S(0.0825)*t672*t680;
+    const S t687 = -t371*t666 + t372*t675;
+    const S t688 = t371*t675 + t372*t666;
+    const S t689 = -S(0.316)*t676;
+    const S t690 = t677 + t689 - S(0.0825)*t675*t680;
+    const S t691 = t336*t669 + t337*t678;
+    const S t692 = -t337*t669;
+    const S t693 = t692 + t336*t678;
+    const S t694 = t336*t673 + t337*t683;
+    const S t695 = -t337*t673;
+    const S t696 = t695 + t336*t683;
+    const S t697 = t336*t676 + t337*t687;
+    const S t698 = -t337*t676;
+    const S t699 = t698 + t336*t687;
+    const S t700 = t682*t682 + t686*t686 + t690*t690 - S(0.666)*t690 + S(0.110889);
+    const S t701 = t679*t679 + t684*t684 + t688*t688 + t691*t691 + t693*t693 + t694*t694 + t696*t696 + t697*t697
+        + t699*t699 + S(2)*t356*t679 - S(2)*t356*t694 - S(2)*t357*t684 - S(2)*t357*t691 + S(2)*t699 + S(2)*(t356*t356)
+        + S(2)*(t357*t357) + S(1);
+    const S t702 = (t700 <= t540 ? S(1) : S(0))*(t701 <= t541 ? S(1) : S(0));
+    const S t703 = t333*t702;
+    const S t704 = -t386*t658 + t387*t668;
+    const S t705 = t386*t668 + t387*t658;
+    const S t706 = t386*t386 + t387*t387;
+    const S t707 = t671 + t681 - S(0.0825)*t668*t706;
+    const S t708 = -t386*t662 + t387*t672;
+    const S t709 = t386*t672 + t387*t662;
+    const S t710 = t674 + t685 - S(0.0825)*t672*t706;
+    const S t711 = -t386*t666 + t387*t675;
+    const S t712 = t386*t675 + t387*t666;
+    const S t713 = t677 + t689 - S(0.0825)*t675*t706;
+    const S t714 = -t336*t669 + t337*t704;
+    const S t715 = t692 - t336*t704;
+    const S t716 = -t336*t673 + t337*t708;
+    const S t717 = t695 - t336*t708;
+    const S t718 = -t336*t676 + t337*t711;
+    const S t719 = t698 - t336*t711;
+    const S t720 = t707*t707 + t710*t710 + t713*t713 - S(0.666)*t713 + S(0.110889);
+    const S t721 = t705*t705 + t709*t709 + t712*t712 + t714*t714 + t715*t715 + t716*t716 + t717*t717 + t718*t718
+        + t719*t719 + S(2)*t374*t705 - S(2)*t374*t716 - S(2)*t375*t709 - S(2)*t375*t714 + S(2)*t719 + S(2)*(t374*t374)
+        + S(2)*(t375*t375) + S(1);
+    const S t722 = (t720 <= t540 ? S(1) : S(0))*(t721 <= t541 ? S(1) : S(0));
+    const S t723 = t333*t722;
+    const S t724 = H(0, 0)*c_joint7*t410 - H(0, 1)*s_joint7*t410 + H(0, 2)*t409;
+    const S t725 = H(0, 0)*c_joint7*t409 - H(0, 1)*s_joint7*t409 - H(0, 2)*t410;
+    const S t726 = t409*t409;
+    const S t727 = t410*t410;
+    const S t728 = c_joint7*t726 + c_joint7*t727;
+    const S t729 = s_joint7*t726 + s_joint7*t727;
+    const S t730 = t726 + t727;
+    const S t731 = H(0, 3) - S(0.088)*H(0, 0)*t728 + S(0.088)*H(0, 1)*t729 - S(0.107)*H(0, 2)*t730;
+    const S t732 = H(1, 0)*c_joint7*t410 - H(1, 1)*s_joint7*t410 + H(1, 2)*t409;
+    const S t733 = H(1, 0)*c_joint7*t409 - H(1, 1)*s_joint7*t409 - H(1, 2)*t410;
+    const S t734 = H(1, 3) - S(0.088)*H(1, 0)*t728 + S(0.088)*H(1, 1)*t729 - S(0.107)*H(1, 2)*t730;
+    const S t735 = H(2, 0)*c_joint7*t410 - H(2, 1)*s_joint7*t410 + H(2, 2)*t409;
+    const S t736 = H(2, 0)*c_joint7*t409 - H(2, 1)*s_joint7*t409 - H(2, 2)*t410;
+    const S t737 = H(2, 3) - S(0.088)*H(2, 0)*t728 + S(0.088)*H(2, 1)*t729 - S(0.107)*H(2, 2)*t730;
+    const S t738 = t656 + t389*t724;
+    const S t739 = t281*t724 - t389*t479;
+    const S t740 = t731 - S(0.384)*t725;
+    const S t741 = t660 + t389*t732;
+    const S t742 = t281*t732 - t389*t488;
+    const S t743 = t734 - S(0.384)*t733;
+    const S t744 = t664 + t389*t735;
+    const S t745 = t281*t735 - t389*t492;
+    const S t746 = t737 - S(0.384)*t736;
+    const S t747 = -t264*t725 + t265*t738;
+    const S t748 = t264*t738 + t265*t725;
+    const S t749 = t740 + S(0.0825)*t670*t738;
+    const S t750 = -t264*t733 + t265*t741;
+    const S t751 = t264*t741 + t265*t733;
+    const S t752 = t743 + S(0.0825)*t670*t741;
+    const S t753 = -t264*t736 + t265*t744;
+    const S t754 = t264*t744 + t265*t736;
+    const S t755 = t746 + S(0.0825)*t670*t744;
+    const S t756 = -t459*t739 + t460*t747;
+    const S t757 = t459*t747 + t460*t739;
+    const S t758 = t459*t459 + t460*t460;
+    const S t759 = -S(0.316)*t748;
+    const S t760 = t749 + t759 - S(0.0825)*t747*t758;
+    const S t761 = -t459*t742 + t460*t750;
+    const S t762 = t459*t750 + t460*t742;
+    const S t763 = -S(0.316)*t751;
+    const S t764 = t752 + t763 - S(0.0825)*t750*t758;
+    const S t765 = -t459*t745 + t460*t753;
+    const S t766 = t459*t753 + t460*t745;
+    const S t767 = -S(0.316)*t754;
+    const S t768 = t755 + t767 - S(0.0825)*t753*t758;
+    const S t769 = t428*t748 + t429*t756;
+    const S t770 = -t429*t748;
+    const S t771 = t770 + t428*t756;
+    const S t772 = t428*t751 + t429*t761;
+    const S t773 = -t429*t751;
+    const S t774 = t773 + t428*t761;
+    const S t775 = t428*t754 + t429*t765;
+    const S t776 = -t429*t754;
+    const S t777 = t776 + t428*t765;
+    const S t778 = t760*t760 + t764*t764 + t768*t768 - S(0.666)*t768 + S(0.110889);
+    const S t779 = t757*t757 + t762*t762 + t766*t766 + t769*t769 + t771*t771 + t772*t772 + t774*t774 + t775*t775
+        + t777*t777 + S(2)*t444*t757 - S(2)*t444*t772 - S(2)*t445*t762 - S(2)*t445*t769 + S(2)*t777 + S(2)*(t444*t444)
+        + S(2)*(t445*t445) + S(1);
+    const S t780 = (t778 <= t540 ? S(1) : S(0))*(t779 <= t541 ? S(1) : S(0));
+    const S t781 = t425*t780;
+    const S t782 = -t474*t739 + t475*t747;
+    const S t783 = t474*t747 + t475*t739;
+    const S t784 = t474*t474 + t475*t475;
+    const S t785 = t749 + t759 - S(0.0825)*t747*t784;
+    const S t786 = -t474*t742 + t475*t750;
+    const S t787 = t474*t750 + t475*t742;
+    const S t788 = t752 + t763 - S(0.0825)*t750*t784;
+    const S t789 = -t474*t745 + t475*t753;
+    const S t790 = t474*t753 + t475*t745;
+    const S t791 = t755 + t767 - S(0.0825)*t753*t784;
+    const S t792 = -t428*t748 + t429*t782;
+    const S t793 = t770 - t428*t782;
+    const S t794 = -t428*t751 + t429*t786;
+    const S t795 = t773 - t428*t786;
+    const S t796 = -t428*t754 + t429*t789;
+    const S t797 = t776 - t428*t789;
+    const S t798 = t785*t785 + t788*t788 + t791*t791 - S(0.666)*t791 + S(0.110889);
+    const S t799 = t783*t783 + t787*t787 + t790*t790 + t792*t792 + t793*t793 + t794*t794 + t795*t795 + t796*t796
+        + t797*t797 + S(2)*t462*t783 - S(2)*t462*t794 - S(2)*t463*t787 - S(2)*t463*t792 + S(2)*t797 + S(2)*(t462*t462)
+        + S(2)*(t463*t463) + S(1);
+    const S t800 = (t798 <= t540 ? S(1) : S(0))*(t799 <= t541 ? S(1) : S(0));
+    const S t801 = t425*t800;
     static constexpr std::array<double, dof> period = {6.283185307179586, 6.283185307179586, 6.283185307179586,
         6.283185307179586, 6.283185307179586, 6.283185307179586, 0.0};
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    S w0 = t139;
+    const bool f0 = detail::fit_into(w0, period[0], lower_limits[0], upper_limits[0]);
+    S w1 = t115;
+    const bool f1 = detail::fit_into(w1, period[1], lower_limits[1], upper_limits[1]);
+    S w2 = t156;
+    const bool f2 = detail::fit_into(w2, period[2], lower_limits[2], upper_limits[2]);
+    S w3 = t27;
+    const bool f3 = detail::fit_into(w3, period[3], lower_limits[3], upper_limits[3]);
+    S w4 = t48;
+    const bool f4 = detail::fit_into(w4, period[4], lower_limits[4], upper_limits[4]);
+    S w5 = t93;
+    const bool f5 = detail::fit_into(w5, period[5], lower_limits[5], upper_limits[5]);
+    S w6 = free[0];
+    const bool f6 = detail::fit_into(w6, period[6], lower_limits[6], upper_limits[6]);
+    S w7 = t160;
+    const bool f7 = detail::fit_into(w7, period[0], lower_limits[0], upper_limits[0]);
+    S w8 = -t115;
+    const bool f8 = detail::fit_into(w8, period[1], lower_limits[1], upper_limits[1]);
+    S w9 = t172;
+    const bool f9 = detail::fit_into(w9, period[2], lower_limits[2], upper_limits[2]);
+    S w10 = t230;
+    const bool f10 = detail::fit_into(w10, period[0], lower_limits[0], upper_limits[0]);
+    S w11 = t210;
+    const bool f11 = detail::fit_into(w11, period[1], lower_limits[1], upper_limits[1]);
+    S w12 = t245;
+    const bool f12 = detail::fit_into(w12, period[2], lower_limits[2], upper_limits[2]);
+    S w13 = t174;
+    const bool f13 = detail::fit_into(w13, period[4], lower_limits[4], upper_limits[4]);
+    S w14 = t195;
+    const bool f14 = detail::fit_into(w14, period[5], lower_limits[5], upper_limits[5]);
+    S w15 = t248;
+    const bool f15 = detail::fit_into(w15, period[0], lower_limits[0], upper_limits[0]);
+    S w16 = -t210;
+    const bool f16 = detail::fit_into(w16, period[1], lower_limits[1], upper_limits[1]);
+    S w17 = t260;
+    const bool f17 = detail::fit_into(w17, period[2], lower_limits[2], upper_limits[2]);
+    S w18 = t358;
+    const bool f18 = detail::fit_into(w18, period[0], lower_limits[0], upper_limits[0]);
+    S w19 = t334;
+    const bool f19 = detail::fit_into(w19, period[1], lower_limits[1], upper_limits[1]);
+    S w20 = t373;
+    const bool f20 = detail::fit_into(w20, period[2], lower_limits[2], upper_limits[2]);
+    S w21 = t266;
+    const bool f21 = detail::fit_into(w21, period[3], lower_limits[3], upper_limits[3]);
+    S w22 = t283;
+    const bool f22 = detail::fit_into(w22, period[4], lower_limits[4], upper_limits[4]);
+    S w23 = t315;
+    const bool f23 = detail::fit_into(w23, period[5], lower_limits[5], upper_limits[5]);
+    S w24 = t376;
+    const bool f24 = detail::fit_into(w24, period[0], lower_limits[0], upper_limits[0]);
+    S w25 = -t334;
+    const bool f25 = detail::fit_into(w25, period[1], lower_limits[1], upper_limits[1]);
+    S w26 = t388;
+    const bool f26 = detail::fit_into(w26, period[2], lower_limits[2], upper_limits[2]);
+    S w27 = t446;
+    const bool f27 = detail::fit_into(w27, period[0], lower_limits[0], upper_limits[0]);
+    S w28 = t426;
+    const bool f28 = detail::fit_into(w28, period[1], lower_limits[1], upper_limits[1]);
+    S w29 = t461;
+    const bool f29 = detail::fit_into(w29, period[2], lower_limits[2], upper_limits[2]);
+    S w30 = t390;
+    const bool f30 = detail::fit_into(w30, period[4], lower_limits[4], upper_limits[4]);
+    S w31 = t411;
+    const bool f31 = detail::fit_into(w31, period[5], lower_limits[5], upper_limits[5]);
+    S w32 = t464;
+    const bool f32 = detail::fit_into(w32, period[0], lower_limits[0], upper_limits[0]);
+    S w33 = -t426;
+    const bool f33 = detail::fit_into(w33, period[1], lower_limits[1], upper_limits[1]);
+    S w34 = t476;
+    const bool f34 = detail::fit_into(w34, period[2], lower_limits[2], upper_limits[2]);
+    Eigen::Matrix<S, 8, dof> branches;
+    branches << w0, w1, w2, w3, w4, w5, w6,
+                w7, w8, w9, w3, w4, w5, w6,
+                w10, w11, w12, w3, w13, w14, w6,
+                w15, w16, w17, w3, w13, w14, w6,
+                w18, w19, w20, w21, w22, w23, w6,
+                w24, w25, w26, w21, w22, w23, w6,
+                w27, w28, w29, w21, w30, w31, w6,
+                w32, w33, w34, w21, w30, w31, w6;
+    const std::array<bool, 8> valid = {t543 > 0 && f0 && f1 && f2 && f3 && f4 && f5 && f6,
+        t563 > 0 && f7 && f8 && f9 && f3 && f4 && f5 && f6, t621 > 0 && f10 && f11 && f12 && f3 && f13 && f14 && f6,
+        t641 > 0 && f15 && f16 && f17 && f3 && f13 && f14 && f6,
+        t703 > 0 && f18 && f19 && f20 && f21 && f22 && f23 && f6,
+        t723 > 0 && f24 && f25 && f26 && f21 && f22 && f23 && f6,
+        t781 > 0 && f27 && f28 && f29 && f21 && f30 && f31 && f6,
+        t801 > 0 && f32 && f33 && f34 && f21 && f30 && f31 && f6};
+    const std::array<bool, 8> singular = {t149 > 0, t149 > 0, t238 > 0, t238 > 0, t366 > 0, t366 > 0, t454 > 0,
+        t454 > 0};
     return detail::collect_ik_solutions(branches, valid, singular, period, lower_limits, upper_limits, q, flags);
 }
 

@@ -416,12 +416,22 @@ struct IkFlags {
 
 namespace detail {
 
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign, which the processor would mispredict (one factor of
+// -1, 0 or 1: GCC turns a product with one 0-or-1 flag back into a branch).
+template <class S>
+S principal(S x, double period, int rounds) noexcept {
+    for (int i = 0; i < rounds; ++i) x -= S(period) * S(int(x > S(period / 2)) - int(!(x > S(-period / 2))));
+    return x;
+}
+
 // Shifts x by whole periods into (-period/2, period/2], then, where that is outside [lower, upper], by the
 // fewest periods into it: false where no shift fits.
 template <class S>
 bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     using std::ceil;
-    x -= S(period) * ceil((x - S(period / 2)) / S(period));
+    const S half(period / 2);
+    if (!(x > -half && x <= half)) x -= S(period) * ceil((x - half) / S(period));
     if (x < S(lower)) x += S(period) * ceil((S(lower) - x) / S(period));
     else if (x > S(upper)) x -= S(period) * ceil((x - S(upper)) / S(period));
     return !(x < S(lower) || x > S(upper));
@@ -437,11 +447,16 @@ bool clamp_into(S& x, double lower, double upper) noexcept {
     return true;
 }
 
-// The valid branches as solutions: each joint with a period wrapped into the limits, others checked against
-// them, branches that coincide written once; then every other 2*pi variant the limits allow. Writes at most N;
-// returns how many it wrote.
+// A joint's value into its limits: wrapped where the joint has a period, else checked and clamped.
+template <class S>
+bool fit_into(S& x, double period, double lower, double upper) noexcept {
+    return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
+}
+
+// The valid branches (their joints already fit_into the limits) as solutions, branches that coincide written once;
+// then every other 2*pi variant the limits allow. Writes at most N; returns how many it wrote.
 template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
-int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branches, const std::array<bool, Branches>& valid,
+int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
                          const std::array<bool, Branches>& singular, const std::array<double, Dof>& period,
                          const std::array<double, Dof>& lower, const std::array<double, Dof>& upper,
                          std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q, std::array<IkFlags, N>& flags) noexcept {
@@ -450,46 +465,44 @@ int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branch
     using std::ceil;
     using std::floor;
     constexpr int B = int(Branches), D = int(Dof);
-    std::array<Eigen::Matrix<S, D, 1>, Branches> principal;
-    std::array<bool, Branches> flagged{};
-    int kept = 0;
-    for (int b = 0; b < B; ++b) {
+    std::array<int, Branches> kept_rows{};
+    std::array<bool, Branches> kept_row{};
+    int kept = 0, n = 0;
+    for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
         if (!valid[b]) continue;
-        Eigen::Matrix<S, D, 1> x = branches.row(b).transpose();
-        bool fits = true;
-        for (int j = 0; j < D && fits; ++j)
-            fits = period[j] > 0 ? wrap_into(x[j], period[j], lower[j], upper[j]) : clamp_into(x[j], lower[j], upper[j]);
+        const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+        // The largest joint difference between row b and each row, a column at a time (vectorised, no branch on
+        // where two rows first differ, which the processor would mispredict).
+        Eigen::Array<S, int(Branches), 1> distance = (x.col(0).array() - x(b, 0)).abs();
+        for (int j = 1; j < D; ++j) distance = distance.max((x.col(j).array() - x(b, j)).abs());
         bool seen = false;
-        for (int k = 0; k < kept && fits && !seen; ++k)
-            seen = (principal[k] - x).cwiseAbs().maxCoeff() <= Eigen::NumTraits<S>::dummy_precision() * (1 + x.cwiseAbs().maxCoeff());
-        if (!fits || seen) continue;
-        principal[kept] = x;
-        flagged[kept++] = singular[b];
-    }
-    int n = 0;
-    for (int k = 0; k < kept && n < static_cast<int>(N); ++k, ++n) {
-        q[n] = principal[k];
-        flags[n] = IkFlags{flagged[k]};
+        for (int k = 0; k < b; ++k) seen = seen | (kept_row[k] & (distance[k] <= tolerance));
+        if (seen) continue;
+        kept_row[b] = true;
+        kept_rows[kept++] = b;
+        q[n] = x.row(b).transpose();
+        flags[n++] = IkFlags{singular[b]};
     }
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < static_cast<int>(N); ++k) {
         std::array<int, Dof> first{}, count{}, digit{};
         for (int j = 0; j < D; ++j) {
             const bool shifts = period[j] > 0 && abs(lower[j]) < 1e300 && abs(upper[j]) < 1e300;
-            first[j] = shifts ? static_cast<int>(ceil((lower[j] - double(principal[k][j])) / period[j])) : 0;
-            count[j] = shifts ? static_cast<int>(floor((upper[j] - double(principal[k][j])) / period[j])) - first[j] + 1 : 1;
+            const double principal = double(x(kept_rows[k], j));
+            first[j] = shifts ? static_cast<int>(ceil((lower[j] - principal) / period[j])) : 0;
+            count[j] = shifts ? static_cast<int>(floor((upper[j] - principal) / period[j])) - first[j] + 1 : 1;
         }
         for (bool more = true; more && n < static_cast<int>(N);) {
             bool zero = true;
-            Eigen::Matrix<S, D, 1> x = principal[k];
+            Eigen::Matrix<S, D, 1> v = x.row(kept_rows[k]).transpose();
             for (int i = 0; i < D; ++i) {
                 const int m = first[i] + digit[i];
                 zero = zero && m == 0;
-                x[i] += S(m * period[i]);
+                v[i] += S(m * period[i]);
             }
             if (!zero) {
-                q[n] = x;
-                flags[n++] = IkFlags{flagged[k]};
+                q[n] = v;
+                flags[n++] = IkFlags{singular[kept_rows[k]]};
             }
             int j = 0;
             while (j < D && ++digit[j] == count[j]) digit[j++] = 0;
@@ -515,7 +528,7 @@ inline constexpr int ik_tool_max_solutions = 4;
 // column 4; (A1)^-1 H' = A2 A3 A4, row 2 column 4
 //   theta4: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from (A1)^-1 H' = A2 A3 A4, row 2
 // column 1; (A1)^-1 H' = A2 A3 A4, row 1 column 1
-// ops: 205 mul, 91 add, 5 div, 0 sincos, 5 sqrt, 6 atan2, 36 select, 123 temporaries
+// ops: 141 mul, 77 add, 5 div, 0 sincos, 5 sqrt, 5 atan2, 39 select, 119 temporaries
 template <class S, std::size_t N>
 int ik_tool(const Eigen::Matrix<S, 4, 4>& H,
             std::array<Eigen::Matrix<S, dof, 1>, N>& q,
@@ -527,135 +540,140 @@ int ik_tool(const Eigen::Matrix<S, 4, 4>& H,
     const S t2 = Eigen::NumTraits<S>::dummy_precision()*Eigen::NumTraits<S>::dummy_precision();
     const S t3 = S(9)*t2;
     const S t4 = (S(1) <= t3 ? S(1) : S(0));
-    const S t5 = (t4 > S(0) ? S(0) : t1);
-    const S t6 = S(2)*S(p.a1)*S(p.a2);
-    const S t7 = H(0, 3)*H(0, 3);
-    const S t8 = H(1, 3)*H(1, 3);
-    const S t9 = t7 + t8 - S(p.a1)*S(p.a1) - S(p.a2)*S(p.a2);
-    const S t10 = t6*t6;
-    const S t11 = t9*t9;
-    const S t12 = t10 - t11;
-    const S t13 = S(81)*t2;
-    const S t14 = (t10 <= t13 ? S(1) : S(0));
-    const S t15 = sqrt((t12 > S(0) ? t12 : S(0)));
-    const S t16 = (t14 > S(0) ? S(1) : t10);
-    const S t17 = t6*t9;
-    const S t18 = t6*t15;
-    const S t19 = S(1)/t16;
-    const S t20 = (t14 > S(0) ? S(0) : t18*t19);
-    const S t21 = (t14 > S(0) ? S(1) : t17*t19);
-    const S t22 = atan2(t20,t21);
-    const S t23 = S(p.a1) + S(p.a2)*t21;
-    const S t24 = S(p.a2)*t20;
-    const S t25 = t7 + t8;
-    const S t26 = H(0, 3)*t23;
-    const S t27 = t26 + H(1, 3)*t24;
-    const S t28 = H(1, 3)*t23;
-    const S t29 = t28 - H(0, 3)*t24;
-    const S t30 = S(2)*t25;
-    const S t31 = t25*t25;
-    const S t32 = (t30 <= t3 ? S(1) : S(0)) + (t31 <= Eigen::NumTraits<S>::dummy_precision()*(t30*t30) ? S(1) : S(0));
-    const S t33 = t25*t27;
-    const S t34 = t25*t29;
-    const S t35 = (t32 > S(0) ? S(1) : sqrt(t33*t33 + t34*t34));
-    const S t36 = S(1)/t35;
-    const S t37 = (t32 > S(0) ? S(0) : t34*t36);
-    const S t38 = (t32 > S(0) ? S(1) : t33*t36);
-    const S t39 = atan2(t37,t38);
-    const S t40 = -H(0, 0)*t37 + H(1, 0)*t38;
-    const S t41 = H(0, 0)*t38 + H(1, 0)*t37;
-    const S t42 = t21*t21;
-    const S t43 = t42 + t20*t20;
-    const S t44 = t20*t40 + t21*t41;
-    const S t45 = -t20*t41 + t21*t40;
-    const S t46 = S(2)*t43;
-    const S t47 = t43*t43;
-    const S t48 = (t46 <= t2 ? S(1) : S(0)) + (t47 <= Eigen::NumTraits<S>::dummy_precision()*(t46*t46) ? S(1) : S(0));
-    const S t49 = t43*t44;
-    const S t50 = t43*t45;
-    const S t51 = (t48 > S(0) ? S(1) : sqrt(t49*t49 + t50*t50));
-    const S t52 = S(1)/t51;
-    const S t53 = (t48 > S(0) ? S(0) : t50*t52);
-    const S t54 = (t48 > S(0) ? S(1) : t49*t52);
-    const S t55 = atan2(t53,t54);
-    const S t56 = (t14 > S(0) ? S(0) : -t18*t19);
-    const S t57 = atan2(t56,t21);
-    const S t58 = S(p.a2)*t56;
-    const S t59 = t26 + H(1, 3)*t58;
-    const S t60 = t28 - H(0, 3)*t58;
-    const S t61 = t25*t59;
-    const S t62 = t25*t60;
-    const S t63 = (t32 > S(0) ? S(1) : sqrt(t61*t61 + t62*t62));
-    const S t64 = S(1)/t63;
-    const S t65 = (t32 > S(0) ? S(0) : t62*t64);
-    const S t66 = (t32 > S(0) ? S(1) : t61*t64);
-    const S t67 = atan2(t65,t66);
-    const S t68 = -H(0, 0)*t65 + H(1, 0)*t66;
-    const S t69 = H(0, 0)*t66 + H(1, 0)*t65;
-    const S t70 = t42 + t56*t56;
-    const S t71 = t21*t69 + t56*t68;
-    const S t72 = t21*t68 - t56*t69;
-    const S t73 = S(2)*t70;
-    const S t74 = t70*t70;
-    const S t75 = (t73 <= t2 ? S(1) : S(0)) + (t74 <= Eigen::NumTraits<S>::dummy_precision()*(t73*t73) ? S(1) : S(0));
-    const S t76 = t70*t71;
-    const S t77 = t70*t72;
-    const S t78 = (t75 > S(0) ? S(1) : sqrt(t76*t76 + t77*t77));
-    const S t79 = S(1)/t78;
-    const S t80 = (t75 > S(0) ? S(0) : t77*t79);
-    const S t81 = (t75 > S(0) ? S(1) : t76*t79);
-    const S t82 = atan2(t80,t81);
-    const S t83 = S(p.a1)*t38;
-    const S t84 = S(p.a1)*t37;
-    const S t85 = -t20*t37 + t21*t38;
-    const S t86 = -t20*t38 - t21*t37;
-    const S t87 = t83 + S(p.a2)*t85;
-    const S t88 = t84 - S(p.a2)*t86;
-    const S t89 = S(p.h1) + t5;
-    const S t90 = t53*t86 + t54*t85;
-    const S t91 = -t53*t85 + t54*t86;
-    const S t92 = t89 - S(0.05);
-    const S t93 = H(2, 3)*H(2, 3);
-    const S t94 = t92*t92;
-    const S t95 = -S(2)*H(2, 3)*t92;
-    const S t96 = t93 + t94 + t95 + t7 + t8 + t87*t87 + t88*t88 - S(2)*H(0, 3)*t87 - S(2)*H(1, 3)*t88;
-    const S t97 = H(0, 0)*H(0, 0);
-    const S t98 = H(1, 0)*H(1, 0);
-    const S t99 = t97 + t98 + t90*t90 + t91*t91 - S(2)*H(0, 0)*t90 + S(2)*H(1, 0)*t91;
-    const S t100 = S(9000000000000)*t2;
-    const S t101 = (t96 <= t100 ? S(1) : S(0));
-    const S t102 = S(1000000000000)*t2;
-    const S t103 = (t99 <= t102 ? S(1) : S(0));
-    const S t104 = (t1*t1 <= t3 ? S(1) : S(0));
-    const S t105 = (t11 <= t13 ? S(1) : S(0));
-    const S t106 = (t12 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t10 ? S(1) : S(0));
-    const S t107 = t4*t14*t101*t103*t104*t105 - t4*t14*t101*t103*t104*t106 - t4*t14*t101*t103*t105
-        + t4*t14*t101*t103*t106 + t4*t101*t103*t104*t106 - t4*t101*t103*t106 + t14*t101*t103*t105 - t14*t101*t103*t106
-        + t101*t103*t106;
-    const S t108 = (t32 > S(0) ? S(1) : S(0));
-    const S t109 = t4 + t14 + t108 + (t48 > S(0) ? S(1) : S(0));
-    const S t110 = S(p.a1)*t66;
-    const S t111 = S(p.a1)*t65;
-    const S t112 = t21*t66 - t56*t65;
-    const S t113 = -t21*t65 - t56*t66;
-    const S t114 = t110 + S(p.a2)*t112;
-    const S t115 = t111 - S(p.a2)*t113;
-    const S t116 = t80*t113 + t81*t112;
-    const S t117 = -t80*t112 + t81*t113;
-    const S t118 = t93 + t94 + t95 + t7 + t8 + t114*t114 + t115*t115 - S(2)*H(0, 3)*t114 - S(2)*H(1, 3)*t115;
-    const S t119 = t97 + t98 + t116*t116 + t117*t117 - S(2)*H(0, 0)*t116 + S(2)*H(1, 0)*t117;
-    const S t120 = (t118 <= t100 ? S(1) : S(0));
-    const S t121 = (t119 <= t102 ? S(1) : S(0));
-    const S t122 = t4*t14*t104*t105*t120*t121 - t4*t14*t104*t106*t120*t121 - t4*t14*t105*t120*t121
-        + t4*t14*t106*t120*t121 + t4*t104*t106*t120*t121 - t4*t106*t120*t121 + t14*t105*t120*t121 - t14*t106*t120*t121
-        + t106*t120*t121;
-    const S t123 = t4 + t14 + t108 + (t75 > S(0) ? S(1) : S(0));
-    Eigen::Matrix<S, 2, dof> branches;
-    branches << t39, t22, -t5, t55,
-                t67, t57, -t5, t82;
-    const std::array<bool, 2> valid = {t107 > 0, t122 > 0};
-    const std::array<bool, 2> singular = {t109 > 0, t123 > 0};
+    const S t5 = t4*(t1*t1 <= t3 ? S(1) : S(0)) - t4 + S(1);
+    const S t6 = (t4 > S(0) ? S(0) : t1);
+    const S t7 = S(2)*S(p.a1)*S(p.a2);
+    const S t8 = H(0, 3)*H(0, 3);
+    const S t9 = H(1, 3)*H(1, 3);
+    const S t10 = t8 + t9 - S(p.a1)*S(p.a1) - S(p.a2)*S(p.a2);
+    const S t11 = t7*t7;
+    const S t12 = t10*t10;
+    const S t13 = t11 - t12;
+    const S t14 = S(81)*t2;
+    const S t15 = (t11 <= t14 ? S(1) : S(0));
+    const S t16 = sqrt((t13 > S(0) ? t13 : S(0)));
+    const S t17 = (t15 > S(0) ? S(1) : t11);
+    const S t18 = (t13 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t11 ? S(1) : S(0));
+    const S t19 = t18 - t15*t18 + t15*(t12 <= t14 ? S(1) : S(0));
+    const S t20 = t19*t5;
+    const S t21 = t4 + t15;
+    const S t22 = t7*t10;
+    const S t23 = t16*t7;
+    const S t24 = atan2(t23,t22);
+    const S t25 = S(1)/t17;
+    const S t26 = (t15 > S(0) ? S(0) : t23*t25);
+    const S t27 = (t15 > S(0) ? S(1) : t22*t25);
+    const S t28 = (t15 > S(0) ? S(0) : t24);
+    const S t29 = S(p.a1) + S(p.a2)*t27;
+    const S t30 = S(p.a2)*t26;
+    const S t31 = t8 + t9;
+    const S t32 = H(0, 3)*t29;
+    const S t33 = t32 + H(1, 3)*t30;
+    const S t34 = H(1, 3)*t29;
+    const S t35 = t34 - H(0, 3)*t30;
+    const S t36 = S(2)*t31;
+    const S t37 = t31*t31;
+    const S t38 = (t36 <= t3 ? S(1) : S(0)) + (t37 <= Eigen::NumTraits<S>::dummy_precision()*(t36*t36) ? S(1) : S(0));
+    const S t39 = (t38 > S(0) ? S(1) : sqrt(t33*t33 + t35*t35));
+    const S t40 = t21 + (t38 > S(0) ? S(1) : S(0));
+    const S t41 = atan2(t35,t33);
+    const S t42 = S(1)/t39;
+    const S t43 = t33*t42;
+    const S t44 = t35*t42;
+    const S t45 = (t38 > S(0) ? S(0) : t44);
+    const S t46 = (t38 > S(0) ? S(1) : t43);
+    const S t47 = (t38 > S(0) ? S(0) : t41);
+    const S t48 = -H(0, 0)*t45 + H(1, 0)*t46;
+    const S t49 = H(0, 0)*t46 + H(1, 0)*t45;
+    const S t50 = t26*t48 + t27*t49;
+    const S t51 = -t26*t49 + t27*t48;
+    const S t52 = (S(1) <= S(4)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0)) + (S(2) <= t2 ? S(1) : S(0));
+    const S t53 = (t52 > S(0) ? S(1) : sqrt(t50*t50 + t51*t51));
+    const S t54 = t40 + (t52 > S(0) ? S(1) : S(0));
+    const S t55 = atan2(t51,t50);
+    const S t56 = S(1)/t53;
+    const S t57 = t50*t56;
+    const S t58 = t51*t56;
+    const S t59 = (t52 > S(0) ? S(0) : t58);
+    const S t60 = (t52 > S(0) ? S(1) : t57);
+    const S t61 = (t52 > S(0) ? S(0) : t55);
+    const S t62 = (t15 > S(0) ? S(0) : -t23*t25);
+    const S t63 = (t15 > S(0) ? S(0) : -t24);
+    const S t64 = S(p.a2)*t62;
+    const S t65 = t32 + H(1, 3)*t64;
+    const S t66 = t34 - H(0, 3)*t64;
+    const S t67 = (t38 > S(0) ? S(1) : sqrt(t65*t65 + t66*t66));
+    const S t68 = atan2(t66,t65);
+    const S t69 = S(1)/t67;
+    const S t70 = t65*t69;
+    const S t71 = t66*t69;
+    const S t72 = (t38 > S(0) ? S(0) : t71);
+    const S t73 = (t38 > S(0) ? S(1) : t70);
+    const S t74 = (t38 > S(0) ? S(0) : t68);
+    const S t75 = -H(0, 0)*t72 + H(1, 0)*t73;
+    const S t76 = H(0, 0)*t73 + H(1, 0)*t72;
+    const S t77 = t27*t76 + t62*t75;
+    const S t78 = t27*t75 - t62*t76;
+    const S t79 = (t52 > S(0) ? S(1) : sqrt(t77*t77 + t78*t78));
+    const S t80 = atan2(t78,t77);
+    const S t81 = S(1)/t79;
+    const S t82 = t77*t81;
+    const S t83 = t78*t81;
+    const S t84 = (t52 > S(0) ? S(0) : t83);
+    const S t85 = (t52 > S(0) ? S(1) : t82);
+    const S t86 = (t52 > S(0) ? S(0) : t80);
+    const S t87 = S(p.a1)*t46;
+    const S t88 = S(p.a1)*t45;
+    const S t89 = -t26*t45 + t27*t46;
+    const S t90 = -t26*t46 - t27*t45;
+    const S t91 = t87 - S(p.a2)*t26*t45 + S(p.a2)*t27*t46;
+    const S t92 = t88 + S(p.a2)*t26*t46 + S(p.a2)*t27*t45;
+    const S t93 = S(p.h1) + t6;
+    const S t94 = t59*t90 + t60*t89;
+    const S t95 = -t59*t89 + t60*t90;
+    const S t96 = t93 - S(0.05);
+    const S t97 = H(2, 3)*H(2, 3);
+    const S t98 = t96*t96;
+    const S t99 = -S(2)*H(2, 3)*t96;
+    const S t100 = t97 + t98 + t99 + t8 + t9 + t91*t91 + t92*t92 - S(2)*H(0, 3)*t91 - S(2)*H(1, 3)*t92;
+    const S t101 = H(0, 0)*H(0, 0);
+    const S t102 = H(1, 0)*H(1, 0);
+    const S t103 = t101 + t102 + t94*t94 + t95*t95 - S(2)*H(0, 0)*t94 + S(2)*H(1, 0)*t95;
+    const S t104 = S(9000000000000)*t2;
+    const S t105 = S(1000000000000)*t2;
+    const S t106 = (t100 <= t104 ? S(1) : S(0))*(t103 <= t105 ? S(1) : S(0));
+    const S t107 = t20*t106;
+    const S t108 = S(p.a1)*t73;
+    const S t109 = S(p.a1)*t72;
+    const S t110 = t27*t73 - t62*t72;
+    const S t111 = -t27*t72 - t62*t73;
+    const S t112 = t108 + S(p.a2)*t27*t73 - S(p.a2)*t62*t72;
+    const S t113 = t109 + S(p.a2)*t27*t72 + S(p.a2)*t62*t73;
+    const S t114 = t84*t111 + t85*t110;
+    const S t115 = -t84*t110 + t85*t111;
+    const S t116 = t97 + t98 + t99 + t8 + t9 + t112*t112 + t113*t113 - S(2)*H(0, 3)*t112 - S(2)*H(1, 3)*t113;
+    const S t117 = t101 + t102 + t114*t114 + t115*t115 - S(2)*H(0, 0)*t114 + S(2)*H(1, 0)*t115;
+    const S t118 = (t116 <= t104 ? S(1) : S(0))*(t117 <= t105 ? S(1) : S(0));
+    const S t119 = t20*t118;
     static constexpr std::array<double, dof> period = {6.283185307179586, 6.283185307179586, 0.0, 6.283185307179586};
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    S w0 = t47;
+    const bool f0 = detail::fit_into(w0, period[0], lower_limits[0], upper_limits[0]);
+    S w1 = t28;
+    const bool f1 = detail::fit_into(w1, period[1], lower_limits[1], upper_limits[1]);
+    S w2 = -t6;
+    const bool f2 = detail::fit_into(w2, period[2], lower_limits[2], upper_limits[2]);
+    const S w3 = detail::principal(t61, period[3], 1);
+    S w4 = t74;
+    const bool f4 = detail::fit_into(w4, period[0], lower_limits[0], upper_limits[0]);
+    S w5 = t63;
+    const bool f5 = detail::fit_into(w5, period[1], lower_limits[1], upper_limits[1]);
+    const S w6 = detail::principal(t86, period[3], 1);
+    Eigen::Matrix<S, 2, dof> branches;
+    branches << w0, w1, w2, w3,
+                w4, w5, w2, w6;
+    const std::array<bool, 2> valid = {t107 > 0 && f0 && f1 && f2, t119 > 0 && f4 && f5 && f2};
+    const std::array<bool, 2> singular = {t54 > 0, t54 > 0};
     return detail::collect_ik_solutions(branches, valid, singular, period, lower_limits, upper_limits, q, flags);
 }
 

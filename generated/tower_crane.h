@@ -800,171 +800,153 @@ static inline int tower_crane_collect_ik_solutions(int branch_count,
 //   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A5)^-1 = A1 A2 A3 A4, row 1
 // column 3; H' (A5)^-1 = A1 A2 A3 A4, row 1 column 1; H' (A5)^-1 = A1 A2 A3 A4, row 1 column 2
 //   l1: a x = d (1 solution), from H' = A1 A2 A3 A4 A5, row 2 column 4
-// ops: 427 mul, 146 add, 7 div, 0 sincos, 5 sqrt, 6 atan2, 43 select, 134 temporaries
+// ops: 177 mul, 101 add, 7 div, 0 sincos, 5 sqrt, 4 atan2, 44 select, 130 temporaries
 static inline int tower_crane_ik_load(const double H[16],
                                       double q[][5],
                                       tower_crane_ik_flags* flags,
                                       int capacity,
                                       const tower_crane_params* p) {
     if (!p) p = &tower_crane_default_params;
-    const double t1 = p->h - H[14];
+    const double t1 = H[14] - p->h;
     const double t2 = H[6]*H[6];
     const double t3 = 1e-12*1e-12;
     const double t4 = 169.0*t3;
     const double t5 = (t2 <= t4 ? 1.0 : 0.0);
-    const double t6 = (t5 > 0.0 ? 0.0 : t1/(t5 > 0.0 ? 1.0 : -H[6]));
-    const double t7 = H[8]*H[8];
-    const double t8 = H[9]*H[9];
-    const double t9 = t7 + t8;
-    const double t10 = (1.0 <= t3 ? 1.0 : 0.0);
-    const double t11 = (t10 > 0.0 ? 0.0 : H[10]);
-    const double t12 = sqrt((t9 > 0.0 ? t9 : 0.0));
-    const double t13 = t11*t11;
-    const double t14 = sqrt(t13 + t12*t12);
-    const double t15 = (t14 > 0.0 ? t14 : 1.0);
-    const double t16 = 1.0/t15;
-    const double t17 = t11*t16;
-    const double t18 = t12*t16;
-    const double t19 = atan2(t18,t17) + 1.5707963267948966;
-    const double t20 = t18*t18;
-    const double t21 = H[6]*t18;
-    const double t22 = H[2]*t18;
-    const double t23 = 2.0*t20;
-    const double t24 = t20*t20;
-    const double t25 = (t23 <= t3 ? 1.0 : 0.0) + (t24 <= 1e-12*(t23*t23) ? 1.0 : 0.0);
-    const double t26 = t20*t21;
-    const double t27 = t20*t22;
-    const double t28 = (t25 > 0.0 ? 1.0 : sqrt(t26*t26 + t27*t27));
-    const double t29 = 1.0/t28;
-    const double t30 = (t25 > 0.0 ? 0.0 : t27*t29);
-    const double t31 = (t25 > 0.0 ? 1.0 : t26*t29);
-    const double t32 = atan2(t30,t31);
-    const double t33 = -t30*t17;
-    const double t34 = -t31*t17;
-    const double t35 = t30*t30 + t31*t31;
-    const double t36 = -t30*t34 + t31*t33;
-    const double t37 = t20 + t33*t33 + t34*t34;
-    const double t38 = H[0]*t31 - H[4]*t30;
-    const double t39 = H[0]*t33 + H[4]*t34 + H[8]*t18;
-    const double t40 = t35 + t37;
-    const double t41 = t35*t37 - t36*t36;
-    const double t42 = (t40 <= t3 ? 1.0 : 0.0) + (t41 <= 1e-12*(t40*t40) ? 1.0 : 0.0);
-    const double t43 = -t36*t39 + t37*t38;
-    const double t44 = t35*t39 - t36*t38;
-    const double t45 = (t42 > 0.0 ? 1.0 : sqrt(t43*t43 + t44*t44));
-    const double t46 = 1.0/t45;
-    const double t47 = (t42 > 0.0 ? 0.0 : t44*t46);
-    const double t48 = (t42 > 0.0 ? 1.0 : t43*t46);
-    const double t49 = atan2(t47,t48);
-    const double t50 = H[13] + t6*t30*t47 - t6*t31*t48*t17;
-    const double t51 = (t48*t48 <= t4 ? 1.0 : 0.0);
-    const double t52 = (t51 > 0.0 ? 0.0 : t50/(t51 > 0.0 ? 1.0 : t48));
-    const double t53 = atan2(-t18,t17) + 1.5707963267948966;
-    const double t54 = (t25 > 0.0 ? 0.0 : -t27*t29);
-    const double t55 = (t25 > 0.0 ? 1.0 : -t26*t29);
-    const double t56 = atan2(t54,t55);
-    const double t57 = -t54*t17;
-    const double t58 = -t55*t17;
-    const double t59 = t54*t54 + t55*t55;
-    const double t60 = -t54*t58 + t55*t57;
-    const double t61 = t20 + t57*t57 + t58*t58;
-    const double t62 = H[0]*t55 - H[4]*t54;
-    const double t63 = H[0]*t57 + H[4]*t58 - H[8]*t18;
-    const double t64 = t59 + t61;
-    const double t65 = t59*t61 - t60*t60;
-    const double t66 = (t64 <= t3 ? 1.0 : 0.0) + (t65 <= 1e-12*(t64*t64) ? 1.0 : 0.0);
-    const double t67 = -t60*t63 + t61*t62;
-    const double t68 = t59*t63 - t60*t62;
-    const double t69 = (t66 > 0.0 ? 1.0 : sqrt(t67*t67 + t68*t68));
-    const double t70 = 1.0/t69;
-    const double t71 = (t66 > 0.0 ? 0.0 : t68*t70);
-    const double t72 = (t66 > 0.0 ? 1.0 : t67*t70);
-    const double t73 = atan2(t71,t72);
-    const double t74 = H[13] + t6*t54*t71 - t6*t55*t72*t17;
-    const double t75 = (t72*t72 <= t4 ? 1.0 : 0.0);
-    const double t76 = (t75 > 0.0 ? 0.0 : t74/(t75 > 0.0 ? 1.0 : t72));
-    const double t77 = -t47*t52;
-    const double t78 = t48*t52;
-    const double t79 = -t47*t17;
-    const double t80 = t18*t47;
-    const double t81 = t48*t17;
-    const double t82 = -t18*t48;
-    const double t83 = t30*t79 + t31*t48;
-    const double t84 = -t30*t48 + t31*t79;
-    const double t85 = -t30*t47 + t31*t81;
-    const double t86 = t18*t30;
-    const double t87 = t18*t31;
-    const double t88 = t77 + t6*t84;
-    const double t89 = t78 + t6*t85;
-    const double t90 = p->h + t6*t87;
-    const double t91 = H[12]*H[12];
-    const double t92 = H[13]*H[13];
-    const double t93 = H[14]*H[14];
-    const double t94 = t91 + t92 + t93 + t88*t88 + t89*t89 + t90*t90 - 2.0*H[12]*t88 - 2.0*H[13]*t89 - 2.0*H[14]*t90;
-    const double t95 = H[0]*H[0];
-    const double t96 = H[4]*H[4];
-    const double t97 = H[2]*H[2];
-    const double t98 = H[10]*H[10];
-    const double t99 = t17*t17;
-    const double t100 = -2.0*H[10]*t17;
-    const double t101 = t2 + t95 + t96 + t97 + t98 + t99 + t100 + t7 + t8 + t80*t80 + t82*t82 + t83*t83 + t84*t84
-        + t86*t86 + t87*t87 - 2.0*H[0]*t83 - 2.0*H[4]*t84 - 2.0*H[8]*t80 - 2.0*H[9]*t82 - 2.0*H[2]*t86 - 2.0*H[6]*t87;
-    const double t102 = 169000000000000.0*t3;
-    const double t103 = (t94 <= t102 ? 1.0 : 0.0);
-    const double t104 = 1000000000000.0*t3;
-    const double t105 = (t101 <= t104 ? 1.0 : 0.0);
-    const double t106 = (t1*t1 <= t4 ? 1.0 : 0.0);
-    const double t107 = (t50*t50 <= t4 ? 1.0 : 0.0);
-    const double t108 = (t13 <= (10000.0*1e-12 + 1.0) ? 1.0 : 0.0);
-    const double t109 = (t14 > 0.0 ? 1.0 : 0.0);
-    const double t110 = (t9 >= -10000.0*1e-12 ? 1.0 : 0.0);
-    const double t111 = -t5*t10*t51*t103*t105*t106*t107*t108*t109*t110 + t5*t10*t51*t103*t105*t106*t108*t109*t110
-        + t5*t10*t51*t103*t105*t107*t108*t109*t110 - t5*t10*t51*t103*t105*t108*t109*t110
-        - t5*t10*t103*t105*t106*t108*t109*t110 + t5*t10*t103*t105*t108*t109*t110
-        + t5*t51*t103*t105*t106*t107*t108*t109*t110 - t5*t51*t103*t105*t106*t108*t109*t110
-        - t5*t51*t103*t105*t107*t108*t109*t110 + t5*t51*t103*t105*t108*t109*t110 + t5*t103*t105*t106*t108*t109*t110
-        - t5*t103*t105*t108*t109*t110 - t10*t51*t103*t105*t107*t108*t109*t110 + t10*t51*t103*t105*t108*t109*t110
-        - t10*t103*t105*t108*t109*t110 + t51*t103*t105*t107*t108*t109*t110 - t51*t103*t105*t108*t109*t110
-        + t103*t105*t108*t109*t110;
-    const double t112 = (t25 > 0.0 ? 1.0 : 0.0);
-    const double t113 = t5 + t51 + t112 + (t42 > 0.0 ? 1.0 : 0.0);
-    const double t114 = -t71*t76;
-    const double t115 = t72*t76;
-    const double t116 = -t71*t17;
-    const double t117 = -t18*t71;
-    const double t118 = t72*t17;
-    const double t119 = t18*t72;
-    const double t120 = t54*t116 + t55*t72;
-    const double t121 = -t54*t72 + t55*t116;
-    const double t122 = -t54*t71 + t55*t118;
-    const double t123 = -t18*t54;
-    const double t124 = -t18*t55;
-    const double t125 = t114 + t6*t121;
-    const double t126 = t115 + t6*t122;
-    const double t127 = p->h + t6*t124;
-    const double t128 = t91 + t92 + t93 + t125*t125 + t126*t126 + t127*t127 - 2.0*H[12]*t125 - 2.0*H[13]*t126
-        - 2.0*H[14]*t127;
-    const double t129 = t2 + t95 + t96 + t97 + t98 + t99 + t100 + t7 + t8 + t117*t117 + t119*t119 + t120*t120
-        + t121*t121 + t123*t123 + t124*t124 - 2.0*H[0]*t120 - 2.0*H[4]*t121 - 2.0*H[8]*t117 - 2.0*H[9]*t119
-        - 2.0*H[2]*t123 - 2.0*H[6]*t124;
-    const double t130 = (t128 <= t102 ? 1.0 : 0.0);
-    const double t131 = (t129 <= t104 ? 1.0 : 0.0);
-    const double t132 = (t74*t74 <= t4 ? 1.0 : 0.0);
-    const double t133 = t5*t10*t75*t106*t108*t109*t110*t130*t131 - t5*t10*t75*t106*t108*t109*t110*t130*t131*t132
-        + t5*t10*t75*t108*t109*t110*t130*t131*t132 - t5*t10*t75*t108*t109*t110*t130*t131
-        - t5*t10*t106*t108*t109*t110*t130*t131 + t5*t10*t108*t109*t110*t130*t131
-        + t5*t75*t106*t108*t109*t110*t130*t131*t132 - t5*t75*t106*t108*t109*t110*t130*t131
-        + t5*t75*t108*t109*t110*t130*t131 - t5*t75*t108*t109*t110*t130*t131*t132 + t5*t106*t108*t109*t110*t130*t131
-        - t5*t108*t109*t110*t130*t131 + t10*t75*t108*t109*t110*t130*t131 - t10*t75*t108*t109*t110*t130*t131*t132
-        - t10*t108*t109*t110*t130*t131 + t75*t108*t109*t110*t130*t131*t132 - t75*t108*t109*t110*t130*t131
-        + t108*t109*t110*t130*t131;
-    const double t134 = t5 + t75 + t112 + (t66 > 0.0 ? 1.0 : 0.0);
+    const double t6 = t5*(t1*t1 <= t4 ? 1.0 : 0.0) - t5 + 1.0;
+    const double t7 = (t5 > 0.0 ? 0.0 : -t1/(t5 > 0.0 ? 1.0 : -H[6]));
+    const double t8 = H[8]*H[8];
+    const double t9 = H[9]*H[9];
+    const double t10 = t8 + t9;
+    const double t11 = (1.0 <= t3 ? 1.0 : 0.0);
+    const double t12 = (t11 > 0.0 ? 0.0 : H[10]);
+    const double t13 = sqrt((t10 > 0.0 ? t10 : 0.0));
+    const double t14 = t12*t12;
+    const double t15 = sqrt(t14 + t13*t13);
+    const double t16 = (t15 > 0.0 ? t15 : 1.0);
+    const double t17 = (t14 <= (10000.0*1e-12 + 1.0) ? 1.0 : 0.0);
+    const double t18 = (t15 > 0.0 ? 1.0 : 0.0);
+    const double t19 = (t10 >= -10000.0*1e-12 ? 1.0 : 0.0);
+    const double t20 = -t11*t17*t18*t19 + t17*t18*t19;
+    const double t21 = t20*t6;
+    const double t22 = atan2(t13,t12);
+    const double t23 = 1.0/t16;
+    const double t24 = t13*t23;
+    const double t25 = t12*t23;
+    const double t26 = t22 + 1.5707963267948966;
+    const double t27 = t24*t24;
+    const double t28 = H[6]*t24;
+    const double t29 = H[2]*t24;
+    const double t30 = 2.0*t27;
+    const double t31 = t27*t27;
+    const double t32 = (t30 <= t3 ? 1.0 : 0.0) + (t31 <= 1e-12*(t30*t30) ? 1.0 : 0.0);
+    const double t33 = (t32 > 0.0 ? 1.0 : sqrt(t28*t28 + t29*t29));
+    const double t34 = t5 + (t32 > 0.0 ? 1.0 : 0.0);
+    const double t35 = atan2(t29,t28);
+    const double t36 = 1.0/t33;
+    const double t37 = t28*t36;
+    const double t38 = t29*t36;
+    const double t39 = (t32 > 0.0 ? 0.0 : t38);
+    const double t40 = (t32 > 0.0 ? 1.0 : t37);
+    const double t41 = (t32 > 0.0 ? 0.0 : t35);
+    const double t42 = -t25*t39;
+    const double t43 = -t25*t40;
+    const double t44 = H[0]*t40 - H[4]*t39;
+    const double t45 = H[0]*t42 + H[4]*t43 + H[8]*t24;
+    const double t46 = (1.0 <= 4.0*1e-12 ? 1.0 : 0.0) + (2.0 <= t3 ? 1.0 : 0.0);
+    const double t47 = (t46 > 0.0 ? 1.0 : sqrt(t44*t44 + t45*t45));
+    const double t48 = t34 + (t46 > 0.0 ? 1.0 : 0.0);
+    const double t49 = atan2(t45,t44);
+    const double t50 = 1.0/t47;
+    const double t51 = t44*t50;
+    const double t52 = t45*t50;
+    const double t53 = (t46 > 0.0 ? 0.0 : t52);
+    const double t54 = (t46 > 0.0 ? 1.0 : t51);
+    const double t55 = (t46 > 0.0 ? 0.0 : t49);
+    const double t56 = H[13] - t25*t40*t7*t54 + t39*t7*t53;
+    const double t57 = (t54*t54 <= t4 ? 1.0 : 0.0);
+    const double t58 = t57*(t56*t56 <= t4 ? 1.0 : 0.0) - t57 + 1.0;
+    const double t59 = t21*t58;
+    const double t60 = t48 + t57;
+    const double t61 = (t57 > 0.0 ? 0.0 : t56/(t57 > 0.0 ? 1.0 : t54));
+    const double t62 = -t22 + 1.5707963267948966;
+    const double t63 = (t32 > 0.0 ? 0.0 : -t38);
+    const double t64 = (t32 > 0.0 ? 1.0 : -t37);
+    const double t65 = (t32 > 0.0 ? 0.0 : t35 - 3.141592653589793);
+    const double t66 = -t25*t63;
+    const double t67 = -t25*t64;
+    const double t68 = H[0]*t64 - H[4]*t63;
+    const double t69 = H[0]*t66 + H[4]*t67 - H[8]*t24;
+    const double t70 = (t46 > 0.0 ? 1.0 : sqrt(t68*t68 + t69*t69));
+    const double t71 = atan2(t69,t68);
+    const double t72 = 1.0/t70;
+    const double t73 = t68*t72;
+    const double t74 = t69*t72;
+    const double t75 = (t46 > 0.0 ? 0.0 : t74);
+    const double t76 = (t46 > 0.0 ? 1.0 : t73);
+    const double t77 = (t46 > 0.0 ? 0.0 : t71);
+    const double t78 = H[13] - t25*t7*t64*t76 + t7*t63*t75;
+    const double t79 = (t76*t76 <= t4 ? 1.0 : 0.0);
+    const double t80 = t79*(t78*t78 <= t4 ? 1.0 : 0.0) - t79 + 1.0;
+    const double t81 = t21*t80;
+    const double t82 = t48 + t79;
+    const double t83 = (t79 > 0.0 ? 0.0 : t78/(t79 > 0.0 ? 1.0 : t76));
+    const double t84 = -t53*t61;
+    const double t85 = t54*t61;
+    const double t86 = -t25*t53;
+    const double t87 = t24*t53;
+    const double t88 = t25*t54;
+    const double t89 = -t24*t54;
+    const double t90 = t39*t86 + t40*t54;
+    const double t91 = -t39*t54 + t40*t86;
+    const double t92 = -t39*t53 + t40*t88;
+    const double t93 = t24*t39;
+    const double t94 = t24*t40;
+    const double t95 = t84 + t7*t91;
+    const double t96 = t85 + t7*t92;
+    const double t97 = p->h + t7*t94;
+    const double t98 = H[12]*H[12];
+    const double t99 = H[13]*H[13];
+    const double t100 = H[14]*H[14];
+    const double t101 = t98 + t99 + t100 + t95*t95 + t96*t96 + t97*t97 - 2.0*H[12]*t95 - 2.0*H[13]*t96 - 2.0*H[14]*t97;
+    const double t102 = H[0]*H[0];
+    const double t103 = H[4]*H[4];
+    const double t104 = H[2]*H[2];
+    const double t105 = H[10]*H[10];
+    const double t106 = t25*t25;
+    const double t107 = -2.0*H[10]*t25;
+    const double t108 = t2 + t102 + t103 + t104 + t105 + t106 + t107 + t8 + t9 + t87*t87 + t89*t89 + t90*t90 + t91*t91
+        + t93*t93 + t94*t94 - 2.0*H[0]*t90 - 2.0*H[4]*t91 - 2.0*H[8]*t87 - 2.0*H[9]*t89 - 2.0*H[2]*t93 - 2.0*H[6]*t94;
+    const double t109 = 169000000000000.0*t3;
+    const double t110 = 1000000000000.0*t3;
+    const double t111 = (t101 <= t109 ? 1.0 : 0.0)*(t108 <= t110 ? 1.0 : 0.0);
+    const double t112 = t59*t111;
+    const double t113 = -t75*t83;
+    const double t114 = t76*t83;
+    const double t115 = -t25*t75;
+    const double t116 = -t24*t75;
+    const double t117 = t25*t76;
+    const double t118 = t24*t76;
+    const double t119 = t63*t115 + t64*t76;
+    const double t120 = -t63*t76 + t64*t115;
+    const double t121 = -t63*t75 + t64*t117;
+    const double t122 = -t24*t63;
+    const double t123 = -t24*t64;
+    const double t124 = t113 + t7*t120;
+    const double t125 = t114 + t7*t121;
+    const double t126 = p->h + t123*t7;
+    const double t127 = t98 + t99 + t100 + t124*t124 + t125*t125 + t126*t126 - 2.0*H[12]*t124 - 2.0*H[13]*t125
+        - 2.0*H[14]*t126;
+    const double t128 = t2 + t102 + t103 + t104 + t105 + t106 + t107 + t8 + t9 + t123*t123 + t116*t116 + t118*t118
+        + t119*t119 + t120*t120 + t122*t122 - 2.0*H[0]*t119 - 2.0*H[4]*t120 - 2.0*H[8]*t116 - 2.0*H[9]*t118
+        - 2.0*H[2]*t122 - 2.0*H[6]*t123;
+    const double t129 = (t127 <= t109 ? 1.0 : 0.0)*(t128 <= t110 ? 1.0 : 0.0);
+    const double t130 = t129*t81;
     double branches[2][5] = {
-        {t49, t52, t19, t32, t6},
-        {t73, t76, t53, t56, t6}
+        {t55, t61, t26, t41, t7},
+        {t77, t83, t62, t65, t7}
     };
-    const bool valid[2] = {t111 > 0, t133 > 0};
-    bool singular[2] = {t113 > 0, t134 > 0};
+    const bool valid[2] = {t112 > 0, t130 > 0};
+    bool singular[2] = {t60 > 0, t82 > 0};
     static const double period[5] = {6.283185307179586, 0.0, 6.283185307179586, 6.283185307179586, 0.0};
     return tower_crane_collect_ik_solutions(2, branches, valid, singular, period, q, flags, capacity);
 }

@@ -580,12 +580,22 @@ struct IkFlags {
 
 namespace detail {
 
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign, which the processor would mispredict (one factor of
+// -1, 0 or 1: GCC turns a product with one 0-or-1 flag back into a branch).
+template <class S>
+S principal(S x, double period, int rounds) noexcept {
+    for (int i = 0; i < rounds; ++i) x -= S(period) * S(int(x > S(period / 2)) - int(!(x > S(-period / 2))));
+    return x;
+}
+
 // Shifts x by whole periods into (-period/2, period/2], then, where that is outside [lower, upper], by the
 // fewest periods into it: false where no shift fits.
 template <class S>
 bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     using std::ceil;
-    x -= S(period) * ceil((x - S(period / 2)) / S(period));
+    const S half(period / 2);
+    if (!(x > -half && x <= half)) x -= S(period) * ceil((x - half) / S(period));
     if (x < S(lower)) x += S(period) * ceil((S(lower) - x) / S(period));
     else if (x > S(upper)) x -= S(period) * ceil((x - S(upper)) / S(period));
     return !(x < S(lower) || x > S(upper));
@@ -601,11 +611,16 @@ bool clamp_into(S& x, double lower, double upper) noexcept {
     return true;
 }
 
-// The valid branches as solutions: each joint with a period wrapped into the limits, others checked against
-// them, branches that coincide written once; then every other 2*pi variant the limits allow. Writes at most N;
-// returns how many it wrote.
+// A joint's value into its limits: wrapped where the joint has a period, else checked and clamped.
+template <class S>
+bool fit_into(S& x, double period, double lower, double upper) noexcept {
+    return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
+}
+
+// The valid branches (their joints already fit_into the limits) as solutions, branches that coincide written once;
+// then every other 2*pi variant the limits allow. Writes at most N; returns how many it wrote.
 template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
-int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branches, const std::array<bool, Branches>& valid,
+int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
                          const std::array<bool, Branches>& singular, const std::array<double, Dof>& period,
                          const std::array<double, Dof>& lower, const std::array<double, Dof>& upper,
                          std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q, std::array<IkFlags, N>& flags) noexcept {
@@ -614,46 +629,44 @@ int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branch
     using std::ceil;
     using std::floor;
     constexpr int B = int(Branches), D = int(Dof);
-    std::array<Eigen::Matrix<S, D, 1>, Branches> principal;
-    std::array<bool, Branches> flagged{};
-    int kept = 0;
-    for (int b = 0; b < B; ++b) {
+    std::array<int, Branches> kept_rows{};
+    std::array<bool, Branches> kept_row{};
+    int kept = 0, n = 0;
+    for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
         if (!valid[b]) continue;
-        Eigen::Matrix<S, D, 1> x = branches.row(b).transpose();
-        bool fits = true;
-        for (int j = 0; j < D && fits; ++j)
-            fits = period[j] > 0 ? wrap_into(x[j], period[j], lower[j], upper[j]) : clamp_into(x[j], lower[j], upper[j]);
+        const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+        // The largest joint difference between row b and each row, a column at a time (vectorised, no branch on
+        // where two rows first differ, which the processor would mispredict).
+        Eigen::Array<S, int(Branches), 1> distance = (x.col(0).array() - x(b, 0)).abs();
+        for (int j = 1; j < D; ++j) distance = distance.max((x.col(j).array() - x(b, j)).abs());
         bool seen = false;
-        for (int k = 0; k < kept && fits && !seen; ++k)
-            seen = (principal[k] - x).cwiseAbs().maxCoeff() <= Eigen::NumTraits<S>::dummy_precision() * (1 + x.cwiseAbs().maxCoeff());
-        if (!fits || seen) continue;
-        principal[kept] = x;
-        flagged[kept++] = singular[b];
-    }
-    int n = 0;
-    for (int k = 0; k < kept && n < static_cast<int>(N); ++k, ++n) {
-        q[n] = principal[k];
-        flags[n] = IkFlags{flagged[k]};
+        for (int k = 0; k < b; ++k) seen = seen | (kept_row[k] & (distance[k] <= tolerance));
+        if (seen) continue;
+        kept_row[b] = true;
+        kept_rows[kept++] = b;
+        q[n] = x.row(b).transpose();
+        flags[n++] = IkFlags{singular[b]};
     }
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < static_cast<int>(N); ++k) {
         std::array<int, Dof> first{}, count{}, digit{};
         for (int j = 0; j < D; ++j) {
             const bool shifts = period[j] > 0 && abs(lower[j]) < 1e300 && abs(upper[j]) < 1e300;
-            first[j] = shifts ? static_cast<int>(ceil((lower[j] - double(principal[k][j])) / period[j])) : 0;
-            count[j] = shifts ? static_cast<int>(floor((upper[j] - double(principal[k][j])) / period[j])) - first[j] + 1 : 1;
+            const double principal = double(x(kept_rows[k], j));
+            first[j] = shifts ? static_cast<int>(ceil((lower[j] - principal) / period[j])) : 0;
+            count[j] = shifts ? static_cast<int>(floor((upper[j] - principal) / period[j])) - first[j] + 1 : 1;
         }
         for (bool more = true; more && n < static_cast<int>(N);) {
             bool zero = true;
-            Eigen::Matrix<S, D, 1> x = principal[k];
+            Eigen::Matrix<S, D, 1> v = x.row(kept_rows[k]).transpose();
             for (int i = 0; i < D; ++i) {
                 const int m = first[i] + digit[i];
                 zero = zero && m == 0;
-                x[i] += S(m * period[i]);
+                v[i] += S(m * period[i]);
             }
             if (!zero) {
-                q[n] = x;
-                flags[n++] = IkFlags{flagged[k]};
+                q[n] = v;
+                flags[n++] = IkFlags{singular[kept_rows[k]]};
             }
             int j = 0;
             while (j < D && ++digit[j] == count[j]) digit[j++] = 0;
@@ -681,7 +694,7 @@ inline constexpr int ik_load_max_solutions = 2;
 //   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A5)^-1 = A1 A2 A3 A4, row 1
 // column 3; H' (A5)^-1 = A1 A2 A3 A4, row 1 column 1; H' (A5)^-1 = A1 A2 A3 A4, row 1 column 2
 //   l1: a x = d (1 solution), from H' = A1 A2 A3 A4 A5, row 2 column 4
-// ops: 427 mul, 146 add, 7 div, 0 sincos, 5 sqrt, 6 atan2, 43 select, 134 temporaries
+// ops: 177 mul, 101 add, 7 div, 0 sincos, 5 sqrt, 4 atan2, 44 select, 130 temporaries
 template <class S, std::size_t N>
 int ik_load(const Eigen::Matrix<S, 4, 4>& H,
             std::array<Eigen::Matrix<S, dof, 1>, N>& q,
@@ -689,167 +702,160 @@ int ik_load(const Eigen::Matrix<S, 4, 4>& H,
             const Params& p = {}) noexcept {
     using std::atan2;
     using std::sqrt;
-    const S t1 = S(p.h) - H(2, 3);
+    const S t1 = H(2, 3) - S(p.h);
     const S t2 = H(2, 1)*H(2, 1);
     const S t3 = Eigen::NumTraits<S>::dummy_precision()*Eigen::NumTraits<S>::dummy_precision();
     const S t4 = S(169)*t3;
     const S t5 = (t2 <= t4 ? S(1) : S(0));
-    const S t6 = (t5 > S(0) ? S(0) : t1/(t5 > S(0) ? S(1) : -H(2, 1)));
-    const S t7 = H(0, 2)*H(0, 2);
-    const S t8 = H(1, 2)*H(1, 2);
-    const S t9 = t7 + t8;
-    const S t10 = (S(1) <= t3 ? S(1) : S(0));
-    const S t11 = (t10 > S(0) ? S(0) : H(2, 2));
-    const S t12 = sqrt((t9 > S(0) ? t9 : S(0)));
-    const S t13 = t11*t11;
-    const S t14 = sqrt(t13 + t12*t12);
-    const S t15 = (t14 > S(0) ? t14 : S(1));
-    const S t16 = S(1)/t15;
-    const S t17 = t11*t16;
-    const S t18 = t12*t16;
-    const S t19 = atan2(t18,t17) + S(1.5707963267948966);
-    const S t20 = t18*t18;
-    const S t21 = H(2, 1)*t18;
-    const S t22 = H(2, 0)*t18;
-    const S t23 = S(2)*t20;
-    const S t24 = t20*t20;
-    const S t25 = (t23 <= t3 ? S(1) : S(0)) + (t24 <= Eigen::NumTraits<S>::dummy_precision()*(t23*t23) ? S(1) : S(0));
-    const S t26 = t20*t21;
-    const S t27 = t20*t22;
-    const S t28 = (t25 > S(0) ? S(1) : sqrt(t26*t26 + t27*t27));
-    const S t29 = S(1)/t28;
-    const S t30 = (t25 > S(0) ? S(0) : t27*t29);
-    const S t31 = (t25 > S(0) ? S(1) : t26*t29);
-    const S t32 = atan2(t30,t31);
-    const S t33 = -t30*t17;
-    const S t34 = -t31*t17;
-    const S t35 = t30*t30 + t31*t31;
-    const S t36 = -t30*t34 + t31*t33;
-    const S t37 = t20 + t33*t33 + t34*t34;
-    const S t38 = H(0, 0)*t31 - H(0, 1)*t30;
-    const S t39 = H(0, 0)*t33 + H(0, 1)*t34 + H(0, 2)*t18;
-    const S t40 = t35 + t37;
-    const S t41 = t35*t37 - t36*t36;
-    const S t42 = (t40 <= t3 ? S(1) : S(0)) + (t41 <= Eigen::NumTraits<S>::dummy_precision()*(t40*t40) ? S(1) : S(0));
-    const S t43 = -t36*t39 + t37*t38;
-    const S t44 = t35*t39 - t36*t38;
-    const S t45 = (t42 > S(0) ? S(1) : sqrt(t43*t43 + t44*t44));
-    const S t46 = S(1)/t45;
-    const S t47 = (t42 > S(0) ? S(0) : t44*t46);
-    const S t48 = (t42 > S(0) ? S(1) : t43*t46);
-    const S t49 = atan2(t47,t48);
-    const S t50 = H(1, 3) + t6*t30*t47 - t6*t31*t48*t17;
-    const S t51 = (t48*t48 <= t4 ? S(1) : S(0));
-    const S t52 = (t51 > S(0) ? S(0) : t50/(t51 > S(0) ? S(1) : t48));
-    const S t53 = atan2(-t18,t17) + S(1.5707963267948966);
-    const S t54 = (t25 > S(0) ? S(0) : -t27*t29);
-    const S t55 = (t25 > S(0) ? S(1) : -t26*t29);
-    const S t56 = atan2(t54,t55);
-    const S t57 = -t54*t17;
-    const S t58 = -t55*t17;
-    const S t59 = t54*t54 + t55*t55;
-    const S t60 = -t54*t58 + t55*t57;
-    const S t61 = t20 + t57*t57 + t58*t58;
-    const S t62 = H(0, 0)*t55 - H(0, 1)*t54;
-    const S t63 = H(0, 0)*t57 + H(0, 1)*t58 - H(0, 2)*t18;
-    const S t64 = t59 + t61;
-    const S t65 = t59*t61 - t60*t60;
-    const S t66 = (t64 <= t3 ? S(1) : S(0)) + (t65 <= Eigen::NumTraits<S>::dummy_precision()*(t64*t64) ? S(1) : S(0));
-    const S t67 = -t60*t63 + t61*t62;
-    const S t68 = t59*t63 - t60*t62;
-    const S t69 = (t66 > S(0) ? S(1) : sqrt(t67*t67 + t68*t68));
-    const S t70 = S(1)/t69;
-    const S t71 = (t66 > S(0) ? S(0) : t68*t70);
-    const S t72 = (t66 > S(0) ? S(1) : t67*t70);
-    const S t73 = atan2(t71,t72);
-    const S t74 = H(1, 3) + t6*t54*t71 - t6*t55*t72*t17;
-    const S t75 = (t72*t72 <= t4 ? S(1) : S(0));
-    const S t76 = (t75 > S(0) ? S(0) : t74/(t75 > S(0) ? S(1) : t72));
-    const S t77 = -t47*t52;
-    const S t78 = t48*t52;
-    const S t79 = -t47*t17;
-    const S t80 = t18*t47;
-    const S t81 = t48*t17;
-    const S t82 = -t18*t48;
-    const S t83 = t30*t79 + t31*t48;
-    const S t84 = -t30*t48 + t31*t79;
-    const S t85 = -t30*t47 + t31*t81;
-    const S t86 = t18*t30;
-    const S t87 = t18*t31;
-    const S t88 = t77 + t6*t84;
-    const S t89 = t78 + t6*t85;
-    const S t90 = S(p.h) + t6*t87;
-    const S t91 = H(0, 3)*H(0, 3);
-    const S t92 = H(1, 3)*H(1, 3);
-    const S t93 = H(2, 3)*H(2, 3);
-    const S t94 = t91 + t92 + t93 + t88*t88 + t89*t89 + t90*t90 - S(2)*H(0, 3)*t88 - S(2)*H(1, 3)*t89
-        - S(2)*H(2, 3)*t90;
-    const S t95 = H(0, 0)*H(0, 0);
-    const S t96 = H(0, 1)*H(0, 1);
-    const S t97 = H(2, 0)*H(2, 0);
-    const S t98 = H(2, 2)*H(2, 2);
-    const S t99 = t17*t17;
-    const S t100 = -S(2)*H(2, 2)*t17;
-    const S t101 = t2 + t95 + t96 + t97 + t98 + t99 + t100 + t7 + t8 + t80*t80 + t82*t82 + t83*t83 + t84*t84 + t86*t86
-        + t87*t87 - S(2)*H(0, 0)*t83 - S(2)*H(0, 1)*t84 - S(2)*H(0, 2)*t80 - S(2)*H(1, 2)*t82 - S(2)*H(2, 0)*t86
-        - S(2)*H(2, 1)*t87;
-    const S t102 = S(169000000000000)*t3;
-    const S t103 = (t94 <= t102 ? S(1) : S(0));
-    const S t104 = S(1000000000000)*t3;
-    const S t105 = (t101 <= t104 ? S(1) : S(0));
-    const S t106 = (t1*t1 <= t4 ? S(1) : S(0));
-    const S t107 = (t50*t50 <= t4 ? S(1) : S(0));
-    const S t108 = (t13 <= (S(10000)*Eigen::NumTraits<S>::dummy_precision() + S(1)) ? S(1) : S(0));
-    const S t109 = (t14 > S(0) ? S(1) : S(0));
-    const S t110 = (t9 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0));
-    const S t111 = -t5*t10*t51*t103*t105*t106*t107*t108*t109*t110 + t5*t10*t51*t103*t105*t106*t108*t109*t110
-        + t5*t10*t51*t103*t105*t107*t108*t109*t110 - t5*t10*t51*t103*t105*t108*t109*t110
-        - t5*t10*t103*t105*t106*t108*t109*t110 + t5*t10*t103*t105*t108*t109*t110
-        + t5*t51*t103*t105*t106*t107*t108*t109*t110 - t5*t51*t103*t105*t106*t108*t109*t110
-        - t5*t51*t103*t105*t107*t108*t109*t110 + t5*t51*t103*t105*t108*t109*t110 + t5*t103*t105*t106*t108*t109*t110
-        - t5*t103*t105*t108*t109*t110 - t10*t51*t103*t105*t107*t108*t109*t110 + t10*t51*t103*t105*t108*t109*t110
-        - t10*t103*t105*t108*t109*t110 + t51*t103*t105*t107*t108*t109*t110 - t51*t103*t105*t108*t109*t110
-        + t103*t105*t108*t109*t110;
-    const S t112 = (t25 > S(0) ? S(1) : S(0));
-    const S t113 = t5 + t51 + t112 + (t42 > S(0) ? S(1) : S(0));
-    const S t114 = -t71*t76;
-    const S t115 = t72*t76;
-    const S t116 = -t71*t17;
-    const S t117 = -t18*t71;
-    const S t118 = t72*t17;
-    const S t119 = t18*t72;
-    const S t120 = t54*t116 + t55*t72;
-    const S t121 = -t54*t72 + t55*t116;
-    const S t122 = -t54*t71 + t55*t118;
-    const S t123 = -t18*t54;
-    const S t124 = -t18*t55;
-    const S t125 = t114 + t6*t121;
-    const S t126 = t115 + t6*t122;
-    const S t127 = S(p.h) + t6*t124;
-    const S t128 = t91 + t92 + t93 + t125*t125 + t126*t126 + t127*t127 - S(2)*H(0, 3)*t125 - S(2)*H(1, 3)*t126
-        - S(2)*H(2, 3)*t127;
-    const S t129 = t2 + t95 + t96 + t97 + t98 + t99 + t100 + t7 + t8 + t117*t117 + t119*t119 + t120*t120 + t121*t121
-        + t123*t123 + t124*t124 - S(2)*H(0, 0)*t120 - S(2)*H(0, 1)*t121 - S(2)*H(0, 2)*t117 - S(2)*H(1, 2)*t119
-        - S(2)*H(2, 0)*t123 - S(2)*H(2, 1)*t124;
-    const S t130 = (t128 <= t102 ? S(1) : S(0));
-    const S t131 = (t129 <= t104 ? S(1) : S(0));
-    const S t132 = (t74*t74 <= t4 ? S(1) : S(0));
-    const S t133 = t5*t10*t75*t106*t108*t109*t110*t130*t131 - t5*t10*t75*t106*t108*t109*t110*t130*t131*t132
-        + t5*t10*t75*t108*t109*t110*t130*t131*t132 - t5*t10*t75*t108*t109*t110*t130*t131
-        - t5*t10*t106*t108*t109*t110*t130*t131 + t5*t10*t108*t109*t110*t130*t131
-        + t5*t75*t106*t108*t109*t110*t130*t131*t132 - t5*t75*t106*t108*t109*t110*t130*t131
-        + t5*t75*t108*t109*t110*t130*t131 - t5*t75*t108*t109*t110*t130*t131*t132 + t5*t106*t108*t109*t110*t130*t131
-        - t5*t108*t109*t110*t130*t131 + t10*t75*t108*t109*t110*t130*t131 - t10*t75*t108*t109*t110*t130*t131*t132
-        - t10*t108*t109*t110*t130*t131 + t75*t108*t109*t110*t130*t131*t132 - t75*t108*t109*t110*t130*t131
-        + t108*t109*t110*t130*t131;
-    const S t134 = t5 + t75 + t112 + (t66 > S(0) ? S(1) : S(0));
-    Eigen::Matrix<S, 2, dof> branches;
-    branches << t49, t52, t19, t32, t6,
-                t73, t76, t53, t56, t6;
-    const std::array<bool, 2> valid = {t111 > 0, t133 > 0};
-    const std::array<bool, 2> singular = {t113 > 0, t134 > 0};
+    const S t6 = t5*(t1*t1 <= t4 ? S(1) : S(0)) - t5 + S(1);
+    const S t7 = (t5 > S(0) ? S(0) : -t1/(t5 > S(0) ? S(1) : -H(2, 1)));
+    const S t8 = H(0, 2)*H(0, 2);
+    const S t9 = H(1, 2)*H(1, 2);
+    const S t10 = t8 + t9;
+    const S t11 = (S(1) <= t3 ? S(1) : S(0));
+    const S t12 = (t11 > S(0) ? S(0) : H(2, 2));
+    const S t13 = sqrt((t10 > S(0) ? t10 : S(0)));
+    const S t14 = t12*t12;
+    const S t15 = sqrt(t14 + t13*t13);
+    const S t16 = (t15 > S(0) ? t15 : S(1));
+    const S t17 = (t14 <= (S(10000)*Eigen::NumTraits<S>::dummy_precision() + S(1)) ? S(1) : S(0));
+    const S t18 = (t15 > S(0) ? S(1) : S(0));
+    const S t19 = (t10 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0));
+    const S t20 = -t11*t17*t18*t19 + t17*t18*t19;
+    const S t21 = t20*t6;
+    const S t22 = atan2(t13,t12);
+    const S t23 = S(1)/t16;
+    const S t24 = t13*t23;
+    const S t25 = t12*t23;
+    const S t26 = t22 + S(1.5707963267948966);
+    const S t27 = t24*t24;
+    const S t28 = H(2, 1)*t24;
+    const S t29 = H(2, 0)*t24;
+    const S t30 = S(2)*t27;
+    const S t31 = t27*t27;
+    const S t32 = (t30 <= t3 ? S(1) : S(0)) + (t31 <= Eigen::NumTraits<S>::dummy_precision()*(t30*t30) ? S(1) : S(0));
+    const S t33 = (t32 > S(0) ? S(1) : sqrt(t28*t28 + t29*t29));
+    const S t34 = t5 + (t32 > S(0) ? S(1) : S(0));
+    const S t35 = atan2(t29,t28);
+    const S t36 = S(1)/t33;
+    const S t37 = t28*t36;
+    const S t38 = t29*t36;
+    const S t39 = (t32 > S(0) ? S(0) : t38);
+    const S t40 = (t32 > S(0) ? S(1) : t37);
+    const S t41 = (t32 > S(0) ? S(0) : t35);
+    const S t42 = -t25*t39;
+    const S t43 = -t25*t40;
+    const S t44 = H(0, 0)*t40 - H(0, 1)*t39;
+    const S t45 = H(0, 0)*t42 + H(0, 1)*t43 + H(0, 2)*t24;
+    const S t46 = (S(1) <= S(4)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0)) + (S(2) <= t3 ? S(1) : S(0));
+    const S t47 = (t46 > S(0) ? S(1) : sqrt(t44*t44 + t45*t45));
+    const S t48 = t34 + (t46 > S(0) ? S(1) : S(0));
+    const S t49 = atan2(t45,t44);
+    const S t50 = S(1)/t47;
+    const S t51 = t44*t50;
+    const S t52 = t45*t50;
+    const S t53 = (t46 > S(0) ? S(0) : t52);
+    const S t54 = (t46 > S(0) ? S(1) : t51);
+    const S t55 = (t46 > S(0) ? S(0) : t49);
+    const S t56 = H(1, 3) - t25*t40*t7*t54 + t39*t7*t53;
+    const S t57 = (t54*t54 <= t4 ? S(1) : S(0));
+    const S t58 = t57*(t56*t56 <= t4 ? S(1) : S(0)) - t57 + S(1);
+    const S t59 = t21*t58;
+    const S t60 = t48 + t57;
+    const S t61 = (t57 > S(0) ? S(0) : t56/(t57 > S(0) ? S(1) : t54));
+    const S t62 = -t22 + S(1.5707963267948966);
+    const S t63 = (t32 > S(0) ? S(0) : -t38);
+    const S t64 = (t32 > S(0) ? S(1) : -t37);
+    const S t65 = (t32 > S(0) ? S(0) : t35 - S(3.141592653589793));
+    const S t66 = -t25*t63;
+    const S t67 = -t25*t64;
+    const S t68 = H(0, 0)*t64 - H(0, 1)*t63;
+    const S t69 = H(0, 0)*t66 + H(0, 1)*t67 - H(0, 2)*t24;
+    const S t70 = (t46 > S(0) ? S(1) : sqrt(t68*t68 + t69*t69));
+    const S t71 = atan2(t69,t68);
+    const S t72 = S(1)/t70;
+    const S t73 = t68*t72;
+    const S t74 = t69*t72;
+    const S t75 = (t46 > S(0) ? S(0) : t74);
+    const S t76 = (t46 > S(0) ? S(1) : t73);
+    const S t77 = (t46 > S(0) ? S(0) : t71);
+    const S t78 = H(1, 3) - t25*t7*t64*t76 + t7*t63*t75;
+    const S t79 = (t76*t76 <= t4 ? S(1) : S(0));
+    const S t80 = t79*(t78*t78 <= t4 ? S(1) : S(0)) - t79 + S(1);
+    const S t81 = t21*t80;
+    const S t82 = t48 + t79;
+    const S t83 = (t79 > S(0) ? S(0) : t78/(t79 > S(0) ? S(1) : t76));
+    const S t84 = -t53*t61;
+    const S t85 = t54*t61;
+    const S t86 = -t25*t53;
+    const S t87 = t24*t53;
+    const S t88 = t25*t54;
+    const S t89 = -t24*t54;
+    const S t90 = t39*t86 + t40*t54;
+    const S t91 = -t39*t54 + t40*t86;
+    const S t92 = -t39*t53 + t40*t88;
+    const S t93 = t24*t39;
+    const S t94 = t24*t40;
+    const S t95 = t84 + t7*t91;
+    const S t96 = t85 + t7*t92;
+    const S t97 = S(p.h) + t7*t94;
+    const S t98 = H(0, 3)*H(0, 3);
+    const S t99 = H(1, 3)*H(1, 3);
+    const S t100 = H(2, 3)*H(2, 3);
+    const S t101 = t98 + t99 + t100 + t95*t95 + t96*t96 + t97*t97 - S(2)*H(0, 3)*t95 - S(2)*H(1, 3)*t96
+        - S(2)*H(2, 3)*t97;
+    const S t102 = H(0, 0)*H(0, 0);
+    const S t103 = H(0, 1)*H(0, 1);
+    const S t104 = H(2, 0)*H(2, 0);
+    const S t105 = H(2, 2)*H(2, 2);
+    const S t106 = t25*t25;
+    const S t107 = -S(2)*H(2, 2)*t25;
+    const S t108 = t2 + t102 + t103 + t104 + t105 + t106 + t107 + t8 + t9 + t87*t87 + t89*t89 + t90*t90 + t91*t91
+        + t93*t93 + t94*t94 - S(2)*H(0, 0)*t90 - S(2)*H(0, 1)*t91 - S(2)*H(0, 2)*t87 - S(2)*H(1, 2)*t89
+        - S(2)*H(2, 0)*t93 - S(2)*H(2, 1)*t94;
+    const S t109 = S(169000000000000)*t3;
+    const S t110 = S(1000000000000)*t3;
+    const S t111 = (t101 <= t109 ? S(1) : S(0))*(t108 <= t110 ? S(1) : S(0));
+    const S t112 = t59*t111;
+    const S t113 = -t75*t83;
+    const S t114 = t76*t83;
+    const S t115 = -t25*t75;
+    const S t116 = -t24*t75;
+    const S t117 = t25*t76;
+    const S t118 = t24*t76;
+    const S t119 = t63*t115 + t64*t76;
+    const S t120 = -t63*t76 + t64*t115;
+    const S t121 = -t63*t75 + t64*t117;
+    const S t122 = -t24*t63;
+    const S t123 = -t24*t64;
+    const S t124 = t113 + t7*t120;
+    const S t125 = t114 + t7*t121;
+    const S t126 = S(p.h) + t123*t7;
+    const S t127 = t98 + t99 + t100 + t124*t124 + t125*t125 + t126*t126 - S(2)*H(0, 3)*t124 - S(2)*H(1, 3)*t125
+        - S(2)*H(2, 3)*t126;
+    const S t128 = t2 + t102 + t103 + t104 + t105 + t106 + t107 + t8 + t9 + t123*t123 + t116*t116 + t118*t118
+        + t119*t119 + t120*t120 + t122*t122 - S(2)*H(0, 0)*t119 - S(2)*H(0, 1)*t120 - S(2)*H(0, 2)*t116
+        - S(2)*H(1, 2)*t118 - S(2)*H(2, 0)*t122 - S(2)*H(2, 1)*t123;
+    const S t129 = (t127 <= t109 ? S(1) : S(0))*(t128 <= t110 ? S(1) : S(0));
+    const S t130 = t129*t81;
     static constexpr std::array<double, dof> period = {6.283185307179586, 0.0, 6.283185307179586, 6.283185307179586,
         0.0};
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    const S w0 = detail::principal(t55, period[0], 1);
+    S w1 = t61;
+    const bool f1 = detail::fit_into(w1, period[1], lower_limits[1], upper_limits[1]);
+    const S w2 = detail::principal(t26, period[2], 1);
+    const S w3 = detail::principal(t41, period[3], 1);
+    const S w5 = detail::principal(t77, period[0], 1);
+    S w6 = t83;
+    const bool f6 = detail::fit_into(w6, period[1], lower_limits[1], upper_limits[1]);
+    const S w7 = detail::principal(t62, period[2], 1);
+    const S w8 = detail::principal(t65, period[3], 1);
+    Eigen::Matrix<S, 2, dof> branches;
+    branches << w0, w1, w2, w3, t7,
+                w5, w6, w7, w8, t7;
+    const std::array<bool, 2> valid = {t112 > 0 && f1, t130 > 0 && f6};
+    const std::array<bool, 2> singular = {t60 > 0, t82 > 0};
     return detail::collect_ik_solutions(branches, valid, singular, period, lower_limits, upper_limits, q, flags);
 }
 

@@ -559,7 +559,7 @@ static inline int two_link_arm_collect_ik_solutions(int branch_count,
 //   phi2: a cos(t) + b sin(t) = d (2 solutions), from H' = A1 A2, squared distance in yz of the origin of A2
 //   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from (A1)^-1 H' = A2, row 2 column 4;
 // (A1)^-1 H' = A2, row 3 column 4
-// ops: 90 mul, 38 add, 3 div, 0 sincos, 3 sqrt, 4 atan2, 20 select, 71 temporaries
+// ops: 80 mul, 36 add, 3 div, 0 sincos, 3 sqrt, 3 atan2, 24 select, 70 temporaries
 static inline int two_link_arm_ik_tip(const double H[16],
                                       double q[][2],
                                       two_link_arm_ik_flags* flags,
@@ -578,71 +578,70 @@ static inline int two_link_arm_ik_tip(const double H[16],
     const double t10 = (t5 <= t9 ? 1.0 : 0.0);
     const double t11 = sqrt((t7 > 0.0 ? t7 : 0.0));
     const double t12 = (t10 > 0.0 ? 1.0 : t5);
-    const double t13 = t1*t4;
-    const double t14 = t1*t11;
-    const double t15 = 1.0/t12;
-    const double t16 = (t10 > 0.0 ? 0.0 : t14*t15);
-    const double t17 = (t10 > 0.0 ? 1.0 : t13*t15);
-    const double t18 = atan2(t16,t17);
-    const double t19 = p->l1 + p->l2*t17;
-    const double t20 = p->l2*t16;
-    const double t21 = t2 + t3;
-    const double t22 = H[13]*t19;
-    const double t23 = t22 + H[14]*t20;
-    const double t24 = H[14]*t19;
-    const double t25 = t24 - H[13]*t20;
-    const double t26 = 2.0*t21;
-    const double t27 = t21*t21;
-    const double t28 = (t26 <= 9.0*t8 ? 1.0 : 0.0) + (t27 <= 1e-12*(t26*t26) ? 1.0 : 0.0);
-    const double t29 = t21*t23;
-    const double t30 = t21*t25;
-    const double t31 = (t28 > 0.0 ? 1.0 : sqrt(t29*t29 + t30*t30));
-    const double t32 = 1.0/t31;
-    const double t33 = (t28 > 0.0 ? 0.0 : t30*t32);
-    const double t34 = (t28 > 0.0 ? 1.0 : t29*t32);
-    const double t35 = atan2(t33,t34);
-    const double t36 = (t10 > 0.0 ? 0.0 : -t14*t15);
-    const double t37 = atan2(t36,t17);
-    const double t38 = p->l2*t36;
-    const double t39 = t22 + H[14]*t38;
-    const double t40 = t24 - H[13]*t38;
-    const double t41 = t21*t39;
-    const double t42 = t21*t40;
-    const double t43 = (t28 > 0.0 ? 1.0 : sqrt(t41*t41 + t42*t42));
-    const double t44 = 1.0/t43;
-    const double t45 = (t28 > 0.0 ? 0.0 : t42*t44);
-    const double t46 = (t28 > 0.0 ? 1.0 : t41*t44);
-    const double t47 = atan2(t45,t46);
-    const double t48 = p->l1*t34;
-    const double t49 = p->l1*t33;
-    const double t50 = t17*t34 - t33*t16;
-    const double t51 = -t17*t33 - t34*t16;
-    const double t52 = t48 + p->l2*t50;
-    const double t53 = t49 - p->l2*t51;
-    const double t54 = H[12]*H[12];
-    const double t55 = t2 + t3 + t54 + t52*t52 + t53*t53 - 2.0*H[13]*t52 - 2.0*H[14]*t53;
-    const double t56 = 9000000000000.0*t8;
-    const double t57 = (t55 <= t56 ? 1.0 : 0.0);
-    const double t58 = (t6 <= t9 ? 1.0 : 0.0);
-    const double t59 = (0.0 <= 1000000000000.0*t8 ? 1.0 : 0.0);
-    const double t60 = (t7 >= -10000.0*1e-12*t5 ? 1.0 : 0.0);
-    const double t61 = t10*t57*t58*t59 - t10*t57*t59*t60 + t57*t59*t60;
-    const double t62 = t10 + (t28 > 0.0 ? 1.0 : 0.0);
-    const double t63 = p->l1*t46;
-    const double t64 = p->l1*t45;
-    const double t65 = t17*t46 - t36*t45;
-    const double t66 = -t17*t45 - t36*t46;
-    const double t67 = t63 + p->l2*t65;
-    const double t68 = t64 - p->l2*t66;
-    const double t69 = t2 + t3 + t54 + t67*t67 + t68*t68 - 2.0*H[13]*t67 - 2.0*H[14]*t68;
-    const double t70 = (t69 <= t56 ? 1.0 : 0.0);
-    const double t71 = t10*t58*t59*t70 - t10*t59*t60*t70 + t59*t60*t70;
+    const double t13 = (t7 >= -10000.0*1e-12*t5 ? 1.0 : 0.0);
+    const double t14 = t13 - t10*t13 + t10*(t6 <= t9 ? 1.0 : 0.0);
+    const double t15 = t1*t4;
+    const double t16 = t1*t11;
+    const double t17 = atan2(t16,t15);
+    const double t18 = 1.0/t12;
+    const double t19 = (t10 > 0.0 ? 0.0 : t16*t18);
+    const double t20 = (t10 > 0.0 ? 1.0 : t15*t18);
+    const double t21 = (t10 > 0.0 ? 0.0 : t17);
+    const double t22 = p->l1 + p->l2*t20;
+    const double t23 = p->l2*t19;
+    const double t24 = t2 + t3;
+    const double t25 = H[13]*t22;
+    const double t26 = t25 + H[14]*t23;
+    const double t27 = H[14]*t22;
+    const double t28 = t27 - H[13]*t23;
+    const double t29 = 2.0*t24;
+    const double t30 = t24*t24;
+    const double t31 = (t29 <= 9.0*t8 ? 1.0 : 0.0) + (t30 <= 1e-12*(t29*t29) ? 1.0 : 0.0);
+    const double t32 = (t31 > 0.0 ? 1.0 : sqrt(t26*t26 + t28*t28));
+    const double t33 = t10 + (t31 > 0.0 ? 1.0 : 0.0);
+    const double t34 = atan2(t28,t26);
+    const double t35 = 1.0/t32;
+    const double t36 = t26*t35;
+    const double t37 = t28*t35;
+    const double t38 = (t31 > 0.0 ? 0.0 : t37);
+    const double t39 = (t31 > 0.0 ? 1.0 : t36);
+    const double t40 = (t31 > 0.0 ? 0.0 : t34);
+    const double t41 = (t10 > 0.0 ? 0.0 : -t16*t18);
+    const double t42 = (t10 > 0.0 ? 0.0 : -t17);
+    const double t43 = p->l2*t41;
+    const double t44 = t25 + H[14]*t43;
+    const double t45 = t27 - H[13]*t43;
+    const double t46 = (t31 > 0.0 ? 1.0 : sqrt(t44*t44 + t45*t45));
+    const double t47 = atan2(t45,t44);
+    const double t48 = 1.0/t46;
+    const double t49 = t44*t48;
+    const double t50 = t45*t48;
+    const double t51 = (t31 > 0.0 ? 0.0 : t50);
+    const double t52 = (t31 > 0.0 ? 1.0 : t49);
+    const double t53 = (t31 > 0.0 ? 0.0 : t47);
+    const double t54 = p->l1*t39;
+    const double t55 = p->l1*t38;
+    const double t56 = t54 - p->l2*t19*t38 + p->l2*t20*t39;
+    const double t57 = t55 + p->l2*t19*t39 + p->l2*t20*t38;
+    const double t58 = H[12]*H[12];
+    const double t59 = t2 + t3 + t58 + t56*t56 + t57*t57 - 2.0*H[13]*t56 - 2.0*H[14]*t57;
+    const double t60 = 9000000000000.0*t8;
+    const double t61 = (0.0 <= 1000000000000.0*t8 ? 1.0 : 0.0);
+    const double t62 = t61*(t59 <= t60 ? 1.0 : 0.0);
+    const double t63 = t62*t14;
+    const double t64 = p->l1*t52;
+    const double t65 = p->l1*t51;
+    const double t66 = t64 + p->l2*t20*t52 - p->l2*t41*t51;
+    const double t67 = t65 + p->l2*t20*t51 + p->l2*t41*t52;
+    const double t68 = t2 + t3 + t58 + t66*t66 + t67*t67 - 2.0*H[13]*t66 - 2.0*H[14]*t67;
+    const double t69 = t61*(t68 <= t60 ? 1.0 : 0.0);
+    const double t70 = t69*t14;
     double branches[2][2] = {
-        {t35, t18},
-        {t47, t37}
+        {t40, t21},
+        {t53, t42}
     };
-    const bool valid[2] = {t61 > 0, t71 > 0};
-    bool singular[2] = {t62 > 0, t62 > 0};
+    const bool valid[2] = {t63 > 0, t70 > 0};
+    bool singular[2] = {t33 > 0, t33 > 0};
     static const double period[2] = {6.283185307179586, 6.283185307179586};
     return two_link_arm_collect_ik_solutions(2, branches, valid, singular, period, q, flags, capacity);
 }

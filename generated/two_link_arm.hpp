@@ -438,12 +438,22 @@ struct IkFlags {
 
 namespace detail {
 
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign, which the processor would mispredict (one factor of
+// -1, 0 or 1: GCC turns a product with one 0-or-1 flag back into a branch).
+template <class S>
+S principal(S x, double period, int rounds) noexcept {
+    for (int i = 0; i < rounds; ++i) x -= S(period) * S(int(x > S(period / 2)) - int(!(x > S(-period / 2))));
+    return x;
+}
+
 // Shifts x by whole periods into (-period/2, period/2], then, where that is outside [lower, upper], by the
 // fewest periods into it: false where no shift fits.
 template <class S>
 bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     using std::ceil;
-    x -= S(period) * ceil((x - S(period / 2)) / S(period));
+    const S half(period / 2);
+    if (!(x > -half && x <= half)) x -= S(period) * ceil((x - half) / S(period));
     if (x < S(lower)) x += S(period) * ceil((S(lower) - x) / S(period));
     else if (x > S(upper)) x -= S(period) * ceil((x - S(upper)) / S(period));
     return !(x < S(lower) || x > S(upper));
@@ -459,11 +469,16 @@ bool clamp_into(S& x, double lower, double upper) noexcept {
     return true;
 }
 
-// The valid branches as solutions: each joint with a period wrapped into the limits, others checked against
-// them, branches that coincide written once; then every other 2*pi variant the limits allow. Writes at most N;
-// returns how many it wrote.
+// A joint's value into its limits: wrapped where the joint has a period, else checked and clamped.
+template <class S>
+bool fit_into(S& x, double period, double lower, double upper) noexcept {
+    return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
+}
+
+// The valid branches (their joints already fit_into the limits) as solutions, branches that coincide written once;
+// then every other 2*pi variant the limits allow. Writes at most N; returns how many it wrote.
 template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
-int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branches, const std::array<bool, Branches>& valid,
+int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
                          const std::array<bool, Branches>& singular, const std::array<double, Dof>& period,
                          const std::array<double, Dof>& lower, const std::array<double, Dof>& upper,
                          std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q, std::array<IkFlags, N>& flags) noexcept {
@@ -472,46 +487,44 @@ int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branch
     using std::ceil;
     using std::floor;
     constexpr int B = int(Branches), D = int(Dof);
-    std::array<Eigen::Matrix<S, D, 1>, Branches> principal;
-    std::array<bool, Branches> flagged{};
-    int kept = 0;
-    for (int b = 0; b < B; ++b) {
+    std::array<int, Branches> kept_rows{};
+    std::array<bool, Branches> kept_row{};
+    int kept = 0, n = 0;
+    for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
         if (!valid[b]) continue;
-        Eigen::Matrix<S, D, 1> x = branches.row(b).transpose();
-        bool fits = true;
-        for (int j = 0; j < D && fits; ++j)
-            fits = period[j] > 0 ? wrap_into(x[j], period[j], lower[j], upper[j]) : clamp_into(x[j], lower[j], upper[j]);
+        const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+        // The largest joint difference between row b and each row, a column at a time (vectorised, no branch on
+        // where two rows first differ, which the processor would mispredict).
+        Eigen::Array<S, int(Branches), 1> distance = (x.col(0).array() - x(b, 0)).abs();
+        for (int j = 1; j < D; ++j) distance = distance.max((x.col(j).array() - x(b, j)).abs());
         bool seen = false;
-        for (int k = 0; k < kept && fits && !seen; ++k)
-            seen = (principal[k] - x).cwiseAbs().maxCoeff() <= Eigen::NumTraits<S>::dummy_precision() * (1 + x.cwiseAbs().maxCoeff());
-        if (!fits || seen) continue;
-        principal[kept] = x;
-        flagged[kept++] = singular[b];
-    }
-    int n = 0;
-    for (int k = 0; k < kept && n < static_cast<int>(N); ++k, ++n) {
-        q[n] = principal[k];
-        flags[n] = IkFlags{flagged[k]};
+        for (int k = 0; k < b; ++k) seen = seen | (kept_row[k] & (distance[k] <= tolerance));
+        if (seen) continue;
+        kept_row[b] = true;
+        kept_rows[kept++] = b;
+        q[n] = x.row(b).transpose();
+        flags[n++] = IkFlags{singular[b]};
     }
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < static_cast<int>(N); ++k) {
         std::array<int, Dof> first{}, count{}, digit{};
         for (int j = 0; j < D; ++j) {
             const bool shifts = period[j] > 0 && abs(lower[j]) < 1e300 && abs(upper[j]) < 1e300;
-            first[j] = shifts ? static_cast<int>(ceil((lower[j] - double(principal[k][j])) / period[j])) : 0;
-            count[j] = shifts ? static_cast<int>(floor((upper[j] - double(principal[k][j])) / period[j])) - first[j] + 1 : 1;
+            const double principal = double(x(kept_rows[k], j));
+            first[j] = shifts ? static_cast<int>(ceil((lower[j] - principal) / period[j])) : 0;
+            count[j] = shifts ? static_cast<int>(floor((upper[j] - principal) / period[j])) - first[j] + 1 : 1;
         }
         for (bool more = true; more && n < static_cast<int>(N);) {
             bool zero = true;
-            Eigen::Matrix<S, D, 1> x = principal[k];
+            Eigen::Matrix<S, D, 1> v = x.row(kept_rows[k]).transpose();
             for (int i = 0; i < D; ++i) {
                 const int m = first[i] + digit[i];
                 zero = zero && m == 0;
-                x[i] += S(m * period[i]);
+                v[i] += S(m * period[i]);
             }
             if (!zero) {
-                q[n] = x;
-                flags[n++] = IkFlags{flagged[k]};
+                q[n] = v;
+                flags[n++] = IkFlags{singular[kept_rows[k]]};
             }
             int j = 0;
             while (j < D && ++digit[j] == count[j]) digit[j++] = 0;
@@ -534,7 +547,7 @@ inline constexpr int ik_tip_max_solutions = 2;
 //   phi2: a cos(t) + b sin(t) = d (2 solutions), from H' = A1 A2, squared distance in yz of the origin of A2
 //   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from (A1)^-1 H' = A2, row 2 column 4;
 // (A1)^-1 H' = A2, row 3 column 4
-// ops: 90 mul, 38 add, 3 div, 0 sincos, 3 sqrt, 4 atan2, 20 select, 71 temporaries
+// ops: 80 mul, 36 add, 3 div, 0 sincos, 3 sqrt, 3 atan2, 24 select, 70 temporaries
 template <class S, std::size_t N>
 int ik_tip(const Eigen::Matrix<S, 4, 4>& H,
            std::array<Eigen::Matrix<S, dof, 1>, N>& q,
@@ -554,72 +567,76 @@ int ik_tip(const Eigen::Matrix<S, 4, 4>& H,
     const S t10 = (t5 <= t9 ? S(1) : S(0));
     const S t11 = sqrt((t7 > S(0) ? t7 : S(0)));
     const S t12 = (t10 > S(0) ? S(1) : t5);
-    const S t13 = t1*t4;
-    const S t14 = t1*t11;
-    const S t15 = S(1)/t12;
-    const S t16 = (t10 > S(0) ? S(0) : t14*t15);
-    const S t17 = (t10 > S(0) ? S(1) : t13*t15);
-    const S t18 = atan2(t16,t17);
-    const S t19 = S(p.l1) + S(p.l2)*t17;
-    const S t20 = S(p.l2)*t16;
-    const S t21 = t2 + t3;
-    const S t22 = H(1, 3)*t19;
-    const S t23 = t22 + H(2, 3)*t20;
-    const S t24 = H(2, 3)*t19;
-    const S t25 = t24 - H(1, 3)*t20;
-    const S t26 = S(2)*t21;
-    const S t27 = t21*t21;
-    const S t28 = (t26 <= S(9)*t8 ? S(1) : S(0))
-        + (t27 <= Eigen::NumTraits<S>::dummy_precision()*(t26*t26) ? S(1) : S(0));
-    const S t29 = t21*t23;
-    const S t30 = t21*t25;
-    const S t31 = (t28 > S(0) ? S(1) : sqrt(t29*t29 + t30*t30));
-    const S t32 = S(1)/t31;
-    const S t33 = (t28 > S(0) ? S(0) : t30*t32);
-    const S t34 = (t28 > S(0) ? S(1) : t29*t32);
-    const S t35 = atan2(t33,t34);
-    const S t36 = (t10 > S(0) ? S(0) : -t14*t15);
-    const S t37 = atan2(t36,t17);
-    const S t38 = S(p.l2)*t36;
-    const S t39 = t22 + H(2, 3)*t38;
-    const S t40 = t24 - H(1, 3)*t38;
-    const S t41 = t21*t39;
-    const S t42 = t21*t40;
-    const S t43 = (t28 > S(0) ? S(1) : sqrt(t41*t41 + t42*t42));
-    const S t44 = S(1)/t43;
-    const S t45 = (t28 > S(0) ? S(0) : t42*t44);
-    const S t46 = (t28 > S(0) ? S(1) : t41*t44);
-    const S t47 = atan2(t45,t46);
-    const S t48 = S(p.l1)*t34;
-    const S t49 = S(p.l1)*t33;
-    const S t50 = t17*t34 - t33*t16;
-    const S t51 = -t17*t33 - t34*t16;
-    const S t52 = t48 + S(p.l2)*t50;
-    const S t53 = t49 - S(p.l2)*t51;
-    const S t54 = H(0, 3)*H(0, 3);
-    const S t55 = t2 + t3 + t54 + t52*t52 + t53*t53 - S(2)*H(1, 3)*t52 - S(2)*H(2, 3)*t53;
-    const S t56 = S(9000000000000)*t8;
-    const S t57 = (t55 <= t56 ? S(1) : S(0));
-    const S t58 = (t6 <= t9 ? S(1) : S(0));
-    const S t59 = (S(0) <= S(1000000000000)*t8 ? S(1) : S(0));
-    const S t60 = (t7 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t5 ? S(1) : S(0));
-    const S t61 = t10*t57*t58*t59 - t10*t57*t59*t60 + t57*t59*t60;
-    const S t62 = t10 + (t28 > S(0) ? S(1) : S(0));
-    const S t63 = S(p.l1)*t46;
-    const S t64 = S(p.l1)*t45;
-    const S t65 = t17*t46 - t36*t45;
-    const S t66 = -t17*t45 - t36*t46;
-    const S t67 = t63 + S(p.l2)*t65;
-    const S t68 = t64 - S(p.l2)*t66;
-    const S t69 = t2 + t3 + t54 + t67*t67 + t68*t68 - S(2)*H(1, 3)*t67 - S(2)*H(2, 3)*t68;
-    const S t70 = (t69 <= t56 ? S(1) : S(0));
-    const S t71 = t10*t58*t59*t70 - t10*t59*t60*t70 + t59*t60*t70;
-    Eigen::Matrix<S, 2, dof> branches;
-    branches << t35, t18,
-                t47, t37;
-    const std::array<bool, 2> valid = {t61 > 0, t71 > 0};
-    const std::array<bool, 2> singular = {t62 > 0, t62 > 0};
+    const S t13 = (t7 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t5 ? S(1) : S(0));
+    const S t14 = t13 - t10*t13 + t10*(t6 <= t9 ? S(1) : S(0));
+    const S t15 = t1*t4;
+    const S t16 = t1*t11;
+    const S t17 = atan2(t16,t15);
+    const S t18 = S(1)/t12;
+    const S t19 = (t10 > S(0) ? S(0) : t16*t18);
+    const S t20 = (t10 > S(0) ? S(1) : t15*t18);
+    const S t21 = (t10 > S(0) ? S(0) : t17);
+    const S t22 = S(p.l1) + S(p.l2)*t20;
+    const S t23 = S(p.l2)*t19;
+    const S t24 = t2 + t3;
+    const S t25 = H(1, 3)*t22;
+    const S t26 = t25 + H(2, 3)*t23;
+    const S t27 = H(2, 3)*t22;
+    const S t28 = t27 - H(1, 3)*t23;
+    const S t29 = S(2)*t24;
+    const S t30 = t24*t24;
+    const S t31 = (t29 <= S(9)*t8 ? S(1) : S(0))
+        + (t30 <= Eigen::NumTraits<S>::dummy_precision()*(t29*t29) ? S(1) : S(0));
+    const S t32 = (t31 > S(0) ? S(1) : sqrt(t26*t26 + t28*t28));
+    const S t33 = t10 + (t31 > S(0) ? S(1) : S(0));
+    const S t34 = atan2(t28,t26);
+    const S t35 = S(1)/t32;
+    const S t36 = t26*t35;
+    const S t37 = t28*t35;
+    const S t38 = (t31 > S(0) ? S(0) : t37);
+    const S t39 = (t31 > S(0) ? S(1) : t36);
+    const S t40 = (t31 > S(0) ? S(0) : t34);
+    const S t41 = (t10 > S(0) ? S(0) : -t16*t18);
+    const S t42 = (t10 > S(0) ? S(0) : -t17);
+    const S t43 = S(p.l2)*t41;
+    const S t44 = t25 + H(2, 3)*t43;
+    const S t45 = t27 - H(1, 3)*t43;
+    const S t46 = (t31 > S(0) ? S(1) : sqrt(t44*t44 + t45*t45));
+    const S t47 = atan2(t45,t44);
+    const S t48 = S(1)/t46;
+    const S t49 = t44*t48;
+    const S t50 = t45*t48;
+    const S t51 = (t31 > S(0) ? S(0) : t50);
+    const S t52 = (t31 > S(0) ? S(1) : t49);
+    const S t53 = (t31 > S(0) ? S(0) : t47);
+    const S t54 = S(p.l1)*t39;
+    const S t55 = S(p.l1)*t38;
+    const S t56 = t54 - S(p.l2)*t19*t38 + S(p.l2)*t20*t39;
+    const S t57 = t55 + S(p.l2)*t19*t39 + S(p.l2)*t20*t38;
+    const S t58 = H(0, 3)*H(0, 3);
+    const S t59 = t2 + t3 + t58 + t56*t56 + t57*t57 - S(2)*H(1, 3)*t56 - S(2)*H(2, 3)*t57;
+    const S t60 = S(9000000000000)*t8;
+    const S t61 = (S(0) <= S(1000000000000)*t8 ? S(1) : S(0));
+    const S t62 = t61*(t59 <= t60 ? S(1) : S(0));
+    const S t63 = t62*t14;
+    const S t64 = S(p.l1)*t52;
+    const S t65 = S(p.l1)*t51;
+    const S t66 = t64 + S(p.l2)*t20*t52 - S(p.l2)*t41*t51;
+    const S t67 = t65 + S(p.l2)*t20*t51 + S(p.l2)*t41*t52;
+    const S t68 = t2 + t3 + t58 + t66*t66 + t67*t67 - S(2)*H(1, 3)*t66 - S(2)*H(2, 3)*t67;
+    const S t69 = t61*(t68 <= t60 ? S(1) : S(0));
+    const S t70 = t69*t14;
     static constexpr std::array<double, dof> period = {6.283185307179586, 6.283185307179586};
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    const S w0 = detail::principal(t40, period[0], 1);
+    const S w1 = detail::principal(t21, period[1], 1);
+    const S w2 = detail::principal(t53, period[0], 1);
+    const S w3 = detail::principal(t42, period[1], 1);
+    Eigen::Matrix<S, 2, dof> branches;
+    branches << w0, w1,
+                w2, w3;
+    const std::array<bool, 2> valid = {t63 > 0, t70 > 0};
+    const std::array<bool, 2> singular = {t33 > 0, t33 > 0};
     return detail::collect_ik_solutions(branches, valid, singular, period, lower_limits, upper_limits, q, flags);
 }
 

@@ -801,12 +801,22 @@ struct IkFlags {
 
 namespace detail {
 
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign, which the processor would mispredict (one factor of
+// -1, 0 or 1: GCC turns a product with one 0-or-1 flag back into a branch).
+template <class S>
+S principal(S x, double period, int rounds) noexcept {
+    for (int i = 0; i < rounds; ++i) x -= S(period) * S(int(x > S(period / 2)) - int(!(x > S(-period / 2))));
+    return x;
+}
+
 // Shifts x by whole periods into (-period/2, period/2], then, where that is outside [lower, upper], by the
 // fewest periods into it: false where no shift fits.
 template <class S>
 bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     using std::ceil;
-    x -= S(period) * ceil((x - S(period / 2)) / S(period));
+    const S half(period / 2);
+    if (!(x > -half && x <= half)) x -= S(period) * ceil((x - half) / S(period));
     if (x < S(lower)) x += S(period) * ceil((S(lower) - x) / S(period));
     else if (x > S(upper)) x -= S(period) * ceil((x - S(upper)) / S(period));
     return !(x < S(lower) || x > S(upper));
@@ -822,11 +832,16 @@ bool clamp_into(S& x, double lower, double upper) noexcept {
     return true;
 }
 
-// The valid branches as solutions: each joint with a period wrapped into the limits, others checked against
-// them, branches that coincide written once; then every other 2*pi variant the limits allow. Writes at most N;
-// returns how many it wrote.
+// A joint's value into its limits: wrapped where the joint has a period, else checked and clamped.
+template <class S>
+bool fit_into(S& x, double period, double lower, double upper) noexcept {
+    return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
+}
+
+// The valid branches (their joints already fit_into the limits) as solutions, branches that coincide written once;
+// then every other 2*pi variant the limits allow. Writes at most N; returns how many it wrote.
 template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
-int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branches, const std::array<bool, Branches>& valid,
+int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
                          const std::array<bool, Branches>& singular, const std::array<double, Dof>& period,
                          const std::array<double, Dof>& lower, const std::array<double, Dof>& upper,
                          std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q, std::array<IkFlags, N>& flags) noexcept {
@@ -835,46 +850,44 @@ int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branch
     using std::ceil;
     using std::floor;
     constexpr int B = int(Branches), D = int(Dof);
-    std::array<Eigen::Matrix<S, D, 1>, Branches> principal;
-    std::array<bool, Branches> flagged{};
-    int kept = 0;
-    for (int b = 0; b < B; ++b) {
+    std::array<int, Branches> kept_rows{};
+    std::array<bool, Branches> kept_row{};
+    int kept = 0, n = 0;
+    for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
         if (!valid[b]) continue;
-        Eigen::Matrix<S, D, 1> x = branches.row(b).transpose();
-        bool fits = true;
-        for (int j = 0; j < D && fits; ++j)
-            fits = period[j] > 0 ? wrap_into(x[j], period[j], lower[j], upper[j]) : clamp_into(x[j], lower[j], upper[j]);
+        const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+        // The largest joint difference between row b and each row, a column at a time (vectorised, no branch on
+        // where two rows first differ, which the processor would mispredict).
+        Eigen::Array<S, int(Branches), 1> distance = (x.col(0).array() - x(b, 0)).abs();
+        for (int j = 1; j < D; ++j) distance = distance.max((x.col(j).array() - x(b, j)).abs());
         bool seen = false;
-        for (int k = 0; k < kept && fits && !seen; ++k)
-            seen = (principal[k] - x).cwiseAbs().maxCoeff() <= Eigen::NumTraits<S>::dummy_precision() * (1 + x.cwiseAbs().maxCoeff());
-        if (!fits || seen) continue;
-        principal[kept] = x;
-        flagged[kept++] = singular[b];
-    }
-    int n = 0;
-    for (int k = 0; k < kept && n < static_cast<int>(N); ++k, ++n) {
-        q[n] = principal[k];
-        flags[n] = IkFlags{flagged[k]};
+        for (int k = 0; k < b; ++k) seen = seen | (kept_row[k] & (distance[k] <= tolerance));
+        if (seen) continue;
+        kept_row[b] = true;
+        kept_rows[kept++] = b;
+        q[n] = x.row(b).transpose();
+        flags[n++] = IkFlags{singular[b]};
     }
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < static_cast<int>(N); ++k) {
         std::array<int, Dof> first{}, count{}, digit{};
         for (int j = 0; j < D; ++j) {
             const bool shifts = period[j] > 0 && abs(lower[j]) < 1e300 && abs(upper[j]) < 1e300;
-            first[j] = shifts ? static_cast<int>(ceil((lower[j] - double(principal[k][j])) / period[j])) : 0;
-            count[j] = shifts ? static_cast<int>(floor((upper[j] - double(principal[k][j])) / period[j])) - first[j] + 1 : 1;
+            const double principal = double(x(kept_rows[k], j));
+            first[j] = shifts ? static_cast<int>(ceil((lower[j] - principal) / period[j])) : 0;
+            count[j] = shifts ? static_cast<int>(floor((upper[j] - principal) / period[j])) - first[j] + 1 : 1;
         }
         for (bool more = true; more && n < static_cast<int>(N);) {
             bool zero = true;
-            Eigen::Matrix<S, D, 1> x = principal[k];
+            Eigen::Matrix<S, D, 1> v = x.row(kept_rows[k]).transpose();
             for (int i = 0; i < D; ++i) {
                 const int m = first[i] + digit[i];
                 zero = zero && m == 0;
-                x[i] += S(m * period[i]);
+                v[i] += S(m * period[i]);
             }
             if (!zero) {
-                q[n] = x;
-                flags[n++] = IkFlags{flagged[k]};
+                q[n] = v;
+                flags[n++] = IkFlags{singular[kept_rows[k]]};
             }
             int j = 0;
             while (j < D && ++digit[j] == count[j]) digit[j++] = 0;
@@ -906,7 +919,7 @@ inline constexpr int ik_tool0_max_solutions = 3888;
 // of the axes' meeting point after A3; (A1)^-1 H' (A4 A5 A6)^-1 = A2 A3, x of the axes' meeting point after A3
 //   q4: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from (A1)^-1 H' (A5 A6)^-1 = A2 A3 A4, row
 // 2 column 3; (A1)^-1 H' (A5 A6)^-1 = A2 A3 A4, row 2 column 1
-// ops: 2559 mul, 957 add, 22 div, 0 sincos, 27 sqrt, 34 atan2, 176 select, 843 temporaries
+// ops: 1153 mul, 662 add, 18 div, 0 sincos, 23 sqrt, 22 atan2, 181 select, 735 temporaries
 template <class S, std::size_t N>
 int ik_tool0(const Eigen::Matrix<S, 4, 4>& H,
              std::array<Eigen::Matrix<S, dof, 1>, N>& q,
@@ -923,974 +936,814 @@ int ik_tool0(const Eigen::Matrix<S, 4, 4>& H,
     const S t7 = (t3 <= t6 ? S(1) : S(0));
     const S t8 = sqrt((t4 > S(0) ? t4 : S(0)));
     const S t9 = (t7 > S(0) ? S(1) : t3);
-    const S t10 = S(0.10915)*t1;
-    const S t11 = t10 - t2*t8;
-    const S t12 = S(0.10915)*t2;
-    const S t13 = t12 + t1*t8;
-    const S t14 = S(1)/t9;
-    const S t15 = (t7 > S(0) ? S(0) : t13*t14);
-    const S t16 = (t7 > S(0) ? S(1) : t11*t14);
-    const S t17 = atan2(t15,t16);
-    const S t18 = H(0, 2)*t15 - H(1, 2)*t16;
-    const S t19 = H(0, 2)*t16 + H(1, 2)*t15;
-    const S t20 = H(2, 2)*H(2, 2);
-    const S t21 = t20 + t19*t19;
-    const S t22 = (S(1) <= t5 ? S(1) : S(0));
-    const S t23 = (t22 > S(0) ? S(0) : t18);
-    const S t24 = sqrt((t21 > S(0) ? t21 : S(0)));
-    const S t25 = t23*t23;
-    const S t26 = sqrt(t25 + t24*t24);
-    const S t27 = (t26 > S(0) ? t26 : S(1));
-    const S t28 = S(1)/t27;
-    const S t29 = t23*t28;
-    const S t30 = t24*t28;
-    const S t31 = atan2(t30,t29);
-    const S t32 = H(0, 0)*t15 - H(1, 0)*t16;
-    const S t33 = H(0, 1)*t15 - H(1, 1)*t16;
-    const S t34 = t30*t30;
-    const S t35 = t30*t32;
-    const S t36 = -t30*t33;
-    const S t37 = S(2)*t34;
-    const S t38 = t34*t34;
-    const S t39 = (t37 <= t5 ? S(1) : S(0)) + (t38 <= Eigen::NumTraits<S>::dummy_precision()*(t37*t37) ? S(1) : S(0));
-    const S t40 = t34*t35;
-    const S t41 = t34*t36;
-    const S t42 = (t39 > S(0) ? S(1) : sqrt(t40*t40 + t41*t41));
-    const S t43 = S(1)/t42;
-    const S t44 = (t39 > S(0) ? S(0) : t41*t43);
-    const S t45 = (t39 > S(0) ? S(1) : t40*t43);
-    const S t46 = atan2(t44,t45);
-    const S t47 = S(1646)*H(0, 2)*t16;
-    const S t48 = -S(20000)*H(0, 3)*t16;
-    const S t49 = S(1646)*H(1, 2)*t15;
-    const S t50 = -S(20000)*H(1, 3)*t15;
-    const S t51 = t48 + t49 + t50 + t47 - S(1893)*H(0, 0)*t16*t44 - S(1893)*H(0, 1)*t16*t45 - S(1893)*H(1, 0)*t44*t15
-        - S(1893)*H(1, 1)*t45*t15;
-    const S t52 = S(82300)*H(2, 2);
-    const S t53 = -S(1000000)*H(2, 3);
-    const S t54 = t52 + t53 - S(94650)*H(2, 0)*t44 - S(94650)*H(2, 1)*t45 + S(89159);
-    const S t55 = S(2.5e-09)*(t51*t51) + S(1e-12)*(t54*t54) - S(0.3344850625);
-    const S t56 = t55*t55;
-    const S t57 = -t56 + S(0.11116389515625);
-    const S t58 = S(81)*t5;
-    const S t59 = (S(0.11116389515625) <= t58 ? S(1) : S(0));
-    const S t60 = sqrt((t57 > S(0) ? t57 : S(0)));
-    const S t61 = (t59 > S(0) ? S(1) : S(0.11116389515625));
-    const S t62 = S(0.3334125)*t55;
-    const S t63 = S(0.3334125)*t60;
-    const S t64 = S(1)/t61;
-    const S t65 = (t59 > S(0) ? S(0) : t63*t64);
-    const S t66 = (t59 > S(0) ? S(1) : t62*t64);
-    const S t67 = atan2(t65,t66);
-    const S t68 = -S(0.39225)*t65;
-    const S t69 = -S(0.39225)*t66 - S(0.425);
-    const S t70 = -S(0.0823)*H(2, 2);
-    const S t71 = H(2, 3) + t70 + S(0.09465)*H(2, 0)*t44 + S(0.09465)*H(2, 1)*t45 - S(0.089159);
-    const S t72 = -S(0.0823)*H(0, 2)*t16;
-    const S t73 = H(0, 3)*t16;
-    const S t74 = -S(0.0823)*H(1, 2)*t15;
-    const S t75 = H(1, 3)*t15;
-    const S t76 = t72 + t73 + t74 + t75 + S(0.09465)*H(0, 0)*t16*t44 + S(0.09465)*H(0, 1)*t16*t45
-        + S(0.09465)*H(1, 0)*t44*t15 + S(0.09465)*H(1, 1)*t45*t15;
-    const S t77 = t69*t69;
-    const S t78 = t77 + t68*t68;
-    const S t79 = t69*t76;
-    const S t80 = t79 + t68*t71;
-    const S t81 = t69*t71;
-    const S t82 = t81 - t68*t76;
-    const S t83 = S(2)*t78;
-    const S t84 = t78*t78;
-    const S t85 = (t83 <= t6 ? S(1) : S(0)) + (t84 <= Eigen::NumTraits<S>::dummy_precision()*(t83*t83) ? S(1) : S(0));
-    const S t86 = t78*t80;
-    const S t87 = t78*t82;
-    const S t88 = (t85 > S(0) ? S(1) : sqrt(t86*t86 + t87*t87));
-    const S t89 = S(1)/t88;
-    const S t90 = (t85 > S(0) ? S(0) : t87*t89);
-    const S t91 = (t85 > S(0) ? S(1) : t86*t89);
-    const S t92 = atan2(t90,t91);
-    const S t93 = t65*t90 - t66*t91;
-    const S t94 = t65*t91 + t66*t90;
-    const S t95 = -H(2, 0)*t44 - H(2, 1)*t45;
-    const S t96 = H(2, 0)*t29*t45 - H(2, 1)*t29*t44 - H(2, 2)*t30;
-    const S t97 = t93*t93 + t94*t94;
-    const S t98 = t93*t95 + t94*t96;
-    const S t99 = -t93*t96 + t94*t95;
-    const S t100 = S(2)*t97;
-    const S t101 = t97*t97;
-    const S t102 = (t100 <= t5 ? S(1) : S(0))
-        + (t101 <= Eigen::NumTraits<S>::dummy_precision()*(t100*t100) ? S(1) : S(0));
-    const S t103 = t97*t98;
-    const S t104 = t97*t99;
-    const S t105 = (t102 > S(0) ? S(1) : sqrt(t103*t103 + t104*t104));
-    const S t106 = S(1)/t105;
-    const S t107 = (t102 > S(0) ? S(0) : t104*t106);
-    const S t108 = (t102 > S(0) ? S(1) : t103*t106);
-    const S t109 = atan2(t107,t108);
-    const S t110 = (t59 > S(0) ? S(0) : -t63*t64);
-    const S t111 = atan2(t110,t66);
-    const S t112 = -S(0.39225)*t110;
-    const S t113 = t77 + t112*t112;
-    const S t114 = t79 + t71*t112;
-    const S t115 = t81 - t76*t112;
-    const S t116 = S(2)*t113;
-    const S t117 = t113*t113;
-    const S t118 = (t116 <= t6 ? S(1) : S(0))
-        + (t117 <= Eigen::NumTraits<S>::dummy_precision()*(t116*t116) ? S(1) : S(0));
-    const S t119 = t113*t114;
-    const S t120 = t113*t115;
-    const S t121 = (t118 > S(0) ? S(1) : sqrt(t119*t119 + t120*t120));
-    const S t122 = S(1)/t121;
-    const S t123 = (t118 > S(0) ? S(0) : t120*t122);
-    const S t124 = (t118 > S(0) ? S(1) : t119*t122);
-    const S t125 = atan2(t123,t124);
-    const S t126 = -t66*t124 + t110*t123;
-    const S t127 = t66*t123 + t110*t124;
-    const S t128 = t126*t126 + t127*t127;
-    const S t129 = t95*t126 + t96*t127;
-    const S t130 = t95*t127 - t96*t126;
-    const S t131 = S(2)*t128;
-    const S t132 = t128*t128;
-    const S t133 = (t131 <= t5 ? S(1) : S(0))
-        + (t132 <= Eigen::NumTraits<S>::dummy_precision()*(t131*t131) ? S(1) : S(0));
-    const S t134 = t128*t129;
-    const S t135 = t130*t128;
-    const S t136 = (t133 > S(0) ? S(1) : sqrt(t134*t134 + t135*t135));
-    const S t137 = S(1)/t136;
-    const S t138 = (t133 > S(0) ? S(0) : t135*t137);
-    const S t139 = (t133 > S(0) ? S(1) : t134*t137);
-    const S t140 = atan2(t138,t139);
-    const S t141 = atan2(-t30,t29);
-    const S t142 = (t39 > S(0) ? S(0) : -t41*t43);
-    const S t143 = (t39 > S(0) ? S(1) : -t40*t43);
-    const S t144 = atan2(t142,t143);
-    const S t145 = t48 + t49 + t50 + t47 - S(1893)*H(0, 0)*t16*t142 - S(1893)*H(0, 1)*t16*t143
-        - S(1893)*H(1, 0)*t142*t15 - S(1893)*H(1, 1)*t143*t15;
-    const S t146 = t52 + t53 - S(94650)*H(2, 0)*t142 - S(94650)*H(2, 1)*t143 + S(89159);
-    const S t147 = S(2.5e-09)*(t145*t145) + S(1e-12)*(t146*t146) - S(0.3344850625);
-    const S t148 = t147*t147;
-    const S t149 = -t148 + S(0.11116389515625);
-    const S t150 = sqrt((t149 > S(0) ? t149 : S(0)));
-    const S t151 = S(0.3334125)*t147;
-    const S t152 = S(0.3334125)*t150;
-    const S t153 = (t59 > S(0) ? S(0) : t152*t64);
-    const S t154 = (t59 > S(0) ? S(1) : t151*t64);
-    const S t155 = atan2(t153,t154);
-    const S t156 = -S(0.39225)*t153;
-    const S t157 = -S(0.39225)*t154 - S(0.425);
-    const S t158 = H(2, 3) + t70 + S(0.09465)*H(2, 0)*t142 + S(0.09465)*H(2, 1)*t143 - S(0.089159);
-    const S t159 = t72 + t73 + t74 + t75 + S(0.09465)*H(0, 0)*t16*t142 + S(0.09465)*H(0, 1)*t16*t143
-        + S(0.09465)*H(1, 0)*t142*t15 + S(0.09465)*H(1, 1)*t143*t15;
-    const S t160 = t157*t157;
-    const S t161 = t160 + t156*t156;
-    const S t162 = t157*t159;
-    const S t163 = t162 + t156*t158;
-    const S t164 = t157*t158;
-    const S t165 = t164 - t156*t159;
-    const S t166 = S(2)*t161;
-    const S t167 = t161*t161;
-    const S t168 = (t166 <= t6 ? S(1) : S(0))
-        + (t167 <= Eigen::NumTraits<S>::dummy_precision()*(t166*t166) ? S(1) : S(0));
-    const S t169 = t161*t163;
-    const S t170 = t161*t165;
-    const S t171 = (t168 > S(0) ? S(1) : sqrt(t169*t169 + t170*t170));
-    const S t172 = S(1)/t171;
-    const S t173 = (t168 > S(0) ? S(0) : t170*t172);
-    const S t174 = (t168 > S(0) ? S(1) : t169*t172);
-    const S t175 = atan2(t173,t174);
-    const S t176 = t153*t173 - t154*t174;
-    const S t177 = t153*t174 + t154*t173;
-    const S t178 = -H(2, 0)*t142 - H(2, 1)*t143;
-    const S t179 = H(2, 0)*t143*t29 - H(2, 1)*t142*t29 + H(2, 2)*t30;
-    const S t180 = t176*t176 + t177*t177;
-    const S t181 = t176*t178 + t177*t179;
-    const S t182 = -t176*t179 + t177*t178;
-    const S t183 = S(2)*t180;
-    const S t184 = t180*t180;
-    const S t185 = (t183 <= t5 ? S(1) : S(0))
-        + (t184 <= Eigen::NumTraits<S>::dummy_precision()*(t183*t183) ? S(1) : S(0));
-    const S t186 = t180*t181;
-    const S t187 = t180*t182;
-    const S t188 = (t185 > S(0) ? S(1) : sqrt(t186*t186 + t187*t187));
-    const S t189 = S(1)/t188;
-    const S t190 = (t185 > S(0) ? S(0) : t187*t189);
-    const S t191 = (t185 > S(0) ? S(1) : t186*t189);
-    const S t192 = atan2(t190,t191);
-    const S t193 = (t59 > S(0) ? S(0) : -t152*t64);
-    const S t194 = atan2(t193,t154);
-    const S t195 = -S(0.39225)*t193;
-    const S t196 = t160 + t195*t195;
-    const S t197 = t162 + t158*t195;
-    const S t198 = t164 - t159*t195;
-    const S t199 = S(2)*t196;
-    const S t200 = t196*t196;
-    const S t201 = (t199 <= t6 ? S(1) : S(0))
-        + (t200 <= Eigen::NumTraits<S>::dummy_precision()*(t199*t199) ? S(1) : S(0));
-    const S t202 = t196*t197;
-    const S t203 = t196*t198;
-    const S t204 = (t201 > S(0) ? S(1) : sqrt(t202*t202 + t203*t203));
-    const S t205 = S(1)/t204;
-    const S t206 = (t201 > S(0) ? S(0) : t203*t205);
-    const S t207 = (t201 > S(0) ? S(1) : t202*t205);
-    const S t208 = atan2(t206,t207);
-    const S t209 = -t154*t207 + t193*t206;
-    const S t210 = t154*t206 + t193*t207;
-    const S t211 = t209*t209 + t210*t210;
-    const S t212 = t178*t209 + t179*t210;
-    const S t213 = t178*t210 - t179*t209;
-    const S t214 = S(2)*t211;
-    const S t215 = t211*t211;
-    const S t216 = (t214 <= t5 ? S(1) : S(0))
-        + (t215 <= Eigen::NumTraits<S>::dummy_precision()*(t214*t214) ? S(1) : S(0));
-    const S t217 = t211*t212;
-    const S t218 = t211*t213;
-    const S t219 = (t216 > S(0) ? S(1) : sqrt(t217*t217 + t218*t218));
-    const S t220 = S(1)/t219;
-    const S t221 = (t216 > S(0) ? S(0) : t218*t220);
-    const S t222 = (t216 > S(0) ? S(1) : t217*t220);
-    const S t223 = atan2(t221,t222);
-    const S t224 = t10 + t2*t8;
-    const S t225 = t12 - t1*t8;
-    const S t226 = (t7 > S(0) ? S(0) : t225*t14);
-    const S t227 = (t7 > S(0) ? S(1) : t224*t14);
-    const S t228 = atan2(t226,t227);
-    const S t229 = H(0, 2)*t226 - H(1, 2)*t227;
-    const S t230 = H(0, 2)*t227 + H(1, 2)*t226;
-    const S t231 = t20 + t230*t230;
-    const S t232 = (t22 > S(0) ? S(0) : t229);
-    const S t233 = sqrt((t231 > S(0) ? t231 : S(0)));
-    const S t234 = t232*t232;
-    const S t235 = sqrt(t234 + t233*t233);
-    const S t236 = (t235 > S(0) ? t235 : S(1));
-    const S t237 = S(1)/t236;
-    const S t238 = t232*t237;
-    const S t239 = t233*t237;
-    const S t240 = atan2(t239,t238);
-    const S t241 = H(0, 0)*t226 - H(1, 0)*t227;
-    const S t242 = H(0, 1)*t226 - H(1, 1)*t227;
-    const S t243 = t239*t239;
-    const S t244 = t239*t241;
-    const S t245 = -t239*t242;
-    const S t246 = S(2)*t243;
-    const S t247 = t243*t243;
-    const S t248 = (t246 <= t5 ? S(1) : S(0))
-        + (t247 <= Eigen::NumTraits<S>::dummy_precision()*(t246*t246) ? S(1) : S(0));
-    const S t249 = t243*t244;
-    const S t250 = t243*t245;
-    const S t251 = (t248 > S(0) ? S(1) : sqrt(t249*t249 + t250*t250));
-    const S t252 = S(1)/t251;
-    const S t253 = (t248 > S(0) ? S(0) : t250*t252);
-    const S t254 = (t248 > S(0) ? S(1) : t249*t252);
-    const S t255 = atan2(t253,t254);
-    const S t256 = S(1646)*H(0, 2)*t227;
-    const S t257 = -S(20000)*H(0, 3)*t227;
-    const S t258 = S(1646)*H(1, 2)*t226;
-    const S t259 = -S(20000)*H(1, 3)*t226;
-    const S t260 = t256 + t257 + t258 + t259 - S(1893)*H(0, 0)*t227*t253 - S(1893)*H(0, 1)*t227*t254
-        - S(1893)*H(1, 0)*t226*t253 - S(1893)*H(1, 1)*t226*t254;
-    const S t261 = t52 + t53 - S(94650)*H(2, 0)*t253 - S(94650)*H(2, 1)*t254 + S(89159);
-    const S t262 = S(2.5e-09)*(t260*t260) + S(1e-12)*(t261*t261) - S(0.3344850625);
-    const S t263 = t262*t262;
-    const S t264 = -t263 + S(0.11116389515625);
-    const S t265 = sqrt((t264 > S(0) ? t264 : S(0)));
-    const S t266 = S(0.3334125)*t262;
-    const S t267 = S(0.3334125)*t265;
-    const S t268 = (t59 > S(0) ? S(0) : t267*t64);
-    const S t269 = (t59 > S(0) ? S(1) : t266*t64);
-    const S t270 = atan2(t268,t269);
-    const S t271 = -S(0.39225)*t268;
-    const S t272 = -S(0.39225)*t269 - S(0.425);
-    const S t273 = H(2, 3) + t70 + S(0.09465)*H(2, 0)*t253 + S(0.09465)*H(2, 1)*t254 - S(0.089159);
-    const S t274 = -S(0.0823)*H(0, 2)*t227;
-    const S t275 = H(0, 3)*t227;
-    const S t276 = -S(0.0823)*H(1, 2)*t226;
-    const S t277 = H(1, 3)*t226;
-    const S t278 = t274 + t275 + t276 + t277 + S(0.09465)*H(0, 0)*t227*t253 + S(0.09465)*H(0, 1)*t227*t254
-        + S(0.09465)*H(1, 0)*t226*t253 + S(0.09465)*H(1, 1)*t226*t254;
-    const S t279 = t272*t272;
-    const S t280 = t279 + t271*t271;
-    const S t281 = t272*t278;
-    const S t282 = t281 + t271*t273;
-    const S t283 = t272*t273;
-    const S t284 = t283 - t271*t278;
-    const S t285 = S(2)*t280;
-    const S t286 = t280*t280;
-    const S t287 = (t285 <= t6 ? S(1) : S(0))
-        + (t286 <= Eigen::NumTraits<S>::dummy_precision()*(t285*t285) ? S(1) : S(0));
-    const S t288 = t280*t282;
-    const S t289 = t280*t284;
-    const S t290 = (t287 > S(0) ? S(1) : sqrt(t288*t288 + t289*t289));
-    const S t291 = S(1)/t290;
-    const S t292 = (t287 > S(0) ? S(0) : t289*t291);
-    const S t293 = (t287 > S(0) ? S(1) : t288*t291);
-    const S t294 = atan2(t292,t293);
-    const S t295 = t268*t292 - t269*t293;
-    const S t296 = t268*t293 + t269*t292;
-    const S t297 = -H(2, 0)*t253 - H(2, 1)*t254;
-    const S t298 = H(2, 0)*t238*t254 - H(2, 1)*t238*t253 - H(2, 2)*t239;
-    const S t299 = t295*t295 + t296*t296;
-    const S t300 = t295*t297 + t296*t298;
-    const S t301 = -t295*t298 + t296*t297;
-    const S t302 = S(2)*t299;
-    const S t303 = t299*t299;
-    const S t304 = (t302 <= t5 ? S(1) : S(0))
-        + (t303 <= Eigen::NumTraits<S>::dummy_precision()*(t302*t302) ? S(1) : S(0));
-    const S t305 = t299*t300;
-    const S t306 = t299*t301;
-    const S t307 = (t304 > S(0) ? S(1) : sqrt(t305*t305 + t306*t306));
-    const S t308 = S(1)/t307;
-    const S t309 = (t304 > S(0) ? S(0) : t306*t308);
-    const S t310 = (t304 > S(0) ? S(1) : t305*t308);
-    const S t311 = atan2(t309,t310);
-    const S t312 = (t59 > S(0) ? S(0) : -t267*t64);
-    const S t313 = atan2(t312,t269);
-    const S t314 = -S(0.39225)*t312;
-    const S t315 = t279 + t314*t314;
-    const S t316 = t281 + t273*t314;
-    const S t317 = t283 - t278*t314;
-    const S t318 = S(2)*t315;
-    const S t319 = t315*t315;
-    const S t320 = (t318 <= t6 ? S(1) : S(0))
-        + (t319 <= Eigen::NumTraits<S>::dummy_precision()*(t318*t318) ? S(1) : S(0));
-    const S t321 = t315*t316;
-    const S t322 = t315*t317;
-    const S t323 = (t320 > S(0) ? S(1) : sqrt(t321*t321 + t322*t322));
-    const S t324 = S(1)/t323;
-    const S t325 = (t320 > S(0) ? S(0) : t322*t324);
-    const S t326 = (t320 > S(0) ? S(1) : t321*t324);
-    const S t327 = atan2(t325,t326);
-    const S t328 = -t269*t326 + t312*t325;
-    const S t329 = t269*t325 + t312*t326;
-    const S t330 = t328*t328 + t329*t329;
-    const S t331 = t297*t328 + t298*t329;
-    const S t332 = t297*t329 - t298*t328;
-    const S t333 = S(2)*t330;
-    const S t334 = t330*t330;
-    const S t335 = (t333 <= t5 ? S(1) : S(0))
-        + (t334 <= Eigen::NumTraits<S>::dummy_precision()*(t333*t333) ? S(1) : S(0));
-    const S t336 = t330*t331;
-    const S t337 = t330*t332;
-    const S t338 = (t335 > S(0) ? S(1) : sqrt(t336*t336 + t337*t337));
-    const S t339 = S(1)/t338;
-    const S t340 = (t335 > S(0) ? S(0) : t337*t339);
-    const S t341 = (t335 > S(0) ? S(1) : t336*t339);
-    const S t342 = atan2(t340,t341);
-    const S t343 = atan2(-t239,t238);
-    const S t344 = (t248 > S(0) ? S(0) : -t250*t252);
-    const S t345 = (t248 > S(0) ? S(1) : -t249*t252);
-    const S t346 = atan2(t344,t345);
-    const S t347 = t256 + t257 + t258 + t259 - S(1893)*H(0, 0)*t227*t344 - S(1893)*H(0, 1)*t227*t345
-        - S(1893)*H(1, 0)*t226*t344 - S(1893)*H(1, 1)*t226*t345;
-    const S t348 = t52 + t53 - S(94650)*H(2, 0)*t344 - S(94650)*H(2, 1)*t345 + S(89159);
-    const S t349 = S(2.5e-09)*(t347*t347) + S(1e-12)*(t348*t348) - S(0.3344850625);
-    const S t350 = t349*t349;
-    const S t351 = -t350 + S(0.11116389515625);
-    const S t352 = sqrt((t351 > S(0) ? t351 : S(0)));
-    const S t353 = S(0.3334125)*t349;
-    const S t354 = S(0.3334125)*t352;
-    const S t355 = (t59 > S(0) ? S(0) : t354*t64);
-    const S t356 = (t59 > S(0) ? S(1) : t353*t64);
-    const S t357 = atan2(t355,t356);
-    const S t358 = -S(0.39225)*t355;
-    const S t359 = -S(0.39225)*t356 - S(0.425);
-    const S t360 = H(2, 3) + t70 + S(0.09465)*H(2, 0)*t344 + S(0.09465)*H(2, 1)*t345 - S(0.089159);
-    const S t361 = t274 + t275 + t276 + t277 + S(0.09465)*H(0, 0)*t227*t344 + S(0.09465)*H(0, 1)*t227*t345
-        + S(0.09465)*H(1, 0)*t226*t344 + S(0.09465)*H(1, 1)*t226*t345;
-    const S t362 = t359*t359;
-    const S t363 = t362 + t358*t358;
-    const S t364 = t359*t361;
-    const S t365 = t364 + t358*t360;
-    const S t366 = t359*t360;
-    const S t367 = t366 - t358*t361;
-    const S t368 = S(2)*t363;
-    const S t369 = t363*t363;
-    const S t370 = (t368 <= t6 ? S(1) : S(0))
-        + (t369 <= Eigen::NumTraits<S>::dummy_precision()*(t368*t368) ? S(1) : S(0));
-    const S t371 = t363*t365;
-    const S t372 = t363*t367;
-    const S t373 = (t370 > S(0) ? S(1) : sqrt(t371*t371 + t372*t372));
-    const S t374 = S(1)/t373;
-    const S t375 = (t370 > S(0) ? S(0) : t372*t374);
-    const S t376 = (t370 > S(0) ? S(1) : t371*t374);
-    const S t377 = atan2(t375,t376);
-    const S t378 = t355*t375 - t356*t376;
-    const S t379 = t355*t376 + t356*t375;
-    const S t380 = -H(2, 0)*t344 - H(2, 1)*t345;
-    const S t381 = H(2, 0)*t238*t345 - H(2, 1)*t238*t344 + H(2, 2)*t239;
-    const S t382 = t378*t378 + t379*t379;
-    const S t383 = t378*t380 + t379*t381;
-    const S t384 = -t378*t381 + t379*t380;
-    const S t385 = S(2)*t382;
-    const S t386 = t382*t382;
-    const S t387 = (t385 <= t5 ? S(1) : S(0))
-        + (t386 <= Eigen::NumTraits<S>::dummy_precision()*(t385*t385) ? S(1) : S(0));
-    const S t388 = t382*t383;
-    const S t389 = t382*t384;
-    const S t390 = (t387 > S(0) ? S(1) : sqrt(t388*t388 + t389*t389));
-    const S t391 = S(1)/t390;
-    const S t392 = (t387 > S(0) ? S(0) : t389*t391);
-    const S t393 = (t387 > S(0) ? S(1) : t388*t391);
-    const S t394 = atan2(t392,t393);
-    const S t395 = (t59 > S(0) ? S(0) : -t354*t64);
-    const S t396 = atan2(t395,t356);
-    const S t397 = -S(0.39225)*t395;
-    const S t398 = t362 + t397*t397;
-    const S t399 = t364 + t360*t397;
-    const S t400 = t366 - t361*t397;
-    const S t401 = S(2)*t398;
-    const S t402 = t398*t398;
-    const S t403 = (t401 <= t6 ? S(1) : S(0))
-        + (t402 <= Eigen::NumTraits<S>::dummy_precision()*(t401*t401) ? S(1) : S(0));
-    const S t404 = t398*t399;
-    const S t405 = t398*t400;
-    const S t406 = (t403 > S(0) ? S(1) : sqrt(t404*t404 + t405*t405));
-    const S t407 = S(1)/t406;
-    const S t408 = (t403 > S(0) ? S(0) : t405*t407);
-    const S t409 = (t403 > S(0) ? S(1) : t404*t407);
-    const S t410 = atan2(t408,t409);
-    const S t411 = -t356*t409 + t395*t408;
-    const S t412 = t356*t408 + t395*t409;
-    const S t413 = t411*t411 + t412*t412;
-    const S t414 = t380*t411 + t381*t412;
-    const S t415 = t380*t412 - t381*t411;
-    const S t416 = S(2)*t413;
-    const S t417 = t413*t413;
-    const S t418 = (t416 <= t5 ? S(1) : S(0))
-        + (t417 <= Eigen::NumTraits<S>::dummy_precision()*(t416*t416) ? S(1) : S(0));
-    const S t419 = t413*t414;
-    const S t420 = t413*t415;
-    const S t421 = (t418 > S(0) ? S(1) : sqrt(t419*t419 + t420*t420));
-    const S t422 = S(1)/t421;
-    const S t423 = (t418 > S(0) ? S(0) : t420*t422);
-    const S t424 = (t418 > S(0) ? S(1) : t419*t422);
-    const S t425 = atan2(t423,t424);
-    const S t426 = t16*t91;
-    const S t427 = -t16*t90;
-    const S t428 = -S(0.425)*t16*t91;
-    const S t429 = t91*t15;
-    const S t430 = -t90*t15;
-    const S t431 = -S(0.425)*t91*t15;
-    const S t432 = -S(0.425)*t90 + S(0.089159);
-    const S t433 = t426*t66 + t427*t65;
-    const S t434 = -t426*t65 + t427*t66;
-    const S t435 = t428 - S(0.39225)*t426*t66 - S(0.39225)*t427*t65;
-    const S t436 = t429*t66 + t430*t65;
-    const S t437 = -t429*t65 + t430*t66;
-    const S t438 = t431 - S(0.39225)*t429*t66 - S(0.39225)*t430*t65;
-    const S t439 = t432 - S(0.39225)*t65*t91 - S(0.39225)*t66*t90;
-    const S t440 = t433*t108 + t434*t107;
-    const S t441 = t433*t107 - t434*t108;
-    const S t442 = S(0.10915)*t15;
-    const S t443 = t435 + t442;
-    const S t444 = t436*t108 + t437*t107;
-    const S t445 = t436*t107 - t437*t108;
-    const S t446 = -S(0.10915)*t16;
-    const S t447 = t438 + t446;
-    const S t448 = -t93*t107 + t94*t108;
-    const S t449 = t93*t108 + t94*t107;
-    const S t450 = t30*t15;
-    const S t451 = t450 + t29*t440;
-    const S t452 = t29*t15;
-    const S t453 = t452 - t30*t440;
-    const S t454 = t443 + S(0.09465)*t441;
-    const S t455 = -t16*t30;
-    const S t456 = t455 + t29*t444;
-    const S t457 = -t16*t29;
-    const S t458 = t457 - t30*t444;
-    const S t459 = t447 + S(0.09465)*t445;
-    const S t460 = t29*t448;
-    const S t461 = -t30*t448;
-    const S t462 = t439 + S(0.09465)*t449;
-    const S t463 = -t44*t441 + t45*t451;
-    const S t464 = -t44*t451 - t45*t441;
-    const S t465 = t454 + S(0.0823)*t453;
-    const S t466 = -t44*t445 + t45*t456;
-    const S t467 = -t44*t456 - t45*t445;
-    const S t468 = t459 + S(0.0823)*t458;
-    const S t469 = -t44*t449 + t45*t460;
-    const S t470 = -t44*t460 - t45*t449;
-    const S t471 = t462 + S(0.0823)*t461;
-    const S t472 = H(0, 3)*H(0, 3);
-    const S t473 = H(1, 3)*H(1, 3);
-    const S t474 = H(2, 3)*H(2, 3);
-    const S t475 = t472 + t473 + t474 + t465*t465 + t468*t468 + t471*t471 - S(2)*H(0, 3)*t465 - S(2)*H(1, 3)*t468
-        - S(2)*H(2, 3)*t471;
-    const S t476 = H(0, 0)*H(0, 0);
-    const S t477 = H(0, 1)*H(0, 1);
-    const S t478 = H(0, 2)*H(0, 2);
-    const S t479 = H(1, 0)*H(1, 0);
-    const S t480 = H(1, 1)*H(1, 1);
-    const S t481 = H(1, 2)*H(1, 2);
-    const S t482 = H(2, 0)*H(2, 0);
-    const S t483 = H(2, 1)*H(2, 1);
-    const S t484 = t20 + t476 + t477 + t478 + t479 + t480 + t481 + t482 + t483 + t453*t453 + t458*t458 + t461*t461
-        + t463*t463 + t464*t464 + t466*t466 + t467*t467 + t469*t469 + t470*t470 - S(2)*H(0, 0)*t463 - S(2)*H(0, 1)*t464
-        - S(2)*H(0, 2)*t453 - S(2)*H(1, 0)*t466 - S(2)*H(1, 1)*t467 - S(2)*H(1, 2)*t458 - S(2)*H(2, 0)*t469
-        - S(2)*H(2, 1)*t470 - S(2)*H(2, 2)*t461;
-    const S t485 = S(9000000000000)*t5;
-    const S t486 = (t475 <= t485 ? S(1) : S(0));
-    const S t487 = S(1000000000000)*t5;
-    const S t488 = (t484 <= t487 ? S(1) : S(0));
-    const S t489 = S(10000)*Eigen::NumTraits<S>::dummy_precision() + S(1);
-    const S t490 = (t25 <= t489 ? S(1) : S(0));
-    const S t491 = (t56 <= t58 ? S(1) : S(0));
-    const S t492 = (S(0.0119137225) <= t6 ? S(1) : S(0));
-    const S t493 = (t26 > S(0) ? S(1) : S(0));
-    const S t494 = -S(10000)*Eigen::NumTraits<S>::dummy_precision();
-    const S t495 = (t21 >= t494 ? S(1) : S(0));
-    const S t496 = (t4 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t3 ? S(1) : S(0));
-    const S t497 = -S(1111.6389515625)*Eigen::NumTraits<S>::dummy_precision();
-    const S t498 = (t57 >= t497 ? S(1) : S(0));
-    const S t499 = -t22*t7*t59*t486*t488*t490*t491*t492*t493*t495 + t22*t7*t59*t486*t488*t490*t491*t493*t495*t496
-        + t22*t7*t59*t486*t488*t490*t492*t493*t495*t498 - t22*t7*t59*t486*t488*t490*t493*t495*t496*t498
-        - t22*t7*t486*t488*t490*t492*t493*t495*t498 + t22*t7*t486*t488*t490*t493*t495*t496*t498
-        - t22*t59*t486*t488*t490*t491*t493*t495*t496 + t22*t59*t486*t488*t490*t493*t495*t496*t498
-        - t22*t486*t488*t490*t493*t495*t496*t498 + t7*t59*t486*t488*t490*t491*t492*t493*t495
-        - t7*t59*t486*t488*t490*t491*t493*t495*t496 - t7*t59*t486*t488*t490*t492*t493*t495*t498
-        + t7*t59*t486*t488*t490*t493*t495*t496*t498 + t7*t486*t488*t490*t492*t493*t495*t498
-        - t7*t486*t488*t490*t493*t495*t496*t498 + t59*t486*t488*t490*t491*t493*t495*t496
-        - t59*t486*t488*t490*t493*t495*t496*t498 + t486*t488*t490*t493*t495*t496*t498;
-    const S t500 = (t39 > S(0) ? S(1) : S(0));
-    const S t501 = t7 + t59 + t500 + (t85 > S(0) ? S(1) : S(0)) + (t102 > S(0) ? S(1) : S(0));
-    const S t502 = t16*t124;
-    const S t503 = -t16*t123;
-    const S t504 = -S(0.425)*t16*t124;
-    const S t505 = t15*t124;
-    const S t506 = -t15*t123;
-    const S t507 = -S(0.425)*t15*t124;
-    const S t508 = -S(0.425)*t123 + S(0.089159);
-    const S t509 = t502*t66 + t503*t110;
-    const S t510 = -t502*t110 + t503*t66;
-    const S t511 = t504 - S(0.39225)*t502*t66 - S(0.39225)*t503*t110;
-    const S t512 = t505*t66 + t506*t110;
-    const S t513 = -t505*t110 + t506*t66;
-    const S t514 = t507 - S(0.39225)*t505*t66 - S(0.39225)*t506*t110;
-    const S t515 = t508 - S(0.39225)*t66*t123 - S(0.39225)*t110*t124;
-    const S t516 = t138*t510 + t139*t509;
-    const S t517 = t138*t509 - t139*t510;
-    const S t518 = t511 + t442;
-    const S t519 = t138*t513 + t139*t512;
-    const S t520 = t138*t512 - t139*t513;
-    const S t521 = t514 + t446;
-    const S t522 = -t138*t126 + t139*t127;
-    const S t523 = t138*t127 + t139*t126;
-    const S t524 = t450 + t29*t516;
-    const S t525 = t452 - t30*t516;
-    const S t526 = t518 + S(0.09465)*t517;
-    const S t527 = t455 + t29*t519;
-    const S t528 = t457 - t30*t519;
-    const S t529 = t521 + S(0.09465)*t520;
-    const S t530 = t29*t522;
-    const S t531 = -t30*t522;
-    const S t532 = t515 + S(0.09465)*t523;
-    const S t533 = -t44*t517 + t45*t524;
-    const S t534 = -t44*t524 - t45*t517;
-    const S t535 = t526 + S(0.0823)*t525;
-    const S t536 = -t44*t520 + t45*t527;
-    const S t537 = -t44*t527 - t45*t520;
-    const S t538 = t529 + S(0.0823)*t528;
-    const S t539 = -t44*t523 + t45*t530;
-    const S t540 = -t44*t530 - t45*t523;
-    const S t541 = t532 + S(0.0823)*t531;
-    const S t542 = t472 + t473 + t474 + t535*t535 + t538*t538 + t541*t541 - S(2)*H(0, 3)*t535 - S(2)*H(1, 3)*t538
-        - S(2)*H(2, 3)*t541;
-    const S t543 = t20 + t476 + t477 + t478 + t479 + t480 + t481 + t482 + t483 + t525*t525 + t528*t528 + t531*t531
-        + t533*t533 + t534*t534 + t536*t536 + t537*t537 + t539*t539 + t540*t540 - S(2)*H(0, 0)*t533 - S(2)*H(0, 1)*t534
-        - S(2)*H(0, 2)*t525 - S(2)*H(1, 0)*t536 - S(2)*H(1, 1)*t537 - S(2)*H(1, 2)*t528 - S(2)*H(2, 0)*t539
-        - S(2)*H(2, 1)*t540 - S(2)*H(2, 2)*t531;
-    const S t544 = (t542 <= t485 ? S(1) : S(0));
-    const S t545 = (t543 <= t487 ? S(1) : S(0));
-    const S t546 = -t22*t7*t59*t490*t491*t492*t493*t495*t544*t545 + t22*t7*t59*t490*t491*t493*t495*t496*t544*t545
-        + t22*t7*t59*t490*t492*t493*t495*t498*t544*t545 - t22*t7*t59*t490*t493*t495*t496*t498*t544*t545
-        - t22*t7*t490*t492*t493*t495*t498*t544*t545 + t22*t7*t490*t493*t495*t496*t498*t544*t545
-        - t22*t59*t490*t491*t493*t495*t496*t544*t545 + t22*t59*t490*t493*t495*t496*t498*t544*t545
-        - t22*t490*t493*t495*t496*t498*t544*t545 + t7*t59*t490*t491*t492*t493*t495*t544*t545
-        - t7*t59*t490*t491*t493*t495*t496*t544*t545 - t7*t59*t490*t492*t493*t495*t498*t544*t545
-        + t7*t59*t490*t493*t495*t496*t498*t544*t545 + t7*t490*t492*t493*t495*t498*t544*t545
-        - t7*t490*t493*t495*t496*t498*t544*t545 + t59*t490*t491*t493*t495*t496*t544*t545
-        - t59*t490*t493*t495*t496*t498*t544*t545 + t490*t493*t495*t496*t498*t544*t545;
-    const S t547 = t7 + t59 + t500 + (t133 > S(0) ? S(1) : S(0)) + (t118 > S(0) ? S(1) : S(0));
-    const S t548 = t16*t174;
-    const S t549 = -t16*t173;
-    const S t550 = -S(0.425)*t16*t174;
-    const S t551 = t174*t15;
-    const S t552 = -t173*t15;
-    const S t553 = -S(0.425)*t174*t15;
-    const S t554 = -S(0.425)*t173 + S(0.089159);
-    const S t555 = t153*t549 + t154*t548;
-    const S t556 = -t153*t548 + t154*t549;
-    const S t557 = t550 - S(0.39225)*t153*t549 - S(0.39225)*t154*t548;
-    const S t558 = t153*t552 + t154*t551;
-    const S t559 = -t153*t551 + t154*t552;
-    const S t560 = t553 - S(0.39225)*t153*t552 - S(0.39225)*t154*t551;
-    const S t561 = t554 - S(0.39225)*t153*t174 - S(0.39225)*t154*t173;
-    const S t562 = t190*t556 + t191*t555;
-    const S t563 = t190*t555 - t191*t556;
-    const S t564 = t557 + t442;
-    const S t565 = t190*t559 + t191*t558;
-    const S t566 = t190*t558 - t191*t559;
-    const S t567 = t560 + t446;
-    const S t568 = -t176*t190 + t177*t191;
-    const S t569 = t176*t191 + t177*t190;
-    const S t570 = -t30*t15;
-    const S t571 = t570 + t29*t562;
-    const S t572 = t452 + t30*t562;
-    const S t573 = t564 + S(0.09465)*t563;
-    const S t574 = t16*t30;
-    const S t575 = t574 + t29*t565;
-    const S t576 = t457 + t30*t565;
-    const S t577 = t567 + S(0.09465)*t566;
-    const S t578 = t29*t568;
-    const S t579 = t30*t568;
-    const S t580 = t561 + S(0.09465)*t569;
-    const S t581 = -t142*t563 + t143*t571;
-    const S t582 = -t142*t571 - t143*t563;
-    const S t583 = t573 + S(0.0823)*t572;
-    const S t584 = -t142*t566 + t143*t575;
-    const S t585 = -t142*t575 - t143*t566;
-    const S t586 = t577 + S(0.0823)*t576;
-    const S t587 = -t142*t569 + t143*t578;
-    const S t588 = -t142*t578 - t143*t569;
-    const S t589 = t580 + S(0.0823)*t579;
-    const S t590 = t472 + t473 + t474 + t583*t583 + t586*t586 + t589*t589 - S(2)*H(0, 3)*t583 - S(2)*H(1, 3)*t586
-        - S(2)*H(2, 3)*t589;
-    const S t591 = t20 + t476 + t477 + t478 + t479 + t480 + t481 + t482 + t483 + t572*t572 + t576*t576 + t579*t579
-        + t581*t581 + t582*t582 + t584*t584 + t585*t585 + t587*t587 + t588*t588 - S(2)*H(0, 0)*t581 - S(2)*H(0, 1)*t582
-        - S(2)*H(0, 2)*t572 - S(2)*H(1, 0)*t584 - S(2)*H(1, 1)*t585 - S(2)*H(1, 2)*t576 - S(2)*H(2, 0)*t587
-        - S(2)*H(2, 1)*t588 - S(2)*H(2, 2)*t579;
-    const S t592 = (t590 <= t485 ? S(1) : S(0));
-    const S t593 = (t591 <= t487 ? S(1) : S(0));
-    const S t594 = (t148 <= t58 ? S(1) : S(0));
-    const S t595 = (t149 >= t497 ? S(1) : S(0));
-    const S t596 = -t22*t7*t59*t592*t593*t594*t490*t492*t493*t495 + t22*t7*t59*t592*t593*t594*t490*t493*t495*t496
-        + t22*t7*t59*t592*t593*t595*t490*t492*t493*t495 - t22*t7*t59*t592*t593*t595*t490*t493*t495*t496
-        - t22*t7*t592*t593*t595*t490*t492*t493*t495 + t22*t7*t592*t593*t595*t490*t493*t495*t496
-        - t22*t59*t592*t593*t594*t490*t493*t495*t496 + t22*t59*t592*t593*t595*t490*t493*t495*t496
-        - t22*t592*t593*t595*t490*t493*t495*t496 + t7*t59*t592*t593*t594*t490*t492*t493*t495
-        - t7*t59*t592*t593*t594*t490*t493*t495*t496 - t7*t59*t592*t593*t595*t490*t492*t493*t495
-        + t7*t59*t592*t593*t595*t490*t493*t495*t496 + t7*t592*t593*t595*t490*t492*t493*t495
-        - t7*t592*t593*t595*t490*t493*t495*t496 + t59*t592*t593*t594*t490*t493*t495*t496
-        - t59*t592*t593*t595*t490*t493*t495*t496 + t592*t593*t595*t490*t493*t495*t496;
-    const S t597 = t7 + t59 + t500 + (t168 > S(0) ? S(1) : S(0)) + (t185 > S(0) ? S(1) : S(0));
-    const S t598 = t16*t207;
-    const S t599 = -t16*t206;
-    const S t600 = -S(0.425)*t16*t207;
-    const S t601 = t207*t15;
-    const S t602 = -t206*t15;
-    const S t603 = -S(0.425)*t207*t15;
-    const S t604 = -S(0.425)*t206 + S(0.089159);
-    const S t605 = t154*t598 + t193*t599;
-    const S t606 = t154*t599 - t193*t598;
-    const S t607 = t600 - S(0.39225)*t154*t598 - S(0.39225)*t193*t599;
-    const S t608 = t154*t601 + t193*t602;
-    const S t609 = t154*t602 - t193*t601;
-    const S t610 = t603 - S(0.39225)*t154*t601 - S(0.39225)*t193*t602;
-    const S t611 = t604 - S(0.39225)*t154*t206 - S(0.39225)*t193*t207;
-    const S t612 = t221*t606 + t222*t605;
-    const S t613 = t221*t605 - t222*t606;
-    const S t614 = t607 + t442;
-    const S t615 = t221*t609 + t222*t608;
-    const S t616 = t221*t608 - t222*t609;
-    const S t617 = t610 + t446;
-    const S t618 = -t209*t221 + t210*t222;
-    const S t619 = t209*t222 + t210*t221;
-    const S t620 = t570 + t29*t612;
-    const S t621 = t452 + t30*t612;
-    const S t622 = t614 + S(0.09465)*t613;
-    const S t623 = t574 + t29*t615;
-    const S t624 = t457 + t30*t615;
-    const S t625 = t617 + S(0.09465)*t616;
-    const S t626 = t29*t618;
-    const S t627 = t30*t618;
-    const S t628 = t611 + S(0.09465)*t619;
-    const S t629 = -t142*t613 + t143*t620;
-    const S t630 = -t142*t620 - t143*t613;
-    const S t631 = t622 + S(0.0823)*t621;
-    const S t632 = -t142*t616 + t143*t623;
-    const S t633 = -t142*t623 - t143*t616;
-    const S t634 = t625 + S(0.0823)*t624;
-    const S t635 = -t142*t619 + t143*t626;
-    const S t636 = -t142*t626 - t143*t619;
-    const S t637 = t628 + S(0.0823)*t627;
-    const S t638 = t472 + t473 + t474 + t631*t631 + t634*t634 + t637*t637 - S(2)*H(0, 3)*t631 - S(2)*H(1, 3)*t634
-        - S(2)*H(2, 3)*t637;
-    const S t639 = t20 + t476 + t477 + t478 + t479 + t480 + t481 + t482 + t483 + t621*t621 + t624*t624 + t627*t627
-        + t629*t629 + t630*t630 + t632*t632 + t633*t633 + t635*t635 + t636*t636 - S(2)*H(0, 0)*t629 - S(2)*H(0, 1)*t630
-        - S(2)*H(0, 2)*t621 - S(2)*H(1, 0)*t632 - S(2)*H(1, 1)*t633 - S(2)*H(1, 2)*t624 - S(2)*H(2, 0)*t635
-        - S(2)*H(2, 1)*t636 - S(2)*H(2, 2)*t627;
-    const S t640 = (t638 <= t485 ? S(1) : S(0));
-    const S t641 = (t639 <= t487 ? S(1) : S(0));
-    const S t642 = -t22*t7*t59*t594*t640*t641*t490*t492*t493*t495 + t22*t7*t59*t594*t640*t641*t490*t493*t495*t496
-        + t22*t7*t59*t595*t640*t641*t490*t492*t493*t495 - t22*t7*t59*t595*t640*t641*t490*t493*t495*t496
-        - t22*t7*t595*t640*t641*t490*t492*t493*t495 + t22*t7*t595*t640*t641*t490*t493*t495*t496
-        - t22*t59*t594*t640*t641*t490*t493*t495*t496 + t22*t59*t595*t640*t641*t490*t493*t495*t496
-        - t22*t595*t640*t641*t490*t493*t495*t496 + t7*t59*t594*t640*t641*t490*t492*t493*t495
-        - t7*t59*t594*t640*t641*t490*t493*t495*t496 - t7*t59*t595*t640*t641*t490*t492*t493*t495
-        + t7*t59*t595*t640*t641*t490*t493*t495*t496 + t7*t595*t640*t641*t490*t492*t493*t495
-        - t7*t595*t640*t641*t490*t493*t495*t496 + t59*t594*t640*t641*t490*t493*t495*t496
-        - t59*t595*t640*t641*t490*t493*t495*t496 + t595*t640*t641*t490*t493*t495*t496;
-    const S t643 = t7 + t59 + t500 + (t201 > S(0) ? S(1) : S(0)) + (t216 > S(0) ? S(1) : S(0));
-    const S t644 = t227*t293;
-    const S t645 = -t227*t292;
-    const S t646 = -S(0.425)*t227*t293;
-    const S t647 = t226*t293;
-    const S t648 = -t226*t292;
-    const S t649 = -S(0.425)*t226*t293;
-    const S t650 = -S(0.425)*t292 + S(0.089159);
-    const S t651 = t268*t645 + t269*t644;
-    const S t652 = -t268*t644 + t269*t645;
-    const S t653 = t646 - S(0.39225)*t268*t645 - S(0.39225)*t269*t644;
-    const S t654 = t268*t648 + t269*t647;
-    const S t655 = -t268*t647 + t269*t648;
-    const S t656 = t649 - S(0.39225)*t268*t648 - S(0.39225)*t269*t647;
-    const S t657 = t650 - S(0.39225)*t268*t293 - S(0.39225)*t269*t292;
-    const S t658 = t309*t652 + t310*t651;
-    const S t659 = t309*t651 - t310*t652;
-    const S t660 = S(0.10915)*t226;
-    const S t661 = t653 + t660;
-    const S t662 = t309*t655 + t310*t654;
-    const S t663 = t309*t654 - t310*t655;
-    const S t664 = -S(0.10915)*t227;
-    const S t665 = t656 + t664;
-    const S t666 = -t295*t309 + t296*t310;
-    const S t667 = t295*t310 + t296*t309;
-    const S t668 = t226*t239;
-    const S t669 = t668 + t238*t658;
-    const S t670 = t226*t238;
-    const S t671 = t670 - t239*t658;
-    const S t672 = t661 + S(0.09465)*t659;
-    const S t673 = -t227*t239;
-    const S t674 = t673 + t238*t662;
-    const S t675 = -t227*t238;
-    const S t676 = t675 - t239*t662;
-    const S t677 = t665 + S(0.09465)*t663;
-    const S t678 = t238*t666;
-    const S t679 = -t239*t666;
-    const S t680 = t657 + S(0.09465)*t667;
-    const S t681 = -t253*t659 + t254*t669;
-    const S t682 = -t253*t669 - t254*t659;
-    const S t683 = t672 + S(0.0823)*t671;
-    const S t684 = -t253*t663 + t254*t674;
-    const S t685 = -t253*t674 - t254*t663;
-    const S t686 = t677 + S(0.0823)*t676;
-    const S t687 = -t253*t667 + t254*t678;
-    const S t688 = -t253*t678 - t254*t667;
-    const S t689 = t680 + S(0.0823)*t679;
-    const S t690 = t472 + t473 + t474 + t683*t683 + t686*t686 + t689*t689 - S(2)*H(0, 3)*t683 - S(2)*H(1, 3)*t686
-        - S(2)*H(2, 3)*t689;
-    const S t691 = t20 + t476 + t477 + t478 + t479 + t480 + t481 + t482 + t483 + t671*t671 + t676*t676 + t679*t679
-        + t681*t681 + t682*t682 + t684*t684 + t685*t685 + t687*t687 + t688*t688 - S(2)*H(0, 0)*t681 - S(2)*H(0, 1)*t682
-        - S(2)*H(0, 2)*t671 - S(2)*H(1, 0)*t684 - S(2)*H(1, 1)*t685 - S(2)*H(1, 2)*t676 - S(2)*H(2, 0)*t687
-        - S(2)*H(2, 1)*t688 - S(2)*H(2, 2)*t679;
-    const S t692 = (t690 <= t485 ? S(1) : S(0));
-    const S t693 = (t691 <= t487 ? S(1) : S(0));
-    const S t694 = (t234 <= t489 ? S(1) : S(0));
-    const S t695 = (t263 <= t58 ? S(1) : S(0));
-    const S t696 = (t235 > S(0) ? S(1) : S(0));
-    const S t697 = (t231 >= t494 ? S(1) : S(0));
-    const S t698 = (t264 >= t497 ? S(1) : S(0));
-    const S t699 = -t22*t7*t59*t692*t693*t694*t695*t696*t697*t492 + t22*t7*t59*t692*t693*t694*t695*t696*t697*t496
-        + t22*t7*t59*t692*t693*t694*t696*t697*t698*t492 - t22*t7*t59*t692*t693*t694*t696*t697*t698*t496
-        - t22*t7*t692*t693*t694*t696*t697*t698*t492 + t22*t7*t692*t693*t694*t696*t697*t698*t496
-        - t22*t59*t692*t693*t694*t695*t696*t697*t496 + t22*t59*t692*t693*t694*t696*t697*t698*t496
-        - t22*t692*t693*t694*t696*t697*t698*t496 + t7*t59*t692*t693*t694*t695*t696*t697*t492
-        - t7*t59*t692*t693*t694*t695*t696*t697*t496 - t7*t59*t692*t693*t694*t696*t697*t698*t492
-        + t7*t59*t692*t693*t694*t696*t697*t698*t496 + t7*t692*t693*t694*t696*t697*t698*t492
-        - t7*t692*t693*t694*t696*t697*t698*t496 + t59*t692*t693*t694*t695*t696*t697*t496
-        - t59*t692*t693*t694*t696*t697*t698*t496 + t692*t693*t694*t696*t697*t698*t496;
-    const S t700 = (t248 > S(0) ? S(1) : S(0));
-    const S t701 = t7 + t59 + t700 + (t287 > S(0) ? S(1) : S(0)) + (t304 > S(0) ? S(1) : S(0));
-    const S t702 = t227*t326;
-    const S t703 = -t227*t325;
-    const S t704 = -S(0.425)*t227*t326;
-    const S t705 = t226*t326;
-    const S t706 = -t226*t325;
-    const S t707 = -S(0.425)*t226*t326;
-    const S t708 = -S(0.425)*t325 + S(0.089159);
-    const S t709 = t269*t702 + t312*t703;
-    const S t710 = t269*t703 - t312*t702;
-    const S t711 = t704 - S(0.39225)*t269*t702 - S(0.39225)*t312*t703;
-    const S t712 = t269*t705 + t312*t706;
-    const S t713 = t269*t706 - t312*t705;
-    const S t714 = t707 - S(0.39225)*t269*t705 - S(0.39225)*t312*t706;
-    const S t715 = t708 - S(0.39225)*t269*t325 - S(0.39225)*t312*t326;
-    const S t716 = t340*t710 + t341*t709;
-    const S t717 = t340*t709 - t341*t710;
-    const S t718 = t711 + t660;
-    const S t719 = t340*t713 + t341*t712;
-    const S t720 = t340*t712 - t341*t713;
-    const S t721 = t714 + t664;
-    const S t722 = -t328*t340 + t329*t341;
-    const S t723 = t328*t341 + t329*t340;
-    const S t724 = t668 + t238*t716;
-    const S t725 = t670 - t239*t716;
-    const S t726 = t718 + S(0.09465)*t717;
-    const S t727 = t673 + t238*t719;
-    const S t728 = t675 - t239*t719;
-    const S t729 = t721 + S(0.09465)*t720;
-    const S t730 = t238*t722;
-    const S t731 = -t239*t722;
-    const S t732 = t715 + S(0.09465)*t723;
-    const S t733 = -t253*t717 + t254*t724;
-    const S t734 = -t253*t724 - t254*t717;
-    const S t735 = t726 + S(0.0823)*t725;
-    const S t736 = -t253*t720 + t254*t727;
-    const S t737 = -t253*t727 - t254*t720;
-    const S t738 = t729 + S(0.0823)*t728;
-    const S t739 = -t253*t723 + t254*t730;
-    const S t740 = -t253*t730 - t254*t723;
-    const S t741 = t732 + S(0.0823)*t731;
-    const S t742 = t472 + t473 + t474 + t735*t735 + t738*t738 + t741*t741 - S(2)*H(0, 3)*t735 - S(2)*H(1, 3)*t738
-        - S(2)*H(2, 3)*t741;
-    const S t743 = t20 + t476 + t477 + t478 + t479 + t480 + t481 + t482 + t483 + t725*t725 + t728*t728 + t731*t731
-        + t733*t733 + t734*t734 + t736*t736 + t737*t737 + t739*t739 + t740*t740 - S(2)*H(0, 0)*t733 - S(2)*H(0, 1)*t734
-        - S(2)*H(0, 2)*t725 - S(2)*H(1, 0)*t736 - S(2)*H(1, 1)*t737 - S(2)*H(1, 2)*t728 - S(2)*H(2, 0)*t739
-        - S(2)*H(2, 1)*t740 - S(2)*H(2, 2)*t731;
-    const S t744 = (t742 <= t485 ? S(1) : S(0));
-    const S t745 = (t743 <= t487 ? S(1) : S(0));
-    const S t746 = -t22*t7*t59*t694*t695*t696*t697*t744*t745*t492 + t22*t7*t59*t694*t695*t696*t697*t744*t745*t496
-        + t22*t7*t59*t694*t696*t697*t698*t744*t745*t492 - t22*t7*t59*t694*t696*t697*t698*t744*t745*t496
-        - t22*t7*t694*t696*t697*t698*t744*t745*t492 + t22*t7*t694*t696*t697*t698*t744*t745*t496
-        - t22*t59*t694*t695*t696*t697*t744*t745*t496 + t22*t59*t694*t696*t697*t698*t744*t745*t496
-        - t22*t694*t696*t697*t698*t744*t745*t496 + t7*t59*t694*t695*t696*t697*t744*t745*t492
-        - t7*t59*t694*t695*t696*t697*t744*t745*t496 - t7*t59*t694*t696*t697*t698*t744*t745*t492
-        + t7*t59*t694*t696*t697*t698*t744*t745*t496 + t7*t694*t696*t697*t698*t744*t745*t492
-        - t7*t694*t696*t697*t698*t744*t745*t496 + t59*t694*t695*t696*t697*t744*t745*t496
-        - t59*t694*t696*t697*t698*t744*t745*t496 + t694*t696*t697*t698*t744*t745*t496;
-    const S t747 = t7 + t59 + t700 + (t320 > S(0) ? S(1) : S(0)) + (t335 > S(0) ? S(1) : S(0));
-    const S t748 = t227*t376;
-    const S t749 = -t227*t375;
-    const S t750 = -S(0.425)*t227*t376;
-    const S t751 = t226*t376;
-    const S t752 = -t226*t375;
-    const S t753 = -S(0.425)*t226*t376;
-    const S t754 = -S(0.425)*t375 + S(0.089159);
-    const S t755 = t355*t749 + t356*t748;
-    const S t756 = -t355*t748 + t356*t749;
-    const S t757 = t750 - S(0.39225)*t355*t749 - S(0.39225)*t356*t748;
-    const S t758 = t355*t752 + t356*t751;
-    const S t759 = -t355*t751 + t356*t752;
-    const S t760 = t753 - S(0.39225)*t355*t752 - S(0.39225)*t356*t751;
-    const S t761 = t754 - S(0.39225)*t355*t376 - S(0.39225)*t356*t375;
-    const S t762 = t392*t756 + t393*t755;
-    const S t763 = t392*t755 - t393*t756;
-    const S t764 = t757 + t660;
-    const S t765 = t392*t759 + t393*t758;
-    const S t766 = t392*t758 - t393*t759;
-    const S t767 = t760 + t664;
-    const S t768 = -t378*t392 + t379*t393;
-    const S t769 = t378*t393 + t379*t392;
-    const S t770 = -t226*t239;
-    const S t771 = t770 + t238*t762;
-    const S t772 = t670 + t239*t762;
-    const S t773 = t764 + S(0.09465)*t763;
-    const S t774 = t227*t239;
-    const S t775 = t774 + t238*t765;
-    const S t776 = t675 + t239*t765;
-    const S t777 = t767 + S(0.09465)*t766;
-    const S t778 = t238*t768;
-    const S t779 = t239*t768;
-    const S t780 = t761 + S(0.09465)*t769;
-    const S t781 = -t344*t763 + t345*t771;
-    const S t782 = -t344*t771 - t345*t763;
-    const S t783 = t773 + S(0.0823)*t772;
-    const S t784 = -t344*t766 + t345*t775;
-    const S t785 = -t344*t775 - t345*t766;
-    const S t786 = t777 + S(0.0823)*t776;
-    const S t787 = -t344*t769 + t345*t778;
-    const S t788 = -t344*t778 - t345*t769;
-    const S t789 = t780 + S(0.0823)*t779;
-    const S t790 = t472 + t473 + t474 + t783*t783 + t786*t786 + t789*t789 - S(2)*H(0, 3)*t783 - S(2)*H(1, 3)*t786
-        - S(2)*H(2, 3)*t789;
-    const S t791 = t20 + t476 + t477 + t478 + t479 + t480 + t481 + t482 + t483 + t772*t772 + t776*t776 + t779*t779
-        + t781*t781 + t782*t782 + t784*t784 + t785*t785 + t787*t787 + t788*t788 - S(2)*H(0, 0)*t781 - S(2)*H(0, 1)*t782
-        - S(2)*H(0, 2)*t772 - S(2)*H(1, 0)*t784 - S(2)*H(1, 1)*t785 - S(2)*H(1, 2)*t776 - S(2)*H(2, 0)*t787
-        - S(2)*H(2, 1)*t788 - S(2)*H(2, 2)*t779;
-    const S t792 = (t790 <= t485 ? S(1) : S(0));
-    const S t793 = (t791 <= t487 ? S(1) : S(0));
-    const S t794 = (t350 <= t58 ? S(1) : S(0));
-    const S t795 = (t351 >= t497 ? S(1) : S(0));
-    const S t796 = -t22*t7*t59*t694*t696*t697*t792*t793*t794*t492 + t22*t7*t59*t694*t696*t697*t792*t793*t794*t496
-        + t22*t7*t59*t694*t696*t697*t792*t793*t795*t492 - t22*t7*t59*t694*t696*t697*t792*t793*t795*t496
-        - t22*t7*t694*t696*t697*t792*t793*t795*t492 + t22*t7*t694*t696*t697*t792*t793*t795*t496
-        - t22*t59*t694*t696*t697*t792*t793*t794*t496 + t22*t59*t694*t696*t697*t792*t793*t795*t496
-        - t22*t694*t696*t697*t792*t793*t795*t496 + t7*t59*t694*t696*t697*t792*t793*t794*t492
-        - t7*t59*t694*t696*t697*t792*t793*t794*t496 - t7*t59*t694*t696*t697*t792*t793*t795*t492
-        + t7*t59*t694*t696*t697*t792*t793*t795*t496 + t7*t694*t696*t697*t792*t793*t795*t492
-        - t7*t694*t696*t697*t792*t793*t795*t496 + t59*t694*t696*t697*t792*t793*t794*t496
-        - t59*t694*t696*t697*t792*t793*t795*t496 + t694*t696*t697*t792*t793*t795*t496;
-    const S t797 = t7 + t59 + t700 + (t370 > S(0) ? S(1) : S(0)) + (t387 > S(0) ? S(1) : S(0));
-    const S t798 = t227*t409;
-    const S t799 = -t227*t408;
-    const S t800 = -S(0.425)*t227*t409;
-    const S t801 = t226*t409;
-    const S t802 = -t226*t408;
-    const S t803 = -S(0.425)*t226*t409;
-    const S t804 = -S(0.425)*t408 + S(0.089159);
-    const S t805 = t356*t798 + t395*t799;
-    const S t806 = t356*t799 - t395*t798;
-    const S t807 = t800 - S(0.39225)*t356*t798 - S(0.39225)*t395*t799;
-    const S t808 = t356*t801 + t395*t802;
-    const S t809 = t356*t802 - t395*t801;
-    const S t810 = t803 - S(0.39225)*t356*t801 - S(0.39225)*t395*t802;
-    const S t811 = t804 - S(0.39225)*t356*t408 - S(0.39225)*t395*t409;
-    const S t812 = t423*t806 + t424*t805;
-    const S t813 = t423*t805 - t424*t806;
-    const S t814 = t807 + t660;
-    const S t815 = t423*t809 + t424*t808;
-    const S t816 = t423*t808 - t424*t809;
-    const S t817 = t810 + t664;
-    const S t818 = -t411*t423 + t412*t424;
-    const S t819 = t411*t424 + t412*t423;
-    const S t820 = t770 + t238*t812;
-    const S t821 = t670 + t239*t812;
-    const S t822 = t814 + S(0.09465)*t813;
-    const S t823 = t774 + t238*t815;
-    const S t824 = t675 + t239*t815;
-    const S t825 = t817 + S(0.09465)*t816;
-    const S t826 = t238*t818;
-    const S t827 = t239*t818;
-    const S t828 = t811 + S(0.09465)*t819;
-    const S t829 = -t344*t813 + t345*t820;
-    const S t830 = -t344*t820 - t345*t813;
-    const S t831 = t822 + S(0.0823)*t821;
-    const S t832 = -t344*t816 + t345*t823;
-    const S t833 = -t344*t823 - t345*t816;
-    const S t834 = t825 + S(0.0823)*t824;
-    const S t835 = -t344*t819 + t345*t826;
-    const S t836 = -t344*t826 - t345*t819;
-    const S t837 = t828 + S(0.0823)*t827;
-    const S t838 = t472 + t473 + t474 + t831*t831 + t834*t834 + t837*t837 - S(2)*H(0, 3)*t831 - S(2)*H(1, 3)*t834
-        - S(2)*H(2, 3)*t837;
-    const S t839 = t20 + t476 + t477 + t478 + t479 + t480 + t481 + t482 + t483 + t821*t821 + t824*t824 + t827*t827
-        + t829*t829 + t830*t830 + t832*t832 + t833*t833 + t835*t835 + t836*t836 - S(2)*H(0, 0)*t829 - S(2)*H(0, 1)*t830
-        - S(2)*H(0, 2)*t821 - S(2)*H(1, 0)*t832 - S(2)*H(1, 1)*t833 - S(2)*H(1, 2)*t824 - S(2)*H(2, 0)*t835
-        - S(2)*H(2, 1)*t836 - S(2)*H(2, 2)*t827;
-    const S t840 = (t838 <= t485 ? S(1) : S(0));
-    const S t841 = (t839 <= t487 ? S(1) : S(0));
-    const S t842 = -t22*t7*t59*t694*t696*t697*t794*t840*t841*t492 + t22*t7*t59*t694*t696*t697*t794*t840*t841*t496
-        + t22*t7*t59*t694*t696*t697*t795*t840*t841*t492 - t22*t7*t59*t694*t696*t697*t795*t840*t841*t496
-        - t22*t7*t694*t696*t697*t795*t840*t841*t492 + t22*t7*t694*t696*t697*t795*t840*t841*t496
-        - t22*t59*t694*t696*t697*t794*t840*t841*t496 + t22*t59*t694*t696*t697*t795*t840*t841*t496
-        - t22*t694*t696*t697*t795*t840*t841*t496 + t7*t59*t694*t696*t697*t794*t840*t841*t492
-        - t7*t59*t694*t696*t697*t794*t840*t841*t496 - t7*t59*t694*t696*t697*t795*t840*t841*t492
-        + t7*t59*t694*t696*t697*t795*t840*t841*t496 + t7*t694*t696*t697*t795*t840*t841*t492
-        - t7*t694*t696*t697*t795*t840*t841*t496 + t59*t694*t696*t697*t794*t840*t841*t496
-        - t59*t694*t696*t697*t795*t840*t841*t496 + t694*t696*t697*t795*t840*t841*t496;
-    const S t843 = t7 + t59 + t700 + (t403 > S(0) ? S(1) : S(0)) + (t418 > S(0) ? S(1) : S(0));
-    Eigen::Matrix<S, 8, dof> branches;
-    branches << t17, t92, t67, t109, t31, t46,
-                t17, t125, t111, t140, t31, t46,
-                t17, t175, t155, t192, t141, t144,
-                t17, t208, t194, t223, t141, t144,
-                t228, t294, t270, t311, t240, t255,
-                t228, t327, t313, t342, t240, t255,
-                t228, t377, t357, t394, t343, t346,
-                t228, t410, t396, t425, t343, t346;
-    const std::array<bool, 8> valid = {t499 > 0, t546 > 0, t596 > 0, t642 > 0, t699 > 0, t746 > 0, t796 > 0, t842 > 0};
-    const std::array<bool, 8> singular = {t501 > 0, t547 > 0, t597 > 0, t643 > 0, t701 > 0, t747 > 0, t797 > 0,
-        t843 > 0};
+    const S t10 = (t4 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t3 ? S(1) : S(0));
+    const S t11 = t10 - t7*t10 + t7*(S(0.0119137225) <= t6 ? S(1) : S(0));
+    const S t12 = S(0.10915)*t1;
+    const S t13 = t12 - t2*t8;
+    const S t14 = S(0.10915)*t2;
+    const S t15 = t14 + t1*t8;
+    const S t16 = atan2(t15,t13);
+    const S t17 = S(1)/t9;
+    const S t18 = (t7 > S(0) ? S(0) : t15*t17);
+    const S t19 = (t7 > S(0) ? S(1) : t13*t17);
+    const S t20 = (t7 > S(0) ? S(0) : t16);
+    const S t21 = H(0, 2)*t18 - H(1, 2)*t19;
+    const S t22 = H(0, 2)*t19 + H(1, 2)*t18;
+    const S t23 = H(2, 2)*H(2, 2);
+    const S t24 = t23 + t22*t22;
+    const S t25 = (S(1) <= t5 ? S(1) : S(0));
+    const S t26 = (t25 > S(0) ? S(0) : t21);
+    const S t27 = sqrt((t24 > S(0) ? t24 : S(0)));
+    const S t28 = t26*t26;
+    const S t29 = sqrt(t28 + t27*t27);
+    const S t30 = (t29 > S(0) ? t29 : S(1));
+    const S t31 = S(10000)*Eigen::NumTraits<S>::dummy_precision() + S(1);
+    const S t32 = (t28 <= t31 ? S(1) : S(0));
+    const S t33 = (t29 > S(0) ? S(1) : S(0));
+    const S t34 = -S(10000)*Eigen::NumTraits<S>::dummy_precision();
+    const S t35 = (t24 >= t34 ? S(1) : S(0));
+    const S t36 = -t25*t33*t35*t32 + t33*t35*t32;
+    const S t37 = t36*t11;
+    const S t38 = atan2(t27,t26);
+    const S t39 = S(1)/t30;
+    const S t40 = t27*t39;
+    const S t41 = t26*t39;
+    const S t42 = H(0, 0)*t18 - H(1, 0)*t19;
+    const S t43 = H(0, 1)*t18 - H(1, 1)*t19;
+    const S t44 = t40*t40;
+    const S t45 = t40*t42;
+    const S t46 = -t40*t43;
+    const S t47 = S(2)*t44;
+    const S t48 = t44*t44;
+    const S t49 = (t47 <= t5 ? S(1) : S(0)) + (t48 <= Eigen::NumTraits<S>::dummy_precision()*(t47*t47) ? S(1) : S(0));
+    const S t50 = (t49 > S(0) ? S(1) : sqrt(t45*t45 + t46*t46));
+    const S t51 = t7 + (t49 > S(0) ? S(1) : S(0));
+    const S t52 = atan2(t46,t45);
+    const S t53 = S(1)/t50;
+    const S t54 = t45*t53;
+    const S t55 = t46*t53;
+    const S t56 = (t49 > S(0) ? S(0) : t55);
+    const S t57 = (t49 > S(0) ? S(1) : t54);
+    const S t58 = (t49 > S(0) ? S(0) : t52);
+    const S t59 = S(1646)*H(0, 2)*t19;
+    const S t60 = -S(20000)*H(0, 3)*t19;
+    const S t61 = S(1646)*H(1, 2)*t18;
+    const S t62 = -S(20000)*H(1, 3)*t18;
+    const S t63 = t59 + t60 + t61 + t62 - S(1893)*H(0, 0)*t19*t56 - S(1893)*H(0, 1)*t19*t57 - S(1893)*H(1, 0)*t18*t56
+        - S(1893)*H(1, 1)*t18*t57;
+    const S t64 = S(82300)*H(2, 2);
+    const S t65 = -S(1000000)*H(2, 3);
+    const S t66 = t64 + t65 - S(94650)*H(2, 0)*t56 - S(94650)*H(2, 1)*t57 + S(89159);
+    const S t67 = S(2.5e-09)*(t63*t63) + S(1e-12)*(t66*t66) - S(0.3344850625);
+    const S t68 = t67*t67;
+    const S t69 = -t68 + S(0.11116389515625);
+    const S t70 = S(81)*t5;
+    const S t71 = (S(0.11116389515625) <= t70 ? S(1) : S(0));
+    const S t72 = sqrt((t69 > S(0) ? t69 : S(0)));
+    const S t73 = (t71 > S(0) ? S(1) : S(0.11116389515625));
+    const S t74 = -S(1111.6389515625)*Eigen::NumTraits<S>::dummy_precision();
+    const S t75 = (t69 >= t74 ? S(1) : S(0));
+    const S t76 = t75 - t71*t75 + t71*(t68 <= t70 ? S(1) : S(0));
+    const S t77 = t37*t76;
+    const S t78 = t51 + t71;
+    const S t79 = S(0.3334125)*t67;
+    const S t80 = S(0.3334125)*t72;
+    const S t81 = atan2(t80,t79);
+    const S t82 = S(1)/t73;
+    const S t83 = (t71 > S(0) ? S(0) : t80*t82);
+    const S t84 = (t71 > S(0) ? S(1) : t79*t82);
+    const S t85 = (t71 > S(0) ? S(0) : t81);
+    const S t86 = -S(0.39225)*t83;
+    const S t87 = -S(0.39225)*t84 - S(0.425);
+    const S t88 = -S(0.0823)*H(2, 2);
+    const S t89 = H(2, 3) + t88 + S(0.09465)*H(2, 0)*t56 + S(0.09465)*H(2, 1)*t57 - S(0.089159);
+    const S t90 = -S(0.0823)*H(0, 2)*t19;
+    const S t91 = H(0, 3)*t19;
+    const S t92 = -S(0.0823)*H(1, 2)*t18;
+    const S t93 = H(1, 3)*t18;
+    const S t94 = t90 + t91 + t92 + t93 + S(0.09465)*H(0, 0)*t19*t56 + S(0.09465)*H(0, 1)*t19*t57
+        + S(0.09465)*H(1, 0)*t18*t56 + S(0.09465)*H(1, 1)*t18*t57;
+    const S t95 = t87*t87;
+    const S t96 = t95 + t86*t86;
+    const S t97 = t87*t94;
+    const S t98 = t97 + t86*t89;
+    const S t99 = t87*t89;
+    const S t100 = t99 - t86*t94;
+    const S t101 = S(2)*t96;
+    const S t102 = t96*t96;
+    const S t103 = (t101 <= t6 ? S(1) : S(0))
+        + (t102 <= Eigen::NumTraits<S>::dummy_precision()*(t101*t101) ? S(1) : S(0));
+    const S t104 = (t103 > S(0) ? S(1) : sqrt(t98*t98 + t100*t100));
+    const S t105 = t78 + (t103 > S(0) ? S(1) : S(0));
+    const S t106 = atan2(t100,t98);
+    const S t107 = S(1)/t104;
+    const S t108 = t98*t107;
+    const S t109 = t100*t107;
+    const S t110 = (t103 > S(0) ? S(0) : t109);
+    const S t111 = (t103 > S(0) ? S(1) : t108);
+    const S t112 = (t103 > S(0) ? S(0) : t106);
+    const S t113 = -H(2, 0)*t56 - H(2, 1)*t57;
+    const S t114 = -H(2, 2)*t40;
+    const S t115 = t114 + H(2, 0)*t41*t57 - H(2, 1)*t41*t56;
+    const S t116 = (S(1) <= S(4)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0)) + (S(2) <= t5 ? S(1) : S(0));
+    const S t117 = (t116 > S(0) ? S(1) : sqrt(t113*t113 + t115*t115));
+    const S t118 = (t116 > S(0) ? S(1) : S(0));
+    const S t119 = t105 + t118;
+    const S t120 = atan2(t115,t113);
+    const S t121 = S(1)/t117;
+    const S t122 = -t113*t121;
+    const S t123 = t115*t121;
+    const S t124 = -t83*t110 + t84*t111;
+    const S t125 = t83*t111 + t84*t110;
+    const S t126 = -t122*t125 + t123*t124;
+    const S t127 = t122*t124 + t123*t125;
+    const S t128 = (t116 > S(0) ? S(0) : t126);
+    const S t129 = (t116 > S(0) ? S(1) : t127);
+    const S t130 = (t116 > S(0) ? S(0) : -t85 - t112 - t120 + S(3.141592653589793));
+    const S t131 = (t71 > S(0) ? S(0) : -t80*t82);
+    const S t132 = (t71 > S(0) ? S(0) : -t81);
+    const S t133 = -S(0.39225)*t131;
+    const S t134 = t95 + t133*t133;
+    const S t135 = t97 + t89*t133;
+    const S t136 = t99 - t94*t133;
+    const S t137 = S(2)*t134;
+    const S t138 = t134*t134;
+    const S t139 = (t137 <= t6 ? S(1) : S(0))
+        + (t138 <= Eigen::NumTraits<S>::dummy_precision()*(t137*t137) ? S(1) : S(0));
+    const S t140 = (t139 > S(0) ? S(1) : sqrt(t135*t135 + t136*t136));
+    const S t141 = t78 + (t139 > S(0) ? S(1) : S(0));
+    const S t142 = atan2(t136,t135);
+    const S t143 = S(1)/t140;
+    const S t144 = t135*t143;
+    const S t145 = t136*t143;
+    const S t146 = (t139 > S(0) ? S(0) : t145);
+    const S t147 = (t139 > S(0) ? S(1) : t144);
+    const S t148 = (t139 > S(0) ? S(0) : t142);
+    const S t149 = t141 + t118;
+    const S t150 = -t146*t131 + t147*t84;
+    const S t151 = t146*t84 + t147*t131;
+    const S t152 = t150*t123 - t151*t122;
+    const S t153 = t150*t122 + t151*t123;
+    const S t154 = (t116 > S(0) ? S(0) : t152);
+    const S t155 = (t116 > S(0) ? S(1) : t153);
+    const S t156 = (t116 > S(0) ? S(0) : -t148 - t120 - t132 + S(3.141592653589793));
+    const S t157 = (t49 > S(0) ? S(0) : -t55);
+    const S t158 = (t49 > S(0) ? S(1) : -t54);
+    const S t159 = S(-3.141592653589793);
+    const S t160 = (t49 > S(0) ? S(0) : t52 + t159);
+    const S t161 = t59 + t60 + t61 + t62 - S(1893)*H(0, 0)*t157*t19 - S(1893)*H(0, 1)*t158*t19
+        - S(1893)*H(1, 0)*t18*t157 - S(1893)*H(1, 1)*t18*t158;
+    const S t162 = t64 + t65 - S(94650)*H(2, 0)*t157 - S(94650)*H(2, 1)*t158 + S(89159);
+    const S t163 = S(2.5e-09)*(t161*t161) + S(1e-12)*(t162*t162) - S(0.3344850625);
+    const S t164 = t163*t163;
+    const S t165 = -t164 + S(0.11116389515625);
+    const S t166 = sqrt((t165 > S(0) ? t165 : S(0)));
+    const S t167 = (t165 >= t74 ? S(1) : S(0));
+    const S t168 = t167 - t71*t167 + t71*(t164 <= t70 ? S(1) : S(0));
+    const S t169 = t168*t37;
+    const S t170 = S(0.3334125)*t163;
+    const S t171 = S(0.3334125)*t166;
+    const S t172 = atan2(t171,t170);
+    const S t173 = (t71 > S(0) ? S(0) : t171*t82);
+    const S t174 = (t71 > S(0) ? S(1) : t170*t82);
+    const S t175 = (t71 > S(0) ? S(0) : t172);
+    const S t176 = -S(0.39225)*t173;
+    const S t177 = -S(0.39225)*t174 - S(0.425);
+    const S t178 = H(2, 3) + t88 + S(0.09465)*H(2, 0)*t157 + S(0.09465)*H(2, 1)*t158 - S(0.089159);
+    const S t179 = t90 + t91 + t92 + t93 + S(0.09465)*H(0, 0)*t157*t19 + S(0.09465)*H(0, 1)*t158*t19
+        + S(0.09465)*H(1, 0)*t18*t157 + S(0.09465)*H(1, 1)*t18*t158;
+    const S t180 = t177*t177;
+    const S t181 = t180 + t176*t176;
+    const S t182 = t177*t179;
+    const S t183 = t182 + t176*t178;
+    const S t184 = t177*t178;
+    const S t185 = t184 - t176*t179;
+    const S t186 = S(2)*t181;
+    const S t187 = t181*t181;
+    const S t188 = (t186 <= t6 ? S(1) : S(0))
+        + (t187 <= Eigen::NumTraits<S>::dummy_precision()*(t186*t186) ? S(1) : S(0));
+    const S t189 = (t188 > S(0) ? S(1) : sqrt(t183*t183 + t185*t185));
+    const S t190 = t78 + (t188 > S(0) ? S(1) : S(0));
+    const S t191 = atan2(t185,t183);
+    const S t192 = S(1)/t189;
+    const S t193 = t183*t192;
+    const S t194 = t185*t192;
+    const S t195 = (t188 > S(0) ? S(0) : t194);
+    const S t196 = (t188 > S(0) ? S(1) : t193);
+    const S t197 = (t188 > S(0) ? S(0) : t191);
+    const S t198 = -H(2, 0)*t157 - H(2, 1)*t158;
+    const S t199 = H(2, 2)*t40;
+    const S t200 = t199 + H(2, 0)*t158*t41 - H(2, 1)*t157*t41;
+    const S t201 = (t116 > S(0) ? S(1) : sqrt(t198*t198 + t200*t200));
+    const S t202 = t190 + t118;
+    const S t203 = atan2(t200,t198);
+    const S t204 = S(1)/t201;
+    const S t205 = -t198*t204;
+    const S t206 = t200*t204;
+    const S t207 = -t173*t195 + t174*t196;
+    const S t208 = t173*t196 + t174*t195;
+    const S t209 = -t205*t208 + t206*t207;
+    const S t210 = t205*t207 + t206*t208;
+    const S t211 = (t116 > S(0) ? S(0) : t209);
+    const S t212 = (t116 > S(0) ? S(1) : t210);
+    const S t213 = (t116 > S(0) ? S(0) : -t175 - t197 - t203 + S(3.141592653589793));
+    const S t214 = (t71 > S(0) ? S(0) : -t171*t82);
+    const S t215 = (t71 > S(0) ? S(0) : -t172);
+    const S t216 = -S(0.39225)*t214;
+    const S t217 = t180 + t216*t216;
+    const S t218 = t182 + t178*t216;
+    const S t219 = t184 - t179*t216;
+    const S t220 = S(2)*t217;
+    const S t221 = t217*t217;
+    const S t222 = (t220 <= t6 ? S(1) : S(0))
+        + (t221 <= Eigen::NumTraits<S>::dummy_precision()*(t220*t220) ? S(1) : S(0));
+    const S t223 = (t222 > S(0) ? S(1) : sqrt(t218*t218 + t219*t219));
+    const S t224 = t78 + (t222 > S(0) ? S(1) : S(0));
+    const S t225 = atan2(t219,t218);
+    const S t226 = S(1)/t223;
+    const S t227 = t218*t226;
+    const S t228 = t219*t226;
+    const S t229 = (t222 > S(0) ? S(0) : t228);
+    const S t230 = (t222 > S(0) ? S(1) : t227);
+    const S t231 = (t222 > S(0) ? S(0) : t225);
+    const S t232 = t224 + t118;
+    const S t233 = t174*t230 - t214*t229;
+    const S t234 = t174*t229 + t214*t230;
+    const S t235 = -t205*t234 + t206*t233;
+    const S t236 = t205*t233 + t206*t234;
+    const S t237 = (t116 > S(0) ? S(0) : t235);
+    const S t238 = (t116 > S(0) ? S(1) : t236);
+    const S t239 = (t116 > S(0) ? S(0) : -t203 - t215 - t231 + S(3.141592653589793));
+    const S t240 = t12 + t2*t8;
+    const S t241 = t14 - t1*t8;
+    const S t242 = atan2(t241,t240);
+    const S t243 = (t7 > S(0) ? S(0) : t241*t17);
+    const S t244 = (t7 > S(0) ? S(1) : t240*t17);
+    const S t245 = (t7 > S(0) ? S(0) : t242);
+    const S t246 = H(0, 2)*t243 - H(1, 2)*t244;
+    const S t247 = H(0, 2)*t244 + H(1, 2)*t243;
+    const S t248 = t23 + t247*t247;
+    const S t249 = (t25 > S(0) ? S(0) : t246);
+    const S t250 = sqrt((t248 > S(0) ? t248 : S(0)));
+    const S t251 = t249*t249;
+    const S t252 = sqrt(t251 + t250*t250);
+    const S t253 = (t252 > S(0) ? t252 : S(1));
+    const S t254 = (t251 <= t31 ? S(1) : S(0));
+    const S t255 = (t252 > S(0) ? S(1) : S(0));
+    const S t256 = (t248 >= t34 ? S(1) : S(0));
+    const S t257 = -t25*t254*t255*t256 + t254*t255*t256;
+    const S t258 = t257*t11;
+    const S t259 = atan2(t250,t249);
+    const S t260 = S(1)/t253;
+    const S t261 = t250*t260;
+    const S t262 = t249*t260;
+    const S t263 = H(0, 0)*t243 - H(1, 0)*t244;
+    const S t264 = H(0, 1)*t243 - H(1, 1)*t244;
+    const S t265 = t261*t261;
+    const S t266 = t261*t263;
+    const S t267 = -t261*t264;
+    const S t268 = S(2)*t265;
+    const S t269 = t265*t265;
+    const S t270 = (t268 <= t5 ? S(1) : S(0))
+        + (t269 <= Eigen::NumTraits<S>::dummy_precision()*(t268*t268) ? S(1) : S(0));
+    const S t271 = (t270 > S(0) ? S(1) : sqrt(t266*t266 + t267*t267));
+    const S t272 = t7 + (t270 > S(0) ? S(1) : S(0));
+    const S t273 = atan2(t267,t266);
+    const S t274 = S(1)/t271;
+    const S t275 = t266*t274;
+    const S t276 = t267*t274;
+    const S t277 = (t270 > S(0) ? S(0) : t276);
+    const S t278 = (t270 > S(0) ? S(1) : t275);
+    const S t279 = (t270 > S(0) ? S(0) : t273);
+    const S t280 = S(1646)*H(0, 2)*t244;
+    const S t281 = -S(20000)*H(0, 3)*t244;
+    const S t282 = S(1646)*H(1, 2)*t243;
+    const S t283 = -S(20000)*H(1, 3)*t243;
+    const S t284 = t280 + t281 + t282 + t283 - S(1893)*H(0, 0)*t244*t277 - S(1893)*H(0, 1)*t244*t278
+        - S(1893)*H(1, 0)*t243*t277 - S(1893)*H(1, 1)*t243*t278;
+    const S t285 = t64 + t65 - S(94650)*H(2, 0)*t277 - S(94650)*H(2, 1)*t278 + S(89159);
+    const S t286 = S(2.5e-09)*(t284*t284) + S(1e-12)*(t285*t285) - S(0.3344850625);
+    const S t287 = t286*t286;
+    const S t288 = -t287 + S(0.11116389515625);
+    const S t289 = sqrt((t288 > S(0) ? t288 : S(0)));
+    const S t290 = (t288 >= t74 ? S(1) : S(0));
+    const S t291 = t290 - t71*t290 + t71*(t287 <= t70 ? S(1) : S(0));
+    const S t292 = t258*t291;
+    const S t293 = t272 + t71;
+    const S t294 = S(0.3334125)*t286;
+    const S t295 = S(0.3334125)*t289;
+    const S t296 = atan2(t295,t294);
+    const S t297 = (t71 > S(0) ? S(0) : t295*t82);
+    const S t298 = (t71 > S(0) ? S(1) : t294*t82);
+    const S t299 = (t71 > S(0) ? S(0) : t296);
+    const S t300 = -S(0.39225)*t297;
+    const S t301 = -S(0.39225)*t298 - S(0.425);
+    const S t302 = H(2, 3) + t88 + S(0.09465)*H(2, 0)*t277 + S(0.09465)*H(2, 1)*t278 - S(0.089159);
+    const S t303 = -S(0.0823)*H(0, 2)*t244;
+    const S t304 = H(0, 3)*t244;
+    const S t305 = -S(0.0823)*H(1, 2)*t243;
+    const S t306 = H(1, 3)*t243;
+    const S t307 = t303 + t304 + t305 + t306 + S(0.09465)*H(0, 0)*t244*t277 + S(0.09465)*H(0, 1)*t244*t278
+        + S(0.09465)*H(1, 0)*t243*t277 + S(0.09465)*H(1, 1)*t243*t278;
+    const S t308 = t301*t301;
+    const S t309 = t308 + t300*t300;
+    const S t310 = t301*t307;
+    const S t311 = t310 + t300*t302;
+    const S t312 = t301*t302;
+    const S t313 = t312 - t300*t307;
+    const S t314 = S(2)*t309;
+    const S t315 = t309*t309;
+    const S t316 = (t314 <= t6 ? S(1) : S(0))
+        + (t315 <= Eigen::NumTraits<S>::dummy_precision()*(t314*t314) ? S(1) : S(0));
+    const S t317 = (t316 > S(0) ? S(1) : sqrt(t311*t311 + t313*t313));
+    const S t318 = t293 + (t316 > S(0) ? S(1) : S(0));
+    const S t319 = atan2(t313,t311);
+    const S t320 = S(1)/t317;
+    const S t321 = t311*t320;
+    const S t322 = t313*t320;
+    const S t323 = (t316 > S(0) ? S(0) : t322);
+    const S t324 = (t316 > S(0) ? S(1) : t321);
+    const S t325 = (t316 > S(0) ? S(0) : t319);
+    const S t326 = -H(2, 0)*t277 - H(2, 1)*t278;
+    const S t327 = -H(2, 2)*t261;
+    const S t328 = t327 + H(2, 0)*t262*t278 - H(2, 1)*t262*t277;
+    const S t329 = (t116 > S(0) ? S(1) : sqrt(t326*t326 + t328*t328));
+    const S t330 = t318 + t118;
+    const S t331 = atan2(t328,t326);
+    const S t332 = S(1)/t329;
+    const S t333 = -t326*t332;
+    const S t334 = t328*t332;
+    const S t335 = -t297*t323 + t298*t324;
+    const S t336 = t297*t324 + t298*t323;
+    const S t337 = -t333*t336 + t334*t335;
+    const S t338 = t333*t335 + t334*t336;
+    const S t339 = (t116 > S(0) ? S(0) : t337);
+    const S t340 = (t116 > S(0) ? S(1) : t338);
+    const S t341 = (t116 > S(0) ? S(0) : -t299 - t325 - t331 + S(3.141592653589793));
+    const S t342 = (t71 > S(0) ? S(0) : -t295*t82);
+    const S t343 = (t71 > S(0) ? S(0) : -t296);
+    const S t344 = -S(0.39225)*t342;
+    const S t345 = t308 + t344*t344;
+    const S t346 = t310 + t302*t344;
+    const S t347 = t312 - t307*t344;
+    const S t348 = S(2)*t345;
+    const S t349 = t345*t345;
+    const S t350 = (t348 <= t6 ? S(1) : S(0))
+        + (t349 <= Eigen::NumTraits<S>::dummy_precision()*(t348*t348) ? S(1) : S(0));
+    const S t351 = (t350 > S(0) ? S(1) : sqrt(t346*t346 + t347*t347));
+    const S t352 = t293 + (t350 > S(0) ? S(1) : S(0));
+    const S t353 = atan2(t347,t346);
+    const S t354 = S(1)/t351;
+    const S t355 = t346*t354;
+    const S t356 = t347*t354;
+    const S t357 = (t350 > S(0) ? S(0) : t356);
+    const S t358 = (t350 > S(0) ? S(1) : t355);
+    const S t359 = (t350 > S(0) ? S(0) : t353);
+    const S t360 = t352 + t118;
+    const S t361 = t298*t358 - t342*t357;
+    const S t362 = t298*t357 + t342*t358;
+    const S t363 = -t333*t362 + t334*t361;
+    const S t364 = t333*t361 + t334*t362;
+    const S t365 = (t116 > S(0) ? S(0) : t363);
+    const S t366 = (t116 > S(0) ? S(1) : t364);
+    const S t367 = (t116 > S(0) ? S(0) : -t331 - t343 - t359 + S(3.141592653589793));
+    const S t368 = (t270 > S(0) ? S(0) : -t276);
+    const S t369 = (t270 > S(0) ? S(1) : -t275);
+    const S t370 = (t270 > S(0) ? S(0) : t273 + t159);
+    const S t371 = t280 + t281 + t282 + t283 - S(1893)*H(0, 0)*t244*t368 - S(1893)*H(0, 1)*t244*t369
+        - S(1893)*H(1, 0)*t243*t368 - S(1893)*H(1, 1)*t243*t369;
+    const S t372 = t64 + t65 - S(94650)*H(2, 0)*t368 - S(94650)*H(2, 1)*t369 + S(89159);
+    const S t373 = S(2.5e-09)*(t371*t371) + S(1e-12)*(t372*t372) - S(0.3344850625);
+    const S t374 = t373*t373;
+    const S t375 = -t374 + S(0.11116389515625);
+    const S t376 = sqrt((t375 > S(0) ? t375 : S(0)));
+    const S t377 = (t375 >= t74 ? S(1) : S(0));
+    const S t378 = t377 - t71*t377 + t71*(t374 <= t70 ? S(1) : S(0));
+    const S t379 = t258*t378;
+    const S t380 = S(0.3334125)*t373;
+    const S t381 = S(0.3334125)*t376;
+    const S t382 = atan2(t381,t380);
+    const S t383 = (t71 > S(0) ? S(0) : t381*t82);
+    const S t384 = (t71 > S(0) ? S(1) : t380*t82);
+    const S t385 = (t71 > S(0) ? S(0) : t382);
+    const S t386 = -S(0.39225)*t383;
+    const S t387 = -S(0.39225)*t384 - S(0.425);
+    const S t388 = H(2, 3) + t88 + S(0.09465)*H(2, 0)*t368 + S(0.09465)*H(2, 1)*t369 - S(0.089159);
+    const S t389 = t303 + t304 + t305 + t306 + S(0.09465)*H(0, 0)*t244*t368 + S(0.09465)*H(0, 1)*t244*t369
+        + S(0.09465)*H(1, 0)*t243*t368 + S(0.09465)*H(1, 1)*t243*t369;
+    const S t390 = t387*t387;
+    const S t391 = t390 + t386*t386;
+    const S t392 = t387*t389;
+    const S t393 = t392 + t386*t388;
+    const S t394 = t387*t388;
+    const S t395 = t394 - t386*t389;
+    const S t396 = S(2)*t391;
+    const S t397 = t391*t391;
+    const S t398 = (t396 <= t6 ? S(1) : S(0))
+        + (t397 <= Eigen::NumTraits<S>::dummy_precision()*(t396*t396) ? S(1) : S(0));
+    const S t399 = (t398 > S(0) ? S(1) : sqrt(t393*t393 + t395*t395));
+    const S t400 = t293 + (t398 > S(0) ? S(1) : S(0));
+    const S t401 = atan2(t395,t393);
+    const S t402 = S(1)/t399;
+    const S t403 = t393*t402;
+    const S t404 = t395*t402;
+    const S t405 = (t398 > S(0) ? S(0) : t404);
+    const S t406 = (t398 > S(0) ? S(1) : t403);
+    const S t407 = (t398 > S(0) ? S(0) : t401);
+    const S t408 = -H(2, 0)*t368 - H(2, 1)*t369;
+    const S t409 = H(2, 2)*t261;
+    const S t410 = t409 + H(2, 0)*t262*t369 - H(2, 1)*t262*t368;
+    const S t411 = (t116 > S(0) ? S(1) : sqrt(t408*t408 + t410*t410));
+    const S t412 = t400 + t118;
+    const S t413 = atan2(t410,t408);
+    const S t414 = S(1)/t411;
+    const S t415 = -t408*t414;
+    const S t416 = t410*t414;
+    const S t417 = -t383*t405 + t384*t406;
+    const S t418 = t383*t406 + t384*t405;
+    const S t419 = -t415*t418 + t416*t417;
+    const S t420 = t415*t417 + t416*t418;
+    const S t421 = (t116 > S(0) ? S(0) : t419);
+    const S t422 = (t116 > S(0) ? S(1) : t420);
+    const S t423 = (t116 > S(0) ? S(0) : -t385 - t407 - t413 + S(3.141592653589793));
+    const S t424 = (t71 > S(0) ? S(0) : -t381*t82);
+    const S t425 = (t71 > S(0) ? S(0) : -t382);
+    const S t426 = -S(0.39225)*t424;
+    const S t427 = t390 + t426*t426;
+    const S t428 = t392 + t388*t426;
+    const S t429 = t394 - t389*t426;
+    const S t430 = S(2)*t427;
+    const S t431 = t427*t427;
+    const S t432 = (t430 <= t6 ? S(1) : S(0))
+        + (t431 <= Eigen::NumTraits<S>::dummy_precision()*(t430*t430) ? S(1) : S(0));
+    const S t433 = (t432 > S(0) ? S(1) : sqrt(t428*t428 + t429*t429));
+    const S t434 = t293 + (t432 > S(0) ? S(1) : S(0));
+    const S t435 = atan2(t429,t428);
+    const S t436 = S(1)/t433;
+    const S t437 = t428*t436;
+    const S t438 = t429*t436;
+    const S t439 = (t432 > S(0) ? S(0) : t438);
+    const S t440 = (t432 > S(0) ? S(1) : t437);
+    const S t441 = (t432 > S(0) ? S(0) : t435);
+    const S t442 = t434 + t118;
+    const S t443 = t384*t440 - t424*t439;
+    const S t444 = t384*t439 + t424*t440;
+    const S t445 = -t415*t444 + t416*t443;
+    const S t446 = t415*t443 + t416*t444;
+    const S t447 = (t116 > S(0) ? S(0) : t445);
+    const S t448 = (t116 > S(0) ? S(1) : t446);
+    const S t449 = (t116 > S(0) ? S(0) : -t413 - t425 - t441 + S(3.141592653589793));
+    const S t450 = H(0, 0)*t19 + H(1, 0)*t18;
+    const S t451 = H(0, 1)*t19 + H(1, 1)*t18;
+    const S t452 = t91 + t93;
+    const S t453 = H(2, 3) - S(0.089159);
+    const S t454 = H(0, 3)*t18 - H(1, 3)*t19;
+    const S t455 = t450*t57 - t451*t56;
+    const S t456 = t450*t56 + t451*t57;
+    const S t457 = t452 - S(0.0823)*t22;
+    const S t458 = H(2, 0)*t57 - H(2, 1)*t56;
+    const S t459 = t453 + t88;
+    const S t460 = t42*t57 - t43*t56;
+    const S t461 = t42*t56 + t43*t57;
+    const S t462 = t454 - S(0.0823)*t21;
+    const S t463 = -t22*t40 + t41*t455;
+    const S t464 = t22*t41;
+    const S t465 = t464 + t40*t455;
+    const S t466 = t457 + S(0.09465)*t456;
+    const S t467 = t114 + t41*t458;
+    const S t468 = H(2, 2)*t41;
+    const S t469 = t468 + t40*t458;
+    const S t470 = t459 - S(0.09465)*t113;
+    const S t471 = -t21*t40 + t41*t460;
+    const S t472 = t21*t41;
+    const S t473 = t472 + t40*t460;
+    const S t474 = t462 + S(0.09465)*t461;
+    const S t475 = -t456*t128 + t463*t129;
+    const S t476 = t456*t129 + t463*t128;
+    const S t477 = t466 - S(0.10915)*t465;
+    const S t478 = t467*t129 + t113*t128;
+    const S t479 = t467*t128 - t113*t129;
+    const S t480 = t470 - S(0.10915)*t469;
+    const S t481 = -t461*t128 + t471*t129;
+    const S t482 = t461*t129 + t471*t128;
+    const S t483 = t474 - S(0.10915)*t473;
+    const S t484 = t475*t84 - t476*t83;
+    const S t485 = t475*t83 + t476*t84;
+    const S t486 = t84*t84;
+    const S t487 = t486 + t83*t83;
+    const S t488 = t477 + S(0.39225)*t475*t487;
+    const S t489 = t478*t84 - t479*t83;
+    const S t490 = t478*t83 + t479*t84;
+    const S t491 = t480 + S(0.39225)*t478*t487;
+    const S t492 = t481*t84 - t482*t83;
+    const S t493 = t481*t83 + t482*t84;
+    const S t494 = t483 + S(0.39225)*t481*t487;
+    const S t495 = -S(0.425)*t111;
+    const S t496 = -S(0.425)*t110;
+    const S t497 = t488*t488 + t491*t491 + t494*t494 + t495*t495 + t496*t496 - S(2)*t488*t495 - S(2)*t491*t496;
+    const S t498 = t465*t465;
+    const S t499 = t469*t469;
+    const S t500 = t473*t473;
+    const S t501 = -S(2)*t473;
+    const S t502 = t498 + t499 + t500 + t501 + t484*t484 + t485*t485 + t489*t489 + t490*t490 + t492*t492 + t493*t493
+        - S(2)*t484*t111 + S(2)*t485*t110 - S(2)*t489*t110 - S(2)*t490*t111 + S(2)*(t110*t110) + S(2)*(t111*t111)
+        + S(1);
+    const S t503 = S(9000000000000)*t5;
+    const S t504 = S(1000000000000)*t5;
+    const S t505 = (t497 <= t503 ? S(1) : S(0))*(t502 <= t504 ? S(1) : S(0));
+    const S t506 = t505*t77;
+    const S t507 = -t154*t456 + t155*t463;
+    const S t508 = t154*t463 + t155*t456;
+    const S t509 = t154*t113 + t155*t467;
+    const S t510 = t154*t467 - t155*t113;
+    const S t511 = -t154*t461 + t155*t471;
+    const S t512 = t154*t471 + t155*t461;
+    const S t513 = t507*t84 - t508*t131;
+    const S t514 = t507*t131 + t508*t84;
+    const S t515 = t486 + t131*t131;
+    const S t516 = t477 + S(0.39225)*t507*t515;
+    const S t517 = t509*t84 - t510*t131;
+    const S t518 = t509*t131 + t510*t84;
+    const S t519 = t480 + S(0.39225)*t509*t515;
+    const S t520 = t511*t84 - t512*t131;
+    const S t521 = t511*t131 + t512*t84;
+    const S t522 = t483 + S(0.39225)*t511*t515;
+    const S t523 = -S(0.425)*t147;
+    const S t524 = -S(0.425)*t146;
+    const S t525 = t516*t516 + t519*t519 + t522*t522 + t523*t523 + t524*t524 - S(2)*t516*t523 - S(2)*t519*t524;
+    const S t526 = t498 + t499 + t500 + t501 + t513*t513 + t514*t514 + t517*t517 + t518*t518 + t520*t520 + t521*t521
+        + S(2)*t146*t514 - S(2)*t146*t517 - S(2)*t147*t513 - S(2)*t147*t518 + S(2)*(t146*t146) + S(2)*(t147*t147)
+        + S(1);
+    const S t527 = (t525 <= t503 ? S(1) : S(0))*(t526 <= t504 ? S(1) : S(0));
+    const S t528 = t527*t77;
+    const S t529 = -t157*t451 + t158*t450;
+    const S t530 = t157*t450 + t158*t451;
+    const S t531 = H(2, 0)*t158 - H(2, 1)*t157;
+    const S t532 = -t157*t43 + t158*t42;
+    const S t533 = t157*t42 + t158*t43;
+    const S t534 = t22*t40 + t41*t529;
+    const S t535 = t464 - t40*t529;
+    const S t536 = t457 + S(0.09465)*t530;
+    const S t537 = t199 + t41*t531;
+    const S t538 = t468 - t40*t531;
+    const S t539 = t459 - S(0.09465)*t198;
+    const S t540 = t21*t40 + t41*t532;
+    const S t541 = t472 - t40*t532;
+    const S t542 = t462 + S(0.09465)*t533;
+    const S t543 = -t211*t530 + t212*t534;
+    const S t544 = t211*t534 + t212*t530;
+    const S t545 = t536 - S(0.10915)*t535;
+    const S t546 = t198*t211 + t212*t537;
+    const S t547 = -t198*t212 + t211*t537;
+    const S t548 = t539 - S(0.10915)*t538;
+    const S t549 = -t211*t533 + t212*t540;
+    const S t550 = t211*t540 + t212*t533;
+    const S t551 = t542 - S(0.10915)*t541;
+    const S t552 = -t173*t544 + t174*t543;
+    const S t553 = t173*t543 + t174*t544;
+    const S t554 = t174*t174;
+    const S t555 = t554 + t173*t173;
+    const S t556 = t545 + S(0.39225)*t543*t555;
+    const S t557 = -t173*t547 + t174*t546;
+    const S t558 = t173*t546 + t174*t547;
+    const S t559 = t548 + S(0.39225)*t546*t555;
+    const S t560 = -t173*t550 + t174*t549;
+    const S t561 = t173*t549 + t174*t550;
+    const S t562 = t551 + S(0.39225)*t549*t555;
+    const S t563 = -S(0.425)*t196;
+    const S t564 = -S(0.425)*t195;
+    const S t565 = t556*t556 + t559*t559 + t562*t562 + t563*t563 + t564*t564 - S(2)*t556*t563 - S(2)*t559*t564;
+    const S t566 = t535*t535;
+    const S t567 = t538*t538;
+    const S t568 = t541*t541;
+    const S t569 = -S(2)*t541;
+    const S t570 = t566 + t567 + t568 + t569 + t552*t552 + t553*t553 + t557*t557 + t558*t558 + t560*t560 + t561*t561
+        + S(2)*t195*t553 - S(2)*t195*t557 - S(2)*t196*t552 - S(2)*t196*t558 + S(2)*(t195*t195) + S(2)*(t196*t196)
+        + S(1);
+    const S t571 = (t565 <= t503 ? S(1) : S(0))*(t570 <= t504 ? S(1) : S(0));
+    const S t572 = t169*t571;
+    const S t573 = -t237*t530 + t238*t534;
+    const S t574 = t237*t534 + t238*t530;
+    const S t575 = t198*t237 + t238*t537;
+    const S t576 = -t198*t238 + t237*t537;
+    const S t577 = -t237*t533 + t238*t540;
+    const S t578 = t237*t540 + t238*t533;
+    const S t579 = t174*t573 - t214*t574;
+    const S t580 = t174*t574 + t214*t573;
+    const S t581 = t554 + t214*t214;
+    const S t582 = t545 + S(0.39225)*t573*t581;
+    const S t583 = t174*t575 - t214*t576;
+    const S t584 = t174*t576 + t214*t575;
+    const S t585 = t548 + S(0.39225)*t575*t581;
+    const S t586 = t174*t577 - t214*t578;
+    const S t587 = t174*t578 + t214*t577;
+    const S t588 = t551 + S(0.39225)*t577*t581;
+    const S t589 = -S(0.425)*t230;
+    const S t590 = -S(0.425)*t229;
+    const S t591 = t582*t582 + t585*t585 + t588*t588 + t589*t589 + t590*t590 - S(2)*t582*t589 - S(2)*t585*t590;
+    const S t592 = t566 + t567 + t568 + t569 + t579*t579 + t580*t580 + t583*t583 + t584*t584 + t586*t586 + t587*t587
+        + S(2)*t229*t580 - S(2)*t229*t583 - S(2)*t230*t579 - S(2)*t230*t584 + S(2)*(t229*t229) + S(2)*(t230*t230)
+        + S(1);
+    const S t593 = (t591 <= t503 ? S(1) : S(0))*(t592 <= t504 ? S(1) : S(0));
+    const S t594 = t169*t593;
+    const S t595 = H(0, 0)*t244 + H(1, 0)*t243;
+    const S t596 = H(0, 1)*t244 + H(1, 1)*t243;
+    const S t597 = t304 + t306;
+    const S t598 = H(0, 3)*t243 - H(1, 3)*t244;
+    const S t599 = -t277*t596 + t278*t595;
+    const S t600 = t277*t595 + t278*t596;
+    const S t601 = t597 - S(0.0823)*t247;
+    const S t602 = H(2, 0)*t278 - H(2, 1)*t277;
+    const S t603 = t263*t278 - t264*t277;
+    const S t604 = t263*t277 + t264*t278;
+    const S t605 = t598 - S(0.0823)*t246;
+    const S t606 = -t247*t261 + t262*t599;
+    const S t607 = t247*t262;
+    const S t608 = t607 + t261*t599;
+    const S t609 = t601 + S(0.09465)*t600;
+    const S t610 = t327 + t262*t602;
+    const S t611 = H(2, 2)*t262;
+    const S t612 = t611 + t261*t602;
+    const S t613 = t459 - S(0.09465)*t326;
+    const S t614 = -t246*t261 + t262*t603;
+    const S t615 = t246*t262;
+    const S t616 = t615 + t261*t603;
+    const S t617 = t605 + S(0.09465)*t604;
+    const S t618 = -t339*t600 + t340*t606;
+    const S t619 = t339*t606 + t340*t600;
+    const S t620 = t609 - S(0.10915)*t608;
+    const S t621 = t326*t339 + t340*t610;
+    const S t622 = -t326*t340 + t339*t610;
+    const S t623 = t613 - S(0.10915)*t612;
+    const S t624 = -t339*t604 + t340*t614;
+    const S t625 = t339*t614 + t340*t604;
+    const S t626 = t617 - S(0.10915)*t616;
+    const S t627 = -t297*t619 + t298*t618;
+    const S t628 = t297*t618 + t298*t619;
+    const S t629 = t298*t298;
+    const S t630 = t629 + t297*t297;
+    const S t631 = t620 + S(0.39225)*t618*t630;
+    const S t632 = -t297*t622 + t298*t621;
+    const S t633 = t297*t621 + t298*t622;
+    const S t634 = t623 + S(0.39225)*t621*t630;
+    const S t635 = -t297*t625 + t298*t624;
+    const S t636 = t297*t624 + t298*t625;
+    const S t637 = t626 + S(0.39225)*t624*t630;
+    const S t638 = -S(0.425)*t324;
+    const S t639 = -S(0.425)*t323;
+    const S t640 = t631*t631 + t634*t634 + t637*t637 + t638*t638 + t639*t639 - S(2)*t631*t638 - S(2)*t634*t639;
+    const S t641 = t608*t608;
+    const S t642 = t612*t612;
+    const S t643 = t616*t616;
+    const S t644 = -S(2)*t616;
+    const S t645 = t641 + t642 + t643 + t644 + t627*t627 + t628*t628 + t632*t632 + t633*t633 + t635*t635 + t636*t636
+        + S(2)*t323*t628 - S(2)*t323*t632 - S(2)*t324*t627 - S(2)*t324*t633 + S(2)*(t323*t323) + S(2)*(t324*t324)
+        + S(1);
+    const S t646 = (t640 <= t503 ? S(1) : S(0))*(t645 <= t504 ? S(1) : S(0));
+    const S t647 = t292*t646;
+    const S t648 = -t365*t600 + t366*t606;
+    const S t649 = t365*t606 + t366*t600;
+    const S t650 = t326*t365 + t366*t610;
+    const S t651 = -t326*t366 + t365*t610;
+    const S t652 = -t365*t604 + t366*t614;
+    const S t653 = t365*t614 + t366*t604;
+    const S t654 = t298*t648 - t342*t649;
+    const S t655 = t298*t649 + t342*t648;
+    const S t656 = t629 + t342*t342;
+    const S t657 = t620 + S(0.39225)*t648*t656;
+    const S t658 = t298*t650 - t342*t651;
+    const S t659 = t298*t651 + t342*t650;
+    const S t660 = t623 + S(0.39225)*t650*t656;
+    const S t661 = t298*t652 - t342*t653;
+    const S t662 = t298*t653 + t342*t652;
+    const S t663 = t626 + S(0.39225)*t652*t656;
+    const S t664 = -S(0.425)*t358;
+    const S t665 = -S(0.425)*t357;
+    const S t666 = t657*t657 + t660*t660 + t663*t663 + t664*t664 + t665*t665 - S(2)*t657*t664 - S(2)*t660*t665;
+    const S t667 = t641 + t642 + t643 + t644 + t654*t654 + t655*t655 + t658*t658 + t659*t659 + t661*t661 + t662*t662
+        + S(2)*t357*t655 - S(2)*t357*t658 - S(2)*t358*t654 - S(2)*t358*t659 + S(2)*(t357*t357) + S(2)*(t358*t358)
+        + S(1);
+    const S t668 = (t666 <= t503 ? S(1) : S(0))*(t667 <= t504 ? S(1) : S(0));
+    const S t669 = t292*t668;
+    const S t670 = -t368*t596 + t369*t595;
+    const S t671 = t368*t595 + t369*t596;
+    const S t672 = H(2, 0)*t369 - H(2, 1)*t368;
+    const S t673 = t263*t369 - t264*t368;
+    const S t674 = t263*t368 + t264*t369;
+    const S t675 = t247*t261 + t262*t670;
+    const S t676 = t607 - t261*t670;
+    const S t677 = t601 + S(0.09465)*t671;
+    const S t678 = t409 + t262*t672;
+    const S t679 = t611 - t261*t672;
+    const S t680 = t459 - S(0.09465)*t408;
+    const S t681 = t246*t261 + t262*t673;
+    const S t682 = t615 - t261*t673;
+    const S t683 = t605 + S(0.09465)*t674;
+    const S t684 = -t421*t671 + t422*t675;
+    const S t685 = t421*t675 + t422*t671;
+    const S t686 = t677 - S(0.10915)*t676;
+    const S t687 = t408*t421 + t422*t678;
+    const S t688 = -t408*t422 + t421*t678;
+    const S t689 = t680 - S(0.10915)*t679;
+    const S t690 = -t421*t674 + t422*t681;
+    const S t691 = t421*t681 + t422*t674;
+    const S t692 = t683 - S(0.10915)*t682;
+    const S t693 = -t383*t685 + t384*t684;
+    const S t694 = t383*t684 + t384*t685;
+    const S t695 = t384*t384;
+    const S t696 = t695 + t383*t383;
+    const S t697 = t686 + S(0.39225)*t684*t696;
+    const S t698 = -t383*t688 + t384*t687;
+    const S t699 = t383*t687 + t384*t688;
+    const S t700 = t689 + S(0.39225)*t687*t696;
+    const S t701 = -t383*t691 + t384*t690;
+    const S t702 = t383*t690 + t384*t691;
+    const S t703 = t692 + S(0.39225)*t690*t696;
+    const S t704 = -S(0.425)*t406;
+    const S t705 = -S(0.425)*t405;
+    const S t706 = t697*t697 + t700*t700 + t703*t703 + t704*t704 + t705*t705 - S(2)*t697*t704 - S(2)*t700*t705;
+    const S t707 = t676*t676;
+    const S t708 = t679*t679;
+    const S t709 = t682*t682;
+    const S t710 = -S(2)*t682;
+    const S t711 = t707 + t708 + t709 + t710 + t693*t693 + t694*t694 + t698*t698 + t699*t699 + t701*t701 + t702*t702
+        + S(2)*t405*t694 - S(2)*t405*t698 - S(2)*t406*t693 - S(2)*t406*t699 + S(2)*(t405*t405) + S(2)*(t406*t406)
+        + S(1);
+    const S t712 = (t706 <= t503 ? S(1) : S(0))*(t711 <= t504 ? S(1) : S(0));
+    const S t713 = t379*t712;
+    const S t714 = -t447*t671 + t448*t675;
+    const S t715 = t447*t675 + t448*t671;
+    const S t716 = t408*t447 + t448*t678;
+    const S t717 = -t408*t448 + t447*t678;
+    const S t718 = -t447*t674 + t448*t681;
+    const S t719 = t447*t681 + t448*t674;
+    const S t720 = t384*t714 - t424*t715;
+    const S t721 = t384*t715 + t424*t714;
+    const S t722 = t695 + t424*t424;
+    const S t723 = t686 + S(0.39225)*t714*t722;
+    const S t724 = t384*t716 - t424*t717;
+    const S t725 = t384*t717 + t424*t716;
+    const S t726 = t689 + S(0.39225)*t716*t722;
+    const S t727 = t384*t718 - t424*t719;
+    const S t728 = t384*t719 + t424*t718;
+    const S t729 = t692 + S(0.39225)*t718*t722;
+    const S t730 = -S(0.425)*t440;
+    const S t731 = -S(0.425)*t439;
+    const S t732 = t723*t723 + t726*t726 + t729*t729 + t730*t730 + t731*t731 - S(2)*t723*t730 - S(2)*t726*t731;
+    const S t733 = t707 + t708 + t709 + t710 + t720*t720 + t721*t721 + t724*t724 + t725*t725 + t727*t727 + t728*t728
+        + S(2)*t439*t721 - S(2)*t439*t724 - S(2)*t440*t720 - S(2)*t440*t725 + S(2)*(t439*t439) + S(2)*(t440*t440)
+        + S(1);
+    const S t734 = (t732 <= t503 ? S(1) : S(0))*(t733 <= t504 ? S(1) : S(0));
+    const S t735 = t379*t734;
     static constexpr std::array<double, dof> period = {6.283185307179586, 6.283185307179586, 6.283185307179586,
         6.283185307179586, 6.283185307179586, 6.283185307179586};
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    const S w0 = detail::principal(t20, period[0], 1);
+    const S w1 = detail::principal(t112, period[1], 1);
+    const S w2 = detail::principal(t85, period[2], 1);
+    const S w3 = detail::principal(t130, period[3], 2);
+    const S w4 = detail::principal(t38, period[4], 1);
+    const S w5 = detail::principal(t58, period[5], 1);
+    const S w6 = detail::principal(t148, period[1], 1);
+    const S w7 = detail::principal(t132, period[2], 1);
+    const S w8 = detail::principal(t156, period[3], 2);
+    const S w9 = detail::principal(t197, period[1], 1);
+    const S w10 = detail::principal(t175, period[2], 1);
+    const S w11 = detail::principal(t213, period[3], 2);
+    const S w12 = detail::principal(-t38, period[4], 1);
+    const S w13 = detail::principal(t160, period[5], 1);
+    const S w14 = detail::principal(t231, period[1], 1);
+    const S w15 = detail::principal(t215, period[2], 1);
+    const S w16 = detail::principal(t239, period[3], 2);
+    const S w17 = detail::principal(t245, period[0], 1);
+    const S w18 = detail::principal(t325, period[1], 1);
+    const S w19 = detail::principal(t299, period[2], 1);
+    const S w20 = detail::principal(t341, period[3], 2);
+    const S w21 = detail::principal(t259, period[4], 1);
+    const S w22 = detail::principal(t279, period[5], 1);
+    const S w23 = detail::principal(t359, period[1], 1);
+    const S w24 = detail::principal(t343, period[2], 1);
+    const S w25 = detail::principal(t367, period[3], 2);
+    const S w26 = detail::principal(t407, period[1], 1);
+    const S w27 = detail::principal(t385, period[2], 1);
+    const S w28 = detail::principal(t423, period[3], 2);
+    const S w29 = detail::principal(-t259, period[4], 1);
+    const S w30 = detail::principal(t370, period[5], 1);
+    const S w31 = detail::principal(t441, period[1], 1);
+    const S w32 = detail::principal(t425, period[2], 1);
+    const S w33 = detail::principal(t449, period[3], 2);
+    Eigen::Matrix<S, 8, dof> branches;
+    branches << w0, w1, w2, w3, w4, w5,
+                w0, w6, w7, w8, w4, w5,
+                w0, w9, w10, w11, w12, w13,
+                w0, w14, w15, w16, w12, w13,
+                w17, w18, w19, w20, w21, w22,
+                w17, w23, w24, w25, w21, w22,
+                w17, w26, w27, w28, w29, w30,
+                w17, w31, w32, w33, w29, w30;
+    const std::array<bool, 8> valid = {t506 > 0, t528 > 0, t572 > 0, t594 > 0, t647 > 0, t669 > 0, t713 > 0, t735 > 0};
+    const std::array<bool, 8> singular = {t119 > 0, t149 > 0, t202 > 0, t232 > 0, t330 > 0, t360 > 0, t412 > 0,
+        t442 > 0};
     return detail::collect_ik_solutions(branches, valid, singular, period, lower_limits, upper_limits, q, flags);
 }
 

@@ -483,14 +483,13 @@ struct Panda : Chain<panda::dof, panda::IkFlags> {
 using Robots = std::tuple<TwoLinkArm, TwoLinkArmLimited, Scara, TowerCrane, Ur5, Ur10, Puma560, Kr6R900Sixx, Irb120,
                           StanfordArm, Iiwa14, Panda>;
 
-// What test_ik_closed_form.cpp checks: Robots but the tower crane, whose derivation keeps it out. Its kernel checks
-// H's whole position (since 2f958ef; before, of 1000 poses moved 10 times out of reach 19 got a solution 37 m or more
-// off in x), but it takes l1 from H(1, 3) alone, whose coefficient is cos(phi1): at phi1 = +-pi/2 l1 is set to 0 by
-// convention and the flagged solutions miss H by l1, and at random configurations 1 of 10,000 poses (phi1 = 1.546)
-// was reproduced to 2e-10 only. And it takes phi1 and phi3 from the orientation alone, though the position fixes phi1
-// where they turn about one axis (the rope horizontal, phi2 = pi/2): there 529 of 1000 configurations got no
-// solution and the other 471 solutions that miss H, and at phi2 = pi/2 - 1e-9 971 of 1000 were reproduced only to
-// worse than 1e-8.
+// What test_ik_closed_form.cpp checks: Robots but the tower crane, whose kernel generator bugs keep out. It reads
+// neither H(0, 3) nor, for l1, anything but H(1, 3), whose coefficient is cos(phi1): of 1000 poses moved 10 times out
+// of reach 19 get a solution, 37 m or more off in x; at phi1 = +-pi/2 l1 is set to 0 by convention and the flagged
+// solutions miss H by l1; at random configurations 1 of 10,000 poses (phi1 = 1.546) is reproduced to 2e-10 only. And
+// it takes phi1 and phi3 from the orientation alone, though the position fixes phi1 where they turn about one axis
+// (the rope horizontal, phi2 = pi/2): there 529 of 1000 configurations get no solution and the other 471 solutions
+// that miss H, and at phi2 = pi/2 - 1e-9 971 of 1000 are reproduced only to worse than 1e-8.
 using Checked = std::tuple<TwoLinkArm, TwoLinkArmLimited, Scara, Ur5, Ur10, Puma560, Kr6R900Sixx, Irb120, StanfordArm,
                            Iiwa14, Panda>;
 

@@ -12,6 +12,9 @@
 
 #include <fmt/format.h>
 
+#include <map>
+#include <utility>
+
 namespace kingen::emit {
 
 std::string cpp_ik_support() {
@@ -23,12 +26,22 @@ struct IkFlags {
 
 namespace detail {
 
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign, which the processor would mispredict (one factor of
+// -1, 0 or 1: GCC turns a product with one 0-or-1 flag back into a branch).
+template <class S>
+S principal(S x, double period, int rounds) noexcept {
+    for (int i = 0; i < rounds; ++i) x -= S(period) * S(int(x > S(period / 2)) - int(!(x > S(-period / 2))));
+    return x;
+}
+
 // Shifts x by whole periods into (-period/2, period/2], then, where that is outside [lower, upper], by the
 // fewest periods into it: false where no shift fits.
 template <class S>
 bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     using std::ceil;
-    x -= S(period) * ceil((x - S(period / 2)) / S(period));
+    const S half(period / 2);
+    if (!(x > -half && x <= half)) x -= S(period) * ceil((x - half) / S(period));
     if (x < S(lower)) x += S(period) * ceil((S(lower) - x) / S(period));
     else if (x > S(upper)) x -= S(period) * ceil((x - S(upper)) / S(period));
     return !(x < S(lower) || x > S(upper));
@@ -44,11 +57,16 @@ bool clamp_into(S& x, double lower, double upper) noexcept {
     return true;
 }
 
-// The valid branches as solutions: each joint with a period wrapped into the limits, others checked against
-// them, branches that coincide written once; then every other 2*pi variant the limits allow. Writes at most N;
-// returns how many it wrote.
+// A joint's value into its limits: wrapped where the joint has a period, else checked and clamped.
+template <class S>
+bool fit_into(S& x, double period, double lower, double upper) noexcept {
+    return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
+}
+
+// The valid branches (their joints already fit_into the limits) as solutions, branches that coincide written once;
+// then every other 2*pi variant the limits allow. Writes at most N; returns how many it wrote.
 template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
-int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branches, const std::array<bool, Branches>& valid,
+int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
                          const std::array<bool, Branches>& singular, const std::array<double, Dof>& period,
                          const std::array<double, Dof>& lower, const std::array<double, Dof>& upper,
                          std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q, std::array<IkFlags, N>& flags) noexcept {
@@ -57,46 +75,44 @@ int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& branch
     using std::ceil;
     using std::floor;
     constexpr int B = int(Branches), D = int(Dof);
-    std::array<Eigen::Matrix<S, D, 1>, Branches> principal;
-    std::array<bool, Branches> flagged{};
-    int kept = 0;
-    for (int b = 0; b < B; ++b) {
+    std::array<int, Branches> kept_rows{};
+    std::array<bool, Branches> kept_row{};
+    int kept = 0, n = 0;
+    for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
         if (!valid[b]) continue;
-        Eigen::Matrix<S, D, 1> x = branches.row(b).transpose();
-        bool fits = true;
-        for (int j = 0; j < D && fits; ++j)
-            fits = period[j] > 0 ? wrap_into(x[j], period[j], lower[j], upper[j]) : clamp_into(x[j], lower[j], upper[j]);
+        const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+        // The largest joint difference between row b and each row, a column at a time (vectorised, no branch on
+        // where two rows first differ, which the processor would mispredict).
+        Eigen::Array<S, int(Branches), 1> distance = (x.col(0).array() - x(b, 0)).abs();
+        for (int j = 1; j < D; ++j) distance = distance.max((x.col(j).array() - x(b, j)).abs());
         bool seen = false;
-        for (int k = 0; k < kept && fits && !seen; ++k)
-            seen = (principal[k] - x).cwiseAbs().maxCoeff() <= Eigen::NumTraits<S>::dummy_precision() * (1 + x.cwiseAbs().maxCoeff());
-        if (!fits || seen) continue;
-        principal[kept] = x;
-        flagged[kept++] = singular[b];
-    }
-    int n = 0;
-    for (int k = 0; k < kept && n < static_cast<int>(N); ++k, ++n) {
-        q[n] = principal[k];
-        flags[n] = IkFlags{flagged[k]};
+        for (int k = 0; k < b; ++k) seen = seen | (kept_row[k] & (distance[k] <= tolerance));
+        if (seen) continue;
+        kept_row[b] = true;
+        kept_rows[kept++] = b;
+        q[n] = x.row(b).transpose();
+        flags[n++] = IkFlags{singular[b]};
     }
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < static_cast<int>(N); ++k) {
         std::array<int, Dof> first{}, count{}, digit{};
         for (int j = 0; j < D; ++j) {
             const bool shifts = period[j] > 0 && abs(lower[j]) < 1e300 && abs(upper[j]) < 1e300;
-            first[j] = shifts ? static_cast<int>(ceil((lower[j] - double(principal[k][j])) / period[j])) : 0;
-            count[j] = shifts ? static_cast<int>(floor((upper[j] - double(principal[k][j])) / period[j])) - first[j] + 1 : 1;
+            const double principal = double(x(kept_rows[k], j));
+            first[j] = shifts ? static_cast<int>(ceil((lower[j] - principal) / period[j])) : 0;
+            count[j] = shifts ? static_cast<int>(floor((upper[j] - principal) / period[j])) - first[j] + 1 : 1;
         }
         for (bool more = true; more && n < static_cast<int>(N);) {
             bool zero = true;
-            Eigen::Matrix<S, D, 1> x = principal[k];
+            Eigen::Matrix<S, D, 1> v = x.row(kept_rows[k]).transpose();
             for (int i = 0; i < D; ++i) {
                 const int m = first[i] + digit[i];
                 zero = zero && m == 0;
-                x[i] += S(m * period[i]);
+                v[i] += S(m * period[i]);
             }
             if (!zero) {
-                q[n] = x;
-                flags[n++] = IkFlags{flagged[k]};
+                q[n] = v;
+                flags[n++] = IkFlags{singular[kept_rows[k]]};
             }
             int j = 0;
             while (j < D && ++digit[j] == count[j]) digit[j++] = 0;
@@ -120,6 +136,55 @@ SymbolNames ik_names(const model::Model& model, const ik::IkKernel& ik, const ir
     return names;
 }
 
+// The branches' joint values into their limits, each distinct value once (the branches of a prefix share its
+// joints'), with only the code its range needs: none for a value within its limits and (-period/2, period/2];
+// detail::principal for an angle within a few periods of 0 whose joint's limits hold (-period/2, period/2]; else
+// detail::fit_into, and the branch is valid only where that fits.
+struct FittedBranches {
+    std::string code;
+    ir::Output branches;            // the fitted values
+    std::vector<std::string> fits;  // per branch: " && f0 && f3 ..."
+};
+
+FittedBranches fit_branches(const ik::IkKernel& ik, const Language& language) {
+    const ir::Output& raw = ik.kernel.outputs[0];
+    FittedBranches out{"", raw, std::vector<std::string>(raw.rows)};
+    std::map<std::pair<int, std::string>, std::pair<GiNaC::ex, std::string>> fitted;  // (joint, value) -> (w#, fits)
+    const double margin = 1e-6;  // for the rounding of the ranges' ends
+    for (int b = 0; b < raw.rows; ++b)
+        for (int j = 0; j < raw.cols; ++j) {
+            const int e = b * raw.cols + j;
+            const std::string value = language.print(raw.entries[e]);
+            auto found = fitted.find({j, value});
+            if (found == fitted.end()) {
+                const ik::Interval r = ik.ranges[e], limits = ik.limits[j];
+                const double half = ik.period[j] / 2;
+                const bool inside = r.low >= limits.low + margin && r.high <= limits.high - margin &&
+                                    (half == 0 || (r.low > -half + margin && r.high < half - margin));
+                int rounds = 1;  // of detail::principal
+                while (rounds < 4 && !(r.low > -(2 * rounds + 1) * half + margin && r.high < (2 * rounds + 1) * half - margin))
+                    ++rounds;
+                const bool near = half > 0 && r.low > -(2 * rounds + 1) * half + margin &&
+                                  r.high < (2 * rounds + 1) * half - margin && limits.low <= -half && limits.high >= half;
+                const std::string w = fmt::format("w{}", fitted.size()), f = fmt::format("f{}", fitted.size());
+                std::pair<GiNaC::ex, std::string> fit{raw.entries[e], ""};
+                if (!inside && near) {
+                    out.code += fmt::format("    const S {} = detail::principal({}, period[{}], {});\n", w, value, j, rounds);
+                    fit.first = GiNaC::symbol(w);
+                } else if (!inside) {
+                    out.code += fmt::format("    S {} = {};\n    const bool {} = detail::fit_into({}, period[{}], "
+                                            "lower_limits[{}], upper_limits[{}]);\n", w, value, f, w, j, j, j);
+                    fit = {GiNaC::symbol(w), " && " + f};
+                }
+                found = fitted.emplace(std::make_pair(j, value), fit).first;
+            }
+            out.branches.entries[e] = found->second.first;
+            out.fits[b] += found->second.second;
+        }
+    if (!out.code.empty()) out.code = "    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.\n" + out.code;
+    return out;
+}
+
 }  // namespace
 
 std::string cpp_ik_function(const model::Model& model, const ik::IkKernel& ik) {
@@ -128,15 +193,18 @@ std::string cpp_ik_function(const model::Model& model, const ik::IkKernel& ik) {
     const SymbolNames names = ik_names(model, ik, k);
     const Language language = cpp_language(names);
     std::string body = declarations(k.steps.begin(), k.steps.end(), language);
-    body += fmt::format("    Eigen::Matrix<S, {}, dof> branches;\n", ik.branches) + assignment(k.outputs[0], language);
-    for (int o = 1; o <= 2; ++o) {
-        std::string list;
-        for (const GiNaC::ex& e : k.outputs[o].entries) list += (list.empty() ? "" : ", ") + language.print(e) + " > 0";
-        body += wrap_lines(fmt::format("    const std::array<bool, {}> {} = {{{}}};\n", ik.branches, k.outputs[o].name, list));
-    }
     std::string periods;
     for (double p : ik.period) periods += (periods.empty() ? "" : ", ") + double_literal(GiNaC::numeric(p));
     body += wrap_lines("    static constexpr std::array<double, dof> period = {" + periods + "};\n");
+    const FittedBranches fitted = fit_branches(ik, language);
+    body += fitted.code + fmt::format("    Eigen::Matrix<S, {}, dof> branches;\n", ik.branches) +
+            assignment(fitted.branches, language);
+    for (int o = 1; o <= 2; ++o) {
+        std::string list;
+        for (std::size_t b = 0; b < k.outputs[o].entries.size(); ++b)
+            list += (b ? ", " : "") + language.print(k.outputs[o].entries[b]) + " > 0" + (o == 1 ? fitted.fits[b] : "");
+        body += wrap_lines(fmt::format("    const std::array<bool, {}> {} = {{{}}};\n", ik.branches, k.outputs[o].name, list));
+    }
     body += "    return detail::collect_ik_solutions(branches, valid, singular, period, lower_limits, upper_limits, q, flags);\n";
 
     std::vector<std::string> arguments{"const Eigen::Matrix<S, 4, 4>& H"};

@@ -2,6 +2,8 @@
 #include "kingen/ik/lower.hpp"
 
 #include "kingen/derive/program.hpp"
+#include "kingen/ik/circle_reduction.hpp"
+#include "kingen/ik/equations.hpp"
 #include "kingen/symbolic/is_a.hpp"
 #include "kingen/symbolic/select.hpp"
 #include "kingen/symbolic/stable_order.hpp"
@@ -9,6 +11,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
+#include <tuple>
+#include <utility>
 
 namespace kingen::ik {
 namespace {
@@ -27,7 +32,9 @@ ex check_tolerance() { return 1000000 * eps(); }
 
 class Lowering {
 public:
-    Lowering(const model::Model& model, const Derivation& d) : model_(model), d_(d), program_({}) {
+    Lowering(const model::Model& model, const Derivation& d)
+        : model_(model), d_(d), program_({}), variables_(chain_variables(d.chain)),
+          circles_(circle_variables(d.chain.circle_pairs(), variables_)) {
         // The chain's reach at the parameters' defaults: the scale of its lengths, for tolerances on them.
         double reach = 1;
         const GiNaC::exmap values = model.parameter_values();
@@ -40,24 +47,37 @@ public:
         length(d.chain.base);
         for (const GiNaC::matrix& C : d.chain.links) length(C);
         reach_ = GiNaC::numeric(static_cast<long>(std::ceil(reach)));
+        target_ = rigid_inverse(d.chain.base).mul(d.chain.target_matrix());
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 4; ++c) target_(r, c) = bind(target_(r, c));
+        split_ = choose_split();
         for (const CirclePair& p : d.chain.constants) {
             constants_[p.c] = program_.bind(GiNaC::cos(p.angle));
             constants_[p.s] = program_.bind(GiNaC::sin(p.angle));
         }
     }
 
-    ir::Kernel run() {
+    Lowered run() {
         Branch root;
         root.known = constants_;
         walk(0, root);
         const int dof = model_.dof(), n = static_cast<int>(leaves_.size());
         std::vector<ex> q, valid, singular;
+        std::vector<Interval> ranges;
         for (const Branch& b : leaves_) {
             std::vector<ex> row(dof, 0);
-            for (const Unknown& u : d_.chain.unknowns) row[u.joint] = b.q.at(u.joint);
-            for (int j : d_.chain.free) row[j] = model_.joints[j].symbol;
+            std::vector<Interval> range(dof, Interval{0, 0});
+            for (const Unknown& u : d_.chain.unknowns) {
+                row[u.joint] = b.q.at(u.joint);
+                range[u.joint] = b.range.at(u.joint);
+            }
+            for (int j : d_.chain.free) {
+                row[j] = model_.joints[j].symbol;
+                range[j] = Interval{};
+            }
             q.insert(q.end(), row.begin(), row.end());
-            valid.push_back(program_.bind(b.valid * check(b)));
+            ranges.insert(ranges.end(), range.begin(), range.end());
+            valid.push_back(bind(b.valid * check(b)));
             singular.push_back(program_.bind(b.singular));
         }
         ir::Kernel k;
@@ -67,17 +87,21 @@ public:
                                 k.target, k.target, n);
         k.steps = program_.steps();
         k.outputs = {{"branches", n, dof, q}, {"valid", n, 1, valid}, {"singular", n, 1, singular}};
-        return k;
+        return {k, ranges};
     }
 
 private:
     struct Branch {
         GiNaC::exmap known;      // the solved joints' c, s (or x), the constants' cos and sin: bound values
         std::map<int, ex> q;     // joint -> its value
+        std::map<int, Interval> range;  // joint -> where its value lies
+        std::map<int, std::pair<ex, Interval>> phi;  // revolute joint -> its motion's angle and where that lies
         ex valid = 1, singular = 0;  // products of 0/1, and a count
     };
 
     ex bind(const ex& e) { return program_.bind(e); }
+    // e modulo c² + s² = 1 (ik/circle_reduction), as GiNaC's expansion writes it.
+    ex reduce_circles(const ex& e) { return reduce(Polynomial::from(e, variables_), circles_).to_ex(); }
     // A sum inside a product or power gets its own temporary first: Program::bind expands, and a sum of squares
     // expanded is a difference of large products, which loses the small values it exists for.
     ex structured(const ex& e) {
@@ -106,7 +130,33 @@ private:
     ex value(const ex& e, const Branch& b) { return bind(structured(e.subs(b.known))); }
     ex scale(int dimension) const { return GiNaC::pow(reach_, dimension); }
     static ex flag(const GiNaC::relational& r) { return select(r, 1, 0); }
-
+    // A product with a negative number in it: the negation of the product without it (bind writes it so).
+    static bool negated(const ex& e) {
+        if (GiNaC::is_a<GiNaC::numeric>(e)) return GiNaC::ex_to<GiNaC::numeric>(e).is_negative();
+        if (!GiNaC::is_a<GiNaC::mul>(e)) return false;
+        for (std::size_t i = 0; i < e.nops(); ++i)
+            if (GiNaC::is_a<GiNaC::numeric>(e.op(i))) return GiNaC::ex_to<GiNaC::numeric>(e.op(i)).is_negative();
+        return false;
+    }
+    // atan2(s, c) modulo 2π with the signs of s and c taken out, so that branches whose pairs differ only in sign
+    // (a wrist flipped, an elbow mirrored) share one call: atan2(−s, c) = −atan2(s, c), atan2(s, −c) = π − atan2(s, c),
+    // atan2(−s, −c) = atan2(s, c) − π. No select brings these into (−π, π]: the kernel's collection wraps every
+    // angle anyway, and a select on the sign of an angle is a branch the processor mispredicts.
+    // `range` gets where the angle lies.
+    ex angle(const ex& s, const ex& c, Interval& range) {
+        const bool ns = negated(s), nc = negated(c);
+        const ex a = bind(GiNaC::atan2(ns ? -s : s, nc ? -c : c));
+        range = nc ? (ns ? Interval{-2 * M_PI, 0} : Interval{0, 2 * M_PI}) : Interval{-M_PI, M_PI};
+        return nc ? (ns ? a - GiNaC::Pi : GiNaC::Pi - a) : (ns ? -a : a);
+    }
+    // Where q = (φ − offset) / scale lies for φ within `phi`; anywhere if offset or scale is not a number.
+    static Interval solved_range(const Interval& phi, const Unknown& u) {
+        const ex offset = GiNaC::evalf(u.offset), scale = GiNaC::evalf(u.scale);
+        if (!GiNaC::is_a<GiNaC::numeric>(offset) || !GiNaC::is_a<GiNaC::numeric>(scale)) return {};
+        const double o = GiNaC::ex_to<GiNaC::numeric>(offset).to_double(), k = GiNaC::ex_to<GiNaC::numeric>(scale).to_double();
+        const double a = (phi.low - o) / k, b = (phi.high - o) / k;
+        return {std::min(a, b), std::max(a, b)};
+    }
     void walk(std::size_t index, const Branch& b) {
         if (index == d_.steps.size()) {
             leaves_.push_back(b);
@@ -115,34 +165,69 @@ private:
         const Step& step = d_.steps[index];
         const Unknown& x = d_.chain.unknowns[step.unknown];
         const ex tiny = GiNaC::pow(eps() * scale(step.dimension), 2);  // a squared coefficient that is 0
-        const auto next = [&](Branch nb, const ex& c, const ex& s) {
+        // The angle φ within `range`, its cos c and sin s.
+        const auto next = [&](Branch nb, const ex& c, const ex& s, const ex& phi, const Interval& range) {
             nb.known[x.c] = c;
             nb.known[x.s] = s;
-            nb.q[x.joint] = bind((GiNaC::atan2(s, c) - x.offset) / x.scale);
+            nb.phi[x.joint] = {phi, range};
+            nb.q[x.joint] = bind((phi - x.offset) / x.scale);
+            nb.range[x.joint] = solved_range(range, x);
             walk(index + 1, nb);
+        };
+        // The atan2 of positive multiples of the angle's sin and cos (raw_s, raw_c), 0 where `free`.
+        const auto solved = [&](const ex& raw_s, const ex& raw_c, const ex& free, Interval& range) {
+            const ex a = angle(raw_s, raw_c, range);
+            if (GiNaC::is_zero(free)) return a;
+            range = Interval{std::min(range.low, 0.0), std::max(range.high, 0.0)};
+            return ex(select(free > 0, 0, a));
         };
         const Coefficients& e = step.equations.front();
         switch (step.pattern) {
         case Pattern::cos_sin_pair: {
-            ex A = 0, B = 0, C = 0, P = 0, Q = 0;
-            for (const Coefficients& row : step.equations) {
+            const Rotation& rotation = rotation_of(index);
+            ex A = 0, B = 0, C = 0, P = 0, Q = 0, exact_A = 0, exact_B = 0, exact_C = 0;
+            for (const Coefficients& row : rotation.rows) {
                 const ex a = value(row.a, b), bb = value(row.b, b), dd = value(row.d, b);
                 A += a * a;
                 B += a * bb;
                 C += bb * bb;
                 P += a * dd;
                 Q += bb * dd;
+                exact_A += row.a * row.a;
+                exact_B += row.a * row.b;
+                exact_C += row.b * row.b;
             }
-            A = bind(A), B = bind(B), C = bind(C), P = bind(P), Q = bind(Q);
+            // A, B and C that are numbers on every angle (the rows of a rotation: A = C = 1, B = 0) as those numbers.
+            const auto sum = [&](const ex& computed, const ex& exact) {
+                const ex reduced = reduce_circles(exact);
+                return GiNaC::is_a<GiNaC::numeric>(reduced) ? reduced : bind(computed);
+            };
+            A = sum(A, exact_A), B = sum(B, exact_B), C = sum(C, exact_C), P = bind(P), Q = bind(Q);
             const ex n2 = bind(A + C), det = bind(A * C - B * B);
             // No unique angle: the coefficients vanish (the angle is free: 0 by convention, flagged), or the rows
             // are parallel.
             const ex free = bind(flag(n2 <= tiny) + flag(det <= eps() * n2 * n2));
-            const ex cx = bind(C * P - B * Q), sy = bind(A * Q - B * P);
+            // (cx, sy) = det (cos, sin); with B = 0 and A = C, A (P, Q) is as good: the angle is the direction.
+            const bool scaled = GiNaC::is_zero(B) && (A - C).is_zero();
+            const ex cx = scaled ? P : bind(C * P - B * Q), sy = scaled ? Q : bind(A * Q - B * P);
             const ex r = bind(select(free > 0, 1, sqrt(cx * cx + sy * sy)));
             Branch nb = b;
-            nb.singular = b.singular + flag(free > 0);
-            next(nb, bind(select(free > 0, 1, cx / r)), bind(select(free > 0, 0, sy / r)));
+            nb.singular = bind(b.singular + flag(free > 0));
+            Interval range;
+            ex phi = angle(sy, cx, range), c = bind(cx / r), s = bind(sy / r);
+            if (!rotation.sum.empty()) {  // θ = (θ + ψ) − ψ
+                const ex cos_psi = value(rotation.cos, b), sin_psi = value(rotation.sin, b);
+                std::tie(c, s) = std::make_pair(bind(c * cos_psi + s * sin_psi), bind(s * cos_psi - c * sin_psi));
+                for (const auto& [joint, sign] : rotation.sum) {
+                    const auto& [psi, psi_range] = b.phi.at(joint);
+                    phi -= sign * psi;
+                    range = sign > 0 ? Interval{range.low - psi_range.high, range.high - psi_range.low}
+                                     : Interval{range.low + psi_range.low, range.high + psi_range.high};
+                }
+            }
+            phi = select(free > 0, 0, phi);
+            range = Interval{std::min(range.low, 0.0), std::max(range.high, 0.0)};
+            next(nb, bind(select(free > 0, 1, c)), bind(select(free > 0, 0, s)), phi, range);
             return;
         }
         case Pattern::cos_sin: {
@@ -152,13 +237,14 @@ private:
             const ex ok = flag(D >= -reach_tolerance() * n2) * (1 - free) + free * flag(dd * dd <= tiny);
             const ex w = bind(sqrt(select(D > 0, D, 0)));
             const ex safe = bind(select(free > 0, 1, n2));
+            Branch nb = b;
+            nb.valid = bind(b.valid * bind(ok));
+            nb.singular = bind(b.singular + free);
             for (const int sign : {1, -1}) {
-                Branch nb = b;
-                nb.valid = b.valid * ok;
-                nb.singular = b.singular + free;
-                // Numerators bound first: a sum times a temporary has no order-free sign in GiNaC.
-                const ex c = bind(a * dd - sign * bb * w), s = bind(bb * dd + sign * a * w);
-                next(nb, bind(select(free > 0, 1, c / safe)), bind(select(free > 0, 0, s / safe)));
+                const ex raw_c = bind(a * dd - sign * bb * w), raw_s = bind(bb * dd + sign * a * w);
+                Interval range;
+                const ex phi = solved(raw_s, raw_c, free, range);
+                next(nb, bind(select(free > 0, 1, raw_c / safe)), bind(select(free > 0, 0, raw_s / safe)), phi, range);
             }
             return;
         }
@@ -175,9 +261,11 @@ private:
                 const ex r = bind(sqrt(known * known + other * other));
                 const ex safe = bind(select(r > 0, r, 1));
                 Branch nb = b;
-                nb.valid = b.valid * ok * flag(r > 0);
-                const ex c = bind((cosine ? known : other) / safe), s = bind((cosine ? other : known) / safe);
-                next(nb, c, s);
+                nb.valid = bind(b.valid * bind(ok * flag(r > 0)));
+                const ex raw_c = cosine ? known : other, raw_s = cosine ? other : known;
+                Interval range;
+                const ex phi = solved(raw_s, raw_c, 0, range);
+                next(nb, bind(raw_c / safe), bind(raw_s / safe), phi, range);
             }
             return;
         }
@@ -185,8 +273,8 @@ private:
             const ex a = value(e.a, b), dd = value(e.d, b);
             const ex free = bind(flag(a * a <= tiny));
             Branch nb = b;
-            nb.valid = b.valid * ((1 - free) + free * flag(dd * dd <= tiny));
-            nb.singular = b.singular + free;
+            nb.valid = bind(b.valid * bind((1 - free) + free * flag(dd * dd <= tiny)));
+            nb.singular = bind(b.singular + free);
             solved_length(index, nb, bind(select(free > 0, 0, dd / select(free > 0, 1, a))));
             return;
         }
@@ -197,10 +285,10 @@ private:
             const ex degenerate = bind(flag(a * a <= tiny));
             const ex ok = (1 - degenerate) * flag(D >= -reach_tolerance() * bb * bb);
             const ex w = bind(sqrt(select(D > 0, D, 0)));
+            Branch nb = b;
+            nb.valid = bind(b.valid * bind(ok));
             for (const int sign : {1, -1}) {
-                Branch nb = b;
-                nb.valid = b.valid * ok;
-                const ex numerator = bind(sign * w - bb);
+                const ex numerator = bind(sign * w - bb);  // bound first, as above
                 solved_length(index, nb, bind(select(degenerate > 0, 0, numerator / (2 * select(degenerate > 0, 1, a)))));
             }
             return;
@@ -212,31 +300,150 @@ private:
         const Unknown& u = d_.chain.unknowns[d_.steps[index].unknown];
         nb.known[u.d] = x;
         nb.q[u.joint] = bind((x - u.offset) / u.scale);
+        nb.range[u.joint] = Interval{};
         walk(index + 1, nb);
     }
 
-    // 1 where the branch's forward kinematics reproduces the entries of H the derivation read, else 0.
-    ex check(const Branch& b) {
-        GiNaC::matrix H = d_.chain.base;
-        for (int k = 0; k < d_.chain.size(); ++k) {
-            H = H.mul(d_.chain.joints[k]).mul(d_.chain.links[k]);
-            for (int r = 0; r < 3; ++r)
-                for (int c = 0; c < 4; ++c) H(r, c) = value(H(r, c), b);
+    // A cos_sin_pair step's rows as rows in θ + ψ, ψ = Σ sign_k φ_k a signed sum of angles solved before, where ψ
+    // enters the rows only as a rotation: a_i = u_i cos ψ + v_i sin ψ, b_i = v_i cos ψ − u_i sin ψ, with u_i, v_i
+    // and d_i free of ψ's joints. Then the branches that differ only in ψ's joints (UR5: q4 given q2 and q3 of
+    // parallel axes) share θ + ψ, its atan2 and its normalisation. `sum` empty: the step's own rows.
+    struct Rotation {
+        std::vector<Coefficients> rows;  // (u_i, v_i, d_i)
+        std::vector<std::pair<int, int>> sum;  // (joint, sign)
+        ex cos = 1, sin = 0;                   // of ψ, in the joints' c and s
+    };
+    const Rotation& rotation_of(std::size_t index) {
+        if (const auto found = rotations_.find(index); found != rotations_.end()) return found->second;
+        const Step& step = d_.steps[index];
+        const std::vector<Unknown>& unknowns = d_.chain.unknowns;
+        std::vector<int> depth(unknowns.size(), -1);  // the step solving each unknown, -1 for those after this one
+        for (std::size_t s = 0; s < index; ++s) depth[d_.steps[s].unknown] = static_cast<int>(s);
+        const auto involves = [&](const ex& e, const Unknown& u) { return u.prismatic ? e.has(u.d) : e.has(u.c) || e.has(u.s); };
+        const auto deepest = [&](const std::vector<Coefficients>& rows) {
+            int out = -1;
+            for (std::size_t u = 0; u < unknowns.size(); ++u)
+                for (const Coefficients& r : rows)
+                    if (depth[u] > out && (involves(r.a, unknowns[u]) || involves(r.b, unknowns[u]) || involves(r.d, unknowns[u])))
+                        out = depth[u];
+            return out;
+        };
+        std::vector<int> candidates;  // solved revolute unknowns in the rows' a and b
+        for (std::size_t u = 0; u < unknowns.size(); ++u)
+            for (const Coefficients& r : step.equations)
+                if (depth[u] >= 0 && !unknowns[u].prismatic && (involves(r.a, unknowns[u]) || involves(r.b, unknowns[u])) &&
+                    (candidates.empty() || candidates.back() != static_cast<int>(u)))
+                    candidates.push_back(static_cast<int>(u));
+        Rotation best{step.equations, {}, 1, 0};
+        int best_depth = deepest(step.equations), best_terms = 0;
+        std::vector<int> sign(candidates.size(), -1);
+        for (bool more = !candidates.empty() && candidates.size() <= 6; more;) {
+            ex cos = 1, sin = 0;  // of ψ: the product of (c_k + i sign_k s_k)
+            int terms = 0;
+            for (std::size_t k = 0; k < candidates.size(); ++k) {
+                if (sign[k] == 0) continue;
+                const Unknown& u = unknowns[candidates[k]];
+                std::tie(cos, sin) = std::make_pair((cos * u.c - sign[k] * sin * u.s).expand(),
+                                                    (sin * u.c + sign[k] * cos * u.s).expand());
+                ++terms;
+            }
+            Rotation r{{}, {}, cos, sin};
+            bool free_of_psi = terms > 0;
+            for (const Coefficients& row : step.equations) {
+                const ex u = reduce_circles(row.a * cos - row.b * sin), v = reduce_circles(row.a * sin + row.b * cos);
+                for (std::size_t k = 0; k < candidates.size(); ++k)
+                    free_of_psi = free_of_psi && (sign[k] == 0 || (!involves(u, unknowns[candidates[k]]) && !involves(v, unknowns[candidates[k]])));
+                r.rows.push_back({u, v, row.d});
+            }
+            if (free_of_psi) {
+                const int d = deepest(r.rows);
+                if (d < best_depth || (d == best_depth && !best.sum.empty() && terms < best_terms)) {
+                    for (std::size_t k = 0; k < candidates.size(); ++k)
+                        if (sign[k] != 0) r.sum.emplace_back(unknowns[candidates[k]].joint, sign[k]);
+                    best = r, best_depth = d, best_terms = terms;
+                }
+            }
+            std::size_t k = 0;
+            while (k < sign.size() && ++sign[k] == 2) sign[k++] = -1;
+            more = k < sign.size();
         }
+        return rotations_.emplace(index, best).first->second;
+    }
+
+    // 1 where the branch's forward kinematics reproduces the entries of H the derivation read, else 0: through
+    // the split (i, j) the constructor chose, L⁻¹ H R⁻¹ = M with L = C_0 A_1 ⋯ A_i, M = A_(i+1) ⋯ A_j and
+    // R = A_(j+1) ⋯ A_n. L and R are rigid, so the rotations' miss is the same as FK's; the positions' differs by at
+    // most the rotations' miss times the chain's reach, and the tolerances leave orders of magnitude either side.
+    ex check(const Branch& b) {
+        const auto times = [&](const GiNaC::matrix& X, const GiNaC::matrix& Y) {
+            GiNaC::matrix P = X.mul(Y);
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 4; ++c) P(r, c) = value(P(r, c), b);
+            return P;
+        };
+        const Chain& chain = d_.chain;
+        const auto motion = [&](int k) { return chain.joints[k].mul(chain.links[k]); };
+        const GiNaC::matrix unit = GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(4));
+        GiNaC::matrix T = split_.i < 0 ? unit : target_;  // L⁻¹ H R⁻¹
+        GiNaC::matrix M = split_.i < 0 ? chain.base : unit;
+        for (int k = 0; k < split_.i; ++k) T = times(rigid_inverse(motion(k)), T);
+        for (int k = chain.size() - 1; k >= split_.j; --k) T = times(T, rigid_inverse(motion(k)));
+        for (int k = std::max(split_.i, 0); k < split_.j; ++k) M = times(M, motion(k));
+        const GiNaC::matrix H = split_.i < 0 ? chain.target_matrix() : T;
         ex rotation = 0, position = 0;
-        for (int i : read_entries(d_)) {
-            const ex miss = H(i / 4, i % 4) - d_.chain.target[i];
-            (i % 4 == 3 ? position : rotation) += miss * miss;
+        for (int e : read_entries(d_)) {
+            const ex miss = M(e / 4, e % 4) - H(e / 4, e % 4);
+            (e % 4 == 3 ? position : rotation) += miss * miss;
         }
         const ex tolerance = check_tolerance() * check_tolerance();
-        return flag(bind(rotation) <= tolerance) * flag(bind(position) <= tolerance * reach_ * reach_);
+        return bind(flag(bind(rotation) <= tolerance) * flag(bind(position) <= tolerance * reach_ * reach_));
+    }
+
+    // The split of the check: the fewest matrix products over all branches, counting each product once per
+    // distinct value of the joints it involves (the branches of a prefix share it). i = -1: C_0 A_1 ⋯ A_n against H
+    // itself, where the kernel reads only some of H's entries (the split's L⁻¹ H R⁻¹ would mix in the others).
+    struct Split {
+        int i = -1, j = 0;
+    };
+    Split choose_split() const {
+        const Chain& chain = d_.chain;
+        const int n = chain.size();
+        std::vector<int> depth(n), after(d_.steps.size());  // the step solving each joint; branches after each step
+        for (std::size_t s = 0; s < d_.steps.size(); ++s) {
+            depth[d_.steps[s].unknown] = static_cast<int>(s);
+            after[s] = (s ? after[s - 1] : 1) * d_.steps[s].solutions();
+        }
+        const auto distinct = [&](int from, int to, int from2, int to2) {  // joints [from, to) and [from2, to2)
+            int deepest = -1;
+            for (int k = from; k < to; ++k) deepest = std::max(deepest, depth[k]);
+            for (int k = from2; k < to2; ++k) deepest = std::max(deepest, depth[k]);
+            return deepest < 0 ? 1 : after[deepest];
+        };
+        Split best{-1, n};
+        if (read_entries(d_).size() < 12) return best;
+        long fewest = 0;
+        for (int k = 1; k < n; ++k) fewest += distinct(0, k + 1, 0, 0);  // the first product is C_0 A_1 alone
+        for (int i = 0; i <= n; ++i)
+            for (int j = i; j <= n; ++j) {
+                long cost = 0;
+                for (int k = 0; k < i; ++k) cost += distinct(0, k + 1, 0, 0);
+                for (int k = j; k < n; ++k) cost += distinct(0, i, k, n);
+                for (int k = i + 1; k < j; ++k) cost += distinct(i, k + 1, 0, 0);  // M's first product: A_(i+1) alone
+                if (cost < fewest) fewest = cost, best = Split{i, j};
+            }
+        return best;
     }
 
     const model::Model& model_;
     const Derivation& d_;
     derive::Program program_;
     GiNaC::exmap constants_;
+    Variables variables_;
+    CircleVariables circles_;
     GiNaC::numeric reach_;
+    GiNaC::matrix target_;  // C_0⁻¹ H
+    Split split_;
+    std::map<std::size_t, Rotation> rotations_;  // rotation_of, per step
     std::vector<Branch> leaves_;
 };
 
@@ -258,12 +465,14 @@ std::vector<int> read_entries(const Derivation& d) {
     return out;
 }
 
-ir::Kernel lower(const model::Model& model, const Derivation& derivation) { return Lowering(model, derivation).run(); }
+Lowered lower(const model::Model& model, const Derivation& derivation) { return Lowering(model, derivation).run(); }
 
 IkKernel ik_kernel(const model::Model& model, const model::IkOutput& output) {
     const Derivation d = derive_ik(model, output.frame, output.free, output.where);
     IkKernel out;
-    out.kernel = lower(model, d);
+    Lowered lowered = lower(model, d);
+    out.kernel = std::move(lowered.kernel);
+    out.ranges = std::move(lowered.ranges);
     out.free = output.free;
     out.branches = d.branches();
     out.reads = read_entries(d);
@@ -271,12 +480,16 @@ IkKernel ik_kernel(const model::Model& model, const model::IkOutput& output) {
     out.period.assign(model.dof(), 0);
     out.max_solutions = out.branches;
     const GiNaC::exmap values = model.parameter_values();
+    const auto number = [&](const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(values))).to_double(); };
+    out.limits.assign(model.dof(), Interval{});
+    for (int j = 0; j < model.dof(); ++j)
+        if (const auto& limits = model.joints[j].limits) out.limits[j] = {number(limits->first), number(limits->second)};
     for (const Unknown& u : d.chain.unknowns) {
         if (u.prismatic) continue;
         const double period = 2 * M_PI / std::abs(GiNaC::ex_to<GiNaC::numeric>(u.scale).to_double());
         out.period[u.joint] = period;
         if (const auto& limits = model.joints[u.joint].limits) {
-            const double span = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf((limits->second - limits->first).subs(values))).to_double();
+            const double span = number(limits->second - limits->first);
             out.max_solutions *= static_cast<long long>(std::floor(span / period)) + 1;
         }
     }

@@ -9,13 +9,25 @@
 
 #include <ginac/ginac.h>
 
+#include <cmath>
+
 #include <vector>
 
 namespace kingen::ik {
 
+// An interval of real numbers, for what the emitter needs to wrap (its ends may be infinite).
+struct Interval {
+    double low = -HUGE_VAL, high = HUGE_VAL;
+};
+
+struct Lowered {
+    ir::Kernel kernel;
+    std::vector<Interval> ranges;  // per entry of kernel.outputs[0] (branches × dof, row-major): where its value lies
+};
+
 // The symbols the kernel reads besides the parameters and ir::precision(): H's entries (Chain::target, row-major,
 // 3 × 4) and the free joints' symbols (Model::joints[free[k]].symbol).
-ir::Kernel lower(const model::Model& model, const Derivation& derivation);
+Lowered lower(const model::Model& model, const Derivation& derivation);
 
 // The entries of H (row-major indices into Chain::target) that the kernel reads: those its equations use, and the
 // position.
@@ -24,6 +36,8 @@ std::vector<int> read_entries(const Derivation& derivation);
 // An IK kernel with what its emitter states besides the code.
 struct IkKernel {
     ir::Kernel kernel;
+    std::vector<Interval> ranges;         // Lowered::ranges
+    std::vector<Interval> limits;         // per joint, at the parameters' defaults; infinite where it has none
     std::vector<int> free;                // the joints the kernel takes as inputs
     std::vector<double> period;           // per joint: 2π/|k| for a solved revolute joint (φ = c + k q), else 0
     int branches = 0;
