@@ -63,32 +63,35 @@ bool fit_into(S& x, double period, double lower, double upper) noexcept {
     return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
 }
 
-// The valid branches (their joints already fit_into the limits) as solutions, branches that coincide written once;
-// then every other 2*pi variant the limits allow. Writes at most N; returns how many it wrote.
+// The valid branches (their joints already fit_into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the limits
+// allow. Writes at most N; returns how many it wrote.
 template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
 int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
-                         const std::array<bool, Branches>& singular, const std::array<double, Dof>& period,
-                         const std::array<double, Dof>& lower, const std::array<double, Dof>& upper,
-                         std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q, std::array<IkFlags, N>& flags) noexcept {
+                         const std::array<bool, Branches>& may_repeat, const std::array<bool, Branches>& singular,
+                         const std::array<double, Dof>& period, const std::array<double, Dof>& lower,
+                         const std::array<double, Dof>& upper, std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q,
+                         std::array<IkFlags, N>& flags) noexcept {
     static_assert(N > 0, "room for at least one solution");
     using std::abs;
     using std::ceil;
     using std::floor;
     constexpr int B = int(Branches), D = int(Dof);
     std::array<int, Branches> kept_rows{};
-    std::array<bool, Branches> kept_row{};
     int kept = 0, n = 0;
     for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
         if (!valid[b]) continue;
-        const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
-        // The largest joint difference between row b and each row, a column at a time (vectorised, no branch on
-        // where two rows first differ, which the processor would mispredict).
-        Eigen::Array<S, int(Branches), 1> distance = (x.col(0).array() - x(b, 0)).abs();
-        for (int j = 1; j < D; ++j) distance = distance.max((x.col(j).array() - x(b, j)).abs());
         bool seen = false;
-        for (int k = 0; k < b; ++k) seen = seen | (kept_row[k] & (distance[k] <= tolerance));
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+            seen = true;
+            for (int j = 0; j < D && seen; ++j) {
+                S d = abs(x(kept_rows[k], j) - x(b, j));
+                if (period[j] > 0) d = abs(d - S(period[j]) * floor(d / S(period[j]) + S(0.5)));  // pi and -pi meet
+                seen = d <= tolerance;
+            }
+        }
         if (seen) continue;
-        kept_row[b] = true;
         kept_rows[kept++] = b;
         q[n] = x.row(b).transpose();
         flags[n++] = IkFlags{singular[b]};
@@ -199,13 +202,16 @@ std::string cpp_ik_function(const model::Model& model, const ik::IkKernel& ik) {
     const FittedBranches fitted = fit_branches(ik, language);
     body += fitted.code + fmt::format("    Eigen::Matrix<S, {}, dof> branches;\n", ik.branches) +
             assignment(fitted.branches, language);
-    for (int o = 1; o <= 2; ++o) {
+    // valid: 0, 1, or 2 where the branch may repeat an earlier one (ik::lower).
+    const auto bools = [&](const std::string& name, int o, const std::string& test, const std::vector<std::string>& also) {
         std::string list;
         for (std::size_t b = 0; b < k.outputs[o].entries.size(); ++b)
-            list += (b ? ", " : "") + language.print(k.outputs[o].entries[b]) + " > 0" + (o == 1 ? fitted.fits[b] : "");
-        body += wrap_lines(fmt::format("    const std::array<bool, {}> {} = {{{}}};\n", ik.branches, k.outputs[o].name, list));
-    }
-    body += "    return detail::collect_ik_solutions(branches, valid, singular, period, lower_limits, upper_limits, q, flags);\n";
+            list += (b ? ", " : "") + language.print(k.outputs[o].entries[b]) + test + (also.empty() ? "" : also[b]);
+        return wrap_lines(fmt::format("    const std::array<bool, {}> {} = {{{}}};\n", ik.branches, name, list));
+    };
+    body += bools("valid", 1, " > 0", fitted.fits) + bools("may_repeat", 1, " > 1", {}) + bools("singular", 2, " > 0", {});
+    body += "    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, "
+            "upper_limits, q, flags);\n";
 
     std::vector<std::string> arguments{"const Eigen::Matrix<S, 4, 4>& H"};
     if (!ik.free.empty()) arguments.push_back(fmt::format("const Eigen::Matrix<S, {}, 1>& free", ik.free.size()));

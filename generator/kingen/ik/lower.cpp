@@ -29,6 +29,10 @@ using symbolic::select;
 ex eps() { return ir::precision(); }
 ex reach_tolerance() { return 10000 * eps(); }
 ex check_tolerance() { return 1000000 * eps(); }
+// A step's two roots closer than this (in angle, or in units of the chain's reach) may make the second branch repeat
+// an earlier one; only such a branch is compared with the earlier ones, which they are otherwise apart from by
+// more than their collection's tolerance in that step's joint.
+ex meeting_tolerance() { return check_tolerance(); }
 
 class Lowering {
 public:
@@ -77,7 +81,7 @@ public:
             }
             q.insert(q.end(), row.begin(), row.end());
             ranges.insert(ranges.end(), range.begin(), range.end());
-            valid.push_back(bind(b.valid * check(b)));
+            valid.push_back(bind(b.valid * check(b) * (1 + b.repeats)));
             singular.push_back(program_.bind(b.singular));
         }
         ir::Kernel k;
@@ -96,7 +100,7 @@ private:
         std::map<int, ex> q;     // joint -> its value
         std::map<int, Interval> range;  // joint -> where its value lies
         std::map<int, std::pair<ex, Interval>> phi;  // revolute joint -> its motion's angle and where that lies
-        ex valid = 1, singular = 0;  // products of 0/1, and a count
+        ex valid = 1, singular = 0, repeats = 0;  // products of 0/1, a count, and 0/1
     };
 
     ex bind(const ex& e) { return program_.bind(e); }
@@ -240,10 +244,12 @@ private:
             Branch nb = b;
             nb.valid = bind(b.valid * bind(ok));
             nb.singular = bind(b.singular + free);
+            const ex met = bind(flag(free + flag(4 * w * w <= GiNaC::pow(meeting_tolerance(), 2) * n2) > 0));  // 2w/√n2
             for (const int sign : {1, -1}) {
                 const ex raw_c = bind(a * dd - sign * bb * w), raw_s = bind(bb * dd + sign * a * w);
                 Interval range;
                 const ex phi = solved(raw_s, raw_c, free, range);
+                if (sign < 0) nb.repeats = bind(flag(b.repeats + met > 0));
                 next(nb, bind(select(free > 0, 1, raw_c / safe)), bind(select(free > 0, 0, raw_s / safe)), phi, range);
             }
             return;
@@ -262,6 +268,7 @@ private:
                 const ex safe = bind(select(r > 0, r, 1));
                 Branch nb = b;
                 nb.valid = bind(b.valid * bind(ok * flag(r > 0)));
+                if (sign < 0) nb.repeats = bind(flag(b.repeats + flag(4 * root * root <= GiNaC::pow(meeting_tolerance(), 2) * r * r) > 0));
                 const ex raw_c = cosine ? known : other, raw_s = cosine ? other : known;
                 Interval range;
                 const ex phi = solved(raw_s, raw_c, 0, range);
@@ -287,7 +294,9 @@ private:
             const ex w = bind(sqrt(select(D > 0, D, 0)));
             Branch nb = b;
             nb.valid = bind(b.valid * bind(ok));
+            const ex met = bind(flag(degenerate + flag(w * w <= GiNaC::pow(meeting_tolerance() * reach_, 2) * a * a) > 0));
             for (const int sign : {1, -1}) {
+                if (sign < 0) nb.repeats = bind(flag(b.repeats + met > 0));
                 const ex numerator = bind(sign * w - bb);  // bound first, as above
                 solved_length(index, nb, bind(select(degenerate > 0, 0, numerator / (2 * select(degenerate > 0, 1, a)))));
             }

@@ -26,7 +26,8 @@ struct Lowered {
 };
 
 // The symbols the kernel reads besides the parameters and ir::precision(): H's entries (Chain::target, row-major,
-// 3 × 4) and the free joints' symbols (Model::joints[free[k]].symbol).
+// 3 × 4) and the free joints' symbols (Model::joints[free[k]].symbol). A branch's `valid` is 0 where it does not
+// solve H, 2 where it may repeat an earlier branch (two roots of a step met on its way), else 1.
 Lowered lower(const model::Model& model, const Derivation& derivation);
 
 // The entries of H (row-major indices into Chain::target) that the kernel reads: those its equations use, and the
