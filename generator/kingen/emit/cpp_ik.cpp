@@ -47,6 +47,16 @@ bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     return !(x < S(lower) || x > S(upper));
 }
 
+// atan2(y, x) from atan2(|y|, |x|) and the quadrant by arithmetic: the library's atan2 branches on the signs, and the
+// processor mispredicts those branches on a kernel's arguments. Within an ulp or two of atan2(y, x).
+template <class S>
+S atan2_by_quadrant(const S& y, const S& x) noexcept {
+    using std::abs;
+    using std::atan2;
+    const S a = atan2(abs(y), abs(x));
+    return (a + S(int(x < S(0))) * (S(EIGEN_PI) - 2 * a)) * S(1 - 2 * int(y < S(0)));
+}
+
 // x within [lower, upper] up to rounding, clamped into it: false where it is outside.
 template <class S>
 bool clamp_into(S& x, double lower, double upper) noexcept {
@@ -195,7 +205,12 @@ std::string cpp_ik_function(const model::Model& model, const ik::IkKernel& ik) {
     const std::string name = k.name();
     const SymbolNames names = ik_names(model, ik, k);
     const Language language = cpp_language(names);
-    std::string body = declarations(k.steps.begin(), k.steps.end(), language);
+    std::string body;
+    for (const ir::Step& step : k.steps) {
+        const bool angle = GiNaC::is_the_function<GiNaC::atan2_SERIAL>(step.rhs);
+        body += wrap_lines(language.declare(language.name(step.lhs), angle ? "detail::atan2_by_quadrant(" +
+            language.print(step.rhs.op(0)) + ", " + language.print(step.rhs.op(1)) + ")" : language.print(step.rhs)));
+    }
     std::string periods;
     for (double p : ik.period) periods += (periods.empty() ? "" : ", ") + double_literal(GiNaC::numeric(p));
     body += wrap_lines("    static constexpr std::array<double, dof> period = {" + periods + "};\n");
