@@ -47,14 +47,19 @@ bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     return !(x < S(lower) || x > S(upper));
 }
 
-// atan2(y, x) from atan2(|y|, |x|) and the quadrant by arithmetic: the library's atan2 branches on the signs, and the
-// processor mispredicts those branches on a kernel's arguments. Within an ulp or two of atan2(y, x).
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
 template <class S>
-S atan2_by_quadrant(const S& y, const S& x) noexcept {
+S atan2_by_octant(const S& y, const S& x) noexcept {
     using std::abs;
     using std::atan2;
-    const S a = atan2(abs(y), abs(x));
-    return (a + S(int(x < S(0))) * (S(EIGEN_PI) - 2 * a)) * S(1 - 2 * int(y < S(0)));
+    const S ay = abs(y), ax = abs(x);
+    const bool steep = ay > ax;
+    S a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += S(int(steep)) * (S(EIGEN_PI / 2) - 2 * a);
+    a += S(int(x < S(0))) * (S(EIGEN_PI) - 2 * a);
+    return a * S(1 - 2 * int(y < S(0)));
 }
 
 // x within [lower, upper] up to rounding, clamped into it: false where it is outside.
@@ -208,7 +213,7 @@ std::string cpp_ik_function(const model::Model& model, const ik::IkKernel& ik) {
     std::string body;
     for (const ir::Step& step : k.steps) {
         const bool angle = GiNaC::is_the_function<GiNaC::atan2_SERIAL>(step.rhs);
-        body += wrap_lines(language.declare(language.name(step.lhs), angle ? "detail::atan2_by_quadrant(" +
+        body += wrap_lines(language.declare(language.name(step.lhs), angle ? "detail::atan2_by_octant(" +
             language.print(step.rhs.op(0)) + ", " + language.print(step.rhs.op(1)) + ")" : language.print(step.rhs)));
     }
     std::string periods;
