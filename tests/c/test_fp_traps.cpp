@@ -6,6 +6,7 @@
 
 #include "c_checker.hpp"
 
+#include <array>
 #include <cfenv>
 #include <cmath>
 
@@ -56,4 +57,26 @@ TEST_CASE("with traps enabled, the UR5 quaternion (C++) and the Panda axis-angle
         for (int j = 0; j < 7; ++j) q7[j] = angle(rng);
     }
     CHECK(found);
+}
+
+TEST_CASE("with traps enabled, the UR5's closed-form IK runs at random poses, at its wrist singularity and out of reach",
+          "[c][fenv]") {
+    std::mt19937_64 rng(20261218);
+    std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+    std::array<Eigen::Matrix<double, 6, 1>, ur5::ik_tool0_branches> q;
+    std::array<ur5::IkFlags, ur5::ik_tool0_branches> flags;
+    int reachable = 0, wrist = 0, far = 0;
+    for (int n = 0; n < 300; ++n) {
+        Eigen::Matrix<double, 6, 1> q6;
+        for (int j = 0; j < 6; ++j) q6[j] = angle(rng);
+        if (n % 3 == 1) q6[4] = 0;  // q5 = 0: the wrist's axes 4 and 6 in line
+        Eigen::Matrix4d H = ur5::pose_tool0(q6);
+        if (n % 3 == 2) H.topRightCorner<3, 1>() *= 100 / H.topRightCorner<3, 1>().norm();  // 100 m out
+        const Traps traps;
+        const int found = ur5::ik_tool0(H, q, flags);
+        (n % 3 == 0 ? reachable : n % 3 == 1 ? wrist : far) += found > 0;
+    }
+    CHECK(reachable == 100);
+    CHECK(wrist > 80);  // some wrist-singular poses get none: the convention q6 = 0 can put the wrist out of reach
+    CHECK(far == 0);
 }

@@ -401,7 +401,7 @@ private:
         const GiNaC::matrix H = split_.i < 0 ? chain.target_matrix() : T;
         ex rotation = 0, position = 0;
         for (int e : read_entries(d_)) {
-            const ex miss = M(e / 4, e % 4) - H(e / 4, e % 4);
+            const ex miss = bind(M(e / 4, e % 4) - H(e / 4, e % 4));  // a difference, not its square expanded
             (e % 4 == 3 ? position : rotation) += miss * miss;
         }
         const ex tolerance = check_tolerance() * check_tolerance();
