@@ -179,15 +179,17 @@ FittedBranches fit_branches(const ik::IkKernel& ik, const Language& language) {
                 const double half = ik.period[j] / 2;
                 const bool inside = r.low >= limits.low + margin && r.high <= limits.high - margin &&
                                     (half == 0 || (r.low > -half + margin && r.high < half - margin));
-                int rounds = 1;  // of detail::principal
-                while (rounds < 4 && !(r.low > -(2 * rounds + 1) * half + margin && r.high < (2 * rounds + 1) * half - margin))
-                    ++rounds;
-                const bool near = half > 0 && r.low > -(2 * rounds + 1) * half + margin &&
-                                  r.high < (2 * rounds + 1) * half - margin && limits.low <= -half && limits.high >= half;
+                const auto within = [&](int n) {  // n rounds of detail::principal: (2 n + 1)/2 periods
+                    return r.low > -(2 * n + 1) * half + margin && r.high < (2 * n + 1) * half - margin;
+                };
+                int rounds = 1;
+                while (rounds < 4 && !within(rounds)) ++rounds;
+                const bool near = half > 0 && within(rounds) && limits.low <= -half && limits.high >= half;
                 const std::string w = fmt::format("w{}", fitted.size()), f = fmt::format("f{}", fitted.size());
                 std::pair<GiNaC::ex, std::string> fit{raw.entries[e], ""};
                 if (!inside && near) {
-                    out.code += fmt::format("    const S {} = detail::principal({}, period[{}], {});\n", w, value, j, rounds);
+                    out.code += fmt::format("    const S {} = detail::principal({}, period[{}], {});\n", w, value, j,
+                                            rounds);
                     fit.first = GiNaC::symbol(w);
                 } else if (!inside) {
                     out.code += fmt::format("    S {} = {};\n    const bool {} = detail::fit_into({}, period[{}], "
@@ -199,7 +201,8 @@ FittedBranches fit_branches(const ik::IkKernel& ik, const Language& language) {
             out.branches.entries[e] = found->second.first;
             out.fits[b] += found->second.second;
         }
-    if (!out.code.empty()) out.code = "    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.\n" + out.code;
+    if (!out.code.empty())
+        out.code = "    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.\n" + out.code;
     return out;
 }
 
@@ -223,13 +226,15 @@ std::string cpp_ik_function(const model::Model& model, const ik::IkKernel& ik) {
     body += fitted.code + fmt::format("    Eigen::Matrix<S, {}, dof> branches;\n", ik.branches) +
             assignment(fitted.branches, language);
     // valid: 0, 1, or 2 where the branch may repeat an earlier one (ik::lower).
-    const auto bools = [&](const std::string& name, int o, const std::string& test, const std::vector<std::string>& also) {
+    const auto bools = [&](const std::string& name, int o, const std::string& test,
+                           const std::vector<std::string>& also) {
         std::string list;
         for (std::size_t b = 0; b < k.outputs[o].entries.size(); ++b)
             list += (b ? ", " : "") + language.print(k.outputs[o].entries[b]) + test + (also.empty() ? "" : also[b]);
         return wrap_lines(fmt::format("    const std::array<bool, {}> {} = {{{}}};\n", ik.branches, name, list));
     };
-    body += bools("valid", 1, " > 0", fitted.fits) + bools("may_repeat", 1, " > 1", {}) + bools("singular", 2, " > 0", {});
+    body += bools("valid", 1, " > 0", fitted.fits) + bools("may_repeat", 1, " > 1", {}) +
+            bools("singular", 2, " > 0", {});
     body += "    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, "
             "upper_limits, q, flags);\n";
 

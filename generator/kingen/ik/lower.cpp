@@ -30,8 +30,8 @@ ex eps() { return ir::precision(); }
 ex reach_tolerance() { return 10000 * eps(); }
 ex check_tolerance() { return 1000000 * eps(); }
 // A step's two roots closer than this (in angle, or in units of the chain's reach) may make the second branch repeat
-// an earlier one; only such a branch is compared with the earlier ones, which they are otherwise apart from by
-// more than their collection's tolerance in that step's joint.
+// an earlier one: only a branch below such a meeting is compared with the earlier ones (the others differ from each
+// of them, in the joint of the step where they part, by more than the comparison's tolerance).
 ex meeting_tolerance() { return check_tolerance(); }
 
 class Lowering {
@@ -143,9 +143,9 @@ private:
         return false;
     }
     // atan2(s, c) modulo 2π with the signs of s and c taken out, so that branches whose pairs differ only in sign
-    // (a wrist flipped, an elbow mirrored) share one call: atan2(−s, c) = −atan2(s, c), atan2(s, −c) = π − atan2(s, c),
-    // atan2(−s, −c) = atan2(s, c) − π. No select brings these into (−π, π]: the kernel's collection wraps every
-    // angle anyway, and a select on the sign of an angle is a branch the processor mispredicts.
+    // (a wrist flipped, an elbow mirrored) share one call: atan2(−s, c) = −atan2(s, c),
+    // atan2(s, −c) = π − atan2(s, c), atan2(−s, −c) = atan2(s, c) − π. No select brings these into (−π, π]: the
+    // kernel wraps every angle anyway, and a select on the sign of an angle is a branch the processor mispredicts.
     // `range` gets where the angle lies.
     ex angle(const ex& s, const ex& c, Interval& range) {
         const bool ns = negated(s), nc = negated(c);
@@ -157,7 +157,8 @@ private:
     static Interval solved_range(const Interval& phi, const Unknown& u) {
         const ex offset = GiNaC::evalf(u.offset), scale = GiNaC::evalf(u.scale);
         if (!GiNaC::is_a<GiNaC::numeric>(offset) || !GiNaC::is_a<GiNaC::numeric>(scale)) return {};
-        const double o = GiNaC::ex_to<GiNaC::numeric>(offset).to_double(), k = GiNaC::ex_to<GiNaC::numeric>(scale).to_double();
+        const double o = GiNaC::ex_to<GiNaC::numeric>(offset).to_double();
+        const double k = GiNaC::ex_to<GiNaC::numeric>(scale).to_double();
         const double a = (phi.low - o) / k, b = (phi.high - o) / k;
         return {std::min(a, b), std::max(a, b)};
     }
@@ -268,7 +269,8 @@ private:
                 const ex safe = bind(select(r > 0, r, 1));
                 Branch nb = b;
                 nb.valid = bind(b.valid * bind(ok * flag(r > 0)));
-                if (sign < 0) nb.repeats = bind(flag(b.repeats + flag(4 * root * root <= GiNaC::pow(meeting_tolerance(), 2) * r * r) > 0));
+                const ex met = flag(4 * root * root <= GiNaC::pow(meeting_tolerance(), 2) * r * r);  // 2 root / r apart
+                if (sign < 0) nb.repeats = bind(flag(b.repeats + met > 0));
                 const ex raw_c = cosine ? known : other, raw_s = cosine ? other : known;
                 Interval range;
                 const ex phi = solved(raw_s, raw_c, 0, range);
@@ -328,12 +330,17 @@ private:
         const std::vector<Unknown>& unknowns = d_.chain.unknowns;
         std::vector<int> depth(unknowns.size(), -1);  // the step solving each unknown, -1 for those after this one
         for (std::size_t s = 0; s < index; ++s) depth[d_.steps[s].unknown] = static_cast<int>(s);
-        const auto involves = [&](const ex& e, const Unknown& u) { return u.prismatic ? e.has(u.d) : e.has(u.c) || e.has(u.s); };
+        const auto involves = [&](const ex& e, const Unknown& u) {
+            return u.prismatic ? e.has(u.d) : e.has(u.c) || e.has(u.s);
+        };
+        const auto in_row = [&](const Coefficients& r, const Unknown& u) {
+            return involves(r.a, u) || involves(r.b, u) || involves(r.d, u);
+        };
         const auto deepest = [&](const std::vector<Coefficients>& rows) {
             int out = -1;
             for (std::size_t u = 0; u < unknowns.size(); ++u)
                 for (const Coefficients& r : rows)
-                    if (depth[u] > out && (involves(r.a, unknowns[u]) || involves(r.b, unknowns[u]) || involves(r.d, unknowns[u])))
+                    if (depth[u] > out && in_row(r, unknowns[u]))
                         out = depth[u];
             return out;
         };
@@ -361,7 +368,8 @@ private:
             for (const Coefficients& row : step.equations) {
                 const ex u = reduce_circles(row.a * cos - row.b * sin), v = reduce_circles(row.a * sin + row.b * cos);
                 for (std::size_t k = 0; k < candidates.size(); ++k)
-                    free_of_psi = free_of_psi && (sign[k] == 0 || (!involves(u, unknowns[candidates[k]]) && !involves(v, unknowns[candidates[k]])));
+                    free_of_psi = free_of_psi && (sign[k] == 0 || (!involves(u, unknowns[candidates[k]]) &&
+                                                                   !involves(v, unknowns[candidates[k]])));
                 r.rows.push_back({u, v, row.d});
             }
             if (free_of_psi) {
