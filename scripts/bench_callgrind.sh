@@ -27,12 +27,12 @@ table() {  # DRIVER UNIT: every kernel of the driver, per UNIT, with its ratio t
     local baseline kernel units n floor
     baseline=$(per_call "$1" baseline)
     echo "callgrind: instructions per $2, the driver loop's $baseline subtracted (every output written to memory)"
-    printf '%-32s %8s %8s\n' kernel instr /floor
+    printf '%-44s %8s %8s\n' kernel instr /floor
     for kernel in $("$1" --list 0); do
         units=$("$1" "$kernel" 0)  # per call: a batch call evaluates several
         n=$((($(per_call "$1" "$kernel") - baseline) / units))
         [ "$kernel" != "${kernel%_floor}" ] && floor=$n
-        printf '%-32s %8d %8s\n' "$kernel" "$n" "$(awk -v a="$n" -v b="$floor" 'BEGIN { printf "%.2f", a / b }')"
+        printf '%-44s %8d %8s\n' "$kernel" "$n" "$(awk -v a="$n" -v b="$floor" 'BEGIN { printf "%.2f", a / b }')"
     done
 }
 
