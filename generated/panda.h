@@ -1362,15 +1362,50 @@ typedef struct panda_ik_flags {
     bool singular;  // the pose left an angle free (a wrist or shoulder singularity): set by convention to 0
 } panda_ik_flags;
 
-// The valid branches as solutions: each joint with a period shifted by whole periods into (-period/2, period/2],
-// then, where that is outside the limits, by the fewest periods into them (dropped where no shift fits), the others
-// checked against the limits up to rounding and clamped into them, branches that coincide written once; then every
-// other 2*pi variant the limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and
-// returns how many. Overwrites branches and singular.
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+static inline double panda_ik_atan2_by_octant(double y, double x) {
+    const double ay = fabs(y), ax = fabs(x);
+    const bool steep = ay > ax;
+    double a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += (double)(int)steep * (1.57079632679489661923 - 2 * a);
+    a += (double)(int)(x < 0) * (3.14159265358979323846 - 2 * a);
+    return a * (double)(1 - 2 * (int)(y < 0));
+}
+
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign.
+static inline double panda_ik_principal(double x, double period, int rounds) {
+    for (int i = 0; i < rounds; ++i) x -= period * (double)((int)(x > period / 2) - (int)!(x > -period / 2));
+    return x;
+}
+
+// A joint's value into its limits: where the joint has a period, shifted by whole periods into
+// (-period/2, period/2], then, where that is outside [lower, upper], by the fewest periods into it; else within
+// [lower, upper] up to rounding and clamped into it. False where it does not fit.
+static inline bool panda_ik_fit_into(double* x, double period, double lower, double upper) {
+    const double precision = 1e-12;  // as the C++ kernels for double
+    if (period > 0) {
+        const double half = period / 2;
+        if (!(*x > -half && *x <= half)) *x -= period * ceil((*x - half) / period);
+        if (*x < lower) *x += period * ceil((lower - *x) / period);
+        else if (*x > upper) *x -= period * ceil((*x - upper) / period);
+        return !(*x < lower || *x > upper);
+    }
+    if (*x < lower - precision * (1 + fabs(lower)) || *x > upper + precision * (1 + fabs(upper))) return false;
+    *x = *x < lower ? lower : *x > upper ? upper : *x;
+    return true;
+}
+
+// The valid branches (their joints already fitted into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the
+// limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and returns how many.
 static inline int panda_collect_ik_solutions(int branch_count,
-                                             double branches[][7],
+                                             const double branches[][7],
                                              const bool* valid,
-                                             bool* singular,
+                                             const bool* may_repeat,
+                                             const bool* singular,
                                              const double period[7],
                                              double q[][7],
                                              panda_ik_flags* flags,
@@ -1378,57 +1413,47 @@ static inline int panda_collect_ik_solutions(int branch_count,
     const double precision = 1e-12;  // as the C++ kernels for double
     const double* lower = panda_lower_limits;
     const double* upper = panda_upper_limits;
-    double x[7];
+    int kept_rows[8];
     int kept = 0, n = 0;
-    for (int b = 0; b < branch_count; ++b) {
-        bool fits = valid[b], seen = false;
-        for (int j = 0; j < 7; ++j) x[j] = branches[b][j];
-        for (int j = 0; j < 7 && fits; ++j) {
-            if (period[j] > 0) {
-                x[j] -= period[j] * ceil((x[j] - period[j] / 2) / period[j]);
-                if (x[j] < lower[j]) x[j] += period[j] * ceil((lower[j] - x[j]) / period[j]);
-                else if (x[j] > upper[j]) x[j] -= period[j] * ceil((x[j] - upper[j]) / period[j]);
-                fits = !(x[j] < lower[j] || x[j] > upper[j]);
-            } else {
-                fits = !(x[j] < lower[j] - precision * (1 + fabs(lower[j])) ||
-                         x[j] > upper[j] + precision * (1 + fabs(upper[j])));
-                x[j] = x[j] < lower[j] ? lower[j] : x[j] > upper[j] ? upper[j] : x[j];
+    for (int b = 0; b < branch_count && n < capacity; ++b) {
+        bool seen = false;
+        if (!valid[b]) continue;
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            double size = 0;
+            for (int j = 0; j < 7; ++j) size = fabs(branches[b][j]) > size ? fabs(branches[b][j]) : size;
+            seen = true;
+            for (int j = 0; j < 7 && seen; ++j) {
+                double d = fabs(branches[kept_rows[k]][j] - branches[b][j]);
+                if (period[j] > 0) d = fabs(d - period[j] * floor(d / period[j] + 0.5));  // pi and -pi meet
+                seen = d <= precision * (1 + size);
             }
         }
-        double size = 0;
-        for (int j = 0; j < 7; ++j) size = fabs(x[j]) > size ? fabs(x[j]) : size;
-        for (int k = 0; k < kept && fits && !seen; ++k) {
-            double distance = 0;
-            for (int j = 0; j < 7; ++j)
-                distance = fabs(branches[k][j] - x[j]) > distance ? fabs(branches[k][j] - x[j]) : distance;
-            seen = distance <= precision * (1 + size);
-        }
-        if (!fits || seen) continue;
-        for (int j = 0; j < 7; ++j) branches[kept][j] = x[j];
-        singular[kept++] = singular[b];
-    }
-    for (; n < kept && n < capacity; ++n) {
-        for (int j = 0; j < 7; ++j) q[n][j] = branches[n][j];
-        if (flags) flags[n].singular = singular[n];
+        if (seen) continue;
+        kept_rows[kept++] = b;
+        for (int j = 0; j < 7; ++j) q[n][j] = branches[b][j];
+        if (flags) flags[n].singular = singular[b];
+        ++n;
     }
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < capacity; ++k) {
+        const double* x = branches[kept_rows[k]];
         int first[7], count[7], digit[7] = {0};
         for (int j = 0; j < 7; ++j) {
             const bool shifts = period[j] > 0 && fabs(lower[j]) < 1e300 && fabs(upper[j]) < 1e300;
-            first[j] = shifts ? (int)ceil((lower[j] - branches[k][j]) / period[j]) : 0;
-            count[j] = shifts ? (int)floor((upper[j] - branches[k][j]) / period[j]) - first[j] + 1 : 1;
+            first[j] = shifts ? (int)ceil((lower[j] - x[j]) / period[j]) : 0;
+            count[j] = shifts ? (int)floor((upper[j] - x[j]) / period[j]) - first[j] + 1 : 1;
         }
         for (bool more = true; more && n < capacity;) {
             bool zero = true;
+            double v[7];
             for (int j = 0; j < 7; ++j) {
                 const int m = first[j] + digit[j];
                 zero = zero && m == 0;
-                x[j] = branches[k][j] + m * period[j];
+                v[j] = x[j] + m * period[j];
             }
             if (!zero) {
-                for (int j = 0; j < 7; ++j) q[n][j] = x[j];
-                if (flags) flags[n].singular = singular[k];
+                for (int j = 0; j < 7; ++j) q[n][j] = v[j];
+                if (flags) flags[n].singular = singular[kept_rows[k]];
                 ++n;
             }
             int j = 0;
@@ -1463,7 +1488,7 @@ static inline int panda_collect_ik_solutions(int branch_count,
 // 1 column 3; H' (A3 A4 A5 A6)^-1 = A1 A2, row 2 column 3
 //   joint3: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A4 A5 A6)^-1 = A1 A2 A3, row
 // 1 column 3; H' (A4 A5 A6)^-1 = A1 A2 A3, row 3 column 3; H' (A4 A5 A6)^-1 = A1 A2 A3, row 2 column 3
-// ops: 1940 mul, 907 add, 23 div, 1 sincos, 27 sqrt, 24 atan2, 174 select, 803 temporaries
+// ops: 1875 mul, 889 add, 23 div, 1 sincos, 27 sqrt, 24 atan2, 191 select, 863 temporaries
 static inline int panda_ik_flange(const double H[16],
                                   const double free[1],
                                   double q[][7],
@@ -1500,858 +1525,989 @@ static inline int panda_ik_flange(const double H[16],
     const double t16 = (t14 > 0.0 ? 1.0 : 0.06581583470025);
     const double t17 = (t11 >= -658.1583470025*1e-12 ? 1.0 : 0.0);
     const double t18 = t17 - t14*t17 + t14*(t10 <= t13 ? 1.0 : 0.0);
-    const double t19 = 0.2290755*t9;
-    const double t20 = t19 + 0.1155*t15;
-    const double t21 = -0.1155*t9;
-    const double t22 = t21 + 0.2290755*t15;
-    const double t23 = atan2(t22,t20);
-    const double t24 = 1.0/t16;
-    const double t25 = (t14 > 0.0 ? 0.0 : t22*t24);
-    const double t26 = (t14 > 0.0 ? 1.0 : t20*t24);
-    const double t27 = (t14 > 0.0 ? 0.0 : t23);
-    const double t28 = -0.316*t25 - 0.0825*t26 + 0.0825;
-    const double t29 = 0.088*H[0]*H[4]*t2 - 0.088*H[0]*H[4]*t4 + 0.107*H[0]*H[8]*s_joint7 - H[0]*H[12]*s_joint7
+    const double t19 = ((t14 + (4.0*(t15*t15) <= 65815834700.25*t12 ? 1.0 : 0.0)) > 0.0 ? 1.0 : 0.0);
+    const double t20 = 0.2290755*t9;
+    const double t21 = t20 + 0.1155*t15;
+    const double t22 = -0.1155*t9;
+    const double t23 = t22 + 0.2290755*t15;
+    const double t24 = panda_ik_atan2_by_octant(t23, t21);
+    const double t25 = 1.0/t16;
+    const double t26 = (t14 > 0.0 ? 0.0 : t23*t25);
+    const double t27 = (t14 > 0.0 ? 1.0 : t21*t25);
+    const double t28 = (t14 > 0.0 ? 0.0 : t24);
+    const double t29 = -0.316*t26 - 0.0825*t27 + 0.0825;
+    const double t30 = 0.088*H[0]*H[4]*t2 - 0.088*H[0]*H[4]*t4 + 0.107*H[0]*H[8]*s_joint7 - H[0]*H[12]*s_joint7
         + 0.107*H[4]*H[8]*c_joint7 - H[4]*H[12]*c_joint7 + 0.088*H[1]*H[5]*t2 - 0.088*H[1]*H[5]*t4
         + 0.107*H[1]*H[9]*s_joint7 - H[1]*H[13]*s_joint7 + 0.107*H[5]*H[9]*c_joint7 - H[5]*H[13]*c_joint7
         + 0.088*H[2]*H[6]*t2 - 0.088*H[2]*H[6]*t4 + 0.107*H[2]*H[10]*s_joint7 - H[2]*H[14]*s_joint7
         + 0.333*H[2]*s_joint7 + 0.107*H[6]*H[10]*c_joint7 - H[6]*H[14]*c_joint7 + 0.333*H[6]*c_joint7
         + 0.088*c_joint7*s_joint7*t1 - 0.088*c_joint7*s_joint7*t3 + 0.088*c_joint7*s_joint7*t5
         - 0.088*c_joint7*s_joint7*t6 + 0.088*c_joint7*s_joint7*t7 - 0.088*c_joint7*s_joint7*t8;
-    const double t30 = t28*t28;
     const double t31 = t29*t29;
-    const double t32 = t30 - t31;
-    const double t33 = 9.0*t12;
-    const double t34 = (t30 <= t33 ? 1.0 : 0.0);
-    const double t35 = sqrt((t32 > 0.0 ? t32 : 0.0));
-    const double t36 = (t34 > 0.0 ? 1.0 : t30);
-    const double t37 = (t32 >= -10000.0*1e-12*t30 ? 1.0 : 0.0);
-    const double t38 = (t31 <= t33 ? 1.0 : 0.0);
-    const double t39 = t37 - t34*t37 + t34*t38;
-    const double t40 = t39*t18;
-    const double t41 = t34 + t14;
-    const double t42 = -t28*t35;
-    const double t43 = t28*t29;
-    const double t44 = atan2(t43,t42);
-    const double t45 = 1.0/t36;
-    const double t46 = (t34 > 0.0 ? 0.0 : t43*t45);
-    const double t47 = (t34 > 0.0 ? 1.0 : t42*t45);
-    const double t48 = (t34 > 0.0 ? 0.0 : t44);
-    const double t49 = -0.0825*t25 + 0.316*t26 + 0.384;
-    const double t50 = -0.316*t25*t47 - 0.0825*t26*t47 + 0.0825*t47;
-    const double t51 = -H[8]*H[12] - H[9]*H[13] - H[10]*H[14] + 0.333*H[10] + 0.107;
-    const double t52 = -0.316*c_joint7*t25*t47 - 0.0825*c_joint7*t26*t47 + 0.0825*c_joint7*t47;
-    const double t53 = -0.384*c_joint7;
-    const double t54 = t53 + 0.0825*c_joint7*t25 - 0.316*c_joint7*t26;
-    const double t55 = -H[0]*H[12];
-    const double t56 = -H[1]*H[13];
-    const double t57 = -H[2]*H[14];
-    const double t58 = 0.333*H[2];
-    const double t59 = 0.088*c_joint7;
-    const double t60 = t55 + t56 + t57 + t58 + t59 + 0.316*s_joint7*t25*t46 + 0.0825*s_joint7*t26*t46
-        - 0.0825*s_joint7*t46;
-    const double t61 = 0.316*s_joint7*t25*t47 + 0.0825*s_joint7*t26*t47 - 0.0825*s_joint7*t47;
-    const double t62 = 0.384*s_joint7;
-    const double t63 = t62 - 0.0825*s_joint7*t25 + 0.316*s_joint7*t26;
-    const double t64 = -H[4]*H[12];
-    const double t65 = -H[5]*H[13];
-    const double t66 = -H[6]*H[14];
-    const double t67 = 0.333*H[6];
-    const double t68 = -0.088*s_joint7;
-    const double t69 = t64 + t65 + t66 + t67 + t68 + 0.316*c_joint7*t25*t46 + 0.0825*c_joint7*t26*t46
-        - 0.0825*c_joint7*t46;
-    const double t70 = t49*t49;
-    const double t71 = t70 + t52*t52 + t61*t61;
-    const double t72 = t54*t54;
-    const double t73 = t63*t63;
-    const double t74 = t72 + t73 + t50*t50;
-    const double t75 = t49*t51;
-    const double t76 = t75 + t52*t60 + t61*t69;
-    const double t77 = t54*t60;
-    const double t78 = t63*t69;
-    const double t79 = t77 + t78 + t50*t51;
-    const double t80 = t71 + t74;
-    const double t81 = t71*t74;
-    const double t82 = (t80 <= t33 ? 1.0 : 0.0) + (t81 <= 1e-12*(t80*t80) ? 1.0 : 0.0);
-    const double t83 = t74*t76;
-    const double t84 = t71*t79;
-    const double t85 = (t82 > 0.0 ? 1.0 : sqrt(t83*t83 + t84*t84));
-    const double t86 = t41 + (t82 > 0.0 ? 1.0 : 0.0);
-    const double t87 = atan2(t84,t83);
-    const double t88 = 1.0/t85;
-    const double t89 = t83*t88;
-    const double t90 = t84*t88;
-    const double t91 = (t82 > 0.0 ? 0.0 : t90);
-    const double t92 = (t82 > 0.0 ? 1.0 : t89);
-    const double t93 = (t82 > 0.0 ? 0.0 : t87);
-    const double t94 = H[2]*s_joint7*t25*t46;
-    const double t95 = H[6]*c_joint7*t25*t46;
-    const double t96 = t94 + t95 + H[2]*c_joint7*t25*t47*t92 + H[2]*c_joint7*t26*t91 - H[6]*s_joint7*t25*t47*t92
-        - H[6]*s_joint7*t26*t91 + H[10]*t25*t47*t91 - H[10]*t26*t92;
-    const double t97 = -H[2]*s_joint7*t26*t46;
-    const double t98 = -H[6]*c_joint7*t26*t46;
-    const double t99 = t97 + t98 + H[2]*c_joint7*t25*t91 - H[2]*c_joint7*t26*t47*t92 - H[6]*s_joint7*t25*t91
-        + H[6]*s_joint7*t26*t47*t92 - H[10]*t25*t92 - H[10]*t26*t47*t91;
-    const double t100 = H[2]*c_joint7*t46*t92 - H[2]*s_joint7*t47 - H[6]*c_joint7*t47 - H[6]*s_joint7*t46*t92
-        + H[10]*t46*t91;
+    const double t32 = t30*t30;
+    const double t33 = t31 - t32;
+    const double t34 = 9.0*t12;
+    const double t35 = (t31 <= t34 ? 1.0 : 0.0);
+    const double t36 = sqrt((t33 > 0.0 ? t33 : 0.0));
+    const double t37 = (t35 > 0.0 ? 1.0 : t31);
+    const double t38 = (t33 >= -10000.0*1e-12*t31 ? 1.0 : 0.0);
+    const double t39 = (t32 <= t34 ? 1.0 : 0.0);
+    const double t40 = t38 - t35*t38 + t35*t39;
+    const double t41 = t40*t18;
+    const double t42 = t35 + t14;
+    const double t43 = ((t35 + (4.0*(t36*t36) <= 1000000000000.0*t31*t12 ? 1.0 : 0.0)) > 0.0 ? 1.0 : 0.0);
+    const double t44 = -t29*t36;
+    const double t45 = t29*t30;
+    const double t46 = panda_ik_atan2_by_octant(t45, t44);
+    const double t47 = 1.0/t37;
+    const double t48 = (t35 > 0.0 ? 0.0 : t45*t47);
+    const double t49 = (t35 > 0.0 ? 1.0 : t44*t47);
+    const double t50 = (t35 > 0.0 ? 0.0 : t46);
+    const double t51 = -0.0825*t26 + 0.316*t27 + 0.384;
+    const double t52 = -0.316*t26*t49 - 0.0825*t27*t49 + 0.0825*t49;
+    const double t53 = -H[8]*H[12] - H[9]*H[13] - H[10]*H[14] + 0.333*H[10] + 0.107;
+    const double t54 = -0.316*c_joint7*t26*t49 - 0.0825*c_joint7*t27*t49 + 0.0825*c_joint7*t49;
+    const double t55 = -0.384*c_joint7;
+    const double t56 = t55 + 0.0825*c_joint7*t26 - 0.316*c_joint7*t27;
+    const double t57 = -H[0]*H[12];
+    const double t58 = -H[1]*H[13];
+    const double t59 = -H[2]*H[14];
+    const double t60 = 0.333*H[2];
+    const double t61 = 0.088*c_joint7;
+    const double t62 = t57 + t58 + t59 + t60 + t61 + 0.316*s_joint7*t26*t48 + 0.0825*s_joint7*t27*t48
+        - 0.0825*s_joint7*t48;
+    const double t63 = 0.316*s_joint7*t26*t49 + 0.0825*s_joint7*t27*t49 - 0.0825*s_joint7*t49;
+    const double t64 = 0.384*s_joint7;
+    const double t65 = t64 - 0.0825*s_joint7*t26 + 0.316*s_joint7*t27;
+    const double t66 = -H[4]*H[12];
+    const double t67 = -H[5]*H[13];
+    const double t68 = -H[6]*H[14];
+    const double t69 = 0.333*H[6];
+    const double t70 = -0.088*s_joint7;
+    const double t71 = t66 + t67 + t68 + t69 + t70 + 0.316*c_joint7*t26*t48 + 0.0825*c_joint7*t27*t48
+        - 0.0825*c_joint7*t48;
+    const double t72 = t51*t51;
+    const double t73 = t72 + t54*t54 + t63*t63;
+    const double t74 = t56*t56;
+    const double t75 = t65*t65;
+    const double t76 = t74 + t75 + t52*t52;
+    const double t77 = t51*t53;
+    const double t78 = t77 + t54*t62 + t63*t71;
+    const double t79 = t56*t62;
+    const double t80 = t65*t71;
+    const double t81 = t79 + t80 + t52*t53;
+    const double t82 = t73 + t76;
+    const double t83 = t73*t76;
+    const double t84 = (t82 <= t34 ? 1.0 : 0.0) + (t83 <= 1e-12*(t82*t82) ? 1.0 : 0.0);
+    const double t85 = t76*t78;
+    const double t86 = t73*t81;
+    const double t87 = (t84 > 0.0 ? 1.0 : sqrt(t85*t85 + t86*t86));
+    const double t88 = t42 + (t84 > 0.0 ? 1.0 : 0.0);
+    const double t89 = panda_ik_atan2_by_octant(t86, t85);
+    const double t90 = 1.0/t87;
+    const double t91 = t85*t90;
+    const double t92 = t86*t90;
+    const double t93 = (t84 > 0.0 ? 0.0 : t92);
+    const double t94 = (t84 > 0.0 ? 1.0 : t91);
+    const double t95 = (t84 > 0.0 ? 0.0 : t89);
+    const double t96 = H[2]*s_joint7*t26*t48;
+    const double t97 = H[6]*c_joint7*t26*t48;
+    const double t98 = t96 + t97 + H[2]*c_joint7*t26*t49*t94 + H[2]*c_joint7*t27*t93 - H[6]*s_joint7*t26*t49*t94
+        - H[6]*s_joint7*t27*t93 + H[10]*t26*t49*t93 - H[10]*t27*t94;
+    const double t99 = H[2]*c_joint7*t26*t93 - H[2]*c_joint7*t27*t49*t94 - H[2]*s_joint7*t27*t48 - H[6]*c_joint7*t27*t48
+        - H[6]*s_joint7*t26*t93 + H[6]*s_joint7*t27*t49*t94 - H[10]*t26*t94 - H[10]*t27*t49*t93;
+    const double t100 = H[2]*c_joint7*t48*t94 - H[2]*s_joint7*t49 - H[6]*c_joint7*t49 - H[6]*s_joint7*t48*t94
+        + H[10]*t48*t93;
     const double t101 = t99*t99 + t100*t100;
     const double t102 = (1.0 <= t12 ? 1.0 : 0.0);
-    const double t103 = (t102 > 0.0 ? 0.0 : t96);
+    const double t103 = (t102 > 0.0 ? 0.0 : t98);
     const double t104 = sqrt((t101 > 0.0 ? t101 : 0.0));
     const double t105 = t103*t103;
-    const double t106 = sqrt(t105 + t104*t104);
-    const double t107 = (t106 > 0.0 ? t106 : 1.0);
-    const double t108 = 10000.0*1e-12 + 1.0;
-    const double t109 = (t105 <= t108 ? 1.0 : 0.0);
-    const double t110 = (t106 > 0.0 ? 1.0 : 0.0);
-    const double t111 = -10000.0*1e-12;
-    const double t112 = (t101 >= t111 ? 1.0 : 0.0);
-    const double t113 = -t102*t109*t110*t112 + t109*t110*t112;
-    const double t114 = t40*t113;
-    const double t115 = atan2(t104,t103);
-    const double t116 = 1.0/t107;
-    const double t117 = t104*t116;
-    const double t118 = t103*t116;
-    const double t119 = H[0]*s_joint7*t25*t46;
-    const double t120 = H[4]*c_joint7*t25*t46;
-    const double t121 = t119 + t120 + H[0]*c_joint7*t25*t47*t92 + H[0]*c_joint7*t26*t91 - H[4]*s_joint7*t25*t47*t92
-        - H[4]*s_joint7*t26*t91 + H[8]*t25*t47*t91 - H[8]*t26*t92;
-    const double t122 = H[1]*s_joint7*t25*t46;
-    const double t123 = H[5]*c_joint7*t25*t46;
-    const double t124 = t122 + t123 + H[1]*c_joint7*t25*t47*t92 + H[1]*c_joint7*t26*t91 - H[5]*s_joint7*t25*t47*t92
-        - H[5]*s_joint7*t26*t91 + H[9]*t25*t47*t91 - H[9]*t26*t92;
-    const double t125 = t117*t117;
-    const double t126 = t117*t121;
-    const double t127 = t117*t124;
-    const double t128 = 2.0*t125;
-    const double t129 = t125*t125;
-    const double t130 = (t128 <= t12 ? 1.0 : 0.0) + (t129 <= 1e-12*(t128*t128) ? 1.0 : 0.0);
-    const double t131 = (t130 > 0.0 ? 1.0 : sqrt(t126*t126 + t127*t127));
-    const double t132 = t86 + (t130 > 0.0 ? 1.0 : 0.0);
-    const double t133 = atan2(t127,t126);
-    const double t134 = 1.0/t131;
-    const double t135 = t126*t134;
-    const double t136 = t127*t134;
-    const double t137 = (t130 > 0.0 ? 0.0 : t136);
-    const double t138 = (t130 > 0.0 ? 1.0 : t135);
-    const double t139 = (t130 > 0.0 ? 0.0 : t133);
-    const double t140 = t118*t138;
-    const double t141 = -H[0]*c_joint7*t46*t92 + H[0]*s_joint7*t47 + H[4]*c_joint7*t47 + H[4]*s_joint7*t46*t92
-        - H[8]*t46*t91;
-    const double t142 = t118*t137;
-    const double t143 = -H[1]*c_joint7*t46*t92 + H[1]*s_joint7*t47 + H[5]*c_joint7*t47 + H[5]*s_joint7*t46*t92
-        - H[9]*t46*t91;
-    const double t144 = t137*t141 - t138*t143;
-    const double t145 = t100*t117 + t140*t141 + t142*t143;
-    const double t146 = (1.0 <= 4.0*1e-12 ? 1.0 : 0.0) + (2.0 <= t12 ? 1.0 : 0.0);
-    const double t147 = (t146 > 0.0 ? 1.0 : sqrt(t144*t144 + t145*t145));
-    const double t148 = (t146 > 0.0 ? 1.0 : 0.0);
-    const double t149 = t132 + t148;
-    const double t150 = atan2(t145,t144);
-    const double t151 = 1.0/t147;
-    const double t152 = t144*t151;
-    const double t153 = t145*t151;
-    const double t154 = (t146 > 0.0 ? 0.0 : t153);
-    const double t155 = (t146 > 0.0 ? 1.0 : t152);
-    const double t156 = (t146 > 0.0 ? 0.0 : t150);
-    const double t157 = (t130 > 0.0 ? 0.0 : -t136);
-    const double t158 = (t130 > 0.0 ? 1.0 : -t135);
-    const double t159 = -3.141592653589793;
-    const double t160 = (t130 > 0.0 ? 0.0 : t133 + t159);
-    const double t161 = t158*t118;
-    const double t162 = t157*t118;
-    const double t163 = t157*t141 - t158*t143;
-    const double t164 = t161*t141 + t162*t143 - t100*t117;
-    const double t165 = (t146 > 0.0 ? 1.0 : sqrt(t163*t163 + t164*t164));
-    const double t166 = atan2(t164,t163);
-    const double t167 = 1.0/t165;
-    const double t168 = t163*t167;
-    const double t169 = t164*t167;
-    const double t170 = (t146 > 0.0 ? 0.0 : t169);
-    const double t171 = (t146 > 0.0 ? 1.0 : t168);
-    const double t172 = (t146 > 0.0 ? 0.0 : t166);
-    const double t173 = (t34 > 0.0 ? 1.0 : -t42*t45);
-    const double t174 = (t34 > 0.0 ? 0.0 : -t44 + 3.141592653589793);
-    const double t175 = -0.316*t25*t173 - 0.0825*t173*t26 + 0.0825*t173;
-    const double t176 = -0.316*c_joint7*t25*t173 - 0.0825*c_joint7*t173*t26 + 0.0825*c_joint7*t173;
-    const double t177 = 0.316*s_joint7*t25*t173 + 0.0825*s_joint7*t173*t26 - 0.0825*s_joint7*t173;
-    const double t178 = t70 + t176*t176 + t177*t177;
-    const double t179 = t72 + t73 + t175*t175;
-    const double t180 = t75 + t176*t60 + t177*t69;
-    const double t181 = t77 + t78 + t175*t51;
-    const double t182 = t178 + t179;
-    const double t183 = t178*t179;
-    const double t184 = (t182 <= t33 ? 1.0 : 0.0) + (t183 <= 1e-12*(t182*t182) ? 1.0 : 0.0);
-    const double t185 = t179*t180;
-    const double t186 = t178*t181;
-    const double t187 = (t184 > 0.0 ? 1.0 : sqrt(t185*t185 + t186*t186));
-    const double t188 = t41 + (t184 > 0.0 ? 1.0 : 0.0);
-    const double t189 = atan2(t186,t185);
-    const double t190 = 1.0/t187;
-    const double t191 = t185*t190;
-    const double t192 = t186*t190;
-    const double t193 = (t184 > 0.0 ? 0.0 : t192);
-    const double t194 = (t184 > 0.0 ? 1.0 : t191);
-    const double t195 = (t184 > 0.0 ? 0.0 : t189);
-    const double t196 = t94 + t95 + H[2]*c_joint7*t25*t173*t194 + H[2]*c_joint7*t26*t193 - H[6]*s_joint7*t25*t173*t194
-        - H[6]*s_joint7*t26*t193 + H[10]*t25*t173*t193 - H[10]*t26*t194;
-    const double t197 = t97 + t98 + H[2]*c_joint7*t25*t193 - H[2]*c_joint7*t173*t26*t194 - H[6]*s_joint7*t25*t193
-        + H[6]*s_joint7*t173*t26*t194 - H[10]*t25*t194 - H[10]*t173*t26*t193;
-    const double t198 = H[2]*c_joint7*t194*t46 - H[2]*s_joint7*t173 - H[6]*c_joint7*t173 - H[6]*s_joint7*t194*t46
-        + H[10]*t193*t46;
-    const double t199 = t197*t197 + t198*t198;
-    const double t200 = (t102 > 0.0 ? 0.0 : t196);
-    const double t201 = sqrt((t199 > 0.0 ? t199 : 0.0));
-    const double t202 = t200*t200;
-    const double t203 = sqrt(t202 + t201*t201);
-    const double t204 = (t203 > 0.0 ? t203 : 1.0);
-    const double t205 = (t202 <= t108 ? 1.0 : 0.0);
-    const double t206 = (t203 > 0.0 ? 1.0 : 0.0);
-    const double t207 = (t199 >= t111 ? 1.0 : 0.0);
-    const double t208 = -t102*t205*t206*t207 + t205*t206*t207;
-    const double t209 = t208*t40;
-    const double t210 = atan2(t201,t200);
-    const double t211 = 1.0/t204;
-    const double t212 = t201*t211;
-    const double t213 = t200*t211;
-    const double t214 = t119 + t120 + H[0]*c_joint7*t25*t173*t194 + H[0]*c_joint7*t26*t193 - H[4]*s_joint7*t25*t173*t194
-        - H[4]*s_joint7*t26*t193 + H[8]*t25*t173*t193 - H[8]*t26*t194;
-    const double t215 = t122 + t123 + H[1]*c_joint7*t25*t173*t194 + H[1]*c_joint7*t26*t193 - H[5]*s_joint7*t25*t173*t194
-        - H[5]*s_joint7*t26*t193 + H[9]*t25*t173*t193 - H[9]*t26*t194;
-    const double t216 = t212*t212;
-    const double t217 = t212*t214;
-    const double t218 = t212*t215;
-    const double t219 = 2.0*t216;
+    const double t106 = t104*t104;
+    const double t107 = sqrt(t105 + t106);
+    const double t108 = (t107 > 0.0 ? t107 : 1.0);
+    const double t109 = 10000.0*1e-12 + 1.0;
+    const double t110 = (t105 <= t109 ? 1.0 : 0.0);
+    const double t111 = (t107 > 0.0 ? 1.0 : 0.0);
+    const double t112 = -10000.0*1e-12;
+    const double t113 = (t101 >= t112 ? 1.0 : 0.0);
+    const double t114 = -t102*t110*t111*t113 + t110*t111*t113;
+    const double t115 = t41*t114;
+    const double t116 = panda_ik_atan2_by_octant(t104, t103);
+    const double t117 = 1.0/t108;
+    const double t118 = t104*t117;
+    const double t119 = t103*t117;
+    const double t120 = H[0]*s_joint7*t26*t48;
+    const double t121 = H[4]*c_joint7*t26*t48;
+    const double t122 = t120 + t121 + H[0]*c_joint7*t26*t49*t94 + H[0]*c_joint7*t27*t93 - H[4]*s_joint7*t26*t49*t94
+        - H[4]*s_joint7*t27*t93 + H[8]*t26*t49*t93 - H[8]*t27*t94;
+    const double t123 = H[1]*s_joint7*t26*t48;
+    const double t124 = H[5]*c_joint7*t26*t48;
+    const double t125 = t123 + t124 + H[1]*c_joint7*t26*t49*t94 + H[1]*c_joint7*t27*t93 - H[5]*s_joint7*t26*t49*t94
+        - H[5]*s_joint7*t27*t93 + H[9]*t26*t49*t93 - H[9]*t27*t94;
+    const double t126 = t118*t118;
+    const double t127 = t118*t122;
+    const double t128 = t118*t125;
+    const double t129 = 2.0*t126;
+    const double t130 = t126*t126;
+    const double t131 = (t129 <= t12 ? 1.0 : 0.0) + (t130 <= 1e-12*(t129*t129) ? 1.0 : 0.0);
+    const double t132 = (t131 > 0.0 ? 1.0 : sqrt(t127*t127 + t128*t128));
+    const double t133 = t88 + (t131 > 0.0 ? 1.0 : 0.0);
+    const double t134 = panda_ik_atan2_by_octant(t128, t127);
+    const double t135 = 1.0/t132;
+    const double t136 = t127*t135;
+    const double t137 = t128*t135;
+    const double t138 = (t131 > 0.0 ? 0.0 : t137);
+    const double t139 = (t131 > 0.0 ? 1.0 : t136);
+    const double t140 = (t131 > 0.0 ? 0.0 : t134);
+    const double t141 = t119*t139;
+    const double t142 = -H[0]*c_joint7*t48*t94 + H[0]*s_joint7*t49 + H[4]*c_joint7*t49 + H[4]*s_joint7*t48*t94
+        - H[8]*t48*t93;
+    const double t143 = t119*t138;
+    const double t144 = -H[1]*c_joint7*t48*t94 + H[1]*s_joint7*t49 + H[5]*c_joint7*t49 + H[5]*s_joint7*t48*t94
+        - H[9]*t48*t93;
+    const double t145 = t138*t142 - t139*t144;
+    const double t146 = t100*t118 + t141*t142 + t143*t144;
+    const double t147 = (1.0 <= 4.0*1e-12 ? 1.0 : 0.0) + (2.0 <= t12 ? 1.0 : 0.0);
+    const double t148 = (t147 > 0.0 ? 1.0 : sqrt(t145*t145 + t146*t146));
+    const double t149 = (t147 > 0.0 ? 1.0 : 0.0);
+    const double t150 = t133 + t149;
+    const double t151 = panda_ik_atan2_by_octant(t146, t145);
+    const double t152 = 1.0/t148;
+    const double t153 = t145*t152;
+    const double t154 = t146*t152;
+    const double t155 = (t147 > 0.0 ? 0.0 : t154);
+    const double t156 = (t147 > 0.0 ? 1.0 : t153);
+    const double t157 = (t147 > 0.0 ? 0.0 : t151);
+    const double t158 = ((4.0*t106 <= 1000000000000.0*t12*(t107*t107) ? 1.0 : 0.0) > 0.0 ? 1.0 : 0.0);
+    const double t159 = (t131 > 0.0 ? 0.0 : -t137);
+    const double t160 = (t131 > 0.0 ? 1.0 : -t136);
+    const double t161 = -3.141592653589793;
+    const double t162 = (t131 > 0.0 ? 0.0 : t134 + t161);
+    const double t163 = t160*t119;
+    const double t164 = t159*t119;
+    const double t165 = t159*t142 - t160*t144;
+    const double t166 = t163*t142 + t164*t144 - t100*t118;
+    const double t167 = (t147 > 0.0 ? 1.0 : sqrt(t165*t165 + t166*t166));
+    const double t168 = panda_ik_atan2_by_octant(t166, t165);
+    const double t169 = 1.0/t167;
+    const double t170 = t165*t169;
+    const double t171 = t166*t169;
+    const double t172 = (t147 > 0.0 ? 0.0 : t171);
+    const double t173 = (t147 > 0.0 ? 1.0 : t170);
+    const double t174 = (t147 > 0.0 ? 0.0 : t168);
+    const double t175 = (t43 > 0.0 ? 1.0 : 0.0);
+    const double t176 = (t35 > 0.0 ? 1.0 : -t44*t47);
+    const double t177 = (t35 > 0.0 ? 0.0 : -t46 + 3.141592653589793);
+    const double t178 = -0.316*t176*t26 - 0.0825*t176*t27 + 0.0825*t176;
+    const double t179 = -0.316*c_joint7*t176*t26 - 0.0825*c_joint7*t176*t27 + 0.0825*c_joint7*t176;
+    const double t180 = 0.316*s_joint7*t176*t26 + 0.0825*s_joint7*t176*t27 - 0.0825*s_joint7*t176;
+    const double t181 = t72 + t179*t179 + t180*t180;
+    const double t182 = t74 + t75 + t178*t178;
+    const double t183 = t77 + t179*t62 + t180*t71;
+    const double t184 = t79 + t80 + t178*t53;
+    const double t185 = t181 + t182;
+    const double t186 = t181*t182;
+    const double t187 = (t185 <= t34 ? 1.0 : 0.0) + (t186 <= 1e-12*(t185*t185) ? 1.0 : 0.0);
+    const double t188 = t182*t183;
+    const double t189 = t181*t184;
+    const double t190 = (t187 > 0.0 ? 1.0 : sqrt(t188*t188 + t189*t189));
+    const double t191 = t42 + (t187 > 0.0 ? 1.0 : 0.0);
+    const double t192 = panda_ik_atan2_by_octant(t189, t188);
+    const double t193 = 1.0/t190;
+    const double t194 = t188*t193;
+    const double t195 = t189*t193;
+    const double t196 = (t187 > 0.0 ? 0.0 : t195);
+    const double t197 = (t187 > 0.0 ? 1.0 : t194);
+    const double t198 = (t187 > 0.0 ? 0.0 : t192);
+    const double t199 = t96 + t97 + H[2]*c_joint7*t176*t26*t197 + H[2]*c_joint7*t27*t196 - H[6]*s_joint7*t176*t26*t197
+        - H[6]*s_joint7*t27*t196 + H[10]*t176*t26*t196 - H[10]*t27*t197;
+    const double t200 = H[2]*c_joint7*t176*t27*t197 - H[2]*c_joint7*t26*t196 + H[2]*s_joint7*t27*t48
+        + H[6]*c_joint7*t27*t48 - H[6]*s_joint7*t176*t27*t197 + H[6]*s_joint7*t26*t196 + H[10]*t176*t27*t196
+        + H[10]*t26*t197;
+    const double t201 = H[2]*c_joint7*t197*t48 - H[2]*s_joint7*t176 - H[6]*c_joint7*t176 - H[6]*s_joint7*t197*t48
+        + H[10]*t196*t48;
+    const double t202 = t200*t200 + t201*t201;
+    const double t203 = (t102 > 0.0 ? 0.0 : t199);
+    const double t204 = sqrt((t202 > 0.0 ? t202 : 0.0));
+    const double t205 = t203*t203;
+    const double t206 = t204*t204;
+    const double t207 = sqrt(t205 + t206);
+    const double t208 = (t207 > 0.0 ? t207 : 1.0);
+    const double t209 = (t205 <= t109 ? 1.0 : 0.0);
+    const double t210 = (t207 > 0.0 ? 1.0 : 0.0);
+    const double t211 = (t202 >= t112 ? 1.0 : 0.0);
+    const double t212 = -t102*t209*t210*t211 + t209*t210*t211;
+    const double t213 = t212*t41;
+    const double t214 = panda_ik_atan2_by_octant(t204, t203);
+    const double t215 = 1.0/t208;
+    const double t216 = t204*t215;
+    const double t217 = t203*t215;
+    const double t218 = t120 + t121 + H[0]*c_joint7*t176*t26*t197 + H[0]*c_joint7*t27*t196 - H[4]*s_joint7*t176*t26*t197
+        - H[4]*s_joint7*t27*t196 + H[8]*t176*t26*t196 - H[8]*t27*t197;
+    const double t219 = t123 + t124 + H[1]*c_joint7*t176*t26*t197 + H[1]*c_joint7*t27*t196 - H[5]*s_joint7*t176*t26*t197
+        - H[5]*s_joint7*t27*t196 + H[9]*t176*t26*t196 - H[9]*t27*t197;
     const double t220 = t216*t216;
-    const double t221 = (t219 <= t12 ? 1.0 : 0.0) + (t220 <= 1e-12*(t219*t219) ? 1.0 : 0.0);
-    const double t222 = (t221 > 0.0 ? 1.0 : sqrt(t217*t217 + t218*t218));
-    const double t223 = t188 + (t221 > 0.0 ? 1.0 : 0.0);
-    const double t224 = atan2(t218,t217);
-    const double t225 = 1.0/t222;
-    const double t226 = t217*t225;
-    const double t227 = t218*t225;
-    const double t228 = (t221 > 0.0 ? 0.0 : t227);
-    const double t229 = (t221 > 0.0 ? 1.0 : t226);
-    const double t230 = (t221 > 0.0 ? 0.0 : t224);
-    const double t231 = t213*t229;
-    const double t232 = -H[0]*c_joint7*t194*t46 + H[0]*s_joint7*t173 + H[4]*c_joint7*t173 + H[4]*s_joint7*t194*t46
-        - H[8]*t193*t46;
-    const double t233 = t213*t228;
-    const double t234 = -H[1]*c_joint7*t194*t46 + H[1]*s_joint7*t173 + H[5]*c_joint7*t173 + H[5]*s_joint7*t194*t46
-        - H[9]*t193*t46;
-    const double t235 = t228*t232 - t229*t234;
-    const double t236 = t198*t212 + t231*t232 + t233*t234;
-    const double t237 = (t146 > 0.0 ? 1.0 : sqrt(t235*t235 + t236*t236));
-    const double t238 = t223 + t148;
-    const double t239 = atan2(t236,t235);
-    const double t240 = 1.0/t237;
-    const double t241 = t235*t240;
-    const double t242 = t236*t240;
-    const double t243 = (t146 > 0.0 ? 0.0 : t242);
-    const double t244 = (t146 > 0.0 ? 1.0 : t241);
-    const double t245 = (t146 > 0.0 ? 0.0 : t239);
-    const double t246 = (t221 > 0.0 ? 0.0 : -t227);
-    const double t247 = (t221 > 0.0 ? 1.0 : -t226);
-    const double t248 = (t221 > 0.0 ? 0.0 : t224 + t159);
-    const double t249 = t213*t247;
-    const double t250 = t213*t246;
-    const double t251 = t232*t246 - t234*t247;
-    const double t252 = -t198*t212 + t232*t249 + t234*t250;
-    const double t253 = (t146 > 0.0 ? 1.0 : sqrt(t251*t251 + t252*t252));
-    const double t254 = atan2(t252,t251);
-    const double t255 = 1.0/t253;
-    const double t256 = t251*t255;
-    const double t257 = t252*t255;
-    const double t258 = (t146 > 0.0 ? 0.0 : t257);
-    const double t259 = (t146 > 0.0 ? 1.0 : t256);
-    const double t260 = (t146 > 0.0 ? 0.0 : t254);
-    const double t261 = t19 - 0.1155*t15;
-    const double t262 = t21 - 0.2290755*t15;
-    const double t263 = atan2(t262,t261);
-    const double t264 = (t14 > 0.0 ? 0.0 : t262*t24);
-    const double t265 = (t14 > 0.0 ? 1.0 : t261*t24);
-    const double t266 = (t14 > 0.0 ? 0.0 : t263);
-    const double t267 = -0.316*t264 - 0.0825*t265 + 0.0825;
-    const double t268 = t267*t267;
-    const double t269 = t268 - t31;
-    const double t270 = (t268 <= t33 ? 1.0 : 0.0);
-    const double t271 = sqrt((t269 > 0.0 ? t269 : 0.0));
-    const double t272 = (t270 > 0.0 ? 1.0 : t268);
-    const double t273 = (t269 >= -10000.0*1e-12*t268 ? 1.0 : 0.0);
-    const double t274 = t273 + t270*t38 - t270*t273;
-    const double t275 = t274*t18;
-    const double t276 = t270 + t14;
-    const double t277 = -t267*t271;
-    const double t278 = t29*t267;
-    const double t279 = atan2(t278,t277);
-    const double t280 = 1.0/t272;
-    const double t281 = (t270 > 0.0 ? 0.0 : t278*t280);
-    const double t282 = (t270 > 0.0 ? 1.0 : t277*t280);
-    const double t283 = (t270 > 0.0 ? 0.0 : t279);
-    const double t284 = -0.0825*t264 + 0.316*t265 + 0.384;
-    const double t285 = -0.316*t264*t282 - 0.0825*t265*t282 + 0.0825*t282;
-    const double t286 = -0.316*c_joint7*t264*t282 - 0.0825*c_joint7*t265*t282 + 0.0825*c_joint7*t282;
-    const double t287 = t53 + 0.0825*c_joint7*t264 - 0.316*c_joint7*t265;
-    const double t288 = t55 + t56 + t57 + t58 + t59 + 0.316*s_joint7*t264*t281 + 0.0825*s_joint7*t265*t281
-        - 0.0825*s_joint7*t281;
-    const double t289 = 0.316*s_joint7*t264*t282 + 0.0825*s_joint7*t265*t282 - 0.0825*s_joint7*t282;
-    const double t290 = t62 - 0.0825*s_joint7*t264 + 0.316*s_joint7*t265;
-    const double t291 = t64 + t65 + t66 + t67 + t68 + 0.316*c_joint7*t264*t281 + 0.0825*c_joint7*t265*t281
-        - 0.0825*c_joint7*t281;
-    const double t292 = t284*t284;
-    const double t293 = t292 + t286*t286 + t289*t289;
-    const double t294 = t287*t287;
-    const double t295 = t290*t290;
-    const double t296 = t294 + t295 + t285*t285;
-    const double t297 = t284*t51;
-    const double t298 = t297 + t286*t288 + t289*t291;
-    const double t299 = t287*t288;
-    const double t300 = t290*t291;
-    const double t301 = t299 + t300 + t285*t51;
-    const double t302 = t293 + t296;
-    const double t303 = t293*t296;
-    const double t304 = (t302 <= t33 ? 1.0 : 0.0) + (t303 <= 1e-12*(t302*t302) ? 1.0 : 0.0);
-    const double t305 = t296*t298;
-    const double t306 = t293*t301;
-    const double t307 = (t304 > 0.0 ? 1.0 : sqrt(t305*t305 + t306*t306));
-    const double t308 = t276 + (t304 > 0.0 ? 1.0 : 0.0);
-    const double t309 = atan2(t306,t305);
-    const double t310 = 1.0/t307;
-    const double t311 = t305*t310;
-    const double t312 = t306*t310;
-    const double t313 = (t304 > 0.0 ? 0.0 : t312);
-    const double t314 = (t304 > 0.0 ? 1.0 : t311);
-    const double t315 = (t304 > 0.0 ? 0.0 : t309);
-    const double t316 = H[2]*s_joint7*t264*t281;
-    const double t317 = H[6]*c_joint7*t264*t281;
-    const double t318 = t316 + t317 + H[2]*c_joint7*t264*t282*t314 + H[2]*c_joint7*t265*t313
-        - H[6]*s_joint7*t264*t282*t314 - H[6]*s_joint7*t265*t313 + H[10]*t264*t282*t313 - H[10]*t265*t314;
-    const double t319 = -H[2]*s_joint7*t265*t281;
-    const double t320 = -H[6]*c_joint7*t265*t281;
-    const double t321 = t319 + t320 + H[2]*c_joint7*t264*t313 - H[2]*c_joint7*t265*t282*t314 - H[6]*s_joint7*t264*t313
-        + H[6]*s_joint7*t265*t282*t314 - H[10]*t264*t314 - H[10]*t265*t282*t313;
-    const double t322 = H[2]*c_joint7*t281*t314 - H[2]*s_joint7*t282 - H[6]*c_joint7*t282 - H[6]*s_joint7*t281*t314
-        + H[10]*t281*t313;
-    const double t323 = t321*t321 + t322*t322;
-    const double t324 = (t102 > 0.0 ? 0.0 : t318);
-    const double t325 = sqrt((t323 > 0.0 ? t323 : 0.0));
-    const double t326 = t324*t324;
-    const double t327 = sqrt(t326 + t325*t325);
-    const double t328 = (t327 > 0.0 ? t327 : 1.0);
-    const double t329 = (t326 <= t108 ? 1.0 : 0.0);
-    const double t330 = (t327 > 0.0 ? 1.0 : 0.0);
-    const double t331 = (t323 >= t111 ? 1.0 : 0.0);
-    const double t332 = -t102*t329*t330*t331 + t329*t330*t331;
-    const double t333 = t275*t332;
-    const double t334 = atan2(t325,t324);
-    const double t335 = 1.0/t328;
-    const double t336 = t325*t335;
-    const double t337 = t324*t335;
-    const double t338 = H[0]*s_joint7*t264*t281;
-    const double t339 = H[4]*c_joint7*t264*t281;
-    const double t340 = t338 + t339 + H[0]*c_joint7*t264*t282*t314 + H[0]*c_joint7*t265*t313
-        - H[4]*s_joint7*t264*t282*t314 - H[4]*s_joint7*t265*t313 + H[8]*t264*t282*t313 - H[8]*t265*t314;
-    const double t341 = H[1]*s_joint7*t264*t281;
-    const double t342 = H[5]*c_joint7*t264*t281;
-    const double t343 = t341 + t342 + H[1]*c_joint7*t264*t282*t314 + H[1]*c_joint7*t265*t313
-        - H[5]*s_joint7*t264*t282*t314 - H[5]*s_joint7*t265*t313 + H[9]*t264*t282*t313 - H[9]*t265*t314;
-    const double t344 = t336*t336;
-    const double t345 = t336*t340;
-    const double t346 = t336*t343;
-    const double t347 = 2.0*t344;
-    const double t348 = t344*t344;
-    const double t349 = (t347 <= t12 ? 1.0 : 0.0) + (t348 <= 1e-12*(t347*t347) ? 1.0 : 0.0);
-    const double t350 = (t349 > 0.0 ? 1.0 : sqrt(t345*t345 + t346*t346));
-    const double t351 = t308 + (t349 > 0.0 ? 1.0 : 0.0);
-    const double t352 = atan2(t346,t345);
-    const double t353 = 1.0/t350;
-    const double t354 = t345*t353;
-    const double t355 = t346*t353;
-    const double t356 = (t349 > 0.0 ? 0.0 : t355);
-    const double t357 = (t349 > 0.0 ? 1.0 : t354);
-    const double t358 = (t349 > 0.0 ? 0.0 : t352);
-    const double t359 = t337*t357;
-    const double t360 = -H[0]*c_joint7*t281*t314 + H[0]*s_joint7*t282 + H[4]*c_joint7*t282 + H[4]*s_joint7*t281*t314
-        - H[8]*t281*t313;
-    const double t361 = t337*t356;
-    const double t362 = -H[1]*c_joint7*t281*t314 + H[1]*s_joint7*t282 + H[5]*c_joint7*t282 + H[5]*s_joint7*t281*t314
-        - H[9]*t281*t313;
-    const double t363 = t356*t360 - t357*t362;
-    const double t364 = t322*t336 + t359*t360 + t361*t362;
-    const double t365 = (t146 > 0.0 ? 1.0 : sqrt(t363*t363 + t364*t364));
-    const double t366 = t351 + t148;
-    const double t367 = atan2(t364,t363);
-    const double t368 = 1.0/t365;
-    const double t369 = t363*t368;
-    const double t370 = t364*t368;
-    const double t371 = (t146 > 0.0 ? 0.0 : t370);
-    const double t372 = (t146 > 0.0 ? 1.0 : t369);
-    const double t373 = (t146 > 0.0 ? 0.0 : t367);
-    const double t374 = (t349 > 0.0 ? 0.0 : -t355);
-    const double t375 = (t349 > 0.0 ? 1.0 : -t354);
-    const double t376 = (t349 > 0.0 ? 0.0 : t352 + t159);
-    const double t377 = t337*t375;
-    const double t378 = t337*t374;
-    const double t379 = t360*t374 - t362*t375;
-    const double t380 = -t322*t336 + t360*t377 + t362*t378;
-    const double t381 = (t146 > 0.0 ? 1.0 : sqrt(t379*t379 + t380*t380));
-    const double t382 = atan2(t380,t379);
-    const double t383 = 1.0/t381;
-    const double t384 = t379*t383;
-    const double t385 = t380*t383;
-    const double t386 = (t146 > 0.0 ? 0.0 : t385);
-    const double t387 = (t146 > 0.0 ? 1.0 : t384);
-    const double t388 = (t146 > 0.0 ? 0.0 : t382);
-    const double t389 = (t270 > 0.0 ? 1.0 : -t277*t280);
-    const double t390 = (t270 > 0.0 ? 0.0 : -t279 + 3.141592653589793);
-    const double t391 = -0.316*t264*t389 - 0.0825*t265*t389 + 0.0825*t389;
-    const double t392 = -0.316*c_joint7*t264*t389 - 0.0825*c_joint7*t265*t389 + 0.0825*c_joint7*t389;
-    const double t393 = 0.316*s_joint7*t264*t389 + 0.0825*s_joint7*t265*t389 - 0.0825*s_joint7*t389;
-    const double t394 = t292 + t392*t392 + t393*t393;
-    const double t395 = t294 + t295 + t391*t391;
-    const double t396 = t297 + t288*t392 + t291*t393;
-    const double t397 = t299 + t300 + t391*t51;
-    const double t398 = t394 + t395;
-    const double t399 = t394*t395;
-    const double t400 = (t398 <= t33 ? 1.0 : 0.0) + (t399 <= 1e-12*(t398*t398) ? 1.0 : 0.0);
-    const double t401 = t395*t396;
-    const double t402 = t394*t397;
-    const double t403 = (t400 > 0.0 ? 1.0 : sqrt(t401*t401 + t402*t402));
-    const double t404 = t276 + (t400 > 0.0 ? 1.0 : 0.0);
-    const double t405 = atan2(t402,t401);
-    const double t406 = 1.0/t403;
-    const double t407 = t401*t406;
-    const double t408 = t402*t406;
-    const double t409 = (t400 > 0.0 ? 0.0 : t408);
-    const double t410 = (t400 > 0.0 ? 1.0 : t407);
-    const double t411 = (t400 > 0.0 ? 0.0 : t405);
-    const double t412 = t316 + t317 + H[2]*c_joint7*t264*t389*t410 + H[2]*c_joint7*t265*t409
-        - H[6]*s_joint7*t264*t389*t410 - H[6]*s_joint7*t265*t409 + H[10]*t264*t389*t409 - H[10]*t265*t410;
-    const double t413 = t319 + t320 + H[2]*c_joint7*t264*t409 - H[2]*c_joint7*t265*t389*t410 - H[6]*s_joint7*t264*t409
-        + H[6]*s_joint7*t265*t389*t410 - H[10]*t264*t410 - H[10]*t265*t389*t409;
-    const double t414 = H[2]*c_joint7*t281*t410 - H[2]*s_joint7*t389 - H[6]*c_joint7*t389 - H[6]*s_joint7*t281*t410
-        + H[10]*t281*t409;
-    const double t415 = t413*t413 + t414*t414;
-    const double t416 = (t102 > 0.0 ? 0.0 : t412);
-    const double t417 = sqrt((t415 > 0.0 ? t415 : 0.0));
-    const double t418 = t416*t416;
-    const double t419 = sqrt(t418 + t417*t417);
-    const double t420 = (t419 > 0.0 ? t419 : 1.0);
-    const double t421 = (t418 <= t108 ? 1.0 : 0.0);
-    const double t422 = (t419 > 0.0 ? 1.0 : 0.0);
-    const double t423 = (t415 >= t111 ? 1.0 : 0.0);
-    const double t424 = -t102*t421*t422*t423 + t421*t422*t423;
-    const double t425 = t275*t424;
-    const double t426 = atan2(t417,t416);
-    const double t427 = 1.0/t420;
-    const double t428 = t417*t427;
-    const double t429 = t416*t427;
-    const double t430 = t338 + t339 + H[0]*c_joint7*t264*t389*t410 + H[0]*c_joint7*t265*t409
-        - H[4]*s_joint7*t264*t389*t410 - H[4]*s_joint7*t265*t409 + H[8]*t264*t389*t409 - H[8]*t265*t410;
-    const double t431 = t341 + t342 + H[1]*c_joint7*t264*t389*t410 + H[1]*c_joint7*t265*t409
-        - H[5]*s_joint7*t264*t389*t410 - H[5]*s_joint7*t265*t409 + H[9]*t264*t389*t409 - H[9]*t265*t410;
-    const double t432 = t428*t428;
-    const double t433 = t428*t430;
-    const double t434 = t428*t431;
-    const double t435 = 2.0*t432;
-    const double t436 = t432*t432;
-    const double t437 = (t435 <= t12 ? 1.0 : 0.0) + (t436 <= 1e-12*(t435*t435) ? 1.0 : 0.0);
-    const double t438 = (t437 > 0.0 ? 1.0 : sqrt(t433*t433 + t434*t434));
-    const double t439 = t404 + (t437 > 0.0 ? 1.0 : 0.0);
-    const double t440 = atan2(t434,t433);
-    const double t441 = 1.0/t438;
-    const double t442 = t433*t441;
-    const double t443 = t434*t441;
-    const double t444 = (t437 > 0.0 ? 0.0 : t443);
-    const double t445 = (t437 > 0.0 ? 1.0 : t442);
-    const double t446 = (t437 > 0.0 ? 0.0 : t440);
-    const double t447 = t429*t445;
-    const double t448 = -H[0]*c_joint7*t281*t410 + H[0]*s_joint7*t389 + H[4]*c_joint7*t389 + H[4]*s_joint7*t281*t410
-        - H[8]*t281*t409;
-    const double t449 = t429*t444;
-    const double t450 = -H[1]*c_joint7*t281*t410 + H[1]*s_joint7*t389 + H[5]*c_joint7*t389 + H[5]*s_joint7*t281*t410
-        - H[9]*t281*t409;
-    const double t451 = t444*t448 - t445*t450;
-    const double t452 = t414*t428 + t447*t448 + t449*t450;
-    const double t453 = (t146 > 0.0 ? 1.0 : sqrt(t451*t451 + t452*t452));
-    const double t454 = t439 + t148;
-    const double t455 = atan2(t452,t451);
-    const double t456 = 1.0/t453;
-    const double t457 = t451*t456;
-    const double t458 = t452*t456;
-    const double t459 = (t146 > 0.0 ? 0.0 : t458);
-    const double t460 = (t146 > 0.0 ? 1.0 : t457);
-    const double t461 = (t146 > 0.0 ? 0.0 : t455);
-    const double t462 = (t437 > 0.0 ? 0.0 : -t443);
-    const double t463 = (t437 > 0.0 ? 1.0 : -t442);
-    const double t464 = (t437 > 0.0 ? 0.0 : t440 + t159);
-    const double t465 = t429*t463;
-    const double t466 = t429*t462;
-    const double t467 = t448*t462 - t450*t463;
-    const double t468 = -t414*t428 + t448*t465 + t450*t466;
-    const double t469 = (t146 > 0.0 ? 1.0 : sqrt(t467*t467 + t468*t468));
-    const double t470 = atan2(t468,t467);
-    const double t471 = 1.0/t469;
-    const double t472 = t467*t471;
-    const double t473 = t468*t471;
-    const double t474 = (t146 > 0.0 ? 0.0 : t473);
-    const double t475 = (t146 > 0.0 ? 1.0 : t472);
-    const double t476 = (t146 > 0.0 ? 0.0 : t470);
-    const double t477 = H[0]*c_joint7*t92 - H[4]*s_joint7*t92 + H[8]*t91;
-    const double t478 = H[0]*c_joint7*t91 - H[4]*s_joint7*t91 - H[8]*t92;
-    const double t479 = H[0]*s_joint7 + H[4]*c_joint7;
-    const double t480 = t91*t91;
-    const double t481 = t92*t92;
-    const double t482 = c_joint7*t480 + c_joint7*t481;
-    const double t483 = s_joint7*t480 + s_joint7*t481;
-    const double t484 = t480 + t481;
-    const double t485 = H[12] - 0.088*H[0]*t482 + 0.088*H[4]*t483 - 0.107*H[8]*t484;
-    const double t486 = H[1]*c_joint7*t92 - H[5]*s_joint7*t92 + H[9]*t91;
-    const double t487 = H[1]*c_joint7*t91 - H[5]*s_joint7*t91 - H[9]*t92;
-    const double t488 = H[1]*s_joint7 + H[5]*c_joint7;
-    const double t489 = H[13] - 0.088*H[1]*t482 + 0.088*H[5]*t483 - 0.107*H[9]*t484;
-    const double t490 = H[2]*c_joint7*t92 - H[6]*s_joint7*t92 + H[10]*t91;
-    const double t491 = H[2]*c_joint7*t91 - H[6]*s_joint7*t91 - H[10]*t92;
-    const double t492 = H[2]*s_joint7 + H[6]*c_joint7;
-    const double t493 = H[14] - 0.088*H[2]*t482 + 0.088*H[6]*t483 - 0.107*H[10]*t484;
-    const double t494 = t46*t479;
-    const double t495 = t494 + t47*t477;
-    const double t496 = t46*t477 - t47*t479;
-    const double t497 = t485 - 0.384*t478;
-    const double t498 = t46*t488;
-    const double t499 = t498 + t47*t486;
-    const double t500 = t46*t486 - t47*t488;
-    const double t501 = t489 - 0.384*t487;
-    const double t502 = t46*t492;
-    const double t503 = t502 + t47*t490;
-    const double t504 = t46*t490 - t47*t492;
-    const double t505 = t493 - 0.384*t491;
-    const double t506 = -t25*t478 + t26*t495;
-    const double t507 = t25*t495 + t26*t478;
-    const double t508 = t25*t25 + t26*t26;
-    const double t509 = t497 + 0.0825*t495*t508;
-    const double t510 = -t25*t487 + t26*t499;
-    const double t511 = t25*t499 + t26*t487;
-    const double t512 = t501 + 0.0825*t499*t508;
-    const double t513 = -t25*t491 + t26*t503;
-    const double t514 = t25*t503 + t26*t491;
-    const double t515 = t505 + 0.0825*t503*t508;
-    const double t516 = -t496*t154 + t506*t155;
-    const double t517 = t496*t155 + t506*t154;
-    const double t518 = t154*t154 + t155*t155;
-    const double t519 = -0.316*t507;
-    const double t520 = t509 + t519 - 0.0825*t506*t518;
-    const double t521 = -t500*t154 + t510*t155;
-    const double t522 = t500*t155 + t510*t154;
-    const double t523 = -0.316*t511;
-    const double t524 = t512 + t523 - 0.0825*t510*t518;
-    const double t525 = -t504*t154 + t513*t155;
-    const double t526 = t504*t155 + t513*t154;
-    const double t527 = -0.316*t514;
-    const double t528 = t515 + t527 - 0.0825*t513*t518;
-    const double t529 = t507*t117 + t516*t118;
-    const double t530 = -t507*t118;
-    const double t531 = t530 + t516*t117;
-    const double t532 = t511*t117 + t521*t118;
-    const double t533 = -t511*t118;
-    const double t534 = t533 + t521*t117;
-    const double t535 = t514*t117 + t525*t118;
-    const double t536 = -t514*t118;
-    const double t537 = t536 + t525*t117;
-    const double t538 = t520*t520 + t524*t524 + t528*t528 - 0.666*t528 + 0.110889;
-    const double t539 = t517*t517 + t522*t522 + t526*t526 + t529*t529 + t531*t531 + t532*t532 + t534*t534 + t535*t535
-        + t537*t537 + 2.0*t517*t137 - 2.0*t522*t138 - 2.0*t529*t138 - 2.0*t532*t137 + 2.0*t537 + 2.0*(t137*t137)
-        + 2.0*(t138*t138) + 1.0;
-    const double t540 = 9000000000000.0*t12;
-    const double t541 = 1000000000000.0*t12;
-    const double t542 = (t538 <= t540 ? 1.0 : 0.0)*(t539 <= t541 ? 1.0 : 0.0);
-    const double t543 = t542*t114;
-    const double t544 = -t170*t496 + t171*t506;
-    const double t545 = t170*t506 + t171*t496;
-    const double t546 = t170*t170 + t171*t171;
-    const double t547 = t509 + t519 - 0.0825*t506*t546;
-    const double t548 = -t170*t500 + t171*t510;
-    const double t549 = t170*t510 + t171*t500;
-    const double t550 = t512 + t523 - 0.0825*t510*t546;
-    const double t551 = -t170*t504 + t171*t513;
-    const double t552 = t170*t513 + t171*t504;
-    const double t553 = t515 + t527 - 0.0825*t513*t546;
-    const double t554 = -t507*t117 + t544*t118;
-    const double t555 = t530 - t544*t117;
-    const double t556 = -t511*t117 + t548*t118;
-    const double t557 = t533 - t548*t117;
-    const double t558 = -t514*t117 + t551*t118;
-    const double t559 = t536 - t551*t117;
-    const double t560 = t547*t547 + t550*t550 + t553*t553 - 0.666*t553 + 0.110889;
-    const double t561 = t545*t545 + t549*t549 + t552*t552 + t554*t554 + t555*t555 + t556*t556 + t557*t557 + t558*t558
-        + t559*t559 + 2.0*t157*t545 - 2.0*t157*t556 - 2.0*t158*t549 - 2.0*t158*t554 + 2.0*t559 + 2.0*(t157*t157)
-        + 2.0*(t158*t158) + 1.0;
-    const double t562 = (t560 <= t540 ? 1.0 : 0.0)*(t561 <= t541 ? 1.0 : 0.0);
-    const double t563 = t562*t114;
-    const double t564 = H[0]*c_joint7*t194 - H[4]*s_joint7*t194 + H[8]*t193;
-    const double t565 = H[0]*c_joint7*t193 - H[4]*s_joint7*t193 - H[8]*t194;
-    const double t566 = t193*t193;
-    const double t567 = t194*t194;
-    const double t568 = c_joint7*t566 + c_joint7*t567;
-    const double t569 = s_joint7*t566 + s_joint7*t567;
-    const double t570 = t566 + t567;
-    const double t571 = H[12] - 0.088*H[0]*t568 + 0.088*H[4]*t569 - 0.107*H[8]*t570;
-    const double t572 = H[1]*c_joint7*t194 - H[5]*s_joint7*t194 + H[9]*t193;
-    const double t573 = H[1]*c_joint7*t193 - H[5]*s_joint7*t193 - H[9]*t194;
-    const double t574 = H[13] - 0.088*H[1]*t568 + 0.088*H[5]*t569 - 0.107*H[9]*t570;
-    const double t575 = H[2]*c_joint7*t194 - H[6]*s_joint7*t194 + H[10]*t193;
-    const double t576 = H[2]*c_joint7*t193 - H[6]*s_joint7*t193 - H[10]*t194;
-    const double t577 = H[14] - 0.088*H[2]*t568 + 0.088*H[6]*t569 - 0.107*H[10]*t570;
-    const double t578 = t494 + t173*t564;
-    const double t579 = -t173*t479 + t46*t564;
-    const double t580 = t571 - 0.384*t565;
-    const double t581 = t498 + t173*t572;
-    const double t582 = -t173*t488 + t46*t572;
-    const double t583 = t574 - 0.384*t573;
-    const double t584 = t502 + t173*t575;
-    const double t585 = -t173*t492 + t46*t575;
-    const double t586 = t577 - 0.384*t576;
-    const double t587 = -t25*t565 + t26*t578;
-    const double t588 = t25*t578 + t26*t565;
-    const double t589 = t580 + 0.0825*t508*t578;
-    const double t590 = -t25*t573 + t26*t581;
-    const double t591 = t25*t581 + t26*t573;
-    const double t592 = t583 + 0.0825*t508*t581;
-    const double t593 = -t25*t576 + t26*t584;
-    const double t594 = t25*t584 + t26*t576;
-    const double t595 = t586 + 0.0825*t508*t584;
-    const double t596 = -t243*t579 + t244*t587;
-    const double t597 = t243*t587 + t244*t579;
-    const double t598 = t243*t243 + t244*t244;
-    const double t599 = -0.316*t588;
-    const double t600 = t589 + t599 - 0.0825*t587*t598;
-    const double t601 = -t243*t582 + t244*t590;
-    const double t602 = t243*t590 + t244*t582;
-    const double t603 = -0.316*t591;
-    const double t604 = t592 + t603 - 0.0825*t590*t598;
-    const double t605 = -t243*t585 + t244*t593;
-    const double t606 = t243*t593 + t244*t585;
-    const double t607 = -0.316*t594;
-    const double t608 = t595 + t607 - 0.0825*t593*t598;
-    const double t609 = t212*t588 + t213*t596;
-    const double t610 = -t213*t588;
-    const double t611 = t610 + t212*t596;
-    const double t612 = t212*t591 + t213*t601;
-    const double t613 = -t213*t591;
-    const double t614 = t613 + t212*t601;
-    const double t615 = t212*t594 + t213*t605;
-    const double t616 = -t213*t594;
-    const double t617 = t616 + t212*t605;
-    const double t618 = t600*t600 + t604*t604 + t608*t608 - 0.666*t608 + 0.110889;
-    const double t619 = t597*t597 + t602*t602 + t606*t606 + t609*t609 + t611*t611 + t612*t612 + t614*t614 + t615*t615
-        + t617*t617 + 2.0*t228*t597 - 2.0*t228*t612 - 2.0*t229*t602 - 2.0*t229*t609 + 2.0*t617 + 2.0*(t228*t228)
-        + 2.0*(t229*t229) + 1.0;
-    const double t620 = (t618 <= t540 ? 1.0 : 0.0)*(t619 <= t541 ? 1.0 : 0.0);
-    const double t621 = t209*t620;
-    const double t622 = -t258*t579 + t259*t587;
-    const double t623 = t258*t587 + t259*t579;
-    const double t624 = t258*t258 + t259*t259;
-    const double t625 = t589 + t599 - 0.0825*t587*t624;
-    const double t626 = -t258*t582 + t259*t590;
-    const double t627 = t258*t590 + t259*t582;
-    const double t628 = t592 + t603 - 0.0825*t590*t624;
-    const double t629 = -t258*t585 + t259*t593;
-    const double t630 = t258*t593 + t259*t585;
-    const double t631 = t595 + t607 - 0.0825*t593*t624;
-    const double t632 = -t212*t588 + t213*t622;
-    const double t633 = t610 - t212*t622;
-    const double t634 = -t212*t591 + t213*t626;
-    const double t635 = t613 - t212*t626;
-    const double t636 = -t212*t594 + t213*t629;
-    const double t637 = t616 - t212*t629;
-    const double t638 = t625*t625 + t628*t628 + t631*t631 - 0.666*t631 + 0.110889;
-    const double t639 = t623*t623 + t627*t627 + t630*t630 + t632*t632 + t633*t633 + t634*t634 + t635*t635 + t636*t636
-        + t637*t637 + 2.0*t246*t623 - 2.0*t246*t634 - 2.0*t247*t627 - 2.0*t247*t632 + 2.0*t637 + 2.0*(t246*t246)
-        + 2.0*(t247*t247) + 1.0;
-    const double t640 = (t638 <= t540 ? 1.0 : 0.0)*(t639 <= t541 ? 1.0 : 0.0);
-    const double t641 = t209*t640;
-    const double t642 = H[0]*c_joint7*t314 - H[4]*s_joint7*t314 + H[8]*t313;
-    const double t643 = H[0]*c_joint7*t313 - H[4]*s_joint7*t313 - H[8]*t314;
-    const double t644 = t313*t313;
-    const double t645 = t314*t314;
-    const double t646 = c_joint7*t644 + c_joint7*t645;
-    const double t647 = s_joint7*t644 + s_joint7*t645;
-    const double t648 = t644 + t645;
-    const double t649 = H[12] - 0.088*H[0]*t646 + 0.088*H[4]*t647 - 0.107*H[8]*t648;
-    const double t650 = H[1]*c_joint7*t314 - H[5]*s_joint7*t314 + H[9]*t313;
-    const double t651 = H[1]*c_joint7*t313 - H[5]*s_joint7*t313 - H[9]*t314;
-    const double t652 = H[13] - 0.088*H[1]*t646 + 0.088*H[5]*t647 - 0.107*H[9]*t648;
-    const double t653 = H[2]*c_joint7*t314 - H[6]*s_joint7*t314 + H[10]*t313;
-    const double t654 = H[2]*c_joint7*t313 - H[6]*s_joint7*t313 - H[10]*t314;
-    const double t655 = H[14] - 0.088*H[2]*t646 + 0.088*H[6]*t647 - 0.107*H[10]*t648;
-    const double t656 = t281*t479;
-    const double t657 = t656 + t282*t642;
-    const double t658 = t281*t642 - t282*t479;
-    const double t659 = t649 - 0.384*t643;
-    const double t660 = t281*t488;
-    const double t661 = t660 + t282*t650;
-    const double t662 = t281*t650 - t282*t488;
-    const double t663 = t652 - 0.384*t651;
-    const double t664 = t281*t492;
-    const double t665 = t664 + t282*t653;
-    const double t666 = t281*t653 - t282*t492;
-    const double t667 = t655 - 0.384*t654;
-    const double t668 = -t264*t643 + t265*t657;
-    const double t669 = t264*t657 + t265*t643;
-    const double t670 = t264*t264 + t265*t265;
-    const double t671 = t659 + 0.0825*t657*t670;
-    const double t672 = -t264*t651 + t265*t661;
-    const double t673 = t264*t661 + t265*t651;
-    const double t674 = t663 + 0.0825*t661*t670;
-    const double t675 = -t264*t654 + t265*t665;
-    const double t676 = t264*t665 + t265*t654;
-    const double t677 = t667 + 0.0825*t665*t670;
-    const double t678 = -t371*t658 + t372*t668;
-    const double t679 = t371*t668 + t372*t658;
-    const double t680 = t371*t371 + t372*t372;
-    const double t681 = -0.316*t669;
-    const double t682 = t671 + t681 - 0.0825*t668*t680;
-    const double t683 = -t371*t662 + t372*t672;
-    const double t684 = t371*t672 + t372*t662;
-    const double t685 = -0.316*t673;
-    const double t686 = t674 + t685 - 0.0825*t672*t680;
-    const double t687 = -t371*t666 + t372*t675;
-    const double t688 = t371*t675 + t372*t666;
-    const double t689 = -0.316*t676;
-    const double t690 = t677 + t689 - 0.0825*t675*t680;
-    const double t691 = t336*t669 + t337*t678;
-    const double t692 = -t337*t669;
-    const double t693 = t692 + t336*t678;
-    const double t694 = t336*t673 + t337*t683;
-    const double t695 = -t337*t673;
-    const double t696 = t695 + t336*t683;
-    const double t697 = t336*t676 + t337*t687;
-    const double t698 = -t337*t676;
-    const double t699 = t698 + t336*t687;
-    const double t700 = t682*t682 + t686*t686 + t690*t690 - 0.666*t690 + 0.110889;
-    const double t701 = t679*t679 + t684*t684 + t688*t688 + t691*t691 + t693*t693 + t694*t694 + t696*t696 + t697*t697
-        + t699*t699 + 2.0*t356*t679 - 2.0*t356*t694 - 2.0*t357*t684 - 2.0*t357*t691 + 2.0*t699 + 2.0*(t356*t356)
-        + 2.0*(t357*t357) + 1.0;
-    const double t702 = (t700 <= t540 ? 1.0 : 0.0)*(t701 <= t541 ? 1.0 : 0.0);
-    const double t703 = t333*t702;
-    const double t704 = -t386*t658 + t387*t668;
-    const double t705 = t386*t668 + t387*t658;
-    const double t706 = t386*t386 + t387*t387;
-    const double t707 = t671 + t681 - 0.0825*t668*t706;
-    const double t708 = -t386*t662 + t387*t672;
-    const double t709 = t386*t672 + t387*t662;
-    const double t710 = t674 + t685 - 0.0825*t672*t706;
-    const double t711 = -t386*t666 + t387*t675;
-    const double t712 = t386*t675 + t387*t666;
-    const double t713 = t677 + t689 - 0.0825*t675*t706;
-    const double t714 = -t336*t669 + t337*t704;
-    const double t715 = t692 - t336*t704;
-    const double t716 = -t336*t673 + t337*t708;
-    const double t717 = t695 - t336*t708;
-    const double t718 = -t336*t676 + t337*t711;
-    const double t719 = t698 - t336*t711;
-    const double t720 = t707*t707 + t710*t710 + t713*t713 - 0.666*t713 + 0.110889;
-    const double t721 = t705*t705 + t709*t709 + t712*t712 + t714*t714 + t715*t715 + t716*t716 + t717*t717 + t718*t718
-        + t719*t719 + 2.0*t374*t705 - 2.0*t374*t716 - 2.0*t375*t709 - 2.0*t375*t714 + 2.0*t719 + 2.0*(t374*t374)
-        + 2.0*(t375*t375) + 1.0;
-    const double t722 = (t720 <= t540 ? 1.0 : 0.0)*(t721 <= t541 ? 1.0 : 0.0);
-    const double t723 = t333*t722;
-    const double t724 = H[0]*c_joint7*t410 - H[4]*s_joint7*t410 + H[8]*t409;
-    const double t725 = H[0]*c_joint7*t409 - H[4]*s_joint7*t409 - H[8]*t410;
-    const double t726 = t409*t409;
-    const double t727 = t410*t410;
-    const double t728 = c_joint7*t726 + c_joint7*t727;
-    const double t729 = s_joint7*t726 + s_joint7*t727;
-    const double t730 = t726 + t727;
-    const double t731 = H[12] - 0.088*H[0]*t728 + 0.088*H[4]*t729 - 0.107*H[8]*t730;
-    const double t732 = H[1]*c_joint7*t410 - H[5]*s_joint7*t410 + H[9]*t409;
-    const double t733 = H[1]*c_joint7*t409 - H[5]*s_joint7*t409 - H[9]*t410;
-    const double t734 = H[13] - 0.088*H[1]*t728 + 0.088*H[5]*t729 - 0.107*H[9]*t730;
-    const double t735 = H[2]*c_joint7*t410 - H[6]*s_joint7*t410 + H[10]*t409;
-    const double t736 = H[2]*c_joint7*t409 - H[6]*s_joint7*t409 - H[10]*t410;
-    const double t737 = H[14] - 0.088*H[2]*t728 + 0.088*H[6]*t729 - 0.107*H[10]*t730;
-    const double t738 = t656 + t389*t724;
-    const double t739 = t281*t724 - t389*t479;
-    const double t740 = t731 - 0.384*t725;
-    const double t741 = t660 + t389*t732;
-    const double t742 = t281*t732 - t389*t488;
-    const double t743 = t734 - 0.384*t733;
-    const double t744 = t664 + t389*t735;
-    const double t745 = t281*t735 - t389*t492;
-    const double t746 = t737 - 0.384*t736;
-    const double t747 = -t264*t725 + t265*t738;
-    const double t748 = t264*t738 + t265*t725;
-    const double t749 = t740 + 0.0825*t670*t738;
-    const double t750 = -t264*t733 + t265*t741;
-    const double t751 = t264*t741 + t265*t733;
-    const double t752 = t743 + 0.0825*t670*t741;
-    const double t753 = -t264*t736 + t265*t744;
-    const double t754 = t264*t744 + t265*t736;
-    const double t755 = t746 + 0.0825*t670*t744;
-    const double t756 = -t459*t739 + t460*t747;
-    const double t757 = t459*t747 + t460*t739;
-    const double t758 = t459*t459 + t460*t460;
-    const double t759 = -0.316*t748;
-    const double t760 = t749 + t759 - 0.0825*t747*t758;
-    const double t761 = -t459*t742 + t460*t750;
-    const double t762 = t459*t750 + t460*t742;
-    const double t763 = -0.316*t751;
-    const double t764 = t752 + t763 - 0.0825*t750*t758;
-    const double t765 = -t459*t745 + t460*t753;
-    const double t766 = t459*t753 + t460*t745;
-    const double t767 = -0.316*t754;
-    const double t768 = t755 + t767 - 0.0825*t753*t758;
-    const double t769 = t428*t748 + t429*t756;
-    const double t770 = -t429*t748;
-    const double t771 = t770 + t428*t756;
-    const double t772 = t428*t751 + t429*t761;
-    const double t773 = -t429*t751;
-    const double t774 = t773 + t428*t761;
-    const double t775 = t428*t754 + t429*t765;
-    const double t776 = -t429*t754;
-    const double t777 = t776 + t428*t765;
-    const double t778 = t760*t760 + t764*t764 + t768*t768 - 0.666*t768 + 0.110889;
-    const double t779 = t757*t757 + t762*t762 + t766*t766 + t769*t769 + t771*t771 + t772*t772 + t774*t774 + t775*t775
-        + t777*t777 + 2.0*t444*t757 - 2.0*t444*t772 - 2.0*t445*t762 - 2.0*t445*t769 + 2.0*t777 + 2.0*(t444*t444)
-        + 2.0*(t445*t445) + 1.0;
-    const double t780 = (t778 <= t540 ? 1.0 : 0.0)*(t779 <= t541 ? 1.0 : 0.0);
-    const double t781 = t425*t780;
-    const double t782 = -t474*t739 + t475*t747;
-    const double t783 = t474*t747 + t475*t739;
-    const double t784 = t474*t474 + t475*t475;
-    const double t785 = t749 + t759 - 0.0825*t747*t784;
-    const double t786 = -t474*t742 + t475*t750;
-    const double t787 = t474*t750 + t475*t742;
-    const double t788 = t752 + t763 - 0.0825*t750*t784;
-    const double t789 = -t474*t745 + t475*t753;
-    const double t790 = t474*t753 + t475*t745;
-    const double t791 = t755 + t767 - 0.0825*t753*t784;
-    const double t792 = -t428*t748 + t429*t782;
-    const double t793 = t770 - t428*t782;
-    const double t794 = -t428*t751 + t429*t786;
-    const double t795 = t773 - t428*t786;
-    const double t796 = -t428*t754 + t429*t789;
-    const double t797 = t776 - t428*t789;
-    const double t798 = t785*t785 + t788*t788 + t791*t791 - 0.666*t791 + 0.110889;
-    const double t799 = t783*t783 + t787*t787 + t790*t790 + t792*t792 + t793*t793 + t794*t794 + t795*t795 + t796*t796
-        + t797*t797 + 2.0*t462*t783 - 2.0*t462*t794 - 2.0*t463*t787 - 2.0*t463*t792 + 2.0*t797 + 2.0*(t462*t462)
-        + 2.0*(t463*t463) + 1.0;
-    const double t800 = (t798 <= t540 ? 1.0 : 0.0)*(t799 <= t541 ? 1.0 : 0.0);
-    const double t801 = t425*t800;
-    double branches[8][7] = {
-        {t139, t115, t156, t27, t48, t93, free[0]},
-        {t160, -t115, t172, t27, t48, t93, free[0]},
-        {t230, t210, t245, t27, t174, t195, free[0]},
-        {t248, -t210, t260, t27, t174, t195, free[0]},
-        {t358, t334, t373, t266, t283, t315, free[0]},
-        {t376, -t334, t388, t266, t283, t315, free[0]},
-        {t446, t426, t461, t266, t390, t411, free[0]},
-        {t464, -t426, t476, t266, t390, t411, free[0]}
-    };
-    const bool valid[8] = {t543 > 0, t563 > 0, t621 > 0, t641 > 0, t703 > 0, t723 > 0, t781 > 0, t801 > 0};
-    bool singular[8] = {t149 > 0, t149 > 0, t238 > 0, t238 > 0, t366 > 0, t366 > 0, t454 > 0, t454 > 0};
+    const double t221 = t216*t218;
+    const double t222 = t216*t219;
+    const double t223 = 2.0*t220;
+    const double t224 = t220*t220;
+    const double t225 = (t223 <= t12 ? 1.0 : 0.0) + (t224 <= 1e-12*(t223*t223) ? 1.0 : 0.0);
+    const double t226 = (t225 > 0.0 ? 1.0 : sqrt(t221*t221 + t222*t222));
+    const double t227 = t191 + (t225 > 0.0 ? 1.0 : 0.0);
+    const double t228 = panda_ik_atan2_by_octant(t222, t221);
+    const double t229 = 1.0/t226;
+    const double t230 = t221*t229;
+    const double t231 = t222*t229;
+    const double t232 = (t225 > 0.0 ? 0.0 : t231);
+    const double t233 = (t225 > 0.0 ? 1.0 : t230);
+    const double t234 = (t225 > 0.0 ? 0.0 : t228);
+    const double t235 = t217*t233;
+    const double t236 = -H[0]*c_joint7*t197*t48 + H[0]*s_joint7*t176 + H[4]*c_joint7*t176 + H[4]*s_joint7*t197*t48
+        - H[8]*t196*t48;
+    const double t237 = t217*t232;
+    const double t238 = -H[1]*c_joint7*t197*t48 + H[1]*s_joint7*t176 + H[5]*c_joint7*t176 + H[5]*s_joint7*t197*t48
+        - H[9]*t196*t48;
+    const double t239 = t232*t236 - t233*t238;
+    const double t240 = t201*t216 + t235*t236 + t237*t238;
+    const double t241 = (t147 > 0.0 ? 1.0 : sqrt(t239*t239 + t240*t240));
+    const double t242 = t227 + t149;
+    const double t243 = panda_ik_atan2_by_octant(t240, t239);
+    const double t244 = 1.0/t241;
+    const double t245 = t239*t244;
+    const double t246 = t240*t244;
+    const double t247 = (t147 > 0.0 ? 0.0 : t246);
+    const double t248 = (t147 > 0.0 ? 1.0 : t245);
+    const double t249 = (t147 > 0.0 ? 0.0 : t243);
+    const double t250 = ((t175 + (4.0*t206 <= 1000000000000.0*t12*(t207*t207) ? 1.0 : 0.0)) > 0.0 ? 1.0 : 0.0);
+    const double t251 = (t225 > 0.0 ? 0.0 : -t231);
+    const double t252 = (t225 > 0.0 ? 1.0 : -t230);
+    const double t253 = (t225 > 0.0 ? 0.0 : t228 + t161);
+    const double t254 = t217*t252;
+    const double t255 = t217*t251;
+    const double t256 = t236*t251 - t238*t252;
+    const double t257 = -t201*t216 + t236*t254 + t238*t255;
+    const double t258 = (t147 > 0.0 ? 1.0 : sqrt(t256*t256 + t257*t257));
+    const double t259 = panda_ik_atan2_by_octant(t257, t256);
+    const double t260 = 1.0/t258;
+    const double t261 = t256*t260;
+    const double t262 = t257*t260;
+    const double t263 = (t147 > 0.0 ? 0.0 : t262);
+    const double t264 = (t147 > 0.0 ? 1.0 : t261);
+    const double t265 = (t147 > 0.0 ? 0.0 : t259);
+    const double t266 = t20 - 0.1155*t15;
+    const double t267 = t22 - 0.2290755*t15;
+    const double t268 = panda_ik_atan2_by_octant(t267, t266);
+    const double t269 = (t19 > 0.0 ? 1.0 : 0.0);
+    const double t270 = (t14 > 0.0 ? 0.0 : t267*t25);
+    const double t271 = (t14 > 0.0 ? 1.0 : t266*t25);
+    const double t272 = (t14 > 0.0 ? 0.0 : t268);
+    const double t273 = -0.316*t270 - 0.0825*t271 + 0.0825;
+    const double t274 = t273*t273;
+    const double t275 = t274 - t32;
+    const double t276 = (t274 <= t34 ? 1.0 : 0.0);
+    const double t277 = sqrt((t275 > 0.0 ? t275 : 0.0));
+    const double t278 = (t276 > 0.0 ? 1.0 : t274);
+    const double t279 = (t275 >= -10000.0*1e-12*t274 ? 1.0 : 0.0);
+    const double t280 = t279 + t276*t39 - t276*t279;
+    const double t281 = t280*t18;
+    const double t282 = t276 + t14;
+    const double t283 = ((t276 + (4.0*(t277*t277) <= 1000000000000.0*t274*t12 ? 1.0 : 0.0)) > 0.0 ? 1.0 : 0.0);
+    const double t284 = -t273*t277;
+    const double t285 = t30*t273;
+    const double t286 = panda_ik_atan2_by_octant(t285, t284);
+    const double t287 = 1.0/t278;
+    const double t288 = (t276 > 0.0 ? 0.0 : t285*t287);
+    const double t289 = (t276 > 0.0 ? 1.0 : t284*t287);
+    const double t290 = (t276 > 0.0 ? 0.0 : t286);
+    const double t291 = -0.0825*t270 + 0.316*t271 + 0.384;
+    const double t292 = -0.316*t270*t289 - 0.0825*t271*t289 + 0.0825*t289;
+    const double t293 = -0.316*c_joint7*t270*t289 - 0.0825*c_joint7*t271*t289 + 0.0825*c_joint7*t289;
+    const double t294 = t55 + 0.0825*c_joint7*t270 - 0.316*c_joint7*t271;
+    const double t295 = t57 + t58 + t59 + t60 + t61 + 0.316*s_joint7*t270*t288 + 0.0825*s_joint7*t271*t288
+        - 0.0825*s_joint7*t288;
+    const double t296 = 0.316*s_joint7*t270*t289 + 0.0825*s_joint7*t271*t289 - 0.0825*s_joint7*t289;
+    const double t297 = t64 - 0.0825*s_joint7*t270 + 0.316*s_joint7*t271;
+    const double t298 = t66 + t67 + t68 + t69 + t70 + 0.316*c_joint7*t270*t288 + 0.0825*c_joint7*t271*t288
+        - 0.0825*c_joint7*t288;
+    const double t299 = t291*t291;
+    const double t300 = t299 + t293*t293 + t296*t296;
+    const double t301 = t294*t294;
+    const double t302 = t297*t297;
+    const double t303 = t301 + t302 + t292*t292;
+    const double t304 = t291*t53;
+    const double t305 = t304 + t293*t295 + t296*t298;
+    const double t306 = t294*t295;
+    const double t307 = t297*t298;
+    const double t308 = t306 + t307 + t292*t53;
+    const double t309 = t300 + t303;
+    const double t310 = t300*t303;
+    const double t311 = (t309 <= t34 ? 1.0 : 0.0) + (t310 <= 1e-12*(t309*t309) ? 1.0 : 0.0);
+    const double t312 = t303*t305;
+    const double t313 = t300*t308;
+    const double t314 = (t311 > 0.0 ? 1.0 : sqrt(t312*t312 + t313*t313));
+    const double t315 = t282 + (t311 > 0.0 ? 1.0 : 0.0);
+    const double t316 = panda_ik_atan2_by_octant(t313, t312);
+    const double t317 = 1.0/t314;
+    const double t318 = t312*t317;
+    const double t319 = t313*t317;
+    const double t320 = (t311 > 0.0 ? 0.0 : t319);
+    const double t321 = (t311 > 0.0 ? 1.0 : t318);
+    const double t322 = (t311 > 0.0 ? 0.0 : t316);
+    const double t323 = H[2]*s_joint7*t270*t288;
+    const double t324 = H[6]*c_joint7*t270*t288;
+    const double t325 = t323 + t324 + H[2]*c_joint7*t270*t289*t321 + H[2]*c_joint7*t271*t320
+        - H[6]*s_joint7*t270*t289*t321 - H[6]*s_joint7*t271*t320 + H[10]*t270*t289*t320 - H[10]*t271*t321;
+    const double t326 = -H[2]*s_joint7*t271*t288;
+    const double t327 = -H[6]*c_joint7*t271*t288;
+    const double t328 = t326 + t327 + H[2]*c_joint7*t270*t320 - H[2]*c_joint7*t271*t289*t321 - H[6]*s_joint7*t270*t320
+        + H[6]*s_joint7*t271*t289*t321 - H[10]*t270*t321 - H[10]*t271*t289*t320;
+    const double t329 = H[2]*c_joint7*t288*t321 - H[2]*s_joint7*t289 - H[6]*c_joint7*t289 - H[6]*s_joint7*t288*t321
+        + H[10]*t288*t320;
+    const double t330 = t328*t328 + t329*t329;
+    const double t331 = (t102 > 0.0 ? 0.0 : t325);
+    const double t332 = sqrt((t330 > 0.0 ? t330 : 0.0));
+    const double t333 = t331*t331;
+    const double t334 = t332*t332;
+    const double t335 = sqrt(t333 + t334);
+    const double t336 = (t335 > 0.0 ? t335 : 1.0);
+    const double t337 = (t333 <= t109 ? 1.0 : 0.0);
+    const double t338 = (t335 > 0.0 ? 1.0 : 0.0);
+    const double t339 = (t330 >= t112 ? 1.0 : 0.0);
+    const double t340 = -t102*t337*t338*t339 + t337*t338*t339;
+    const double t341 = t281*t340;
+    const double t342 = panda_ik_atan2_by_octant(t332, t331);
+    const double t343 = 1.0/t336;
+    const double t344 = t332*t343;
+    const double t345 = t331*t343;
+    const double t346 = H[0]*s_joint7*t270*t288;
+    const double t347 = H[4]*c_joint7*t270*t288;
+    const double t348 = t346 + t347 + H[0]*c_joint7*t270*t289*t321 + H[0]*c_joint7*t271*t320
+        - H[4]*s_joint7*t270*t289*t321 - H[4]*s_joint7*t271*t320 + H[8]*t270*t289*t320 - H[8]*t271*t321;
+    const double t349 = H[1]*s_joint7*t270*t288;
+    const double t350 = H[5]*c_joint7*t270*t288;
+    const double t351 = t349 + t350 + H[1]*c_joint7*t270*t289*t321 + H[1]*c_joint7*t271*t320
+        - H[5]*s_joint7*t270*t289*t321 - H[5]*s_joint7*t271*t320 + H[9]*t270*t289*t320 - H[9]*t271*t321;
+    const double t352 = t344*t344;
+    const double t353 = t344*t348;
+    const double t354 = t344*t351;
+    const double t355 = 2.0*t352;
+    const double t356 = t352*t352;
+    const double t357 = (t355 <= t12 ? 1.0 : 0.0) + (t356 <= 1e-12*(t355*t355) ? 1.0 : 0.0);
+    const double t358 = (t357 > 0.0 ? 1.0 : sqrt(t353*t353 + t354*t354));
+    const double t359 = t315 + (t357 > 0.0 ? 1.0 : 0.0);
+    const double t360 = panda_ik_atan2_by_octant(t354, t353);
+    const double t361 = 1.0/t358;
+    const double t362 = t353*t361;
+    const double t363 = t354*t361;
+    const double t364 = (t357 > 0.0 ? 0.0 : t363);
+    const double t365 = (t357 > 0.0 ? 1.0 : t362);
+    const double t366 = (t357 > 0.0 ? 0.0 : t360);
+    const double t367 = t345*t365;
+    const double t368 = -H[0]*c_joint7*t288*t321 + H[0]*s_joint7*t289 + H[4]*c_joint7*t289 + H[4]*s_joint7*t288*t321
+        - H[8]*t288*t320;
+    const double t369 = t345*t364;
+    const double t370 = -H[1]*c_joint7*t288*t321 + H[1]*s_joint7*t289 + H[5]*c_joint7*t289 + H[5]*s_joint7*t288*t321
+        - H[9]*t288*t320;
+    const double t371 = t364*t368 - t365*t370;
+    const double t372 = t329*t344 + t367*t368 + t369*t370;
+    const double t373 = (t147 > 0.0 ? 1.0 : sqrt(t371*t371 + t372*t372));
+    const double t374 = t359 + t149;
+    const double t375 = panda_ik_atan2_by_octant(t372, t371);
+    const double t376 = 1.0/t373;
+    const double t377 = t371*t376;
+    const double t378 = t372*t376;
+    const double t379 = (t147 > 0.0 ? 0.0 : t378);
+    const double t380 = (t147 > 0.0 ? 1.0 : t377);
+    const double t381 = (t147 > 0.0 ? 0.0 : t375);
+    const double t382 = ((t269 + (4.0*t334 <= 1000000000000.0*t12*(t335*t335) ? 1.0 : 0.0)) > 0.0 ? 1.0 : 0.0);
+    const double t383 = (t357 > 0.0 ? 0.0 : -t363);
+    const double t384 = (t357 > 0.0 ? 1.0 : -t362);
+    const double t385 = (t357 > 0.0 ? 0.0 : t360 + t161);
+    const double t386 = t345*t384;
+    const double t387 = t345*t383;
+    const double t388 = t368*t383 - t370*t384;
+    const double t389 = -t329*t344 + t368*t386 + t370*t387;
+    const double t390 = (t147 > 0.0 ? 1.0 : sqrt(t388*t388 + t389*t389));
+    const double t391 = panda_ik_atan2_by_octant(t389, t388);
+    const double t392 = 1.0/t390;
+    const double t393 = t388*t392;
+    const double t394 = t389*t392;
+    const double t395 = (t147 > 0.0 ? 0.0 : t394);
+    const double t396 = (t147 > 0.0 ? 1.0 : t393);
+    const double t397 = (t147 > 0.0 ? 0.0 : t391);
+    const double t398 = ((t269 + t283) > 0.0 ? 1.0 : 0.0);
+    const double t399 = (t276 > 0.0 ? 1.0 : -t284*t287);
+    const double t400 = (t276 > 0.0 ? 0.0 : -t286 + 3.141592653589793);
+    const double t401 = -0.316*t270*t399 - 0.0825*t271*t399 + 0.0825*t399;
+    const double t402 = -0.316*c_joint7*t270*t399 - 0.0825*c_joint7*t271*t399 + 0.0825*c_joint7*t399;
+    const double t403 = 0.316*s_joint7*t270*t399 + 0.0825*s_joint7*t271*t399 - 0.0825*s_joint7*t399;
+    const double t404 = t299 + t402*t402 + t403*t403;
+    const double t405 = t301 + t302 + t401*t401;
+    const double t406 = t304 + t295*t402 + t298*t403;
+    const double t407 = t306 + t307 + t401*t53;
+    const double t408 = t404 + t405;
+    const double t409 = t404*t405;
+    const double t410 = (t408 <= t34 ? 1.0 : 0.0) + (t409 <= 1e-12*(t408*t408) ? 1.0 : 0.0);
+    const double t411 = t405*t406;
+    const double t412 = t404*t407;
+    const double t413 = (t410 > 0.0 ? 1.0 : sqrt(t411*t411 + t412*t412));
+    const double t414 = t282 + (t410 > 0.0 ? 1.0 : 0.0);
+    const double t415 = panda_ik_atan2_by_octant(t412, t411);
+    const double t416 = 1.0/t413;
+    const double t417 = t411*t416;
+    const double t418 = t412*t416;
+    const double t419 = (t410 > 0.0 ? 0.0 : t418);
+    const double t420 = (t410 > 0.0 ? 1.0 : t417);
+    const double t421 = (t410 > 0.0 ? 0.0 : t415);
+    const double t422 = t323 + t324 + H[2]*c_joint7*t270*t399*t420 + H[2]*c_joint7*t271*t419
+        - H[6]*s_joint7*t270*t399*t420 - H[6]*s_joint7*t271*t419 + H[10]*t270*t399*t419 - H[10]*t271*t420;
+    const double t423 = t326 + t327 + H[2]*c_joint7*t270*t419 - H[2]*c_joint7*t271*t399*t420 - H[6]*s_joint7*t270*t419
+        + H[6]*s_joint7*t271*t399*t420 - H[10]*t270*t420 - H[10]*t271*t399*t419;
+    const double t424 = H[2]*c_joint7*t288*t420 - H[2]*s_joint7*t399 - H[6]*c_joint7*t399 - H[6]*s_joint7*t288*t420
+        + H[10]*t288*t419;
+    const double t425 = t423*t423 + t424*t424;
+    const double t426 = (t102 > 0.0 ? 0.0 : t422);
+    const double t427 = sqrt((t425 > 0.0 ? t425 : 0.0));
+    const double t428 = t426*t426;
+    const double t429 = t427*t427;
+    const double t430 = sqrt(t428 + t429);
+    const double t431 = (t430 > 0.0 ? t430 : 1.0);
+    const double t432 = (t428 <= t109 ? 1.0 : 0.0);
+    const double t433 = (t430 > 0.0 ? 1.0 : 0.0);
+    const double t434 = (t425 >= t112 ? 1.0 : 0.0);
+    const double t435 = -t102*t434*t432*t433 + t434*t432*t433;
+    const double t436 = t281*t435;
+    const double t437 = panda_ik_atan2_by_octant(t427, t426);
+    const double t438 = 1.0/t431;
+    const double t439 = t427*t438;
+    const double t440 = t426*t438;
+    const double t441 = t346 + t347 + H[0]*c_joint7*t270*t399*t420 + H[0]*c_joint7*t271*t419
+        - H[4]*s_joint7*t270*t399*t420 - H[4]*s_joint7*t271*t419 + H[8]*t270*t399*t419 - H[8]*t271*t420;
+    const double t442 = t349 + t350 + H[1]*c_joint7*t270*t399*t420 + H[1]*c_joint7*t271*t419
+        - H[5]*s_joint7*t270*t399*t420 - H[5]*s_joint7*t271*t419 + H[9]*t270*t399*t419 - H[9]*t271*t420;
+    const double t443 = t439*t439;
+    const double t444 = t439*t441;
+    const double t445 = t439*t442;
+    const double t446 = 2.0*t443;
+    const double t447 = t443*t443;
+    const double t448 = (t446 <= t12 ? 1.0 : 0.0) + (t447 <= 1e-12*(t446*t446) ? 1.0 : 0.0);
+    const double t449 = (t448 > 0.0 ? 1.0 : sqrt(t444*t444 + t445*t445));
+    const double t450 = t414 + (t448 > 0.0 ? 1.0 : 0.0);
+    const double t451 = panda_ik_atan2_by_octant(t445, t444);
+    const double t452 = 1.0/t449;
+    const double t453 = t444*t452;
+    const double t454 = t445*t452;
+    const double t455 = (t448 > 0.0 ? 0.0 : t454);
+    const double t456 = (t448 > 0.0 ? 1.0 : t453);
+    const double t457 = (t448 > 0.0 ? 0.0 : t451);
+    const double t458 = t440*t456;
+    const double t459 = -H[0]*c_joint7*t288*t420 + H[0]*s_joint7*t399 + H[4]*c_joint7*t399 + H[4]*s_joint7*t288*t420
+        - H[8]*t288*t419;
+    const double t460 = t440*t455;
+    const double t461 = -H[1]*c_joint7*t288*t420 + H[1]*s_joint7*t399 + H[5]*c_joint7*t399 + H[5]*s_joint7*t288*t420
+        - H[9]*t288*t419;
+    const double t462 = t455*t459 - t456*t461;
+    const double t463 = t424*t439 + t458*t459 + t460*t461;
+    const double t464 = (t147 > 0.0 ? 1.0 : sqrt(t462*t462 + t463*t463));
+    const double t465 = t450 + t149;
+    const double t466 = panda_ik_atan2_by_octant(t463, t462);
+    const double t467 = 1.0/t464;
+    const double t468 = t462*t467;
+    const double t469 = t463*t467;
+    const double t470 = (t147 > 0.0 ? 0.0 : t469);
+    const double t471 = (t147 > 0.0 ? 1.0 : t468);
+    const double t472 = (t147 > 0.0 ? 0.0 : t466);
+    const double t473 = ((t398 + (4.0*t429 <= 1000000000000.0*t12*(t430*t430) ? 1.0 : 0.0)) > 0.0 ? 1.0 : 0.0);
+    const double t474 = (t448 > 0.0 ? 0.0 : -t454);
+    const double t475 = (t448 > 0.0 ? 1.0 : -t453);
+    const double t476 = (t448 > 0.0 ? 0.0 : t451 + t161);
+    const double t477 = t440*t475;
+    const double t478 = t440*t474;
+    const double t479 = t459*t474 - t461*t475;
+    const double t480 = -t424*t439 + t459*t477 + t461*t478;
+    const double t481 = (t147 > 0.0 ? 1.0 : sqrt(t479*t479 + t480*t480));
+    const double t482 = panda_ik_atan2_by_octant(t480, t479);
+    const double t483 = 1.0/t481;
+    const double t484 = t479*t483;
+    const double t485 = t480*t483;
+    const double t486 = (t147 > 0.0 ? 0.0 : t485);
+    const double t487 = (t147 > 0.0 ? 1.0 : t484);
+    const double t488 = (t147 > 0.0 ? 0.0 : t482);
+    const double t489 = H[0]*c_joint7*t94 - H[4]*s_joint7*t94 + H[8]*t93;
+    const double t490 = H[0]*c_joint7*t93 - H[4]*s_joint7*t93 - H[8]*t94;
+    const double t491 = H[0]*s_joint7 + H[4]*c_joint7;
+    const double t492 = t93*t93;
+    const double t493 = t94*t94;
+    const double t494 = c_joint7*t492 + c_joint7*t493;
+    const double t495 = s_joint7*t492 + s_joint7*t493;
+    const double t496 = t492 + t493;
+    const double t497 = H[12] - 0.088*H[0]*t494 + 0.088*H[4]*t495 - 0.107*H[8]*t496;
+    const double t498 = H[1]*c_joint7*t94 - H[5]*s_joint7*t94 + H[9]*t93;
+    const double t499 = H[1]*c_joint7*t93 - H[5]*s_joint7*t93 - H[9]*t94;
+    const double t500 = H[1]*s_joint7 + H[5]*c_joint7;
+    const double t501 = H[13] - 0.088*H[1]*t494 + 0.088*H[5]*t495 - 0.107*H[9]*t496;
+    const double t502 = H[2]*c_joint7*t94 - H[6]*s_joint7*t94 + H[10]*t93;
+    const double t503 = H[2]*c_joint7*t93 - H[6]*s_joint7*t93 - H[10]*t94;
+    const double t504 = H[2]*s_joint7 + H[6]*c_joint7;
+    const double t505 = H[14] - 0.088*H[2]*t494 + 0.088*H[6]*t495 - 0.107*H[10]*t496;
+    const double t506 = t48*t491;
+    const double t507 = t506 + t49*t489;
+    const double t508 = t48*t489 - t49*t491;
+    const double t509 = t497 - 0.384*t490;
+    const double t510 = t48*t500;
+    const double t511 = t510 + t49*t498;
+    const double t512 = t48*t498 - t49*t500;
+    const double t513 = t501 - 0.384*t499;
+    const double t514 = t48*t504;
+    const double t515 = t514 + t49*t502;
+    const double t516 = t48*t502 - t49*t504;
+    const double t517 = t505 - 0.384*t503;
+    const double t518 = -t26*t490 + t27*t507;
+    const double t519 = t26*t507 + t27*t490;
+    const double t520 = t26*t26 + t27*t27;
+    const double t521 = t509 + 0.0825*t507*t520;
+    const double t522 = -t26*t499 + t27*t511;
+    const double t523 = t26*t511 + t27*t499;
+    const double t524 = t513 + 0.0825*t511*t520;
+    const double t525 = -t26*t503 + t27*t515;
+    const double t526 = t26*t515 + t27*t503;
+    const double t527 = t517 + 0.0825*t515*t520;
+    const double t528 = -t155*t508 + t156*t518;
+    const double t529 = t155*t518 + t156*t508;
+    const double t530 = t155*t155 + t156*t156;
+    const double t531 = -0.316*t519;
+    const double t532 = t521 + t531 - 0.0825*t518*t530;
+    const double t533 = -t155*t512 + t156*t522;
+    const double t534 = t155*t522 + t156*t512;
+    const double t535 = -0.316*t523;
+    const double t536 = t524 + t535 - 0.0825*t522*t530;
+    const double t537 = -t155*t516 + t156*t525;
+    const double t538 = t155*t525 + t156*t516;
+    const double t539 = -0.316*t526;
+    const double t540 = t527 + t539 - 0.0825*t525*t530;
+    const double t541 = t519*t118 + t528*t119;
+    const double t542 = -t519*t119;
+    const double t543 = t542 + t528*t118;
+    const double t544 = t523*t118 + t533*t119;
+    const double t545 = -t523*t119;
+    const double t546 = t545 + t533*t118;
+    const double t547 = t526*t118 + t537*t119;
+    const double t548 = -t526*t119;
+    const double t549 = t548 + t537*t118;
+    const double t550 = t139 - t541;
+    const double t551 = -t529 - t138;
+    const double t552 = t138 - t544;
+    const double t553 = t139 - t534;
+    const double t554 = -t549 - 1.0;
+    const double t555 = -t540 + 0.333;
+    const double t556 = t532*t532 + t536*t536 + t555*t555;
+    const double t557 = t538*t538 + t543*t543 + t546*t546 + t547*t547 + t550*t550 + t551*t551 + t552*t552 + t553*t553
+        + t554*t554;
+    const double t558 = 9000000000000.0*t12;
+    const double t559 = 1000000000000.0*t12;
+    const double t560 = (t556 <= t558 ? 1.0 : 0.0)*(t557 <= t559 ? 1.0 : 0.0);
+    const double t561 = t560*t115;
+    const double t562 = -t172*t508 + t173*t518;
+    const double t563 = t172*t518 + t173*t508;
+    const double t564 = t172*t172 + t173*t173;
+    const double t565 = t521 + t531 - 0.0825*t518*t564;
+    const double t566 = -t172*t512 + t173*t522;
+    const double t567 = t172*t522 + t173*t512;
+    const double t568 = t524 + t535 - 0.0825*t522*t564;
+    const double t569 = -t172*t516 + t173*t525;
+    const double t570 = t172*t525 + t173*t516;
+    const double t571 = t527 + t539 - 0.0825*t525*t564;
+    const double t572 = -t519*t118 + t562*t119;
+    const double t573 = t542 - t562*t118;
+    const double t574 = -t523*t118 + t566*t119;
+    const double t575 = t545 - t566*t118;
+    const double t576 = -t526*t118 + t569*t119;
+    const double t577 = t548 - t569*t118;
+    const double t578 = t160 - t572;
+    const double t579 = -t159 - t563;
+    const double t580 = t159 - t574;
+    const double t581 = t160 - t567;
+    const double t582 = -t577 - 1.0;
+    const double t583 = -t571 + 0.333;
+    const double t584 = t565*t565 + t568*t568 + t583*t583;
+    const double t585 = t570*t570 + t573*t573 + t575*t575 + t576*t576 + t578*t578 + t579*t579 + t580*t580 + t581*t581
+        + t582*t582;
+    const double t586 = (t584 <= t558 ? 1.0 : 0.0)*(t585 <= t559 ? 1.0 : 0.0);
+    const double t587 = t158*t586*t115 + t586*t115;
+    const double t588 = H[0]*c_joint7*t197 - H[4]*s_joint7*t197 + H[8]*t196;
+    const double t589 = H[0]*c_joint7*t196 - H[4]*s_joint7*t196 - H[8]*t197;
+    const double t590 = t196*t196;
+    const double t591 = t197*t197;
+    const double t592 = c_joint7*t590 + c_joint7*t591;
+    const double t593 = s_joint7*t590 + s_joint7*t591;
+    const double t594 = t590 + t591;
+    const double t595 = H[12] - 0.088*H[0]*t592 + 0.088*H[4]*t593 - 0.107*H[8]*t594;
+    const double t596 = H[1]*c_joint7*t197 - H[5]*s_joint7*t197 + H[9]*t196;
+    const double t597 = H[1]*c_joint7*t196 - H[5]*s_joint7*t196 - H[9]*t197;
+    const double t598 = H[13] - 0.088*H[1]*t592 + 0.088*H[5]*t593 - 0.107*H[9]*t594;
+    const double t599 = H[2]*c_joint7*t197 - H[6]*s_joint7*t197 + H[10]*t196;
+    const double t600 = H[2]*c_joint7*t196 - H[6]*s_joint7*t196 - H[10]*t197;
+    const double t601 = H[14] - 0.088*H[2]*t592 + 0.088*H[6]*t593 - 0.107*H[10]*t594;
+    const double t602 = t506 + t176*t588;
+    const double t603 = -t176*t491 + t48*t588;
+    const double t604 = t595 - 0.384*t589;
+    const double t605 = t510 + t176*t596;
+    const double t606 = -t176*t500 + t48*t596;
+    const double t607 = t598 - 0.384*t597;
+    const double t608 = t514 + t176*t599;
+    const double t609 = -t176*t504 + t48*t599;
+    const double t610 = t601 - 0.384*t600;
+    const double t611 = -t26*t589 + t27*t602;
+    const double t612 = t26*t602 + t27*t589;
+    const double t613 = t604 + 0.0825*t520*t602;
+    const double t614 = -t26*t597 + t27*t605;
+    const double t615 = t26*t605 + t27*t597;
+    const double t616 = t607 + 0.0825*t520*t605;
+    const double t617 = -t26*t600 + t27*t608;
+    const double t618 = t26*t608 + t27*t600;
+    const double t619 = t610 + 0.0825*t520*t608;
+    const double t620 = -t247*t603 + t248*t611;
+    const double t621 = t247*t611 + t248*t603;
+    const double t622 = t247*t247 + t248*t248;
+    const double t623 = -0.316*t612;
+    const double t624 = t613 + t623 - 0.0825*t611*t622;
+    const double t625 = -t247*t606 + t248*t614;
+    const double t626 = t247*t614 + t248*t606;
+    const double t627 = -0.316*t615;
+    const double t628 = t616 + t627 - 0.0825*t614*t622;
+    const double t629 = -t247*t609 + t248*t617;
+    const double t630 = t247*t617 + t248*t609;
+    const double t631 = -0.316*t618;
+    const double t632 = t619 + t631 - 0.0825*t617*t622;
+    const double t633 = t216*t612 + t217*t620;
+    const double t634 = -t217*t612;
+    const double t635 = t634 + t216*t620;
+    const double t636 = t216*t615 + t217*t625;
+    const double t637 = -t217*t615;
+    const double t638 = t637 + t216*t625;
+    const double t639 = t216*t618 + t217*t629;
+    const double t640 = -t217*t618;
+    const double t641 = t640 + t216*t629;
+    const double t642 = t233 - t633;
+    const double t643 = -t232 - t621;
+    const double t644 = t232 - t636;
+    const double t645 = t233 - t626;
+    const double t646 = -t641 - 1.0;
+    const double t647 = -t632 + 0.333;
+    const double t648 = t624*t624 + t628*t628 + t647*t647;
+    const double t649 = t630*t630 + t635*t635 + t638*t638 + t639*t639 + t642*t642 + t643*t643 + t644*t644 + t645*t645
+        + t646*t646;
+    const double t650 = (t648 <= t558 ? 1.0 : 0.0)*(t649 <= t559 ? 1.0 : 0.0);
+    const double t651 = t175*t213*t650 + t213*t650;
+    const double t652 = -t263*t603 + t264*t611;
+    const double t653 = t263*t611 + t264*t603;
+    const double t654 = t263*t263 + t264*t264;
+    const double t655 = t613 + t623 - 0.0825*t611*t654;
+    const double t656 = -t263*t606 + t264*t614;
+    const double t657 = t263*t614 + t264*t606;
+    const double t658 = t616 + t627 - 0.0825*t614*t654;
+    const double t659 = -t263*t609 + t264*t617;
+    const double t660 = t263*t617 + t264*t609;
+    const double t661 = t619 + t631 - 0.0825*t617*t654;
+    const double t662 = -t216*t612 + t217*t652;
+    const double t663 = t634 - t216*t652;
+    const double t664 = -t216*t615 + t217*t656;
+    const double t665 = t637 - t216*t656;
+    const double t666 = -t216*t618 + t217*t659;
+    const double t667 = t640 - t216*t659;
+    const double t668 = t252 - t662;
+    const double t669 = -t251 - t653;
+    const double t670 = t251 - t664;
+    const double t671 = t252 - t657;
+    const double t672 = -t667 - 1.0;
+    const double t673 = -t661 + 0.333;
+    const double t674 = t655*t655 + t658*t658 + t673*t673;
+    const double t675 = t660*t660 + t663*t663 + t665*t665 + t666*t666 + t668*t668 + t669*t669 + t670*t670 + t671*t671
+        + t672*t672;
+    const double t676 = (t674 <= t558 ? 1.0 : 0.0)*(t675 <= t559 ? 1.0 : 0.0);
+    const double t677 = t213*t250*t676 + t213*t676;
+    const double t678 = H[0]*c_joint7*t321 - H[4]*s_joint7*t321 + H[8]*t320;
+    const double t679 = H[0]*c_joint7*t320 - H[4]*s_joint7*t320 - H[8]*t321;
+    const double t680 = t320*t320;
+    const double t681 = t321*t321;
+    const double t682 = c_joint7*t680 + c_joint7*t681;
+    const double t683 = s_joint7*t680 + s_joint7*t681;
+    const double t684 = t680 + t681;
+    const double t685 = H[12] - 0.088*H[0]*t682 + 0.088*H[4]*t683 - 0.107*H[8]*t684;
+    const double t686 = H[1]*c_joint7*t321 - H[5]*s_joint7*t321 + H[9]*t320;
+    const double t687 = H[1]*c_joint7*t320 - H[5]*s_joint7*t320 - H[9]*t321;
+    const double t688 = H[13] - 0.088*H[1]*t682 + 0.088*H[5]*t683 - 0.107*H[9]*t684;
+    const double t689 = H[2]*c_joint7*t321 - H[6]*s_joint7*t321 + H[10]*t320;
+    const double t690 = H[2]*c_joint7*t320 - H[6]*s_joint7*t320 - H[10]*t321;
+    const double t691 = H[14] - 0.088*H[2]*t682 + 0.088*H[6]*t683 - 0.107*H[10]*t684;
+    const double t692 = t288*t491;
+    const double t693 = t692 + t289*t678;
+    const double t694 = t288*t678 - t289*t491;
+    const double t695 = t685 - 0.384*t679;
+    const double t696 = t288*t500;
+    const double t697 = t696 + t289*t686;
+    const double t698 = t288*t686 - t289*t500;
+    const double t699 = t688 - 0.384*t687;
+    const double t700 = t288*t504;
+    const double t701 = t700 + t289*t689;
+    const double t702 = t288*t689 - t289*t504;
+    const double t703 = t691 - 0.384*t690;
+    const double t704 = -t270*t679 + t271*t693;
+    const double t705 = t270*t693 + t271*t679;
+    const double t706 = t270*t270 + t271*t271;
+    const double t707 = t695 + 0.0825*t693*t706;
+    const double t708 = -t270*t687 + t271*t697;
+    const double t709 = t270*t697 + t271*t687;
+    const double t710 = t699 + 0.0825*t697*t706;
+    const double t711 = -t270*t690 + t271*t701;
+    const double t712 = t270*t701 + t271*t690;
+    const double t713 = t703 + 0.0825*t701*t706;
+    const double t714 = -t379*t694 + t380*t704;
+    const double t715 = t379*t704 + t380*t694;
+    const double t716 = t379*t379 + t380*t380;
+    const double t717 = -0.316*t705;
+    const double t718 = t707 + t717 - 0.0825*t704*t716;
+    const double t719 = -t379*t698 + t380*t708;
+    const double t720 = t379*t708 + t380*t698;
+    const double t721 = -0.316*t709;
+    const double t722 = t710 + t721 - 0.0825*t708*t716;
+    const double t723 = -t379*t702 + t380*t711;
+    const double t724 = t379*t711 + t380*t702;
+    const double t725 = -0.316*t712;
+    const double t726 = t713 + t725 - 0.0825*t711*t716;
+    const double t727 = t344*t705 + t345*t714;
+    const double t728 = -t345*t705;
+    const double t729 = t728 + t344*t714;
+    const double t730 = t344*t709 + t345*t719;
+    const double t731 = -t345*t709;
+    const double t732 = t731 + t344*t719;
+    const double t733 = t344*t712 + t345*t723;
+    const double t734 = -t345*t712;
+    const double t735 = t734 + t344*t723;
+    const double t736 = t365 - t727;
+    const double t737 = -t364 - t715;
+    const double t738 = t364 - t730;
+    const double t739 = t365 - t720;
+    const double t740 = -t735 - 1.0;
+    const double t741 = -t726 + 0.333;
+    const double t742 = t718*t718 + t722*t722 + t741*t741;
+    const double t743 = t724*t724 + t729*t729 + t732*t732 + t733*t733 + t736*t736 + t737*t737 + t738*t738 + t739*t739
+        + t740*t740;
+    const double t744 = (t742 <= t558 ? 1.0 : 0.0)*(t743 <= t559 ? 1.0 : 0.0);
+    const double t745 = t269*t341*t744 + t341*t744;
+    const double t746 = -t395*t694 + t396*t704;
+    const double t747 = t395*t704 + t396*t694;
+    const double t748 = t395*t395 + t396*t396;
+    const double t749 = t707 + t717 - 0.0825*t704*t748;
+    const double t750 = -t395*t698 + t396*t708;
+    const double t751 = t395*t708 + t396*t698;
+    const double t752 = t710 + t721 - 0.0825*t708*t748;
+    const double t753 = -t395*t702 + t396*t711;
+    const double t754 = t395*t711 + t396*t702;
+    const double t755 = t713 + t725 - 0.0825*t711*t748;
+    const double t756 = -t344*t705 + t345*t746;
+    const double t757 = t728 - t344*t746;
+    const double t758 = -t344*t709 + t345*t750;
+    const double t759 = t731 - t344*t750;
+    const double t760 = -t344*t712 + t345*t753;
+    const double t761 = t734 - t344*t753;
+    const double t762 = t384 - t756;
+    const double t763 = -t383 - t747;
+    const double t764 = t383 - t758;
+    const double t765 = t384 - t751;
+    const double t766 = -t761 - 1.0;
+    const double t767 = -t755 + 0.333;
+    const double t768 = t749*t749 + t752*t752 + t767*t767;
+    const double t769 = t754*t754 + t757*t757 + t759*t759 + t760*t760 + t762*t762 + t763*t763 + t764*t764 + t765*t765
+        + t766*t766;
+    const double t770 = (t768 <= t558 ? 1.0 : 0.0)*(t769 <= t559 ? 1.0 : 0.0);
+    const double t771 = t341*t382*t770 + t341*t770;
+    const double t772 = H[0]*c_joint7*t420 - H[4]*s_joint7*t420 + H[8]*t419;
+    const double t773 = H[0]*c_joint7*t419 - H[4]*s_joint7*t419 - H[8]*t420;
+    const double t774 = t419*t419;
+    const double t775 = t420*t420;
+    const double t776 = c_joint7*t774 + c_joint7*t775;
+    const double t777 = s_joint7*t774 + s_joint7*t775;
+    const double t778 = t774 + t775;
+    const double t779 = H[12] - 0.088*H[0]*t776 + 0.088*H[4]*t777 - 0.107*H[8]*t778;
+    const double t780 = H[1]*c_joint7*t420 - H[5]*s_joint7*t420 + H[9]*t419;
+    const double t781 = H[1]*c_joint7*t419 - H[5]*s_joint7*t419 - H[9]*t420;
+    const double t782 = H[13] - 0.088*H[1]*t776 + 0.088*H[5]*t777 - 0.107*H[9]*t778;
+    const double t783 = H[2]*c_joint7*t420 - H[6]*s_joint7*t420 + H[10]*t419;
+    const double t784 = H[2]*c_joint7*t419 - H[6]*s_joint7*t419 - H[10]*t420;
+    const double t785 = H[14] - 0.088*H[2]*t776 + 0.088*H[6]*t777 - 0.107*H[10]*t778;
+    const double t786 = t692 + t399*t772;
+    const double t787 = t288*t772 - t399*t491;
+    const double t788 = t779 - 0.384*t773;
+    const double t789 = t696 + t399*t780;
+    const double t790 = t288*t780 - t399*t500;
+    const double t791 = t782 - 0.384*t781;
+    const double t792 = t700 + t399*t783;
+    const double t793 = t288*t783 - t399*t504;
+    const double t794 = t785 - 0.384*t784;
+    const double t795 = -t270*t773 + t271*t786;
+    const double t796 = t270*t786 + t271*t773;
+    const double t797 = t788 + 0.0825*t706*t786;
+    const double t798 = -t270*t781 + t271*t789;
+    const double t799 = t270*t789 + t271*t781;
+    const double t800 = t791 + 0.0825*t706*t789;
+    const double t801 = -t270*t784 + t271*t792;
+    const double t802 = t270*t792 + t271*t784;
+    const double t803 = t794 + 0.0825*t706*t792;
+    const double t804 = -t470*t787 + t471*t795;
+    const double t805 = t470*t795 + t471*t787;
+    const double t806 = t470*t470 + t471*t471;
+    const double t807 = -0.316*t796;
+    const double t808 = t797 + t807 - 0.0825*t795*t806;
+    const double t809 = -t470*t790 + t471*t798;
+    const double t810 = t470*t798 + t471*t790;
+    const double t811 = -0.316*t799;
+    const double t812 = t800 + t811 - 0.0825*t798*t806;
+    const double t813 = -t470*t793 + t471*t801;
+    const double t814 = t470*t801 + t471*t793;
+    const double t815 = -0.316*t802;
+    const double t816 = t803 + t815 - 0.0825*t801*t806;
+    const double t817 = t439*t796 + t440*t804;
+    const double t818 = -t440*t796;
+    const double t819 = t818 + t439*t804;
+    const double t820 = t439*t799 + t440*t809;
+    const double t821 = -t440*t799;
+    const double t822 = t821 + t439*t809;
+    const double t823 = t439*t802 + t440*t813;
+    const double t824 = -t440*t802;
+    const double t825 = t824 + t439*t813;
+    const double t826 = t456 - t817;
+    const double t827 = -t455 - t805;
+    const double t828 = t455 - t820;
+    const double t829 = t456 - t810;
+    const double t830 = -t825 - 1.0;
+    const double t831 = -t816 + 0.333;
+    const double t832 = t808*t808 + t812*t812 + t831*t831;
+    const double t833 = t814*t814 + t819*t819 + t822*t822 + t823*t823 + t826*t826 + t827*t827 + t828*t828 + t829*t829
+        + t830*t830;
+    const double t834 = (t832 <= t558 ? 1.0 : 0.0)*(t833 <= t559 ? 1.0 : 0.0);
+    const double t835 = t398*t436*t834 + t436*t834;
+    const double t836 = -t486*t787 + t487*t795;
+    const double t837 = t486*t795 + t487*t787;
+    const double t838 = t486*t486 + t487*t487;
+    const double t839 = t797 + t807 - 0.0825*t795*t838;
+    const double t840 = -t486*t790 + t487*t798;
+    const double t841 = t486*t798 + t487*t790;
+    const double t842 = t800 + t811 - 0.0825*t798*t838;
+    const double t843 = -t486*t793 + t487*t801;
+    const double t844 = t486*t801 + t487*t793;
+    const double t845 = t803 + t815 - 0.0825*t801*t838;
+    const double t846 = -t439*t796 + t440*t836;
+    const double t847 = t818 - t439*t836;
+    const double t848 = -t439*t799 + t440*t840;
+    const double t849 = t821 - t439*t840;
+    const double t850 = -t439*t802 + t440*t843;
+    const double t851 = t824 - t439*t843;
+    const double t852 = t475 - t846;
+    const double t853 = -t474 - t837;
+    const double t854 = t474 - t848;
+    const double t855 = t475 - t841;
+    const double t856 = -t851 - 1.0;
+    const double t857 = -t845 + 0.333;
+    const double t858 = t839*t839 + t842*t842 + t857*t857;
+    const double t859 = t844*t844 + t847*t847 + t849*t849 + t850*t850 + t852*t852 + t853*t853 + t854*t854 + t855*t855
+        + t856*t856;
+    const double t860 = (t858 <= t558 ? 1.0 : 0.0)*(t859 <= t559 ? 1.0 : 0.0);
+    const double t861 = t436*t473*t860 + t436*t860;
     static const double period[7] = {6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586,
         6.283185307179586, 6.283185307179586, 0.0};
-    return panda_collect_ik_solutions(8, branches, valid, singular, period, q, flags, capacity);
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    double w0 = t140;
+    const bool f0 = panda_ik_fit_into(&w0, period[0], panda_lower_limits[0], panda_upper_limits[0]);
+    double w1 = t116;
+    const bool f1 = panda_ik_fit_into(&w1, period[1], panda_lower_limits[1], panda_upper_limits[1]);
+    double w2 = t157;
+    const bool f2 = panda_ik_fit_into(&w2, period[2], panda_lower_limits[2], panda_upper_limits[2]);
+    double w3 = t28;
+    const bool f3 = panda_ik_fit_into(&w3, period[3], panda_lower_limits[3], panda_upper_limits[3]);
+    double w4 = t50;
+    const bool f4 = panda_ik_fit_into(&w4, period[4], panda_lower_limits[4], panda_upper_limits[4]);
+    double w5 = t95;
+    const bool f5 = panda_ik_fit_into(&w5, period[5], panda_lower_limits[5], panda_upper_limits[5]);
+    double w6 = free[0];
+    const bool f6 = panda_ik_fit_into(&w6, period[6], panda_lower_limits[6], panda_upper_limits[6]);
+    double w7 = t162;
+    const bool f7 = panda_ik_fit_into(&w7, period[0], panda_lower_limits[0], panda_upper_limits[0]);
+    double w8 = -t116;
+    const bool f8 = panda_ik_fit_into(&w8, period[1], panda_lower_limits[1], panda_upper_limits[1]);
+    double w9 = t174;
+    const bool f9 = panda_ik_fit_into(&w9, period[2], panda_lower_limits[2], panda_upper_limits[2]);
+    double w10 = t234;
+    const bool f10 = panda_ik_fit_into(&w10, period[0], panda_lower_limits[0], panda_upper_limits[0]);
+    double w11 = t214;
+    const bool f11 = panda_ik_fit_into(&w11, period[1], panda_lower_limits[1], panda_upper_limits[1]);
+    double w12 = t249;
+    const bool f12 = panda_ik_fit_into(&w12, period[2], panda_lower_limits[2], panda_upper_limits[2]);
+    double w13 = t177;
+    const bool f13 = panda_ik_fit_into(&w13, period[4], panda_lower_limits[4], panda_upper_limits[4]);
+    double w14 = t198;
+    const bool f14 = panda_ik_fit_into(&w14, period[5], panda_lower_limits[5], panda_upper_limits[5]);
+    double w15 = t253;
+    const bool f15 = panda_ik_fit_into(&w15, period[0], panda_lower_limits[0], panda_upper_limits[0]);
+    double w16 = -t214;
+    const bool f16 = panda_ik_fit_into(&w16, period[1], panda_lower_limits[1], panda_upper_limits[1]);
+    double w17 = t265;
+    const bool f17 = panda_ik_fit_into(&w17, period[2], panda_lower_limits[2], panda_upper_limits[2]);
+    double w18 = t366;
+    const bool f18 = panda_ik_fit_into(&w18, period[0], panda_lower_limits[0], panda_upper_limits[0]);
+    double w19 = t342;
+    const bool f19 = panda_ik_fit_into(&w19, period[1], panda_lower_limits[1], panda_upper_limits[1]);
+    double w20 = t381;
+    const bool f20 = panda_ik_fit_into(&w20, period[2], panda_lower_limits[2], panda_upper_limits[2]);
+    double w21 = t272;
+    const bool f21 = panda_ik_fit_into(&w21, period[3], panda_lower_limits[3], panda_upper_limits[3]);
+    double w22 = t290;
+    const bool f22 = panda_ik_fit_into(&w22, period[4], panda_lower_limits[4], panda_upper_limits[4]);
+    double w23 = t322;
+    const bool f23 = panda_ik_fit_into(&w23, period[5], panda_lower_limits[5], panda_upper_limits[5]);
+    double w24 = t385;
+    const bool f24 = panda_ik_fit_into(&w24, period[0], panda_lower_limits[0], panda_upper_limits[0]);
+    double w25 = -t342;
+    const bool f25 = panda_ik_fit_into(&w25, period[1], panda_lower_limits[1], panda_upper_limits[1]);
+    double w26 = t397;
+    const bool f26 = panda_ik_fit_into(&w26, period[2], panda_lower_limits[2], panda_upper_limits[2]);
+    double w27 = t457;
+    const bool f27 = panda_ik_fit_into(&w27, period[0], panda_lower_limits[0], panda_upper_limits[0]);
+    double w28 = t437;
+    const bool f28 = panda_ik_fit_into(&w28, period[1], panda_lower_limits[1], panda_upper_limits[1]);
+    double w29 = t472;
+    const bool f29 = panda_ik_fit_into(&w29, period[2], panda_lower_limits[2], panda_upper_limits[2]);
+    double w30 = t400;
+    const bool f30 = panda_ik_fit_into(&w30, period[4], panda_lower_limits[4], panda_upper_limits[4]);
+    double w31 = t421;
+    const bool f31 = panda_ik_fit_into(&w31, period[5], panda_lower_limits[5], panda_upper_limits[5]);
+    double w32 = t476;
+    const bool f32 = panda_ik_fit_into(&w32, period[0], panda_lower_limits[0], panda_upper_limits[0]);
+    double w33 = -t437;
+    const bool f33 = panda_ik_fit_into(&w33, period[1], panda_lower_limits[1], panda_upper_limits[1]);
+    double w34 = t488;
+    const bool f34 = panda_ik_fit_into(&w34, period[2], panda_lower_limits[2], panda_upper_limits[2]);
+    const double branches[8][7] = {
+        {w0, w1, w2, w3, w4, w5, w6},
+        {w7, w8, w9, w3, w4, w5, w6},
+        {w10, w11, w12, w3, w13, w14, w6},
+        {w15, w16, w17, w3, w13, w14, w6},
+        {w18, w19, w20, w21, w22, w23, w6},
+        {w24, w25, w26, w21, w22, w23, w6},
+        {w27, w28, w29, w21, w30, w31, w6},
+        {w32, w33, w34, w21, w30, w31, w6}
+    };
+    const bool valid[8] = {t561 > 0 && f0 && f1 && f2 && f3 && f4 && f5 && f6,
+        t587 > 0 && f7 && f8 && f9 && f3 && f4 && f5 && f6, t651 > 0 && f10 && f11 && f12 && f3 && f13 && f14 && f6,
+        t677 > 0 && f15 && f16 && f17 && f3 && f13 && f14 && f6,
+        t745 > 0 && f18 && f19 && f20 && f21 && f22 && f23 && f6,
+        t771 > 0 && f24 && f25 && f26 && f21 && f22 && f23 && f6,
+        t835 > 0 && f27 && f28 && f29 && f21 && f30 && f31 && f6,
+        t861 > 0 && f32 && f33 && f34 && f21 && f30 && f31 && f6};
+    const bool may_repeat[8] = {t561 > 1, t587 > 1, t651 > 1, t677 > 1, t745 > 1, t771 > 1, t835 > 1, t861 > 1};
+    const bool singular[8] = {t150 > 0, t150 > 0, t242 > 0, t242 > 0, t374 > 0, t374 > 0, t465 > 0, t465 > 0};
+    return panda_collect_ik_solutions(8, branches, valid, may_repeat, singular, period, q, flags, capacity);
 }
 
 // What this header contains: every kernel, in the order written.

@@ -515,15 +515,50 @@ typedef struct scara_ik_flags {
     bool singular;  // the pose left an angle free (a wrist or shoulder singularity): set by convention to 0
 } scara_ik_flags;
 
-// The valid branches as solutions: each joint with a period shifted by whole periods into (-period/2, period/2],
-// then, where that is outside the limits, by the fewest periods into them (dropped where no shift fits), the others
-// checked against the limits up to rounding and clamped into them, branches that coincide written once; then every
-// other 2*pi variant the limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and
-// returns how many. Overwrites branches and singular.
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+static inline double scara_ik_atan2_by_octant(double y, double x) {
+    const double ay = fabs(y), ax = fabs(x);
+    const bool steep = ay > ax;
+    double a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += (double)(int)steep * (1.57079632679489661923 - 2 * a);
+    a += (double)(int)(x < 0) * (3.14159265358979323846 - 2 * a);
+    return a * (double)(1 - 2 * (int)(y < 0));
+}
+
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign.
+static inline double scara_ik_principal(double x, double period, int rounds) {
+    for (int i = 0; i < rounds; ++i) x -= period * (double)((int)(x > period / 2) - (int)!(x > -period / 2));
+    return x;
+}
+
+// A joint's value into its limits: where the joint has a period, shifted by whole periods into
+// (-period/2, period/2], then, where that is outside [lower, upper], by the fewest periods into it; else within
+// [lower, upper] up to rounding and clamped into it. False where it does not fit.
+static inline bool scara_ik_fit_into(double* x, double period, double lower, double upper) {
+    const double precision = 1e-12;  // as the C++ kernels for double
+    if (period > 0) {
+        const double half = period / 2;
+        if (!(*x > -half && *x <= half)) *x -= period * ceil((*x - half) / period);
+        if (*x < lower) *x += period * ceil((lower - *x) / period);
+        else if (*x > upper) *x -= period * ceil((*x - upper) / period);
+        return !(*x < lower || *x > upper);
+    }
+    if (*x < lower - precision * (1 + fabs(lower)) || *x > upper + precision * (1 + fabs(upper))) return false;
+    *x = *x < lower ? lower : *x > upper ? upper : *x;
+    return true;
+}
+
+// The valid branches (their joints already fitted into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the
+// limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and returns how many.
 static inline int scara_collect_ik_solutions(int branch_count,
-                                             double branches[][4],
+                                             const double branches[][4],
                                              const bool* valid,
-                                             bool* singular,
+                                             const bool* may_repeat,
+                                             const bool* singular,
                                              const double period[4],
                                              double q[][4],
                                              scara_ik_flags* flags,
@@ -531,57 +566,47 @@ static inline int scara_collect_ik_solutions(int branch_count,
     const double precision = 1e-12;  // as the C++ kernels for double
     const double* lower = scara_lower_limits;
     const double* upper = scara_upper_limits;
-    double x[4];
+    int kept_rows[2];
     int kept = 0, n = 0;
-    for (int b = 0; b < branch_count; ++b) {
-        bool fits = valid[b], seen = false;
-        for (int j = 0; j < 4; ++j) x[j] = branches[b][j];
-        for (int j = 0; j < 4 && fits; ++j) {
-            if (period[j] > 0) {
-                x[j] -= period[j] * ceil((x[j] - period[j] / 2) / period[j]);
-                if (x[j] < lower[j]) x[j] += period[j] * ceil((lower[j] - x[j]) / period[j]);
-                else if (x[j] > upper[j]) x[j] -= period[j] * ceil((x[j] - upper[j]) / period[j]);
-                fits = !(x[j] < lower[j] || x[j] > upper[j]);
-            } else {
-                fits = !(x[j] < lower[j] - precision * (1 + fabs(lower[j])) ||
-                         x[j] > upper[j] + precision * (1 + fabs(upper[j])));
-                x[j] = x[j] < lower[j] ? lower[j] : x[j] > upper[j] ? upper[j] : x[j];
+    for (int b = 0; b < branch_count && n < capacity; ++b) {
+        bool seen = false;
+        if (!valid[b]) continue;
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            double size = 0;
+            for (int j = 0; j < 4; ++j) size = fabs(branches[b][j]) > size ? fabs(branches[b][j]) : size;
+            seen = true;
+            for (int j = 0; j < 4 && seen; ++j) {
+                double d = fabs(branches[kept_rows[k]][j] - branches[b][j]);
+                if (period[j] > 0) d = fabs(d - period[j] * floor(d / period[j] + 0.5));  // pi and -pi meet
+                seen = d <= precision * (1 + size);
             }
         }
-        double size = 0;
-        for (int j = 0; j < 4; ++j) size = fabs(x[j]) > size ? fabs(x[j]) : size;
-        for (int k = 0; k < kept && fits && !seen; ++k) {
-            double distance = 0;
-            for (int j = 0; j < 4; ++j)
-                distance = fabs(branches[k][j] - x[j]) > distance ? fabs(branches[k][j] - x[j]) : distance;
-            seen = distance <= precision * (1 + size);
-        }
-        if (!fits || seen) continue;
-        for (int j = 0; j < 4; ++j) branches[kept][j] = x[j];
-        singular[kept++] = singular[b];
-    }
-    for (; n < kept && n < capacity; ++n) {
-        for (int j = 0; j < 4; ++j) q[n][j] = branches[n][j];
-        if (flags) flags[n].singular = singular[n];
+        if (seen) continue;
+        kept_rows[kept++] = b;
+        for (int j = 0; j < 4; ++j) q[n][j] = branches[b][j];
+        if (flags) flags[n].singular = singular[b];
+        ++n;
     }
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < capacity; ++k) {
+        const double* x = branches[kept_rows[k]];
         int first[4], count[4], digit[4] = {0};
         for (int j = 0; j < 4; ++j) {
             const bool shifts = period[j] > 0 && fabs(lower[j]) < 1e300 && fabs(upper[j]) < 1e300;
-            first[j] = shifts ? (int)ceil((lower[j] - branches[k][j]) / period[j]) : 0;
-            count[j] = shifts ? (int)floor((upper[j] - branches[k][j]) / period[j]) - first[j] + 1 : 1;
+            first[j] = shifts ? (int)ceil((lower[j] - x[j]) / period[j]) : 0;
+            count[j] = shifts ? (int)floor((upper[j] - x[j]) / period[j]) - first[j] + 1 : 1;
         }
         for (bool more = true; more && n < capacity;) {
             bool zero = true;
+            double v[4];
             for (int j = 0; j < 4; ++j) {
                 const int m = first[j] + digit[j];
                 zero = zero && m == 0;
-                x[j] = branches[k][j] + m * period[j];
+                v[j] = x[j] + m * period[j];
             }
             if (!zero) {
-                for (int j = 0; j < 4; ++j) q[n][j] = x[j];
-                if (flags) flags[n].singular = singular[k];
+                for (int j = 0; j < 4; ++j) q[n][j] = v[j];
+                if (flags) flags[n].singular = singular[kept_rows[k]];
                 ++n;
             }
             int j = 0;
@@ -607,7 +632,7 @@ static inline int scara_collect_ik_solutions(int branch_count,
 // column 4; (A1)^-1 H' = A2 A3 A4, row 2 column 4
 //   theta4: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from (A1)^-1 H' = A2 A3 A4, row 2
 // column 1; (A1)^-1 H' = A2 A3 A4, row 1 column 1
-// ops: 141 mul, 77 add, 5 div, 0 sincos, 5 sqrt, 5 atan2, 39 select, 119 temporaries
+// ops: 126 mul, 68 add, 5 div, 0 sincos, 5 sqrt, 5 atan2, 42 select, 126 temporaries
 static inline int scara_ik_tool(const double H[16],
                                 double q[][4],
                                 scara_ik_flags* flags,
@@ -635,112 +660,133 @@ static inline int scara_ik_tool(const double H[16],
     const double t19 = t18 - t15*t18 + t15*(t12 <= t14 ? 1.0 : 0.0);
     const double t20 = t19*t5;
     const double t21 = t4 + t15;
-    const double t22 = t7*t10;
-    const double t23 = t16*t7;
-    const double t24 = atan2(t23,t22);
-    const double t25 = 1.0/t17;
-    const double t26 = (t15 > 0.0 ? 0.0 : t23*t25);
-    const double t27 = (t15 > 0.0 ? 1.0 : t22*t25);
-    const double t28 = (t15 > 0.0 ? 0.0 : t24);
-    const double t29 = p->a1 + p->a2*t27;
-    const double t30 = p->a2*t26;
-    const double t31 = t8 + t9;
-    const double t32 = H[12]*t29;
-    const double t33 = t32 + H[13]*t30;
-    const double t34 = H[13]*t29;
-    const double t35 = t34 - H[12]*t30;
-    const double t36 = 2.0*t31;
-    const double t37 = t31*t31;
-    const double t38 = (t36 <= t3 ? 1.0 : 0.0) + (t37 <= 1e-12*(t36*t36) ? 1.0 : 0.0);
-    const double t39 = (t38 > 0.0 ? 1.0 : sqrt(t33*t33 + t35*t35));
-    const double t40 = t21 + (t38 > 0.0 ? 1.0 : 0.0);
-    const double t41 = atan2(t35,t33);
-    const double t42 = 1.0/t39;
-    const double t43 = t33*t42;
-    const double t44 = t35*t42;
-    const double t45 = (t38 > 0.0 ? 0.0 : t44);
-    const double t46 = (t38 > 0.0 ? 1.0 : t43);
-    const double t47 = (t38 > 0.0 ? 0.0 : t41);
-    const double t48 = -H[0]*t45 + H[1]*t46;
-    const double t49 = H[0]*t46 + H[1]*t45;
-    const double t50 = t26*t48 + t27*t49;
-    const double t51 = -t26*t49 + t27*t48;
-    const double t52 = (1.0 <= 4.0*1e-12 ? 1.0 : 0.0) + (2.0 <= t2 ? 1.0 : 0.0);
-    const double t53 = (t52 > 0.0 ? 1.0 : sqrt(t50*t50 + t51*t51));
-    const double t54 = t40 + (t52 > 0.0 ? 1.0 : 0.0);
-    const double t55 = atan2(t51,t50);
-    const double t56 = 1.0/t53;
-    const double t57 = t50*t56;
-    const double t58 = t51*t56;
-    const double t59 = (t52 > 0.0 ? 0.0 : t58);
-    const double t60 = (t52 > 0.0 ? 1.0 : t57);
-    const double t61 = (t52 > 0.0 ? 0.0 : t55);
-    const double t62 = (t15 > 0.0 ? 0.0 : -t23*t25);
-    const double t63 = (t15 > 0.0 ? 0.0 : -t24);
-    const double t64 = p->a2*t62;
-    const double t65 = t32 + H[13]*t64;
-    const double t66 = t34 - H[12]*t64;
-    const double t67 = (t38 > 0.0 ? 1.0 : sqrt(t65*t65 + t66*t66));
-    const double t68 = atan2(t66,t65);
-    const double t69 = 1.0/t67;
-    const double t70 = t65*t69;
-    const double t71 = t66*t69;
-    const double t72 = (t38 > 0.0 ? 0.0 : t71);
-    const double t73 = (t38 > 0.0 ? 1.0 : t70);
-    const double t74 = (t38 > 0.0 ? 0.0 : t68);
-    const double t75 = -H[0]*t72 + H[1]*t73;
-    const double t76 = H[0]*t73 + H[1]*t72;
-    const double t77 = t27*t76 + t62*t75;
-    const double t78 = t27*t75 - t62*t76;
-    const double t79 = (t52 > 0.0 ? 1.0 : sqrt(t77*t77 + t78*t78));
-    const double t80 = atan2(t78,t77);
-    const double t81 = 1.0/t79;
-    const double t82 = t77*t81;
-    const double t83 = t78*t81;
-    const double t84 = (t52 > 0.0 ? 0.0 : t83);
-    const double t85 = (t52 > 0.0 ? 1.0 : t82);
-    const double t86 = (t52 > 0.0 ? 0.0 : t80);
-    const double t87 = p->a1*t46;
-    const double t88 = p->a1*t45;
-    const double t89 = -t26*t45 + t27*t46;
-    const double t90 = -t26*t46 - t27*t45;
-    const double t91 = t87 - p->a2*t26*t45 + p->a2*t27*t46;
-    const double t92 = t88 + p->a2*t26*t46 + p->a2*t27*t45;
-    const double t93 = p->h1 + t6;
-    const double t94 = t59*t90 + t60*t89;
-    const double t95 = -t59*t89 + t60*t90;
-    const double t96 = t93 - 0.05;
-    const double t97 = H[14]*H[14];
-    const double t98 = t96*t96;
-    const double t99 = -2.0*H[14]*t96;
-    const double t100 = t97 + t98 + t99 + t8 + t9 + t91*t91 + t92*t92 - 2.0*H[12]*t91 - 2.0*H[13]*t92;
-    const double t101 = H[0]*H[0];
-    const double t102 = H[1]*H[1];
-    const double t103 = t101 + t102 + t94*t94 + t95*t95 - 2.0*H[0]*t94 + 2.0*H[1]*t95;
-    const double t104 = 9000000000000.0*t2;
-    const double t105 = 1000000000000.0*t2;
-    const double t106 = (t100 <= t104 ? 1.0 : 0.0)*(t103 <= t105 ? 1.0 : 0.0);
-    const double t107 = t20*t106;
-    const double t108 = p->a1*t73;
-    const double t109 = p->a1*t72;
-    const double t110 = t27*t73 - t62*t72;
-    const double t111 = -t27*t72 - t62*t73;
-    const double t112 = t108 + p->a2*t27*t73 - p->a2*t62*t72;
-    const double t113 = t109 + p->a2*t27*t72 + p->a2*t62*t73;
-    const double t114 = t84*t111 + t85*t110;
-    const double t115 = -t84*t110 + t85*t111;
-    const double t116 = t97 + t98 + t99 + t8 + t9 + t112*t112 + t113*t113 - 2.0*H[12]*t112 - 2.0*H[13]*t113;
-    const double t117 = t101 + t102 + t114*t114 + t115*t115 - 2.0*H[0]*t114 + 2.0*H[1]*t115;
-    const double t118 = (t116 <= t104 ? 1.0 : 0.0)*(t117 <= t105 ? 1.0 : 0.0);
-    const double t119 = t20*t118;
-    double branches[2][4] = {
-        {t47, t28, -t6, t61},
-        {t74, t63, -t6, t86}
-    };
-    const bool valid[2] = {t107 > 0, t119 > 0};
-    bool singular[2] = {t54 > 0, t54 > 0};
+    const double t22 = ((t15 + (4.0*(t16*t16) <= 1000000000000.0*t11*t2 ? 1.0 : 0.0)) > 0.0 ? 1.0 : 0.0);
+    const double t23 = t7*t10;
+    const double t24 = t16*t7;
+    const double t25 = scara_ik_atan2_by_octant(t24, t23);
+    const double t26 = 1.0/t17;
+    const double t27 = (t15 > 0.0 ? 0.0 : t24*t26);
+    const double t28 = (t15 > 0.0 ? 1.0 : t23*t26);
+    const double t29 = (t15 > 0.0 ? 0.0 : t25);
+    const double t30 = p->a1 + p->a2*t28;
+    const double t31 = p->a2*t27;
+    const double t32 = t8 + t9;
+    const double t33 = H[12]*t30;
+    const double t34 = t33 + H[13]*t31;
+    const double t35 = H[13]*t30;
+    const double t36 = t35 - H[12]*t31;
+    const double t37 = 2.0*t32;
+    const double t38 = t32*t32;
+    const double t39 = (t37 <= t3 ? 1.0 : 0.0) + (t38 <= 1e-12*(t37*t37) ? 1.0 : 0.0);
+    const double t40 = (t39 > 0.0 ? 1.0 : sqrt(t34*t34 + t36*t36));
+    const double t41 = t21 + (t39 > 0.0 ? 1.0 : 0.0);
+    const double t42 = scara_ik_atan2_by_octant(t36, t34);
+    const double t43 = 1.0/t40;
+    const double t44 = t34*t43;
+    const double t45 = t36*t43;
+    const double t46 = (t39 > 0.0 ? 0.0 : t45);
+    const double t47 = (t39 > 0.0 ? 1.0 : t44);
+    const double t48 = (t39 > 0.0 ? 0.0 : t42);
+    const double t49 = -H[0]*t46 + H[1]*t47;
+    const double t50 = H[0]*t47 + H[1]*t46;
+    const double t51 = t27*t49 + t28*t50;
+    const double t52 = -t27*t50 + t28*t49;
+    const double t53 = (1.0 <= 4.0*1e-12 ? 1.0 : 0.0) + (2.0 <= t2 ? 1.0 : 0.0);
+    const double t54 = (t53 > 0.0 ? 1.0 : sqrt(t51*t51 + t52*t52));
+    const double t55 = t41 + (t53 > 0.0 ? 1.0 : 0.0);
+    const double t56 = scara_ik_atan2_by_octant(t52, t51);
+    const double t57 = 1.0/t54;
+    const double t58 = t51*t57;
+    const double t59 = t52*t57;
+    const double t60 = (t53 > 0.0 ? 0.0 : t59);
+    const double t61 = (t53 > 0.0 ? 1.0 : t58);
+    const double t62 = (t53 > 0.0 ? 0.0 : t56);
+    const double t63 = (t22 > 0.0 ? 1.0 : 0.0);
+    const double t64 = (t15 > 0.0 ? 0.0 : -t24*t26);
+    const double t65 = (t15 > 0.0 ? 0.0 : -t25);
+    const double t66 = p->a2*t64;
+    const double t67 = t33 + H[13]*t66;
+    const double t68 = t35 - H[12]*t66;
+    const double t69 = (t39 > 0.0 ? 1.0 : sqrt(t67*t67 + t68*t68));
+    const double t70 = scara_ik_atan2_by_octant(t68, t67);
+    const double t71 = 1.0/t69;
+    const double t72 = t67*t71;
+    const double t73 = t68*t71;
+    const double t74 = (t39 > 0.0 ? 0.0 : t73);
+    const double t75 = (t39 > 0.0 ? 1.0 : t72);
+    const double t76 = (t39 > 0.0 ? 0.0 : t70);
+    const double t77 = -H[0]*t74 + H[1]*t75;
+    const double t78 = H[0]*t75 + H[1]*t74;
+    const double t79 = t28*t78 + t64*t77;
+    const double t80 = t28*t77 - t64*t78;
+    const double t81 = (t53 > 0.0 ? 1.0 : sqrt(t79*t79 + t80*t80));
+    const double t82 = scara_ik_atan2_by_octant(t80, t79);
+    const double t83 = 1.0/t81;
+    const double t84 = t79*t83;
+    const double t85 = t80*t83;
+    const double t86 = (t53 > 0.0 ? 0.0 : t85);
+    const double t87 = (t53 > 0.0 ? 1.0 : t84);
+    const double t88 = (t53 > 0.0 ? 0.0 : t82);
+    const double t89 = p->a1*t47;
+    const double t90 = p->a1*t46;
+    const double t91 = -t27*t46 + t28*t47;
+    const double t92 = -t27*t47 - t28*t46;
+    const double t93 = t89 - p->a2*t27*t46 + p->a2*t28*t47;
+    const double t94 = t90 + p->a2*t27*t47 + p->a2*t28*t46;
+    const double t95 = p->h1 + t6;
+    const double t96 = t60*t92 + t61*t91;
+    const double t97 = -t60*t91 + t61*t92;
+    const double t98 = t95 - 0.05;
+    const double t99 = t96 - H[0];
+    const double t100 = t93 - H[12];
+    const double t101 = -H[1] - t97;
+    const double t102 = t94 - H[13];
+    const double t103 = t98 - H[14];
+    const double t104 = t103*t103;
+    const double t105 = t104 + t100*t100 + t102*t102;
+    const double t106 = t99*t99 + t101*t101;
+    const double t107 = 9000000000000.0*t2;
+    const double t108 = 1000000000000.0*t2;
+    const double t109 = (t105 <= t107 ? 1.0 : 0.0)*(t106 <= t108 ? 1.0 : 0.0);
+    const double t110 = t20*t109;
+    const double t111 = p->a1*t75;
+    const double t112 = p->a1*t74;
+    const double t113 = t28*t75 - t64*t74;
+    const double t114 = -t28*t74 - t64*t75;
+    const double t115 = t111 + p->a2*t28*t75 - p->a2*t64*t74;
+    const double t116 = t112 + p->a2*t28*t74 + p->a2*t64*t75;
+    const double t117 = t86*t114 + t87*t113;
+    const double t118 = -t86*t113 + t87*t114;
+    const double t119 = t117 - H[0];
+    const double t120 = t115 - H[12];
+    const double t121 = -H[1] - t118;
+    const double t122 = t116 - H[13];
+    const double t123 = t104 + t120*t120 + t122*t122;
+    const double t124 = t119*t119 + t121*t121;
+    const double t125 = (t123 <= t107 ? 1.0 : 0.0)*(t124 <= t108 ? 1.0 : 0.0);
+    const double t126 = t125*t20 + t125*t20*t63;
     static const double period[4] = {6.283185307179586, 6.283185307179586, 0.0, 6.283185307179586};
-    return scara_collect_ik_solutions(2, branches, valid, singular, period, q, flags, capacity);
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    double w0 = t48;
+    const bool f0 = scara_ik_fit_into(&w0, period[0], scara_lower_limits[0], scara_upper_limits[0]);
+    double w1 = t29;
+    const bool f1 = scara_ik_fit_into(&w1, period[1], scara_lower_limits[1], scara_upper_limits[1]);
+    double w2 = -t6;
+    const bool f2 = scara_ik_fit_into(&w2, period[2], scara_lower_limits[2], scara_upper_limits[2]);
+    const double w3 = scara_ik_principal(t62, period[3], 1);
+    double w4 = t76;
+    const bool f4 = scara_ik_fit_into(&w4, period[0], scara_lower_limits[0], scara_upper_limits[0]);
+    double w5 = t65;
+    const bool f5 = scara_ik_fit_into(&w5, period[1], scara_lower_limits[1], scara_upper_limits[1]);
+    const double w6 = scara_ik_principal(t88, period[3], 1);
+    const double branches[2][4] = {
+        {w0, w1, w2, w3},
+        {w4, w5, w2, w6}
+    };
+    const bool valid[2] = {t110 > 0 && f0 && f1 && f2, t126 > 0 && f4 && f5 && f2};
+    const bool may_repeat[2] = {t110 > 1, t126 > 1};
+    const bool singular[2] = {t55 > 0, t55 > 0};
+    return scara_collect_ik_solutions(2, branches, valid, may_repeat, singular, period, q, flags, capacity);
 }
 
 // What this header contains: every kernel, in the order written.

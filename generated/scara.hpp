@@ -437,6 +437,21 @@ bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     return !(x < S(lower) || x > S(upper));
 }
 
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+template <class S>
+S atan2_by_octant(const S& y, const S& x) noexcept {
+    using std::abs;
+    using std::atan2;
+    const S ay = abs(y), ax = abs(x);
+    const bool steep = ay > ax;
+    S a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += S(int(steep)) * (S(EIGEN_PI / 2) - 2 * a);
+    a += S(int(x < S(0))) * (S(EIGEN_PI) - 2 * a);
+    return a * S(1 - 2 * int(y < S(0)));
+}
+
 // x within [lower, upper] up to rounding, clamped into it: false where it is outside.
 template <class S>
 bool clamp_into(S& x, double lower, double upper) noexcept {
@@ -453,32 +468,35 @@ bool fit_into(S& x, double period, double lower, double upper) noexcept {
     return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
 }
 
-// The valid branches (their joints already fit_into the limits) as solutions, branches that coincide written once;
-// then every other 2*pi variant the limits allow. Writes at most N; returns how many it wrote.
+// The valid branches (their joints already fit_into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the limits
+// allow. Writes at most N; returns how many it wrote.
 template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
 int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
-                         const std::array<bool, Branches>& singular, const std::array<double, Dof>& period,
-                         const std::array<double, Dof>& lower, const std::array<double, Dof>& upper,
-                         std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q, std::array<IkFlags, N>& flags) noexcept {
+                         const std::array<bool, Branches>& may_repeat, const std::array<bool, Branches>& singular,
+                         const std::array<double, Dof>& period, const std::array<double, Dof>& lower,
+                         const std::array<double, Dof>& upper, std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q,
+                         std::array<IkFlags, N>& flags) noexcept {
     static_assert(N > 0, "room for at least one solution");
     using std::abs;
     using std::ceil;
     using std::floor;
     constexpr int B = int(Branches), D = int(Dof);
     std::array<int, Branches> kept_rows{};
-    std::array<bool, Branches> kept_row{};
     int kept = 0, n = 0;
     for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
         if (!valid[b]) continue;
-        const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
-        // The largest joint difference between row b and each row, a column at a time (vectorised, no branch on
-        // where two rows first differ, which the processor would mispredict).
-        Eigen::Array<S, int(Branches), 1> distance = (x.col(0).array() - x(b, 0)).abs();
-        for (int j = 1; j < D; ++j) distance = distance.max((x.col(j).array() - x(b, j)).abs());
         bool seen = false;
-        for (int k = 0; k < b; ++k) seen = seen | (kept_row[k] & (distance[k] <= tolerance));
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+            seen = true;
+            for (int j = 0; j < D && seen; ++j) {
+                S d = abs(x(kept_rows[k], j) - x(b, j));
+                if (period[j] > 0) d = abs(d - S(period[j]) * floor(d / S(period[j]) + S(0.5)));  // pi and -pi meet
+                seen = d <= tolerance;
+            }
+        }
         if (seen) continue;
-        kept_row[b] = true;
         kept_rows[kept++] = b;
         q[n] = x.row(b).transpose();
         flags[n++] = IkFlags{singular[b]};
@@ -528,13 +546,12 @@ inline constexpr int ik_tool_max_solutions = 4;
 // column 4; (A1)^-1 H' = A2 A3 A4, row 2 column 4
 //   theta4: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from (A1)^-1 H' = A2 A3 A4, row 2
 // column 1; (A1)^-1 H' = A2 A3 A4, row 1 column 1
-// ops: 141 mul, 77 add, 5 div, 0 sincos, 5 sqrt, 5 atan2, 39 select, 119 temporaries
+// ops: 126 mul, 68 add, 5 div, 0 sincos, 5 sqrt, 5 atan2, 42 select, 126 temporaries
 template <class S, std::size_t N>
 int ik_tool(const Eigen::Matrix<S, 4, 4>& H,
             std::array<Eigen::Matrix<S, dof, 1>, N>& q,
             std::array<IkFlags, N>& flags,
             const Params& p = {}) noexcept {
-    using std::atan2;
     using std::sqrt;
     const S t1 = H(2, 3) - S(p.h1) + S(0.05);
     const S t2 = Eigen::NumTraits<S>::dummy_precision()*Eigen::NumTraits<S>::dummy_precision();
@@ -557,124 +574,132 @@ int ik_tool(const Eigen::Matrix<S, 4, 4>& H,
     const S t19 = t18 - t15*t18 + t15*(t12 <= t14 ? S(1) : S(0));
     const S t20 = t19*t5;
     const S t21 = t4 + t15;
-    const S t22 = t7*t10;
-    const S t23 = t16*t7;
-    const S t24 = atan2(t23,t22);
-    const S t25 = S(1)/t17;
-    const S t26 = (t15 > S(0) ? S(0) : t23*t25);
-    const S t27 = (t15 > S(0) ? S(1) : t22*t25);
-    const S t28 = (t15 > S(0) ? S(0) : t24);
-    const S t29 = S(p.a1) + S(p.a2)*t27;
-    const S t30 = S(p.a2)*t26;
-    const S t31 = t8 + t9;
-    const S t32 = H(0, 3)*t29;
-    const S t33 = t32 + H(1, 3)*t30;
-    const S t34 = H(1, 3)*t29;
-    const S t35 = t34 - H(0, 3)*t30;
-    const S t36 = S(2)*t31;
-    const S t37 = t31*t31;
-    const S t38 = (t36 <= t3 ? S(1) : S(0)) + (t37 <= Eigen::NumTraits<S>::dummy_precision()*(t36*t36) ? S(1) : S(0));
-    const S t39 = (t38 > S(0) ? S(1) : sqrt(t33*t33 + t35*t35));
-    const S t40 = t21 + (t38 > S(0) ? S(1) : S(0));
-    const S t41 = atan2(t35,t33);
-    const S t42 = S(1)/t39;
-    const S t43 = t33*t42;
-    const S t44 = t35*t42;
-    const S t45 = (t38 > S(0) ? S(0) : t44);
-    const S t46 = (t38 > S(0) ? S(1) : t43);
-    const S t47 = (t38 > S(0) ? S(0) : t41);
-    const S t48 = -H(0, 0)*t45 + H(1, 0)*t46;
-    const S t49 = H(0, 0)*t46 + H(1, 0)*t45;
-    const S t50 = t26*t48 + t27*t49;
-    const S t51 = -t26*t49 + t27*t48;
-    const S t52 = (S(1) <= S(4)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0)) + (S(2) <= t2 ? S(1) : S(0));
-    const S t53 = (t52 > S(0) ? S(1) : sqrt(t50*t50 + t51*t51));
-    const S t54 = t40 + (t52 > S(0) ? S(1) : S(0));
-    const S t55 = atan2(t51,t50);
-    const S t56 = S(1)/t53;
-    const S t57 = t50*t56;
-    const S t58 = t51*t56;
-    const S t59 = (t52 > S(0) ? S(0) : t58);
-    const S t60 = (t52 > S(0) ? S(1) : t57);
-    const S t61 = (t52 > S(0) ? S(0) : t55);
-    const S t62 = (t15 > S(0) ? S(0) : -t23*t25);
-    const S t63 = (t15 > S(0) ? S(0) : -t24);
-    const S t64 = S(p.a2)*t62;
-    const S t65 = t32 + H(1, 3)*t64;
-    const S t66 = t34 - H(0, 3)*t64;
-    const S t67 = (t38 > S(0) ? S(1) : sqrt(t65*t65 + t66*t66));
-    const S t68 = atan2(t66,t65);
-    const S t69 = S(1)/t67;
-    const S t70 = t65*t69;
-    const S t71 = t66*t69;
-    const S t72 = (t38 > S(0) ? S(0) : t71);
-    const S t73 = (t38 > S(0) ? S(1) : t70);
-    const S t74 = (t38 > S(0) ? S(0) : t68);
-    const S t75 = -H(0, 0)*t72 + H(1, 0)*t73;
-    const S t76 = H(0, 0)*t73 + H(1, 0)*t72;
-    const S t77 = t27*t76 + t62*t75;
-    const S t78 = t27*t75 - t62*t76;
-    const S t79 = (t52 > S(0) ? S(1) : sqrt(t77*t77 + t78*t78));
-    const S t80 = atan2(t78,t77);
-    const S t81 = S(1)/t79;
-    const S t82 = t77*t81;
-    const S t83 = t78*t81;
-    const S t84 = (t52 > S(0) ? S(0) : t83);
-    const S t85 = (t52 > S(0) ? S(1) : t82);
-    const S t86 = (t52 > S(0) ? S(0) : t80);
-    const S t87 = S(p.a1)*t46;
-    const S t88 = S(p.a1)*t45;
-    const S t89 = -t26*t45 + t27*t46;
-    const S t90 = -t26*t46 - t27*t45;
-    const S t91 = t87 - S(p.a2)*t26*t45 + S(p.a2)*t27*t46;
-    const S t92 = t88 + S(p.a2)*t26*t46 + S(p.a2)*t27*t45;
-    const S t93 = S(p.h1) + t6;
-    const S t94 = t59*t90 + t60*t89;
-    const S t95 = -t59*t89 + t60*t90;
-    const S t96 = t93 - S(0.05);
-    const S t97 = H(2, 3)*H(2, 3);
-    const S t98 = t96*t96;
-    const S t99 = -S(2)*H(2, 3)*t96;
-    const S t100 = t97 + t98 + t99 + t8 + t9 + t91*t91 + t92*t92 - S(2)*H(0, 3)*t91 - S(2)*H(1, 3)*t92;
-    const S t101 = H(0, 0)*H(0, 0);
-    const S t102 = H(1, 0)*H(1, 0);
-    const S t103 = t101 + t102 + t94*t94 + t95*t95 - S(2)*H(0, 0)*t94 + S(2)*H(1, 0)*t95;
-    const S t104 = S(9000000000000)*t2;
-    const S t105 = S(1000000000000)*t2;
-    const S t106 = (t100 <= t104 ? S(1) : S(0))*(t103 <= t105 ? S(1) : S(0));
-    const S t107 = t20*t106;
-    const S t108 = S(p.a1)*t73;
-    const S t109 = S(p.a1)*t72;
-    const S t110 = t27*t73 - t62*t72;
-    const S t111 = -t27*t72 - t62*t73;
-    const S t112 = t108 + S(p.a2)*t27*t73 - S(p.a2)*t62*t72;
-    const S t113 = t109 + S(p.a2)*t27*t72 + S(p.a2)*t62*t73;
-    const S t114 = t84*t111 + t85*t110;
-    const S t115 = -t84*t110 + t85*t111;
-    const S t116 = t97 + t98 + t99 + t8 + t9 + t112*t112 + t113*t113 - S(2)*H(0, 3)*t112 - S(2)*H(1, 3)*t113;
-    const S t117 = t101 + t102 + t114*t114 + t115*t115 - S(2)*H(0, 0)*t114 + S(2)*H(1, 0)*t115;
-    const S t118 = (t116 <= t104 ? S(1) : S(0))*(t117 <= t105 ? S(1) : S(0));
-    const S t119 = t20*t118;
+    const S t22 = ((t15 + (S(4)*(t16*t16) <= S(1000000000000)*t11*t2 ? S(1) : S(0))) > S(0) ? S(1) : S(0));
+    const S t23 = t7*t10;
+    const S t24 = t16*t7;
+    const S t25 = detail::atan2_by_octant(t24, t23);
+    const S t26 = S(1)/t17;
+    const S t27 = (t15 > S(0) ? S(0) : t24*t26);
+    const S t28 = (t15 > S(0) ? S(1) : t23*t26);
+    const S t29 = (t15 > S(0) ? S(0) : t25);
+    const S t30 = S(p.a1) + S(p.a2)*t28;
+    const S t31 = S(p.a2)*t27;
+    const S t32 = t8 + t9;
+    const S t33 = H(0, 3)*t30;
+    const S t34 = t33 + H(1, 3)*t31;
+    const S t35 = H(1, 3)*t30;
+    const S t36 = t35 - H(0, 3)*t31;
+    const S t37 = S(2)*t32;
+    const S t38 = t32*t32;
+    const S t39 = (t37 <= t3 ? S(1) : S(0)) + (t38 <= Eigen::NumTraits<S>::dummy_precision()*(t37*t37) ? S(1) : S(0));
+    const S t40 = (t39 > S(0) ? S(1) : sqrt(t34*t34 + t36*t36));
+    const S t41 = t21 + (t39 > S(0) ? S(1) : S(0));
+    const S t42 = detail::atan2_by_octant(t36, t34);
+    const S t43 = S(1)/t40;
+    const S t44 = t34*t43;
+    const S t45 = t36*t43;
+    const S t46 = (t39 > S(0) ? S(0) : t45);
+    const S t47 = (t39 > S(0) ? S(1) : t44);
+    const S t48 = (t39 > S(0) ? S(0) : t42);
+    const S t49 = -H(0, 0)*t46 + H(1, 0)*t47;
+    const S t50 = H(0, 0)*t47 + H(1, 0)*t46;
+    const S t51 = t27*t49 + t28*t50;
+    const S t52 = -t27*t50 + t28*t49;
+    const S t53 = (S(1) <= S(4)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0)) + (S(2) <= t2 ? S(1) : S(0));
+    const S t54 = (t53 > S(0) ? S(1) : sqrt(t51*t51 + t52*t52));
+    const S t55 = t41 + (t53 > S(0) ? S(1) : S(0));
+    const S t56 = detail::atan2_by_octant(t52, t51);
+    const S t57 = S(1)/t54;
+    const S t58 = t51*t57;
+    const S t59 = t52*t57;
+    const S t60 = (t53 > S(0) ? S(0) : t59);
+    const S t61 = (t53 > S(0) ? S(1) : t58);
+    const S t62 = (t53 > S(0) ? S(0) : t56);
+    const S t63 = (t22 > S(0) ? S(1) : S(0));
+    const S t64 = (t15 > S(0) ? S(0) : -t24*t26);
+    const S t65 = (t15 > S(0) ? S(0) : -t25);
+    const S t66 = S(p.a2)*t64;
+    const S t67 = t33 + H(1, 3)*t66;
+    const S t68 = t35 - H(0, 3)*t66;
+    const S t69 = (t39 > S(0) ? S(1) : sqrt(t67*t67 + t68*t68));
+    const S t70 = detail::atan2_by_octant(t68, t67);
+    const S t71 = S(1)/t69;
+    const S t72 = t67*t71;
+    const S t73 = t68*t71;
+    const S t74 = (t39 > S(0) ? S(0) : t73);
+    const S t75 = (t39 > S(0) ? S(1) : t72);
+    const S t76 = (t39 > S(0) ? S(0) : t70);
+    const S t77 = -H(0, 0)*t74 + H(1, 0)*t75;
+    const S t78 = H(0, 0)*t75 + H(1, 0)*t74;
+    const S t79 = t28*t78 + t64*t77;
+    const S t80 = t28*t77 - t64*t78;
+    const S t81 = (t53 > S(0) ? S(1) : sqrt(t79*t79 + t80*t80));
+    const S t82 = detail::atan2_by_octant(t80, t79);
+    const S t83 = S(1)/t81;
+    const S t84 = t79*t83;
+    const S t85 = t80*t83;
+    const S t86 = (t53 > S(0) ? S(0) : t85);
+    const S t87 = (t53 > S(0) ? S(1) : t84);
+    const S t88 = (t53 > S(0) ? S(0) : t82);
+    const S t89 = S(p.a1)*t47;
+    const S t90 = S(p.a1)*t46;
+    const S t91 = -t27*t46 + t28*t47;
+    const S t92 = -t27*t47 - t28*t46;
+    const S t93 = t89 - S(p.a2)*t27*t46 + S(p.a2)*t28*t47;
+    const S t94 = t90 + S(p.a2)*t27*t47 + S(p.a2)*t28*t46;
+    const S t95 = S(p.h1) + t6;
+    const S t96 = t60*t92 + t61*t91;
+    const S t97 = -t60*t91 + t61*t92;
+    const S t98 = t95 - S(0.05);
+    const S t99 = t96 - H(0, 0);
+    const S t100 = t93 - H(0, 3);
+    const S t101 = -H(1, 0) - t97;
+    const S t102 = t94 - H(1, 3);
+    const S t103 = t98 - H(2, 3);
+    const S t104 = t103*t103;
+    const S t105 = t104 + t100*t100 + t102*t102;
+    const S t106 = t99*t99 + t101*t101;
+    const S t107 = S(9000000000000)*t2;
+    const S t108 = S(1000000000000)*t2;
+    const S t109 = (t105 <= t107 ? S(1) : S(0))*(t106 <= t108 ? S(1) : S(0));
+    const S t110 = t20*t109;
+    const S t111 = S(p.a1)*t75;
+    const S t112 = S(p.a1)*t74;
+    const S t113 = t28*t75 - t64*t74;
+    const S t114 = -t28*t74 - t64*t75;
+    const S t115 = t111 + S(p.a2)*t28*t75 - S(p.a2)*t64*t74;
+    const S t116 = t112 + S(p.a2)*t28*t74 + S(p.a2)*t64*t75;
+    const S t117 = t86*t114 + t87*t113;
+    const S t118 = -t86*t113 + t87*t114;
+    const S t119 = t117 - H(0, 0);
+    const S t120 = t115 - H(0, 3);
+    const S t121 = -H(1, 0) - t118;
+    const S t122 = t116 - H(1, 3);
+    const S t123 = t104 + t120*t120 + t122*t122;
+    const S t124 = t119*t119 + t121*t121;
+    const S t125 = (t123 <= t107 ? S(1) : S(0))*(t124 <= t108 ? S(1) : S(0));
+    const S t126 = t125*t20 + t125*t20*t63;
     static constexpr std::array<double, dof> period = {6.283185307179586, 6.283185307179586, 0.0, 6.283185307179586};
     // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
-    S w0 = t47;
+    S w0 = t48;
     const bool f0 = detail::fit_into(w0, period[0], lower_limits[0], upper_limits[0]);
-    S w1 = t28;
+    S w1 = t29;
     const bool f1 = detail::fit_into(w1, period[1], lower_limits[1], upper_limits[1]);
     S w2 = -t6;
     const bool f2 = detail::fit_into(w2, period[2], lower_limits[2], upper_limits[2]);
-    const S w3 = detail::principal(t61, period[3], 1);
-    S w4 = t74;
+    const S w3 = detail::principal(t62, period[3], 1);
+    S w4 = t76;
     const bool f4 = detail::fit_into(w4, period[0], lower_limits[0], upper_limits[0]);
-    S w5 = t63;
+    S w5 = t65;
     const bool f5 = detail::fit_into(w5, period[1], lower_limits[1], upper_limits[1]);
-    const S w6 = detail::principal(t86, period[3], 1);
+    const S w6 = detail::principal(t88, period[3], 1);
     Eigen::Matrix<S, 2, dof> branches;
     branches << w0, w1, w2, w3,
                 w4, w5, w2, w6;
-    const std::array<bool, 2> valid = {t107 > 0 && f0 && f1 && f2, t119 > 0 && f4 && f5 && f2};
-    const std::array<bool, 2> singular = {t54 > 0, t54 > 0};
-    return detail::collect_ik_solutions(branches, valid, singular, period, lower_limits, upper_limits, q, flags);
+    const std::array<bool, 2> valid = {t110 > 0 && f0 && f1 && f2, t126 > 0 && f4 && f5 && f2};
+    const std::array<bool, 2> may_repeat = {t110 > 1, t126 > 1};
+    const std::array<bool, 2> singular = {t55 > 0, t55 > 0};
+    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q, flags);
 }
 
 // What this header contains: every kernel, in the order written.

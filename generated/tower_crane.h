@@ -705,15 +705,50 @@ typedef struct tower_crane_ik_flags {
     bool singular;  // the pose left an angle free (a wrist or shoulder singularity): set by convention to 0
 } tower_crane_ik_flags;
 
-// The valid branches as solutions: each joint with a period shifted by whole periods into (-period/2, period/2],
-// then, where that is outside the limits, by the fewest periods into them (dropped where no shift fits), the others
-// checked against the limits up to rounding and clamped into them, branches that coincide written once; then every
-// other 2*pi variant the limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and
-// returns how many. Overwrites branches and singular.
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+static inline double tower_crane_ik_atan2_by_octant(double y, double x) {
+    const double ay = fabs(y), ax = fabs(x);
+    const bool steep = ay > ax;
+    double a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += (double)(int)steep * (1.57079632679489661923 - 2 * a);
+    a += (double)(int)(x < 0) * (3.14159265358979323846 - 2 * a);
+    return a * (double)(1 - 2 * (int)(y < 0));
+}
+
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign.
+static inline double tower_crane_ik_principal(double x, double period, int rounds) {
+    for (int i = 0; i < rounds; ++i) x -= period * (double)((int)(x > period / 2) - (int)!(x > -period / 2));
+    return x;
+}
+
+// A joint's value into its limits: where the joint has a period, shifted by whole periods into
+// (-period/2, period/2], then, where that is outside [lower, upper], by the fewest periods into it; else within
+// [lower, upper] up to rounding and clamped into it. False where it does not fit.
+static inline bool tower_crane_ik_fit_into(double* x, double period, double lower, double upper) {
+    const double precision = 1e-12;  // as the C++ kernels for double
+    if (period > 0) {
+        const double half = period / 2;
+        if (!(*x > -half && *x <= half)) *x -= period * ceil((*x - half) / period);
+        if (*x < lower) *x += period * ceil((lower - *x) / period);
+        else if (*x > upper) *x -= period * ceil((*x - upper) / period);
+        return !(*x < lower || *x > upper);
+    }
+    if (*x < lower - precision * (1 + fabs(lower)) || *x > upper + precision * (1 + fabs(upper))) return false;
+    *x = *x < lower ? lower : *x > upper ? upper : *x;
+    return true;
+}
+
+// The valid branches (their joints already fitted into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the
+// limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and returns how many.
 static inline int tower_crane_collect_ik_solutions(int branch_count,
-                                                   double branches[][5],
+                                                   const double branches[][5],
                                                    const bool* valid,
-                                                   bool* singular,
+                                                   const bool* may_repeat,
+                                                   const bool* singular,
                                                    const double period[5],
                                                    double q[][5],
                                                    tower_crane_ik_flags* flags,
@@ -721,57 +756,47 @@ static inline int tower_crane_collect_ik_solutions(int branch_count,
     const double precision = 1e-12;  // as the C++ kernels for double
     const double* lower = tower_crane_lower_limits;
     const double* upper = tower_crane_upper_limits;
-    double x[5];
+    int kept_rows[2];
     int kept = 0, n = 0;
-    for (int b = 0; b < branch_count; ++b) {
-        bool fits = valid[b], seen = false;
-        for (int j = 0; j < 5; ++j) x[j] = branches[b][j];
-        for (int j = 0; j < 5 && fits; ++j) {
-            if (period[j] > 0) {
-                x[j] -= period[j] * ceil((x[j] - period[j] / 2) / period[j]);
-                if (x[j] < lower[j]) x[j] += period[j] * ceil((lower[j] - x[j]) / period[j]);
-                else if (x[j] > upper[j]) x[j] -= period[j] * ceil((x[j] - upper[j]) / period[j]);
-                fits = !(x[j] < lower[j] || x[j] > upper[j]);
-            } else {
-                fits = !(x[j] < lower[j] - precision * (1 + fabs(lower[j])) ||
-                         x[j] > upper[j] + precision * (1 + fabs(upper[j])));
-                x[j] = x[j] < lower[j] ? lower[j] : x[j] > upper[j] ? upper[j] : x[j];
+    for (int b = 0; b < branch_count && n < capacity; ++b) {
+        bool seen = false;
+        if (!valid[b]) continue;
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            double size = 0;
+            for (int j = 0; j < 5; ++j) size = fabs(branches[b][j]) > size ? fabs(branches[b][j]) : size;
+            seen = true;
+            for (int j = 0; j < 5 && seen; ++j) {
+                double d = fabs(branches[kept_rows[k]][j] - branches[b][j]);
+                if (period[j] > 0) d = fabs(d - period[j] * floor(d / period[j] + 0.5));  // pi and -pi meet
+                seen = d <= precision * (1 + size);
             }
         }
-        double size = 0;
-        for (int j = 0; j < 5; ++j) size = fabs(x[j]) > size ? fabs(x[j]) : size;
-        for (int k = 0; k < kept && fits && !seen; ++k) {
-            double distance = 0;
-            for (int j = 0; j < 5; ++j)
-                distance = fabs(branches[k][j] - x[j]) > distance ? fabs(branches[k][j] - x[j]) : distance;
-            seen = distance <= precision * (1 + size);
-        }
-        if (!fits || seen) continue;
-        for (int j = 0; j < 5; ++j) branches[kept][j] = x[j];
-        singular[kept++] = singular[b];
-    }
-    for (; n < kept && n < capacity; ++n) {
-        for (int j = 0; j < 5; ++j) q[n][j] = branches[n][j];
-        if (flags) flags[n].singular = singular[n];
+        if (seen) continue;
+        kept_rows[kept++] = b;
+        for (int j = 0; j < 5; ++j) q[n][j] = branches[b][j];
+        if (flags) flags[n].singular = singular[b];
+        ++n;
     }
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < capacity; ++k) {
+        const double* x = branches[kept_rows[k]];
         int first[5], count[5], digit[5] = {0};
         for (int j = 0; j < 5; ++j) {
             const bool shifts = period[j] > 0 && fabs(lower[j]) < 1e300 && fabs(upper[j]) < 1e300;
-            first[j] = shifts ? (int)ceil((lower[j] - branches[k][j]) / period[j]) : 0;
-            count[j] = shifts ? (int)floor((upper[j] - branches[k][j]) / period[j]) - first[j] + 1 : 1;
+            first[j] = shifts ? (int)ceil((lower[j] - x[j]) / period[j]) : 0;
+            count[j] = shifts ? (int)floor((upper[j] - x[j]) / period[j]) - first[j] + 1 : 1;
         }
         for (bool more = true; more && n < capacity;) {
             bool zero = true;
+            double v[5];
             for (int j = 0; j < 5; ++j) {
                 const int m = first[j] + digit[j];
                 zero = zero && m == 0;
-                x[j] = branches[k][j] + m * period[j];
+                v[j] = x[j] + m * period[j];
             }
             if (!zero) {
-                for (int j = 0; j < 5; ++j) q[n][j] = x[j];
-                if (flags) flags[n].singular = singular[k];
+                for (int j = 0; j < 5; ++j) q[n][j] = v[j];
+                if (flags) flags[n].singular = singular[kept_rows[k]];
                 ++n;
             }
             int j = 0;
@@ -800,7 +825,7 @@ static inline int tower_crane_collect_ik_solutions(int branch_count,
 //   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A5)^-1 = A1 A2 A3 A4, row 1
 // column 3; H' (A5)^-1 = A1 A2 A3 A4, row 1 column 1; H' (A5)^-1 = A1 A2 A3 A4, row 1 column 2
 //   l1: a x = d (1 solution), from H' = A1 A2 A3 A4 A5, row 2 column 4
-// ops: 177 mul, 101 add, 7 div, 0 sincos, 5 sqrt, 4 atan2, 44 select, 130 temporaries
+// ops: 138 mul, 81 add, 7 div, 0 sincos, 5 sqrt, 4 atan2, 46 select, 140 temporaries
 static inline int tower_crane_ik_load(const double H[16],
                                       double q[][5],
                                       tower_crane_ik_flags* flags,
@@ -808,147 +833,165 @@ static inline int tower_crane_ik_load(const double H[16],
                                       const tower_crane_params* p) {
     if (!p) p = &tower_crane_default_params;
     const double t1 = H[14] - p->h;
-    const double t2 = H[6]*H[6];
-    const double t3 = 1e-12*1e-12;
-    const double t4 = 169.0*t3;
-    const double t5 = (t2 <= t4 ? 1.0 : 0.0);
-    const double t6 = t5*(t1*t1 <= t4 ? 1.0 : 0.0) - t5 + 1.0;
-    const double t7 = (t5 > 0.0 ? 0.0 : -t1/(t5 > 0.0 ? 1.0 : -H[6]));
-    const double t8 = H[8]*H[8];
-    const double t9 = H[9]*H[9];
-    const double t10 = t8 + t9;
-    const double t11 = (1.0 <= t3 ? 1.0 : 0.0);
-    const double t12 = (t11 > 0.0 ? 0.0 : H[10]);
-    const double t13 = sqrt((t10 > 0.0 ? t10 : 0.0));
-    const double t14 = t12*t12;
-    const double t15 = sqrt(t14 + t13*t13);
-    const double t16 = (t15 > 0.0 ? t15 : 1.0);
-    const double t17 = (t14 <= (10000.0*1e-12 + 1.0) ? 1.0 : 0.0);
-    const double t18 = (t15 > 0.0 ? 1.0 : 0.0);
-    const double t19 = (t10 >= -10000.0*1e-12 ? 1.0 : 0.0);
-    const double t20 = -t11*t17*t18*t19 + t17*t18*t19;
-    const double t21 = t20*t6;
-    const double t22 = atan2(t13,t12);
-    const double t23 = 1.0/t16;
-    const double t24 = t13*t23;
-    const double t25 = t12*t23;
-    const double t26 = t22 + 1.5707963267948966;
-    const double t27 = t24*t24;
-    const double t28 = H[6]*t24;
-    const double t29 = H[2]*t24;
-    const double t30 = 2.0*t27;
-    const double t31 = t27*t27;
-    const double t32 = (t30 <= t3 ? 1.0 : 0.0) + (t31 <= 1e-12*(t30*t30) ? 1.0 : 0.0);
-    const double t33 = (t32 > 0.0 ? 1.0 : sqrt(t28*t28 + t29*t29));
-    const double t34 = t5 + (t32 > 0.0 ? 1.0 : 0.0);
-    const double t35 = atan2(t29,t28);
-    const double t36 = 1.0/t33;
-    const double t37 = t28*t36;
-    const double t38 = t29*t36;
-    const double t39 = (t32 > 0.0 ? 0.0 : t38);
-    const double t40 = (t32 > 0.0 ? 1.0 : t37);
-    const double t41 = (t32 > 0.0 ? 0.0 : t35);
-    const double t42 = -t25*t39;
-    const double t43 = -t25*t40;
-    const double t44 = H[0]*t40 - H[4]*t39;
-    const double t45 = H[0]*t42 + H[4]*t43 + H[8]*t24;
-    const double t46 = (1.0 <= 4.0*1e-12 ? 1.0 : 0.0) + (2.0 <= t3 ? 1.0 : 0.0);
-    const double t47 = (t46 > 0.0 ? 1.0 : sqrt(t44*t44 + t45*t45));
-    const double t48 = t34 + (t46 > 0.0 ? 1.0 : 0.0);
-    const double t49 = atan2(t45,t44);
-    const double t50 = 1.0/t47;
-    const double t51 = t44*t50;
-    const double t52 = t45*t50;
-    const double t53 = (t46 > 0.0 ? 0.0 : t52);
-    const double t54 = (t46 > 0.0 ? 1.0 : t51);
-    const double t55 = (t46 > 0.0 ? 0.0 : t49);
-    const double t56 = H[13] - t25*t40*t7*t54 + t39*t7*t53;
-    const double t57 = (t54*t54 <= t4 ? 1.0 : 0.0);
-    const double t58 = t57*(t56*t56 <= t4 ? 1.0 : 0.0) - t57 + 1.0;
-    const double t59 = t21*t58;
-    const double t60 = t48 + t57;
-    const double t61 = (t57 > 0.0 ? 0.0 : t56/(t57 > 0.0 ? 1.0 : t54));
-    const double t62 = -t22 + 1.5707963267948966;
-    const double t63 = (t32 > 0.0 ? 0.0 : -t38);
-    const double t64 = (t32 > 0.0 ? 1.0 : -t37);
-    const double t65 = (t32 > 0.0 ? 0.0 : t35 - 3.141592653589793);
-    const double t66 = -t25*t63;
-    const double t67 = -t25*t64;
-    const double t68 = H[0]*t64 - H[4]*t63;
-    const double t69 = H[0]*t66 + H[4]*t67 - H[8]*t24;
-    const double t70 = (t46 > 0.0 ? 1.0 : sqrt(t68*t68 + t69*t69));
-    const double t71 = atan2(t69,t68);
-    const double t72 = 1.0/t70;
-    const double t73 = t68*t72;
-    const double t74 = t69*t72;
-    const double t75 = (t46 > 0.0 ? 0.0 : t74);
-    const double t76 = (t46 > 0.0 ? 1.0 : t73);
-    const double t77 = (t46 > 0.0 ? 0.0 : t71);
-    const double t78 = H[13] - t25*t7*t64*t76 + t7*t63*t75;
-    const double t79 = (t76*t76 <= t4 ? 1.0 : 0.0);
-    const double t80 = t79*(t78*t78 <= t4 ? 1.0 : 0.0) - t79 + 1.0;
-    const double t81 = t21*t80;
-    const double t82 = t48 + t79;
-    const double t83 = (t79 > 0.0 ? 0.0 : t78/(t79 > 0.0 ? 1.0 : t76));
-    const double t84 = -t53*t61;
-    const double t85 = t54*t61;
-    const double t86 = -t25*t53;
-    const double t87 = t24*t53;
-    const double t88 = t25*t54;
-    const double t89 = -t24*t54;
-    const double t90 = t39*t86 + t40*t54;
-    const double t91 = -t39*t54 + t40*t86;
-    const double t92 = -t39*t53 + t40*t88;
-    const double t93 = t24*t39;
-    const double t94 = t24*t40;
-    const double t95 = t84 + t7*t91;
-    const double t96 = t85 + t7*t92;
-    const double t97 = p->h + t7*t94;
-    const double t98 = H[12]*H[12];
-    const double t99 = H[13]*H[13];
-    const double t100 = H[14]*H[14];
-    const double t101 = t98 + t99 + t100 + t95*t95 + t96*t96 + t97*t97 - 2.0*H[12]*t95 - 2.0*H[13]*t96 - 2.0*H[14]*t97;
-    const double t102 = H[0]*H[0];
-    const double t103 = H[4]*H[4];
-    const double t104 = H[2]*H[2];
-    const double t105 = H[10]*H[10];
-    const double t106 = t25*t25;
-    const double t107 = -2.0*H[10]*t25;
-    const double t108 = t2 + t102 + t103 + t104 + t105 + t106 + t107 + t8 + t9 + t87*t87 + t89*t89 + t90*t90 + t91*t91
-        + t93*t93 + t94*t94 - 2.0*H[0]*t90 - 2.0*H[4]*t91 - 2.0*H[8]*t87 - 2.0*H[9]*t89 - 2.0*H[2]*t93 - 2.0*H[6]*t94;
-    const double t109 = 169000000000000.0*t3;
-    const double t110 = 1000000000000.0*t3;
-    const double t111 = (t101 <= t109 ? 1.0 : 0.0)*(t108 <= t110 ? 1.0 : 0.0);
-    const double t112 = t59*t111;
-    const double t113 = -t75*t83;
-    const double t114 = t76*t83;
-    const double t115 = -t25*t75;
-    const double t116 = -t24*t75;
-    const double t117 = t25*t76;
-    const double t118 = t24*t76;
-    const double t119 = t63*t115 + t64*t76;
-    const double t120 = -t63*t76 + t64*t115;
-    const double t121 = -t63*t75 + t64*t117;
-    const double t122 = -t24*t63;
-    const double t123 = -t24*t64;
-    const double t124 = t113 + t7*t120;
-    const double t125 = t114 + t7*t121;
-    const double t126 = p->h + t123*t7;
-    const double t127 = t98 + t99 + t100 + t124*t124 + t125*t125 + t126*t126 - 2.0*H[12]*t124 - 2.0*H[13]*t125
-        - 2.0*H[14]*t126;
-    const double t128 = t2 + t102 + t103 + t104 + t105 + t106 + t107 + t8 + t9 + t123*t123 + t116*t116 + t118*t118
-        + t119*t119 + t120*t120 + t122*t122 - 2.0*H[0]*t119 - 2.0*H[4]*t120 - 2.0*H[8]*t116 - 2.0*H[9]*t118
-        - 2.0*H[2]*t122 - 2.0*H[6]*t123;
-    const double t129 = (t127 <= t109 ? 1.0 : 0.0)*(t128 <= t110 ? 1.0 : 0.0);
-    const double t130 = t129*t81;
-    double branches[2][5] = {
-        {t55, t61, t26, t41, t7},
-        {t77, t83, t62, t65, t7}
-    };
-    const bool valid[2] = {t112 > 0, t130 > 0};
-    bool singular[2] = {t60 > 0, t82 > 0};
+    const double t2 = 1e-12*1e-12;
+    const double t3 = 169.0*t2;
+    const double t4 = (H[6]*H[6] <= t3 ? 1.0 : 0.0);
+    const double t5 = t4*(t1*t1 <= t3 ? 1.0 : 0.0) - t4 + 1.0;
+    const double t6 = (t4 > 0.0 ? 0.0 : -t1/(t4 > 0.0 ? 1.0 : -H[6]));
+    const double t7 = H[8]*H[8] + H[9]*H[9];
+    const double t8 = (1.0 <= t2 ? 1.0 : 0.0);
+    const double t9 = (t8 > 0.0 ? 0.0 : H[10]);
+    const double t10 = sqrt((t7 > 0.0 ? t7 : 0.0));
+    const double t11 = t9*t9;
+    const double t12 = t10*t10;
+    const double t13 = sqrt(t11 + t12);
+    const double t14 = (t13 > 0.0 ? t13 : 1.0);
+    const double t15 = (t11 <= (10000.0*1e-12 + 1.0) ? 1.0 : 0.0);
+    const double t16 = (t13 > 0.0 ? 1.0 : 0.0);
+    const double t17 = (t7 >= -10000.0*1e-12 ? 1.0 : 0.0);
+    const double t18 = -t8*t15*t16*t17 + t15*t16*t17;
+    const double t19 = t18*t5;
+    const double t20 = tower_crane_ik_atan2_by_octant(t10, t9);
+    const double t21 = 1.0/t14;
+    const double t22 = t10*t21;
+    const double t23 = t9*t21;
+    const double t24 = t20 + 1.5707963267948966;
+    const double t25 = t22*t22;
+    const double t26 = H[6]*t22;
+    const double t27 = H[2]*t22;
+    const double t28 = 2.0*t25;
+    const double t29 = t25*t25;
+    const double t30 = (t28 <= t2 ? 1.0 : 0.0) + (t29 <= 1e-12*(t28*t28) ? 1.0 : 0.0);
+    const double t31 = (t30 > 0.0 ? 1.0 : sqrt(t26*t26 + t27*t27));
+    const double t32 = t4 + (t30 > 0.0 ? 1.0 : 0.0);
+    const double t33 = tower_crane_ik_atan2_by_octant(t27, t26);
+    const double t34 = 1.0/t31;
+    const double t35 = t26*t34;
+    const double t36 = t27*t34;
+    const double t37 = (t30 > 0.0 ? 0.0 : t36);
+    const double t38 = (t30 > 0.0 ? 1.0 : t35);
+    const double t39 = (t30 > 0.0 ? 0.0 : t33);
+    const double t40 = -t23*t37;
+    const double t41 = -t23*t38;
+    const double t42 = H[0]*t38 - H[4]*t37;
+    const double t43 = H[0]*t40 + H[4]*t41 + H[8]*t22;
+    const double t44 = (1.0 <= 4.0*1e-12 ? 1.0 : 0.0) + (2.0 <= t2 ? 1.0 : 0.0);
+    const double t45 = (t44 > 0.0 ? 1.0 : sqrt(t42*t42 + t43*t43));
+    const double t46 = t32 + (t44 > 0.0 ? 1.0 : 0.0);
+    const double t47 = tower_crane_ik_atan2_by_octant(t43, t42);
+    const double t48 = 1.0/t45;
+    const double t49 = t42*t48;
+    const double t50 = t43*t48;
+    const double t51 = (t44 > 0.0 ? 0.0 : t50);
+    const double t52 = (t44 > 0.0 ? 1.0 : t49);
+    const double t53 = (t44 > 0.0 ? 0.0 : t47);
+    const double t54 = H[13] - t23*t38*t6*t52 + t37*t6*t51;
+    const double t55 = (t52*t52 <= t3 ? 1.0 : 0.0);
+    const double t56 = t55*(t54*t54 <= t3 ? 1.0 : 0.0) - t55 + 1.0;
+    const double t57 = t19*t56;
+    const double t58 = t46 + t55;
+    const double t59 = (t55 > 0.0 ? 0.0 : t54/(t55 > 0.0 ? 1.0 : t52));
+    const double t60 = ((4.0*t12 <= 1000000000000.0*t2*(t13*t13) ? 1.0 : 0.0) > 0.0 ? 1.0 : 0.0);
+    const double t61 = -t20 + 1.5707963267948966;
+    const double t62 = (t30 > 0.0 ? 0.0 : -t36);
+    const double t63 = (t30 > 0.0 ? 1.0 : -t35);
+    const double t64 = (t30 > 0.0 ? 0.0 : t33 - 3.141592653589793);
+    const double t65 = -t23*t62;
+    const double t66 = -t23*t63;
+    const double t67 = H[0]*t63 - H[4]*t62;
+    const double t68 = H[0]*t65 + H[4]*t66 - H[8]*t22;
+    const double t69 = (t44 > 0.0 ? 1.0 : sqrt(t67*t67 + t68*t68));
+    const double t70 = tower_crane_ik_atan2_by_octant(t68, t67);
+    const double t71 = 1.0/t69;
+    const double t72 = t67*t71;
+    const double t73 = t68*t71;
+    const double t74 = (t44 > 0.0 ? 0.0 : t73);
+    const double t75 = (t44 > 0.0 ? 1.0 : t72);
+    const double t76 = (t44 > 0.0 ? 0.0 : t70);
+    const double t77 = H[13] - t23*t6*t63*t75 + t6*t62*t74;
+    const double t78 = (t75*t75 <= t3 ? 1.0 : 0.0);
+    const double t79 = t78*(t77*t77 <= t3 ? 1.0 : 0.0) - t78 + 1.0;
+    const double t80 = t19*t79;
+    const double t81 = t46 + t78;
+    const double t82 = (t78 > 0.0 ? 0.0 : t77/(t78 > 0.0 ? 1.0 : t75));
+    const double t83 = -t51*t59;
+    const double t84 = t52*t59;
+    const double t85 = -t23*t51;
+    const double t86 = t22*t51;
+    const double t87 = t23*t52;
+    const double t88 = -t22*t52;
+    const double t89 = t37*t85 + t38*t52;
+    const double t90 = -t37*t52 + t38*t85;
+    const double t91 = -t37*t51 + t38*t87;
+    const double t92 = t22*t37;
+    const double t93 = t22*t38;
+    const double t94 = t83 + t6*t90;
+    const double t95 = t84 + t6*t91;
+    const double t96 = p->h + t6*t93;
+    const double t97 = t89 - H[0];
+    const double t98 = t90 - H[4];
+    const double t99 = t86 - H[8];
+    const double t100 = t94 - H[12];
+    const double t101 = t88 - H[9];
+    const double t102 = t95 - H[13];
+    const double t103 = t92 - H[2];
+    const double t104 = t93 - H[6];
+    const double t105 = t23 - H[10];
+    const double t106 = t96 - H[14];
+    const double t107 = t100*t100 + t102*t102 + t106*t106;
+    const double t108 = t105*t105;
+    const double t109 = t108 + t97*t97 + t98*t98 + t99*t99 + t101*t101 + t103*t103 + t104*t104;
+    const double t110 = 169000000000000.0*t2;
+    const double t111 = 1000000000000.0*t2;
+    const double t112 = (t107 <= t110 ? 1.0 : 0.0)*(t109 <= t111 ? 1.0 : 0.0);
+    const double t113 = t57*t112;
+    const double t114 = -t74*t82;
+    const double t115 = t75*t82;
+    const double t116 = -t23*t74;
+    const double t117 = -t22*t74;
+    const double t118 = t23*t75;
+    const double t119 = t22*t75;
+    const double t120 = t116*t62 + t63*t75;
+    const double t121 = t116*t63 - t62*t75;
+    const double t122 = t118*t63 - t62*t74;
+    const double t123 = -t22*t62;
+    const double t124 = -t22*t63;
+    const double t125 = t114 + t121*t6;
+    const double t126 = t115 + t122*t6;
+    const double t127 = p->h + t124*t6;
+    const double t128 = t120 - H[0];
+    const double t129 = t121 - H[4];
+    const double t130 = t117 - H[8];
+    const double t131 = t125 - H[12];
+    const double t132 = t119 - H[9];
+    const double t133 = t126 - H[13];
+    const double t134 = t123 - H[2];
+    const double t135 = t124 - H[6];
+    const double t136 = t127 - H[14];
+    const double t137 = t131*t131 + t133*t133 + t136*t136;
+    const double t138 = t108 + t128*t128 + t129*t129 + t130*t130 + t132*t132 + t134*t134 + t135*t135;
+    const double t139 = (t137 <= t110 ? 1.0 : 0.0)*(t138 <= t111 ? 1.0 : 0.0);
+    const double t140 = t139*t60*t80 + t139*t80;
     static const double period[5] = {6.283185307179586, 0.0, 6.283185307179586, 6.283185307179586, 0.0};
-    return tower_crane_collect_ik_solutions(2, branches, valid, singular, period, q, flags, capacity);
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    const double w0 = tower_crane_ik_principal(t53, period[0], 1);
+    double w1 = t59;
+    const bool f1 = tower_crane_ik_fit_into(&w1, period[1], tower_crane_lower_limits[1], tower_crane_upper_limits[1]);
+    const double w2 = tower_crane_ik_principal(t24, period[2], 1);
+    const double w3 = tower_crane_ik_principal(t39, period[3], 1);
+    const double w5 = tower_crane_ik_principal(t76, period[0], 1);
+    double w6 = t82;
+    const bool f6 = tower_crane_ik_fit_into(&w6, period[1], tower_crane_lower_limits[1], tower_crane_upper_limits[1]);
+    const double w7 = tower_crane_ik_principal(t61, period[2], 1);
+    const double w8 = tower_crane_ik_principal(t64, period[3], 1);
+    const double branches[2][5] = {
+        {w0, w1, w2, w3, t6},
+        {w5, w6, w7, w8, t6}
+    };
+    const bool valid[2] = {t113 > 0 && f1, t140 > 0 && f6};
+    const bool may_repeat[2] = {t113 > 1, t140 > 1};
+    const bool singular[2] = {t58 > 0, t81 > 0};
+    return tower_crane_collect_ik_solutions(2, branches, valid, may_repeat, singular, period, q, flags, capacity);
 }
 
 // What this header contains: every kernel, in the order written.

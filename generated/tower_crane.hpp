@@ -601,6 +601,21 @@ bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     return !(x < S(lower) || x > S(upper));
 }
 
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+template <class S>
+S atan2_by_octant(const S& y, const S& x) noexcept {
+    using std::abs;
+    using std::atan2;
+    const S ay = abs(y), ax = abs(x);
+    const bool steep = ay > ax;
+    S a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += S(int(steep)) * (S(EIGEN_PI / 2) - 2 * a);
+    a += S(int(x < S(0))) * (S(EIGEN_PI) - 2 * a);
+    return a * S(1 - 2 * int(y < S(0)));
+}
+
 // x within [lower, upper] up to rounding, clamped into it: false where it is outside.
 template <class S>
 bool clamp_into(S& x, double lower, double upper) noexcept {
@@ -617,32 +632,35 @@ bool fit_into(S& x, double period, double lower, double upper) noexcept {
     return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
 }
 
-// The valid branches (their joints already fit_into the limits) as solutions, branches that coincide written once;
-// then every other 2*pi variant the limits allow. Writes at most N; returns how many it wrote.
+// The valid branches (their joints already fit_into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the limits
+// allow. Writes at most N; returns how many it wrote.
 template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
 int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
-                         const std::array<bool, Branches>& singular, const std::array<double, Dof>& period,
-                         const std::array<double, Dof>& lower, const std::array<double, Dof>& upper,
-                         std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q, std::array<IkFlags, N>& flags) noexcept {
+                         const std::array<bool, Branches>& may_repeat, const std::array<bool, Branches>& singular,
+                         const std::array<double, Dof>& period, const std::array<double, Dof>& lower,
+                         const std::array<double, Dof>& upper, std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q,
+                         std::array<IkFlags, N>& flags) noexcept {
     static_assert(N > 0, "room for at least one solution");
     using std::abs;
     using std::ceil;
     using std::floor;
     constexpr int B = int(Branches), D = int(Dof);
     std::array<int, Branches> kept_rows{};
-    std::array<bool, Branches> kept_row{};
     int kept = 0, n = 0;
     for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
         if (!valid[b]) continue;
-        const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
-        // The largest joint difference between row b and each row, a column at a time (vectorised, no branch on
-        // where two rows first differ, which the processor would mispredict).
-        Eigen::Array<S, int(Branches), 1> distance = (x.col(0).array() - x(b, 0)).abs();
-        for (int j = 1; j < D; ++j) distance = distance.max((x.col(j).array() - x(b, j)).abs());
         bool seen = false;
-        for (int k = 0; k < b; ++k) seen = seen | (kept_row[k] & (distance[k] <= tolerance));
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+            seen = true;
+            for (int j = 0; j < D && seen; ++j) {
+                S d = abs(x(kept_rows[k], j) - x(b, j));
+                if (period[j] > 0) d = abs(d - S(period[j]) * floor(d / S(period[j]) + S(0.5)));  // pi and -pi meet
+                seen = d <= tolerance;
+            }
+        }
         if (seen) continue;
-        kept_row[b] = true;
         kept_rows[kept++] = b;
         q[n] = x.row(b).transpose();
         flags[n++] = IkFlags{singular[b]};
@@ -694,169 +712,173 @@ inline constexpr int ik_load_max_solutions = 2;
 //   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A5)^-1 = A1 A2 A3 A4, row 1
 // column 3; H' (A5)^-1 = A1 A2 A3 A4, row 1 column 1; H' (A5)^-1 = A1 A2 A3 A4, row 1 column 2
 //   l1: a x = d (1 solution), from H' = A1 A2 A3 A4 A5, row 2 column 4
-// ops: 177 mul, 101 add, 7 div, 0 sincos, 5 sqrt, 4 atan2, 44 select, 130 temporaries
+// ops: 138 mul, 81 add, 7 div, 0 sincos, 5 sqrt, 4 atan2, 46 select, 140 temporaries
 template <class S, std::size_t N>
 int ik_load(const Eigen::Matrix<S, 4, 4>& H,
             std::array<Eigen::Matrix<S, dof, 1>, N>& q,
             std::array<IkFlags, N>& flags,
             const Params& p = {}) noexcept {
-    using std::atan2;
     using std::sqrt;
     const S t1 = H(2, 3) - S(p.h);
-    const S t2 = H(2, 1)*H(2, 1);
-    const S t3 = Eigen::NumTraits<S>::dummy_precision()*Eigen::NumTraits<S>::dummy_precision();
-    const S t4 = S(169)*t3;
-    const S t5 = (t2 <= t4 ? S(1) : S(0));
-    const S t6 = t5*(t1*t1 <= t4 ? S(1) : S(0)) - t5 + S(1);
-    const S t7 = (t5 > S(0) ? S(0) : -t1/(t5 > S(0) ? S(1) : -H(2, 1)));
-    const S t8 = H(0, 2)*H(0, 2);
-    const S t9 = H(1, 2)*H(1, 2);
-    const S t10 = t8 + t9;
-    const S t11 = (S(1) <= t3 ? S(1) : S(0));
-    const S t12 = (t11 > S(0) ? S(0) : H(2, 2));
-    const S t13 = sqrt((t10 > S(0) ? t10 : S(0)));
-    const S t14 = t12*t12;
-    const S t15 = sqrt(t14 + t13*t13);
-    const S t16 = (t15 > S(0) ? t15 : S(1));
-    const S t17 = (t14 <= (S(10000)*Eigen::NumTraits<S>::dummy_precision() + S(1)) ? S(1) : S(0));
-    const S t18 = (t15 > S(0) ? S(1) : S(0));
-    const S t19 = (t10 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0));
-    const S t20 = -t11*t17*t18*t19 + t17*t18*t19;
-    const S t21 = t20*t6;
-    const S t22 = atan2(t13,t12);
-    const S t23 = S(1)/t16;
-    const S t24 = t13*t23;
-    const S t25 = t12*t23;
-    const S t26 = t22 + S(1.5707963267948966);
-    const S t27 = t24*t24;
-    const S t28 = H(2, 1)*t24;
-    const S t29 = H(2, 0)*t24;
-    const S t30 = S(2)*t27;
-    const S t31 = t27*t27;
-    const S t32 = (t30 <= t3 ? S(1) : S(0)) + (t31 <= Eigen::NumTraits<S>::dummy_precision()*(t30*t30) ? S(1) : S(0));
-    const S t33 = (t32 > S(0) ? S(1) : sqrt(t28*t28 + t29*t29));
-    const S t34 = t5 + (t32 > S(0) ? S(1) : S(0));
-    const S t35 = atan2(t29,t28);
-    const S t36 = S(1)/t33;
-    const S t37 = t28*t36;
-    const S t38 = t29*t36;
-    const S t39 = (t32 > S(0) ? S(0) : t38);
-    const S t40 = (t32 > S(0) ? S(1) : t37);
-    const S t41 = (t32 > S(0) ? S(0) : t35);
-    const S t42 = -t25*t39;
-    const S t43 = -t25*t40;
-    const S t44 = H(0, 0)*t40 - H(0, 1)*t39;
-    const S t45 = H(0, 0)*t42 + H(0, 1)*t43 + H(0, 2)*t24;
-    const S t46 = (S(1) <= S(4)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0)) + (S(2) <= t3 ? S(1) : S(0));
-    const S t47 = (t46 > S(0) ? S(1) : sqrt(t44*t44 + t45*t45));
-    const S t48 = t34 + (t46 > S(0) ? S(1) : S(0));
-    const S t49 = atan2(t45,t44);
-    const S t50 = S(1)/t47;
-    const S t51 = t44*t50;
-    const S t52 = t45*t50;
-    const S t53 = (t46 > S(0) ? S(0) : t52);
-    const S t54 = (t46 > S(0) ? S(1) : t51);
-    const S t55 = (t46 > S(0) ? S(0) : t49);
-    const S t56 = H(1, 3) - t25*t40*t7*t54 + t39*t7*t53;
-    const S t57 = (t54*t54 <= t4 ? S(1) : S(0));
-    const S t58 = t57*(t56*t56 <= t4 ? S(1) : S(0)) - t57 + S(1);
-    const S t59 = t21*t58;
-    const S t60 = t48 + t57;
-    const S t61 = (t57 > S(0) ? S(0) : t56/(t57 > S(0) ? S(1) : t54));
-    const S t62 = -t22 + S(1.5707963267948966);
-    const S t63 = (t32 > S(0) ? S(0) : -t38);
-    const S t64 = (t32 > S(0) ? S(1) : -t37);
-    const S t65 = (t32 > S(0) ? S(0) : t35 - S(3.141592653589793));
-    const S t66 = -t25*t63;
-    const S t67 = -t25*t64;
-    const S t68 = H(0, 0)*t64 - H(0, 1)*t63;
-    const S t69 = H(0, 0)*t66 + H(0, 1)*t67 - H(0, 2)*t24;
-    const S t70 = (t46 > S(0) ? S(1) : sqrt(t68*t68 + t69*t69));
-    const S t71 = atan2(t69,t68);
-    const S t72 = S(1)/t70;
-    const S t73 = t68*t72;
-    const S t74 = t69*t72;
-    const S t75 = (t46 > S(0) ? S(0) : t74);
-    const S t76 = (t46 > S(0) ? S(1) : t73);
-    const S t77 = (t46 > S(0) ? S(0) : t71);
-    const S t78 = H(1, 3) - t25*t7*t64*t76 + t7*t63*t75;
-    const S t79 = (t76*t76 <= t4 ? S(1) : S(0));
-    const S t80 = t79*(t78*t78 <= t4 ? S(1) : S(0)) - t79 + S(1);
-    const S t81 = t21*t80;
-    const S t82 = t48 + t79;
-    const S t83 = (t79 > S(0) ? S(0) : t78/(t79 > S(0) ? S(1) : t76));
-    const S t84 = -t53*t61;
-    const S t85 = t54*t61;
-    const S t86 = -t25*t53;
-    const S t87 = t24*t53;
-    const S t88 = t25*t54;
-    const S t89 = -t24*t54;
-    const S t90 = t39*t86 + t40*t54;
-    const S t91 = -t39*t54 + t40*t86;
-    const S t92 = -t39*t53 + t40*t88;
-    const S t93 = t24*t39;
-    const S t94 = t24*t40;
-    const S t95 = t84 + t7*t91;
-    const S t96 = t85 + t7*t92;
-    const S t97 = S(p.h) + t7*t94;
-    const S t98 = H(0, 3)*H(0, 3);
-    const S t99 = H(1, 3)*H(1, 3);
-    const S t100 = H(2, 3)*H(2, 3);
-    const S t101 = t98 + t99 + t100 + t95*t95 + t96*t96 + t97*t97 - S(2)*H(0, 3)*t95 - S(2)*H(1, 3)*t96
-        - S(2)*H(2, 3)*t97;
-    const S t102 = H(0, 0)*H(0, 0);
-    const S t103 = H(0, 1)*H(0, 1);
-    const S t104 = H(2, 0)*H(2, 0);
-    const S t105 = H(2, 2)*H(2, 2);
-    const S t106 = t25*t25;
-    const S t107 = -S(2)*H(2, 2)*t25;
-    const S t108 = t2 + t102 + t103 + t104 + t105 + t106 + t107 + t8 + t9 + t87*t87 + t89*t89 + t90*t90 + t91*t91
-        + t93*t93 + t94*t94 - S(2)*H(0, 0)*t90 - S(2)*H(0, 1)*t91 - S(2)*H(0, 2)*t87 - S(2)*H(1, 2)*t89
-        - S(2)*H(2, 0)*t93 - S(2)*H(2, 1)*t94;
-    const S t109 = S(169000000000000)*t3;
-    const S t110 = S(1000000000000)*t3;
-    const S t111 = (t101 <= t109 ? S(1) : S(0))*(t108 <= t110 ? S(1) : S(0));
-    const S t112 = t59*t111;
-    const S t113 = -t75*t83;
-    const S t114 = t76*t83;
-    const S t115 = -t25*t75;
-    const S t116 = -t24*t75;
-    const S t117 = t25*t76;
-    const S t118 = t24*t76;
-    const S t119 = t63*t115 + t64*t76;
-    const S t120 = -t63*t76 + t64*t115;
-    const S t121 = -t63*t75 + t64*t117;
-    const S t122 = -t24*t63;
-    const S t123 = -t24*t64;
-    const S t124 = t113 + t7*t120;
-    const S t125 = t114 + t7*t121;
-    const S t126 = S(p.h) + t123*t7;
-    const S t127 = t98 + t99 + t100 + t124*t124 + t125*t125 + t126*t126 - S(2)*H(0, 3)*t124 - S(2)*H(1, 3)*t125
-        - S(2)*H(2, 3)*t126;
-    const S t128 = t2 + t102 + t103 + t104 + t105 + t106 + t107 + t8 + t9 + t123*t123 + t116*t116 + t118*t118
-        + t119*t119 + t120*t120 + t122*t122 - S(2)*H(0, 0)*t119 - S(2)*H(0, 1)*t120 - S(2)*H(0, 2)*t116
-        - S(2)*H(1, 2)*t118 - S(2)*H(2, 0)*t122 - S(2)*H(2, 1)*t123;
-    const S t129 = (t127 <= t109 ? S(1) : S(0))*(t128 <= t110 ? S(1) : S(0));
-    const S t130 = t129*t81;
+    const S t2 = Eigen::NumTraits<S>::dummy_precision()*Eigen::NumTraits<S>::dummy_precision();
+    const S t3 = S(169)*t2;
+    const S t4 = (H(2, 1)*H(2, 1) <= t3 ? S(1) : S(0));
+    const S t5 = t4*(t1*t1 <= t3 ? S(1) : S(0)) - t4 + S(1);
+    const S t6 = (t4 > S(0) ? S(0) : -t1/(t4 > S(0) ? S(1) : -H(2, 1)));
+    const S t7 = H(0, 2)*H(0, 2) + H(1, 2)*H(1, 2);
+    const S t8 = (S(1) <= t2 ? S(1) : S(0));
+    const S t9 = (t8 > S(0) ? S(0) : H(2, 2));
+    const S t10 = sqrt((t7 > S(0) ? t7 : S(0)));
+    const S t11 = t9*t9;
+    const S t12 = t10*t10;
+    const S t13 = sqrt(t11 + t12);
+    const S t14 = (t13 > S(0) ? t13 : S(1));
+    const S t15 = (t11 <= (S(10000)*Eigen::NumTraits<S>::dummy_precision() + S(1)) ? S(1) : S(0));
+    const S t16 = (t13 > S(0) ? S(1) : S(0));
+    const S t17 = (t7 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0));
+    const S t18 = -t8*t15*t16*t17 + t15*t16*t17;
+    const S t19 = t18*t5;
+    const S t20 = detail::atan2_by_octant(t10, t9);
+    const S t21 = S(1)/t14;
+    const S t22 = t10*t21;
+    const S t23 = t9*t21;
+    const S t24 = t20 + S(1.5707963267948966);
+    const S t25 = t22*t22;
+    const S t26 = H(2, 1)*t22;
+    const S t27 = H(2, 0)*t22;
+    const S t28 = S(2)*t25;
+    const S t29 = t25*t25;
+    const S t30 = (t28 <= t2 ? S(1) : S(0)) + (t29 <= Eigen::NumTraits<S>::dummy_precision()*(t28*t28) ? S(1) : S(0));
+    const S t31 = (t30 > S(0) ? S(1) : sqrt(t26*t26 + t27*t27));
+    const S t32 = t4 + (t30 > S(0) ? S(1) : S(0));
+    const S t33 = detail::atan2_by_octant(t27, t26);
+    const S t34 = S(1)/t31;
+    const S t35 = t26*t34;
+    const S t36 = t27*t34;
+    const S t37 = (t30 > S(0) ? S(0) : t36);
+    const S t38 = (t30 > S(0) ? S(1) : t35);
+    const S t39 = (t30 > S(0) ? S(0) : t33);
+    const S t40 = -t23*t37;
+    const S t41 = -t23*t38;
+    const S t42 = H(0, 0)*t38 - H(0, 1)*t37;
+    const S t43 = H(0, 0)*t40 + H(0, 1)*t41 + H(0, 2)*t22;
+    const S t44 = (S(1) <= S(4)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0)) + (S(2) <= t2 ? S(1) : S(0));
+    const S t45 = (t44 > S(0) ? S(1) : sqrt(t42*t42 + t43*t43));
+    const S t46 = t32 + (t44 > S(0) ? S(1) : S(0));
+    const S t47 = detail::atan2_by_octant(t43, t42);
+    const S t48 = S(1)/t45;
+    const S t49 = t42*t48;
+    const S t50 = t43*t48;
+    const S t51 = (t44 > S(0) ? S(0) : t50);
+    const S t52 = (t44 > S(0) ? S(1) : t49);
+    const S t53 = (t44 > S(0) ? S(0) : t47);
+    const S t54 = H(1, 3) - t23*t38*t6*t52 + t37*t6*t51;
+    const S t55 = (t52*t52 <= t3 ? S(1) : S(0));
+    const S t56 = t55*(t54*t54 <= t3 ? S(1) : S(0)) - t55 + S(1);
+    const S t57 = t19*t56;
+    const S t58 = t46 + t55;
+    const S t59 = (t55 > S(0) ? S(0) : t54/(t55 > S(0) ? S(1) : t52));
+    const S t60 = ((S(4)*t12 <= S(1000000000000)*t2*(t13*t13) ? S(1) : S(0)) > S(0) ? S(1) : S(0));
+    const S t61 = -t20 + S(1.5707963267948966);
+    const S t62 = (t30 > S(0) ? S(0) : -t36);
+    const S t63 = (t30 > S(0) ? S(1) : -t35);
+    const S t64 = (t30 > S(0) ? S(0) : t33 - S(3.141592653589793));
+    const S t65 = -t23*t62;
+    const S t66 = -t23*t63;
+    const S t67 = H(0, 0)*t63 - H(0, 1)*t62;
+    const S t68 = H(0, 0)*t65 + H(0, 1)*t66 - H(0, 2)*t22;
+    const S t69 = (t44 > S(0) ? S(1) : sqrt(t67*t67 + t68*t68));
+    const S t70 = detail::atan2_by_octant(t68, t67);
+    const S t71 = S(1)/t69;
+    const S t72 = t67*t71;
+    const S t73 = t68*t71;
+    const S t74 = (t44 > S(0) ? S(0) : t73);
+    const S t75 = (t44 > S(0) ? S(1) : t72);
+    const S t76 = (t44 > S(0) ? S(0) : t70);
+    const S t77 = H(1, 3) - t23*t6*t63*t75 + t6*t62*t74;
+    const S t78 = (t75*t75 <= t3 ? S(1) : S(0));
+    const S t79 = t78*(t77*t77 <= t3 ? S(1) : S(0)) - t78 + S(1);
+    const S t80 = t19*t79;
+    const S t81 = t46 + t78;
+    const S t82 = (t78 > S(0) ? S(0) : t77/(t78 > S(0) ? S(1) : t75));
+    const S t83 = -t51*t59;
+    const S t84 = t52*t59;
+    const S t85 = -t23*t51;
+    const S t86 = t22*t51;
+    const S t87 = t23*t52;
+    const S t88 = -t22*t52;
+    const S t89 = t37*t85 + t38*t52;
+    const S t90 = -t37*t52 + t38*t85;
+    const S t91 = -t37*t51 + t38*t87;
+    const S t92 = t22*t37;
+    const S t93 = t22*t38;
+    const S t94 = t83 + t6*t90;
+    const S t95 = t84 + t6*t91;
+    const S t96 = S(p.h) + t6*t93;
+    const S t97 = t89 - H(0, 0);
+    const S t98 = t90 - H(0, 1);
+    const S t99 = t86 - H(0, 2);
+    const S t100 = t94 - H(0, 3);
+    const S t101 = t88 - H(1, 2);
+    const S t102 = t95 - H(1, 3);
+    const S t103 = t92 - H(2, 0);
+    const S t104 = t93 - H(2, 1);
+    const S t105 = t23 - H(2, 2);
+    const S t106 = t96 - H(2, 3);
+    const S t107 = t100*t100 + t102*t102 + t106*t106;
+    const S t108 = t105*t105;
+    const S t109 = t108 + t97*t97 + t98*t98 + t99*t99 + t101*t101 + t103*t103 + t104*t104;
+    const S t110 = S(169000000000000)*t2;
+    const S t111 = S(1000000000000)*t2;
+    const S t112 = (t107 <= t110 ? S(1) : S(0))*(t109 <= t111 ? S(1) : S(0));
+    const S t113 = t57*t112;
+    const S t114 = -t74*t82;
+    const S t115 = t75*t82;
+    const S t116 = -t23*t74;
+    const S t117 = -t22*t74;
+    const S t118 = t23*t75;
+    const S t119 = t22*t75;
+    const S t120 = t116*t62 + t63*t75;
+    const S t121 = t116*t63 - t62*t75;
+    const S t122 = t118*t63 - t62*t74;
+    const S t123 = -t22*t62;
+    const S t124 = -t22*t63;
+    const S t125 = t114 + t121*t6;
+    const S t126 = t115 + t122*t6;
+    const S t127 = S(p.h) + t124*t6;
+    const S t128 = t120 - H(0, 0);
+    const S t129 = t121 - H(0, 1);
+    const S t130 = t117 - H(0, 2);
+    const S t131 = t125 - H(0, 3);
+    const S t132 = t119 - H(1, 2);
+    const S t133 = t126 - H(1, 3);
+    const S t134 = t123 - H(2, 0);
+    const S t135 = t124 - H(2, 1);
+    const S t136 = t127 - H(2, 3);
+    const S t137 = t131*t131 + t133*t133 + t136*t136;
+    const S t138 = t108 + t128*t128 + t129*t129 + t130*t130 + t132*t132 + t134*t134 + t135*t135;
+    const S t139 = (t137 <= t110 ? S(1) : S(0))*(t138 <= t111 ? S(1) : S(0));
+    const S t140 = t139*t60*t80 + t139*t80;
     static constexpr std::array<double, dof> period = {6.283185307179586, 0.0, 6.283185307179586, 6.283185307179586,
         0.0};
     // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
-    const S w0 = detail::principal(t55, period[0], 1);
-    S w1 = t61;
+    const S w0 = detail::principal(t53, period[0], 1);
+    S w1 = t59;
     const bool f1 = detail::fit_into(w1, period[1], lower_limits[1], upper_limits[1]);
-    const S w2 = detail::principal(t26, period[2], 1);
-    const S w3 = detail::principal(t41, period[3], 1);
-    const S w5 = detail::principal(t77, period[0], 1);
-    S w6 = t83;
+    const S w2 = detail::principal(t24, period[2], 1);
+    const S w3 = detail::principal(t39, period[3], 1);
+    const S w5 = detail::principal(t76, period[0], 1);
+    S w6 = t82;
     const bool f6 = detail::fit_into(w6, period[1], lower_limits[1], upper_limits[1]);
-    const S w7 = detail::principal(t62, period[2], 1);
-    const S w8 = detail::principal(t65, period[3], 1);
+    const S w7 = detail::principal(t61, period[2], 1);
+    const S w8 = detail::principal(t64, period[3], 1);
     Eigen::Matrix<S, 2, dof> branches;
-    branches << w0, w1, w2, w3, t7,
-                w5, w6, w7, w8, t7;
-    const std::array<bool, 2> valid = {t112 > 0 && f1, t130 > 0 && f6};
-    const std::array<bool, 2> singular = {t60 > 0, t82 > 0};
-    return detail::collect_ik_solutions(branches, valid, singular, period, lower_limits, upper_limits, q, flags);
+    branches << w0, w1, w2, w3, t6,
+                w5, w6, w7, w8, t6;
+    const std::array<bool, 2> valid = {t113 > 0 && f1, t140 > 0 && f6};
+    const std::array<bool, 2> may_repeat = {t113 > 1, t140 > 1};
+    const std::array<bool, 2> singular = {t58 > 0, t81 > 0};
+    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q, flags);
 }
 
 // What this header contains: every kernel, in the order written.

@@ -470,15 +470,50 @@ typedef struct two_link_arm_ik_flags {
     bool singular;  // the pose left an angle free (a wrist or shoulder singularity): set by convention to 0
 } two_link_arm_ik_flags;
 
-// The valid branches as solutions: each joint with a period shifted by whole periods into (-period/2, period/2],
-// then, where that is outside the limits, by the fewest periods into them (dropped where no shift fits), the others
-// checked against the limits up to rounding and clamped into them, branches that coincide written once; then every
-// other 2*pi variant the limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and
-// returns how many. Overwrites branches and singular.
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+static inline double two_link_arm_ik_atan2_by_octant(double y, double x) {
+    const double ay = fabs(y), ax = fabs(x);
+    const bool steep = ay > ax;
+    double a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += (double)(int)steep * (1.57079632679489661923 - 2 * a);
+    a += (double)(int)(x < 0) * (3.14159265358979323846 - 2 * a);
+    return a * (double)(1 - 2 * (int)(y < 0));
+}
+
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign.
+static inline double two_link_arm_ik_principal(double x, double period, int rounds) {
+    for (int i = 0; i < rounds; ++i) x -= period * (double)((int)(x > period / 2) - (int)!(x > -period / 2));
+    return x;
+}
+
+// A joint's value into its limits: where the joint has a period, shifted by whole periods into
+// (-period/2, period/2], then, where that is outside [lower, upper], by the fewest periods into it; else within
+// [lower, upper] up to rounding and clamped into it. False where it does not fit.
+static inline bool two_link_arm_ik_fit_into(double* x, double period, double lower, double upper) {
+    const double precision = 1e-12;  // as the C++ kernels for double
+    if (period > 0) {
+        const double half = period / 2;
+        if (!(*x > -half && *x <= half)) *x -= period * ceil((*x - half) / period);
+        if (*x < lower) *x += period * ceil((lower - *x) / period);
+        else if (*x > upper) *x -= period * ceil((*x - upper) / period);
+        return !(*x < lower || *x > upper);
+    }
+    if (*x < lower - precision * (1 + fabs(lower)) || *x > upper + precision * (1 + fabs(upper))) return false;
+    *x = *x < lower ? lower : *x > upper ? upper : *x;
+    return true;
+}
+
+// The valid branches (their joints already fitted into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the
+// limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and returns how many.
 static inline int two_link_arm_collect_ik_solutions(int branch_count,
-                                                    double branches[][2],
+                                                    const double branches[][2],
                                                     const bool* valid,
-                                                    bool* singular,
+                                                    const bool* may_repeat,
+                                                    const bool* singular,
                                                     const double period[2],
                                                     double q[][2],
                                                     two_link_arm_ik_flags* flags,
@@ -486,57 +521,47 @@ static inline int two_link_arm_collect_ik_solutions(int branch_count,
     const double precision = 1e-12;  // as the C++ kernels for double
     const double* lower = two_link_arm_lower_limits;
     const double* upper = two_link_arm_upper_limits;
-    double x[2];
+    int kept_rows[2];
     int kept = 0, n = 0;
-    for (int b = 0; b < branch_count; ++b) {
-        bool fits = valid[b], seen = false;
-        for (int j = 0; j < 2; ++j) x[j] = branches[b][j];
-        for (int j = 0; j < 2 && fits; ++j) {
-            if (period[j] > 0) {
-                x[j] -= period[j] * ceil((x[j] - period[j] / 2) / period[j]);
-                if (x[j] < lower[j]) x[j] += period[j] * ceil((lower[j] - x[j]) / period[j]);
-                else if (x[j] > upper[j]) x[j] -= period[j] * ceil((x[j] - upper[j]) / period[j]);
-                fits = !(x[j] < lower[j] || x[j] > upper[j]);
-            } else {
-                fits = !(x[j] < lower[j] - precision * (1 + fabs(lower[j])) ||
-                         x[j] > upper[j] + precision * (1 + fabs(upper[j])));
-                x[j] = x[j] < lower[j] ? lower[j] : x[j] > upper[j] ? upper[j] : x[j];
+    for (int b = 0; b < branch_count && n < capacity; ++b) {
+        bool seen = false;
+        if (!valid[b]) continue;
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            double size = 0;
+            for (int j = 0; j < 2; ++j) size = fabs(branches[b][j]) > size ? fabs(branches[b][j]) : size;
+            seen = true;
+            for (int j = 0; j < 2 && seen; ++j) {
+                double d = fabs(branches[kept_rows[k]][j] - branches[b][j]);
+                if (period[j] > 0) d = fabs(d - period[j] * floor(d / period[j] + 0.5));  // pi and -pi meet
+                seen = d <= precision * (1 + size);
             }
         }
-        double size = 0;
-        for (int j = 0; j < 2; ++j) size = fabs(x[j]) > size ? fabs(x[j]) : size;
-        for (int k = 0; k < kept && fits && !seen; ++k) {
-            double distance = 0;
-            for (int j = 0; j < 2; ++j)
-                distance = fabs(branches[k][j] - x[j]) > distance ? fabs(branches[k][j] - x[j]) : distance;
-            seen = distance <= precision * (1 + size);
-        }
-        if (!fits || seen) continue;
-        for (int j = 0; j < 2; ++j) branches[kept][j] = x[j];
-        singular[kept++] = singular[b];
-    }
-    for (; n < kept && n < capacity; ++n) {
-        for (int j = 0; j < 2; ++j) q[n][j] = branches[n][j];
-        if (flags) flags[n].singular = singular[n];
+        if (seen) continue;
+        kept_rows[kept++] = b;
+        for (int j = 0; j < 2; ++j) q[n][j] = branches[b][j];
+        if (flags) flags[n].singular = singular[b];
+        ++n;
     }
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < capacity; ++k) {
+        const double* x = branches[kept_rows[k]];
         int first[2], count[2], digit[2] = {0};
         for (int j = 0; j < 2; ++j) {
             const bool shifts = period[j] > 0 && fabs(lower[j]) < 1e300 && fabs(upper[j]) < 1e300;
-            first[j] = shifts ? (int)ceil((lower[j] - branches[k][j]) / period[j]) : 0;
-            count[j] = shifts ? (int)floor((upper[j] - branches[k][j]) / period[j]) - first[j] + 1 : 1;
+            first[j] = shifts ? (int)ceil((lower[j] - x[j]) / period[j]) : 0;
+            count[j] = shifts ? (int)floor((upper[j] - x[j]) / period[j]) - first[j] + 1 : 1;
         }
         for (bool more = true; more && n < capacity;) {
             bool zero = true;
+            double v[2];
             for (int j = 0; j < 2; ++j) {
                 const int m = first[j] + digit[j];
                 zero = zero && m == 0;
-                x[j] = branches[k][j] + m * period[j];
+                v[j] = x[j] + m * period[j];
             }
             if (!zero) {
-                for (int j = 0; j < 2; ++j) q[n][j] = x[j];
-                if (flags) flags[n].singular = singular[k];
+                for (int j = 0; j < 2; ++j) q[n][j] = v[j];
+                if (flags) flags[n].singular = singular[kept_rows[k]];
                 ++n;
             }
             int j = 0;
@@ -559,7 +584,7 @@ static inline int two_link_arm_collect_ik_solutions(int branch_count,
 //   phi2: a cos(t) + b sin(t) = d (2 solutions), from H' = A1 A2, squared distance in yz of the origin of A2
 //   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from (A1)^-1 H' = A2, row 2 column 4;
 // (A1)^-1 H' = A2, row 3 column 4
-// ops: 80 mul, 36 add, 3 div, 0 sincos, 3 sqrt, 3 atan2, 24 select, 70 temporaries
+// ops: 78 mul, 34 add, 3 div, 0 sincos, 3 sqrt, 3 atan2, 27 select, 76 temporaries
 static inline int two_link_arm_ik_tip(const double H[16],
                                       double q[][2],
                                       two_link_arm_ik_flags* flags,
@@ -580,70 +605,82 @@ static inline int two_link_arm_ik_tip(const double H[16],
     const double t12 = (t10 > 0.0 ? 1.0 : t5);
     const double t13 = (t7 >= -10000.0*1e-12*t5 ? 1.0 : 0.0);
     const double t14 = t13 - t10*t13 + t10*(t6 <= t9 ? 1.0 : 0.0);
-    const double t15 = t1*t4;
-    const double t16 = t1*t11;
-    const double t17 = atan2(t16,t15);
-    const double t18 = 1.0/t12;
-    const double t19 = (t10 > 0.0 ? 0.0 : t16*t18);
-    const double t20 = (t10 > 0.0 ? 1.0 : t15*t18);
-    const double t21 = (t10 > 0.0 ? 0.0 : t17);
-    const double t22 = p->l1 + p->l2*t20;
-    const double t23 = p->l2*t19;
-    const double t24 = t2 + t3;
-    const double t25 = H[13]*t22;
-    const double t26 = t25 + H[14]*t23;
-    const double t27 = H[14]*t22;
-    const double t28 = t27 - H[13]*t23;
-    const double t29 = 2.0*t24;
-    const double t30 = t24*t24;
-    const double t31 = (t29 <= 9.0*t8 ? 1.0 : 0.0) + (t30 <= 1e-12*(t29*t29) ? 1.0 : 0.0);
-    const double t32 = (t31 > 0.0 ? 1.0 : sqrt(t26*t26 + t28*t28));
-    const double t33 = t10 + (t31 > 0.0 ? 1.0 : 0.0);
-    const double t34 = atan2(t28,t26);
-    const double t35 = 1.0/t32;
-    const double t36 = t26*t35;
-    const double t37 = t28*t35;
-    const double t38 = (t31 > 0.0 ? 0.0 : t37);
-    const double t39 = (t31 > 0.0 ? 1.0 : t36);
-    const double t40 = (t31 > 0.0 ? 0.0 : t34);
-    const double t41 = (t10 > 0.0 ? 0.0 : -t16*t18);
-    const double t42 = (t10 > 0.0 ? 0.0 : -t17);
-    const double t43 = p->l2*t41;
-    const double t44 = t25 + H[14]*t43;
-    const double t45 = t27 - H[13]*t43;
-    const double t46 = (t31 > 0.0 ? 1.0 : sqrt(t44*t44 + t45*t45));
-    const double t47 = atan2(t45,t44);
-    const double t48 = 1.0/t46;
-    const double t49 = t44*t48;
-    const double t50 = t45*t48;
-    const double t51 = (t31 > 0.0 ? 0.0 : t50);
-    const double t52 = (t31 > 0.0 ? 1.0 : t49);
-    const double t53 = (t31 > 0.0 ? 0.0 : t47);
-    const double t54 = p->l1*t39;
-    const double t55 = p->l1*t38;
-    const double t56 = t54 - p->l2*t19*t38 + p->l2*t20*t39;
-    const double t57 = t55 + p->l2*t19*t39 + p->l2*t20*t38;
-    const double t58 = H[12]*H[12];
-    const double t59 = t2 + t3 + t58 + t56*t56 + t57*t57 - 2.0*H[13]*t56 - 2.0*H[14]*t57;
-    const double t60 = 9000000000000.0*t8;
-    const double t61 = (0.0 <= 1000000000000.0*t8 ? 1.0 : 0.0);
-    const double t62 = t61*(t59 <= t60 ? 1.0 : 0.0);
-    const double t63 = t62*t14;
-    const double t64 = p->l1*t52;
-    const double t65 = p->l1*t51;
-    const double t66 = t64 + p->l2*t20*t52 - p->l2*t41*t51;
-    const double t67 = t65 + p->l2*t20*t51 + p->l2*t41*t52;
-    const double t68 = t2 + t3 + t58 + t66*t66 + t67*t67 - 2.0*H[13]*t66 - 2.0*H[14]*t67;
-    const double t69 = t61*(t68 <= t60 ? 1.0 : 0.0);
-    const double t70 = t69*t14;
-    double branches[2][2] = {
-        {t40, t21},
-        {t53, t42}
-    };
-    const bool valid[2] = {t63 > 0, t70 > 0};
-    bool singular[2] = {t33 > 0, t33 > 0};
+    const double t15 = ((t10 + (4.0*(t11*t11) <= 1000000000000.0*t5*t8 ? 1.0 : 0.0)) > 0.0 ? 1.0 : 0.0);
+    const double t16 = t1*t4;
+    const double t17 = t1*t11;
+    const double t18 = two_link_arm_ik_atan2_by_octant(t17, t16);
+    const double t19 = 1.0/t12;
+    const double t20 = (t10 > 0.0 ? 0.0 : t17*t19);
+    const double t21 = (t10 > 0.0 ? 1.0 : t16*t19);
+    const double t22 = (t10 > 0.0 ? 0.0 : t18);
+    const double t23 = p->l1 + p->l2*t21;
+    const double t24 = p->l2*t20;
+    const double t25 = t2 + t3;
+    const double t26 = H[13]*t23;
+    const double t27 = t26 + H[14]*t24;
+    const double t28 = H[14]*t23;
+    const double t29 = t28 - H[13]*t24;
+    const double t30 = 2.0*t25;
+    const double t31 = t25*t25;
+    const double t32 = (t30 <= 9.0*t8 ? 1.0 : 0.0) + (t31 <= 1e-12*(t30*t30) ? 1.0 : 0.0);
+    const double t33 = (t32 > 0.0 ? 1.0 : sqrt(t27*t27 + t29*t29));
+    const double t34 = t10 + (t32 > 0.0 ? 1.0 : 0.0);
+    const double t35 = two_link_arm_ik_atan2_by_octant(t29, t27);
+    const double t36 = 1.0/t33;
+    const double t37 = t27*t36;
+    const double t38 = t29*t36;
+    const double t39 = (t32 > 0.0 ? 0.0 : t38);
+    const double t40 = (t32 > 0.0 ? 1.0 : t37);
+    const double t41 = (t32 > 0.0 ? 0.0 : t35);
+    const double t42 = (t15 > 0.0 ? 1.0 : 0.0);
+    const double t43 = (t10 > 0.0 ? 0.0 : -t17*t19);
+    const double t44 = (t10 > 0.0 ? 0.0 : -t18);
+    const double t45 = p->l2*t43;
+    const double t46 = t26 + H[14]*t45;
+    const double t47 = t28 - H[13]*t45;
+    const double t48 = (t32 > 0.0 ? 1.0 : sqrt(t46*t46 + t47*t47));
+    const double t49 = two_link_arm_ik_atan2_by_octant(t47, t46);
+    const double t50 = 1.0/t48;
+    const double t51 = t46*t50;
+    const double t52 = t47*t50;
+    const double t53 = (t32 > 0.0 ? 0.0 : t52);
+    const double t54 = (t32 > 0.0 ? 1.0 : t51);
+    const double t55 = (t32 > 0.0 ? 0.0 : t49);
+    const double t56 = p->l1*t40;
+    const double t57 = p->l1*t39;
+    const double t58 = t56 - p->l2*t20*t39 + p->l2*t21*t40;
+    const double t59 = t57 + p->l2*t20*t40 + p->l2*t21*t39;
+    const double t60 = t58 - H[13];
+    const double t61 = t59 - H[14];
+    const double t62 = H[12]*H[12];
+    const double t63 = t62 + t60*t60 + t61*t61;
+    const double t64 = 9000000000000.0*t8;
+    const double t65 = (0.0 <= 1000000000000.0*t8 ? 1.0 : 0.0);
+    const double t66 = t65*(t63 <= t64 ? 1.0 : 0.0);
+    const double t67 = t66*t14;
+    const double t68 = p->l1*t54;
+    const double t69 = p->l1*t53;
+    const double t70 = t68 + p->l2*t21*t54 - p->l2*t43*t53;
+    const double t71 = t69 + p->l2*t21*t53 + p->l2*t43*t54;
+    const double t72 = t70 - H[13];
+    const double t73 = t71 - H[14];
+    const double t74 = t62 + t72*t72 + t73*t73;
+    const double t75 = t65*(t74 <= t64 ? 1.0 : 0.0);
+    const double t76 = t42*t75*t14 + t75*t14;
     static const double period[2] = {6.283185307179586, 6.283185307179586};
-    return two_link_arm_collect_ik_solutions(2, branches, valid, singular, period, q, flags, capacity);
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    const double w0 = two_link_arm_ik_principal(t41, period[0], 1);
+    const double w1 = two_link_arm_ik_principal(t22, period[1], 1);
+    const double w2 = two_link_arm_ik_principal(t55, period[0], 1);
+    const double w3 = two_link_arm_ik_principal(t44, period[1], 1);
+    const double branches[2][2] = {
+        {w0, w1},
+        {w2, w3}
+    };
+    const bool valid[2] = {t67 > 0, t76 > 0};
+    const bool may_repeat[2] = {t67 > 1, t76 > 1};
+    const bool singular[2] = {t34 > 0, t34 > 0};
+    return two_link_arm_collect_ik_solutions(2, branches, valid, may_repeat, singular, period, q, flags, capacity);
 }
 
 // What this header contains: every kernel, in the order written.

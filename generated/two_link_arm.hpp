@@ -459,6 +459,21 @@ bool wrap_into(S& x, double period, double lower, double upper) noexcept {
     return !(x < S(lower) || x > S(upper));
 }
 
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+template <class S>
+S atan2_by_octant(const S& y, const S& x) noexcept {
+    using std::abs;
+    using std::atan2;
+    const S ay = abs(y), ax = abs(x);
+    const bool steep = ay > ax;
+    S a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += S(int(steep)) * (S(EIGEN_PI / 2) - 2 * a);
+    a += S(int(x < S(0))) * (S(EIGEN_PI) - 2 * a);
+    return a * S(1 - 2 * int(y < S(0)));
+}
+
 // x within [lower, upper] up to rounding, clamped into it: false where it is outside.
 template <class S>
 bool clamp_into(S& x, double lower, double upper) noexcept {
@@ -475,32 +490,35 @@ bool fit_into(S& x, double period, double lower, double upper) noexcept {
     return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
 }
 
-// The valid branches (their joints already fit_into the limits) as solutions, branches that coincide written once;
-// then every other 2*pi variant the limits allow. Writes at most N; returns how many it wrote.
+// The valid branches (their joints already fit_into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the limits
+// allow. Writes at most N; returns how many it wrote.
 template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
 int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
-                         const std::array<bool, Branches>& singular, const std::array<double, Dof>& period,
-                         const std::array<double, Dof>& lower, const std::array<double, Dof>& upper,
-                         std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q, std::array<IkFlags, N>& flags) noexcept {
+                         const std::array<bool, Branches>& may_repeat, const std::array<bool, Branches>& singular,
+                         const std::array<double, Dof>& period, const std::array<double, Dof>& lower,
+                         const std::array<double, Dof>& upper, std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q,
+                         std::array<IkFlags, N>& flags) noexcept {
     static_assert(N > 0, "room for at least one solution");
     using std::abs;
     using std::ceil;
     using std::floor;
     constexpr int B = int(Branches), D = int(Dof);
     std::array<int, Branches> kept_rows{};
-    std::array<bool, Branches> kept_row{};
     int kept = 0, n = 0;
     for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
         if (!valid[b]) continue;
-        const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
-        // The largest joint difference between row b and each row, a column at a time (vectorised, no branch on
-        // where two rows first differ, which the processor would mispredict).
-        Eigen::Array<S, int(Branches), 1> distance = (x.col(0).array() - x(b, 0)).abs();
-        for (int j = 1; j < D; ++j) distance = distance.max((x.col(j).array() - x(b, j)).abs());
         bool seen = false;
-        for (int k = 0; k < b; ++k) seen = seen | (kept_row[k] & (distance[k] <= tolerance));
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+            seen = true;
+            for (int j = 0; j < D && seen; ++j) {
+                S d = abs(x(kept_rows[k], j) - x(b, j));
+                if (period[j] > 0) d = abs(d - S(period[j]) * floor(d / S(period[j]) + S(0.5)));  // pi and -pi meet
+                seen = d <= tolerance;
+            }
+        }
         if (seen) continue;
-        kept_row[b] = true;
         kept_rows[kept++] = b;
         q[n] = x.row(b).transpose();
         flags[n++] = IkFlags{singular[b]};
@@ -547,13 +565,12 @@ inline constexpr int ik_tip_max_solutions = 2;
 //   phi2: a cos(t) + b sin(t) = d (2 solutions), from H' = A1 A2, squared distance in yz of the origin of A2
 //   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from (A1)^-1 H' = A2, row 2 column 4;
 // (A1)^-1 H' = A2, row 3 column 4
-// ops: 80 mul, 36 add, 3 div, 0 sincos, 3 sqrt, 3 atan2, 24 select, 70 temporaries
+// ops: 78 mul, 34 add, 3 div, 0 sincos, 3 sqrt, 3 atan2, 27 select, 76 temporaries
 template <class S, std::size_t N>
 int ik_tip(const Eigen::Matrix<S, 4, 4>& H,
            std::array<Eigen::Matrix<S, dof, 1>, N>& q,
            std::array<IkFlags, N>& flags,
            const Params& p = {}) noexcept {
-    using std::atan2;
     using std::sqrt;
     const S t1 = S(2)*S(p.l1)*S(p.l2);
     const S t2 = H(1, 3)*H(1, 3);
@@ -569,75 +586,82 @@ int ik_tip(const Eigen::Matrix<S, 4, 4>& H,
     const S t12 = (t10 > S(0) ? S(1) : t5);
     const S t13 = (t7 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision()*t5 ? S(1) : S(0));
     const S t14 = t13 - t10*t13 + t10*(t6 <= t9 ? S(1) : S(0));
-    const S t15 = t1*t4;
-    const S t16 = t1*t11;
-    const S t17 = atan2(t16,t15);
-    const S t18 = S(1)/t12;
-    const S t19 = (t10 > S(0) ? S(0) : t16*t18);
-    const S t20 = (t10 > S(0) ? S(1) : t15*t18);
-    const S t21 = (t10 > S(0) ? S(0) : t17);
-    const S t22 = S(p.l1) + S(p.l2)*t20;
-    const S t23 = S(p.l2)*t19;
-    const S t24 = t2 + t3;
-    const S t25 = H(1, 3)*t22;
-    const S t26 = t25 + H(2, 3)*t23;
-    const S t27 = H(2, 3)*t22;
-    const S t28 = t27 - H(1, 3)*t23;
-    const S t29 = S(2)*t24;
-    const S t30 = t24*t24;
-    const S t31 = (t29 <= S(9)*t8 ? S(1) : S(0))
-        + (t30 <= Eigen::NumTraits<S>::dummy_precision()*(t29*t29) ? S(1) : S(0));
-    const S t32 = (t31 > S(0) ? S(1) : sqrt(t26*t26 + t28*t28));
-    const S t33 = t10 + (t31 > S(0) ? S(1) : S(0));
-    const S t34 = atan2(t28,t26);
-    const S t35 = S(1)/t32;
-    const S t36 = t26*t35;
-    const S t37 = t28*t35;
-    const S t38 = (t31 > S(0) ? S(0) : t37);
-    const S t39 = (t31 > S(0) ? S(1) : t36);
-    const S t40 = (t31 > S(0) ? S(0) : t34);
-    const S t41 = (t10 > S(0) ? S(0) : -t16*t18);
-    const S t42 = (t10 > S(0) ? S(0) : -t17);
-    const S t43 = S(p.l2)*t41;
-    const S t44 = t25 + H(2, 3)*t43;
-    const S t45 = t27 - H(1, 3)*t43;
-    const S t46 = (t31 > S(0) ? S(1) : sqrt(t44*t44 + t45*t45));
-    const S t47 = atan2(t45,t44);
-    const S t48 = S(1)/t46;
-    const S t49 = t44*t48;
-    const S t50 = t45*t48;
-    const S t51 = (t31 > S(0) ? S(0) : t50);
-    const S t52 = (t31 > S(0) ? S(1) : t49);
-    const S t53 = (t31 > S(0) ? S(0) : t47);
-    const S t54 = S(p.l1)*t39;
-    const S t55 = S(p.l1)*t38;
-    const S t56 = t54 - S(p.l2)*t19*t38 + S(p.l2)*t20*t39;
-    const S t57 = t55 + S(p.l2)*t19*t39 + S(p.l2)*t20*t38;
-    const S t58 = H(0, 3)*H(0, 3);
-    const S t59 = t2 + t3 + t58 + t56*t56 + t57*t57 - S(2)*H(1, 3)*t56 - S(2)*H(2, 3)*t57;
-    const S t60 = S(9000000000000)*t8;
-    const S t61 = (S(0) <= S(1000000000000)*t8 ? S(1) : S(0));
-    const S t62 = t61*(t59 <= t60 ? S(1) : S(0));
-    const S t63 = t62*t14;
-    const S t64 = S(p.l1)*t52;
-    const S t65 = S(p.l1)*t51;
-    const S t66 = t64 + S(p.l2)*t20*t52 - S(p.l2)*t41*t51;
-    const S t67 = t65 + S(p.l2)*t20*t51 + S(p.l2)*t41*t52;
-    const S t68 = t2 + t3 + t58 + t66*t66 + t67*t67 - S(2)*H(1, 3)*t66 - S(2)*H(2, 3)*t67;
-    const S t69 = t61*(t68 <= t60 ? S(1) : S(0));
-    const S t70 = t69*t14;
+    const S t15 = ((t10 + (S(4)*(t11*t11) <= S(1000000000000)*t5*t8 ? S(1) : S(0))) > S(0) ? S(1) : S(0));
+    const S t16 = t1*t4;
+    const S t17 = t1*t11;
+    const S t18 = detail::atan2_by_octant(t17, t16);
+    const S t19 = S(1)/t12;
+    const S t20 = (t10 > S(0) ? S(0) : t17*t19);
+    const S t21 = (t10 > S(0) ? S(1) : t16*t19);
+    const S t22 = (t10 > S(0) ? S(0) : t18);
+    const S t23 = S(p.l1) + S(p.l2)*t21;
+    const S t24 = S(p.l2)*t20;
+    const S t25 = t2 + t3;
+    const S t26 = H(1, 3)*t23;
+    const S t27 = t26 + H(2, 3)*t24;
+    const S t28 = H(2, 3)*t23;
+    const S t29 = t28 - H(1, 3)*t24;
+    const S t30 = S(2)*t25;
+    const S t31 = t25*t25;
+    const S t32 = (t30 <= S(9)*t8 ? S(1) : S(0))
+        + (t31 <= Eigen::NumTraits<S>::dummy_precision()*(t30*t30) ? S(1) : S(0));
+    const S t33 = (t32 > S(0) ? S(1) : sqrt(t27*t27 + t29*t29));
+    const S t34 = t10 + (t32 > S(0) ? S(1) : S(0));
+    const S t35 = detail::atan2_by_octant(t29, t27);
+    const S t36 = S(1)/t33;
+    const S t37 = t27*t36;
+    const S t38 = t29*t36;
+    const S t39 = (t32 > S(0) ? S(0) : t38);
+    const S t40 = (t32 > S(0) ? S(1) : t37);
+    const S t41 = (t32 > S(0) ? S(0) : t35);
+    const S t42 = (t15 > S(0) ? S(1) : S(0));
+    const S t43 = (t10 > S(0) ? S(0) : -t17*t19);
+    const S t44 = (t10 > S(0) ? S(0) : -t18);
+    const S t45 = S(p.l2)*t43;
+    const S t46 = t26 + H(2, 3)*t45;
+    const S t47 = t28 - H(1, 3)*t45;
+    const S t48 = (t32 > S(0) ? S(1) : sqrt(t46*t46 + t47*t47));
+    const S t49 = detail::atan2_by_octant(t47, t46);
+    const S t50 = S(1)/t48;
+    const S t51 = t46*t50;
+    const S t52 = t47*t50;
+    const S t53 = (t32 > S(0) ? S(0) : t52);
+    const S t54 = (t32 > S(0) ? S(1) : t51);
+    const S t55 = (t32 > S(0) ? S(0) : t49);
+    const S t56 = S(p.l1)*t40;
+    const S t57 = S(p.l1)*t39;
+    const S t58 = t56 - S(p.l2)*t20*t39 + S(p.l2)*t21*t40;
+    const S t59 = t57 + S(p.l2)*t20*t40 + S(p.l2)*t21*t39;
+    const S t60 = t58 - H(1, 3);
+    const S t61 = t59 - H(2, 3);
+    const S t62 = H(0, 3)*H(0, 3);
+    const S t63 = t62 + t60*t60 + t61*t61;
+    const S t64 = S(9000000000000)*t8;
+    const S t65 = (S(0) <= S(1000000000000)*t8 ? S(1) : S(0));
+    const S t66 = t65*(t63 <= t64 ? S(1) : S(0));
+    const S t67 = t66*t14;
+    const S t68 = S(p.l1)*t54;
+    const S t69 = S(p.l1)*t53;
+    const S t70 = t68 + S(p.l2)*t21*t54 - S(p.l2)*t43*t53;
+    const S t71 = t69 + S(p.l2)*t21*t53 + S(p.l2)*t43*t54;
+    const S t72 = t70 - H(1, 3);
+    const S t73 = t71 - H(2, 3);
+    const S t74 = t62 + t72*t72 + t73*t73;
+    const S t75 = t65*(t74 <= t64 ? S(1) : S(0));
+    const S t76 = t42*t75*t14 + t75*t14;
     static constexpr std::array<double, dof> period = {6.283185307179586, 6.283185307179586};
     // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
-    const S w0 = detail::principal(t40, period[0], 1);
-    const S w1 = detail::principal(t21, period[1], 1);
-    const S w2 = detail::principal(t53, period[0], 1);
-    const S w3 = detail::principal(t42, period[1], 1);
+    const S w0 = detail::principal(t41, period[0], 1);
+    const S w1 = detail::principal(t22, period[1], 1);
+    const S w2 = detail::principal(t55, period[0], 1);
+    const S w3 = detail::principal(t44, period[1], 1);
     Eigen::Matrix<S, 2, dof> branches;
     branches << w0, w1,
                 w2, w3;
-    const std::array<bool, 2> valid = {t63 > 0, t70 > 0};
-    const std::array<bool, 2> singular = {t33 > 0, t33 > 0};
-    return detail::collect_ik_solutions(branches, valid, singular, period, lower_limits, upper_limits, q, flags);
+    const std::array<bool, 2> valid = {t67 > 0, t76 > 0};
+    const std::array<bool, 2> may_repeat = {t67 > 1, t76 > 1};
+    const std::array<bool, 2> singular = {t34 > 0, t34 > 0};
+    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q, flags);
 }
 
 // What this header contains: every kernel, in the order written.

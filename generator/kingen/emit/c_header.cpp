@@ -95,7 +95,9 @@ std::string c_header(const model::Model& model, const std::vector<ir::Kernel>& k
     out += "// C99: every function is static inline; outputs are flat arrays in column-major order, as Eigen stores them.\n";
     out += preamble(model) + joints(model) + params(model) + loops(model);
     for (const ir::Kernel& k : kernels) out += "\n" + c_function(model, k);
-    if (!iks.empty()) out += c_ik_support(model);
+    int max_branches = 0;
+    for (const ik::IkKernel& k : iks) max_branches = std::max(max_branches, k.branches);
+    if (!iks.empty()) out += c_ik_support(model, max_branches);
     for (const ik::IkKernel& k : iks) out += c_ik_function(model, k);
     out += c_tables(model, kernels);
     return out + fmt::format("\n#endif  // {}_H\n", c_macro_prefix(model));

@@ -4,6 +4,7 @@
 #include "kingen/emit/banner.hpp"
 #include "kingen/emit/c_function.hpp"
 #include "kingen/emit/cpp_types.hpp"
+#include "kingen/emit/ik_body.hpp"
 #include "kingen/emit/ik_comment.hpp"
 #include "kingen/emit/literal.hpp"
 #include "kingen/emit/operand_names.hpp"
@@ -15,11 +16,11 @@
 
 namespace kingen::emit {
 
-// The C++ detail::collect_ik_solutions (emit/cpp_ik) step for step, so that both give the same bits; in place,
-// since C has no arrays sized by a template argument: the kept branches move up to the first rows.
-std::string c_ik_support(const model::Model& model) {
+// The C++ detail:: functions (emit/cpp_ik) step for step, so that both give the same bits.
+std::string c_ik_support(const model::Model& model, int max_branches) {
     const std::string rows = fmt::format("[][{}]", model.dof());
-    const std::vector<std::string> arguments{"int branch_count", "double branches" + rows, "const bool* valid", "bool* singular",
+    const std::vector<std::string> arguments{"int branch_count", "const double branches" + rows, "const bool* valid",
+                                             "const bool* may_repeat", "const bool* singular",
                                              fmt::format("const double period[{}]", model.dof()), "double q" + rows,
                                              c_name(model, c_ik_flags_type) + "* flags", "int capacity"};
     return fmt::format(R"(
@@ -28,65 +29,89 @@ typedef struct {flags} {{
     bool singular;  // the pose left an angle free (a wrist or shoulder singularity): set by convention to 0
 }} {flags};
 
-// The valid branches as solutions: each joint with a period shifted by whole periods into (-period/2, period/2],
-// then, where that is outside the limits, by the fewest periods into them (dropped where no shift fits), the others
-// checked against the limits up to rounding and clamped into them, branches that coincide written once; then every
-// other 2*pi variant the limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and
-// returns how many. Overwrites branches and singular.
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+static inline double {atan2}(double y, double x) {{
+    const double ay = fabs(y), ax = fabs(x);
+    const bool steep = ay > ax;
+    double a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += (double)(int)steep * (1.57079632679489661923 - 2 * a);
+    a += (double)(int)(x < 0) * (3.14159265358979323846 - 2 * a);
+    return a * (double)(1 - 2 * (int)(y < 0));
+}}
+
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign.
+static inline double {principal}(double x, double period, int rounds) {{
+    for (int i = 0; i < rounds; ++i) x -= period * (double)((int)(x > period / 2) - (int)!(x > -period / 2));
+    return x;
+}}
+
+// A joint's value into its limits: where the joint has a period, shifted by whole periods into
+// (-period/2, period/2], then, where that is outside [lower, upper], by the fewest periods into it; else within
+// [lower, upper] up to rounding and clamped into it. False where it does not fit.
+static inline bool {fit_into}(double* x, double period, double lower, double upper) {{
+    const double precision = {precision};  // as the C++ kernels for double
+    if (period > 0) {{
+        const double half = period / 2;
+        if (!(*x > -half && *x <= half)) *x -= period * ceil((*x - half) / period);
+        if (*x < lower) *x += period * ceil((lower - *x) / period);
+        else if (*x > upper) *x -= period * ceil((*x - upper) / period);
+        return !(*x < lower || *x > upper);
+    }}
+    if (*x < lower - precision * (1 + fabs(lower)) || *x > upper + precision * (1 + fabs(upper))) return false;
+    *x = *x < lower ? lower : *x > upper ? upper : *x;
+    return true;
+}}
+
+// The valid branches (their joints already fitted into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the
+// limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and returns how many.
 {signature}    const double precision = {precision};  // as the C++ kernels for double
     const double* lower = {chain}_lower_limits;
     const double* upper = {chain}_upper_limits;
-    double x[{dof}];
+    int kept_rows[{branches_bound}];
     int kept = 0, n = 0;
-    for (int b = 0; b < branch_count; ++b) {{
-        bool fits = valid[b], seen = false;
-        for (int j = 0; j < {dof}; ++j) x[j] = branches[b][j];
-        for (int j = 0; j < {dof} && fits; ++j) {{
-            if (period[j] > 0) {{
-                x[j] -= period[j] * ceil((x[j] - period[j] / 2) / period[j]);
-                if (x[j] < lower[j]) x[j] += period[j] * ceil((lower[j] - x[j]) / period[j]);
-                else if (x[j] > upper[j]) x[j] -= period[j] * ceil((x[j] - upper[j]) / period[j]);
-                fits = !(x[j] < lower[j] || x[j] > upper[j]);
-            }} else {{
-                fits = !(x[j] < lower[j] - precision * (1 + fabs(lower[j])) ||
-                         x[j] > upper[j] + precision * (1 + fabs(upper[j])));
-                x[j] = x[j] < lower[j] ? lower[j] : x[j] > upper[j] ? upper[j] : x[j];
+    for (int b = 0; b < branch_count && n < capacity; ++b) {{
+        bool seen = false;
+        if (!valid[b]) continue;
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {{
+            double size = 0;
+            for (int j = 0; j < {dof}; ++j) size = fabs(branches[b][j]) > size ? fabs(branches[b][j]) : size;
+            seen = true;
+            for (int j = 0; j < {dof} && seen; ++j) {{
+                double d = fabs(branches[kept_rows[k]][j] - branches[b][j]);
+                if (period[j] > 0) d = fabs(d - period[j] * floor(d / period[j] + 0.5));  // pi and -pi meet
+                seen = d <= precision * (1 + size);
             }}
         }}
-        double size = 0;
-        for (int j = 0; j < {dof}; ++j) size = fabs(x[j]) > size ? fabs(x[j]) : size;
-        for (int k = 0; k < kept && fits && !seen; ++k) {{
-            double distance = 0;
-            for (int j = 0; j < {dof}; ++j)
-                distance = fabs(branches[k][j] - x[j]) > distance ? fabs(branches[k][j] - x[j]) : distance;
-            seen = distance <= precision * (1 + size);
-        }}
-        if (!fits || seen) continue;
-        for (int j = 0; j < {dof}; ++j) branches[kept][j] = x[j];
-        singular[kept++] = singular[b];
-    }}
-    for (; n < kept && n < capacity; ++n) {{
-        for (int j = 0; j < {dof}; ++j) q[n][j] = branches[n][j];
-        if (flags) flags[n].singular = singular[n];
+        if (seen) continue;
+        kept_rows[kept++] = b;
+        for (int j = 0; j < {dof}; ++j) q[n][j] = branches[b][j];
+        if (flags) flags[n].singular = singular[b];
+        ++n;
     }}
     // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
     for (int k = 0; k < kept && n < capacity; ++k) {{
+        const double* x = branches[kept_rows[k]];
         int first[{dof}], count[{dof}], digit[{dof}] = {{0}};
         for (int j = 0; j < {dof}; ++j) {{
             const bool shifts = period[j] > 0 && fabs(lower[j]) < 1e300 && fabs(upper[j]) < 1e300;
-            first[j] = shifts ? (int)ceil((lower[j] - branches[k][j]) / period[j]) : 0;
-            count[j] = shifts ? (int)floor((upper[j] - branches[k][j]) / period[j]) - first[j] + 1 : 1;
+            first[j] = shifts ? (int)ceil((lower[j] - x[j]) / period[j]) : 0;
+            count[j] = shifts ? (int)floor((upper[j] - x[j]) / period[j]) - first[j] + 1 : 1;
         }}
         for (bool more = true; more && n < capacity;) {{
             bool zero = true;
+            double v[{dof}];
             for (int j = 0; j < {dof}; ++j) {{
                 const int m = first[j] + digit[j];
                 zero = zero && m == 0;
-                x[j] = branches[k][j] + m * period[j];
+                v[j] = x[j] + m * period[j];
             }}
             if (!zero) {{
-                for (int j = 0; j < {dof}; ++j) q[n][j] = x[j];
-                if (flags) flags[n].singular = singular[k];
+                for (int j = 0; j < {dof}; ++j) q[n][j] = v[j];
+                if (flags) flags[n].singular = singular[kept_rows[k]];
                 ++n;
             }}
             int j = 0;
@@ -98,7 +123,10 @@ typedef struct {flags} {{
 }}
 )",
                        fmt::arg("chain", model.name), fmt::arg("dof", model.dof()), fmt::arg("precision", c_precision),
-                       fmt::arg("flags", c_name(model, c_ik_flags_type)),
+                       fmt::arg("flags", c_name(model, c_ik_flags_type)), fmt::arg("atan2", c_name(model, c_ik_atan2)),
+                       fmt::arg("principal", c_name(model, c_ik_principal)),
+                       fmt::arg("fit_into", c_name(model, c_ik_fit_into)),
+                       fmt::arg("branches_bound", max_branches),
                        fmt::arg("signature", signature("static inline int " + c_name(model, c_collect_ik) + "(", arguments, ") {\n")));
 }
 
@@ -112,22 +140,15 @@ SymbolNames ik_names(const model::Model& model, const ik::IkKernel& ik) {
     return names;
 }
 
-// `double branches[B][dof] = {{...}, ...};`, a branch per row.
+// `const double branches[B][dof] = {{...}, ...};`, a branch per row.
 std::string branch_rows(const ir::Output& o, const Language& language) {
-    std::string out = fmt::format("    double {}[{}][{}] = {{\n", o.name, o.rows, o.cols);
+    std::string out = fmt::format("    const double {}[{}][{}] = {{\n", o.name, o.rows, o.cols);
     for (int i = 0; i < o.rows; ++i) {
         std::string row;
         for (int j = 0; j < o.cols; ++j) row += (j ? ", " : "") + language.print(o.entries[i * o.cols + j]);
         out += wrap_lines("        {" + row + (i + 1 < o.rows ? "},\n" : "}\n"));
     }
     return out + "    };\n";
-}
-
-// `bool valid[B] = {t1 > 0, ...};`, const unless the collection overwrites it (singular).
-std::string flag_list(const ir::Output& o, const Language& language, bool overwritten) {
-    std::string list;
-    for (const GiNaC::ex& e : o.entries) list += (list.empty() ? "" : ", ") + language.print(e) + " > 0";
-    return wrap_lines(fmt::format("    {}bool {}[{}] = {{{}}};\n", overwritten ? "" : "const ", o.name, o.rows, list));
 }
 
 }  // namespace
@@ -139,13 +160,15 @@ std::string c_ik_function(const model::Model& model, const ik::IkKernel& ik) {
     const Language language = c_language(names);
     const int dof = model.dof();
     std::string body = reads(model, k).p ? fmt::format("    if (!p) p = &{}_default_params;\n", model.name) : "    (void)p;\n";
-    body += declarations(k.steps.begin(), k.steps.end(), language) + branch_rows(k.outputs[0], language);
-    body += flag_list(k.outputs[1], language, false) + flag_list(k.outputs[2], language, true);
-    std::string periods;
-    for (double p : ik.period) periods += (periods.empty() ? "" : ", ") + double_literal(GiNaC::numeric(p));
-    body += wrap_lines(fmt::format("    static const double period[{}] = {{{}}};\n", dof, periods));
-    body += fmt::format("    return {}({}, {}, {}, {}, period, q, flags, capacity);\n", c_name(model, c_collect_ik), ik.branches,
-                        k.outputs[0].name, k.outputs[1].name, k.outputs[2].name);
+    const IkSpelling spelling{"double", c_name(model, c_ik_atan2), c_name(model, c_ik_principal),
+                              c_name(model, c_ik_fit_into), true, c_name(model, "lower_limits"),
+                              c_name(model, "upper_limits"), "const bool {name}[{count}] = {{{list}}};"};
+    body += ik_steps(k, language, spelling);
+    body += wrap_lines(fmt::format("    static const double period[{}] = {{{}}};\n", dof, ik_period_list(ik)));
+    const FittedBranches fitted = fit_branches(ik, language, spelling);
+    body += fitted.code + branch_rows(fitted.branches, language) + ik_branch_flags(ik, fitted, language, spelling);
+    body += fmt::format("    return {}({}, {}, valid, may_repeat, singular, period, q, flags, capacity);\n",
+                        c_name(model, c_collect_ik), ik.branches, k.outputs[0].name);
 
     std::vector<std::string> arguments{"const double H[16]"};
     if (!ik.free.empty()) arguments.push_back(fmt::format("const double free[{}]", ik.free.size()));

@@ -4,16 +4,13 @@
 #include "kingen/emit/banner.hpp"
 #include "kingen/emit/cpp_function.hpp"
 #include "kingen/emit/cpp_types.hpp"
+#include "kingen/emit/ik_body.hpp"
 #include "kingen/emit/ik_comment.hpp"
-#include "kingen/emit/literal.hpp"
 #include "kingen/emit/operand_names.hpp"
 #include "kingen/emit/wrap_lines.hpp"
 #include "kingen/opt/op_count.hpp"
 
 #include <fmt/format.h>
-
-#include <map>
-#include <utility>
 
 namespace kingen::emit {
 
@@ -154,58 +151,6 @@ SymbolNames ik_names(const model::Model& model, const ik::IkKernel& ik, const ir
     return names;
 }
 
-// The branches' joint values into their limits, each distinct value once (the branches of a prefix share its
-// joints'), with only the code its range needs: none for a value within its limits and (-period/2, period/2];
-// detail::principal for an angle within a few periods of 0 whose joint's limits hold (-period/2, period/2]; else
-// detail::fit_into, and the branch is valid only where that fits.
-struct FittedBranches {
-    std::string code;
-    ir::Output branches;            // the fitted values
-    std::vector<std::string> fits;  // per branch: " && f0 && f3 ..."
-};
-
-FittedBranches fit_branches(const ik::IkKernel& ik, const Language& language) {
-    const ir::Output& raw = ik.kernel.outputs[0];
-    FittedBranches out{"", raw, std::vector<std::string>(raw.rows)};
-    std::map<std::pair<int, std::string>, std::pair<GiNaC::ex, std::string>> fitted;  // (joint, value) -> (w#, fits)
-    const double margin = 1e-6;  // for the rounding of the ranges' ends
-    for (int b = 0; b < raw.rows; ++b)
-        for (int j = 0; j < raw.cols; ++j) {
-            const int e = b * raw.cols + j;
-            const std::string value = language.print(raw.entries[e]);
-            auto found = fitted.find({j, value});
-            if (found == fitted.end()) {
-                const ik::Interval r = ik.ranges[e], limits = ik.limits[j];
-                const double half = ik.period[j] / 2;
-                const bool inside = r.low >= limits.low + margin && r.high <= limits.high - margin &&
-                                    (half == 0 || (r.low > -half + margin && r.high < half - margin));
-                const auto within = [&](int n) {  // n rounds of detail::principal: (2 n + 1)/2 periods
-                    return r.low > -(2 * n + 1) * half + margin && r.high < (2 * n + 1) * half - margin;
-                };
-                int rounds = 1;
-                while (rounds < 4 && !within(rounds)) ++rounds;
-                const bool near = half > 0 && within(rounds) && limits.low <= -half && limits.high >= half;
-                const std::string w = fmt::format("w{}", fitted.size()), f = fmt::format("f{}", fitted.size());
-                std::pair<GiNaC::ex, std::string> fit{raw.entries[e], ""};
-                if (!inside && near) {
-                    out.code += fmt::format("    const S {} = detail::principal({}, period[{}], {});\n", w, value, j,
-                                            rounds);
-                    fit.first = GiNaC::symbol(w);
-                } else if (!inside) {
-                    out.code += fmt::format("    S {} = {};\n    const bool {} = detail::fit_into({}, period[{}], "
-                                            "lower_limits[{}], upper_limits[{}]);\n", w, value, f, w, j, j, j);
-                    fit = {GiNaC::symbol(w), " && " + f};
-                }
-                found = fitted.emplace(std::make_pair(j, value), fit).first;
-            }
-            out.branches.entries[e] = found->second.first;
-            out.fits[b] += found->second.second;
-        }
-    if (!out.code.empty())
-        out.code = "    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.\n" + out.code;
-    return out;
-}
-
 }  // namespace
 
 std::string cpp_ik_function(const model::Model& model, const ik::IkKernel& ik) {
@@ -213,28 +158,13 @@ std::string cpp_ik_function(const model::Model& model, const ik::IkKernel& ik) {
     const std::string name = k.name();
     const SymbolNames names = ik_names(model, ik, k);
     const Language language = cpp_language(names);
-    std::string body;
-    for (const ir::Step& step : k.steps) {
-        const bool angle = GiNaC::is_the_function<GiNaC::atan2_SERIAL>(step.rhs);
-        body += wrap_lines(language.declare(language.name(step.lhs), angle ? "detail::atan2_by_octant(" +
-            language.print(step.rhs.op(0)) + ", " + language.print(step.rhs.op(1)) + ")" : language.print(step.rhs)));
-    }
-    std::string periods;
-    for (double p : ik.period) periods += (periods.empty() ? "" : ", ") + double_literal(GiNaC::numeric(p));
-    body += wrap_lines("    static constexpr std::array<double, dof> period = {" + periods + "};\n");
-    const FittedBranches fitted = fit_branches(ik, language);
+    const IkSpelling spelling{"S", "detail::atan2_by_octant", "detail::principal", "detail::fit_into", false,
+                              "lower_limits", "upper_limits", "const std::array<bool, {count}> {name} = {{{list}}};"};
+    std::string body = ik_steps(k, language, spelling);
+    body += wrap_lines("    static constexpr std::array<double, dof> period = {" + ik_period_list(ik) + "};\n");
+    const FittedBranches fitted = fit_branches(ik, language, spelling);
     body += fitted.code + fmt::format("    Eigen::Matrix<S, {}, dof> branches;\n", ik.branches) +
-            assignment(fitted.branches, language);
-    // valid: 0, 1, or 2 where the branch may repeat an earlier one (ik::lower).
-    const auto bools = [&](const std::string& name, int o, const std::string& test,
-                           const std::vector<std::string>& also) {
-        std::string list;
-        for (std::size_t b = 0; b < k.outputs[o].entries.size(); ++b)
-            list += (b ? ", " : "") + language.print(k.outputs[o].entries[b]) + test + (also.empty() ? "" : also[b]);
-        return wrap_lines(fmt::format("    const std::array<bool, {}> {} = {{{}}};\n", ik.branches, name, list));
-    };
-    body += bools("valid", 1, " > 0", fitted.fits) + bools("may_repeat", 1, " > 1", {}) +
-            bools("singular", 2, " > 0", {});
+            assignment(fitted.branches, language) + ik_branch_flags(ik, fitted, language, spelling);
     body += "    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, "
             "upper_limits, q, flags);\n";
 

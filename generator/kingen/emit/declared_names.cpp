@@ -72,7 +72,9 @@ std::vector<DeclaredName> declared_names(const model::Model& model, const std::v
     }
     if (!model.iks.empty()) {
         header(c ? c_name(model, c_ik_flags_type) : cpp_ik_flags_type, "a type");
-        if (c) header(c_name(model, c_collect_ik), "a function");
+        if (c)
+            for (const char* function : {c_collect_ik, c_ik_atan2, c_ik_principal, c_ik_fit_into})
+                header(c_name(model, function), "a function");
     }
     if (c) {
         header(c_name(model, c_kind_enum), "a type");

@@ -36,6 +36,10 @@ std::string c_kernel_count(const model::Model& model, ir::KernelKind kind);
 inline constexpr const char* cpp_ik_flags_type = "IkFlags";
 inline constexpr const char* c_ik_flags_type = "ik_flags";         // after the chain's prefix: ur5_ik_flags
 inline constexpr const char* c_collect_ik = "collect_ik_solutions";  // ur5_collect_ik_solutions
+// The C kernels' helpers, the C++ detail:: functions of the same names (emit/cpp_ik): ur5_ik_atan2_by_octant, ...
+inline constexpr const char* c_ik_atan2 = "ik_atan2_by_octant";
+inline constexpr const char* c_ik_principal = "ik_principal";
+inline constexpr const char* c_ik_fit_into = "ik_fit_into";
 // Beside each kernel ik_tool0: ik_tool0_branches and ik_tool0_max_solutions (C: in capitals, as macros).
 std::string ik_branches_name(const std::string& kernel);
 std::string ik_max_solutions_name(const std::string& kernel);
