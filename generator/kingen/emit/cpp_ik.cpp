@@ -7,6 +7,7 @@
 #include "kingen/emit/ik_body.hpp"
 #include "kingen/emit/ik_comment.hpp"
 #include "kingen/emit/operand_names.hpp"
+#include "kingen/emit/table_names.hpp"
 #include "kingen/emit/wrap_lines.hpp"
 #include "kingen/opt/op_count.hpp"
 
@@ -175,8 +176,8 @@ std::string cpp_ik_function(const model::Model& model, const ik::IkKernel& ik) {
     arguments.push_back(std::string(reads(model, k).p ? "" : "[[maybe_unused]] ") + "const Params& p = {}");
 
     const std::string comment = ik_comment(model, ik, "Writes at most N solutions and returns how many", "");
-    std::string out = fmt::format("\ninline constexpr int {}_branches = {};\n", name, ik.branches);
-    out += fmt::format("inline constexpr int {}_max_solutions = {};\n\n", name, ik.max_solutions);
+    std::string out = fmt::format("\ninline constexpr int {} = {};\n", ik_branches_name(name), ik.branches);
+    out += fmt::format("inline constexpr int {} = {};\n\n", ik_max_solutions_name(name), ik.max_solutions);
     out += comment_lines(comment) + "// " + opt::ops_summary(k) + "\ntemplate <class S, std::size_t N>\n";
     out += signature("int " + name + "(", arguments, ") noexcept {\n") + usings(body) + body + "}\n";
     return out;
