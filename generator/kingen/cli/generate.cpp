@@ -76,8 +76,8 @@ int generate(const GenerateOptions& o, std::ostream& out) {
     std::vector<emit::OutputFile> files = {
         {paths[0], c ? emit::c_header(m, kernels, iks) : emit::cpp_header(m, kernels, {o.simd}, iks)}};
     if (python) {
-        files.push_back({paths[1], emit::python_module(m, kernels, o.simd)});
-        files.push_back({paths[2], emit::python_stub(m, kernels, o.simd)});
+        files.push_back({paths[1], emit::python_module(m, kernels, o.simd, iks)});
+        files.push_back({paths[2], emit::python_stub(m, kernels, o.simd, iks)});
     }
     if (o.check) {
         for (const emit::OutputFile& f : files)

@@ -3,6 +3,7 @@
 // of the parameters.
 #pragma once
 
+#include "kingen/ik/lower.hpp"
 #include "kingen/ir/kernel.hpp"
 #include "kingen/model/model.hpp"
 
@@ -34,6 +35,15 @@ std::vector<std::string> python_arguments(ir::KernelKind kind);
 // Its results, in order: the kind's outputs, then `singular` where the kind reports one.
 std::vector<std::string> python_results(ir::KernelKind kind);
 inline constexpr const char* python_singular = "singular";
+
+// A closed-form IK kernel (ik_<frame>) takes the pose H, the free joints' values where it has free joints, and p; it
+// returns (q, singular): every solution as a row of q, and each one's singular flag.
+inline constexpr const char* python_pose_argument = "H";
+inline constexpr const char* python_free_argument = "free";
+inline constexpr const char* python_solutions = "q";
+std::vector<std::string> python_ik_arguments(const ik::IkKernel& ik);
+// Its docstring: the call, what the C++ comment says it computes, the shapes it takes and gives.
+std::string python_ik_docstring(const model::Model& model, const ik::IkKernel& ik);
 
 // The kernel's docstring: its call, the summary of its C++ comment, the shapes it takes and gives. `batch` names
 // the _batch function that evaluates N configurations (--simd), or is empty.

@@ -7,6 +7,7 @@
 #include "kingen/emit/literal.hpp"
 #include "kingen/emit/python_api.hpp"
 #include "kingen/emit/python_support.hpp"
+#include "kingen/emit/table_names.hpp"
 #include "kingen/emit/wrap_lines.hpp"
 
 #include <fmt/format.h>
@@ -19,7 +20,7 @@ namespace {
 std::string includes(const model::Model& model) {
     std::string out = fmt::format("#include \"{}\"\n\n#include <pybind11/numpy.h>\n#include <pybind11/pybind11.h>\n\n",
                                   cpp_header_file(model));
-    for (const char* h : {"algorithm", "array", "cstddef", "cstdint", "cstring", "string", "string_view", "vector"})
+    for (const char* h : {"algorithm", "array", "cstddef", "cstdint", "cstring", "memory", "string", "string_view", "vector"})
         out += fmt::format("#include <{}>\n", h);
     return out;
 }
@@ -85,6 +86,24 @@ std::string batch_evaluator(const ir::Kernel& k) {
            "    }\n}\n";
 }
 
+// What the IK support code reads: the kind's name and the names of the arguments and the solutions.
+std::string ik_facts() {
+    return fmt::format("\nconstexpr const char* ik_kind = \"{}\";\nconstexpr const char* pose_argument = \"{}\";\n"
+                       "constexpr const char* free_argument = \"{}\";\nconstexpr const char* solutions_result = \"{}\";\n",
+                       ir::signature(ir::KernelKind::inverse_kinematics).name, python_pose_argument, python_free_argument,
+                       python_solutions);
+}
+
+// An IK kernel at one pose, into room for every solution it can write.
+std::string solver(const ik::IkKernel& ik) {
+    const std::string name = ik.kernel.name();
+    const std::string free = ik.free.empty() ? "" : fmt::format("a.free_joints<{}>(), ", ik.free.size());
+    return fmt::format("py::tuple {0}(const IkArguments& a) {{\n"
+                       "    const auto s = IkSolutions<chain::{1}>::make();\n"
+                       "    return s->results(chain::{0}(a.H, {2}s->q, s->flags, a.p));\n}}\n",
+                       name, ik_max_solutions_name(name), free);
+}
+
 // `text` as adjacent C++ string literals, one per line ending in its \n, each after the first indented by `indent`.
 std::string literal_lines(const std::string& text, std::size_t indent) {
     std::string out;
@@ -115,6 +134,19 @@ std::string kernel_entry(const model::Model& model, const ir::Kernel& k, std::si
     return head + "         " + literal_lines(python_docstring(model, k, batch), 9) + "}";
 }
 
+// The IkKernel of ik for bind_ik_kernels.
+std::string ik_entry(const model::Model& model, const ik::IkKernel& ik) {
+    const std::string name = ik.kernel.name();
+    std::vector<std::string> free, reads;
+    for (int j : ik.free) free.push_back(string_literal(model.joints[j].name));
+    for (int i : ik.reads) reads.push_back(fmt::format("{{{}, {}}}", i / 4, i % 4));
+    const std::string head = wrap_lines(fmt::format(
+        "        {{\"{0}\", {1}, {{{2}}}, kp::chain::{3}, kp::chain::{4}, {{{5}}}, &kp::solve::{0},\n", name,
+        string_literal(ik.kernel.target), fmt::join(free, ", "), ik_branches_name(name), ik_max_solutions_name(name),
+        fmt::join(reads, ", ")));
+    return head + "         " + literal_lines(python_ik_docstring(model, ik), 9) + "}";
+}
+
 std::string parameter_entries(const model::Model& model) {
     std::vector<std::string> entries;
     for (const model::Parameter& p : model.parameters)
@@ -126,13 +158,18 @@ std::string parameter_entries(const model::Model& model) {
            "                   " + literal_lines(python_params_docstring(model), 19) + ");\n";
 }
 
-std::string module_init(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd) {
+std::string module_init(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd,
+                        const std::vector<ik::IkKernel>& iks) {
     std::string out = fmt::format("PYBIND11_MODULE({}, m) {{\n", model.name);
     out += "    namespace kp = kingen_python;\n    pybind11::options options;\n    options.disable_function_signatures();\n";
     out += "    m.doc() = " + literal_lines(python_module_docstring(model), 14) + ";\n";
     out += "    kp::bind_constants(m);\n" + parameter_entries(model) + "    kp::bind_kernels(m, {\n";
     for (std::size_t i = 0; i < kernels.size(); ++i)
         out += kernel_entry(model, kernels[i], i, simd && batchable(model, kernels[i])) + (i + 1 < kernels.size() ? ",\n" : "\n");
+    out += "    });\n";
+    if (iks.empty()) return out + "}\n";
+    out += "    kp::bind_ik_kernels(m, {\n";
+    for (std::size_t i = 0; i < iks.size(); ++i) out += ik_entry(model, iks[i]) + (i + 1 < iks.size() ? ",\n" : "\n");
     return out + "    });\n}\n";
 }
 
@@ -140,12 +177,14 @@ std::string module_init(const model::Model& model, const std::vector<ir::Kernel>
 
 std::string python_module_file(const model::Model& model) { return model.name + "_py.cpp"; }
 
-std::string python_module(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd) {
+std::string python_module(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd,
+                          const std::vector<ik::IkKernel>& iks) {
     std::string out = banner(model);
     out += comment_lines(fmt::format("The Python module {0}: the kernels of {1} for NumPy arrays, through pybind11. "
                                      "kingen_add_kinematics(... PYTHON) builds it.",
                                      model.name, cpp_header_file(model)));
     out += "\n" + includes(model) + "\nnamespace {\nnamespace kingen_python {\n\n" + chain_facts(model) + python_support();
+    if (!iks.empty()) out += ik_facts() + python_ik_support();
     if (simd) out += python_batch_support();
     out += "\n// Each kernel at `count` configurations, one after the other.\nnamespace evaluate {\n";
     for (const ir::Kernel& k : kernels) out += "\n" + evaluator(k);
@@ -156,8 +195,13 @@ std::string python_module(const model::Model& model, const std::vector<ir::Kerne
             if (batchable(model, k)) out += "\n" + batch_evaluator(k);
         out += "\n}  // namespace batch\n";
     }
+    if (!iks.empty()) {
+        out += "\n// Each IK kernel at one pose.\nnamespace solve {\n";
+        for (const ik::IkKernel& ik : iks) out += "\n" + solver(ik);
+        out += "\n}  // namespace solve\n";
+    }
     out += "\n}  // namespace kingen_python\n}  // namespace\n\n";
-    return out + module_init(model, kernels, simd);
+    return out + module_init(model, kernels, simd, iks);
 }
 
 }  // namespace kingen::emit

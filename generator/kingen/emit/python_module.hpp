@@ -1,8 +1,9 @@
 // Emits the Python extension module `<name>_py.cpp` (kingen generate --lang python): a pybind11 binding of every
-// kernel of the C++ header <name>.hpp for NumPy arrays, one configuration or N at once, made from the kernels'
-// descriptors and signatures alone.
+// kernel of the C++ header <name>.hpp for NumPy arrays, one configuration or N at once (a closed-form IK kernel: one
+// pose), made from the kernels' descriptors and signatures alone.
 #pragma once
 
+#include "kingen/ik/lower.hpp"
 #include "kingen/ir/kernel.hpp"
 #include "kingen/model/model.hpp"
 
@@ -16,6 +17,8 @@ std::string python_module_file(const model::Model& model);
 
 // The whole source, byte-identical for identical input. With `simd` the header it includes was generated with
 // --simd, and N configurations are computed SIMD across them, as the _batch functions do, where a kernel has one.
-std::string python_module(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd);
+// `iks`, the header's closed-form IK kernels, are bound for one pose H each.
+std::string python_module(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd,
+                          const std::vector<ik::IkKernel>& iks = {});
 
 }  // namespace kingen::emit

@@ -75,17 +75,28 @@ std::string function(const model::Model& model, const ir::Kernel& k, bool batche
            docstring(python_docstring(model, k, batched ? ir::batch_name(k.name()) : ""), "    ") + "    ...\n";
 }
 
+std::string ik_function(const model::Model& model, const ik::IkKernel& ik) {
+    std::vector<std::string> arguments;
+    for (const std::string& a : python_ik_arguments(ik))
+        arguments.push_back(a == "p" ? "p: Optional[Params] = None" : a + ": npt.ArrayLike");
+    return fmt::format("\n\ndef {}({}) -> Tuple[{}, npt.NDArray[np.bool_]]:\n", ik.kernel.name(), fmt::join(arguments, ", "),
+                       array) +
+           docstring(python_ik_docstring(model, ik), "    ") + "    ...\n";
+}
+
 }  // namespace
 
 std::string python_stub_file(const model::Model& model) { return model.name + ".pyi"; }
 
-std::string python_stub(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd) {
+std::string python_stub(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd,
+                        const std::vector<ik::IkKernel>& iks) {
     std::string out = python_comments(generated_by(model));
     if (!model.description.empty()) out += python_comments(model.description);
     out += docstring(python_module_docstring(model), "");
     out += "\nfrom typing import Any, Dict, List, Optional, Tuple, Union\n\nimport numpy as np\nimport numpy.typing as npt\n\n";
     out += attributes() + params(model);
     for (const ir::Kernel& k : kernels) out += function(model, k, simd && batchable(model, k));
+    for (const ik::IkKernel& ik : iks) out += ik_function(model, ik);
     return out;
 }
 

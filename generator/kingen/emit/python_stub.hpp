@@ -2,6 +2,7 @@
 // checkers know its functions, their arguments and docstrings, Params and the module's attributes.
 #pragma once
 
+#include "kingen/ik/lower.hpp"
 #include "kingen/ir/kernel.hpp"
 #include "kingen/model/model.hpp"
 
@@ -14,7 +15,8 @@ namespace kingen::emit {
 std::string python_stub_file(const model::Model& model);
 
 // The whole stub, byte-identical for identical input; `simd` as for python_module (the docstrings name the _batch
-// functions).
-std::string python_stub(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd);
+// functions), `iks` as for python_module.
+std::string python_stub(const model::Model& model, const std::vector<ir::Kernel>& kernels, bool simd,
+                        const std::vector<ik::IkKernel>& iks = {});
 
 }  // namespace kingen::emit

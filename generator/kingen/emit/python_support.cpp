@@ -43,7 +43,7 @@ py::str text(std::string_view s) {
     return py::reinterpret_steal<py::str>(decoded);
 }
 
-std::string name_of(const Kernel& k) { return std::string(module_name) + "." + std::string(k.info.name); }
+std::string name_of(std::string_view kernel) { return std::string(module_name) + "." + std::string(kernel); }
 
 // A value's type as its users write it: float, numpy.ndarray, panda.Params.
 std::string type_name(py::handle value) {
@@ -66,39 +66,51 @@ bool casts_to_double(const py::dtype& type) {
     return kind == 'b' || kind == 'i' || kind == 'u' || (kind == 'f' && type.itemsize() <= 8);
 }
 
+using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// Argument `name` of `kernel` as a C-contiguous float64 array: converted (copied) unless one already, where NumPy
+// casts it to float64 safely, else TypeError naming the shape it must have (`expected`).
+Doubles doubles(std::string_view kernel, const char* name, py::handle value, const std::string& expected) {
+    const py::array a = Doubles::check_(value) ? py::reinterpret_borrow<py::array>(value) : py::array::ensure(value);
+    if (!a || !casts_to_double(a.dtype())) {
+        const bool array = py::isinstance<py::array>(value);
+        const std::string given = array ? "an array of " + std::string(py::str(a.dtype())) : type_name(value);
+        throw py::type_error(name_of(kernel) + ": " + name + " must be float64, or of a type NumPy casts to it " +
+                             "safely, of " + expected + "; not " + given);
+    }
+    Doubles out = Doubles::check_(a) ? py::reinterpret_borrow<Doubles>(a) : Doubles::ensure(a);
+    if (!out) throw py::error_already_set();
+    return out;
+}
+
+// The ValueError for argument `name` of `kernel` of another shape than `expected`.
+py::value_error wrong_shape(std::string_view kernel, const char* name, const std::string& expected,
+                            const py::array& a) {
+    return py::value_error(name_of(kernel) + ": " + name + " must have " + expected + ", not " +
+                           shape_text(shape_of(a)));
+}
+
 // What a kernel reads, q or qd: one configuration, shape (dof,), or N of them, shape (N, dof), as Joints.
 struct Configurations {
-    py::array_t<double, py::array::c_style | py::array::forcecast> array;
+    Doubles array;
     std::vector<Joints> copy;  // where the array's data is not aligned as Joints needs it, or holds no numbers
     const Joints* data = nullptr;
     std::size_t count = 1;
     bool batched = false;
 };
 
-// Argument `name` of kernel k: converted (copied) unless a C-contiguous float64 array, where NumPy casts it to
-// float64 safely, else TypeError; of shape (dof,) or (N, dof), or with `like` of like's shape, else ValueError.
+// Argument `name` of kernel k, as doubles() converts it; of shape (dof,) or (N, dof), or with `like` of like's shape,
+// else ValueError.
 Configurations configurations(const Kernel& k, const char* name, py::handle value, const Configurations* like) {
-    using Doubles = decltype(Configurations::array);
-    const auto expected = [&] {
-        return like ? "q's shape, " + shape_text(shape_of(like->array))
-                    : "shape " + shape_text({dof}) + " or (N, " + std::to_string(dof) + ")";
-    };
-    const py::array a = Doubles::check_(value) ? py::reinterpret_borrow<py::array>(value) : py::array::ensure(value);
-    if (!a || !casts_to_double(a.dtype())) {
-        const bool array = py::isinstance<py::array>(value);
-        const std::string given = array ? "an array of " + std::string(py::str(a.dtype())) : type_name(value);
-        throw py::type_error(name_of(k) + ": " + name + " must be float64, or of a type NumPy casts to it safely, of " +
-                             expected() + "; not " + given);
-    }
+    const std::string expected = like ? "q's shape, " + shape_text(shape_of(like->array))
+                                      : "shape " + shape_text({dof}) + " or (N, " + std::to_string(dof) + ")";
+    Doubles a = doubles(k.info.name, name, value, expected);
     const py::ssize_t rank = a.ndim(), rows = rank > 0 ? a.shape(0) : 0;
     const bool batched = rank == 2 && a.shape(1) == dof;
     const bool fits = like ? shape_of(a) == shape_of(like->array) : batched || (rank == 1 && rows == dof);
-    if (!fits)
-        throw py::value_error(name_of(k) + ": " + name + " must have " + expected() + ", not " +
-                              shape_text(shape_of(a)));
+    if (!fits) throw wrong_shape(k.info.name, name, expected, a);
     Configurations c;
-    c.array = Doubles::check_(a) ? py::reinterpret_borrow<Doubles>(a) : Doubles::ensure(a);
-    if (!c.array) throw py::error_already_set();
+    c.array = std::move(a);
     c.batched = batched;
     c.count = batched ? std::size_t(rows) : 1;
     const double* data = c.array.data();
@@ -114,17 +126,17 @@ Configurations configurations(const Kernel& k, const char* name, py::handle valu
 
 // p: a Params of this module, or None for the spec's values. A copy: another thread may change p while the GIL is
 // released.
-Params params(const Kernel& k, py::handle p) {
+Params params(std::string_view kernel, py::handle p) {
     if (p.is_none()) return Params{};
     if (!py::isinstance<Params>(p))
-        throw py::type_error(name_of(k) + ": p must be a " + module_name + ".Params or None, not " + type_name(p));
+        throw py::type_error(name_of(kernel) + ": p must be a " + module_name + ".Params or None, not " + type_name(p));
     return p.cast<Params>();
 }
 
 // The results of k at q (and qd): one array, or a tuple of them with the singular flag last. N configurations are
 // computed without the GIL, SIMD across them where the kernel has a _batch function.
 py::object call(const Kernel& k, py::handle q_value, py::handle qd_value, py::handle p_value) {
-    const Params p = params(k, p_value);
+    const Params p = params(k.info.name, p_value);
     const Configurations q = configurations(k, "q", q_value, nullptr);
     const Configurations qd = k.info.takes_velocity ? configurations(k, "qd", qd_value, &q) : Configurations{};
     std::vector<py::array_t<double>> results;
@@ -295,9 +307,121 @@ void scatter_rows(const M& m, double* out, std::size_t i, std::size_t n) {
 }
 )support";
 
+// What a binding adds where the header has ik_<frame> kernels: solving at one pose. It reads ik_kind, pose_argument,
+// free_argument and solutions_result, which the binding defines before it.
+constexpr const char* ik_support = R"support(
+// An IK kernel's arguments, converted.
+struct IkArguments {
+    Eigen::Matrix<double, 4, 4> H;
+    std::vector<double> free;  // the free joints' values, in the kernel's order
+    Params p;
+
+    // The free joints as the kernel takes them: n of them.
+    template <int n>
+    Eigen::Matrix<double, n, 1> free_joints() const {
+        return Eigen::Map<const Eigen::Matrix<double, n, 1>>(free.data());
+    }
+};
+
+// Room for every solution of a kernel that writes at most N; on the heap (the UR5's N is in the thousands), and
+// left uninitialised, as the kernel writes what it returns.
+template <std::size_t N>
+struct IkSolutions {
+    std::array<Joints, N> q;
+    std::array<chain::IkFlags, N> flags;
+
+    // The first n as Python returns them: the solutions as the rows of an (n, dof) array, their singular flags (n,).
+    py::tuple results(int n) const {
+        py::array_t<double> solutions({py::ssize_t(n), py::ssize_t(dof)});
+        py::array_t<bool> singular(static_cast<py::ssize_t>(n));
+        for (int i = 0; i < n; ++i) {
+            store(q[std::size_t(i)], solutions.mutable_data(), std::size_t(i));
+            singular.mutable_data()[i] = flags[std::size_t(i)].singular;
+        }
+        return py::make_tuple(solutions, singular);
+    }
+
+    static std::unique_ptr<IkSolutions> make() { return std::unique_ptr<IkSolutions>(new IkSolutions); }
+};
+
+// One IK kernel as Python calls it.
+struct IkKernel {
+    const char* name;
+    const char* target;
+    std::vector<const char*> free;        // the free joints' names, in the order the kernel takes their values
+    int branches, max_solutions;          // the header's constants of the kernel
+    std::vector<std::array<int, 2>> reads;  // the entries (row, column) of H it reads
+    py::tuple (*solve)(const IkArguments& arguments);
+    const char* doc;
+};
+
+// H of shape (4, 4) and the free joints of shape (free,), converted as doubles() converts q, else ValueError.
+IkArguments ik_arguments(const IkKernel& k, py::handle H, py::handle free, py::handle p) {
+    IkArguments a;
+    a.p = params(k.name, p);
+    const std::vector<py::ssize_t> pose{4, 4}, joints{py::ssize_t(k.free.size())};
+    const Doubles h = doubles(k.name, pose_argument, H, "shape " + shape_text(pose));
+    if (shape_of(h) != pose) throw wrong_shape(k.name, pose_argument, "shape " + shape_text(pose), h);
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) a.H(r, c) = h.data()[4 * r + c];
+    if (k.free.empty()) return a;
+    const Doubles f = doubles(k.name, free_argument, free, "shape " + shape_text(joints));
+    if (shape_of(f) != joints) throw wrong_shape(k.name, free_argument, "shape " + shape_text(joints), f);
+    a.free.assign(f.data(), f.data() + k.free.size());
+    return a;
+}
+
+py::dict ik_descriptor(const IkKernel& k) {
+    py::dict d;
+    d["name"] = text(k.name);
+    d["kind"] = ik_kind;
+    d["target"] = text(k.target);
+    d["variant"] = "";
+    d["takes_velocity"] = false;
+    py::tuple free(k.free.size());
+    for (std::size_t i = 0; i < k.free.size(); ++i) free[i] = text(k.free[i]);
+    d["free"] = free;
+    d["branches"] = k.branches;
+    d["max_solutions"] = k.max_solutions;
+    py::tuple reads(k.reads.size());
+    for (std::size_t i = 0; i < k.reads.size(); ++i) reads[i] = py::make_tuple(k.reads[i][0], k.reads[i][1]);
+    d["reads"] = reads;
+    py::dict q;  // as many rows as solutions: None
+    q["name"] = solutions_result;
+    q["rows"] = py::none();
+    q["cols"] = dof;
+    q["shape"] = py::make_tuple(py::none(), dof);
+    py::list outputs;
+    outputs.append(q);
+    d["outputs"] = outputs;
+    d["reports_singular"] = true;
+    d["batch"] = py::none();
+    return d;
+}
+
+// Every IK kernel as a function of the module, its descriptor after bind_kernels' in `kernels`.
+void bind_ik_kernels(py::module_& m, const std::vector<IkKernel>& kernels) {
+    py::list descriptors = m.attr("kernels");
+    for (const IkKernel& k : kernels) {
+        const auto solve = [k](py::handle H, py::handle free, py::handle p) {
+            return k.solve(ik_arguments(k, H, free, p));
+        };
+        if (k.free.empty())
+            m.def(
+                k.name, [solve](py::handle H, py::handle p) { return solve(H, py::none(), p); }, py::arg(pose_argument),
+                py::arg("p") = py::none(), k.doc);
+        else
+            m.def(k.name, solve, py::arg(pose_argument), py::arg(free_argument), py::arg("p") = py::none(), k.doc);
+        descriptors.append(ik_descriptor(k));
+    }
+}
+)support";
+
 }  // namespace
 
 std::string python_support() { return support; }
+
+std::string python_ik_support() { return ik_support; }
 
 std::string python_batch_support() { return batch_support; }
 

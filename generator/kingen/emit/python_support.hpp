@@ -9,6 +9,8 @@ namespace kingen::emit {
 
 // The C++ text, to stand inside namespace kingen_python.
 std::string python_support();
+// What a binding of a header with closed-form IK kernels adds, after python_support(): solving at one pose.
+std::string python_ik_support();
 // What a binding of a --simd header adds, after python_support(): evaluating N configurations by detail::Batch.
 std::string python_batch_support();
 
