@@ -1,9 +1,9 @@
 # The Python modules (kingen_add_kinematics PYTHON) of every spec, and of the UR5 and Panda also with --simd, tested
 # by pytest through CTest: python_reference (C++) writes every kernel's results at 1000 configurations from the
 # same C++ headers, and every kernel through Python must give their bits, one configuration at a time and all at
-# once; the modules' attributes, docstrings and stubs, their errors for bad calls, and their import in a fresh
-# interpreter. Modules and reference are compiled alike, without FMA contraction, so that the same operations in the
-# same order give the same bits.
+# once; the closed-form IK kernels' solutions reproduce the poses they are given (test_ik); the modules' attributes,
+# docstrings and stubs, their errors for bad calls, and their import in a fresh interpreter. Modules and reference
+# are compiled alike, without FMA contraction, so that the same operations in the same order give the same bits.
 find_package(Python3 3.7 REQUIRED COMPONENTS Interpreter Development.Module)
 set(modules_dir ${CMAKE_CURRENT_BINARY_DIR}/modules)  # PYTHONPATH for the tests: every module and its stub
 file(GLOB specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.yaml)
@@ -50,7 +50,7 @@ set_tests_properties(python_reference PROPERTIES FIXTURES_SETUP python_reference
 list(JOIN modules "," module_list)
 set(environment PYTHONPATH=${modules_dir} PYTHONDONTWRITEBYTECODE=1 KINGEN_PYTHON_MODULES=${module_list}
                 KINGEN_PYTHON_REFERENCE=${reference_dir})
-foreach(test kernels api import)
+foreach(test kernels api ik import)
   add_test(NAME python_${test}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${test}.py)
   set_tests_properties(python_${test} PROPERTIES ENVIRONMENT "${environment}" FIXTURES_REQUIRED python_reference)

@@ -17,6 +17,18 @@ def module(name):
     return importlib.import_module(name)
 
 
+IK = "ik"  # the kind of the closed-form IK kernels, which take a pose H instead of q
+
+
+def joint_kernels(m):
+    """The module's kernels that take q (and qd): the header's descriptor."""
+    return [k for k in m.kernels if k["kind"] != IK]
+
+
+def ik_kernels(m):
+    return [k for k in m.kernels if k["kind"] == IK]
+
+
 def same_bits(a, b):
     """Equal shapes and identical bits, NaN included."""
     a, b = np.ascontiguousarray(a), np.ascontiguousarray(b)

@@ -13,7 +13,7 @@ import time
 import numpy as np
 import pytest
 
-from conftest import MODULES, MODULES_DIR, Reference, module, results, same_bits
+from conftest import IK, MODULES, MODULES_DIR, Reference, ik_kernels, joint_kernels, module, results, same_bits
 
 PARAMETRISED = [n for n in ("two_link_arm", "tower_crane") if n in MODULES]  # specs with parameters
 
@@ -59,7 +59,11 @@ def test_the_stub_declares_what_the_module_has(name):
     assert list(functions) == [k["name"] for k in m.kernels]
     for k in m.kernels:
         f = functions[k["name"]]
-        assert [a.arg for a in f.args.args] == (["q", "qd", "p"] if k["takes_velocity"] else ["q", "p"])
+        if k["kind"] == IK:
+            expected = ["H", "free", "p"] if k["free"] else ["H", "p"]
+        else:
+            expected = ["q", "qd", "p"] if k["takes_velocity"] else ["q", "p"]
+        assert [a.arg for a in f.args.args] == expected
         assert ast.get_docstring(f) == inspect.cleandoc(getattr(m, k["name"]).__doc__)
     declared = {node.target.id for node in stub(name).body if isinstance(node, ast.AnnAssign)} | {"Params"}
     public = {a for a in dir(m) if not a.startswith("_")} - set(functions)
@@ -92,13 +96,30 @@ def header_comment(name, kernel):
 @pytest.mark.parametrize("name", MODULES)
 def test_docstrings_say_what_the_cpp_comments_say(name):
     m = module(name)
-    for k in m.kernels:
+    for k in joint_kernels(m):
         doc = getattr(m, k["name"]).__doc__
         call, summary, arguments = doc.split("\n\n")
         assert call.startswith(k["name"] + "(q")
         assert " ".join(summary.split()) == header_comment(name, k["name"])
         for o in k["outputs"]:
             assert f"{o['name']} {o['shape']}" in arguments.replace("\n", " ")
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_ik_docstrings_say_what_the_cpp_comments_say(name):
+    """Their summary is the C++ comment's, but for what the kernel writes: all solutions, as the rows of q."""
+    m = module(name)
+    for k in ik_kernels(m):
+        doc = getattr(m, k["name"]).__doc__
+        call, summary, arguments = doc.split("\n\n")
+        assert call == k["name"] + ("(H, free, p=None)" if k["free"] else "(H, p=None)") + " -> (q, singular)"
+        comment = header_comment(name, k["name"]).split(" Derivation (")[0]
+        cpp_writes = "Writes at most N solutions and returns how many:"
+        assert cpp_writes in comment
+        assert " ".join(summary.split()) == comment.replace(cpp_writes, "Returns them all as the rows of q:")
+        arguments = " ".join(arguments.split())
+        assert f"q (n, {m.dof})" in arguments and f"at most {k['max_solutions']}" in arguments
+        assert all(f"the value of {j}" in arguments for j in k["free"])
 
 
 @pytest.mark.parametrize("name", PARAMETRISED)
@@ -164,7 +185,7 @@ def first_kernels(name):
     """The module's first kernel, and its first that takes qd (or None)."""
     m = module(name)
     with_velocity = [k for k in m.kernels if k["takes_velocity"]]
-    return m, m.kernels[0], (with_velocity[0] if with_velocity else None)
+    return m, joint_kernels(m)[0], (with_velocity[0] if with_velocity else None)
 
 
 @pytest.mark.parametrize("name", MODULES)
@@ -205,7 +226,7 @@ def test_what_numpy_casts_safely_and_any_layout_are_converted(name):
     buffer = np.zeros(q.size + 1)
     unaligned = buffer[1:].reshape(q.shape)
     unaligned[...] = q
-    for k in m.kernels:
+    for k in joint_kernels(m):
         f = getattr(m, k["name"])
         extra = (reference.qd[:16],) if k["takes_velocity"] else ()
         expected = results(k, f(q, *extra))
@@ -223,7 +244,7 @@ def test_nan_propagates_without_an_error(name):
     m = module(name)
     reference = Reference(m)
     nan = np.full((4, m.dof), np.nan)
-    for k in m.kernels:
+    for k in joint_kernels(m):
         f = getattr(m, k["name"])
         extra = lambda rows: (rows,) if k["takes_velocity"] else ()  # noqa: E731
         at_nan = results(k, f(nan, *extra(nan)))

@@ -1,10 +1,11 @@
 # Every kernel of every module against its C++ twin (python_reference), bit for bit at 1000 configurations: called
 # once per configuration, and once for all of them (through the _batch function where a --simd module has one);
-# the batched results equal a Python loop over single calls; the modules list exactly the header's kernels.
+# the batched results equal a Python loop over single calls; the modules list exactly the header's kernels (and
+# then its closed-form IK kernels, which test_ik tests).
 import numpy as np
 import pytest
 
-from conftest import MODULES, Reference, module, results, same_bits
+from conftest import MODULES, Reference, ik_kernels, joint_kernels, module, results, same_bits
 
 
 def kernels(name):
@@ -15,14 +16,16 @@ def kernels(name):
 def test_kernels_is_the_headers_descriptor(name):
     m = module(name)
     listed = [(k["name"], k["target"], k["variant"], k["takes_velocity"], [(o["name"], o["rows"], o["cols"]) for o in k["outputs"]])
-              for k in m.kernels]
+              for k in joint_kernels(m)]
     assert listed == Reference(m).descriptor
+    # The closed-form IK kernels, outside the header's tables, after them.
+    assert m.kernels == joint_kernels(m) + ik_kernels(m)
 
 
 @pytest.mark.parametrize("name", MODULES)
 def test_every_kernel_of_the_headers_tables_is_a_function_of_its_kind(name):
     m = module(name)
-    by_name = {k["name"]: k for k in m.kernels}
+    by_name = {k["name"]: k for k in joint_kernels(m)}
     tables = Reference(m).tables
     assert sorted(name for _, name, _ in tables) == sorted(by_name)
     for kind, kernel, target in tables:
@@ -44,7 +47,7 @@ def singles(m, reference, k):
 def test_single_calls_give_the_cpp_kernels_bits(name):
     m = module(name)
     reference = Reference(m)
-    differing = [k["name"] for k in m.kernels if not all(map(same_bits, singles(m, reference, k), reference.results(k)))]
+    differing = [k["name"] for k in joint_kernels(m) if not all(map(same_bits, singles(m, reference, k), reference.results(k)))]
     assert differing == []
 
 
@@ -52,7 +55,7 @@ def batched_differing(name, expected):
     """The module's kernels whose results for all configurations at once are not expected(m, reference, k)."""
     m = module(name)
     reference = Reference(m)
-    return [k["name"] for k in m.kernels
+    return [k["name"] for k in joint_kernels(m)
             if not all(map(same_bits, results(k, getattr(m, k["name"])(*reference.arguments(k))), expected(m, reference, k)))]
 
 
@@ -80,7 +83,7 @@ def test_simd_modules_batch_through_the_batch_functions(name):
 def test_results_are_c_contiguous_float64_and_new(name):
     m = module(name)
     reference = Reference(m)
-    for k in m.kernels:
+    for k in joint_kernels(m):
         for arguments in (reference.arguments(k, 0), reference.arguments(k)):
             first, second = (results(k, getattr(m, k["name"])(*arguments)) for _ in range(2))
             for a, b in zip(first, second):
