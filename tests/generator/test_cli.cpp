@@ -823,6 +823,11 @@ TEST_CASE("generate --lang python writes <name>.hpp, <name>_py.cpp and <name>.py
                                      "lc2: float = 0.4) -> None: ...\n"));
     CHECK_THAT(stub, Catch::Contains("def pose_and_jacobian_tip(q: npt.ArrayLike, p: Optional[Params] = None) -> "
                                      "Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:\n"));
+    // The spec's `- { ik: tip }`: bound for one pose H, room for every solution (tests/python/test_ik.py).
+    CHECK_THAT(module, Catch::Contains("IkSolutions<chain::ik_tip_max_solutions>::make();") &&
+                           Catch::Contains("        {\"ik_tip\", \"tip\", {}, kp::chain::ik_tip_branches,"));
+    CHECK_THAT(stub, Catch::Contains("def ik_tip(H: npt.ArrayLike, p: Optional[Params] = None) -> "
+                                     "Tuple[npt.NDArray[np.float64], npt.NDArray[np.bool_]]:\n"));
     const Run check = ok({"generate", two_link_arm, "-o", dir.path().string(), "--lang", "python", "--check"});
     CHECK(check.out == (dir / "two_link_arm.hpp") + " is up to date\n" + (dir / "two_link_arm_py.cpp") + " is up to date\n" +
                            (dir / "two_link_arm.pyi") + " is up to date\n");
