@@ -13,7 +13,7 @@ import time
 import numpy as np
 import pytest
 
-from conftest import IK, MODULES, MODULES_DIR, Reference, ik_kernels, joint_kernels, module, results, same_bits
+from conftest import IK, MODULES, MODULES_DIR, Reference, joint_kernels, module, results, same_bits
 
 PARAMETRISED = [n for n in ("two_link_arm", "tower_crane") if n in MODULES]  # specs with parameters
 
@@ -95,31 +95,24 @@ def header_comment(name, kernel):
 
 @pytest.mark.parametrize("name", MODULES)
 def test_docstrings_say_what_the_cpp_comments_say(name):
+    """An IK kernel's summary is the C++ comment's first paragraph but for what it writes: all solutions, q's rows."""
     m = module(name)
-    for k in joint_kernels(m):
-        doc = getattr(m, k["name"]).__doc__
-        call, summary, arguments = doc.split("\n\n")
-        assert call.startswith(k["name"] + "(q")
-        assert " ".join(summary.split()) == header_comment(name, k["name"])
-        for o in k["outputs"]:
-            assert f"{o['name']} {o['shape']}" in arguments.replace("\n", " ")
-
-
-@pytest.mark.parametrize("name", MODULES)
-def test_ik_docstrings_say_what_the_cpp_comments_say(name):
-    """Their summary is the C++ comment's, but for what the kernel writes: all solutions, as the rows of q."""
-    m = module(name)
-    for k in ik_kernels(m):
-        doc = getattr(m, k["name"]).__doc__
-        call, summary, arguments = doc.split("\n\n")
-        assert call == k["name"] + ("(H, free, p=None)" if k["free"] else "(H, p=None)") + " -> (q, singular)"
-        comment = header_comment(name, k["name"]).split(" Derivation (")[0]
-        cpp_writes = "Writes at most N solutions and returns how many:"
-        assert cpp_writes in comment
-        assert " ".join(summary.split()) == comment.replace(cpp_writes, "Returns them all as the rows of q:")
-        arguments = " ".join(arguments.split())
-        assert f"q (n, {m.dof})" in arguments and f"at most {k['max_solutions']}" in arguments
-        assert all(f"the value of {j}" in arguments for j in k["free"])
+    cpp_writes = "Writes at most N solutions and returns how many:"
+    for k in m.kernels:
+        call, summary, arguments = getattr(m, k["name"]).__doc__.split("\n\n")
+        summary, arguments = " ".join(summary.split()), " ".join(arguments.split())
+        comment = header_comment(name, k["name"])
+        if k["kind"] == IK:
+            assert call == k["name"] + ("(H, free, p=None)" if k["free"] else "(H, p=None)") + " -> (q, singular)"
+            comment = comment.split(" Derivation (")[0]
+            assert cpp_writes in comment
+            assert summary == comment.replace(cpp_writes, "Returns them all as the rows of q:")
+            assert f"q (n, {m.dof})" in arguments and f"at most {k['max_solutions']}" in arguments
+            assert all(f"the value of {j}" in arguments for j in k["free"])
+        else:
+            assert call.startswith(k["name"] + "(q") and summary == comment
+            for o in k["outputs"]:
+                assert f"{o['name']} {o['shape']}" in arguments
 
 
 @pytest.mark.parametrize("name", PARAMETRISED)

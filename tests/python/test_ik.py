@@ -1,8 +1,9 @@
 # The closed-form IK kernels (ik_<frame>) of every module whose spec has them: the module binds each of the header's,
 # with its constants; at poses of seeded configurations within the joint limits every solution is within the limits
 # and reproduces the pose through the module's own pose kernel in the entries the kernel reads, and the configuration
-# is among the solutions; at a wrist singularity solutions are flagged singular; a pose out of reach gives none; bad
-# arguments raise as the other kernels' do.
+# is among the solutions, with every 2*pi variant the limits allow; at a wrist singularity solutions are flagged
+# singular; a pose out of reach gives none; bad arguments raise as the other kernels' do.
+import itertools
 import re
 
 import numpy as np
@@ -91,6 +92,22 @@ def test_every_solution_reproduces_the_pose_and_the_configuration_is_among_them(
 
 
 @pytest.mark.parametrize("name", [n for n in ("ur5", "ur5_simd") if n in MODULES])
+def test_every_2pi_variant_the_limits_allow_comes_back(name):
+    """The UR5's joints are all revolute, within [-2 pi, 2 pi]: the solutions are those in (-pi, pi] with every shift
+    by 2 pi of each joint that stays within its limits."""
+    m = module(name)
+    for q in within_limits(m, np.random.default_rng(16), 20):
+        solutions, _ = m.ik_tool0(m.pose_tool0(q))
+        principal = np.unique(np.round(-wrapped(-solutions), 9), axis=0)
+        shifts = [[s for s in (-2 * np.pi, 0, 2 * np.pi) if lower <= x + s <= upper]
+                  for row in principal for x, lower, upper in zip(row, m.lower_limits, m.upper_limits)]
+        variants = [np.array(v) + row for i, row in enumerate(principal)
+                    for v in itertools.product(*shifts[i * m.dof:(i + 1) * m.dof])]
+        assert len(solutions) == len(variants) > m.kernels[-1]["branches"] == 8
+        assert np.allclose(np.array(sorted(map(tuple, solutions))), np.array(sorted(map(tuple, variants))), atol=1e-8)
+
+
+@pytest.mark.parametrize("name", [n for n in ("ur5", "ur5_simd") if n in MODULES])
 def test_at_a_wrist_singularity_the_solutions_set_by_convention_are_flagged(name):
     m = module(name)
     H = m.pose_tool0([0.0, -1.0, 1.0, 0.0, 0.0, 0.0])  # q5 = 0: the axes of q2, q3, q4 and q6 parallel
@@ -156,7 +173,8 @@ def test_a_wrong_shape_or_type_raises_naming_the_expected_one(name):
         if k["free"]:
             n = len(k["free"])
             for shape in [(n + 1,), (), (1, n)]:
-                with pytest.raises(ValueError, match=prefix + rf"free must have shape \({n},\), not " + re.escape(str(shape))):
+                expected = prefix + rf"free must have shape \({n},\), not " + re.escape(str(shape))
+                with pytest.raises(ValueError, match=expected):
                     f(np.eye(4), np.zeros(shape))
             with pytest.raises(TypeError, match=prefix + r"free must be float64"):
                 f(np.eye(4), "abc")
