@@ -164,7 +164,8 @@ std::string python_ik_docstring(const model::Model& model, const ik::IkKernel& i
     const ir::Kernel& k = ik.kernel;
     std::string out = fmt::format("{}({}=None) -> ({}, {})\n\n", k.name(), fmt::join(python_ik_arguments(ik), ", "),
                                   python_solutions, python_singular);
-    const std::string comment = ik_comment(model, ik, fmt::format("Returns them all as the rows of {}", python_solutions), "");
+    const std::string comment =
+        ik_comment(model, ik, fmt::format("Returns them all as the rows of {}", python_solutions), "");
     out += python_text(comment.substr(0, comment.find('\n'))) + "\n\n";
     out += fmt::format("{}: the pose, (4, 4); only the entries named above are read.\n", python_pose_argument);
     if (!ik.free.empty()) {
@@ -174,9 +175,9 @@ std::string python_ik_docstring(const model::Model& model, const ik::IkKernel& i
                            shape_text({int(ik.free.size())}, false));
     }
     out += fmt::format("p: a {}.Params; None for the spec's values.\n", model.name);
-    out += fmt::format("Returns {0} (n, {1}), the n solutions (at most {2}; none where H is out of reach), and {3} (n,) "
-                       "of bool: True where the pose left an angle free and it was set by convention. One pose per call: "
-                       "the number of solutions differs from pose to pose.",
+    out += fmt::format("Returns {0} (n, {1}), the n solutions (at most {2}; none where H is out of reach), and "
+                       "{3} (n,) of bool: True where the pose left an angle free and it was set by convention. One "
+                       "pose per call: the number of solutions differs from pose to pose.",
                        python_solutions, model.dof(), ik.max_solutions, python_singular);
     return wrapped(out);
 }
@@ -199,8 +200,8 @@ std::string python_module_docstring(const model::Model& model) {
                      "to float64 safely (lists, integers, float32), and is copied unless a C-contiguous float64 array; "
                      "anything else raises TypeError, another shape ValueError.{3} {0}.kernels describes every kernel.",
                      model.name, joints, many,
-                     model.iks.empty() ? "" : " The inverse kinematics kernels (ik_<frame>) take a pose H of shape (4, 4) "
-                                              "instead, and return every solution."));
+                     model.iks.empty() ? "" : " The inverse kinematics kernels (ik_<frame>) take a pose H of shape "
+                                              "(4, 4) instead, and return every solution."));
 }
 
 }  // namespace kingen::emit

@@ -20,7 +20,8 @@ namespace {
 std::string includes(const model::Model& model) {
     std::string out = fmt::format("#include \"{}\"\n\n#include <pybind11/numpy.h>\n#include <pybind11/pybind11.h>\n\n",
                                   cpp_header_file(model));
-    for (const char* h : {"algorithm", "array", "cstddef", "cstdint", "cstring", "memory", "string", "string_view", "vector"})
+    for (const char* h :
+         {"algorithm", "array", "cstddef", "cstdint", "cstring", "memory", "string", "string_view", "vector"})
         out += fmt::format("#include <{}>\n", h);
     return out;
 }
@@ -88,10 +89,12 @@ std::string batch_evaluator(const ir::Kernel& k) {
 
 // What the IK support code reads: the kind's name and the names of the arguments and the solutions.
 std::string ik_facts() {
-    return fmt::format("\nconstexpr const char* ik_kind = \"{}\";\nconstexpr const char* pose_argument = \"{}\";\n"
-                       "constexpr const char* free_argument = \"{}\";\nconstexpr const char* solutions_result = \"{}\";\n",
-                       ir::signature(ir::KernelKind::inverse_kinematics).name, python_pose_argument, python_free_argument,
-                       python_solutions);
+    return fmt::format("\nconstexpr const char* ik_kind = \"{}\";\n"
+                       "constexpr const char* pose_argument = \"{}\";\n"
+                       "constexpr const char* free_argument = \"{}\";\n"
+                       "constexpr const char* solutions_result = \"{}\";\n",
+                       ir::signature(ir::KernelKind::inverse_kinematics).name, python_pose_argument,
+                       python_free_argument, python_solutions);
 }
 
 // An IK kernel at one pose, into room for every solution it can write.

@@ -79,8 +79,8 @@ std::string ik_function(const model::Model& model, const ik::IkKernel& ik) {
     std::vector<std::string> arguments;
     for (const std::string& a : python_ik_arguments(ik))
         arguments.push_back(a == "p" ? "p: Optional[Params] = None" : a + ": npt.ArrayLike");
-    return fmt::format("\n\ndef {}({}) -> Tuple[{}, npt.NDArray[np.bool_]]:\n", ik.kernel.name(), fmt::join(arguments, ", "),
-                       array) +
+    return fmt::format("\n\ndef {}({}) -> Tuple[{}, npt.NDArray[np.bool_]]:\n", ik.kernel.name(),
+                       fmt::join(arguments, ", "), array) +
            docstring(python_ik_docstring(model, ik), "    ") + "    ...\n";
 }
 
