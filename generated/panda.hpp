@@ -2380,7 +2380,8 @@ int ik_flange(const Eigen::Matrix<S, 4, 4>& H,
         t861 > 1};
     const std::array<bool, 8> singular = {t150 > 0, t150 > 0, t242 > 0, t242 > 0, t374 > 0, t374 > 0, t465 > 0,
         t465 > 0};
-    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q, flags);
+    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q,
+        flags);
 }
 
 // What this header contains: every kernel, in the order written.

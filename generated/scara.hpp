@@ -699,7 +699,8 @@ int ik_tool(const Eigen::Matrix<S, 4, 4>& H,
     const std::array<bool, 2> valid = {t110 > 0 && f0 && f1 && f2, t126 > 0 && f4 && f5 && f2};
     const std::array<bool, 2> may_repeat = {t110 > 1, t126 > 1};
     const std::array<bool, 2> singular = {t55 > 0, t55 > 0};
-    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q, flags);
+    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q,
+        flags);
 }
 
 // What this header contains: every kernel, in the order written.

@@ -878,7 +878,8 @@ int ik_load(const Eigen::Matrix<S, 4, 4>& H,
     const std::array<bool, 2> valid = {t113 > 0 && f1, t140 > 0 && f6};
     const std::array<bool, 2> may_repeat = {t113 > 1, t140 > 1};
     const std::array<bool, 2> singular = {t58 > 0, t81 > 0};
-    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q, flags);
+    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q,
+        flags);
 }
 
 // What this header contains: every kernel, in the order written.

@@ -661,7 +661,8 @@ int ik_tip(const Eigen::Matrix<S, 4, 4>& H,
     const std::array<bool, 2> valid = {t67 > 0, t76 > 0};
     const std::array<bool, 2> may_repeat = {t67 > 1, t76 > 1};
     const std::array<bool, 2> singular = {t34 > 0, t34 > 0};
-    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q, flags);
+    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q,
+        flags);
 }
 
 // What this header contains: every kernel, in the order written.

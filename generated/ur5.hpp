@@ -1810,7 +1810,8 @@ int ik_tool0(const Eigen::Matrix<S, 4, 4>& H,
         t798 > 1};
     const std::array<bool, 8> singular = {t123 > 0, t154 > 0, t209 > 0, t240 > 0, t341 > 0, t372 > 0, t426 > 0,
         t457 > 0};
-    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q, flags);
+    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q,
+        flags);
 }
 
 // What this header contains: every kernel, in the order written.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "kingen/derive/kernels.hpp"
+#include "kingen/ik/lower.hpp"
 #include "kingen/model/build.hpp"
 #include "kingen/opt/passes.hpp"
 
@@ -30,6 +31,16 @@ inline std::vector<std::string> spec_files() {
 inline std::vector<ir::Kernel> optimised_kernels(const model::Model& m) {
     std::vector<ir::Kernel> out;
     for (ir::Kernel& k : derive::all_kernels(m)) out.push_back(opt::optimise(std::move(k)));
+    return out;
+}
+
+// The closed-form IK kernels of every `ik:` output, optimised, as `kingen generate` writes them.
+inline std::vector<ik::IkKernel> optimised_ik_kernels(const model::Model& m) {
+    std::vector<ik::IkKernel> out;
+    for (const model::IkOutput& output : m.iks) {
+        out.push_back(ik::ik_kernel(m, output));
+        out.back().kernel = opt::optimise(std::move(out.back().kernel));
+    }
     return out;
 }
 

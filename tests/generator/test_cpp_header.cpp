@@ -1,5 +1,5 @@
 // The generated headers read well: no line over 120 columns, in C++ (scalar and --simd), in C and in the Python
-// module's source, for every spec; arguments are marked unused only when unused.
+// module's source, for every spec with its IK kernels; arguments are marked unused only when unused.
 #include "kingen/emit/c_header.hpp"
 #include "kingen/emit/cpp_header.hpp"
 #include "kingen/emit/python_module.hpp"
@@ -27,11 +27,12 @@ TEST_CASE("no generated line is longer than 120 columns, every spec, every targe
     for (const std::string& spec : kingen::test::spec_files()) {
         const kingen::model::Model m = kingen::model::load(spec);
         const std::vector<kingen::ir::Kernel> kernels = kingen::test::optimised_kernels(m);
-        check_widths(kingen::emit::cpp_header(m, kernels), spec + " (C++)");
-        check_widths(kingen::emit::cpp_header(m, kernels, {true}), spec + " (C++, --simd)");
-        check_widths(kingen::emit::c_header(m, kernels), spec + " (C)");
-        check_widths(kingen::emit::python_module(m, kernels, false), spec + " (Python)");
-        check_widths(kingen::emit::python_module(m, kernels, true), spec + " (Python, --simd)");
+        const std::vector<kingen::ik::IkKernel> iks = kingen::test::optimised_ik_kernels(m);
+        check_widths(kingen::emit::cpp_header(m, kernels, {}, iks), spec + " (C++)");
+        check_widths(kingen::emit::cpp_header(m, kernels, {true}, iks), spec + " (C++, --simd)");
+        check_widths(kingen::emit::c_header(m, kernels, iks), spec + " (C)");
+        check_widths(kingen::emit::python_module(m, kernels, false, iks), spec + " (Python)");
+        check_widths(kingen::emit::python_module(m, kernels, true, iks), spec + " (Python, --simd)");
     }
 }
 

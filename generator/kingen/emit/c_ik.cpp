@@ -167,8 +167,8 @@ std::string c_ik_function(const model::Model& model, const ik::IkKernel& ik) {
     body += wrap_lines(fmt::format("    static const double period[{}] = {{{}}};\n", dof, ik_period_list(ik)));
     const FittedBranches fitted = fit_branches(ik, language, spelling);
     body += fitted.code + branch_rows(fitted.branches, language) + ik_branch_flags(ik, fitted, language, spelling);
-    body += fmt::format("    return {}({}, {}, valid, may_repeat, singular, period, q, flags, capacity);\n",
-                        c_name(model, c_collect_ik), ik.branches, k.outputs[0].name);
+    body += wrap_lines(fmt::format("    return {}({}, {}, valid, may_repeat, singular, period, q, flags, capacity);\n",
+                                   c_name(model, c_collect_ik), ik.branches, k.outputs[0].name));
 
     std::vector<std::string> arguments{"const double H[16]"};
     if (!ik.free.empty()) arguments.push_back(fmt::format("const double free[{}]", ik.free.size()));

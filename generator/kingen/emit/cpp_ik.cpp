@@ -166,8 +166,8 @@ std::string cpp_ik_function(const model::Model& model, const ik::IkKernel& ik) {
     const FittedBranches fitted = fit_branches(ik, language, spelling);
     body += fitted.code + fmt::format("    Eigen::Matrix<S, {}, dof> branches;\n", ik.branches) +
             assignment(fitted.branches, language) + ik_branch_flags(ik, fitted, language, spelling);
-    body += "    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, "
-            "upper_limits, q, flags);\n";
+    body += wrap_lines("    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, "
+                       "lower_limits, upper_limits, q, flags);\n");
 
     std::vector<std::string> arguments{"const Eigen::Matrix<S, 4, 4>& H"};
     if (!ik.free.empty()) arguments.push_back(fmt::format("const Eigen::Matrix<S, {}, 1>& free", ik.free.size()));
