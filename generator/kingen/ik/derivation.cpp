@@ -42,11 +42,20 @@ struct Squared {
 struct Candidate {
     Step step;
     bool reads_rotation = false;
+    // A length divided by one coefficient that vanishes at some poses: the joint waits until nothing else is left,
+    // since the joints solved meanwhile may give it a group of rows or a constant coefficient.
+    bool deferred = false;
     int rank = 0;  // among equal solutions: better conditioned first
+    // Of groups whose determinant vanishes at some poses, the joint nearer the base first: there the joint is set
+    // to 0 by convention, and the joints solved after it take up the pose (the tower crane's phi1, whose axis is the
+    // tower's, rather than phi3, which would leave the rope's length free too where the rope is horizontal).
+    int order = 0;
     int size = 0;
 
     // With `read`, H's rotation entries are read already, and another equation that reads them costs nothing more.
-    auto key(bool read) const { return std::make_tuple(reads_rotation && !read, step.solutions(), rank, size); }
+    auto key(bool read) const {
+        return std::make_tuple(reads_rotation && !read, deferred, step.solutions(), rank, order, size);
+    }
 };
 
 class Search {
@@ -158,14 +167,16 @@ private:
 
     // Whether the normal equations of `members` have a determinant that vanishes on no open set of poses, and
     // whether it takes the same value at both samples (a constant, for ranking); cached, since the same group
-    // recurs in later rounds. Decided at the samples: expanding the determinant symbolically costs seconds.
-    std::pair<bool, bool> regular(const std::string& group, const std::vector<const Linear*>& members) {
-        std::string key = group;
+    // recurs in later rounds. Decided at the samples: expanding the determinant symbolically costs seconds. The
+    // determinant is A C − B² for an angle's rows (a c + b s = d), A = Σ a² for a length's (a x = d, b = 0).
+    std::pair<bool, bool> regular(const std::string& group, const std::vector<const Linear*>& members, bool length) {
+        std::string key = (length ? "x|" : "cs|") + group;
         for (const Linear* l : members) key += "|" + l->equation->origin;
         if (const auto known = regular_.find(key); known != regular_.end()) return known->second;
         // Modulo a prime first: a determinant whose image is not 0 is not 0, and unequal images are unequal.
         std::vector<std::optional<std::uint64_t>> images;
-        for (std::size_t point = 0; point < samples_.size(); ++point) images.push_back(determinant_image(point, members));
+        for (std::size_t point = 0; point < samples_.size(); ++point)
+            images.push_back(determinant_image(point, members, length));
         const bool decided = std::all_of(images.begin(), images.end(), [](const auto& r) { return r && *r != 0; }) &&
                              *images.front() != *images.back();
         if (decided) return regular_[key] = {true, false};
@@ -178,13 +189,14 @@ private:
                 B += a * b;
                 C += b * b;
             }
-            det.push_back((A * C - B * B).expand().normal());
+            det.push_back((length ? A : A * C - B * B).expand().normal());
         }
         const bool ok = std::none_of(det.begin(), det.end(), [](const ex& v) { return v.is_zero(); });
         return regular_[key] = {ok, ok && det.front().is_equal(det.back())};
     }
 
-    std::optional<std::uint64_t> determinant_image(std::size_t point, const std::vector<const Linear*>& members) const {
+    std::optional<std::uint64_t> determinant_image(std::size_t point, const std::vector<const Linear*>& members,
+                                                   bool length) const {
         using namespace modular;
         std::uint64_t A = 0, B = 0, C = 0;
         for (const Linear* l : members) {
@@ -194,7 +206,14 @@ private:
             B = add(B, mul(*a, *b));
             C = add(C, mul(*b, *b));
         }
-        return sub(mul(A, C), mul(B, B));
+        return length ? A : sub(mul(A, C), mul(B, B));
+    }
+
+    // Whether p takes one value at every sample: a constant coefficient, which vanishes nowhere.
+    bool constant(const Polynomial& p) const {
+        for (std::size_t point = 1; point < samples_.size(); ++point)
+            if (!(samples_.value(point, p) - samples_.value(0, p)).expand().normal().is_zero()) return false;
+        return true;
     }
 
     std::optional<Candidate> candidate(int u) {
@@ -231,19 +250,26 @@ private:
             c.rank = rank;
             return c;
         };
-        if (x.prismatic) {
-            if (!linear.empty()) consider(step(Pattern::linear, {&linear.front()}, 0));
-            if (!quadratic.empty()) consider(step(Pattern::quadratic, {&quadratic.front()}, 1));
-            return best;
-        }
         // A group's linear equations together, where their normal equations' determinant does not vanish.
         std::map<std::string, std::vector<const Linear*>> groups;
         for (const Linear& l : linear)
             for (const std::string& g : l.equation->groups) groups[g].push_back(&l);
         for (const auto& [name, members] : groups) {
             if (members.size() < 2) continue;
-            const auto [ok, constant] = regular(name, members);
-            if (ok) consider(step(Pattern::cos_sin_pair, members, constant ? 0 : 1));
+            const auto [ok, constant] = regular(name, members, x.prismatic);
+            if (!ok) continue;
+            Candidate c = step(x.prismatic ? Pattern::linear_group : Pattern::cos_sin_pair, members, constant ? 0 : 1);
+            c.order = constant ? 0 : u;
+            consider(std::move(c));
+        }
+        if (x.prismatic) {
+            for (const Linear& l : linear) {
+                Candidate c = step(Pattern::linear, {&l}, 0);
+                c.deferred = !constant(l.pa);
+                consider(std::move(c));
+            }
+            if (!quadratic.empty()) consider(step(Pattern::quadratic, {&quadratic.front()}, 1));
+            return best;
         }
         for (const Linear& l : linear) {
             for (const Squared& sq : squared) {
@@ -300,13 +326,14 @@ const char* describe(Pattern p) {
         case Pattern::cos_and_sin_squared: return "a cos(t) = d, sin(t)^2 = y";
         case Pattern::sin_and_cos_squared: return "b sin(t) = d, cos(t)^2 = y";
         case Pattern::linear: return "a x = d";
+        case Pattern::linear_group: return "a1 x = d1, a2 x = d2";
         case Pattern::quadratic: return "a x^2 + b x = d";
     }
     return "?";
 }
 
 int Step::solutions() const {
-    return pattern == Pattern::cos_sin_pair || pattern == Pattern::linear ? 1 : 2;
+    return pattern == Pattern::cos_sin_pair || pattern == Pattern::linear || pattern == Pattern::linear_group ? 1 : 2;
 }
 
 int Derivation::branches() const {

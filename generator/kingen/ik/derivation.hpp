@@ -21,6 +21,9 @@ enum class Pattern {
     cos_and_sin_squared,  // a c = d and s² = y: θ = atan2(±√y, d/a); two
     sin_and_cos_squared,  // b s = d and c² = y: θ = atan2(d/b, ±√y); two
     linear,               // a x = d (a prismatic joint); one
+    // a_i x = d_i, i = 1 … m ≥ 2, a group's rows (Σ a² ≠ 0): x = Σ a d / Σ a² from the normal equations, well
+    // conditioned wherever the group's vector a is not 0 (a prismatic joint); one
+    linear_group,
     quadratic,            // a x² + b x = d; two
 };
 
@@ -38,7 +41,7 @@ struct Coefficients {
 struct Step {
     int unknown = 0;  // into Chain::unknowns
     Pattern pattern = Pattern::cos_sin;
-    std::vector<Coefficients> equations;  // several for cos_sin_pair, else one
+    std::vector<Coefficients> equations;  // several for cos_sin_pair and linear_group, else one
     GiNaC::ex y;                          // sin² or cos² (the squared patterns)
     int dimension = 0;                    // of the equations, in lengths
     std::vector<std::string> origins;     // the equations used
