@@ -31,6 +31,9 @@ Formulas formula(ik::Pattern p) {
         case ik::Pattern::sin_and_cos_squared:
             return {"t = atan2(d/b, +-sqrt(y))", "\\theta = \\operatorname{atan2}\\bigl(d/b,\\ \\pm\\sqrt{y}\\bigr)"};
         case ik::Pattern::linear: return {"x = d/a", "x = d/a"};
+        case ik::Pattern::linear_group:
+            return {"x = (sum a_i d_i) / (sum a_i^2); singular (x = 0) where sum a_i^2 = 0",
+                    "x = \\frac{\\sum a_i d_i}{\\sum a_i^2}"};
         case ik::Pattern::quadratic:
             return {"x = (-b +- sqrt(b^2 + 4 a d)) / (2 a)", "x = \\frac{-b \\pm \\sqrt{b^2 + 4ad}}{2a}"};
     }
@@ -83,7 +86,8 @@ std::string printed_ik(const model::Model& model, const ik::Derivation& d, Forma
         for (std::size_t e = 0; e < s.equations.size(); ++e) {
             const GiNaC::ex values[] = {s.equations[e].a, s.equations[e].b, s.equations[e].d};
             for (int k = 0; k < 3; ++k) {
-                if (u.prismatic && s.pattern == ik::Pattern::linear && k == 1) continue;
+                if (u.prismatic && k == 1 && (s.pattern == ik::Pattern::linear || s.pattern == ik::Pattern::linear_group))
+                    continue;
                 const std::string letter = several ? fmt::format("{}{}", letters[k], e + 1) : letters[k];
                 out += fmt::format("   {} = {}\n", letter, show(values[k]));
             }

@@ -287,6 +287,30 @@ private:
             solved_length(index, nb, bind(select(free > 0, 0, dd / select(free > 0, 1, a))));
             return;
         }
+        case Pattern::linear_group: {
+            // x = Σ a d / Σ a², with Σ a² as its number where it is one on every pose (the Stanford arm's 1).
+            ex A = 0, exact_A = 0, P = 0, D = 0;
+            for (const Coefficients& row : step.equations) {
+                const ex a = value(row.a, b), dd = value(row.d, b);
+                A += a * a;
+                P += a * dd;
+                D += dd * dd;
+                exact_A += row.a * row.a;
+            }
+            const ex reduced = reduce_circles(exact_A);
+            A = GiNaC::is_a<GiNaC::numeric>(reduced) ? reduced : bind(A);
+            P = bind(P);
+            // The group's vector vanishes (the length is free: 0 by convention, flagged): a solution where the
+            // right-hand sides vanish too.
+            const ex free = GiNaC::is_a<GiNaC::numeric>(A) ? ex(0) : bind(flag(A <= tiny));
+            Branch nb = b;
+            if (!GiNaC::is_zero(free)) {
+                nb.valid = bind(b.valid * bind((1 - free) + free * flag(bind(D) <= tiny)));
+                nb.singular = bind(b.singular + free);
+            }
+            solved_length(index, nb, GiNaC::is_zero(free) ? bind(P / A) : bind(select(free > 0, 0, P / select(free > 0, 1, A))));
+            return;
+        }
         case Pattern::quadratic: {
             // a x² + b x = d: x = (−b ± √(b² + 4ad)) / 2a.
             const ex a = value(e.a, b), bb = value(e.b, b), dd = value(e.d, b);
