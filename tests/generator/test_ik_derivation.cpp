@@ -93,6 +93,17 @@ int check_steps(const Arm& arm) {
                 CHECK(std::abs(number(s.y, at) - std::pow(std::cos(amount), 2)) <= 1e-9);
                 break;
             case ik::Pattern::linear: CHECK(std::abs(dd / a - amount) <= 1e-9); break;
+            case ik::Pattern::linear_group: {
+                double A = 0, P = 0;
+                for (const ik::Coefficients& row : s.equations) {
+                    const double ai = number(row.a, at), di = number(row.d, at);
+                    CHECK(std::abs(ai * amount - di) <= 1e-9);
+                    A += ai * ai;
+                    P += ai * di;
+                }
+                CHECK(std::abs(P / A - amount) <= 1e-9);
+                break;
+            }
             case ik::Pattern::quadratic: CHECK(std::abs(a * amount * amount + b * amount - dd) <= 1e-9); break;
             }
             if (u.prismatic) at[u.d] = amount;

@@ -164,16 +164,16 @@ struct Scara : Chain<scara::dof, scara::IkFlags> {
     static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
 };
 
-// specs/tower_crane.yaml (R P R R P): the kernel reads part of the load's pose. The rope l2 is unlimited in the spec;
-// the draws need a range, so here it is paid out from 0 to the tower's height h = 12 (the kernel's l2 is unique,
-// so this range cannot drop a solution).
+// specs/tower_crane.yaml (R P R R P): the kernel reads the whole pose. The rope l2 is unlimited in the spec; the draws
+// need a range, so here it is paid out from 0 to the tower's height h = 12 (away from the singular family below, the
+// kernel's l2 is unique, so this range cannot drop a solution).
 struct TowerCrane : Chain<tower_crane::dof, tower_crane::IkFlags> {
     static constexpr const char* name = "tower_crane";
     static constexpr int branches = tower_crane::ik_load_branches;
     static constexpr int max_solutions = tower_crane::ik_load_max_solutions;
     static constexpr std::array<Joint, dof> joints = {Joint::revolute, Joint::prismatic, Joint::revolute,
                                                       Joint::revolute, Joint::prismatic};
-    static constexpr Calls calls = {5, 6, 0};
+    static constexpr Calls calls = {5, 4, 0};
     static Eigen::Matrix4d pose(const Q& q) { return tower_crane::pose_load(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -192,9 +192,14 @@ struct TowerCrane : Chain<tower_crane::dof, tower_crane::IkFlags> {
         return {{"trolley at the tower, l1 = 0", [](Q& q) { q[1] = 0; }},
                 {"rope horizontal, phi2 = pi/2 - 1e-9", [](Q& q) { q[2] = pi / 2 - 1e-9; }}};
     }
-    // phi1 and phi3 turn about the same axis here: the kernel sets one of them by convention.
+    // With the rope horizontal phi1 and phi3 turn about parallel axes: the pose leaves a self-motion (phi1 with l1 and
+    // l2), and the kernel sets phi1 = 0, the rest from the pose. Its l2 there can lie anywhere (the spec leaves it
+    // unlimited), not only in the draws' range, so the family is the configurations the convention gives back.
     static std::vector<Family<dof>> singular() {
-        return {{"rope horizontal, phi2 = pi/2", [](Q& q) { q[2] = pi / 2; }}};
+        return {{"rope horizontal, phi2 = pi/2, phi1 = 0 (the convention's)", [](Q& q) {
+                     q[0] = 0;
+                     q[2] = pi / 2;
+                 }}};
     }
     static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
 };
@@ -483,21 +488,14 @@ struct Panda : Chain<panda::dof, panda::IkFlags> {
 using Robots = std::tuple<TwoLinkArm, TwoLinkArmLimited, Scara, TowerCrane, Ur5, Ur10, Puma560, Kr6R900Sixx, Irb120,
                           StanfordArm, Iiwa14, Panda>;
 
-// What test_ik_closed_form.cpp checks: Robots but the tower crane, whose kernel generator bugs keep out. It reads
-// neither H(0, 3) nor, for l1, anything but H(1, 3), whose coefficient is cos(phi1): of 1000 poses moved 10 times out
-// of reach 19 get a solution, 37 m or more off in x; at phi1 = +-pi/2 l1 is set to 0 by convention and the flagged
-// solutions miss H by l1; at random configurations 1 of 10,000 poses (phi1 = 1.546) is reproduced to 2e-10 only. And
-// it takes phi1 and phi3 from the orientation alone, though the position fixes phi1 where they turn about one axis
-// (the rope horizontal, phi2 = pi/2): there 529 of 1000 configurations get no solution and the other 471 solutions
-// that miss H, and at phi2 = pi/2 - 1e-9 971 of 1000 are reproduced only to worse than 1e-8.
-using Checked = std::tuple<TwoLinkArm, TwoLinkArmLimited, Scara, Ur5, Ur10, Puma560, Kr6R900Sixx, Irb120, StanfordArm,
-                           Iiwa14, Panda>;
+// What test_ik_closed_form.cpp checks: every robot.
+using Checked = Robots;
 
 // At random configurations: Checked but the Puma 560, where the check asks what no kernel can give. Its configuration
 // 4981 (seed 11; q3 = 1.61774, 4e-5 from the folded elbow) is nearly singular: the smallest singular value of the
 // Jacobian is 2.5e-8, and moving q by 3e-8 along its direction changes the pose by 6e-16, so the pose fixes q only to
 // some 1e-8 in double. The kernel finds q there to 7.3e-9 (q2, q4; pose to 6e-14), where 1e-9 is asked.
-using CheckedAtRandom = std::tuple<TwoLinkArm, TwoLinkArmLimited, Scara, Ur5, Ur10, Kr6R900Sixx, Irb120, StanfordArm,
-                                   Iiwa14, Panda>;
+using CheckedAtRandom = std::tuple<TwoLinkArm, TwoLinkArmLimited, Scara, TowerCrane, Ur5, Ur10, Kr6R900Sixx, Irb120,
+                                   StanfordArm, Iiwa14, Panda>;
 
 }  // namespace kingen::ik_test
