@@ -4,6 +4,7 @@
 #include "kingen/derive/sink.hpp"
 #include "kingen/model/affine.hpp"
 #include "kingen/ir/step.hpp"
+#include "kingen/symbolic/stable_order.hpp"
 
 #include <map>
 #include <string>
@@ -26,8 +27,8 @@ private:
 
     model::JointSymbols joints_;
     std::vector<ir::Step> steps_;
-    std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> values_;                             // rhs -> temporary
-    std::map<GiNaC::ex, std::pair<GiNaC::ex, GiNaC::ex>, GiNaC::ex_is_less> trig_;          // base -> (cos, sin)
+    std::map<GiNaC::ex, GiNaC::ex, symbolic::KeyLess> values_;                          // rhs -> temporary
+    std::map<GiNaC::ex, std::pair<GiNaC::ex, GiNaC::ex>, symbolic::KeyLess> trig_;       // base -> (cos, sin)
     int count_ = 0;
 };
 

@@ -12,7 +12,7 @@
 namespace kingen::opt {
 namespace {
 
-using Lookup = std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less>;  // lookup only, never iterated
+using Lookup = std::map<GiNaC::ex, std::size_t, symbolic::KeyLess>;  // lookup only, never iterated
 
 bool half_integer_power(const GiNaC::ex& e) {
     return symbolic::is_a<GiNaC::power>(e) && symbolic::is_a<GiNaC::numeric>(e.op(1)) &&

@@ -3,6 +3,7 @@
 #include "kingen/symbolic/constant.hpp"
 #include "kingen/opt/fresh_names.hpp"
 #include "kingen/symbolic/is_a.hpp"
+#include "kingen/symbolic/stable_order.hpp"
 
 #include <map>
 #include <optional>
@@ -11,7 +12,7 @@
 namespace kingen::opt {
 namespace {
 
-using Index = std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less>;  // lookup only, never iterated
+using Index = std::map<GiNaC::ex, std::size_t, symbolic::KeyLess>;  // lookup only, never iterated
 
 // a = k·b with a number k and a temporary b: (k, b).
 std::optional<std::pair<GiNaC::ex, GiNaC::ex>> scaled(const GiNaC::ex& e) {
@@ -31,7 +32,7 @@ bool product_of_two_symbols(const GiNaC::ex& e) {
 ir::Kernel share_factors(ir::Kernel kernel) {
     std::vector<ir::Step>& steps = kernel.steps;
     // How often each symbol is used, and where each temporary is defined.
-    std::map<GiNaC::ex, int, GiNaC::ex_is_less> uses;  // lookup only
+    std::map<GiNaC::ex, int, symbolic::KeyLess> uses;  // lookup only
     const auto count = [&](const GiNaC::ex& e) {
         symbolic::SymbolSet seen;
         symbolic::collect_symbols(e, seen);

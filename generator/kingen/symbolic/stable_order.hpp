@@ -16,6 +16,17 @@ struct StableLess {
     bool operator()(const GiNaC::ex& a, const GiNaC::ex& b) const { return stable_compare(a, b) < 0; }
 };
 
+// A strict weak order for the keys of a lookup map: GiNaC's hash, then structure. GiNaC's ex_is_less is none on
+// relationals (1.8.6): two of one operator whose hashes collide compare greater each way, so a map keyed by it
+// takes t1 >= -k e t1 for t2 >= -k e t2, whose hashes collide often (300 such: 68 hashes), and which of them it
+// takes follows the run's hashes.
+struct KeyLess {
+    bool operator()(const GiNaC::ex& a, const GiNaC::ex& b) const {
+        const unsigned ha = a.gethash(), hb = b.gethash();
+        return ha != hb ? ha < hb : stable_compare(a, b) < 0;
+    }
+};
+
 // The operands of a sum or product (or the expression itself otherwise) in stable order.
 std::vector<GiNaC::ex> sorted_operands(const GiNaC::ex& e);
 
