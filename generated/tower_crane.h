@@ -814,183 +814,218 @@ static inline int tower_crane_collect_ik_solutions(int branch_count,
 // Writes at most `capacity` solutions, q[n][j] joint j of solution n and flags[n] how it came about (flags may be
 // NULL), and returns how many: first one per branch that solves H (branches that coincide once), then the 2*pi variants
 // the limits allow; 0 where H is out of reach. Joints not moving load are 0. Reads H(0, 0), H(0, 1), H(0, 2), H(0, 3),
-// H(1, 2), H(1, 3), H(2, 0), H(2, 1), H(2, 2), H(2, 3), column-major: H(row, col) = H[row + 4*col]. p may be NULL for
-// the spec's values.
+// H(1, 0), H(1, 1), H(1, 2), H(1, 3), H(2, 0), H(2, 1), H(2, 2), H(2, 3), column-major: H(row, col) = H[row + 4*col]. p
+// may be NULL for the spec's values.
 // Derivation (A_k: joint k's motion and the constant motions after it; H' = H with the base removed):
-//   l2: a x = d (1 solution), from H' (A3 A4 A5)^-1 = A1 A2, row 3 column 4
 //   phi2: a cos(t) = d, sin(t)^2 = y (2 solutions), from H' (A4 A5)^-1 = A1 A2 A3, row 3 column 3; H' (A4 A5)^-1 = A1
 // A2 A3, squares of rows 1 and 2 of column 3
-//   phi3: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from (A1 A2)^-1 H' (A5)^-1 = A3 A4, row
-// 3 column 1; (A1 A2)^-1 H' (A5)^-1 = A3 A4, row 3 column 2
-//   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A5)^-1 = A1 A2 A3 A4, row 1
-// column 3; H' (A5)^-1 = A1 A2 A3 A4, row 1 column 1; H' (A5)^-1 = A1 A2 A3 A4, row 1 column 2
-//   l1: a x = d (1 solution), from H' = A1 A2 A3 A4 A5, row 2 column 4
-// ops: 138 mul, 81 add, 7 div, 0 sincos, 5 sqrt, 4 atan2, 46 select, 140 temporaries
+//   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A4 A5)^-1 = A1 A2 A3, row 1
+// column 3; H' (A4 A5)^-1 = A1 A2 A3, row 2 column 3
+//   phi3: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A4 A5)^-1 = A1 A2 A3, row 3
+// column 2; H' (A4 A5)^-1 = A1 A2 A3, row 2 column 2; H' (A4 A5)^-1 = A1 A2 A3, row 1 column 2
+//   l1: a1 x = d1, a2 x = d2 (1 solution), from (A1 A2 A3 A4)^-1 H' = A5, x of the origin after A4, in the coordinates
+// after A5; (A1 A2 A3 A4)^-1 H' = A5, z of the origin after A4, in the coordinates after A5
+//   l2: a x = d (1 solution), from H' = A1 A2 A3 A4 A5, y of the origin after A0, in the coordinates after A5
+// ops: 188 mul, 126 add, 7 div, 0 sincos, 5 sqrt, 4 atan2, 47 select, 172 temporaries
 static inline int tower_crane_ik_load(const double H[16],
                                       double q[][5],
                                       tower_crane_ik_flags* flags,
                                       int capacity,
                                       const tower_crane_params* p) {
     if (!p) p = &tower_crane_default_params;
-    const double t1 = H[14] - p->h;
+    const double t1 = H[8]*H[8] + H[9]*H[9];
     const double t2 = 1e-12*1e-12;
-    const double t3 = 169.0*t2;
-    const double t4 = (H[6]*H[6] <= t3 ? 1.0 : 0.0);
-    const double t5 = t4*(t1*t1 <= t3 ? 1.0 : 0.0) - t4 + 1.0;
-    const double t6 = (t4 > 0.0 ? 0.0 : -t1/(t4 > 0.0 ? 1.0 : -H[6]));
-    const double t7 = H[8]*H[8] + H[9]*H[9];
-    const double t8 = (1.0 <= t2 ? 1.0 : 0.0);
-    const double t9 = (t8 > 0.0 ? 0.0 : H[10]);
-    const double t10 = sqrt((t7 > 0.0 ? t7 : 0.0));
-    const double t11 = t9*t9;
-    const double t12 = t10*t10;
-    const double t13 = sqrt(t11 + t12);
-    const double t14 = (t13 > 0.0 ? t13 : 1.0);
-    const double t15 = (t11 <= (10000.0*1e-12 + 1.0) ? 1.0 : 0.0);
-    const double t16 = (t13 > 0.0 ? 1.0 : 0.0);
-    const double t17 = (t7 >= -10000.0*1e-12 ? 1.0 : 0.0);
-    const double t18 = -t8*t15*t16*t17 + t15*t16*t17;
-    const double t19 = t18*t5;
-    const double t20 = tower_crane_ik_atan2_by_octant(t10, t9);
-    const double t21 = 1.0/t14;
-    const double t22 = t10*t21;
-    const double t23 = t9*t21;
-    const double t24 = t20 + 1.5707963267948966;
-    const double t25 = t22*t22;
-    const double t26 = H[6]*t22;
-    const double t27 = H[2]*t22;
-    const double t28 = 2.0*t25;
-    const double t29 = t25*t25;
-    const double t30 = (t28 <= t2 ? 1.0 : 0.0) + (t29 <= 1e-12*(t28*t28) ? 1.0 : 0.0);
-    const double t31 = (t30 > 0.0 ? 1.0 : sqrt(t26*t26 + t27*t27));
-    const double t32 = t4 + (t30 > 0.0 ? 1.0 : 0.0);
-    const double t33 = tower_crane_ik_atan2_by_octant(t27, t26);
-    const double t34 = 1.0/t31;
-    const double t35 = t26*t34;
-    const double t36 = t27*t34;
-    const double t37 = (t30 > 0.0 ? 0.0 : t36);
-    const double t38 = (t30 > 0.0 ? 1.0 : t35);
-    const double t39 = (t30 > 0.0 ? 0.0 : t33);
-    const double t40 = -t23*t37;
-    const double t41 = -t23*t38;
-    const double t42 = H[0]*t38 - H[4]*t37;
-    const double t43 = H[0]*t40 + H[4]*t41 + H[8]*t22;
-    const double t44 = (1.0 <= 4.0*1e-12 ? 1.0 : 0.0) + (2.0 <= t2 ? 1.0 : 0.0);
-    const double t45 = (t44 > 0.0 ? 1.0 : sqrt(t42*t42 + t43*t43));
-    const double t46 = t32 + (t44 > 0.0 ? 1.0 : 0.0);
-    const double t47 = tower_crane_ik_atan2_by_octant(t43, t42);
-    const double t48 = 1.0/t45;
-    const double t49 = t42*t48;
-    const double t50 = t43*t48;
-    const double t51 = (t44 > 0.0 ? 0.0 : t50);
-    const double t52 = (t44 > 0.0 ? 1.0 : t49);
-    const double t53 = (t44 > 0.0 ? 0.0 : t47);
-    const double t54 = H[13] - t23*t38*t6*t52 + t37*t6*t51;
-    const double t55 = (t52*t52 <= t3 ? 1.0 : 0.0);
-    const double t56 = t55*(t54*t54 <= t3 ? 1.0 : 0.0) - t55 + 1.0;
-    const double t57 = t19*t56;
-    const double t58 = t46 + t55;
-    const double t59 = (t55 > 0.0 ? 0.0 : t54/(t55 > 0.0 ? 1.0 : t52));
-    const double t60 = ((4.0*t12 <= 1000000000000.0*t2*(t13*t13) ? 1.0 : 0.0) > 0.0 ? 1.0 : 0.0);
-    const double t61 = -t20 + 1.5707963267948966;
-    const double t62 = (t30 > 0.0 ? 0.0 : -t36);
-    const double t63 = (t30 > 0.0 ? 1.0 : -t35);
-    const double t64 = (t30 > 0.0 ? 0.0 : t33 - 3.141592653589793);
-    const double t65 = -t23*t62;
-    const double t66 = -t23*t63;
-    const double t67 = H[0]*t63 - H[4]*t62;
-    const double t68 = H[0]*t65 + H[4]*t66 - H[8]*t22;
-    const double t69 = (t44 > 0.0 ? 1.0 : sqrt(t67*t67 + t68*t68));
-    const double t70 = tower_crane_ik_atan2_by_octant(t68, t67);
-    const double t71 = 1.0/t69;
-    const double t72 = t67*t71;
-    const double t73 = t68*t71;
-    const double t74 = (t44 > 0.0 ? 0.0 : t73);
-    const double t75 = (t44 > 0.0 ? 1.0 : t72);
-    const double t76 = (t44 > 0.0 ? 0.0 : t70);
-    const double t77 = H[13] - t23*t6*t63*t75 + t6*t62*t74;
-    const double t78 = (t75*t75 <= t3 ? 1.0 : 0.0);
-    const double t79 = t78*(t77*t77 <= t3 ? 1.0 : 0.0) - t78 + 1.0;
-    const double t80 = t19*t79;
-    const double t81 = t46 + t78;
-    const double t82 = (t78 > 0.0 ? 0.0 : t77/(t78 > 0.0 ? 1.0 : t75));
-    const double t83 = -t51*t59;
-    const double t84 = t52*t59;
-    const double t85 = -t23*t51;
-    const double t86 = t22*t51;
-    const double t87 = t23*t52;
-    const double t88 = -t22*t52;
-    const double t89 = t37*t85 + t38*t52;
-    const double t90 = -t37*t52 + t38*t85;
-    const double t91 = -t37*t51 + t38*t87;
-    const double t92 = t22*t37;
-    const double t93 = t22*t38;
-    const double t94 = t83 + t6*t90;
-    const double t95 = t84 + t6*t91;
-    const double t96 = p->h + t6*t93;
-    const double t97 = t89 - H[0];
-    const double t98 = t90 - H[4];
-    const double t99 = t86 - H[8];
-    const double t100 = t94 - H[12];
-    const double t101 = t88 - H[9];
-    const double t102 = t95 - H[13];
-    const double t103 = t92 - H[2];
-    const double t104 = t93 - H[6];
-    const double t105 = t23 - H[10];
-    const double t106 = t96 - H[14];
-    const double t107 = t100*t100 + t102*t102 + t106*t106;
-    const double t108 = t105*t105;
-    const double t109 = t108 + t97*t97 + t98*t98 + t99*t99 + t101*t101 + t103*t103 + t104*t104;
-    const double t110 = 169000000000000.0*t2;
-    const double t111 = 1000000000000.0*t2;
-    const double t112 = (t107 <= t110 ? 1.0 : 0.0)*(t109 <= t111 ? 1.0 : 0.0);
-    const double t113 = t57*t112;
-    const double t114 = -t74*t82;
-    const double t115 = t75*t82;
-    const double t116 = -t23*t74;
-    const double t117 = -t22*t74;
-    const double t118 = t23*t75;
-    const double t119 = t22*t75;
-    const double t120 = t116*t62 + t63*t75;
-    const double t121 = t116*t63 - t62*t75;
-    const double t122 = t118*t63 - t62*t74;
-    const double t123 = -t22*t62;
-    const double t124 = -t22*t63;
-    const double t125 = t114 + t121*t6;
-    const double t126 = t115 + t122*t6;
-    const double t127 = p->h + t124*t6;
-    const double t128 = t120 - H[0];
-    const double t129 = t121 - H[4];
-    const double t130 = t117 - H[8];
-    const double t131 = t125 - H[12];
-    const double t132 = t119 - H[9];
-    const double t133 = t126 - H[13];
-    const double t134 = t123 - H[2];
-    const double t135 = t124 - H[6];
-    const double t136 = t127 - H[14];
-    const double t137 = t131*t131 + t133*t133 + t136*t136;
-    const double t138 = t108 + t128*t128 + t129*t129 + t130*t130 + t132*t132 + t134*t134 + t135*t135;
-    const double t139 = (t137 <= t110 ? 1.0 : 0.0)*(t138 <= t111 ? 1.0 : 0.0);
-    const double t140 = t139*t60*t80 + t139*t80;
+    const double t3 = (1.0 <= t2 ? 1.0 : 0.0);
+    const double t4 = (t3 > 0.0 ? 0.0 : H[10]);
+    const double t5 = sqrt((t1 > 0.0 ? t1 : 0.0));
+    const double t6 = t4*t4;
+    const double t7 = t5*t5;
+    const double t8 = sqrt(t6 + t7);
+    const double t9 = (t8 > 0.0 ? t8 : 1.0);
+    const double t10 = (t6 <= (10000.0*1e-12 + 1.0) ? 1.0 : 0.0);
+    const double t11 = (t8 > 0.0 ? 1.0 : 0.0);
+    const double t12 = (t1 >= -10000.0*1e-12 ? 1.0 : 0.0);
+    const double t13 = -t3*t10*t11*t12 + t10*t11*t12;
+    const double t14 = tower_crane_ik_atan2_by_octant(t5, t4);
+    const double t15 = 1.0/t9;
+    const double t16 = t5*t15;
+    const double t17 = t4*t15;
+    const double t18 = t14 + 1.5707963267948966;
+    const double t19 = t16*t16;
+    const double t20 = -H[9]*t16;
+    const double t21 = H[8]*t16;
+    const double t22 = 2.0*t19;
+    const double t23 = t19*t19;
+    const double t24 = (t22 <= t2 ? 1.0 : 0.0) + (t23 <= 1e-12*(t22*t22) ? 1.0 : 0.0);
+    const double t25 = (t24 > 0.0 ? 1.0 : sqrt(t20*t20 + t21*t21));
+    const double t26 = (t24 > 0.0 ? 1.0 : 0.0);
+    const double t27 = tower_crane_ik_atan2_by_octant(t21, t20);
+    const double t28 = 1.0/t25;
+    const double t29 = t20*t28;
+    const double t30 = t21*t28;
+    const double t31 = (t24 > 0.0 ? 0.0 : t30);
+    const double t32 = (t24 > 0.0 ? 1.0 : t29);
+    const double t33 = (t24 > 0.0 ? 0.0 : t27);
+    const double t34 = t17*t32;
+    const double t35 = -t17*t31;
+    const double t36 = H[4]*H[4] + H[5]*H[5] + H[6]*H[6];
+    const double t37 = H[0]*H[4] + H[1]*H[5] + H[2]*H[6];
+    const double t38 = H[0]*H[0] + H[1]*H[1] + H[2]*H[2];
+    const double t39 = H[4]*t35 + H[5]*t34 + H[6]*t16;
+    const double t40 = H[0]*t35 + H[1]*t34 + H[2]*t16;
+    const double t41 = t36 + t38;
+    const double t42 = t36*t38 - t37*t37;
+    const double t43 = (t41 <= t2 ? 1.0 : 0.0) + (t42 <= 1e-12*(t41*t41) ? 1.0 : 0.0);
+    const double t44 = -t37*t40 + t38*t39;
+    const double t45 = t36*t40 - t37*t39;
+    const double t46 = (t43 > 0.0 ? 1.0 : sqrt(t44*t44 + t45*t45));
+    const double t47 = t26 + (t43 > 0.0 ? 1.0 : 0.0);
+    const double t48 = tower_crane_ik_atan2_by_octant(t45, t44);
+    const double t49 = 1.0/t46;
+    const double t50 = t44*t49;
+    const double t51 = t45*t49;
+    const double t52 = (t43 > 0.0 ? 0.0 : t51);
+    const double t53 = (t43 > 0.0 ? 1.0 : t50);
+    const double t54 = (t43 > 0.0 ? 0.0 : t48);
+    const double t55 = -H[0]*t31 + H[1]*t32;
+    const double t56 = H[0]*H[12] + H[1]*H[13] + H[2]*H[14] - H[2]*p->h;
+    const double t57 = -H[8]*t31 + H[9]*t32;
+    const double t58 = H[8]*H[12] + H[9]*H[13] + H[10]*H[14] - H[10]*p->h;
+    const double t59 = t55*t55 + t57*t57;
+    const double t60 = t55*t56 + t57*t58;
+    const double t61 = 169.0*t2;
+    const double t62 = (t59 <= t61 ? 1.0 : 0.0);
+    const double t63 = t56*t56 + t58*t58;
+    const double t64 = (t63 <= t61 ? 1.0 : 0.0);
+    const double t65 = t62*t64 - t62 + 1.0;
+    const double t66 = t65*t13;
+    const double t67 = t47 + t62;
+    const double t68 = (t62 > 0.0 ? 0.0 : t60/(t62 > 0.0 ? 1.0 : t59));
+    const double t69 = -H[4]*H[12];
+    const double t70 = -H[5]*H[13];
+    const double t71 = -H[6]*H[14];
+    const double t72 = H[6]*p->h;
+    const double t73 = t69 + t70 + t71 + t72 + t17*t53*t68;
+    const double t74 = (1.0 <= t61 ? 1.0 : 0.0);
+    const double t75 = t74*(t73*t73 <= t61 ? 1.0 : 0.0) - t74 + 1.0;
+    const double t76 = t66*t75;
+    const double t77 = t67 + t74;
+    const double t78 = 1.0/(t74 > 0.0 ? 1.0 : -1.0);
+    const double t79 = (t74 > 0.0 ? 0.0 : t73*t78);
+    const double t80 = ((4.0*t7 <= 1000000000000.0*t2*(t8*t8) ? 1.0 : 0.0) > 0.0 ? 1.0 : 0.0);
+    const double t81 = -t14 + 1.5707963267948966;
+    const double t82 = (t24 > 0.0 ? 0.0 : -t30);
+    const double t83 = (t24 > 0.0 ? 1.0 : -t29);
+    const double t84 = (t24 > 0.0 ? 0.0 : t27 - 3.141592653589793);
+    const double t85 = t17*t83;
+    const double t86 = -t17*t82;
+    const double t87 = H[4]*t86 + H[5]*t85 - H[6]*t16;
+    const double t88 = H[0]*t86 + H[1]*t85 - H[2]*t16;
+    const double t89 = -t37*t88 + t38*t87;
+    const double t90 = t36*t88 - t37*t87;
+    const double t91 = (t43 > 0.0 ? 1.0 : sqrt(t89*t89 + t90*t90));
+    const double t92 = tower_crane_ik_atan2_by_octant(t90, t89);
+    const double t93 = 1.0/t91;
+    const double t94 = t89*t93;
+    const double t95 = t90*t93;
+    const double t96 = (t43 > 0.0 ? 0.0 : t95);
+    const double t97 = (t43 > 0.0 ? 1.0 : t94);
+    const double t98 = (t43 > 0.0 ? 0.0 : t92);
+    const double t99 = -H[0]*t82 + H[1]*t83;
+    const double t100 = -H[8]*t82 + H[9]*t83;
+    const double t101 = t99*t99 + t100*t100;
+    const double t102 = t56*t99 + t58*t100;
+    const double t103 = (t101 <= t61 ? 1.0 : 0.0);
+    const double t104 = t103*t64 - t103 + 1.0;
+    const double t105 = t13*t104;
+    const double t106 = t47 + t103;
+    const double t107 = (t103 > 0.0 ? 0.0 : t102/(t103 > 0.0 ? 1.0 : t101));
+    const double t108 = t69 + t70 + t71 + t72 + t17*t97*t107;
+    const double t109 = t74*(t108*t108 <= t61 ? 1.0 : 0.0) - t74 + 1.0;
+    const double t110 = t105*t109;
+    const double t111 = t74 + t106;
+    const double t112 = (t74 > 0.0 ? 0.0 : t108*t78);
+    const double t113 = -t31*t68;
+    const double t114 = t32*t68;
+    const double t115 = t31*t16;
+    const double t116 = -t32*t16;
+    const double t117 = t32*t53 + t35*t52;
+    const double t118 = -t32*t52 + t35*t53;
+    const double t119 = t31*t53 + t34*t52;
+    const double t120 = -t31*t52 + t34*t53;
+    const double t121 = t52*t16;
+    const double t122 = t53*t16;
+    const double t123 = t113 + t118*t79;
+    const double t124 = t114 + t120*t79;
+    const double t125 = p->h + t122*t79;
+    const double t126 = t117 - H[0];
+    const double t127 = t118 - H[4];
+    const double t128 = t115 - H[8];
+    const double t129 = t123 - H[12];
+    const double t130 = t119 - H[1];
+    const double t131 = t120 - H[5];
+    const double t132 = t116 - H[9];
+    const double t133 = t124 - H[13];
+    const double t134 = t121 - H[2];
+    const double t135 = t122 - H[6];
+    const double t136 = t17 - H[10];
+    const double t137 = t125 - H[14];
+    const double t138 = t129*t129 + t133*t133 + t137*t137;
+    const double t139 = t136*t136;
+    const double t140 = t139 + t126*t126 + t127*t127 + t128*t128 + t130*t130 + t131*t131 + t132*t132 + t134*t134
+        + t135*t135;
+    const double t141 = 169000000000000.0*t2;
+    const double t142 = 1000000000000.0*t2;
+    const double t143 = (t138 <= t141 ? 1.0 : 0.0)*(t140 <= t142 ? 1.0 : 0.0);
+    const double t144 = t143*t76;
+    const double t145 = -t82*t107;
+    const double t146 = t83*t107;
+    const double t147 = -t82*t16;
+    const double t148 = t83*t16;
+    const double t149 = t83*t97 + t86*t96;
+    const double t150 = -t83*t96 + t86*t97;
+    const double t151 = t82*t97 + t85*t96;
+    const double t152 = -t82*t96 + t85*t97;
+    const double t153 = -t96*t16;
+    const double t154 = -t97*t16;
+    const double t155 = t145 + t150*t112;
+    const double t156 = t146 + t152*t112;
+    const double t157 = p->h + t154*t112;
+    const double t158 = t149 - H[0];
+    const double t159 = t150 - H[4];
+    const double t160 = t147 - H[8];
+    const double t161 = t155 - H[12];
+    const double t162 = t151 - H[1];
+    const double t163 = t152 - H[5];
+    const double t164 = t148 - H[9];
+    const double t165 = t156 - H[13];
+    const double t166 = t153 - H[2];
+    const double t167 = t154 - H[6];
+    const double t168 = t157 - H[14];
+    const double t169 = t161*t161 + t165*t165 + t168*t168;
+    const double t170 = t139 + t158*t158 + t159*t159 + t160*t160 + t162*t162 + t163*t163 + t164*t164 + t166*t166
+        + t167*t167;
+    const double t171 = (t169 <= t141 ? 1.0 : 0.0)*(t170 <= t142 ? 1.0 : 0.0);
+    const double t172 = t171*t80*t110 + t171*t110;
     static const double period[5] = {6.283185307179586, 0.0, 6.283185307179586, 6.283185307179586, 0.0};
     // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
-    const double w0 = tower_crane_ik_principal(t53, period[0], 1);
-    double w1 = t59;
+    const double w0 = tower_crane_ik_principal(t33, period[0], 1);
+    double w1 = t68;
     const bool f1 = tower_crane_ik_fit_into(&w1, period[1], tower_crane_lower_limits[1], tower_crane_upper_limits[1]);
-    const double w2 = tower_crane_ik_principal(t24, period[2], 1);
-    const double w3 = tower_crane_ik_principal(t39, period[3], 1);
-    const double w5 = tower_crane_ik_principal(t76, period[0], 1);
-    double w6 = t82;
+    const double w2 = tower_crane_ik_principal(t18, period[2], 1);
+    const double w3 = tower_crane_ik_principal(t54, period[3], 1);
+    const double w5 = tower_crane_ik_principal(t84, period[0], 1);
+    double w6 = t107;
     const bool f6 = tower_crane_ik_fit_into(&w6, period[1], tower_crane_lower_limits[1], tower_crane_upper_limits[1]);
-    const double w7 = tower_crane_ik_principal(t61, period[2], 1);
-    const double w8 = tower_crane_ik_principal(t64, period[3], 1);
+    const double w7 = tower_crane_ik_principal(t81, period[2], 1);
+    const double w8 = tower_crane_ik_principal(t98, period[3], 1);
     const double branches[2][5] = {
-        {w0, w1, w2, w3, t6},
-        {w5, w6, w7, w8, t6}
+        {w0, w1, w2, w3, t79},
+        {w5, w6, w7, w8, t112}
     };
-    const bool valid[2] = {t113 > 0 && f1, t140 > 0 && f6};
-    const bool may_repeat[2] = {t113 > 1, t140 > 1};
-    const bool singular[2] = {t58 > 0, t81 > 0};
+    const bool valid[2] = {t144 > 0 && f1, t172 > 0 && f6};
+    const bool may_repeat[2] = {t144 > 1, t172 > 1};
+    const bool singular[2] = {t77 > 0, t111 > 0};
     return tower_crane_collect_ik_solutions(2, branches, valid, may_repeat, singular, period, q, flags, capacity);
 }
 
