@@ -10,8 +10,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <tuple>
 #include <utility>
 
@@ -95,12 +97,20 @@ public:
     }
 
 private:
+    // A free angle (step `step`'s, free where `free` > 0) set provisionally to 0 or π (root `sign`), chosen at step
+    // `at`, which its d involves, once the steps between are solved (see centring).
+    struct Deferred {
+        std::size_t step, at;
+        ex free;
+        int sign;
+    };
     struct Branch {
         GiNaC::exmap known;      // the solved joints' c, s (or x), the constants' cos and sin: bound values
         std::map<int, ex> q;     // joint -> its value
         std::map<int, Interval> range;  // joint -> where its value lies
         std::map<int, std::pair<ex, Interval>> phi;  // revolute joint -> its motion's angle and where that lies
         ex valid = 1, singular = 0, repeats = 0;  // products of 0/1, a count, and 0/1
+        std::vector<Deferred> deferred;  // free angles whose convention a later step chooses
     };
 
     ex bind(const ex& e) { return program_.bind(e); }
@@ -162,11 +172,199 @@ private:
         const double a = (phi.low - o) / k, b = (phi.high - o) / k;
         return {std::min(a, b), std::max(a, b)};
     }
-    void walk(std::size_t index, const Branch& b) {
+    // The normal equations of rows a_i c + b_i s = d_i in the branch's values: n2 = A + C, det = AC − B², and
+    // (cx, sy) = det (cos, sin) of their solution (with B = 0 and A = C, A (cos, sin): the angle is the direction).
+    struct Normal {
+        ex n2, det, cx, sy;
+    };
+    Normal normal_equations(const std::vector<Coefficients>& rows, const Branch& b) {
+        ex A = 0, B = 0, C = 0, P = 0, Q = 0, exact_A = 0, exact_B = 0, exact_C = 0;
+        for (const Coefficients& row : rows) {
+            const ex a = value(row.a, b), bb = value(row.b, b), dd = value(row.d, b);
+            A += a * a;
+            B += a * bb;
+            C += bb * bb;
+            P += a * dd;
+            Q += bb * dd;
+            exact_A += row.a * row.a;
+            exact_B += row.a * row.b;
+            exact_C += row.b * row.b;
+        }
+        // A, B and C that are numbers on every angle (the rows of a rotation: A = C = 1, B = 0) as those numbers.
+        const auto sum = [&](const ex& computed, const ex& exact) {
+            const ex reduced = reduce_circles(exact);
+            return GiNaC::is_a<GiNaC::numeric>(reduced) ? reduced : bind(computed);
+        };
+        A = sum(A, exact_A), B = sum(B, exact_B), C = sum(C, exact_C), P = bind(P), Q = bind(Q);
+        const bool scaled = GiNaC::is_zero(B) && (A - C).is_zero();
+        return {bind(A + C), bind(A * C - B * B), scaled ? P : bind(C * P - B * Q), scaled ? Q : bind(A * Q - B * P)};
+    }
+
+    // Whether e involves unknown u.
+    static bool involves(const ex& e, const Unknown& u) { return u.prismatic ? e.has(u.d) : e.has(u.c) || e.has(u.s); }
+
+    // The branch with x's cos and sin set to c and s: a probe of how later steps move with x's angle.
+    static Branch with(const Branch& b, const Unknown& x, const ex& c, const ex& s) {
+        Branch probe = b;
+        probe.known[x.c] = c;
+        probe.known[x.s] = s;
+        return probe;
+    }
+
+    // The first step after `index` whose equations involve that step's unknown and otherwise only unknowns solved
+    // before it: the step its free angle's convention keeps solvable (its values can be had at `index`).
+    std::optional<std::size_t> later_step(std::size_t index) const {
+        const std::vector<Unknown>& unknowns = d_.chain.unknowns;
+        std::vector<bool> known(unknowns.size(), false);
+        for (std::size_t s = 0; s < index; ++s) known[d_.steps[s].unknown] = true;
+        const Unknown& free = unknowns[d_.steps[index].unknown];
+        for (std::size_t k = index + 1; k < d_.steps.size(); ++k) {
+            const Step& step = d_.steps[k];
+            bool has_free = false, computable = true;
+            for (const Coefficients& row : step.equations)
+                for (const ex& e : {row.a, row.b, row.d, step.y}) {
+                    has_free = has_free || involves(e, free);
+                    for (std::size_t u = 0; u < unknowns.size(); ++u)
+                        if (!known[u] && &unknowns[u] != &free && involves(e, unknowns[u])) computable = false;
+                }
+            if (has_free && computable) return k;
+        }
+        return std::nullopt;
+    }
+
+    // Whether the coefficients of step `index` all vanish where the cos or sin of one joint solved before does (a
+    // wrist's q5 = 0): the angle is free on a set of poses, not only where rows happen to be parallel.
+    bool vanish_with_a_joint(std::size_t index) const {
+        for (std::size_t s = 0; s < index; ++s) {
+            const Unknown& u = d_.chain.unknowns[d_.steps[s].unknown];
+            if (u.prismatic) continue;
+            for (const GiNaC::symbol& v : {u.c, u.s}) {
+                bool all = true;
+                for (const Coefficients& row : d_.steps[index].equations)
+                    all = all && row.a.subs(v == 0).expand().is_zero() && row.b.subs(v == 0).expand().is_zero();
+                if (all) return true;
+            }
+        }
+        return false;
+    }
+
+    // The revolute unknown's angle φ = offset + scale q at the middle of its joint's limits (q = 0 without limits).
+    ex middle(const Unknown& u) const {
+        const auto& limits = model_.joints[u.joint].limits;
+        if (!limits) return u.offset;
+        const ex m = ((limits->first + limits->second) / 2).subs(model_.parameter_values());
+        return m.is_zero() ? u.offset : u.offset + u.scale * m;
+    }
+
+    // Whether step k solves a c + b s = d (or a c = d, b s = d with a sum of squares) with a and b free of x's
+    // angle and d involving it.
+    bool centres(std::size_t k, const Unknown& x) const {
+        const Step& later = d_.steps[k];
+        const Coefficients& e = later.equations.front();
+        const bool linear = later.pattern == Pattern::cos_sin || later.pattern == Pattern::cos_and_sin_squared ||
+                            later.pattern == Pattern::sin_and_cos_squared;
+        return linear && !involves(e.a, x) && !involves(e.b, x) && involves(e.d, x);
+    }
+
+    // The direction (x, y), any length, of x's angle φ where step k's d (centres(k, x)) is 0, the middle of its
+    // range (the elbow at a right angle, the wrist's bend at ±π/2), taking d(φ) as m + p cos φ + q sin φ through its
+    // values at φ = 0, π/2, π (exact where φ moves a point on a circle, or turns an axis about another): of the two
+    // roots the one `sign` says, where none is 0 the nearest (for sign −1: φ = 0); (1, 0) and a third entry 1 where d
+    // does not move with φ (else 0).
+    std::tuple<ex, ex, ex> centring(std::size_t k, const Unknown& x, const Branch& b, int sign) {
+        const ex& d = d_.steps[k].equations.front().d;
+        const ex d0 = value(d, with(b, x, 1, 0)), d90 = value(d, with(b, x, 0, 1)), d180 = value(d, with(b, x, -1, 0));
+        const ex m = bind((d0 + d180) / 2), p = bind((d0 - d180) / 2), q = bind(d90 - m);
+        const ex D = bind(p * p + q * q - m * m), w = bind(sqrt(select(D > 0, D, 0)));
+        // Where no φ gives 0 both roots are the nearest: the second then keeps the plain convention, 0 (of the two
+        // a joint's limits may hold one only: the IRB 120's q1, |q1| <= 165 degrees, where q5 hardly moves with it).
+        const ex unreached = sign < 0 ? bind(flag(D < 0)) : ex(0);
+        const ex cx = bind(select(unreached > 0, 1, -p * m - sign * q * w));
+        const ex sy = bind(select(unreached > 0, 0, -q * m + sign * p * w));
+        // d's rounding moves it too: p and q within ε of the step's scale are 0.
+        const ex none = bind(flag(p * p + q * q <= GiNaC::pow(eps() * scale(d_.steps[k].dimension), 2)));
+        return {bind(select(none > 0, 1, cx)), bind(select(none > 0, 0, sy)), none};
+    }
+
+    // The first step after `index` that centres x's angle: where a step a c + b s = d leaves it free, its
+    // convention is chosen there, the steps between solved with it provisionally 0 or π (a wrist centre on the base
+    // axis: the arm's q2, q3 do not move with q1 there, q5 does).
+    std::optional<std::size_t> centring_step(std::size_t index, const Unknown& x) const {
+        for (std::size_t k = index + 1; k < d_.steps.size(); ++k)
+            if (centres(k, x)) return k;
+        return std::nullopt;
+    }
+
+    // The convention for the angle φ that pair step `index` leaves free where its coefficients vanish with a joint
+    // (vanish_with_a_joint), as a direction (x, y) of any length, chosen so that the later step it enters
+    // (later_step) keeps a solution within its joint's reach and limits:
+    // - a step that centres φ (a planar arm's elbow from the distance to its wrist point, which φ moves: the UR5's q3
+    //   from q6 at q5 = 0): centring's φ;
+    // - a step of rows in φ' that turn with φ (axes in line: φ' = Ψ ∓ φ, the Stanford arm's q4, q6 at q5 = 0): φ and
+    //   φ' each half the way from the middles of their limits, the turn's sense ∓ read from φ' at φ and φ + π/2.
+    // None (φ = 0) otherwise.
+    std::optional<std::pair<ex, ex>> convention(std::size_t index, const Branch& b) {
+        const std::optional<std::size_t> k = later_step(index);
+        if (!k || !vanish_with_a_joint(index)) return std::nullopt;
+        const Unknown& x = d_.chain.unknowns[d_.steps[index].unknown];
+        const Step& later = d_.steps[*k];
+        if (centres(*k, x)) {
+            const auto chosen = centring(*k, x, b, 1);
+            return std::make_pair(std::get<0>(chosen), std::get<1>(chosen));
+        }
+        if (later.pattern != Pattern::cos_sin_pair) return std::nullopt;
+        const Unknown& y = d_.chain.unknowns[later.unknown];
+        if (y.prismatic) return std::nullopt;
+        const ex middle_x = middle(x), middle_y = middle(y);
+        const ex cm = GiNaC::cos(middle_x), sm = GiNaC::sin(middle_x);
+        const Normal at_middle = normal_equations(later.equations, with(b, x, cm, sm));
+        const Normal turned = normal_equations(later.equations, with(b, x, -sm, cm));  // at φ = middle + π/2
+        // φ' at φ = middle_x, from middle_y: a turn Δ as (X, Y) of length ρ; half of it is (ρ + X, Y).
+        const ex cy = GiNaC::cos(middle_y), sy = GiNaC::sin(middle_y);
+        const ex X = bind(at_middle.cx * cy + at_middle.sy * sy), Y = bind(at_middle.sy * cy - at_middle.cx * sy);
+        const ex rho = bind(sqrt(X * X + Y * Y));
+        // φ' turns against φ where turning φ by π/2 turns φ' by −π/2; then φ goes the turn's way.
+        const ex against = bind(flag(at_middle.cx * turned.sy - at_middle.sy * turned.cx < 0));
+        const ex hx = bind(rho + X), hy = bind(select(against > 0, Y, -Y));
+        const ex none = bind(flag(hx * hx + hy * hy <= 0));  // Δ = π (or no φ'): the middle itself
+        const ex ux = bind(select(none > 0, 1, hx)), uy = bind(select(none > 0, 0, hy));
+        return std::make_pair(bind(ux * cm - uy * sm), bind(uy * cm + ux * sm));
+    }
+
+    // The deferred free angles step `index` chooses (centring): each one's c, s, φ and q where it is free; where
+    // d does not move with the angle, the next step that centres it may choose.
+    Branch choose_deferred(std::size_t index, Branch b) {
+        std::vector<Deferred> pending;
+        pending.swap(b.deferred);
+        for (const Deferred& f : pending) {
+            if (f.at != index) {
+                b.deferred.push_back(f);
+                continue;
+            }
+            const Unknown& x = d_.chain.unknowns[d_.steps[f.step].unknown];
+            const auto [cx, sy, still] = centring(index, x, b, f.sign);
+            const ex r = bind(sqrt(cx * cx + sy * sy)), free = bind(f.free * (1 - still));
+            Interval range;
+            const ex phi = angle(sy, cx, range);
+            auto& [old_phi, old_range] = b.phi.at(x.joint);
+            old_phi = bind(select(free > 0, phi, old_phi));
+            old_range = Interval{std::min(old_range.low, range.low), std::max(old_range.high, range.high)};
+            b.known[x.c] = bind(select(free > 0, cx / r, b.known.at(x.c)));
+            b.known[x.s] = bind(select(free > 0, sy / r, b.known.at(x.s)));
+            b.q[x.joint] = bind((old_phi - x.offset) / x.scale);
+            b.range[x.joint] = solved_range(old_range, x);
+            if (const std::optional<std::size_t> k = centring_step(index, x))
+                b.deferred.push_back({f.step, *k, bind(f.free * still), f.sign});
+        }
+        return b;
+    }
+
+    void walk(std::size_t index, const Branch& given) {
         if (index == d_.steps.size()) {
-            leaves_.push_back(b);
+            leaves_.push_back(given);
             return;
         }
+        const Branch b = choose_deferred(index, given);
         const Step& step = d_.steps[index];
         const Unknown& x = d_.chain.unknowns[step.unknown];
         const ex tiny = GiNaC::pow(eps() * scale(step.dimension), 2);  // a squared coefficient that is 0
@@ -179,60 +377,57 @@ private:
             nb.range[x.joint] = solved_range(range, x);
             walk(index + 1, nb);
         };
-        // The atan2 of positive multiples of the angle's sin and cos (raw_s, raw_c), 0 where `free`.
-        const auto solved = [&](const ex& raw_s, const ex& raw_c, const ex& free, Interval& range) {
+        // The atan2 of positive multiples of the angle's sin and cos (raw_s, raw_c), 0 (or π, `turned`) where `free`.
+        const auto solved = [&](const ex& raw_s, const ex& raw_c, const ex& free, bool turned, Interval& range) {
             const ex a = angle(raw_s, raw_c, range);
             if (GiNaC::is_zero(free)) return a;
-            range = Interval{std::min(range.low, 0.0), std::max(range.high, 0.0)};
-            return ex(select(free > 0, 0, a));
+            const double convention = turned ? M_PI : 0;
+            range = Interval{std::min(range.low, convention), std::max(range.high, convention)};
+            return ex(select(free > 0, turned ? ex(GiNaC::Pi) : ex(0), a));
         };
         const Coefficients& e = step.equations.front();
         switch (step.pattern) {
         case Pattern::cos_sin_pair: {
             const Rotation& rotation = rotation_of(index);
-            ex A = 0, B = 0, C = 0, P = 0, Q = 0, exact_A = 0, exact_B = 0, exact_C = 0;
-            for (const Coefficients& row : rotation.rows) {
-                const ex a = value(row.a, b), bb = value(row.b, b), dd = value(row.d, b);
-                A += a * a;
-                B += a * bb;
-                C += bb * bb;
-                P += a * dd;
-                Q += bb * dd;
-                exact_A += row.a * row.a;
-                exact_B += row.a * row.b;
-                exact_C += row.b * row.b;
-            }
-            // A, B and C that are numbers on every angle (the rows of a rotation: A = C = 1, B = 0) as those numbers.
-            const auto sum = [&](const ex& computed, const ex& exact) {
-                const ex reduced = reduce_circles(exact);
-                return GiNaC::is_a<GiNaC::numeric>(reduced) ? reduced : bind(computed);
-            };
-            A = sum(A, exact_A), B = sum(B, exact_B), C = sum(C, exact_C), P = bind(P), Q = bind(Q);
-            const ex n2 = bind(A + C), det = bind(A * C - B * B);
-            // No unique angle: the coefficients vanish (the angle is free: 0 by convention, flagged), or the rows
-            // are parallel.
-            const ex free = bind(flag(n2 <= tiny) + flag(det <= eps() * n2 * n2));
-            // (cx, sy) = det (cos, sin); with B = 0 and A = C, A (P, Q) is as good: the angle is the direction.
-            const bool scaled = GiNaC::is_zero(B) && (A - C).is_zero();
-            const ex cx = scaled ? P : bind(C * P - B * Q), sy = scaled ? Q : bind(A * Q - B * P);
-            const ex r = bind(select(free > 0, 1, sqrt(cx * cx + sy * sy)));
+            const Normal normal = normal_equations(rotation.rows, b);
+            const ex n2 = normal.n2, cx = normal.cx, sy = normal.sy, r2 = bind(cx * cx + sy * sy);
+            // No unique angle: the coefficients vanish (the angle is free: set by convention, flagged), the rows are
+            // parallel, or the right-hand sides vanish with them (atan2 would get (0, 0)).
+            // Coefficients that vanish with a joint's sin are 0 within that sin's rounding, 100 ε: a wrist's q5 = 0
+            // computed as 2e-12 at a nearly folded elbow (Puma 560) still leaves the angle free.
+            const ex vanishing = vanish_with_a_joint(index) ? ex(10000 * tiny) : tiny;
+            const ex free = bind(flag(n2 <= vanishing) + flag(normal.det <= eps() * n2 * n2) + flag(r2 <= 0));
             Branch nb = b;
             nb.singular = bind(b.singular + flag(free > 0));
+            const std::optional<std::pair<ex, ex>> chosen = convention(index, b);
+            // The convention's direction where free, the rows' otherwise: one atan2 for both.
+            const ex use_x = chosen ? bind(select(free > 0, chosen->first, cx)) : cx;
+            const ex use_y = chosen ? bind(select(free > 0, chosen->second, sy)) : sy;
+            const ex r = chosen ? bind(sqrt(use_x * use_x + use_y * use_y)) : bind(select(free > 0, 1, sqrt(r2)));
             Interval range;
-            ex phi = angle(sy, cx, range), c = bind(cx / r), s = bind(sy / r);
+            ex phi = angle(use_y, use_x, range), c = bind(use_x / r), s = bind(use_y / r);
+            const Interval convention_range = chosen ? range : Interval{0, 0};
             if (!rotation.sum.empty()) {  // θ = (θ + ψ) − ψ
                 const ex cos_psi = value(rotation.cos, b), sin_psi = value(rotation.sin, b);
-                std::tie(c, s) = std::make_pair(bind(c * cos_psi + s * sin_psi), bind(s * cos_psi - c * sin_psi));
+                const ex rc = bind(c * cos_psi + s * sin_psi), rs = bind(s * cos_psi - c * sin_psi);
+                ex psi = 0;
                 for (const auto& [joint, sign] : rotation.sum) {
-                    const auto& [psi, psi_range] = b.phi.at(joint);
-                    phi -= sign * psi;
+                    const auto& [angle_k, psi_range] = b.phi.at(joint);
+                    psi += sign * angle_k;
                     range = sign > 0 ? Interval{range.low - psi_range.high, range.high - psi_range.low}
                                      : Interval{range.low + psi_range.low, range.high + psi_range.high};
                 }
+                phi = chosen ? phi - select(free > 0, 0, psi) : phi - psi;
+                c = chosen ? bind(select(free > 0, c, rc)) : rc;
+                s = chosen ? bind(select(free > 0, s, rs)) : rs;
             }
-            phi = select(free > 0, 0, phi);
-            range = Interval{std::min(range.low, 0.0), std::max(range.high, 0.0)};
-            next(nb, bind(select(free > 0, 1, c)), bind(select(free > 0, 0, s)), phi, range);
+            range = Interval{std::min(range.low, convention_range.low), std::max(range.high, convention_range.high)};
+            if (!chosen) {
+                phi = select(free > 0, 0, phi);
+                c = bind(select(free > 0, 1, c));
+                s = bind(select(free > 0, 0, s));
+            }
+            next(nb, c, s, phi, range);
             return;
         }
         case Pattern::cos_sin: {
@@ -246,12 +441,28 @@ private:
             nb.valid = bind(b.valid * bind(ok));
             nb.singular = bind(b.singular + free);
             const ex met = bind(flag(free + flag(4 * w * w <= GiNaC::pow(meeting_tolerance(), 2) * n2) > 0));  // 2w/√n2
+            // Where every angle solves the equation (a, b and d vanish: not where d or a² + b² is a number other
+            // than 0) on a set of poses (a and b in H alone: the wrist centre on the base axis), a later step
+            // chooses it (centring_step).
+            const auto in_joints = [&](const ex& v) {
+                return std::any_of(d_.chain.unknowns.begin(), d_.chain.unknowns.end(),
+                                   [&](const Unknown& u) { return involves(v, u); });
+            };
+            const auto nonzero_number = [](const ex& v) { return GiNaC::is_a<GiNaC::numeric>(v) && !v.is_zero(); };
+            const bool on_poses = !nonzero_number(e.d) && !nonzero_number((e.a * e.a + e.b * e.b).expand()) &&
+                                  !in_joints(e.a) && !in_joints(e.b);
+            const std::optional<std::size_t> deferred = on_poses ? centring_step(index, x) : std::nullopt;
             for (const int sign : {1, -1}) {
                 const ex raw_c = bind(a * dd - sign * bb * w), raw_s = bind(bb * dd + sign * a * w);
                 Interval range;
-                const ex phi = solved(raw_s, raw_c, free, range);
+                // Free: 0 and π, the two roots' convention (an arm turned to the front or the back; provisional
+                // where a later step chooses it).
+                const ex phi = solved(raw_s, raw_c, free, sign < 0, range);
                 if (sign < 0) nb.repeats = bind(flag(b.repeats + met > 0));
-                next(nb, bind(select(free > 0, 1, raw_c / safe)), bind(select(free > 0, 0, raw_s / safe)), phi, range);
+                Branch child = nb;
+                if (deferred) child.deferred.push_back({index, *deferred, free, sign});
+                next(child, bind(select(free > 0, sign, raw_c / safe)), bind(select(free > 0, 0, raw_s / safe)), phi,
+                     range);
             }
             return;
         }
@@ -273,7 +484,7 @@ private:
                 if (sign < 0) nb.repeats = bind(flag(b.repeats + met > 0));
                 const ex raw_c = cosine ? known : other, raw_s = cosine ? other : known;
                 Interval range;
-                const ex phi = solved(raw_s, raw_c, 0, range);
+                const ex phi = solved(raw_s, raw_c, 0, false, range);
                 next(nb, bind(raw_c / safe), bind(raw_s / safe), phi, range);
             }
             return;
