@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Core>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <array>
@@ -24,7 +25,8 @@ namespace kingen::ik_test {
 constexpr int random_configurations = 10000;
 constexpr int family_configurations = 1000;  // per family, and out of reach
 
-constexpr double contains_tolerance = 1e-9;       // q among the solutions
+constexpr double contains_tolerance = 1e-9;       // q among the solutions (where the pose fixes q to that)
+constexpr double pose_resolution = 1e-15;         // how well double fixes a pose's entries: q to this / sigma_min
 constexpr double reproduces_tolerance = 1e-10;    // pose of every solution (and of the exactly singular ones)
 constexpr double near_singular_tolerance = 1e-8;  // pose of every solution near a singularity
 
@@ -109,8 +111,28 @@ std::string show(const Eigen::Matrix<double, Dof, 1>& q) {
     return out.str();
 }
 
+// The smallest singular value of the Jacobian of the joints the kernel solves (the free joints' columns left out), in
+// the rows of the entries it reads: how well the pose fixes q.
+template <class Robot>
+double smallest_singular_value(const Q<Robot>& q) {
+    Eigen::Matrix4d H;
+    Eigen::Matrix<double, 6, Robot::dof> J;
+    Robot::pose_and_jacobian(q, H, J);
+    std::vector<int> solved;
+    for (int j = 0; j < Robot::dof; ++j)
+        if (Robot::joints[j] != Joint::off_path &&
+            std::find(Robot::free_joints.begin(), Robot::free_joints.end(), j) == Robot::free_joints.end())
+            solved.push_back(j);
+    const int rows = Robot::target == Target::position ? 3 : Robot::target == Target::orientation ? 3 : 6;
+    const int first = Robot::target == Target::orientation ? 3 : 0;
+    Eigen::MatrixXd A(rows, solved.size());
+    for (std::size_t k = 0; k < solved.size(); ++k) A.col(k) = J.col(solved[k]).segment(first, rows);
+    return Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues().minCoeff();
+}
+
 // At random configurations q within the limits: the kernel finds q (each branch's solutions modulo 2*pi, all of them
-// q itself), every solution reproduces pose(q), lies within the limits and is unflagged, none comes twice, nothing
+// q itself; to contains_tolerance, or to pose_resolution / sigma_min where the Jacobian's smallest singular value
+// sigma_min says the pose fixes q no better, a count printed), every solution reproduces pose(q), lies within the limits and is unflagged, none comes twice, nothing
 // written is NaN or inf, n <= N, fewer places give a prefix of the solutions, and a second call the same bits.
 template <class Robot>
 void check_random_configurations(unsigned seed) {
@@ -119,6 +141,7 @@ void check_random_configurations(unsigned seed) {
     const auto limits = Robot::limits();
     double worst_pose = 0, worst_branch_distance = 0, worst_distance = 0;
     long solutions = 0, branch_solutions = 0;
+    int ill_conditioned = 0;
     for (int trial = 0; trial < random_configurations; ++trial) {
         const Q<Robot> q = random_configuration<Robot>(engine);
         const Eigen::Matrix4d H = Robot::pose(q);
@@ -151,8 +174,12 @@ void check_random_configurations(unsigned seed) {
         const double branch_distance = nearest(branches, q, Angles::modulo_2pi), d = nearest(all, q, Angles::plain);
         worst_branch_distance = std::max(worst_branch_distance, branch_distance);
         worst_distance = std::max(worst_distance, d);
-        REQUIRE(branch_distance <= contains_tolerance);
-        REQUIRE(d <= contains_tolerance);
+        const double sigma_min = smallest_singular_value<Robot>(q);
+        const double tolerance = std::max(contains_tolerance, pose_resolution / sigma_min);
+        ill_conditioned += tolerance > contains_tolerance;
+        INFO("smallest singular value of the Jacobian " << sigma_min << ": q asked to " << tolerance);
+        REQUIRE(branch_distance <= tolerance);
+        REQUIRE(d <= tolerance);
         solutions += all.n;
         branch_solutions += branches.n;
     }
@@ -160,7 +187,9 @@ void check_random_configurations(unsigned seed) {
                      << double(solutions) / random_configurations << " solutions (" << all_n << " places), "
                      << double(branch_solutions) / random_configurations << " of " << branch_n
                      << " branches; worst pose error " << worst_pose << "; q found to " << worst_distance
-                     << " (its branch modulo 2 pi to " << worst_branch_distance << ")");
+                     << " (its branch modulo 2 pi to " << worst_branch_distance << "); " << ill_conditioned
+                     << " configurations fix q only to worse than " << contains_tolerance
+                     << " (asked to pose_resolution / sigma_min)");
 }
 
 // What a family of configurations asks of the flags: nothing, a flagged solution at every configuration, or one at

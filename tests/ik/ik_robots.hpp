@@ -80,7 +80,7 @@ struct TwoLinkArm : Chain<two_link_arm::dof, two_link_arm::IkFlags> {
     static constexpr int max_solutions = two_link_arm::ik_tip_max_solutions;
     static constexpr std::array<Joint, dof> joints = {Joint::revolute, Joint::revolute};
     static constexpr Target target = Target::position;
-    static constexpr Calls calls = {3, 4, 0};
+    static constexpr Calls calls = {3, 3, 0};
     static Eigen::Matrix4d pose(const Q& q) { return two_link_arm::pose_tip(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -111,7 +111,7 @@ struct TwoLinkArmLimited : Chain<two_link_arm_limited::dof, two_link_arm_limited
     static constexpr int max_solutions = two_link_arm_limited::ik_tip_max_solutions;
     static constexpr std::array<Joint, dof> joints = {Joint::revolute, Joint::revolute};
     static constexpr Target target = Target::position;
-    static constexpr Calls calls = {3, 4, 0};
+    static constexpr Calls calls = {3, 3, 0};
     static Eigen::Matrix4d pose(const Q& q) { return two_link_arm_limited::pose_tip(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -123,13 +123,13 @@ struct TwoLinkArmLimited : Chain<two_link_arm_limited::dof, two_link_arm_limited
     static rt::JointLimits<dof> limits() {
         return rt::joint_limits(two_link_arm_limited::lower_limits, two_link_arm_limited::upper_limits);
     }
-    // Near the shoulder axis at phi2 = pi - 1e-7, not pi - 1e-9 as on the arm with l1 != l2: a generator bug. From
-    // about pi - 1e-8 to pi - 1e-11 (the tip within 1e-8 of the shoulder axis, but farther than the kernel's singular
-    // test) cos(phi2) rounds to -1, so phi2 = pi, l1 + l2 cos(phi2) = 0 and phi1's atan2 gets (0, 0): every branch
-    // fails the kernel's check and the reachable pose gets no solution (at 1000 of 1000 configurations).
+    // Within about 1e-8 of the shoulder axis (phi2 from pi - 1e-8 to pi - 1e-11) cos(phi2) rounds to -1, so the
+    // kernel's phi2 is pi, l1 + l2 cos(phi2) = 0 and phi1's equations have right-hand sides 0: the kernel takes phi1
+    // as free there (flagged, 0 by convention), which reproduces the tip to the tip's distance from the axis.
     static std::vector<Family<dof>> near_singular() {
         return {{"stretched elbow, phi2 = 1e-9", [](Q& q) { q[1] = 1e-9; }},
                 {"near the shoulder axis, phi2 = pi - 1e-7", [](Q& q) { q[1] = pi - 1e-7; }},
+                {"near the shoulder axis, phi2 = pi - 1e-9 (the tip 9e-10 from it)", [](Q& q) { q[1] = pi - 1e-9; }},
                 {"nearer the shoulder axis, phi2 = pi - 1e-12", [](Q& q) { q[1] = pi - 1e-12; }}};
     }
     static std::vector<Family<dof>> singular() {
@@ -146,7 +146,7 @@ struct Scara : Chain<scara::dof, scara::IkFlags> {
     static constexpr int max_solutions = scara::ik_tool_max_solutions;
     static constexpr std::array<Joint, dof> joints = {Joint::revolute, Joint::revolute, Joint::prismatic,
                                                       Joint::revolute};
-    static constexpr Calls calls = {5, 6, 0};
+    static constexpr Calls calls = {5, 5, 0};
     static Eigen::Matrix4d pose(const Q& q) { return scara::pose_tool(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -173,7 +173,7 @@ struct TowerCrane : Chain<tower_crane::dof, tower_crane::IkFlags> {
     static constexpr int max_solutions = tower_crane::ik_load_max_solutions;
     static constexpr std::array<Joint, dof> joints = {Joint::revolute, Joint::prismatic, Joint::revolute,
                                                       Joint::revolute, Joint::prismatic};
-    static constexpr Calls calls = {5, 6, 0};
+    static constexpr Calls calls = {8, 5, 0};
     static Eigen::Matrix4d pose(const Q& q) { return tower_crane::pose_load(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -207,7 +207,7 @@ struct Ur5 : Chain<ur5::dof, ur5::IkFlags> {
     static constexpr int branches = ur5::ik_tool0_branches;
     static constexpr int max_solutions = ur5::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = six_revolute;
-    static constexpr Calls calls = {27, 34, 0};
+    static constexpr Calls calls = {27, 24, 0};
     static Eigen::Matrix4d pose(const Q& q) { return ur5::pose_tool0(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -223,13 +223,10 @@ struct Ur5 : Chain<ur5::dof, ur5::IkFlags> {
                 {"stretched elbow, q3 = 1e-9", [](Q& q) { q[2] = 1e-9; }},
                 {"stretched elbow, q3 = 0", [](Q& q) { q[2] = 0; }}};
     }
-    static std::vector<Family<dof>> singular() { return {}; }
-    // At q5 = 0 exactly the UR5 has a self-motion (axes 2, 3, 4 and 6 parallel), and the kernel's convention q6 = 0
-    // can put the wrist out of reach of the planar q2, q3, q4: 861 of 1000 configurations got a flagged solution (38
-    // none, 101 only the other q5 branch's).
-    static std::vector<PartlyFlagged<dof>> partly_flagged() {
-        return {{{"wrist, q5 = 0", [](Q& q) { q[4] = 0; }}, 0.43}};
-    }
+    // At q5 = 0 exactly the UR5 has a self-motion (axes 2, 3, 4 and 6 parallel): the kernel takes q6 where the
+    // planar q2, q3, q4 reach the wrist with the elbow at a right angle (or nearest to it), flagged.
+    static std::vector<Family<dof>> singular() { return {{"wrist, q5 = 0", [](Q& q) { q[4] = 0; }}}; }
+    static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
 };
 
 // tests/ik/specs/ur10.yaml: as the UR5, every joint within +-2*pi.
@@ -238,7 +235,7 @@ struct Ur10 : Chain<ur10::dof, ur10::IkFlags> {
     static constexpr int branches = ur10::ik_tool0_branches;
     static constexpr int max_solutions = ur10::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = six_revolute;
-    static constexpr Calls calls = {27, 34, 0};
+    static constexpr Calls calls = {27, 24, 0};
     static Eigen::Matrix4d pose(const Q& q) { return ur10::pose_tool0(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -249,11 +246,8 @@ struct Ur10 : Chain<ur10::dof, ur10::IkFlags> {
     }
     static rt::JointLimits<dof> limits() { return rt::joint_limits(ur10::lower_limits, ur10::upper_limits); }
     static std::vector<Family<dof>> near_singular() { return Ur5::near_singular(); }
-    static std::vector<Family<dof>> singular() { return {}; }
-    // As on the UR5: 874 of 1000 configurations got a flagged solution (33 none, 93 only unflagged ones).
-    static std::vector<PartlyFlagged<dof>> partly_flagged() {
-        return {{{"wrist, q5 = 0", [](Q& q) { q[4] = 0; }}, 0.43}};
-    }
+    static std::vector<Family<dof>> singular() { return Ur5::singular(); }  // as on the UR5
+    static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
 };
 
 // --- 6R arms with a spherical wrist (the Stanford arm's third joint prismatic) ---
@@ -265,7 +259,7 @@ struct Puma560 : Chain<puma560::dof, puma560::IkFlags> {
     static constexpr int branches = puma560::ik_tool0_branches;
     static constexpr int max_solutions = puma560::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = six_revolute;
-    static constexpr Calls calls = {26, 32, 0};
+    static constexpr Calls calls = {32, 28, 0};
     static constexpr double a2 = 0.4318, a3 = 0.0203, d4 = 0.4318;
     static Eigen::Matrix4d pose(const Q& q) { return puma560::pose_tool0(q); }
     template <std::size_t N>
@@ -288,13 +282,10 @@ struct Puma560 : Chain<puma560::dof, puma560::IkFlags> {
                                          puma560::upper_limits[1]);
                  }}};
     }
-    static std::vector<Family<dof>> singular() { return {}; }
-    // q5 = 0 with q3 near the folded elbow (the wrist centre a few mm from the shoulder axis): the kernel's q5 comes
-    // out about 2e-12, above its singular test's threshold (about 1e-12), and the branch goes unflagged, though it
-    // reproduces the pose (a generator bug): 998 of 1000 configurations got a flagged solution.
-    static std::vector<PartlyFlagged<dof>> partly_flagged() {
-        return {{{"wrist, q5 = 0", [](Q& q) { q[4] = 0; }}, 0.49}};
-    }
+    // q5 = 0 with q3 near the folded elbow: the kernel's q5 comes out about 2e-12 there, within its singular test
+    // (sin q5 within 100 times the working precision).
+    static std::vector<Family<dof>> singular() { return {{"wrist, q5 = 0", [](Q& q) { q[4] = 0; }}}; }
+    static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
 };
 
 // tests/ik/specs/kr6_r900_sixx.yaml. Its wrist centre can be on the base axis (q1 free): q2 turns it there, the
@@ -304,7 +295,7 @@ struct Kr6R900Sixx : Chain<kr6_r900_sixx::dof, kr6_r900_sixx::IkFlags> {
     static constexpr int branches = kr6_r900_sixx::ik_tool0_branches;
     static constexpr int max_solutions = kr6_r900_sixx::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = six_revolute;
-    static constexpr Calls calls = {27, 34, 0};
+    static constexpr Calls calls = {46, 35, 0};
     static constexpr double a1 = 0.025, a2 = 0.455, a3 = 0.035, d4 = 0.42;  // d4: the spec's -0.42 along a -z
     static Eigen::Matrix4d pose(const Q& q) { return kr6_r900_sixx::pose_tool0(q); }
     template <std::size_t N>
@@ -323,11 +314,11 @@ struct Kr6R900Sixx : Chain<kr6_r900_sixx::dof, kr6_r900_sixx::IkFlags> {
                 {"stretched elbow, q3 = atan2(a3, d4) + 1e-9", [](Q& q) { q[2] = std::atan2(a3, d4) + 1e-9; }},
                 {"stretched elbow, q3 = atan2(a3, d4)", [](Q& q) { q[2] = std::atan2(a3, d4); }}};
     }
-    static std::vector<Family<dof>> singular() { return {{"wrist, q5 = 0", [](Q& q) { q[4] = 0; }}}; }
-    // With the wrist centre on the base axis the kernel's convention q1 = 0 can put the wrist beyond its limits
-    // (q5 beyond +-120 degrees on both wrist branches): 969 of 1000 configurations got a flagged solution (31 none).
-    static std::vector<PartlyFlagged<dof>> partly_flagged() {
-        return {{{"wrist centre on the base axis (q1 free)", [](Q& q) {
+    // With the wrist centre on the base axis q1 is free: the kernel takes it where q5 is +-90 degrees (or nearest to
+    // it), the middle of its range.
+    static std::vector<Family<dof>> singular() {
+        return {{"wrist, q5 = 0", [](Q& q) { q[4] = 0; }},
+                {"wrist centre on the base axis (q1 free)", [](Q& q) {
                      // In the frame after q1 the base axis is the line x = -a1 along y (up is -y), and the wrist
                      // centre is at distance r from the shoulder axis, at the angle phi + q2.
                      const double theta3 = q[2] - pi / 2, phi = wrist_angle(a2, a3, d4, theta3);
@@ -336,9 +327,9 @@ struct Kr6R900Sixx : Chain<kr6_r900_sixx::dof, kr6_r900_sixx::IkFlags> {
                      const double turn = std::acos(-a1 / r);
                      q[1] = first_within({-turn - phi, turn - phi}, kr6_r900_sixx::lower_limits[1],
                                          kr6_r900_sixx::upper_limits[1]);
-                 }},
-                 0.48}};
+                 }}};
     }
+    static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
 };
 
 // tests/ik/specs/irb120.yaml. Its shoulder axis meets the base axis: q2 can turn the wrist centre onto it (q1 free).
@@ -347,7 +338,7 @@ struct Irb120 : Chain<irb120::dof, irb120::IkFlags> {
     static constexpr int branches = irb120::ik_tool0_branches;
     static constexpr int max_solutions = irb120::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = six_revolute;
-    static constexpr Calls calls = {27, 34, 0};
+    static constexpr Calls calls = {46, 35, 0};
     static constexpr double a2 = 0.27, a3 = 0.07, d4 = 0.302;
     static Eigen::Matrix4d pose(const Q& q) { return irb120::pose_tool0(q); }
     template <std::size_t N>
@@ -365,16 +356,17 @@ struct Irb120 : Chain<irb120::dof, irb120::IkFlags> {
                 {"stretched elbow, q3 = -atan2(d4, a3)", [](Q& q) { q[2] = -std::atan2(d4, a3); }}};
     }
     static std::vector<Family<dof>> singular() { return {{"wrist, q5 = 0", [](Q& q) { q[4] = 0; }}}; }
-    // With the wrist centre on the base axis the kernel's convention q1 = 0 can put the wrist or the elbow beyond
-    // their limits (q5 beyond +-120 degrees, q3 beyond 70): 898 of 1000 configurations got a flagged solution (102
-    // none).
+    // With the wrist centre on the base axis q1 is free: the kernel takes it where q5 is +-90 degrees, the middle of
+    // its range, or, where no q1 gives that, nearest to it and 0. Where the wrist needs q5 near its limit (+-120
+    // degrees) and q1 near its own (+-165), both can miss: 996 of 1000 configurations got a flagged solution (at the
+    // other 4 the nearest q1 lies beyond +-165 degrees and q1 = 0 puts q5 beyond +-120).
     static std::vector<PartlyFlagged<dof>> partly_flagged() {
         return {{{"wrist centre on the base axis (q1 free)", [](Q& q) {
                      // In the frame after q1 the base axis is y (up is -y); the DH angle of q2 is q2 - pi/2.
                      const double phi = wrist_angle(a2, a3, d4, q[2]);
                      q[1] = first_within({-phi, pi - phi}, irb120::lower_limits[1], irb120::upper_limits[1]);
                  }},
-                 0.44}};
+                 0.49}};
     }
 };
 
@@ -386,7 +378,7 @@ struct StanfordArm : Chain<stanford_arm::dof, stanford_arm::IkFlags> {
     static constexpr int max_solutions = stanford_arm::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = {Joint::revolute, Joint::revolute, Joint::prismatic,
                                                       Joint::revolute, Joint::revolute, Joint::revolute};
-    static constexpr Calls calls = {23, 30, 0};
+    static constexpr Calls calls = {31, 24, 0};
     static Eigen::Matrix4d pose(const Q& q) { return stanford_arm::pose_tool0(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -404,12 +396,10 @@ struct StanfordArm : Chain<stanford_arm::dof, stanford_arm::IkFlags> {
                 {"arm straight up, q2 = 1e-9", [](Q& q) { q[1] = 1e-9; }},
                 {"arm straight up, q2 = 0 (the q1 branches meet)", [](Q& q) { q[1] = 0; }}};
     }
-    static std::vector<Family<dof>> singular() { return {}; }
-    // At q5 = 0 the kernel's convention q4 = 0 can put q6 beyond +-170 degrees: 947 of 1000 configurations got a
-    // flagged solution (4 none, 49 only unflagged ones).
-    static std::vector<PartlyFlagged<dof>> partly_flagged() {
-        return {{{"wrist, q5 = 0", [](Q& q) { q[4] = 0; }}, 0.47}};
-    }
+    // At q5 = 0 q4 and q6 turn about one axis: the kernel splits their sum, each half the way from the middle of its
+    // limits.
+    static std::vector<Family<dof>> singular() { return {{"wrist, q5 = 0", [](Q& q) { q[4] = 0; }}}; }
+    static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
 };
 
 // --- 7R arms with one free joint ---
@@ -422,7 +412,7 @@ struct Iiwa14 : Chain<iiwa14::dof, iiwa14::IkFlags> {
     static constexpr int max_solutions = iiwa14::ik_flange_max_solutions;
     static constexpr std::array<Joint, dof> joints = seven_revolute;
     static constexpr std::array<int, 1> free_joints = {2};
-    static constexpr Calls calls = {27, 34, 1};
+    static constexpr Calls calls = {35, 29, 1};
     static Eigen::Matrix4d pose(const Q& q) { return iiwa14::pose_flange(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const Eigen::Matrix<double, 1, 1>& free, std::array<Q, N>& q,
@@ -441,12 +431,9 @@ struct Iiwa14 : Chain<iiwa14::dof, iiwa14::IkFlags> {
                 {"shoulder, q2 = 1e-9", [](Q& q) { q[1] = 1e-9; }},
                 {"shoulder, q2 = 0 (q1 and the given q3 in line)", [](Q& q) { q[1] = 0; }}};
     }
-    static std::vector<Family<dof>> singular() { return {}; }
-    // At q6 = 0 the kernel's convention q7 = 0 can put q5 beyond +-170 degrees: 997 of 1000 configurations got a
-    // flagged solution.
-    static std::vector<PartlyFlagged<dof>> partly_flagged() {
-        return {{{"wrist, q6 = 0", [](Q& q) { q[5] = 0; }}, 0.49}};
-    }
+    // At q6 = 0 q5 and q7 turn about one axis: the kernel splits their sum as on the Stanford arm.
+    static std::vector<Family<dof>> singular() { return {{"wrist, q6 = 0", [](Q& q) { q[5] = 0; }}}; }
+    static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
 };
 
 // specs/panda.yaml with joint7 given (free). joint2 = 0 lines up joint1 and joint3 (free rotation between them).
@@ -456,7 +443,7 @@ struct Panda : Chain<panda::dof, panda::IkFlags> {
     static constexpr int max_solutions = panda::ik_flange_max_solutions;
     static constexpr std::array<Joint, dof> joints = seven_revolute;
     static constexpr std::array<int, 1> free_joints = {6};
-    static constexpr Calls calls = {27, 34, 1};
+    static constexpr Calls calls = {39, 28, 1};
     static Eigen::Matrix4d pose(const Q& q) { return panda::pose_flange(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const Eigen::Matrix<double, 1, 1>& free, std::array<Q, N>& q,
@@ -471,12 +458,9 @@ struct Panda : Chain<panda::dof, panda::IkFlags> {
         return {{"shoulder, joint2 = 1e-9", [](Q& q) { q[1] = 1e-9; }},
                 {"shoulder, joint2 = -1e-9", [](Q& q) { q[1] = -1e-9; }}};
     }
-    static std::vector<Family<dof>> singular() { return {}; }
-    // At joint2 = 0 the kernel's convention joint1 = 0 can put joint3 beyond +-2.8973: 918 of 1000 configurations got
-    // a flagged solution (21 none, 61 only unflagged ones).
-    static std::vector<PartlyFlagged<dof>> partly_flagged() {
-        return {{{"shoulder, joint2 = 0", [](Q& q) { q[1] = 0; }}, 0.45}};
-    }
+    // At joint2 = 0 joint1 and joint3 turn about one axis: the kernel splits their sum as on the Stanford arm.
+    static std::vector<Family<dof>> singular() { return {{"shoulder, joint2 = 0", [](Q& q) { q[1] = 0; }}}; }
+    static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
 };
 
 // Every robot here: bench/bench_ik.cpp times them all.
@@ -492,12 +476,5 @@ using Robots = std::tuple<TwoLinkArm, TwoLinkArmLimited, Scara, TowerCrane, Ur5,
 // that miss H, and at phi2 = pi/2 - 1e-9 971 of 1000 are reproduced only to worse than 1e-8.
 using Checked = std::tuple<TwoLinkArm, TwoLinkArmLimited, Scara, Ur5, Ur10, Puma560, Kr6R900Sixx, Irb120, StanfordArm,
                            Iiwa14, Panda>;
-
-// At random configurations: Checked but the Puma 560, where the check asks what no kernel can give. Its configuration
-// 4981 (seed 11; q3 = 1.61774, 4e-5 from the folded elbow) is nearly singular: the smallest singular value of the
-// Jacobian is 2.5e-8, and moving q by 3e-8 along its direction changes the pose by 6e-16, so the pose fixes q only to
-// some 1e-8 in double. The kernel finds q there to 7.3e-9 (q2, q4; pose to 6e-14), where 1e-9 is asked.
-using CheckedAtRandom = std::tuple<TwoLinkArm, TwoLinkArmLimited, Scara, Ur5, Ur10, Kr6R900Sixx, Irb120, StanfordArm,
-                                   Iiwa14, Panda>;
 
 }  // namespace kingen::ik_test

@@ -49,7 +49,7 @@ TEMPLATE_LIST_TEST_CASE("closed-form IK traits: calls as the kernel's ops line s
 }
 
 TEMPLATE_LIST_TEST_CASE("closed-form IK at random configurations: q among the solutions, every solution exact",
-                        "[ik-closed-form]", CheckedAtRandom) {
+                        "[ik-closed-form]", Checked) {
     check_random_configurations<TestType>(11);
 }
 
