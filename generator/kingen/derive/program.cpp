@@ -1,10 +1,16 @@
 #include "kingen/derive/program.hpp"
 
 #include "kingen/symbolic/constant.hpp"
+#include "kingen/symbolic/stable_order.hpp"
 #include "kingen/symbolic/temporary.hpp"
 #include "kingen/derive/trig.hpp"
 
 namespace kingen::derive {
+
+bool Program::Less::operator()(const GiNaC::ex& a, const GiNaC::ex& b) const {
+    const unsigned ha = a.gethash(), hb = b.gethash();
+    return ha != hb ? ha < hb : symbolic::stable_compare(a, b) < 0;
+}
 
 GiNaC::symbol Program::fresh(const std::string& prefix) {
     return symbolic::make_temporary(prefix + std::to_string(count_++));

@@ -24,9 +24,16 @@ public:
 private:
     GiNaC::symbol fresh(const std::string& prefix);
 
+    // GiNaC's order with ties of hash broken by structure (symbolic::stable_compare): ex_is_less alone takes two
+    // relationals of one operator whose hashes tie (x >= c x does for every x) for equal, so that one flag could
+    // stand for another, as the map's shape (hashes, which change from run to run) has it.
+    struct Less {
+        bool operator()(const GiNaC::ex& a, const GiNaC::ex& b) const;
+    };
+
     model::JointSymbols joints_;
     std::vector<ir::Step> steps_;
-    std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> values_;                             // rhs -> temporary
+    std::map<GiNaC::ex, GiNaC::ex, Less> values_;                                          // rhs -> temporary
     std::map<GiNaC::ex, std::pair<GiNaC::ex, GiNaC::ex>, GiNaC::ex_is_less> trig_;          // base -> (cos, sin)
     int count_ = 0;
 };
