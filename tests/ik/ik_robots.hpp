@@ -207,7 +207,7 @@ struct Ur5 : Chain<ur5::dof, ur5::IkFlags> {
     static constexpr int branches = ur5::ik_tool0_branches;
     static constexpr int max_solutions = ur5::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = six_revolute;
-    static constexpr Calls calls = {27, 24, 0};
+    static constexpr Calls calls = {23, 20, 0};
     static Eigen::Matrix4d pose(const Q& q) { return ur5::pose_tool0(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -235,7 +235,7 @@ struct Ur10 : Chain<ur10::dof, ur10::IkFlags> {
     static constexpr int branches = ur10::ik_tool0_branches;
     static constexpr int max_solutions = ur10::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = six_revolute;
-    static constexpr Calls calls = {27, 24, 0};
+    static constexpr Calls calls = {23, 20, 0};
     static Eigen::Matrix4d pose(const Q& q) { return ur10::pose_tool0(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -259,7 +259,7 @@ struct Puma560 : Chain<puma560::dof, puma560::IkFlags> {
     static constexpr int branches = puma560::ik_tool0_branches;
     static constexpr int max_solutions = puma560::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = six_revolute;
-    static constexpr Calls calls = {32, 28, 0};
+    static constexpr Calls calls = {24, 20, 0};
     static constexpr double a2 = 0.4318, a3 = 0.0203, d4 = 0.4318;
     static Eigen::Matrix4d pose(const Q& q) { return puma560::pose_tool0(q); }
     template <std::size_t N>
@@ -295,7 +295,7 @@ struct Kr6R900Sixx : Chain<kr6_r900_sixx::dof, kr6_r900_sixx::IkFlags> {
     static constexpr int branches = kr6_r900_sixx::ik_tool0_branches;
     static constexpr int max_solutions = kr6_r900_sixx::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = six_revolute;
-    static constexpr Calls calls = {46, 35, 0};
+    static constexpr Calls calls = {38, 27, 0};
     static constexpr double a1 = 0.025, a2 = 0.455, a3 = 0.035, d4 = 0.42;  // d4: the spec's -0.42 along a -z
     static Eigen::Matrix4d pose(const Q& q) { return kr6_r900_sixx::pose_tool0(q); }
     template <std::size_t N>
@@ -338,7 +338,7 @@ struct Irb120 : Chain<irb120::dof, irb120::IkFlags> {
     static constexpr int branches = irb120::ik_tool0_branches;
     static constexpr int max_solutions = irb120::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = six_revolute;
-    static constexpr Calls calls = {46, 35, 0};
+    static constexpr Calls calls = {38, 27, 0};
     static constexpr double a2 = 0.27, a3 = 0.07, d4 = 0.302;
     static Eigen::Matrix4d pose(const Q& q) { return irb120::pose_tool0(q); }
     template <std::size_t N>
@@ -378,7 +378,7 @@ struct StanfordArm : Chain<stanford_arm::dof, stanford_arm::IkFlags> {
     static constexpr int max_solutions = stanford_arm::ik_tool0_max_solutions;
     static constexpr std::array<Joint, dof> joints = {Joint::revolute, Joint::revolute, Joint::prismatic,
                                                       Joint::revolute, Joint::revolute, Joint::revolute};
-    static constexpr Calls calls = {31, 24, 0};
+    static constexpr Calls calls = {23, 16, 0};
     static Eigen::Matrix4d pose(const Q& q) { return stanford_arm::pose_tool0(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
@@ -412,7 +412,7 @@ struct Iiwa14 : Chain<iiwa14::dof, iiwa14::IkFlags> {
     static constexpr int max_solutions = iiwa14::ik_flange_max_solutions;
     static constexpr std::array<Joint, dof> joints = seven_revolute;
     static constexpr std::array<int, 1> free_joints = {2};
-    static constexpr Calls calls = {35, 29, 1};
+    static constexpr Calls calls = {27, 21, 1};
     static Eigen::Matrix4d pose(const Q& q) { return iiwa14::pose_flange(q); }
     template <std::size_t N>
     static int ik(const Eigen::Matrix4d& H, const Eigen::Matrix<double, 1, 1>& free, std::array<Q, N>& q,

@@ -400,9 +400,15 @@ private:
             Branch nb = b;
             nb.singular = bind(b.singular + flag(free > 0));
             const std::optional<std::pair<ex, ex>> chosen = convention(index, b);
-            // The convention's direction where free, the rows' otherwise: one atan2 for both.
-            const ex use_x = chosen ? bind(select(free > 0, chosen->first, cx)) : cx;
-            const ex use_y = chosen ? bind(select(free > 0, chosen->second, sy)) : sy;
+            // The convention's direction where free, the rows' otherwise: one atan2 for both. A component the rows
+            // give negated (a mirrored branch: q5 < 0) is negated with the convention's, so that the branches share
+            // one atan2 still; there the free case repeats the other branch's, and the mirrored convention is
+            // another solution if it reaches.
+            const auto use = [&](const ex& convention, const ex& rows) {
+                if (negated(rows)) return ex(-bind(select(free > 0, convention, -rows)));
+                return bind(select(free > 0, convention, rows));
+            };
+            const ex use_x = chosen ? use(chosen->first, cx) : cx, use_y = chosen ? use(chosen->second, sy) : sy;
             const ex r = chosen ? bind(sqrt(use_x * use_x + use_y * use_y)) : bind(select(free > 0, 1, sqrt(r2)));
             Interval range;
             ex phi = angle(use_y, use_x, range), c = bind(use_x / r), s = bind(use_y / r);
