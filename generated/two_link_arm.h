@@ -584,7 +584,7 @@ static inline int two_link_arm_collect_ik_solutions(int branch_count,
 //   phi2: a cos(t) + b sin(t) = d (2 solutions), from H' = A1 A2, squared distance in yz of the origin of A2
 //   phi1: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from (A1)^-1 H' = A2, row 2 column 4;
 // (A1)^-1 H' = A2, row 3 column 4
-// ops: 78 mul, 34 add, 3 div, 0 sincos, 3 sqrt, 3 atan2, 27 select, 76 temporaries
+// ops: 81 mul, 39 add, 3 div, 0 sincos, 3 sqrt, 3 atan2, 31 select, 83 temporaries
 static inline int two_link_arm_ik_tip(const double H[16],
                                       double q[][2],
                                       two_link_arm_ik_flags* flags,
@@ -611,75 +611,82 @@ static inline int two_link_arm_ik_tip(const double H[16],
     const double t18 = two_link_arm_ik_atan2_by_octant(t17, t16);
     const double t19 = 1.0/t12;
     const double t20 = (t10 > 0.0 ? 0.0 : t17*t19);
-    const double t21 = (t10 > 0.0 ? 1.0 : t16*t19);
-    const double t22 = (t10 > 0.0 ? 0.0 : t18);
-    const double t23 = p->l1 + p->l2*t21;
-    const double t24 = p->l2*t20;
-    const double t25 = t2 + t3;
-    const double t26 = H[13]*t23;
-    const double t27 = t26 + H[14]*t24;
-    const double t28 = H[14]*t23;
-    const double t29 = t28 - H[13]*t24;
-    const double t30 = 2.0*t25;
-    const double t31 = t25*t25;
-    const double t32 = (t30 <= 9.0*t8 ? 1.0 : 0.0) + (t31 <= 1e-12*(t30*t30) ? 1.0 : 0.0);
-    const double t33 = (t32 > 0.0 ? 1.0 : sqrt(t27*t27 + t29*t29));
-    const double t34 = t10 + (t32 > 0.0 ? 1.0 : 0.0);
-    const double t35 = two_link_arm_ik_atan2_by_octant(t29, t27);
-    const double t36 = 1.0/t33;
-    const double t37 = t27*t36;
-    const double t38 = t29*t36;
-    const double t39 = (t32 > 0.0 ? 0.0 : t38);
-    const double t40 = (t32 > 0.0 ? 1.0 : t37);
-    const double t41 = (t32 > 0.0 ? 0.0 : t35);
-    const double t42 = (t15 > 0.0 ? 1.0 : 0.0);
-    const double t43 = (t10 > 0.0 ? 0.0 : -t17*t19);
-    const double t44 = (t10 > 0.0 ? 0.0 : -t18);
-    const double t45 = p->l2*t43;
-    const double t46 = t26 + H[14]*t45;
-    const double t47 = t28 - H[13]*t45;
-    const double t48 = (t32 > 0.0 ? 1.0 : sqrt(t46*t46 + t47*t47));
-    const double t49 = two_link_arm_ik_atan2_by_octant(t47, t46);
-    const double t50 = 1.0/t48;
-    const double t51 = t46*t50;
-    const double t52 = t47*t50;
-    const double t53 = (t32 > 0.0 ? 0.0 : t52);
-    const double t54 = (t32 > 0.0 ? 1.0 : t51);
-    const double t55 = (t32 > 0.0 ? 0.0 : t49);
-    const double t56 = p->l1*t40;
-    const double t57 = p->l1*t39;
-    const double t58 = t56 - p->l2*t20*t39 + p->l2*t21*t40;
-    const double t59 = t57 + p->l2*t20*t40 + p->l2*t21*t39;
-    const double t60 = t58 - H[13];
-    const double t61 = t59 - H[14];
-    const double t62 = H[12]*H[12];
-    const double t63 = t62 + t60*t60 + t61*t61;
-    const double t64 = 9000000000000.0*t8;
-    const double t65 = (0.0 <= 1000000000000.0*t8 ? 1.0 : 0.0);
-    const double t66 = t65*(t63 <= t64 ? 1.0 : 0.0);
-    const double t67 = t66*t14;
-    const double t68 = p->l1*t54;
-    const double t69 = p->l1*t53;
-    const double t70 = t68 + p->l2*t21*t54 - p->l2*t43*t53;
-    const double t71 = t69 + p->l2*t21*t53 + p->l2*t43*t54;
-    const double t72 = t70 - H[13];
-    const double t73 = t71 - H[14];
-    const double t74 = t62 + t72*t72 + t73*t73;
-    const double t75 = t65*(t74 <= t64 ? 1.0 : 0.0);
-    const double t76 = t42*t75*t14 + t75*t14;
+    const double t21 = t16*t19;
+    const double t22 = (t10 > 0.0 ? 1.0 : t21);
+    const double t23 = (t10 > 0.0 ? 0.0 : t18);
+    const double t24 = p->l1 + p->l2*t22;
+    const double t25 = p->l2*t20;
+    const double t26 = t2 + t3;
+    const double t27 = H[13]*t24 + H[14]*t25;
+    const double t28 = -H[13]*t25 + H[14]*t24;
+    const double t29 = 2.0*t26;
+    const double t30 = t26*t26;
+    const double t31 = t27*t27 + t28*t28;
+    const double t32 = (t29 <= 9.0*t8 ? 1.0 : 0.0);
+    const double t33 = (t30 <= 1e-12*(t29*t29) ? 1.0 : 0.0);
+    const double t34 = t32 + t33 + (t31 <= 0.0 ? 1.0 : 0.0);
+    const double t35 = t10 + (t34 > 0.0 ? 1.0 : 0.0);
+    const double t36 = (t34 > 0.0 ? 1.0 : sqrt(t31));
+    const double t37 = two_link_arm_ik_atan2_by_octant(t28, t27);
+    const double t38 = 1.0/t36;
+    const double t39 = t27*t38;
+    const double t40 = t28*t38;
+    const double t41 = (t34 > 0.0 ? 1.0 : t39);
+    const double t42 = (t34 > 0.0 ? 0.0 : t40);
+    const double t43 = (t34 > 0.0 ? 0.0 : t37);
+    const double t44 = (t15 > 0.0 ? 1.0 : 0.0);
+    const double t45 = (t10 > 0.0 ? 0.0 : -t17*t19);
+    const double t46 = (t10 > 0.0 ? -1.0 : t21);
+    const double t47 = (t10 > 0.0 ? 3.141592653589793 : -t18);
+    const double t48 = p->l1 + p->l2*t46;
+    const double t49 = p->l2*t45;
+    const double t50 = H[13]*t48 + H[14]*t49;
+    const double t51 = -H[13]*t49 + H[14]*t48;
+    const double t52 = t50*t50 + t51*t51;
+    const double t53 = t32 + t33 + (t52 <= 0.0 ? 1.0 : 0.0);
+    const double t54 = t10 + (t53 > 0.0 ? 1.0 : 0.0);
+    const double t55 = (t53 > 0.0 ? 1.0 : sqrt(t52));
+    const double t56 = two_link_arm_ik_atan2_by_octant(t51, t50);
+    const double t57 = 1.0/t55;
+    const double t58 = t50*t57;
+    const double t59 = t51*t57;
+    const double t60 = (t53 > 0.0 ? 1.0 : t58);
+    const double t61 = (t53 > 0.0 ? 0.0 : t59);
+    const double t62 = (t53 > 0.0 ? 0.0 : t56);
+    const double t63 = p->l1*t41;
+    const double t64 = p->l1*t42;
+    const double t65 = t63 - p->l2*t20*t42 + p->l2*t22*t41;
+    const double t66 = t64 + p->l2*t20*t41 + p->l2*t22*t42;
+    const double t67 = t65 - H[13];
+    const double t68 = t66 - H[14];
+    const double t69 = H[12]*H[12];
+    const double t70 = t69 + t67*t67 + t68*t68;
+    const double t71 = 9000000000000.0*t8;
+    const double t72 = (0.0 <= 1000000000000.0*t8 ? 1.0 : 0.0);
+    const double t73 = t72*(t70 <= t71 ? 1.0 : 0.0);
+    const double t74 = t73*t14;
+    const double t75 = p->l1*t60;
+    const double t76 = p->l1*t61;
+    const double t77 = t75 - p->l2*t45*t61 + p->l2*t46*t60;
+    const double t78 = t76 + p->l2*t45*t60 + p->l2*t46*t61;
+    const double t79 = t77 - H[13];
+    const double t80 = t78 - H[14];
+    const double t81 = t69 + t79*t79 + t80*t80;
+    const double t82 = t72*(t81 <= t71 ? 1.0 : 0.0);
+    const double t83 = t44*t14*t82 + t14*t82;
     static const double period[2] = {6.283185307179586, 6.283185307179586};
     // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
-    const double w0 = two_link_arm_ik_principal(t41, period[0], 1);
-    const double w1 = two_link_arm_ik_principal(t22, period[1], 1);
-    const double w2 = two_link_arm_ik_principal(t55, period[0], 1);
-    const double w3 = two_link_arm_ik_principal(t44, period[1], 1);
+    const double w0 = two_link_arm_ik_principal(t43, period[0], 1);
+    const double w1 = two_link_arm_ik_principal(t23, period[1], 1);
+    const double w2 = two_link_arm_ik_principal(t62, period[0], 1);
+    const double w3 = two_link_arm_ik_principal(t47, period[1], 1);
     const double branches[2][2] = {
         {w0, w1},
         {w2, w3}
     };
-    const bool valid[2] = {t67 > 0, t76 > 0};
-    const bool may_repeat[2] = {t67 > 1, t76 > 1};
-    const bool singular[2] = {t34 > 0, t34 > 0};
+    const bool valid[2] = {t74 > 0, t83 > 0};
+    const bool may_repeat[2] = {t74 > 1, t83 > 1};
+    const bool singular[2] = {t35 > 0, t54 > 0};
     return two_link_arm_collect_ik_solutions(2, branches, valid, may_repeat, singular, period, q, flags, capacity);
 }
 
