@@ -193,11 +193,12 @@ struct TowerCrane : Chain<tower_crane::dof, tower_crane::IkFlags> {
                 {"rope horizontal, phi2 = pi/2 - 1e-9", [](Q& q) { q[2] = pi / 2 - 1e-9; }}};
     }
     // With the rope horizontal phi1 and phi3 turn about parallel axes: the pose leaves a self-motion (phi1 with l1 and
-    // l2), and the kernel sets phi1 = 0, the rest from the pose. Its l2 there can lie anywhere (the spec leaves it
-    // unlimited), not only in the draws' range, so the family is the configurations the convention gives back.
+    // l2), and the kernel splits phi1 + phi3 evenly between them (both unlimited), the rest from the pose. Its l2 there
+    // can lie anywhere (the spec leaves it unlimited), not only in the draws' range, so the family is the
+    // configurations the convention gives back.
     static std::vector<Family<dof>> singular() {
-        return {{"rope horizontal, phi2 = pi/2, phi1 = 0 (the convention's)", [](Q& q) {
-                     q[0] = 0;
+        return {{"rope horizontal, phi2 = pi/2, phi1 = phi3 (the convention's)", [](Q& q) {
+                     q[0] = q[3] = std::remainder(q[0] + q[3], 2 * pi) / 2;
                      q[2] = pi / 2;
                  }}};
     }
