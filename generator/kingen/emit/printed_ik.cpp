@@ -20,7 +20,8 @@ Formulas formula(ik::Pattern p) {
     switch (p) {
         case ik::Pattern::cos_sin_pair:
             return {"t = atan2(A Q - B P, C P - B Q), A = sum a_i^2, B = sum a_i b_i, C = sum b_i^2, P = sum a_i d_i, "
-                    "Q = sum b_i d_i; singular (t = 0) where A C - B^2 = 0",
+                    "Q = sum b_i d_i; singular where A C - B^2 = 0: the angle (t) then by a convention that keeps the later "
+                    "steps in reach and within the limits",
                     "\\theta = \\operatorname{atan2}(AQ - BP,\\ CP - BQ),\\quad A = \\sum a_i^2,\\ B = \\sum a_i b_i,\\ "
                     "C = \\sum b_i^2,\\ P = \\sum a_i d_i,\\ Q = \\sum b_i d_i"};
         case ik::Pattern::cos_sin:
