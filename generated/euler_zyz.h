@@ -277,6 +277,267 @@ static inline void euler_zyz_orientation_body_zyz(const double q[3],
     if (singular) *singular = t11 < 1e-12;
 }
 
+// How a solution of a euler_zyz_ik_<frame> kernel came about.
+typedef struct euler_zyz_ik_flags {
+    bool singular;  // the pose left an angle free (a wrist or shoulder singularity): set by convention to 0
+} euler_zyz_ik_flags;
+
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+static inline double euler_zyz_ik_atan2_by_octant(double y, double x) {
+    const double ay = fabs(y), ax = fabs(x);
+    const bool steep = ay > ax;
+    double a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += (double)(int)steep * (1.57079632679489661923 - 2 * a);
+    a += (double)(int)(x < 0) * (3.14159265358979323846 - 2 * a);
+    return a * (double)(1 - 2 * (int)(y < 0));
+}
+
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign.
+static inline double euler_zyz_ik_principal(double x, double period, int rounds) {
+    for (int i = 0; i < rounds; ++i) x -= period * (double)((int)(x > period / 2) - (int)!(x > -period / 2));
+    return x;
+}
+
+// A joint's value into its limits: where the joint has a period, shifted by whole periods into
+// (-period/2, period/2], then, where that is outside [lower, upper], by the fewest periods into it; else within
+// [lower, upper] up to rounding and clamped into it. False where it does not fit.
+static inline bool euler_zyz_ik_fit_into(double* x, double period, double lower, double upper) {
+    const double precision = 1e-12;  // as the C++ kernels for double
+    if (period > 0) {
+        const double half = period / 2;
+        if (!(*x > -half && *x <= half)) *x -= period * ceil((*x - half) / period);
+        if (*x < lower) *x += period * ceil((lower - *x) / period);
+        else if (*x > upper) *x -= period * ceil((*x - upper) / period);
+        return !(*x < lower || *x > upper);
+    }
+    if (*x < lower - precision * (1 + fabs(lower)) || *x > upper + precision * (1 + fabs(upper))) return false;
+    *x = *x < lower ? lower : *x > upper ? upper : *x;
+    return true;
+}
+
+// The valid branches (their joints already fitted into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the
+// limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and returns how many.
+static inline int euler_zyz_collect_ik_solutions(int branch_count,
+                                                 const double branches[][3],
+                                                 const bool* valid,
+                                                 const bool* may_repeat,
+                                                 const bool* singular,
+                                                 const double period[3],
+                                                 double q[][3],
+                                                 euler_zyz_ik_flags* flags,
+                                                 int capacity) {
+    const double precision = 1e-12;  // as the C++ kernels for double
+    const double* lower = euler_zyz_lower_limits;
+    const double* upper = euler_zyz_upper_limits;
+    int kept_rows[2];
+    int kept = 0, n = 0;
+    for (int b = 0; b < branch_count && n < capacity; ++b) {
+        bool seen = false;
+        if (!valid[b]) continue;
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            double size = 0;
+            for (int j = 0; j < 3; ++j) size = fabs(branches[b][j]) > size ? fabs(branches[b][j]) : size;
+            seen = true;
+            for (int j = 0; j < 3 && seen; ++j) {
+                double d = fabs(branches[kept_rows[k]][j] - branches[b][j]);
+                if (period[j] > 0) d = fabs(d - period[j] * floor(d / period[j] + 0.5));  // pi and -pi meet
+                seen = d <= precision * (1 + size);
+            }
+        }
+        if (seen) continue;
+        kept_rows[kept++] = b;
+        for (int j = 0; j < 3; ++j) q[n][j] = branches[b][j];
+        if (flags) flags[n].singular = singular[b];
+        ++n;
+    }
+    // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
+    for (int k = 0; k < kept && n < capacity; ++k) {
+        const double* x = branches[kept_rows[k]];
+        int first[3], count[3], digit[3] = {0};
+        for (int j = 0; j < 3; ++j) {
+            const bool shifts = period[j] > 0 && fabs(lower[j]) < 1e300 && fabs(upper[j]) < 1e300;
+            first[j] = shifts ? (int)ceil((lower[j] - x[j]) / period[j]) : 0;
+            count[j] = shifts ? (int)floor((upper[j] - x[j]) / period[j]) - first[j] + 1 : 1;
+        }
+        for (bool more = true; more && n < capacity;) {
+            bool zero = true;
+            double v[3];
+            for (int j = 0; j < 3; ++j) {
+                const int m = first[j] + digit[j];
+                zero = zero && m == 0;
+                v[j] = x[j] + m * period[j];
+            }
+            if (!zero) {
+                for (int j = 0; j < 3; ++j) q[n][j] = v[j];
+                if (flags) flags[n].singular = singular[kept_rows[k]];
+                ++n;
+            }
+            int j = 0;
+            while (j < 3 && ++digit[j] == count[j]) digit[j++] = 0;
+            more = j < 3;
+        }
+    }
+    return n;
+}
+
+#define EULER_ZYZ_IK_BODY_BRANCHES 2
+#define EULER_ZYZ_IK_BODY_MAX_SOLUTIONS 2
+
+// Closed-form inverse kinematics of frame body: every q with pose_body(q) = H, 2 branches, within the joint limits.
+// Writes at most `capacity` solutions, q[n][j] joint j of solution n and flags[n] how it came about (flags may be
+// NULL), and returns how many: first one per branch that solves H (branches that coincide once), then the 2*pi variants
+// the limits allow; 0 where H is out of reach. Joints not moving body are 0. Reads H(0, 0), H(0, 1), H(0, 2), H(0, 3),
+// H(1, 0), H(1, 1), H(1, 2), H(1, 3), H(2, 0), H(2, 1), H(2, 2), H(2, 3), column-major: H(row, col) = H[row + 4*col]. p
+// may be NULL for the spec's values.
+// Derivation (A_k: joint k's motion and the constant motions after it; H' = H with the base removed):
+//   theta: a cos(t) = d, sin(t)^2 = y (2 solutions), from H' (A3)^-1 = A1 A2, row 3 column 3; H' (A3)^-1 = A1 A2,
+// squares of rows 1 and 2 of column 3
+//   phi: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A3)^-1 = A1 A2, row 1 column 3;
+// H' (A3)^-1 = A1 A2, row 2 column 3
+//   psi: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A2 A3)^-1 = A1, row 2 column 2;
+// H' (A2 A3)^-1 = A1, row 3 column 2; H' (A2 A3)^-1 = A1, row 1 column 2
+// ops: 120 mul, 76 add, 3 div, 0 sincos, 5 sqrt, 3 atan2, 34 select, 112 temporaries
+static inline int euler_zyz_ik_body(const double H[16],
+                                    double q[][3],
+                                    euler_zyz_ik_flags* flags,
+                                    int capacity,
+                                    const euler_zyz_params* p) {
+    (void)p;
+    const double t1 = H[8]*H[8] + H[9]*H[9];
+    const double t2 = 1e-12*1e-12;
+    const double t3 = (1.0 <= t2 ? 1.0 : 0.0);
+    const double t4 = (t3 > 0.0 ? 0.0 : H[10]);
+    const double t5 = sqrt((t1 > 0.0 ? t1 : 0.0));
+    const double t6 = t4*t4;
+    const double t7 = t5*t5;
+    const double t8 = sqrt(t6 + t7);
+    const double t9 = (t8 > 0.0 ? t8 : 1.0);
+    const double t10 = (t6 <= (10000.0*1e-12 + 1.0) ? 1.0 : 0.0);
+    const double t11 = (t8 > 0.0 ? 1.0 : 0.0);
+    const double t12 = (t1 >= -10000.0*1e-12 ? 1.0 : 0.0);
+    const double t13 = -t3*t10*t11*t12 + t10*t11*t12;
+    const double t14 = euler_zyz_ik_atan2_by_octant(t5, t4);
+    const double t15 = 1.0/t9;
+    const double t16 = t5*t15;
+    const double t17 = t4*t15;
+    const double t18 = t16*t16;
+    const double t19 = H[8]*t16;
+    const double t20 = H[9]*t16;
+    const double t21 = 2.0*t18;
+    const double t22 = t18*t18;
+    const double t23 = t19*t19 + t20*t20;
+    const double t24 = (t21 <= 10000.0*t2 ? 1.0 : 0.0) + (t22 <= 1e-12*(t21*t21) ? 1.0 : 0.0)
+        + (t23 <= 0.0 ? 1.0 : 0.0);
+    const double t25 = (t24 > 0.0 ? 1.0 : 0.0);
+    const double t26 = H[4]*H[4] + H[5]*H[5] + H[6]*H[6];
+    const double t27 = H[0]*H[4] + H[1]*H[5] + H[2]*H[6];
+    const double t28 = H[0]*H[0] + H[1]*H[1] + H[2]*H[2];
+    const double t29 = t26 + t28;
+    const double t30 = t26*t28 - t27*t27;
+    const double t31 = -H[1]*t27 + H[5]*t28;
+    const double t32 = H[1]*t26 - H[5]*t27;
+    const double t33 = H[0]*t27 - H[4]*t28;
+    const double t34 = -H[0]*t26 + H[4]*t27;
+    const double t35 = sqrt(t31*t31 + t32*t32);
+    const double t36 = ((t31*t34 - t32*t33) < 0.0 ? 1.0 : 0.0);
+    const double t37 = t31 + t35;
+    const double t38 = (t36 > 0.0 ? t32 : -t32);
+    const double t39 = ((t37*t37 + t38*t38) <= 0.0 ? 1.0 : 0.0);
+    const double t40 = (t39 > 0.0 ? 1.0 : t37);
+    const double t41 = (t39 > 0.0 ? 0.0 : t38);
+    const double t42 = (t24 > 0.0 ? t40 : t19);
+    const double t43 = (t24 > 0.0 ? t41 : t20);
+    const double t44 = sqrt(t42*t42 + t43*t43);
+    const double t45 = euler_zyz_ik_atan2_by_octant(t43, t42);
+    const double t46 = 1.0/t44;
+    const double t47 = t42*t46;
+    const double t48 = t43*t46;
+    const double t49 = -H[4]*t48 + H[5]*t47;
+    const double t50 = -H[0]*t48 + H[1]*t47;
+    const double t51 = -t27*t50 + t28*t49;
+    const double t52 = t26*t50 - t27*t49;
+    const double t53 = t51*t51 + t52*t52;
+    const double t54 = (t29 <= t2 ? 1.0 : 0.0) + (t30 <= 1e-12*(t29*t29) ? 1.0 : 0.0) + (t53 <= 0.0 ? 1.0 : 0.0);
+    const double t55 = t25 + (t54 > 0.0 ? 1.0 : 0.0);
+    const double t56 = (t54 > 0.0 ? 1.0 : sqrt(t53));
+    const double t57 = euler_zyz_ik_atan2_by_octant(t52, t51);
+    const double t58 = 1.0/t56;
+    const double t59 = t51*t58;
+    const double t60 = t52*t58;
+    const double t61 = (t54 > 0.0 ? 1.0 : t59);
+    const double t62 = (t54 > 0.0 ? 0.0 : t60);
+    const double t63 = (t54 > 0.0 ? 0.0 : t57);
+    const double t64 = ((4.0*t7 <= 1000000000000.0*t2*(t8*t8) ? 1.0 : 0.0) > 0.0 ? 1.0 : 0.0);
+    const double t65 = -3.141592653589793;
+    const double t66 = t45 + t65;
+    const double t67 = (t54 > 0.0 ? 1.0 : -t59);
+    const double t68 = (t54 > 0.0 ? 0.0 : -t60);
+    const double t69 = (t54 > 0.0 ? 0.0 : t57 + t65);
+    const double t70 = t47*t17;
+    const double t71 = t47*t16;
+    const double t72 = t48*t17;
+    const double t73 = t48*t16;
+    const double t74 = -t48*t62 + t61*t70;
+    const double t75 = -t48*t61 - t62*t70;
+    const double t76 = t47*t62 + t61*t72;
+    const double t77 = t47*t61 - t62*t72;
+    const double t78 = -t61*t16;
+    const double t79 = t62*t16;
+    const double t80 = t74 - H[0];
+    const double t81 = t75 - H[4];
+    const double t82 = t71 - H[8];
+    const double t83 = t76 - H[1];
+    const double t84 = t77 - H[5];
+    const double t85 = t73 - H[9];
+    const double t86 = t78 - H[2];
+    const double t87 = t79 - H[6];
+    const double t88 = t17 - H[10];
+    const double t89 = H[12]*H[12] + H[13]*H[13] + H[14]*H[14];
+    const double t90 = t82*t82;
+    const double t91 = t85*t85;
+    const double t92 = t88*t88;
+    const double t93 = t90 + t91 + t92 + t80*t80 + t81*t81 + t83*t83 + t84*t84 + t86*t86 + t87*t87;
+    const double t94 = 1000000000000.0*t2;
+    const double t95 = (t89 <= t94 ? 1.0 : 0.0);
+    const double t96 = t95*(t93 <= t94 ? 1.0 : 0.0);
+    const double t97 = t13*t96;
+    const double t98 = t48*t68 - t67*t70;
+    const double t99 = t48*t67 + t68*t70;
+    const double t100 = -t47*t68 - t67*t72;
+    const double t101 = -t47*t67 + t68*t72;
+    const double t102 = t67*t16;
+    const double t103 = -t68*t16;
+    const double t104 = t98 - H[0];
+    const double t105 = t99 - H[4];
+    const double t106 = t100 - H[1];
+    const double t107 = t101 - H[5];
+    const double t108 = t102 - H[2];
+    const double t109 = t103 - H[6];
+    const double t110 = t90 + t91 + t92 + t104*t104 + t105*t105 + t106*t106 + t107*t107 + t108*t108 + t109*t109;
+    const double t111 = t95*(t110 <= t94 ? 1.0 : 0.0);
+    const double t112 = t64*t13*t111 + t13*t111;
+    static const double period[3] = {6.283185307179586, 6.283185307179586, 6.283185307179586};
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    const double w0 = euler_zyz_ik_principal(t45, period[0], 1);
+    const double w1 = euler_zyz_ik_principal(t14, period[1], 1);
+    const double w2 = euler_zyz_ik_principal(t63, period[2], 1);
+    const double w3 = euler_zyz_ik_principal(t66, period[0], 1);
+    const double w4 = euler_zyz_ik_principal(-t14, period[1], 1);
+    const double w5 = euler_zyz_ik_principal(t69, period[2], 1);
+    const double branches[2][3] = {
+        {w0, w1, w2},
+        {w3, w4, w5}
+    };
+    const bool valid[2] = {t97 > 0, t112 > 0};
+    const bool may_repeat[2] = {t97 > 1, t112 > 1};
+    const bool singular[2] = {t55 > 0, t55 > 0};
+    return euler_zyz_collect_ik_solutions(2, branches, valid, may_repeat, singular, period, q, flags, capacity);
+}
+
 // What this header contains: every kernel, in the order written.
 typedef enum euler_zyz_kernel_kind { euler_zyz_kind_pose, euler_zyz_kind_position, euler_zyz_kind_jacobian,
     euler_zyz_kind_body_jacobian, euler_zyz_kind_jacobian_dot_qdot, euler_zyz_kind_pose_and_jacobian,

@@ -245,6 +245,282 @@ Eigen::Matrix<S, 3, 1> orientation_body_zyz(const Eigen::Matrix<S, dof, 1>& q,
     return angles;
 }
 
+// How a solution of an ik_<frame> kernel came about.
+struct IkFlags {
+    bool singular = false;  // the pose left an angle free (a wrist or shoulder singularity): set by convention to 0
+};
+
+namespace detail {
+
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign, which the processor would mispredict (one factor of
+// -1, 0 or 1: GCC turns a product with one 0-or-1 flag back into a branch).
+template <class S>
+S principal(S x, double period, int rounds) noexcept {
+    for (int i = 0; i < rounds; ++i) x -= S(period) * S(int(x > S(period / 2)) - int(!(x > S(-period / 2))));
+    return x;
+}
+
+// Shifts x by whole periods into (-period/2, period/2], then, where that is outside [lower, upper], by the
+// fewest periods into it: false where no shift fits.
+template <class S>
+bool wrap_into(S& x, double period, double lower, double upper) noexcept {
+    using std::ceil;
+    const S half(period / 2);
+    if (!(x > -half && x <= half)) x -= S(period) * ceil((x - half) / S(period));
+    if (x < S(lower)) x += S(period) * ceil((S(lower) - x) / S(period));
+    else if (x > S(upper)) x -= S(period) * ceil((x - S(upper)) / S(period));
+    return !(x < S(lower) || x > S(upper));
+}
+
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+template <class S>
+S atan2_by_octant(const S& y, const S& x) noexcept {
+    using std::abs;
+    using std::atan2;
+    const S ay = abs(y), ax = abs(x);
+    const bool steep = ay > ax;
+    S a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += S(int(steep)) * (S(EIGEN_PI / 2) - 2 * a);
+    a += S(int(x < S(0))) * (S(EIGEN_PI) - 2 * a);
+    return a * S(1 - 2 * int(y < S(0)));
+}
+
+// x within [lower, upper] up to rounding, clamped into it: false where it is outside.
+template <class S>
+bool clamp_into(S& x, double lower, double upper) noexcept {
+    using std::abs;
+    const S slack = Eigen::NumTraits<S>::dummy_precision();
+    if (x < S(lower) - slack * (1 + abs(S(lower))) || x > S(upper) + slack * (1 + abs(S(upper)))) return false;
+    x = x < S(lower) ? S(lower) : x > S(upper) ? S(upper) : x;
+    return true;
+}
+
+// A joint's value into its limits: wrapped where the joint has a period, else checked and clamped.
+template <class S>
+bool fit_into(S& x, double period, double lower, double upper) noexcept {
+    return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
+}
+
+// The valid branches (their joints already fit_into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the limits
+// allow. Writes at most N; returns how many it wrote.
+template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
+int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
+                         const std::array<bool, Branches>& may_repeat, const std::array<bool, Branches>& singular,
+                         const std::array<double, Dof>& period, const std::array<double, Dof>& lower,
+                         const std::array<double, Dof>& upper, std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q,
+                         std::array<IkFlags, N>& flags) noexcept {
+    static_assert(N > 0, "room for at least one solution");
+    using std::abs;
+    using std::ceil;
+    using std::floor;
+    constexpr int B = int(Branches), D = int(Dof);
+    std::array<int, Branches> kept_rows{};
+    int kept = 0, n = 0;
+    for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
+        if (!valid[b]) continue;
+        bool seen = false;
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+            seen = true;
+            for (int j = 0; j < D && seen; ++j) {
+                S d = abs(x(kept_rows[k], j) - x(b, j));
+                if (period[j] > 0) d = abs(d - S(period[j]) * floor(d / S(period[j]) + S(0.5)));  // pi and -pi meet
+                seen = d <= tolerance;
+            }
+        }
+        if (seen) continue;
+        kept_rows[kept++] = b;
+        q[n] = x.row(b).transpose();
+        flags[n++] = IkFlags{singular[b]};
+    }
+    // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
+    for (int k = 0; k < kept && n < static_cast<int>(N); ++k) {
+        std::array<int, Dof> first{}, count{}, digit{};
+        for (int j = 0; j < D; ++j) {
+            const bool shifts = period[j] > 0 && abs(lower[j]) < 1e300 && abs(upper[j]) < 1e300;
+            const double principal = double(x(kept_rows[k], j));
+            first[j] = shifts ? static_cast<int>(ceil((lower[j] - principal) / period[j])) : 0;
+            count[j] = shifts ? static_cast<int>(floor((upper[j] - principal) / period[j])) - first[j] + 1 : 1;
+        }
+        for (bool more = true; more && n < static_cast<int>(N);) {
+            bool zero = true;
+            Eigen::Matrix<S, D, 1> v = x.row(kept_rows[k]).transpose();
+            for (int i = 0; i < D; ++i) {
+                const int m = first[i] + digit[i];
+                zero = zero && m == 0;
+                v[i] += S(m * period[i]);
+            }
+            if (!zero) {
+                q[n] = v;
+                flags[n++] = IkFlags{singular[kept_rows[k]]};
+            }
+            int j = 0;
+            while (j < D && ++digit[j] == count[j]) digit[j++] = 0;
+            more = j < D;
+        }
+    }
+    return n;
+}
+
+}  // namespace detail
+
+inline constexpr int ik_body_branches = 2;
+inline constexpr int ik_body_max_solutions = 2;
+
+// Closed-form inverse kinematics of frame body: every q with pose_body(q) = H, 2 branches, within the joint limits.
+// Writes at most N solutions and returns how many: first one per branch that solves H (branches that coincide once),
+// then the 2*pi variants the limits allow; 0 where H is out of reach. Joints not moving body are 0. Reads H(0, 0), H(0,
+// 1), H(0, 2), H(0, 3), H(1, 0), H(1, 1), H(1, 2), H(1, 3), H(2, 0), H(2, 1), H(2, 2), H(2, 3).
+// Derivation (A_k: joint k's motion and the constant motions after it; H' = H with the base removed):
+//   theta: a cos(t) = d, sin(t)^2 = y (2 solutions), from H' (A3)^-1 = A1 A2, row 3 column 3; H' (A3)^-1 = A1 A2,
+// squares of rows 1 and 2 of column 3
+//   phi: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A3)^-1 = A1 A2, row 1 column 3;
+// H' (A3)^-1 = A1 A2, row 2 column 3
+//   psi: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A2 A3)^-1 = A1, row 2 column 2;
+// H' (A2 A3)^-1 = A1, row 3 column 2; H' (A2 A3)^-1 = A1, row 1 column 2
+// ops: 120 mul, 76 add, 3 div, 0 sincos, 5 sqrt, 3 atan2, 34 select, 112 temporaries
+template <class S, std::size_t N>
+int ik_body(const Eigen::Matrix<S, 4, 4>& H,
+            std::array<Eigen::Matrix<S, dof, 1>, N>& q,
+            std::array<IkFlags, N>& flags,
+            [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::sqrt;
+    const S t1 = H(0, 2)*H(0, 2) + H(1, 2)*H(1, 2);
+    const S t2 = Eigen::NumTraits<S>::dummy_precision()*Eigen::NumTraits<S>::dummy_precision();
+    const S t3 = (S(1) <= t2 ? S(1) : S(0));
+    const S t4 = (t3 > S(0) ? S(0) : H(2, 2));
+    const S t5 = sqrt((t1 > S(0) ? t1 : S(0)));
+    const S t6 = t4*t4;
+    const S t7 = t5*t5;
+    const S t8 = sqrt(t6 + t7);
+    const S t9 = (t8 > S(0) ? t8 : S(1));
+    const S t10 = (t6 <= (S(10000)*Eigen::NumTraits<S>::dummy_precision() + S(1)) ? S(1) : S(0));
+    const S t11 = (t8 > S(0) ? S(1) : S(0));
+    const S t12 = (t1 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0));
+    const S t13 = -t3*t10*t11*t12 + t10*t11*t12;
+    const S t14 = detail::atan2_by_octant(t5, t4);
+    const S t15 = S(1)/t9;
+    const S t16 = t5*t15;
+    const S t17 = t4*t15;
+    const S t18 = t16*t16;
+    const S t19 = H(0, 2)*t16;
+    const S t20 = H(1, 2)*t16;
+    const S t21 = S(2)*t18;
+    const S t22 = t18*t18;
+    const S t23 = t19*t19 + t20*t20;
+    const S t24 = (t21 <= S(10000)*t2 ? S(1) : S(0))
+        + (t22 <= Eigen::NumTraits<S>::dummy_precision()*(t21*t21) ? S(1) : S(0)) + (t23 <= S(0) ? S(1) : S(0));
+    const S t25 = (t24 > S(0) ? S(1) : S(0));
+    const S t26 = H(0, 1)*H(0, 1) + H(1, 1)*H(1, 1) + H(2, 1)*H(2, 1);
+    const S t27 = H(0, 0)*H(0, 1) + H(1, 0)*H(1, 1) + H(2, 0)*H(2, 1);
+    const S t28 = H(0, 0)*H(0, 0) + H(1, 0)*H(1, 0) + H(2, 0)*H(2, 0);
+    const S t29 = t26 + t28;
+    const S t30 = t26*t28 - t27*t27;
+    const S t31 = -H(1, 0)*t27 + H(1, 1)*t28;
+    const S t32 = H(1, 0)*t26 - H(1, 1)*t27;
+    const S t33 = H(0, 0)*t27 - H(0, 1)*t28;
+    const S t34 = -H(0, 0)*t26 + H(0, 1)*t27;
+    const S t35 = sqrt(t31*t31 + t32*t32);
+    const S t36 = ((t31*t34 - t32*t33) < S(0) ? S(1) : S(0));
+    const S t37 = t31 + t35;
+    const S t38 = (t36 > S(0) ? t32 : -t32);
+    const S t39 = ((t37*t37 + t38*t38) <= S(0) ? S(1) : S(0));
+    const S t40 = (t39 > S(0) ? S(1) : t37);
+    const S t41 = (t39 > S(0) ? S(0) : t38);
+    const S t42 = (t24 > S(0) ? t40 : t19);
+    const S t43 = (t24 > S(0) ? t41 : t20);
+    const S t44 = sqrt(t42*t42 + t43*t43);
+    const S t45 = detail::atan2_by_octant(t43, t42);
+    const S t46 = S(1)/t44;
+    const S t47 = t42*t46;
+    const S t48 = t43*t46;
+    const S t49 = -H(0, 1)*t48 + H(1, 1)*t47;
+    const S t50 = -H(0, 0)*t48 + H(1, 0)*t47;
+    const S t51 = -t27*t50 + t28*t49;
+    const S t52 = t26*t50 - t27*t49;
+    const S t53 = t51*t51 + t52*t52;
+    const S t54 = (t29 <= t2 ? S(1) : S(0)) + (t30 <= Eigen::NumTraits<S>::dummy_precision()*(t29*t29) ? S(1) : S(0))
+        + (t53 <= S(0) ? S(1) : S(0));
+    const S t55 = t25 + (t54 > S(0) ? S(1) : S(0));
+    const S t56 = (t54 > S(0) ? S(1) : sqrt(t53));
+    const S t57 = detail::atan2_by_octant(t52, t51);
+    const S t58 = S(1)/t56;
+    const S t59 = t51*t58;
+    const S t60 = t52*t58;
+    const S t61 = (t54 > S(0) ? S(1) : t59);
+    const S t62 = (t54 > S(0) ? S(0) : t60);
+    const S t63 = (t54 > S(0) ? S(0) : t57);
+    const S t64 = ((S(4)*t7 <= S(1000000000000)*t2*(t8*t8) ? S(1) : S(0)) > S(0) ? S(1) : S(0));
+    const S t65 = S(-3.141592653589793);
+    const S t66 = t45 + t65;
+    const S t67 = (t54 > S(0) ? S(1) : -t59);
+    const S t68 = (t54 > S(0) ? S(0) : -t60);
+    const S t69 = (t54 > S(0) ? S(0) : t57 + t65);
+    const S t70 = t47*t17;
+    const S t71 = t47*t16;
+    const S t72 = t48*t17;
+    const S t73 = t48*t16;
+    const S t74 = -t48*t62 + t61*t70;
+    const S t75 = -t48*t61 - t62*t70;
+    const S t76 = t47*t62 + t61*t72;
+    const S t77 = t47*t61 - t62*t72;
+    const S t78 = -t61*t16;
+    const S t79 = t62*t16;
+    const S t80 = t74 - H(0, 0);
+    const S t81 = t75 - H(0, 1);
+    const S t82 = t71 - H(0, 2);
+    const S t83 = t76 - H(1, 0);
+    const S t84 = t77 - H(1, 1);
+    const S t85 = t73 - H(1, 2);
+    const S t86 = t78 - H(2, 0);
+    const S t87 = t79 - H(2, 1);
+    const S t88 = t17 - H(2, 2);
+    const S t89 = H(0, 3)*H(0, 3) + H(1, 3)*H(1, 3) + H(2, 3)*H(2, 3);
+    const S t90 = t82*t82;
+    const S t91 = t85*t85;
+    const S t92 = t88*t88;
+    const S t93 = t90 + t91 + t92 + t80*t80 + t81*t81 + t83*t83 + t84*t84 + t86*t86 + t87*t87;
+    const S t94 = S(1000000000000)*t2;
+    const S t95 = (t89 <= t94 ? S(1) : S(0));
+    const S t96 = t95*(t93 <= t94 ? S(1) : S(0));
+    const S t97 = t13*t96;
+    const S t98 = t48*t68 - t67*t70;
+    const S t99 = t48*t67 + t68*t70;
+    const S t100 = -t47*t68 - t67*t72;
+    const S t101 = -t47*t67 + t68*t72;
+    const S t102 = t67*t16;
+    const S t103 = -t68*t16;
+    const S t104 = t98 - H(0, 0);
+    const S t105 = t99 - H(0, 1);
+    const S t106 = t100 - H(1, 0);
+    const S t107 = t101 - H(1, 1);
+    const S t108 = t102 - H(2, 0);
+    const S t109 = t103 - H(2, 1);
+    const S t110 = t90 + t91 + t92 + t104*t104 + t105*t105 + t106*t106 + t107*t107 + t108*t108 + t109*t109;
+    const S t111 = t95*(t110 <= t94 ? S(1) : S(0));
+    const S t112 = t64*t13*t111 + t13*t111;
+    static constexpr std::array<double, dof> period = {6.283185307179586, 6.283185307179586, 6.283185307179586};
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    const S w0 = detail::principal(t45, period[0], 1);
+    const S w1 = detail::principal(t14, period[1], 1);
+    const S w2 = detail::principal(t63, period[2], 1);
+    const S w3 = detail::principal(t66, period[0], 1);
+    const S w4 = detail::principal(-t14, period[1], 1);
+    const S w5 = detail::principal(t69, period[2], 1);
+    Eigen::Matrix<S, 2, dof> branches;
+    branches << w0, w1, w2,
+                w3, w4, w5;
+    const std::array<bool, 2> valid = {t97 > 0, t112 > 0};
+    const std::array<bool, 2> may_repeat = {t97 > 1, t112 > 1};
+    const std::array<bool, 2> singular = {t55 > 0, t55 > 0};
+    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q,
+        flags);
+}
+
 // What this header contains: every kernel, in the order written.
 enum class KernelKind { pose, position, jacobian, body_jacobian, jacobian_dot_qdot, pose_and_jacobian,
     position_and_jacobian, euler_angles, quaternion, axis_angle, constraints, constraint_jacobian, constraint_bias };

@@ -268,6 +268,321 @@ static inline void rpy_orientation_body_rpy(const double q[3], double angles[3],
     if (singular) *singular = t11 < 1e-12;
 }
 
+// How a solution of a rpy_ik_<frame> kernel came about.
+typedef struct rpy_ik_flags {
+    bool singular;  // the pose left an angle free (a wrist or shoulder singularity): set by convention to 0
+} rpy_ik_flags;
+
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+static inline double rpy_ik_atan2_by_octant(double y, double x) {
+    const double ay = fabs(y), ax = fabs(x);
+    const bool steep = ay > ax;
+    double a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += (double)(int)steep * (1.57079632679489661923 - 2 * a);
+    a += (double)(int)(x < 0) * (3.14159265358979323846 - 2 * a);
+    return a * (double)(1 - 2 * (int)(y < 0));
+}
+
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign.
+static inline double rpy_ik_principal(double x, double period, int rounds) {
+    for (int i = 0; i < rounds; ++i) x -= period * (double)((int)(x > period / 2) - (int)!(x > -period / 2));
+    return x;
+}
+
+// A joint's value into its limits: where the joint has a period, shifted by whole periods into
+// (-period/2, period/2], then, where that is outside [lower, upper], by the fewest periods into it; else within
+// [lower, upper] up to rounding and clamped into it. False where it does not fit.
+static inline bool rpy_ik_fit_into(double* x, double period, double lower, double upper) {
+    const double precision = 1e-12;  // as the C++ kernels for double
+    if (period > 0) {
+        const double half = period / 2;
+        if (!(*x > -half && *x <= half)) *x -= period * ceil((*x - half) / period);
+        if (*x < lower) *x += period * ceil((lower - *x) / period);
+        else if (*x > upper) *x -= period * ceil((*x - upper) / period);
+        return !(*x < lower || *x > upper);
+    }
+    if (*x < lower - precision * (1 + fabs(lower)) || *x > upper + precision * (1 + fabs(upper))) return false;
+    *x = *x < lower ? lower : *x > upper ? upper : *x;
+    return true;
+}
+
+// The valid branches (their joints already fitted into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the
+// limits allow. Writes at most `capacity` rows of q (and of flags, unless it is NULL) and returns how many.
+static inline int rpy_collect_ik_solutions(int branch_count,
+                                           const double branches[][3],
+                                           const bool* valid,
+                                           const bool* may_repeat,
+                                           const bool* singular,
+                                           const double period[3],
+                                           double q[][3],
+                                           rpy_ik_flags* flags,
+                                           int capacity) {
+    const double precision = 1e-12;  // as the C++ kernels for double
+    const double* lower = rpy_lower_limits;
+    const double* upper = rpy_upper_limits;
+    int kept_rows[2];
+    int kept = 0, n = 0;
+    for (int b = 0; b < branch_count && n < capacity; ++b) {
+        bool seen = false;
+        if (!valid[b]) continue;
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            double size = 0;
+            for (int j = 0; j < 3; ++j) size = fabs(branches[b][j]) > size ? fabs(branches[b][j]) : size;
+            seen = true;
+            for (int j = 0; j < 3 && seen; ++j) {
+                double d = fabs(branches[kept_rows[k]][j] - branches[b][j]);
+                if (period[j] > 0) d = fabs(d - period[j] * floor(d / period[j] + 0.5));  // pi and -pi meet
+                seen = d <= precision * (1 + size);
+            }
+        }
+        if (seen) continue;
+        kept_rows[kept++] = b;
+        for (int j = 0; j < 3; ++j) q[n][j] = branches[b][j];
+        if (flags) flags[n].singular = singular[b];
+        ++n;
+    }
+    // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
+    for (int k = 0; k < kept && n < capacity; ++k) {
+        const double* x = branches[kept_rows[k]];
+        int first[3], count[3], digit[3] = {0};
+        for (int j = 0; j < 3; ++j) {
+            const bool shifts = period[j] > 0 && fabs(lower[j]) < 1e300 && fabs(upper[j]) < 1e300;
+            first[j] = shifts ? (int)ceil((lower[j] - x[j]) / period[j]) : 0;
+            count[j] = shifts ? (int)floor((upper[j] - x[j]) / period[j]) - first[j] + 1 : 1;
+        }
+        for (bool more = true; more && n < capacity;) {
+            bool zero = true;
+            double v[3];
+            for (int j = 0; j < 3; ++j) {
+                const int m = first[j] + digit[j];
+                zero = zero && m == 0;
+                v[j] = x[j] + m * period[j];
+            }
+            if (!zero) {
+                for (int j = 0; j < 3; ++j) q[n][j] = v[j];
+                if (flags) flags[n].singular = singular[kept_rows[k]];
+                ++n;
+            }
+            int j = 0;
+            while (j < 3 && ++digit[j] == count[j]) digit[j++] = 0;
+            more = j < 3;
+        }
+    }
+    return n;
+}
+
+#define RPY_IK_BODY_BRANCHES 2
+#define RPY_IK_BODY_MAX_SOLUTIONS 2
+
+// Closed-form inverse kinematics of frame body: every q with pose_body(q) = H, 2 branches, within the joint limits.
+// Writes at most `capacity` solutions, q[n][j] joint j of solution n and flags[n] how it came about (flags may be
+// NULL), and returns how many: first one per branch that solves H (branches that coincide once), then the 2*pi variants
+// the limits allow; 0 where H is out of reach. Joints not moving body are 0. Reads H(0, 0), H(0, 1), H(0, 2), H(0, 3),
+// H(1, 0), H(1, 1), H(1, 2), H(1, 3), H(2, 0), H(2, 1), H(2, 2), H(2, 3), column-major: H(row, col) = H[row + 4*col]. p
+// may be NULL for the spec's values.
+// Derivation (A_k: joint k's motion and the constant motions after it; H' = H with the base removed):
+//   theta: b sin(t) = d, cos(t)^2 = y (2 solutions), from H' (A3)^-1 = A1 A2, row 3 column 1; H' (A3)^-1 = A1 A2,
+// squares of rows 1 and 2 of column 1
+//   phi: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A3)^-1 = A1 A2, row 1 column 1;
+// H' (A3)^-1 = A1 A2, row 2 column 1
+//   psi: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A3)^-1 = A1 A2, row 3 column 3;
+// H' (A3)^-1 = A1 A2, row 1 column 3; H' (A3)^-1 = A1 A2, row 2 column 3
+// ops: 164 mul, 107 add, 6 div, 0 sincos, 8 sqrt, 5 atan2, 45 select, 164 temporaries
+static inline int rpy_ik_body(const double H[16],
+                              double q[][3],
+                              rpy_ik_flags* flags,
+                              int capacity,
+                              const rpy_params* p) {
+    (void)p;
+    const double t1 = H[0]*H[0] + H[1]*H[1];
+    const double t2 = 1e-12*1e-12;
+    const double t3 = (1.0 <= t2 ? 1.0 : 0.0);
+    const double t4 = (t3 > 0.0 ? 0.0 : H[2]/(t3 > 0.0 ? 1.0 : -1.0));
+    const double t5 = sqrt((t1 > 0.0 ? t1 : 0.0));
+    const double t6 = t4*t4;
+    const double t7 = t5*t5;
+    const double t8 = sqrt(t6 + t7);
+    const double t9 = (t8 > 0.0 ? t8 : 1.0);
+    const double t10 = (t6 <= (10000.0*1e-12 + 1.0) ? 1.0 : 0.0);
+    const double t11 = (t8 > 0.0 ? 1.0 : 0.0);
+    const double t12 = (t1 >= -10000.0*1e-12 ? 1.0 : 0.0);
+    const double t13 = -t3*t10*t11*t12 + t10*t11*t12;
+    const double t14 = rpy_ik_atan2_by_octant(t4, t5);
+    const double t15 = 1.0/t9;
+    const double t16 = t4*t15;
+    const double t17 = t5*t15;
+    const double t18 = t17*t17;
+    const double t19 = H[0]*t17;
+    const double t20 = H[1]*t17;
+    const double t21 = 2.0*t18;
+    const double t22 = t18*t18;
+    const double t23 = t19*t19 + t20*t20;
+    const double t24 = (t21 <= 10000.0*t2 ? 1.0 : 0.0) + (t22 <= 1e-12*(t21*t21) ? 1.0 : 0.0)
+        + (t23 <= 0.0 ? 1.0 : 0.0);
+    const double t25 = (t24 > 0.0 ? 1.0 : 0.0);
+    const double t26 = H[8]*H[8] + H[9]*H[9] + H[10]*H[10];
+    const double t27 = H[4]*H[8] + H[5]*H[9] + H[6]*H[10];
+    const double t28 = H[4]*H[4] + H[5]*H[5] + H[6]*H[6];
+    const double t29 = H[8]*t16;
+    const double t30 = H[10]*t17;
+    const double t31 = t29 + t30;
+    const double t32 = H[4]*t16;
+    const double t33 = H[6]*t17;
+    const double t34 = t33 + t32;
+    const double t35 = t26 + t28;
+    const double t36 = t26*t28 - t27*t27;
+    const double t37 = -t27*t34 + t28*t31;
+    const double t38 = t26*t34 - t27*t31;
+    const double t39 = H[9]*t16;
+    const double t40 = t39 + t30;
+    const double t41 = H[5]*t16;
+    const double t42 = t33 + t41;
+    const double t43 = -t27*t42 + t28*t40;
+    const double t44 = t26*t42 - t27*t40;
+    const double t45 = sqrt(t37*t37 + t38*t38);
+    const double t46 = ((t37*t44 - t38*t43) < 0.0 ? 1.0 : 0.0);
+    const double t47 = t37 + t45;
+    const double t48 = (t46 > 0.0 ? t38 : -t38);
+    const double t49 = ((t47*t47 + t48*t48) <= 0.0 ? 1.0 : 0.0);
+    const double t50 = (t49 > 0.0 ? 1.0 : t47);
+    const double t51 = (t49 > 0.0 ? 0.0 : t48);
+    const double t52 = (t24 > 0.0 ? t50 : t19);
+    const double t53 = (t24 > 0.0 ? t51 : t20);
+    const double t54 = sqrt(t52*t52 + t53*t53);
+    const double t55 = rpy_ik_atan2_by_octant(t53, t52);
+    const double t56 = 1.0/t54;
+    const double t57 = t52*t56;
+    const double t58 = t53*t56;
+    const double t59 = t57*t16;
+    const double t60 = t58*t16;
+    const double t61 = t30 + H[8]*t59 + H[9]*t60;
+    const double t62 = t33 + H[4]*t59 + H[5]*t60;
+    const double t63 = -t27*t62 + t28*t61;
+    const double t64 = t26*t62 - t27*t61;
+    const double t65 = t63*t63 + t64*t64;
+    const double t66 = (t35 <= t2 ? 1.0 : 0.0);
+    const double t67 = (t36 <= 1e-12*(t35*t35) ? 1.0 : 0.0);
+    const double t68 = t66 + t67 + (t65 <= 0.0 ? 1.0 : 0.0);
+    const double t69 = t25 + (t68 > 0.0 ? 1.0 : 0.0);
+    const double t70 = (t68 > 0.0 ? 1.0 : sqrt(t65));
+    const double t71 = rpy_ik_atan2_by_octant(t64, t63);
+    const double t72 = 1.0/t70;
+    const double t73 = t63*t72;
+    const double t74 = t64*t72;
+    const double t75 = (t68 > 0.0 ? 1.0 : t73);
+    const double t76 = (t68 > 0.0 ? 0.0 : t74);
+    const double t77 = (t68 > 0.0 ? 0.0 : t71);
+    const double t78 = ((4.0*t7 <= 1000000000000.0*t2*(t8*t8) ? 1.0 : 0.0) > 0.0 ? 1.0 : 0.0);
+    const double t79 = -t14 + 3.141592653589793;
+    const double t80 = -H[10]*t17;
+    const double t81 = t80 + t29;
+    const double t82 = -H[6]*t17;
+    const double t83 = t82 + t32;
+    const double t84 = -t27*t83 + t28*t81;
+    const double t85 = t26*t83 - t27*t81;
+    const double t86 = t39 + t80;
+    const double t87 = t41 + t82;
+    const double t88 = -t27*t87 + t28*t86;
+    const double t89 = t26*t87 - t27*t86;
+    const double t90 = sqrt(t84*t84 + t85*t85);
+    const double t91 = ((t84*t89 - t85*t88) < 0.0 ? 1.0 : 0.0);
+    const double t92 = t84 + t90;
+    const double t93 = (t91 > 0.0 ? t85 : -t85);
+    const double t94 = ((t92*t92 + t93*t93) <= 0.0 ? 1.0 : 0.0);
+    const double t95 = (t94 > 0.0 ? 1.0 : t92);
+    const double t96 = (t94 > 0.0 ? 0.0 : t93);
+    const double t97 = (t24 > 0.0 ? t95 : t19);
+    const double t98 = (t24 > 0.0 ? t96 : t20);
+    const double t99 = sqrt(t97*t97 + t98*t98);
+    const double t100 = rpy_ik_atan2_by_octant(t98, t97);
+    const double t101 = 1.0/t99;
+    const double t102 = -t97*t101;
+    const double t103 = -t98*t101;
+    const double t104 = t100 - 3.141592653589793;
+    const double t105 = t16*t102;
+    const double t106 = t16*t103;
+    const double t107 = t80 + H[8]*t105 + H[9]*t106;
+    const double t108 = t82 + H[4]*t105 + H[5]*t106;
+    const double t109 = -t27*t108 + t28*t107;
+    const double t110 = t26*t108 - t27*t107;
+    const double t111 = t109*t109 + t110*t110;
+    const double t112 = t66 + t67 + (t111 <= 0.0 ? 1.0 : 0.0);
+    const double t113 = t25 + (t112 > 0.0 ? 1.0 : 0.0);
+    const double t114 = (t112 > 0.0 ? 1.0 : sqrt(t111));
+    const double t115 = rpy_ik_atan2_by_octant(t110, t109);
+    const double t116 = 1.0/t114;
+    const double t117 = t109*t116;
+    const double t118 = t110*t116;
+    const double t119 = (t112 > 0.0 ? 1.0 : t117);
+    const double t120 = (t112 > 0.0 ? 0.0 : t118);
+    const double t121 = (t112 > 0.0 ? 0.0 : t115);
+    const double t122 = t57*t17;
+    const double t123 = t58*t17;
+    const double t124 = -t58*t75 + t59*t76;
+    const double t125 = t58*t76 + t59*t75;
+    const double t126 = t57*t75 + t60*t76;
+    const double t127 = -t57*t76 + t60*t75;
+    const double t128 = t76*t17;
+    const double t129 = t75*t17;
+    const double t130 = t122 - H[0];
+    const double t131 = t124 - H[4];
+    const double t132 = t125 - H[8];
+    const double t133 = t123 - H[1];
+    const double t134 = t126 - H[5];
+    const double t135 = t127 - H[9];
+    const double t136 = -H[2] - t16;
+    const double t137 = t128 - H[6];
+    const double t138 = t129 - H[10];
+    const double t139 = H[12]*H[12] + H[13]*H[13] + H[14]*H[14];
+    const double t140 = t136*t136;
+    const double t141 = t140 + t130*t130 + t131*t131 + t132*t132 + t133*t133 + t134*t134 + t135*t135 + t137*t137
+        + t138*t138;
+    const double t142 = 1000000000000.0*t2;
+    const double t143 = (t139 <= t142 ? 1.0 : 0.0);
+    const double t144 = t143*(t141 <= t142 ? 1.0 : 0.0);
+    const double t145 = t144*t13;
+    const double t146 = -t102*t17;
+    const double t147 = -t103*t17;
+    const double t148 = -t103*t119 + t105*t120;
+    const double t149 = t103*t120 + t105*t119;
+    const double t150 = t102*t119 + t106*t120;
+    const double t151 = -t102*t120 + t106*t119;
+    const double t152 = -t17*t120;
+    const double t153 = -t17*t119;
+    const double t154 = t146 - H[0];
+    const double t155 = t148 - H[4];
+    const double t156 = t149 - H[8];
+    const double t157 = t147 - H[1];
+    const double t158 = t150 - H[5];
+    const double t159 = t151 - H[9];
+    const double t160 = t152 - H[6];
+    const double t161 = t153 - H[10];
+    const double t162 = t140 + t154*t154 + t155*t155 + t156*t156 + t157*t157 + t158*t158 + t159*t159 + t160*t160
+        + t161*t161;
+    const double t163 = t143*(t162 <= t142 ? 1.0 : 0.0);
+    const double t164 = t163*t13 + t163*t13*t78;
+    static const double period[3] = {6.283185307179586, 6.283185307179586, 6.283185307179586};
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    const double w0 = rpy_ik_principal(t55, period[0], 1);
+    const double w1 = rpy_ik_principal(t14, period[1], 1);
+    const double w2 = rpy_ik_principal(t77, period[2], 1);
+    const double w3 = rpy_ik_principal(t104, period[0], 1);
+    const double w4 = rpy_ik_principal(t79, period[1], 1);
+    const double w5 = rpy_ik_principal(t121, period[2], 1);
+    const double branches[2][3] = {
+        {w0, w1, w2},
+        {w3, w4, w5}
+    };
+    const bool valid[2] = {t145 > 0, t164 > 0};
+    const bool may_repeat[2] = {t145 > 1, t164 > 1};
+    const bool singular[2] = {t69 > 0, t113 > 0};
+    return rpy_collect_ik_solutions(2, branches, valid, may_repeat, singular, period, q, flags, capacity);
+}
+
 // What this header contains: every kernel, in the order written.
 typedef enum rpy_kernel_kind { rpy_kind_pose, rpy_kind_position, rpy_kind_jacobian, rpy_kind_body_jacobian,
     rpy_kind_jacobian_dot_qdot, rpy_kind_pose_and_jacobian, rpy_kind_position_and_jacobian, rpy_kind_euler_angles,

@@ -245,6 +245,333 @@ Eigen::Matrix<S, 3, 1> orientation_body_rpy(const Eigen::Matrix<S, dof, 1>& q,
     return angles;
 }
 
+// How a solution of an ik_<frame> kernel came about.
+struct IkFlags {
+    bool singular = false;  // the pose left an angle free (a wrist or shoulder singularity): set by convention to 0
+};
+
+namespace detail {
+
+// x from within (2 rounds + 1)/2 periods of 0 into (-period/2, period/2]: per round a shift by one period or none,
+// by arithmetic rather than a branch on the angle's sign, which the processor would mispredict (one factor of
+// -1, 0 or 1: GCC turns a product with one 0-or-1 flag back into a branch).
+template <class S>
+S principal(S x, double period, int rounds) noexcept {
+    for (int i = 0; i < rounds; ++i) x -= S(period) * S(int(x > S(period / 2)) - int(!(x > S(-period / 2))));
+    return x;
+}
+
+// Shifts x by whole periods into (-period/2, period/2], then, where that is outside [lower, upper], by the
+// fewest periods into it: false where no shift fits.
+template <class S>
+bool wrap_into(S& x, double period, double lower, double upper) noexcept {
+    using std::ceil;
+    const S half(period / 2);
+    if (!(x > -half && x <= half)) x -= S(period) * ceil((x - half) / S(period));
+    if (x < S(lower)) x += S(period) * ceil((S(lower) - x) / S(period));
+    else if (x > S(upper)) x -= S(period) * ceil((x - S(upper)) / S(period));
+    return !(x < S(lower) || x > S(upper));
+}
+
+// atan2(y, x) from the first octant's angle (in [0, pi/4]) and the octant by arithmetic: the library's atan2
+// branches on the signs and on which of |y|, |x| is larger, and the processor mispredicts those branches on a
+// kernel's arguments. Within an ulp or two of atan2(y, x).
+template <class S>
+S atan2_by_octant(const S& y, const S& x) noexcept {
+    using std::abs;
+    using std::atan2;
+    const S ay = abs(y), ax = abs(x);
+    const bool steep = ay > ax;
+    S a = atan2(steep ? ax : ay, steep ? ay : ax);
+    a += S(int(steep)) * (S(EIGEN_PI / 2) - 2 * a);
+    a += S(int(x < S(0))) * (S(EIGEN_PI) - 2 * a);
+    return a * S(1 - 2 * int(y < S(0)));
+}
+
+// x within [lower, upper] up to rounding, clamped into it: false where it is outside.
+template <class S>
+bool clamp_into(S& x, double lower, double upper) noexcept {
+    using std::abs;
+    const S slack = Eigen::NumTraits<S>::dummy_precision();
+    if (x < S(lower) - slack * (1 + abs(S(lower))) || x > S(upper) + slack * (1 + abs(S(upper)))) return false;
+    x = x < S(lower) ? S(lower) : x > S(upper) ? S(upper) : x;
+    return true;
+}
+
+// A joint's value into its limits: wrapped where the joint has a period, else checked and clamped.
+template <class S>
+bool fit_into(S& x, double period, double lower, double upper) noexcept {
+    return period > 0 ? wrap_into(x, period, lower, upper) : clamp_into(x, lower, upper);
+}
+
+// The valid branches (their joints already fit_into the limits) as solutions, a branch that coincides with an
+// earlier one modulo the periods (only one that `may_repeat` can) left out; then every other 2*pi variant the limits
+// allow. Writes at most N; returns how many it wrote.
+template <class S, std::size_t Branches, std::size_t Dof, std::size_t N>
+int collect_ik_solutions(const Eigen::Matrix<S, int(Branches), int(Dof)>& x, const std::array<bool, Branches>& valid,
+                         const std::array<bool, Branches>& may_repeat, const std::array<bool, Branches>& singular,
+                         const std::array<double, Dof>& period, const std::array<double, Dof>& lower,
+                         const std::array<double, Dof>& upper, std::array<Eigen::Matrix<S, int(Dof), 1>, N>& q,
+                         std::array<IkFlags, N>& flags) noexcept {
+    static_assert(N > 0, "room for at least one solution");
+    using std::abs;
+    using std::ceil;
+    using std::floor;
+    constexpr int B = int(Branches), D = int(Dof);
+    std::array<int, Branches> kept_rows{};
+    int kept = 0, n = 0;
+    for (int b = 0; b < B && n < static_cast<int>(N); ++b) {
+        if (!valid[b]) continue;
+        bool seen = false;
+        for (int k = 0; k < kept && may_repeat[b] && !seen; ++k) {
+            const S tolerance = Eigen::NumTraits<S>::dummy_precision() * (1 + x.row(b).cwiseAbs().maxCoeff());
+            seen = true;
+            for (int j = 0; j < D && seen; ++j) {
+                S d = abs(x(kept_rows[k], j) - x(b, j));
+                if (period[j] > 0) d = abs(d - S(period[j]) * floor(d / S(period[j]) + S(0.5)));  // pi and -pi meet
+                seen = d <= tolerance;
+            }
+        }
+        if (seen) continue;
+        kept_rows[kept++] = b;
+        q[n] = x.row(b).transpose();
+        flags[n++] = IkFlags{singular[b]};
+    }
+    // The variants: x_j + m_j period_j for every m_j the limits allow, in mixed-radix order, m = 0 left out.
+    for (int k = 0; k < kept && n < static_cast<int>(N); ++k) {
+        std::array<int, Dof> first{}, count{}, digit{};
+        for (int j = 0; j < D; ++j) {
+            const bool shifts = period[j] > 0 && abs(lower[j]) < 1e300 && abs(upper[j]) < 1e300;
+            const double principal = double(x(kept_rows[k], j));
+            first[j] = shifts ? static_cast<int>(ceil((lower[j] - principal) / period[j])) : 0;
+            count[j] = shifts ? static_cast<int>(floor((upper[j] - principal) / period[j])) - first[j] + 1 : 1;
+        }
+        for (bool more = true; more && n < static_cast<int>(N);) {
+            bool zero = true;
+            Eigen::Matrix<S, D, 1> v = x.row(kept_rows[k]).transpose();
+            for (int i = 0; i < D; ++i) {
+                const int m = first[i] + digit[i];
+                zero = zero && m == 0;
+                v[i] += S(m * period[i]);
+            }
+            if (!zero) {
+                q[n] = v;
+                flags[n++] = IkFlags{singular[kept_rows[k]]};
+            }
+            int j = 0;
+            while (j < D && ++digit[j] == count[j]) digit[j++] = 0;
+            more = j < D;
+        }
+    }
+    return n;
+}
+
+}  // namespace detail
+
+inline constexpr int ik_body_branches = 2;
+inline constexpr int ik_body_max_solutions = 2;
+
+// Closed-form inverse kinematics of frame body: every q with pose_body(q) = H, 2 branches, within the joint limits.
+// Writes at most N solutions and returns how many: first one per branch that solves H (branches that coincide once),
+// then the 2*pi variants the limits allow; 0 where H is out of reach. Joints not moving body are 0. Reads H(0, 0), H(0,
+// 1), H(0, 2), H(0, 3), H(1, 0), H(1, 1), H(1, 2), H(1, 3), H(2, 0), H(2, 1), H(2, 2), H(2, 3).
+// Derivation (A_k: joint k's motion and the constant motions after it; H' = H with the base removed):
+//   theta: b sin(t) = d, cos(t)^2 = y (2 solutions), from H' (A3)^-1 = A1 A2, row 3 column 1; H' (A3)^-1 = A1 A2,
+// squares of rows 1 and 2 of column 1
+//   phi: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A3)^-1 = A1 A2, row 1 column 1;
+// H' (A3)^-1 = A1 A2, row 2 column 1
+//   psi: a1 cos(t) + b1 sin(t) = d1, a2 cos(t) + b2 sin(t) = d2 (1 solution), from H' (A3)^-1 = A1 A2, row 3 column 3;
+// H' (A3)^-1 = A1 A2, row 1 column 3; H' (A3)^-1 = A1 A2, row 2 column 3
+// ops: 164 mul, 107 add, 6 div, 0 sincos, 8 sqrt, 5 atan2, 45 select, 164 temporaries
+template <class S, std::size_t N>
+int ik_body(const Eigen::Matrix<S, 4, 4>& H,
+            std::array<Eigen::Matrix<S, dof, 1>, N>& q,
+            std::array<IkFlags, N>& flags,
+            [[maybe_unused]] const Params& p = {}) noexcept {
+    using std::sqrt;
+    const S t1 = H(0, 0)*H(0, 0) + H(1, 0)*H(1, 0);
+    const S t2 = Eigen::NumTraits<S>::dummy_precision()*Eigen::NumTraits<S>::dummy_precision();
+    const S t3 = (S(1) <= t2 ? S(1) : S(0));
+    const S t4 = (t3 > S(0) ? S(0) : H(2, 0)/(t3 > S(0) ? S(1) : S(-1)));
+    const S t5 = sqrt((t1 > S(0) ? t1 : S(0)));
+    const S t6 = t4*t4;
+    const S t7 = t5*t5;
+    const S t8 = sqrt(t6 + t7);
+    const S t9 = (t8 > S(0) ? t8 : S(1));
+    const S t10 = (t6 <= (S(10000)*Eigen::NumTraits<S>::dummy_precision() + S(1)) ? S(1) : S(0));
+    const S t11 = (t8 > S(0) ? S(1) : S(0));
+    const S t12 = (t1 >= -S(10000)*Eigen::NumTraits<S>::dummy_precision() ? S(1) : S(0));
+    const S t13 = -t3*t10*t11*t12 + t10*t11*t12;
+    const S t14 = detail::atan2_by_octant(t4, t5);
+    const S t15 = S(1)/t9;
+    const S t16 = t4*t15;
+    const S t17 = t5*t15;
+    const S t18 = t17*t17;
+    const S t19 = H(0, 0)*t17;
+    const S t20 = H(1, 0)*t17;
+    const S t21 = S(2)*t18;
+    const S t22 = t18*t18;
+    const S t23 = t19*t19 + t20*t20;
+    const S t24 = (t21 <= S(10000)*t2 ? S(1) : S(0))
+        + (t22 <= Eigen::NumTraits<S>::dummy_precision()*(t21*t21) ? S(1) : S(0)) + (t23 <= S(0) ? S(1) : S(0));
+    const S t25 = (t24 > S(0) ? S(1) : S(0));
+    const S t26 = H(0, 2)*H(0, 2) + H(1, 2)*H(1, 2) + H(2, 2)*H(2, 2);
+    const S t27 = H(0, 1)*H(0, 2) + H(1, 1)*H(1, 2) + H(2, 1)*H(2, 2);
+    const S t28 = H(0, 1)*H(0, 1) + H(1, 1)*H(1, 1) + H(2, 1)*H(2, 1);
+    const S t29 = H(0, 2)*t16;
+    const S t30 = H(2, 2)*t17;
+    const S t31 = t29 + t30;
+    const S t32 = H(0, 1)*t16;
+    const S t33 = H(2, 1)*t17;
+    const S t34 = t33 + t32;
+    const S t35 = t26 + t28;
+    const S t36 = t26*t28 - t27*t27;
+    const S t37 = -t27*t34 + t28*t31;
+    const S t38 = t26*t34 - t27*t31;
+    const S t39 = H(1, 2)*t16;
+    const S t40 = t39 + t30;
+    const S t41 = H(1, 1)*t16;
+    const S t42 = t33 + t41;
+    const S t43 = -t27*t42 + t28*t40;
+    const S t44 = t26*t42 - t27*t40;
+    const S t45 = sqrt(t37*t37 + t38*t38);
+    const S t46 = ((t37*t44 - t38*t43) < S(0) ? S(1) : S(0));
+    const S t47 = t37 + t45;
+    const S t48 = (t46 > S(0) ? t38 : -t38);
+    const S t49 = ((t47*t47 + t48*t48) <= S(0) ? S(1) : S(0));
+    const S t50 = (t49 > S(0) ? S(1) : t47);
+    const S t51 = (t49 > S(0) ? S(0) : t48);
+    const S t52 = (t24 > S(0) ? t50 : t19);
+    const S t53 = (t24 > S(0) ? t51 : t20);
+    const S t54 = sqrt(t52*t52 + t53*t53);
+    const S t55 = detail::atan2_by_octant(t53, t52);
+    const S t56 = S(1)/t54;
+    const S t57 = t52*t56;
+    const S t58 = t53*t56;
+    const S t59 = t57*t16;
+    const S t60 = t58*t16;
+    const S t61 = t30 + H(0, 2)*t59 + H(1, 2)*t60;
+    const S t62 = t33 + H(0, 1)*t59 + H(1, 1)*t60;
+    const S t63 = -t27*t62 + t28*t61;
+    const S t64 = t26*t62 - t27*t61;
+    const S t65 = t63*t63 + t64*t64;
+    const S t66 = (t35 <= t2 ? S(1) : S(0));
+    const S t67 = (t36 <= Eigen::NumTraits<S>::dummy_precision()*(t35*t35) ? S(1) : S(0));
+    const S t68 = t66 + t67 + (t65 <= S(0) ? S(1) : S(0));
+    const S t69 = t25 + (t68 > S(0) ? S(1) : S(0));
+    const S t70 = (t68 > S(0) ? S(1) : sqrt(t65));
+    const S t71 = detail::atan2_by_octant(t64, t63);
+    const S t72 = S(1)/t70;
+    const S t73 = t63*t72;
+    const S t74 = t64*t72;
+    const S t75 = (t68 > S(0) ? S(1) : t73);
+    const S t76 = (t68 > S(0) ? S(0) : t74);
+    const S t77 = (t68 > S(0) ? S(0) : t71);
+    const S t78 = ((S(4)*t7 <= S(1000000000000)*t2*(t8*t8) ? S(1) : S(0)) > S(0) ? S(1) : S(0));
+    const S t79 = -t14 + S(3.141592653589793);
+    const S t80 = -H(2, 2)*t17;
+    const S t81 = t80 + t29;
+    const S t82 = -H(2, 1)*t17;
+    const S t83 = t82 + t32;
+    const S t84 = -t27*t83 + t28*t81;
+    const S t85 = t26*t83 - t27*t81;
+    const S t86 = t39 + t80;
+    const S t87 = t41 + t82;
+    const S t88 = -t27*t87 + t28*t86;
+    const S t89 = t26*t87 - t27*t86;
+    const S t90 = sqrt(t84*t84 + t85*t85);
+    const S t91 = ((t84*t89 - t85*t88) < S(0) ? S(1) : S(0));
+    const S t92 = t84 + t90;
+    const S t93 = (t91 > S(0) ? t85 : -t85);
+    const S t94 = ((t92*t92 + t93*t93) <= S(0) ? S(1) : S(0));
+    const S t95 = (t94 > S(0) ? S(1) : t92);
+    const S t96 = (t94 > S(0) ? S(0) : t93);
+    const S t97 = (t24 > S(0) ? t95 : t19);
+    const S t98 = (t24 > S(0) ? t96 : t20);
+    const S t99 = sqrt(t97*t97 + t98*t98);
+    const S t100 = detail::atan2_by_octant(t98, t97);
+    const S t101 = S(1)/t99;
+    const S t102 = -t97*t101;
+    const S t103 = -t98*t101;
+    const S t104 = t100 - S(3.141592653589793);
+    const S t105 = t16*t102;
+    const S t106 = t16*t103;
+    const S t107 = t80 + H(0, 2)*t105 + H(1, 2)*t106;
+    const S t108 = t82 + H(0, 1)*t105 + H(1, 1)*t106;
+    const S t109 = -t27*t108 + t28*t107;
+    const S t110 = t26*t108 - t27*t107;
+    const S t111 = t109*t109 + t110*t110;
+    const S t112 = t66 + t67 + (t111 <= S(0) ? S(1) : S(0));
+    const S t113 = t25 + (t112 > S(0) ? S(1) : S(0));
+    const S t114 = (t112 > S(0) ? S(1) : sqrt(t111));
+    const S t115 = detail::atan2_by_octant(t110, t109);
+    const S t116 = S(1)/t114;
+    const S t117 = t109*t116;
+    const S t118 = t110*t116;
+    const S t119 = (t112 > S(0) ? S(1) : t117);
+    const S t120 = (t112 > S(0) ? S(0) : t118);
+    const S t121 = (t112 > S(0) ? S(0) : t115);
+    const S t122 = t57*t17;
+    const S t123 = t58*t17;
+    const S t124 = -t58*t75 + t59*t76;
+    const S t125 = t58*t76 + t59*t75;
+    const S t126 = t57*t75 + t60*t76;
+    const S t127 = -t57*t76 + t60*t75;
+    const S t128 = t76*t17;
+    const S t129 = t75*t17;
+    const S t130 = t122 - H(0, 0);
+    const S t131 = t124 - H(0, 1);
+    const S t132 = t125 - H(0, 2);
+    const S t133 = t123 - H(1, 0);
+    const S t134 = t126 - H(1, 1);
+    const S t135 = t127 - H(1, 2);
+    const S t136 = -H(2, 0) - t16;
+    const S t137 = t128 - H(2, 1);
+    const S t138 = t129 - H(2, 2);
+    const S t139 = H(0, 3)*H(0, 3) + H(1, 3)*H(1, 3) + H(2, 3)*H(2, 3);
+    const S t140 = t136*t136;
+    const S t141 = t140 + t130*t130 + t131*t131 + t132*t132 + t133*t133 + t134*t134 + t135*t135 + t137*t137 + t138*t138;
+    const S t142 = S(1000000000000)*t2;
+    const S t143 = (t139 <= t142 ? S(1) : S(0));
+    const S t144 = t143*(t141 <= t142 ? S(1) : S(0));
+    const S t145 = t144*t13;
+    const S t146 = -t102*t17;
+    const S t147 = -t103*t17;
+    const S t148 = -t103*t119 + t105*t120;
+    const S t149 = t103*t120 + t105*t119;
+    const S t150 = t102*t119 + t106*t120;
+    const S t151 = -t102*t120 + t106*t119;
+    const S t152 = -t17*t120;
+    const S t153 = -t17*t119;
+    const S t154 = t146 - H(0, 0);
+    const S t155 = t148 - H(0, 1);
+    const S t156 = t149 - H(0, 2);
+    const S t157 = t147 - H(1, 0);
+    const S t158 = t150 - H(1, 1);
+    const S t159 = t151 - H(1, 2);
+    const S t160 = t152 - H(2, 1);
+    const S t161 = t153 - H(2, 2);
+    const S t162 = t140 + t154*t154 + t155*t155 + t156*t156 + t157*t157 + t158*t158 + t159*t159 + t160*t160 + t161*t161;
+    const S t163 = t143*(t162 <= t142 ? S(1) : S(0));
+    const S t164 = t163*t13 + t163*t13*t78;
+    static constexpr std::array<double, dof> period = {6.283185307179586, 6.283185307179586, 6.283185307179586};
+    // Each joint's values into (-period/2, period/2] and its limits, as their ranges need.
+    const S w0 = detail::principal(t55, period[0], 1);
+    const S w1 = detail::principal(t14, period[1], 1);
+    const S w2 = detail::principal(t77, period[2], 1);
+    const S w3 = detail::principal(t104, period[0], 1);
+    const S w4 = detail::principal(t79, period[1], 1);
+    const S w5 = detail::principal(t121, period[2], 1);
+    Eigen::Matrix<S, 2, dof> branches;
+    branches << w0, w1, w2,
+                w3, w4, w5;
+    const std::array<bool, 2> valid = {t145 > 0, t164 > 0};
+    const std::array<bool, 2> may_repeat = {t145 > 1, t164 > 1};
+    const std::array<bool, 2> singular = {t69 > 0, t113 > 0};
+    return detail::collect_ik_solutions(branches, valid, may_repeat, singular, period, lower_limits, upper_limits, q,
+        flags);
+}
+
 // What this header contains: every kernel, in the order written.
 enum class KernelKind { pose, position, jacobian, body_jacobian, jacobian_dot_qdot, pose_and_jacobian,
     position_and_jacobian, euler_angles, quaternion, axis_angle, constraints, constraint_jacobian, constraint_bias };

@@ -10,3 +10,4 @@ frames:
 outputs:
   - { jacobian: body }
   - { orientation: body, as: zyz }          # Loesung 2.2: the angles back from R
+  - { ik: body }                            # the angles back from H in closed form, every branch

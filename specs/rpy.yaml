@@ -11,3 +11,4 @@ frames:
 outputs:
   - { jacobian: body }
   - { orientation: body, as: rpy }          # Loesung 2.3, as (about x, about y, about z)
+  - { ik: body }                            # the angles back from H in closed form, every branch

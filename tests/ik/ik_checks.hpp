@@ -268,7 +268,8 @@ void check_partly_flagged(unsigned seed) {
 }
 
 // Poses of random configurations with the position moved out along its direction to ten times the farthest position
-// among them: no solution, and nothing written is NaN or inf.
+// among them (from the origin to (1, 0, 0) for a frame that never leaves it): no solution, and nothing written is
+// NaN or inf.
 template <class Robot>
 void check_out_of_reach(unsigned seed) {
     if (Robot::target == Target::orientation) {
@@ -282,13 +283,14 @@ void check_out_of_reach(unsigned seed) {
         qs.push_back(random_configuration<Robot>(engine));
         reach = std::max(reach, Robot::pose(qs.back()).template topRightCorner<3, 1>().norm());
     }
-    REQUIRE(reach > 0);
     int moved = 0;
     for (const Q<Robot>& q : qs) {
         Eigen::Matrix4d H = Robot::pose(q);
         const double r = H.topRightCorner<3, 1>().norm();
-        if (r < 1e-3 * reach) continue;  // no direction to move along
-        H.topRightCorner<3, 1>() *= 10 * reach / r;
+        if (reach > 0 && r < 1e-3 * reach) continue;  // no direction to move along
+        // A frame that never leaves the origin (an orientation chain) has every other position out of reach.
+        if (reach == 0) H.topRightCorner<3, 1>() = Eigen::Vector3d(1, 0, 0);
+        else H.topRightCorner<3, 1>() *= 10 * reach / r;
         INFO(Robot::name << ", position of q = " << show(q) << " moved to " << show<3>(H.topRightCorner<3, 1>()));
         const Solve<Robot, Robot::max_solutions> s(H, free_values<Robot>(q));
         REQUIRE(s.n == 0);
@@ -296,8 +298,9 @@ void check_out_of_reach(unsigned seed) {
         ++moved;
     }
     REQUIRE(moved > 0);
-    WARN(Robot::name << ": " << moved << " poses moved to " << 10 * reach << " (10 times the farthest of "
-                     << family_configurations << " random configurations): none solved");
+    if (reach == 0) WARN(Robot::name << ": " << moved << " poses moved from the origin to (1, 0, 0): none solved");
+    else WARN(Robot::name << ": " << moved << " poses moved to " << 10 * reach << " (10 times the farthest of "
+                          << family_configurations << " random configurations): none solved");
 }
 
 }  // namespace kingen::ik_test

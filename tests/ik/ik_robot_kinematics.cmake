@@ -5,6 +5,8 @@ function(kingen_add_ik_robot_kinematics prefix var)
   set(specs
       ${PROJECT_SOURCE_DIR}/specs/two_link_arm.yaml
       ${PROJECT_SOURCE_DIR}/tests/ik/specs/two_link_arm_limited.yaml
+      ${PROJECT_SOURCE_DIR}/specs/euler_zyz.yaml
+      ${PROJECT_SOURCE_DIR}/specs/rpy.yaml
       ${PROJECT_SOURCE_DIR}/specs/scara.yaml
       ${PROJECT_SOURCE_DIR}/specs/tower_crane.yaml
       ${PROJECT_SOURCE_DIR}/specs/ur5.yaml

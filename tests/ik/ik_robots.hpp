@@ -9,11 +9,13 @@
 
 #include "ik_traits.hpp"
 
+#include "euler_zyz.hpp"
 #include "iiwa14.hpp"
 #include "irb120.hpp"
 #include "kr6_r900_sixx.hpp"
 #include "panda.hpp"
 #include "puma560.hpp"
+#include "rpy.hpp"
 #include "scara.hpp"
 #include "stanford_arm.hpp"
 #include "tower_crane.hpp"
@@ -134,6 +136,63 @@ struct TwoLinkArmLimited : Chain<two_link_arm_limited::dof, two_link_arm_limited
     }
     static std::vector<Family<dof>> singular() {
         return {{"on the shoulder axis, phi2 = pi", [](Q& q) { q[1] = pi; }}};
+    }
+    static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
+};
+
+// --- The lecture's orientation chains (specs/): three axes through the origin, the frame's position always 0 ---
+
+constexpr std::array<Joint, 3> three_revolute = {Joint::revolute, Joint::revolute, Joint::revolute};
+
+// specs/euler_zyz.yaml: R = Rz(phi) Ry(theta) Rz(psi), unlimited. At theta = 0 and pi, phi and psi turn about one
+// axis and the pose fixes only their sum or difference (the convention splits it).
+struct EulerZyz : Chain<euler_zyz::dof, euler_zyz::IkFlags> {
+    static constexpr const char* name = "euler_zyz";
+    static constexpr int branches = euler_zyz::ik_body_branches;
+    static constexpr int max_solutions = euler_zyz::ik_body_max_solutions;
+    static constexpr std::array<Joint, dof> joints = three_revolute;
+    static constexpr Calls calls = {5, 3, 0};
+    static Eigen::Matrix4d pose(const Q& q) { return euler_zyz::pose_body(q); }
+    template <std::size_t N>
+    static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
+        return euler_zyz::ik_body(H, q, flags);
+    }
+    static void pose_and_jacobian(const Q& q, Eigen::Matrix4d& H, Eigen::Matrix<double, 6, dof>& J) {
+        euler_zyz::pose_and_jacobian_body(q, H, J);
+    }
+    static rt::JointLimits<dof> limits() { return rt::joint_limits(euler_zyz::lower_limits, euler_zyz::upper_limits); }
+    static std::vector<Family<dof>> near_singular() {
+        return {{"theta = 1e-9", [](Q& q) { q[1] = 1e-9; }}, {"theta = pi - 1e-9", [](Q& q) { q[1] = pi - 1e-9; }}};
+    }
+    static std::vector<Family<dof>> singular() {
+        return {{"theta = 0", [](Q& q) { q[1] = 0; }}, {"theta = pi", [](Q& q) { q[1] = pi; }}};
+    }
+    static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
+};
+
+// specs/rpy.yaml: R = Rz(phi) Ry(theta) Rx(psi), unlimited. At theta = +-pi/2 (gimbal lock) the axes of phi and psi
+// coincide.
+struct Rpy : Chain<rpy::dof, rpy::IkFlags> {
+    static constexpr const char* name = "rpy";
+    static constexpr int branches = rpy::ik_body_branches;
+    static constexpr int max_solutions = rpy::ik_body_max_solutions;
+    static constexpr std::array<Joint, dof> joints = three_revolute;
+    static constexpr Calls calls = {8, 5, 0};
+    static Eigen::Matrix4d pose(const Q& q) { return rpy::pose_body(q); }
+    template <std::size_t N>
+    static int ik(const Eigen::Matrix4d& H, const NoFree&, std::array<Q, N>& q, std::array<Flags, N>& flags) {
+        return rpy::ik_body(H, q, flags);
+    }
+    static void pose_and_jacobian(const Q& q, Eigen::Matrix4d& H, Eigen::Matrix<double, 6, dof>& J) {
+        rpy::pose_and_jacobian_body(q, H, J);
+    }
+    static rt::JointLimits<dof> limits() { return rt::joint_limits(rpy::lower_limits, rpy::upper_limits); }
+    static std::vector<Family<dof>> near_singular() {
+        return {{"theta = pi/2 - 1e-9", [](Q& q) { q[1] = pi / 2 - 1e-9; }},
+                {"theta = -pi/2 + 1e-9", [](Q& q) { q[1] = -pi / 2 + 1e-9; }}};
+    }
+    static std::vector<Family<dof>> singular() {
+        return {{"theta = pi/2", [](Q& q) { q[1] = pi / 2; }}, {"theta = -pi/2", [](Q& q) { q[1] = -pi / 2; }}};
     }
     static std::vector<PartlyFlagged<dof>> partly_flagged() { return {}; }
 };
@@ -470,8 +529,8 @@ struct Panda : Chain<panda::dof, panda::IkFlags> {
 };
 
 // Every robot here: bench/bench_ik.cpp times them all.
-using Robots = std::tuple<TwoLinkArm, TwoLinkArmLimited, Scara, TowerCrane, Ur5, Ur10, Puma560, Kr6R900Sixx, Irb120,
-                          StanfordArm, Iiwa14, Panda>;
+using Robots = std::tuple<TwoLinkArm, TwoLinkArmLimited, EulerZyz, Rpy, Scara, TowerCrane, Ur5, Ur10, Puma560,
+                          Kr6R900Sixx, Irb120, StanfordArm, Iiwa14, Panda>;
 
 // What test_ik_closed_form.cpp checks: every robot.
 using Checked = Robots;
