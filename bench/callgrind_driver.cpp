@@ -4,12 +4,12 @@
 // KERNEL is baseline (the loop alone) or ur5_ or panda_ followed by a contender of kb::for_each_contender;
 // `callgrind_driver --list 0` lists them.
 #include "bench_support.hpp"
+#include "callgrind_main.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 namespace kb = kingen::bench;
@@ -47,27 +47,15 @@ int run_robot(const std::string& kernel, const std::string& robot, long calls, k
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: %s KERNEL CALLS\n", argv[0]);
-        return 2;
-    }
-    const std::string kernel = argv[1];
-    const long calls = std::atol(argv[2]);
-    kb::Fixture<6> ur5(kingen::kernel_tests::ur5_dh_chain(), KINGEN_SPECS_DIR "/ur5.yaml", "tool0", 1);
-    kb::Fixture<7> panda(kingen::kernel_tests::panda_dh_chain(), KINGEN_SPECS_DIR "/panda.yaml", "flange", 2);
-    if (kernel == "baseline") {
-        kb::Outputs<6> o;
-        run(calls, ur5, o, [](auto&, auto&, int) {});
-        return 0;
-    }
-    const int ur5_configurations = run_robot<kb::Ur5>(kernel, "ur5", calls, ur5);  // UR5 first in --list
-    const int configurations = std::max(ur5_configurations, run_robot<kb::Panda>(kernel, "panda", calls, panda));
-    if (kernel == "--list") return 0;
-    if (configurations == 0) {
-        std::fprintf(stderr, "unknown kernel %s\n", kernel.c_str());
-        return 2;
-    }
-    // For the script: how many configurations one call evaluates.
-    std::printf("%d\n", configurations);
-    return 0;
+    return kb::callgrind_main(argc, argv, [](const std::string& kernel, long calls) {
+        kb::Fixture<6> ur5(kingen::kernel_tests::ur5_dh_chain(), KINGEN_SPECS_DIR "/ur5.yaml", "tool0", 1);
+        kb::Fixture<7> panda(kingen::kernel_tests::panda_dh_chain(), KINGEN_SPECS_DIR "/panda.yaml", "flange", 2);
+        if (kernel == "baseline") {
+            kb::Outputs<6> o;
+            run(calls, ur5, o, [](auto&, auto&, int) {});
+            return 1;
+        }
+        const int ur5_configurations = run_robot<kb::Ur5>(kernel, "ur5", calls, ur5);  // UR5 first in --list
+        return std::max(ur5_configurations, run_robot<kb::Panda>(kernel, "panda", calls, panda));
+    });
 }

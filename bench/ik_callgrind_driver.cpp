@@ -2,12 +2,12 @@
 // scripts/bench_callgrind.sh, which counts instructions at two call counts and takes the difference.
 // KERNEL is baseline (the loop alone), or a robot of tests/ik/ik_robots.hpp followed by _floor or _closed_form (room
 // for one solution per branch); `ik_callgrind_driver --list 0` lists them. Prints 1: one solve per call.
+#include "callgrind_main.hpp"
 #include "ik_targets.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <tuple>
 
@@ -46,23 +46,13 @@ bool run_robot(const std::string& kernel, long calls) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: %s KERNEL CALLS\n", argv[0]);
-        return 2;
-    }
-    const std::string kernel = argv[1];
-    const long calls = std::atol(argv[2]);
-    if (kernel == "baseline") {
-        run(calls, [](int) {});
-        return 0;
-    }
-    const bool found = std::apply([&](auto... robot) { return (run_robot<decltype(robot)>(kernel, calls) | ...); },
-                                  kingen::ik_test::Robots{});
-    if (kernel == "--list") return 0;
-    if (!found) {
-        std::fprintf(stderr, "unknown kernel %s\n", kernel.c_str());
-        return 2;
-    }
-    std::printf("1\n");
-    return 0;
+    return kb::callgrind_main(argc, argv, [](const std::string& kernel, long calls) {
+        if (kernel == "baseline") {
+            run(calls, [](int) {});
+            return 1;
+        }
+        const bool found = std::apply([&](auto... robot) { return (run_robot<decltype(robot)>(kernel, calls) | ...); },
+                                      kingen::ik_test::Robots{});
+        return found ? 1 : 0;  // one solve per call
+    });
 }
