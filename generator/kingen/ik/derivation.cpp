@@ -21,8 +21,6 @@ namespace {
 
 using GiNaC::ex;
 
-int size(const ex& e) { return expression_size(e); }
-
 // a c + b s = d (or a x = d): one equation's coefficients.
 struct Linear {
     ex a, b, d;
@@ -129,7 +127,7 @@ private:
         const auto K = [&] { return on_left ? e.right_value() : e.left_value(); };
         const auto linear = [&](Polynomial pa, Polynomial pb, const Polynomial& rest) {
             Linear l{pa.to_ex(), pb.to_ex(), K() - rest.to_ex(), &e, 0, std::move(pa), std::move(pb)};
-            l.size = size(l.a) + size(l.b) + size(l.d);
+            l.size = expression_size(l.a) + expression_size(l.b) + expression_size(l.d);
             return l;
         };
         if (x.prismatic) {
@@ -150,7 +148,7 @@ private:
                 const int v = sine ? s : c, w = sine ? c : s;
                 if (unreduced.degree(v) == 2 && !unreduced.has(w) && unreduced.coeff(v, 1).is_zero()) {
                     const ex y = (K() - unreduced.coeff(v, 0).to_ex()) / unreduced.coeff(v, 2).to_ex();
-                    out.squared.push_back({y, sine, &e, size(y)});
+                    out.squared.push_back({y, sine, &e, expression_size(y)});
                 }
             }
         }

@@ -348,7 +348,7 @@ private:
             const ex phi = angle(sy, cx, range);
             auto& [old_phi, old_range] = b.phi.at(x.joint);
             old_phi = bind(select(free > 0, phi, old_phi));
-            old_range = Interval{std::min(old_range.low, range.low), std::max(old_range.high, range.high)};
+            old_range = hull(old_range, range);
             b.known[x.c] = bind(select(free > 0, cx / r, b.known.at(x.c)));
             b.known[x.s] = bind(select(free > 0, sy / r, b.known.at(x.s)));
             b.q[x.joint] = bind((old_phi - x.offset) / x.scale);
@@ -382,7 +382,7 @@ private:
             const ex a = angle(raw_s, raw_c, range);
             if (GiNaC::is_zero(free)) return a;
             const double convention = turned ? M_PI : 0;
-            range = Interval{std::min(range.low, convention), std::max(range.high, convention)};
+            range = hull(range, Interval{convention, convention});
             return ex(select(free > 0, turned ? ex(GiNaC::Pi) : ex(0), a));
         };
         const Coefficients& e = step.equations.front();
@@ -427,7 +427,7 @@ private:
                 c = chosen ? bind(select(free > 0, c, rc)) : rc;
                 s = chosen ? bind(select(free > 0, s, rs)) : rs;
             }
-            range = Interval{std::min(range.low, convention_range.low), std::max(range.high, convention_range.high)};
+            range = hull(range, convention_range);
             if (!chosen) {
                 phi = select(free > 0, 0, phi);
                 c = bind(select(free > 0, 1, c));
@@ -540,7 +540,8 @@ private:
             const ex met = bind(flag(degenerate + flag(w * w <= GiNaC::pow(meeting_tolerance() * reach_, 2) * a * a) > 0));
             for (const int sign : {1, -1}) {
                 if (sign < 0) nb.repeats = bind(flag(b.repeats + met > 0));
-                const ex numerator = bind(sign * w - bb);  // bound first, as above
+                // Bound first: a sum inside the select's quotient would take its sign from GiNaC's hash order.
+                const ex numerator = bind(sign * w - bb);
                 solved_length(index, nb, bind(select(degenerate > 0, 0, numerator / (2 * select(degenerate > 0, 1, a)))));
             }
             return;
@@ -571,9 +572,6 @@ private:
         const std::vector<Unknown>& unknowns = d_.chain.unknowns;
         std::vector<int> depth(unknowns.size(), -1);  // the step solving each unknown, -1 for those after this one
         for (std::size_t s = 0; s < index; ++s) depth[d_.steps[s].unknown] = static_cast<int>(s);
-        const auto involves = [&](const ex& e, const Unknown& u) {
-            return u.prismatic ? e.has(u.d) : e.has(u.c) || e.has(u.s);
-        };
         const auto in_row = [&](const Coefficients& r, const Unknown& u) {
             return involves(r.a, u) || involves(r.b, u) || involves(r.d, u);
         };

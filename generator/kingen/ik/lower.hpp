@@ -20,6 +20,11 @@ struct Interval {
     double low = -HUGE_VAL, high = HUGE_VAL;
 };
 
+// The smallest interval holding both.
+inline Interval hull(const Interval& a, const Interval& b) {
+    return {a.low < b.low ? a.low : b.low, a.high > b.high ? a.high : b.high};
+}
+
 struct Lowered {
     ir::Kernel kernel;
     std::vector<Interval> ranges;  // per entry of kernel.outputs[0] (branches × dof, row-major): where its value lies

@@ -16,10 +16,10 @@ struct AxisRelation {
     int first = 0, count = 2;  // Chain::unknowns first … first + count − 1, revolute
 };
 
-// Pairs of consecutive revolute axes, then triples; each relation once.
+// Triples of consecutive revolute axes, then pairs, each in the order of their first joint; each relation once.
 std::vector<AxisRelation> axis_structure(const Chain& chain);
 
-// "axes of q4, q5, q6 meet at one point; axes of q2, q3, q4 are parallel", or "no consecutive axes are parallel or
+// "axes of q2, q3, q4 are parallel; axes of q4, q5, q6 meet at one point", or "no consecutive axes are parallel or
 // meet" (pairs that a triple covers are left out).
 std::string describe_structure(const model::Model& model, const Chain& chain);
 
