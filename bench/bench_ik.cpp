@@ -21,7 +21,7 @@ namespace {
 
 constexpr int restarts = 100;  // as tests/ik/test_ik_generated.cpp gives the numeric IK
 
-// Calls solve(target) on target 0, 1, ..., targets - 1, 0, ...
+// Calls solve(target) on target 0, 1, ..., kb::ik_targets - 1, 0, ...
 template <class Solve>
 void cycle(benchmark::State& state, Solve solve) {
     int i = 0;
@@ -33,7 +33,8 @@ void cycle(benchmark::State& state, Solve solve) {
 }
 
 // With room for N solutions: Robot::branches (one per branch, the "all eight solutions" of a 6R arm) or
-// Robot::max_solutions (every 2*pi variant the limits allow, about 230 for the UR5's +-2*pi limits).
+// Robot::max_solutions (room for every 2*pi variant the limits allow: 3888 for the UR5's +-2*pi limits, of which
+// about 230 are written on average).
 template <class Robot, std::size_t N>
 void closed_form(benchmark::State& state) {
     const auto& t = kb::IkTargets<Robot>::get();

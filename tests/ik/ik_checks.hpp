@@ -132,8 +132,9 @@ double smallest_singular_value(const Q<Robot>& q) {
 
 // At random configurations q within the limits: the kernel finds q (each branch's solutions modulo 2*pi, all of them
 // q itself; to contains_tolerance, or to pose_resolution / sigma_min where the Jacobian's smallest singular value
-// sigma_min says the pose fixes q no better, a count printed), every solution reproduces pose(q), lies within the limits and is unflagged, none comes twice, nothing
-// written is NaN or inf, n <= N, fewer places give a prefix of the solutions, and a second call the same bits.
+// sigma_min says the pose fixes q no better, a count printed), every solution reproduces pose(q), lies within the
+// limits and is unflagged, none comes twice, nothing written is NaN or inf, n <= N, fewer places give a prefix of the
+// solutions, and a second call the same bits.
 template <class Robot>
 void check_random_configurations(unsigned seed) {
     constexpr std::size_t all_n = Robot::max_solutions, branch_n = Robot::branches;

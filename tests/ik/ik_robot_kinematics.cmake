@@ -1,5 +1,5 @@
-# The specs of the robots in tests/ik/ik_robots.hpp, for the two programs built over them (ik_closed_form_tests in
-# tests/ik/, kingen_bench_ik in bench/): kingen_add_ik_robot_kinematics(PREFIX VAR) adds a kinematics target
+# The specs of the robots in tests/ik/ik_robots.hpp, for the programs built over them (ik_closed_form_tests in
+# tests/ik/, kingen_bench_ik and kingen_ik_callgrind_driver in bench/): kingen_add_ik_robot_kinematics(PREFIX VAR) adds a kinematics target
 # PREFIX_<spec>_kinematics for each (kingen_add_kinematics) and sets VAR to the list of them.
 function(kingen_add_ik_robot_kinematics prefix var)
   set(specs

@@ -1,6 +1,6 @@
 // Emits the Python extension module `<name>_py.cpp` (kingen generate --lang python): a pybind11 binding of every
 // kernel of the C++ header <name>.hpp for NumPy arrays, one configuration or N at once (a closed-form IK kernel: one
-// pose), made from the kernels' descriptors and signatures alone.
+// pose), made from the kernels' descriptors and signatures alone (the IK kernels': ik::IkKernel).
 #pragma once
 
 #include "kingen/ik/lower.hpp"
